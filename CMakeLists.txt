@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(Avatara VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(AVATARA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AVATARA_BUILD_TESTS "Build the QtTest suites" ON)
+option(AVATARA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Where the toolkit looks for data files (meshes, textures) named by relative paths in avatar
+# descriptions, after the description's own folder and $AVATARA_DATA_PATH. Debian installs
+# assimp's test models, among them the MakeHuman mesh, under /usr/share/assimp/models.
+set(AVATARA_SYSTEM_DATA_PATH "${CMAKE_INSTALL_PREFIX}/share/avatara:/usr/share/avatara:/usr/share/assimp/models"
+    CACHE STRING "Colon-separated data folders searched last")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(AvataraTargets)
+
+find_package(glm CONFIG REQUIRED)
+find_package(pugixml CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui OpenGL)
+
+add_subdirectory(runtime)
+add_subdirectory(plugins)
+add_subdirectory(render)
+add_subdirectory(apps)
+
+if(AVATARA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AVATARA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

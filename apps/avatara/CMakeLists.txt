@@ -1,0 +1,9 @@
+# The `avatara` command: git-style subcommands over the libraries, kept thin.
+add_executable(avatara
+  main.cpp
+  command_line.cpp
+  info_command.cpp
+  render_command.cpp
+)
+target_link_libraries(avatara PRIVATE avatara_runtime avatara_render avatara_plugin_assimp Qt6::Core)
+avatara_configure_target(avatara)

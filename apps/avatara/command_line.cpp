@@ -1,0 +1,76 @@
+#include "apps/avatara/command_line.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "plugins/assimp/assimp_importer.h"
+#include "runtime/core/data_path.h"
+#include "runtime/model/avatar_description.h"
+
+namespace avatara::cli {
+
+Result<Flags> Flags::parse(const std::vector<std::string>& args, const std::vector<FlagSpec>& specs) {
+  Flags flags;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      flags.values_["help"] = "";
+      continue;
+    }
+    if (arg.rfind("--", 0) != 0) return Error{"unexpected argument '" + arg + "'"};
+    std::string name = arg.substr(2);
+    std::optional<std::string> inlineValue;
+    if (auto eq = name.find('='); eq != std::string::npos) {
+      inlineValue = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const FlagSpec* spec = nullptr;
+    for (const FlagSpec& s : specs)
+      if (s.name == name) spec = &s;
+    if (!spec) return Error{"unknown flag '--" + name + "' (see --help)"};
+    if (spec->valueName.empty()) {
+      if (inlineValue) return Error{"flag '--" + name + "' takes no value"};
+      flags.values_[name] = "";
+    } else if (inlineValue) {
+      flags.values_[name] = *inlineValue;
+    } else {
+      if (i + 1 >= args.size()) return Error{"flag '--" + name + "' needs a value (" + spec->valueName + ")"};
+      flags.values_[name] = args[++i];
+    }
+  }
+  return flags;
+}
+
+std::optional<std::string> Flags::get(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs) {
+  std::ostringstream out;
+  out << "usage: " << synopsis << "\n\n" << summary << "\n\noptions:\n";
+  for (const FlagSpec& s : specs) {
+    std::string left = "  --" + s.name + (s.valueName.empty() ? "" : " " + s.valueName);
+    out << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << s.help << "\n";
+  }
+  out << "  --help                    show this help\n";
+  return out.str();
+}
+
+Result<model::Avatar> loadAvatarFile(const std::string& file) {
+  const plugins::AssimpImporter importer;
+  return model::loadAvatar(file, importer, DataSearchPath::fromEnvironment());
+}
+
+int fail(const std::string& command, const std::string& message) {
+  std::cerr << "avatara " << command << ": " << message << "\n";
+  return kExitFailure;
+}
+
+int usageError(const std::string& command, const std::string& message) {
+  std::cerr << "avatara " << command << ": " << message << "\n";
+  return kExitUsage;
+}
+
+}  // namespace avatara::cli

@@ -1,0 +1,53 @@
+// What the subcommands share: flag parsing with --help, loading an avatar with the plugins
+// this program links, and reporting errors as one line with a non-zero exit.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/core/result.h"
+#include "runtime/model/avatar.h"
+
+namespace avatara::cli {
+
+// Exit codes: 0 success, 1 the input was bad or the work failed, 2 the command line was wrong.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 2;
+
+struct FlagSpec {
+  std::string name;         // without the leading "--"
+  std::string valueName;    // empty for a switch
+  std::string help;
+};
+
+class Flags {
+ public:
+  // Parses "--name value", "--name=value" and switches; unknown flags and missing values are
+  // errors. --help is always accepted.
+  static Result<Flags> parse(const std::vector<std::string>& args, const std::vector<FlagSpec>& specs);
+
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
+  std::optional<std::string> get(const std::string& name) const;
+  bool wantsHelp() const { return has("help"); }
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs);
+
+// Loads an avatar description with the assimp importer and the environment's data path.
+Result<model::Avatar> loadAvatarFile(const std::string& file);
+
+// Prints "avatara <command>: message" to stderr and returns kExitFailure.
+int fail(const std::string& command, const std::string& message);
+int usageError(const std::string& command, const std::string& message);
+
+int runInfo(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);
+
+}  // namespace avatara::cli

@@ -1,0 +1,42 @@
+// avatara — batch work on avatars from the command line, one subcommand per job (like git).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/avatara/command_line.h"
+#include "runtime/core/build_config.h"
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: avatara <command> [options]
+
+Avatara builds and plays 3D avatars that talk and gesture.
+
+commands:
+  info      describe an avatar: parts, meshes, regions, landmarks, bounds
+  render    render an avatar to a PNG (face, bust or body view)
+
+Run 'avatara <command> --help' for a command's options.
+Data files named in avatar descriptions are searched in the description's folder, then in
+$AVATARA_DATA_PATH (colon-separated folders), then in the system data folders.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kHelp;
+    return args.empty() ? avatara::cli::kExitUsage : avatara::cli::kExitOk;
+  }
+  if (args[0] == "--version") {
+    std::cout << "avatara " << avatara::kVersion << "\n";
+    return avatara::cli::kExitOk;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  if (command == "info") return avatara::cli::runInfo(args);
+  if (command == "render") return avatara::cli::runRender(args);
+  std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
+  return avatara::cli::kExitUsage;
+}

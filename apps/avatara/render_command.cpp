@@ -1,0 +1,78 @@
+// avatara render: one still of an avatar in its rest pose, offscreen, to a PNG.
+#include <charconv>
+#include <iostream>
+
+#include "apps/avatara/command_line.h"
+#include "render/offscreen_renderer.h"
+#include "runtime/model/avatar_frame.h"
+
+namespace avatara::cli {
+
+namespace {
+
+const std::vector<FlagSpec> kFlags = {
+    {"avatar", "FILE", "avatar description (XML)"},
+    {"view", "face|bust|body", "camera preset (default face)"},
+    {"size", "WxH", "image size in pixels (default 1280x720)"},
+    {"samples", "N", "multisampling samples, 0 for none (default 4)"},
+    {"out", "FILE.png", "where to write the picture"},
+};
+
+std::optional<std::pair<int, int>> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  int w = 0, h = 0;
+  auto [e1, ec1] = std::from_chars(text.data(), text.data() + x, w);
+  auto [e2, ec2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+  if (ec1 != std::errc() || ec2 != std::errc() || e1 != text.data() + x || e2 != text.data() + text.size())
+    return std::nullopt;
+  if (w < 16 || h < 16 || w > 8192 || h > 8192) return std::nullopt;
+  return std::make_pair(w, h);
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& args) {
+  auto flags = Flags::parse(args, kFlags);
+  if (!flags) return usageError("render", flags.error().message);
+  if (flags->wantsHelp()) {
+    std::cout << usage("avatara render --avatar FILE [--view face|bust|body] [--size WxH] --out FILE.png",
+                       "Renders the avatar in its rest pose offscreen (OpenGL 3.3 core; under Xvfb when there\n"
+                       "is no display: xvfb-run -a avatara render ...) and writes a PNG.",
+                       kFlags);
+    return kExitOk;
+  }
+  const auto file = flags->get("avatar");
+  if (!file || file->empty()) return usageError("render", "--avatar FILE is required");
+  const auto out = flags->get("out");
+  if (!out || out->empty()) return usageError("render", "--out FILE.png is required");
+  const auto preset = render::cameraPresetFromString(flags->get("view").value_or("face"));
+  if (!preset) return usageError("render", "--view must be face, bust or body");
+  const auto size = parseSize(flags->get("size").value_or("1280x720"));
+  if (!size) return usageError("render", "--size must be WxH with each side in 16..8192, e.g. 1280x720");
+  render::RenderOptions options;
+  options.width = size->first;
+  options.height = size->second;
+  if (auto samples = flags->get("samples")) {
+    auto [end, ec] = std::from_chars(samples->data(), samples->data() + samples->size(), options.samples);
+    if (ec != std::errc() || end != samples->data() + samples->size() || options.samples < 0 || options.samples > 16)
+      return usageError("render", "--samples must be an integer in 0..16");
+  }
+
+  auto avatar = loadAvatarFile(*file);
+  if (!avatar) return fail("render", avatar.error().message);
+
+  render::GuiSession gui;
+  auto renderer = render::OffscreenRenderer::create(options);
+  if (!renderer) return fail("render", renderer.error().message);
+  if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("render", loaded.error().message);
+  const model::AvatarFrame frame = model::restFrame(*avatar);
+  const render::Camera camera = render::frameAvatar(*avatar, *preset, float(options.width) / float(options.height));
+  auto image = (*renderer)->render(frame, camera);
+  if (!image) return fail("render", image.error().message);
+  if (auto written = render::writePng(*image, *out); !written) return fail("render", written.error().message);
+  std::cout << *out << "\n";
+  return kExitOk;
+}
+
+}  // namespace avatara::cli

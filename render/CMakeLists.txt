@@ -1,0 +1,9 @@
+# libavatara_render: OpenGL 3.3 core drawing of evaluated avatar frames, through Qt6::OpenGL.
+avatara_add_library(avatara_render
+  avatar_drawable.cpp
+  camera.cpp
+  image.cpp
+  offscreen_renderer.cpp
+  shaders.cpp
+)
+target_link_libraries(avatara_render PUBLIC avatara_runtime PRIVATE Qt6::Gui Qt6::OpenGL)

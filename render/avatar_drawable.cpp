@@ -1,0 +1,218 @@
+#include "render/avatar_drawable.h"
+
+#include <map>
+
+#include <QImage>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLTexture>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/camera.h"
+#include "render/shaders.h"
+#include "runtime/model/avatar.h"
+#include "runtime/model/avatar_frame.h"
+
+namespace avatara::render {
+
+namespace {
+
+// The avatar's meshes in frame order (parts, then their meshes), as AvatarFrame lists them.
+std::vector<const model::MeshInstance*> meshesInOrder(const model::Avatar& avatar) {
+  std::vector<const model::MeshInstance*> out;
+  for (const model::Part& part : avatar.parts)
+    for (const model::MeshInstance& mesh : part.geometry.meshes) out.push_back(&mesh);
+  return out;
+}
+
+// Which material each triangle shows: the mesh's own, unless every corner lies well inside a
+// region painted with another (the inside of the mouth).
+std::vector<const model::Material*> triangleMaterials(const model::Avatar& avatar,
+                                                      const model::MeshInstance& mesh) {
+  const model::Material* base = avatar.findMaterial(mesh.material);
+  std::vector<const model::Material*> out(mesh.mesh.triangleCount(), base);
+  for (const model::Part& part : avatar.parts) {
+    for (const std::string& regionId : part.render.paintedRegions) {
+      const model::Region* region = avatar.findRegion(regionId);
+      if (!region || region->mesh != mesh.id) continue;
+      const model::Material* paint = avatar.findMaterial(region->material);
+      std::vector<float> weight(mesh.mesh.vertexCount(), 0.0f);
+      for (std::size_t i = 0; i < region->vertices.size(); ++i) weight[region->vertices[i]] = region->weights[i];
+      for (std::size_t t = 0; t < out.size(); ++t) {
+        const auto& tri = mesh.mesh.triangles[t];
+        if (weight[tri[0]] >= 0.5f && weight[tri[1]] >= 0.5f && weight[tri[2]] >= 0.5f) out[t] = paint;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+AvatarDrawable::AvatarDrawable() = default;
+AvatarDrawable::~AvatarDrawable() = default;
+
+Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar& avatar) {
+  release();
+  gl_ = &gl;
+  program_ = std::make_unique<QOpenGLShaderProgram>();
+  if (!program_->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
+      !program_->addShaderFromSourceCode(QOpenGLShader::Fragment, shaders::kAvatarFragment) ||
+      !program_->link())
+    return Error{"cannot build the avatar shader: " + program_->log().toStdString()};
+
+  const auto meshes = meshesInOrder(avatar);
+  meshes_.resize(meshes.size());
+  for (std::size_t i = 0; i < meshes.size(); ++i) AVATARA_CHECK(createMesh(avatar, *meshes[i], meshes_[i]));
+  return success();
+}
+
+Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu) {
+  const geometry::Mesh& mesh = instance.mesh;
+
+  // Wedges: one per distinct (vertex, uv) pair among the triangle corners.
+  std::map<std::pair<std::uint32_t, std::pair<float, float>>, std::uint32_t> wedgeOf;
+  std::vector<glm::vec2> wedgeUv;
+  std::vector<std::uint32_t> cornerWedge(3 * mesh.triangleCount());
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t v = mesh.triangles[t][c];
+      const glm::vec2 uv = mesh.hasUvs() ? mesh.cornerUvs[3 * t + c] : glm::vec2(0.0f);
+      auto [it, inserted] = wedgeOf.try_emplace({v, {uv.x, uv.y}}, static_cast<std::uint32_t>(gpu.wedgeVertex.size()));
+      if (inserted) {
+        gpu.wedgeVertex.push_back(v);
+        wedgeUv.push_back(uv);
+      }
+      cornerWedge[3 * t + c] = it->second;
+    }
+  }
+
+  // Index ranges grouped by material, so each material is one draw call.
+  const auto materials = triangleMaterials(avatar, instance);
+  std::vector<const model::Material*> order;
+  for (const model::Material* m : materials)
+    if (std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);
+  std::vector<std::uint32_t> indices;
+  indices.reserve(cornerWedge.size());
+  for (const model::Material* m : order) {
+    MaterialGroup group;
+    group.material = m;
+    group.firstIndex = static_cast<std::uint32_t>(indices.size());
+    for (std::size_t t = 0; t < materials.size(); ++t)
+      if (materials[t] == m)
+        for (int c = 0; c < 3; ++c) indices.push_back(cornerWedge[3 * t + c]);
+    group.indexCount = static_cast<std::uint32_t>(indices.size()) - group.firstIndex;
+    if (m && !m->diffuseMap.empty()) {
+      std::string problem;
+      group.texture = textureFor(*m, problem);
+      if (!group.texture)
+        return errorAt(instance.source.string(), "texture '" + m->diffuseMap.name + "' of material '" + m->id + "': " + problem);
+    }
+    gpu.groups.push_back(group);
+  }
+
+  auto& gl = *gl_;
+  gl.glGenVertexArrays(1, &gpu.vao);
+  gl.glBindVertexArray(gpu.vao);
+  const auto wedgeBytes = static_cast<GLsizeiptr>(gpu.wedgeVertex.size() * sizeof(glm::vec3));
+  auto makeBuffer = [&](unsigned& buffer, GLuint location, int components, GLsizeiptr bytes, const void* data, GLenum usage) {
+    gl.glGenBuffers(1, &buffer);
+    gl.glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    gl.glBufferData(GL_ARRAY_BUFFER, bytes, data, usage);
+    gl.glEnableVertexAttribArray(location);
+    gl.glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+  };
+  makeBuffer(gpu.positionBuffer, 0, 3, wedgeBytes, nullptr, GL_STREAM_DRAW);
+  makeBuffer(gpu.normalBuffer, 1, 3, wedgeBytes, nullptr, GL_STREAM_DRAW);
+  makeBuffer(gpu.uvBuffer, 2, 2, static_cast<GLsizeiptr>(wedgeUv.size() * sizeof(glm::vec2)), wedgeUv.data(), GL_STATIC_DRAW);
+  gl.glGenBuffers(1, &gpu.indexBuffer);
+  gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
+  gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                  indices.data(), GL_STATIC_DRAW);
+  gl.glBindVertexArray(0);
+  gpu.staging.resize(gpu.wedgeVertex.size());
+  return success();
+}
+
+QOpenGLTexture* AvatarDrawable::textureFor(const model::Material& material, std::string& problem) {
+  for (auto& [m, texture] : textures_)
+    if (m == &material) return texture.get();
+  QImage image;
+  const model::TextureImage& source = material.diffuseMap;
+  if (!source.encoded.empty()) {
+    image.loadFromData(source.encoded.data(), static_cast<int>(source.encoded.size()));
+  } else {
+    image.load(QString::fromStdString(source.file.string()));
+  }
+  if (image.isNull()) {
+    problem = "cannot decode the image";
+    return nullptr;
+  }
+  auto texture = std::make_unique<QOpenGLTexture>(image.convertToFormat(QImage::Format_RGBA8888).mirrored());
+  texture->setMinificationFilter(QOpenGLTexture::LinearMipMapLinear);
+  texture->setMagnificationFilter(QOpenGLTexture::Linear);
+  texture->setWrapMode(QOpenGLTexture::Repeat);
+  textures_.emplace_back(&material, std::move(texture));
+  return textures_.back().second.get();
+}
+
+void AvatarDrawable::update(const model::AvatarFrame& frame) {
+  auto& gl = *gl_;
+  for (std::size_t i = 0; i < meshes_.size() && i < frame.meshes.size(); ++i) {
+    GpuMesh& gpu = meshes_[i];
+    const auto bytes = static_cast<GLsizeiptr>(gpu.staging.size() * sizeof(glm::vec3));
+    const model::MeshFrame& m = frame.meshes[i];
+    for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) gpu.staging[w] = m.positions[gpu.wedgeVertex[w]];
+    gl.glBindBuffer(GL_ARRAY_BUFFER, gpu.positionBuffer);
+    gl.glBufferData(GL_ARRAY_BUFFER, bytes, gpu.staging.data(), GL_STREAM_DRAW);
+    for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) gpu.staging[w] = m.normals[gpu.wedgeVertex[w]];
+    gl.glBindBuffer(GL_ARRAY_BUFFER, gpu.normalBuffer);
+    gl.glBufferData(GL_ARRAY_BUFFER, bytes, gpu.staging.data(), GL_STREAM_DRAW);
+  }
+  gl.glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void AvatarDrawable::draw(const Camera& camera, float aspect) {
+  auto& gl = *gl_;
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glDisable(GL_CULL_FACE);  // MakeHuman-style meshes are seen from inside at the lips
+  program_->bind();
+  const glm::mat4 view = camera.view();
+  const glm::mat4 projection = camera.projection(aspect);
+  gl.glUniformMatrix4fv(program_->uniformLocation("uView"), 1, GL_FALSE, glm::value_ptr(view));
+  gl.glUniformMatrix4fv(program_->uniformLocation("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
+  program_->setUniformValue("uTexture", 0);
+  for (GpuMesh& gpu : meshes_) {
+    gl.glBindVertexArray(gpu.vao);
+    for (const MaterialGroup& group : gpu.groups) {
+      const model::Material fallback;
+      const model::Material& m = group.material ? *group.material : fallback;
+      gl.glUniform3fv(program_->uniformLocation("uDiffuse"), 1, glm::value_ptr(m.diffuse));
+      gl.glUniform3fv(program_->uniformLocation("uSpecular"), 1, glm::value_ptr(m.specular));
+      program_->setUniformValue("uShininess", m.shininess);
+      program_->setUniformValue("uWrap", m.wrap);
+      program_->setUniformValue("uHasTexture", group.texture != nullptr);
+      if (group.texture) group.texture->bind(0);
+      gl.glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group.indexCount), GL_UNSIGNED_INT,
+                        reinterpret_cast<const void*>(static_cast<std::uintptr_t>(group.firstIndex) * sizeof(std::uint32_t)));
+      if (group.texture) group.texture->release(0);
+    }
+  }
+  gl.glBindVertexArray(0);
+  program_->release();
+}
+
+void AvatarDrawable::release() {
+  if (gl_) {
+    for (GpuMesh& gpu : meshes_) {
+      gl_->glDeleteVertexArrays(1, &gpu.vao);
+      unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.indexBuffer};
+      gl_->glDeleteBuffers(4, buffers);
+    }
+  }
+  meshes_.clear();
+  textures_.clear();
+  program_.reset();
+}
+
+}  // namespace avatara::render

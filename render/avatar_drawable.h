@@ -1,0 +1,66 @@
+// The GPU side of an avatar: per mesh, vertex buffers of its "wedges" (a vertex paired with
+// one of its texture coordinates; a vertex on a UV seam has several) and one index range per
+// material. Positions and normals stream in each frame from an evaluated AvatarFrame.
+// Works in any current OpenGL 3.3 core context: offscreen or an editor viewport.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "runtime/core/result.h"
+
+class QOpenGLFunctions_3_3_Core;
+class QOpenGLShaderProgram;
+class QOpenGLTexture;
+
+namespace avatara::model {
+struct Avatar;
+struct AvatarFrame;
+struct Material;
+struct MeshInstance;
+}  // namespace avatara::model
+
+namespace avatara::render {
+
+struct Camera;
+
+class AvatarDrawable {
+ public:
+  AvatarDrawable();
+  ~AvatarDrawable();
+  AvatarDrawable(const AvatarDrawable&) = delete;
+  AvatarDrawable& operator=(const AvatarDrawable&) = delete;
+
+  // The context must be current; resources belong to it until release().
+  Status create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar& avatar);
+  void update(const model::AvatarFrame& frame);
+  void draw(const Camera& camera, float aspect);
+  void release();
+
+ private:
+  struct MaterialGroup {
+    const model::Material* material = nullptr;
+    std::uint32_t firstIndex = 0;
+    std::uint32_t indexCount = 0;
+    QOpenGLTexture* texture = nullptr;
+  };
+  struct GpuMesh {
+    std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
+    std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
+    unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, indexBuffer = 0;
+    std::vector<MaterialGroup> groups;
+  };
+
+  Status createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu);
+  QOpenGLTexture* textureFor(const model::Material& material, std::string& problem);
+
+  QOpenGLFunctions_3_3_Core* gl_ = nullptr;
+  std::unique_ptr<QOpenGLShaderProgram> program_;
+  std::vector<GpuMesh> meshes_;
+  std::vector<std::pair<const model::Material*, std::unique_ptr<QOpenGLTexture>>> textures_;
+};
+
+}  // namespace avatara::render

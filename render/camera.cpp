@@ -1,0 +1,99 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "runtime/model/avatar.h"
+
+namespace avatara::render {
+
+std::optional<CameraPreset> cameraPresetFromString(const std::string& text) {
+  if (text == "face") return CameraPreset::Face;
+  if (text == "bust") return CameraPreset::Bust;
+  if (text == "body") return CameraPreset::Body;
+  return std::nullopt;
+}
+
+const char* toString(CameraPreset preset) {
+  switch (preset) {
+    case CameraPreset::Face: return "face";
+    case CameraPreset::Bust: return "bust";
+    case CameraPreset::Body: return "body";
+  }
+  return "body";
+}
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye, target, glm::vec3(0.0f, 1.0f, 0.0f)); }
+
+glm::mat4 Camera::projection(float aspect) const {
+  return glm::perspective(glm::radians(verticalFovDegrees), aspect, nearPlane, farPlane);
+}
+
+namespace {
+
+// The box of the head: the avatar's "head" region if it has one, else the top eighth of the
+// body (a standing adult's head is about an eighth of its height).
+geometry::Aabb headBox(const model::Avatar& avatar) {
+  const geometry::Aabb all = avatar.bounds();
+  if (const model::Region* head = avatar.findRegion("head")) {
+    if (const model::MeshInstance* mesh = avatar.findMesh(head->mesh)) {
+      geometry::Aabb box;
+      for (std::size_t i = 0; i < head->vertices.size(); ++i)
+        if (head->weights[i] >= 0.5f) box.extend(mesh->mesh.positions[head->vertices[i]]);
+      if (!box.empty()) return box;
+    }
+  }
+  geometry::Aabb box = all;
+  box.min.y = all.max.y - all.size().y / 8.0f;
+  // Only the middle of the width: the arms of an A-pose do not reach that high.
+  const float half = all.size().y / 16.0f;
+  box.min.x = std::max(box.min.x, all.center().x - half);
+  box.max.x = std::min(box.max.x, all.center().x + half);
+  return box;
+}
+
+}  // namespace
+
+Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspect) {
+  const geometry::Aabb all = avatar.bounds();
+  const geometry::Aabb head = headBox(avatar);
+  geometry::Aabb subject;
+  float margin = 1.1f;
+  switch (preset) {
+    case CameraPreset::Face:
+      subject = head;
+      margin = 1.15f;
+      break;
+    case CameraPreset::Bust: {
+      // From the top of the head down to about twice the head's height below the chin.
+      subject = head;
+      subject.min.y = head.min.y - 1.6f * head.size().y;
+      const float halfWidth = 1.6f * head.size().x;
+      subject.min.x = head.center().x - halfWidth;
+      subject.max.x = head.center().x + halfWidth;
+      break;
+    }
+    case CameraPreset::Body:
+      subject = all;
+      margin = 1.08f;
+      break;
+  }
+
+  Camera camera;
+  const glm::vec3 center = subject.center();
+  const glm::vec3 size = subject.size();
+  const float tanHalf = std::tan(glm::radians(camera.verticalFovDegrees) * 0.5f);
+  const float fitHeight = 0.5f * size.y * margin / tanHalf;
+  const float fitWidth = 0.5f * size.x * margin / (tanHalf * std::max(aspect, 1e-3f));
+  const float distance = std::max(fitHeight, fitWidth) + 0.5f * size.z;
+  camera.target = center;
+  camera.eye = center + glm::vec3(0.0f, 0.0f, distance);
+  // Depth range around the whole avatar, so a hand raised in front of the face is not clipped.
+  camera.nearPlane = std::max(0.8f * (camera.eye.z - all.max.z), 0.02f * distance);
+  camera.farPlane = (camera.eye.z - all.min.z) * 1.2f + 0.01f;
+  return camera;
+}
+
+}  // namespace avatara::render

@@ -1,0 +1,36 @@
+// Camera presets that frame an avatar the way an animator looks at it: the face, the bust
+// (head and shoulders) and the whole body, from the front, derived from the avatar's bounds,
+// its head region and its landmarks so that they fit any avatar, not only the sample.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace avatara::model {
+struct Avatar;
+}
+
+namespace avatara::render {
+
+enum class CameraPreset { Face, Bust, Body };
+std::optional<CameraPreset> cameraPresetFromString(const std::string& text);
+const char* toString(CameraPreset preset);
+
+struct Camera {
+  glm::vec3 eye{0.0f, 0.0f, 1.0f};
+  glm::vec3 target{0.0f};
+  float verticalFovDegrees = 25.0f;
+  float nearPlane = 0.01f;
+  float farPlane = 100.0f;
+
+  glm::mat4 view() const;
+  glm::mat4 projection(float aspect) const;
+};
+
+// Frames `preset` for an image of the given aspect ratio (width / height).
+Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspect);
+
+}  // namespace avatara::render

@@ -1,0 +1,86 @@
+#include "render/shaders.h"
+
+namespace avatara::render::shaders {
+
+const char* const kAvatarVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+
+uniform mat4 uView;
+uniform mat4 uProjection;
+
+out vec3 vViewPosition;
+out vec3 vViewNormal;
+out vec2 vUv;
+
+void main() {
+  vec4 viewPosition = uView * vec4(aPosition, 1.0);
+  vViewPosition = viewPosition.xyz;
+  vViewNormal = mat3(uView) * aNormal;   // the view has no scale: its rotation is its normal matrix
+  vUv = aUv;
+  gl_Position = uProjection * viewPosition;
+}
+)";
+
+// Lights are given in view space, so the face is always lit the same way whichever preset
+// frames it: key from the upper left in front, fill from the right, rim from behind above.
+const char* const kAvatarFragment = R"(#version 330 core
+in vec3 vViewPosition;
+in vec3 vViewNormal;
+in vec2 vUv;
+
+uniform vec3 uDiffuse;
+uniform vec3 uSpecular;
+uniform float uShininess;
+uniform float uWrap;
+uniform bool uHasTexture;
+uniform sampler2D uTexture;
+
+out vec4 fragColor;
+
+vec3 toLinear(vec3 c) { return pow(c, vec3(2.2)); }
+
+float wrapped(vec3 n, vec3 l) { return max((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0); }
+
+vec3 light(vec3 n, vec3 v, vec3 l, vec3 color, vec3 albedo) {
+  vec3 h = normalize(l + v);
+  float spec = pow(max(dot(n, h), 0.0), uShininess) * (uShininess + 8.0) / 25.0;
+  spec *= step(0.0, dot(n, l));
+  return color * (albedo * wrapped(n, l) + uSpecular * 0.25 * spec);
+}
+
+void main() {
+  vec3 n = normalize(vViewNormal);
+  // The mesh is seen from both sides (the inside of the lips); light the side facing us.
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(-vViewPosition);
+
+  vec3 albedo = toLinear(uDiffuse);
+  if (uHasTexture) {
+    vec4 texel = texture(uTexture, vUv);
+    // Transparent texels (the cornea over the iris) show only the key light's glint.
+    if (texel.a < 0.5) {
+      vec3 h = normalize(normalize(vec3(-0.45, 0.55, 0.70)) + v);
+      float glint = pow(max(dot(n, h), 0.0), 400.0);
+      if (glint < 0.25) discard;
+      fragColor = vec4(vec3(1.0), 1.0);
+      return;
+    }
+    albedo = toLinear(texel.rgb);
+  }
+
+  vec3 color = vec3(0.0);
+  color += light(n, v, normalize(vec3(-0.45, 0.55, 0.70)), vec3(1.00, 0.95, 0.88) * 1.05, albedo);
+  color += light(n, v, normalize(vec3(0.70, 0.10, 0.55)), vec3(0.70, 0.78, 0.95) * 0.40, albedo);
+  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * max(dot(n, normalize(vec3(0.0, 0.6, -0.8))) + 0.6, 0.0);
+  color += vec3(0.9, 0.9, 1.0) * 0.25 * rim * albedo;
+  // Hemisphere ambient: sky above, warm ground bounce below.
+  float up = 0.5 + 0.5 * n.y;
+  color += albedo * mix(vec3(0.10, 0.08, 0.07), vec3(0.16, 0.17, 0.20), up);
+
+  fragColor = vec4(pow(color, vec3(1.0 / 2.2)), 1.0);
+}
+)";
+
+}  // namespace avatara::render::shaders

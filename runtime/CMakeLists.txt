@@ -1,0 +1,16 @@
+# libavatara_runtime: plain C++20, no Qt, no SQLite, no plugin library.
+configure_file(core/build_config.h.in "${PROJECT_BINARY_DIR}/runtime/core/build_config.h" @ONLY)
+
+avatara_add_library(avatara_runtime
+  core/data_path.cpp
+  core/result.cpp
+  core/xml_file.cpp
+  geometry/mesh.cpp
+  geometry/weld.cpp
+  model/avatar.cpp
+  model/avatar_description.cpp
+  model/avatar_frame.cpp
+  model/region.cpp
+)
+target_include_directories(avatara_runtime PUBLIC "${PROJECT_BINARY_DIR}")
+target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml)

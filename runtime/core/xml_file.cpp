@@ -1,0 +1,176 @@
+#include "runtime/core/xml_file.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace avatara {
+
+namespace {
+
+// Parses a whole float (no trailing junk); from_chars is locale-independent, unlike strtof.
+std::optional<float> parseFloat(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  float value = 0.0f;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::vector<std::string_view> splitWords(std::string_view s) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
+    std::size_t start = i;
+    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])) && s[i] != ',') ++i;
+    if (i > start) words.push_back(s.substr(start, i - start));
+  }
+  return words;
+}
+
+}  // namespace
+
+std::string describe(const pugi::xml_node& node) {
+  std::string s = "<";
+  s += node.name();
+  if (auto id = node.attribute("id")) s += std::string(" id=\"") + id.value() + "\"";
+  else if (auto name = node.attribute("name")) s += std::string(" name=\"") + name.value() + "\"";
+  return s + ">";
+}
+
+Result<XmlFile> XmlFile::load(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return errorAt(path.string(), std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return errorAt(path.string(), "cannot read the file");
+  return parse(std::move(buffer).str(), path);
+}
+
+Result<XmlFile> XmlFile::parse(std::string text, const std::filesystem::path& nameForErrors) {
+  XmlFile file;
+  file.path_ = nameForErrors;
+  file.lineStarts_.push_back(0);
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') file.lineStarts_.push_back(i + 1);
+
+  file.document_ = std::make_shared<pugi::xml_document>();
+  const pugi::xml_parse_result parsed =
+      file.document_->load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_ws_pcdata_single);
+  if (!parsed) {
+    const auto offset = static_cast<std::size_t>(std::max<std::ptrdiff_t>(parsed.offset, 0));
+    const auto line = std::upper_bound(file.lineStarts_.begin(), file.lineStarts_.end(), offset) -
+                      file.lineStarts_.begin();
+    return errorAt(nameForErrors.string(), static_cast<int>(line),
+                   std::string("malformed XML: ") + parsed.description());
+  }
+  if (!file.document_->document_element())
+    return errorAt(nameForErrors.string(), "no root element");
+  return file;
+}
+
+int XmlFile::lineOf(const pugi::xml_node& node) const {
+  const std::ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) return 0;
+  return static_cast<int>(std::upper_bound(lineStarts_.begin(), lineStarts_.end(),
+                                           static_cast<std::size_t>(offset)) - lineStarts_.begin());
+}
+
+Error XmlFile::error(const pugi::xml_node& node, const std::string& what) const {
+  return errorAt(path_.string(), lineOf(node), describe(node) + ": " + what);
+}
+
+Status XmlFile::allowAttributes(const pugi::xml_node& node,
+                                std::initializer_list<std::string_view> names) const {
+  for (const pugi::xml_attribute& a : node.attributes()) {
+    if (std::find(names.begin(), names.end(), std::string_view(a.name())) != names.end()) continue;
+    std::string expected;
+    for (auto n : names) expected += (expected.empty() ? "" : ", ") + std::string(n);
+    return error(node, std::string("unknown attribute '") + a.name() + "' (expected " +
+                           (expected.empty() ? "none" : expected) + ")");
+  }
+  return success();
+}
+
+Status XmlFile::allowChildren(const pugi::xml_node& node,
+                              std::initializer_list<std::string_view> names) const {
+  for (const pugi::xml_node& child : node.children()) {
+    if (child.type() != pugi::node_element) continue;
+    if (std::find(names.begin(), names.end(), std::string_view(child.name())) != names.end()) continue;
+    std::string expected;
+    for (auto n : names) expected += (expected.empty() ? "<" : ">, <") + std::string(n);
+    if (!expected.empty()) expected += ">";
+    return errorAt(path_.string(), lineOf(child),
+                   std::string("unknown element <") + child.name() + "> inside " + describe(node) +
+                       " (expected " + (expected.empty() ? "no elements" : expected) + ")");
+  }
+  return success();
+}
+
+Result<std::string> XmlFile::text(const pugi::xml_node& node, const char* attribute) const {
+  const pugi::xml_attribute a = node.attribute(attribute);
+  if (!a) return error(node, std::string("missing attribute '") + attribute + "'");
+  if (!*a.value()) return error(node, std::string("attribute '") + attribute + "' is empty");
+  return std::string(a.value());
+}
+
+std::string XmlFile::text(const pugi::xml_node& node, const char* attribute,
+                          const std::string& fallback) const {
+  const pugi::xml_attribute a = node.attribute(attribute);
+  return a ? std::string(a.value()) : fallback;
+}
+
+Result<float> XmlFile::number(const pugi::xml_node& node, const char* attribute,
+                              std::optional<float> fallback) const {
+  const pugi::xml_attribute a = node.attribute(attribute);
+  if (!a) {
+    if (fallback) return *fallback;
+    return error(node, std::string("missing attribute '") + attribute + "' (a number)");
+  }
+  if (auto value = parseFloat(a.value())) return *value;
+  return error(node, std::string("attribute '") + attribute + "' must be a finite number, got '" +
+                         a.value() + "'");
+}
+
+Result<glm::vec3> XmlFile::vec3(const pugi::xml_node& node, const char* attribute,
+                                std::optional<glm::vec3> fallback) const {
+  const pugi::xml_attribute a = node.attribute(attribute);
+  if (!a) {
+    if (fallback) return *fallback;
+    return error(node, std::string("missing attribute '") + attribute + "' (three numbers)");
+  }
+  const auto words = splitWords(a.value());
+  glm::vec3 v(0.0f);
+  bool good = words.size() == 3;
+  for (std::size_t i = 0; good && i < 3; ++i) {
+    auto value = parseFloat(words[i]);
+    good = value.has_value();
+    if (good) v[static_cast<int>(i)] = *value;
+  }
+  if (!good)
+    return error(node, std::string("attribute '") + attribute + "' must be three finite numbers, got '" +
+                           a.value() + "'");
+  return v;
+}
+
+Result<std::vector<std::uint32_t>> XmlFile::indices(const pugi::xml_node& node) const {
+  std::vector<std::uint32_t> out;
+  for (std::string_view word : splitWords(node.text().get())) {
+    std::uint32_t value = 0;
+    auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || end != word.data() + word.size())
+      return error(node, "expected vertex indices (non-negative integers), got '" + std::string(word) + "'");
+    out.push_back(value);
+  }
+  return out;
+}
+
+}  // namespace avatara

@@ -1,0 +1,39 @@
+#include "runtime/geometry/mesh.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace avatara::geometry {
+
+void computeVertexNormals(const std::vector<glm::vec3>& positions,
+                          const std::vector<Triangle>& triangles, std::vector<glm::vec3>& normals) {
+  normals.assign(positions.size(), glm::vec3(0.0f));
+  for (const Triangle& t : triangles) {
+    const glm::vec3& a = positions[t[0]];
+    const glm::vec3 n = glm::cross(positions[t[1]] - a, positions[t[2]] - a);
+    normals[t[0]] += n;
+    normals[t[1]] += n;
+    normals[t[2]] += n;
+  }
+  for (glm::vec3& n : normals) {
+    const float length = glm::length(n);
+    n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+}
+
+std::string validate(const Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  if (mesh.normals.size() != n) return "normals and positions differ in number";
+  for (const Triangle& t : mesh.triangles)
+    for (std::uint32_t i : t)
+      if (i >= n) return "a triangle refers to vertex " + std::to_string(i) + " of " + std::to_string(n);
+  if (!mesh.cornerUvs.empty() && mesh.cornerUvs.size() != 3 * mesh.triangles.size())
+    return "texture coordinates are not one per triangle corner";
+  for (const glm::vec3& p : mesh.positions)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return "a vertex position is not a finite number";
+  return {};
+}
+
+}  // namespace avatara::geometry

@@ -1,0 +1,75 @@
+#include "runtime/model/avatar.h"
+
+namespace avatara::model {
+
+const char* toString(PartKind kind) {
+  switch (kind) {
+    case PartKind::Head: return "head";
+    case PartKind::Body: return "body";
+    case PartKind::Accessory: return "accessory";
+  }
+  return "body";
+}
+
+std::optional<PartKind> partKindFromString(const std::string& text) {
+  if (text == "head") return PartKind::Head;
+  if (text == "body") return PartKind::Body;
+  if (text == "accessory") return PartKind::Accessory;
+  return std::nullopt;
+}
+
+const Part* Avatar::findPart(const std::string& partName) const {
+  for (const Part& part : parts)
+    if (part.name == partName) return &part;
+  return nullptr;
+}
+
+const MeshInstance* Avatar::findMesh(const std::string& id) const {
+  for (const Part& part : parts)
+    for (const MeshInstance& mesh : part.geometry.meshes)
+      if (mesh.id == id) return &mesh;
+  return nullptr;
+}
+
+const Region* Avatar::findRegion(const std::string& id) const {
+  for (const Part& part : parts)
+    for (const Region& region : part.geometry.regions)
+      if (region.id == id) return &region;
+  return nullptr;
+}
+
+const Landmark* Avatar::findLandmark(const std::string& landmarkName) const {
+  for (const Part& part : parts)
+    for (const Landmark& landmark : part.geometry.landmarks)
+      if (landmark.name == landmarkName) return &landmark;
+  return nullptr;
+}
+
+const Material* Avatar::findMaterial(const std::string& id) const {
+  for (const Material& material : materials)
+    if (material.id == id) return &material;
+  return nullptr;
+}
+
+geometry::Aabb Avatar::bounds() const {
+  geometry::Aabb box;
+  for (const Part& part : parts)
+    for (const MeshInstance& mesh : part.geometry.meshes) box.extend(mesh.mesh.bounds());
+  return box;
+}
+
+std::size_t Avatar::vertexCount() const {
+  std::size_t n = 0;
+  for (const Part& part : parts)
+    for (const MeshInstance& mesh : part.geometry.meshes) n += mesh.mesh.vertexCount();
+  return n;
+}
+
+std::size_t Avatar::triangleCount() const {
+  std::size_t n = 0;
+  for (const Part& part : parts)
+    for (const MeshInstance& mesh : part.geometry.meshes) n += mesh.mesh.triangleCount();
+  return n;
+}
+
+}  // namespace avatara::model

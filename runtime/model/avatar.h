@@ -1,0 +1,93 @@
+// The multi-layered avatar of the paper (section 4.2): parts (head, body, accessories), each
+// with a geometry model (meshes, regions, landmarks), a motion model (the deformers that move
+// its vertices, in order) and a render model (materials bound to meshes and regions).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "runtime/geometry/mesh.h"
+#include "runtime/model/material.h"
+#include "runtime/model/region.h"
+
+namespace avatara::model {
+
+enum class PartKind { Head, Body, Accessory };
+const char* toString(PartKind kind);
+std::optional<PartKind> partKindFromString(const std::string& text);
+
+// A named point an animator placed (or that was snapped to the mesh): the nose tip, the
+// mouth corners, the eye centres. Used to frame cameras and, later, to fit muscles and bones.
+struct Landmark {
+  std::string name;
+  std::string mesh;                  // mesh it was snapped to, or empty for a free point
+  std::optional<std::uint32_t> vertex;
+  glm::vec3 position{0.0f};
+};
+
+struct MeshInstance {
+  std::string id;
+  std::filesystem::path source;      // the resolved file it came from
+  geometry::Mesh mesh;               // rest geometry
+  std::string material;              // id in the avatar's material table
+};
+
+// Moves a part's vertices for one frame. Face muscles and skinning implement this; the avatar
+// evaluates deformers of a part in the order its motion model lists them.
+class Deformer {
+ public:
+  virtual ~Deformer() = default;
+  virtual const std::string& meshId() const = 0;
+  virtual void deform(std::span<glm::vec3> positions) const = 0;
+};
+
+struct GeometryModel {
+  std::vector<MeshInstance> meshes;
+  std::vector<Region> regions;
+  std::vector<Landmark> landmarks;
+};
+
+struct MotionModel {
+  std::vector<std::shared_ptr<const Deformer>> deformers;
+};
+
+struct RenderModel {
+  // Regions painted with their own material, e.g. the inside of the mouth. Ids into regions of
+  // this part's geometry model.
+  std::vector<std::string> paintedRegions;
+};
+
+struct Part {
+  std::string name;
+  PartKind kind = PartKind::Body;
+  GeometryModel geometry;
+  MotionModel motion;
+  RenderModel render;
+};
+
+struct Avatar {
+  std::string name;
+  std::filesystem::path description;   // the XML file it was loaded from
+  std::string units = "metre";
+  float metresPerUnit = 1.0f;
+  std::vector<Part> parts;
+  std::vector<Material> materials;
+
+  const Part* findPart(const std::string& name) const;
+  const MeshInstance* findMesh(const std::string& id) const;
+  const Region* findRegion(const std::string& id) const;
+  const Landmark* findLandmark(const std::string& name) const;
+  const Material* findMaterial(const std::string& id) const;
+
+  geometry::Aabb bounds() const;
+  std::size_t vertexCount() const;
+  std::size_t triangleCount() const;
+};
+
+}  // namespace avatara::model

@@ -1,0 +1,364 @@
+#include "runtime/model/avatar_description.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <glm/geometric.hpp>
+
+#include "runtime/core/xml_file.h"
+#include "runtime/io/mesh_importer.h"
+
+namespace avatara::model {
+
+namespace {
+
+namespace fs = std::filesystem;
+using pugi::xml_node;
+
+std::optional<float> metresPerUnit(const std::string& units) {
+  static const std::map<std::string, float> table = {
+      {"metre", 1.0f}, {"meter", 1.0f}, {"centimetre", 0.01f}, {"centimeter", 0.01f},
+      {"millimetre", 0.001f}, {"millimeter", 0.001f}, {"decimetre", 0.1f}, {"inch", 0.0254f}};
+  auto it = table.find(units);
+  if (it == table.end()) return std::nullopt;
+  return it->second;
+}
+
+class DescriptionReader {
+ public:
+  DescriptionReader(const XmlFile& xml, const io::MeshImporter& importer, const DataSearchPath& searchPath)
+      : xml_(xml), importer_(importer), searchPath_(searchPath) {}
+
+  Result<Avatar> read() {
+    const xml_node root = xml_.root();
+    if (std::string_view(root.name()) != "avatar")
+      return xml_.error(root, "the root element must be <avatar>");
+    AVATARA_CHECK(xml_.allowAttributes(root, {"name", "version", "units", "up", "forward"}));
+    AVATARA_CHECK(xml_.allowChildren(root, {"materials", "part"}));
+
+    AVATARA_TRY(version, xml_.number(root, "version", float(kAvatarDescriptionVersion)));
+    if (version != float(kAvatarDescriptionVersion))
+      return xml_.error(root, "version " + std::to_string(int(version)) + " is not supported (expected " +
+                                  std::to_string(kAvatarDescriptionVersion) + ")");
+    avatar_.description = xml_.path();
+    avatar_.name = xml_.text(root, "name", xml_.path().stem().string());
+    avatar_.units = xml_.text(root, "units", "metre");
+    auto scale = metresPerUnit(avatar_.units);
+    if (!scale)
+      return xml_.error(root, "attribute 'units' must be metre, centimetre, millimetre, decimetre or inch, got '" +
+                                  avatar_.units + "'");
+    avatar_.metresPerUnit = *scale;
+    // The renderer's cameras and the face's rotators assume a Y-up, +Z-facing avatar; say so
+    // rather than render a lying figure.
+    if (xml_.text(root, "up", "+y") != "+y")
+      return xml_.error(root, "attribute 'up' must be '+y' (convert the mesh to Y up)");
+    if (xml_.text(root, "forward", "+z") != "+z")
+      return xml_.error(root, "attribute 'forward' must be '+z' (the avatar faces +z)");
+
+    for (xml_node materials : root.children("materials")) AVATARA_CHECK(readMaterials(materials));
+
+    // Meshes first, in every part, so that a region or landmark of one part (the head) may
+    // refer to a mesh another part owns (the body's skin).
+    std::set<std::string> partNames;
+    for (xml_node partNode : root.children("part")) {
+      AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark"}));
+      Part part;
+      AVATARA_TRY(name, xml_.text(partNode, "name"));
+      if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
+      AVATARA_TRY(kindText, xml_.text(partNode, "kind"));
+      auto kind = partKindFromString(kindText);
+      if (!kind) return xml_.error(partNode, "attribute 'kind' must be head, body or accessory, got '" + kindText + "'");
+      part.name = name;
+      part.kind = *kind;
+      for (xml_node meshNode : partNode.children("mesh")) {
+        AVATARA_TRY(mesh, readMesh(meshNode));
+        part.geometry.meshes.push_back(std::move(mesh));
+      }
+      avatar_.parts.push_back(std::move(part));
+    }
+    if (avatar_.parts.empty()) return xml_.error(root, "an avatar needs at least one <part>");
+
+    std::size_t index = 0;
+    for (xml_node partNode : root.children("part")) {
+      Part& part = avatar_.parts[index++];
+      for (xml_node regionNode : partNode.children("region")) {
+        AVATARA_TRY(region, readRegion(regionNode));
+        if (!region.material.empty()) part.render.paintedRegions.push_back(region.id);
+        part.geometry.regions.push_back(std::move(region));
+      }
+      for (xml_node landmarkNode : partNode.children("landmark")) {
+        AVATARA_TRY(landmark, readLandmark(landmarkNode));
+        part.geometry.landmarks.push_back(std::move(landmark));
+      }
+    }
+    return std::move(avatar_);
+  }
+
+ private:
+  Status readMaterials(xml_node node) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {}));
+    AVATARA_CHECK(xml_.allowChildren(node, {"material"}));
+    for (xml_node m : node.children("material")) {
+      AVATARA_CHECK(xml_.allowAttributes(m, {"id", "diffuse", "specular", "shininess", "wrap", "texture"}));
+      AVATARA_CHECK(xml_.allowChildren(m, {}));
+      Material material;
+      AVATARA_TRY(id, xml_.text(m, "id"));
+      if (avatar_.findMaterial(id)) return xml_.error(m, "a material with id '" + id + "' already exists");
+      material.id = id;
+      AVATARA_TRY(diffuse, xml_.vec3(m, "diffuse", material.diffuse));
+      AVATARA_TRY(specular, xml_.vec3(m, "specular", material.specular));
+      AVATARA_TRY(shininess, xml_.number(m, "shininess", material.shininess));
+      AVATARA_TRY(wrap, xml_.number(m, "wrap", material.wrap));
+      if (shininess <= 0.0f) return xml_.error(m, "attribute 'shininess' must be positive");
+      if (wrap < 0.0f || wrap > 1.0f) return xml_.error(m, "attribute 'wrap' must be in [0, 1]");
+      material.diffuse = diffuse;
+      material.specular = specular;
+      material.shininess = shininess;
+      material.wrap = wrap;
+      if (m.attribute("texture")) {
+        auto file = searchPath_.resolve(m.attribute("texture").value(), xml_.path());
+        if (!file) return xml_.error(m, file.error().message);
+        material.diffuseMap.name = m.attribute("texture").value();
+        material.diffuseMap.file = *file;
+      }
+      avatar_.materials.push_back(std::move(material));
+    }
+    return success();
+  }
+
+  Result<const io::ImportedScene*> importFile(xml_node node, const std::string& src) {
+    auto file = searchPath_.resolve(src, xml_.path());
+    if (!file) return xml_.error(node, file.error().message);
+    const std::string key = fs::weakly_canonical(*file).string();
+    auto it = scenes_.find(key);
+    if (it == scenes_.end()) {
+      auto scene = importer_.read(*file);
+      if (!scene) return xml_.error(node, scene.error().message);
+      it = scenes_.emplace(key, std::move(scene).value()).first;
+    }
+    return &it->second;
+  }
+
+  Result<MeshInstance> readMesh(xml_node node) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "src", "object", "material"}));
+    AVATARA_CHECK(xml_.allowChildren(node, {}));
+    AVATARA_TRY(id, xml_.text(node, "id"));
+    if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
+    AVATARA_TRY(src, xml_.text(node, "src"));
+    AVATARA_TRY(scene, importFile(node, src));
+
+    const io::ImportedMesh* chosen = nullptr;
+    const std::string object = xml_.text(node, "object", "");
+    std::string names;
+    for (const io::ImportedMesh& m : scene->meshes) {
+      names += (names.empty() ? "" : ", ") + m.mesh.name;
+      if (object.empty() ? scene->meshes.size() == 1 : m.mesh.name == object) chosen = &m;
+    }
+    if (!chosen) {
+      if (object.empty())
+        return xml_.error(node, "'" + src + "' holds several objects; choose one with object=\"...\" (" + names + ")");
+      return xml_.error(node, "'" + src + "' has no object '" + object + "' (it has " + names + ")");
+    }
+
+    MeshInstance instance;
+    instance.id = id;
+    instance.source = scene->file;
+    instance.mesh = chosen->mesh;
+    if (node.attribute("material")) {
+      instance.material = node.attribute("material").value();
+      if (!avatar_.findMaterial(instance.material))
+        return xml_.error(node, "no material with id '" + instance.material + "' in <materials>");
+    } else {
+      instance.material = adoptFileMaterial(*scene, chosen->material);
+    }
+    return instance;
+  }
+
+  // A mesh bound to no material of ours keeps the one its file gives it (the eyes' texture),
+  // adopted once per file and renamed if our table already uses the name.
+  std::string adoptFileMaterial(const io::ImportedScene& scene, const std::string& name) {
+    const auto key = std::make_pair(scene.file.string(), name);
+    if (auto it = adopted_.find(key); it != adopted_.end()) return it->second;
+    for (const Material& m : scene.materials) {
+      if (m.id != name) continue;
+      Material copy = m;
+      for (int n = 2; avatar_.findMaterial(copy.id); ++n) copy.id = name + "-" + std::to_string(n);
+      adopted_[key] = copy.id;
+      avatar_.materials.push_back(std::move(copy));
+      return adopted_[key];
+    }
+    return {};
+  }
+
+  Result<RegionShape> readShape(xml_node node) {
+    RegionShape shape;
+    const std::string kind = node.name();
+    AVATARA_CHECK(xml_.allowChildren(node, {}));
+    if (kind == "vertices") {
+      AVATARA_CHECK(xml_.allowAttributes(node, {}));
+      shape.kind = RegionShape::Kind::Vertices;
+      AVATARA_TRY(list, xml_.indices(node));
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      shape.vertices = std::move(list);
+      return shape;
+    }
+    if (kind == "box") {
+      AVATARA_CHECK(xml_.allowAttributes(node, {"min", "max", "falloff"}));
+      shape.kind = RegionShape::Kind::Box;
+      AVATARA_TRY(lo, xml_.vec3(node, "min"));
+      AVATARA_TRY(hi, xml_.vec3(node, "max"));
+      if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z) return xml_.error(node, "'min' must not exceed 'max'");
+      shape.a = lo;
+      shape.b = hi;
+    } else if (kind == "sphere") {
+      AVATARA_CHECK(xml_.allowAttributes(node, {"center", "radius", "falloff"}));
+      shape.kind = RegionShape::Kind::Sphere;
+      AVATARA_TRY(center, xml_.vec3(node, "center"));
+      AVATARA_TRY(radius, xml_.number(node, "radius"));
+      if (radius <= 0.0f) return xml_.error(node, "attribute 'radius' must be positive");
+      shape.a = center;
+      shape.radius = radius;
+    } else if (kind == "ellipsoid") {
+      AVATARA_CHECK(xml_.allowAttributes(node, {"center", "radii", "falloff"}));
+      shape.kind = RegionShape::Kind::Ellipsoid;
+      AVATARA_TRY(center, xml_.vec3(node, "center"));
+      AVATARA_TRY(radii, xml_.vec3(node, "radii"));
+      if (radii.x <= 0.0f || radii.y <= 0.0f || radii.z <= 0.0f)
+        return xml_.error(node, "attribute 'radii' must be three positive numbers");
+      shape.a = center;
+      shape.b = radii;
+    } else if (kind == "halfspace") {
+      AVATARA_CHECK(xml_.allowAttributes(node, {"point", "normal", "falloff"}));
+      shape.kind = RegionShape::Kind::HalfSpace;
+      AVATARA_TRY(point, xml_.vec3(node, "point"));
+      AVATARA_TRY(normal, xml_.vec3(node, "normal"));
+      if (glm::length(normal) == 0.0f) return xml_.error(node, "attribute 'normal' must not be zero");
+      shape.a = point;
+      shape.b = normal;
+    } else {
+      return errorAt(xml_.path().string(), xml_.lineOf(node),
+                     "unknown element <" + kind + "> (expected <box>, <sphere>, <ellipsoid>, <halfspace> or <vertices>)");
+    }
+    AVATARA_TRY(falloff, xml_.number(node, "falloff", 0.0f));
+    if (falloff < 0.0f) return xml_.error(node, "attribute 'falloff' must not be negative");
+    shape.falloff = falloff;
+    return shape;
+  }
+
+  Result<RegionGroup> readGroup(xml_node node) {
+    RegionGroup group;
+    for (xml_node child : node.children()) {
+      if (child.type() != pugi::node_element) continue;
+      AVATARA_TRY(shape, readShape(child));
+      group.shapes.push_back(std::move(shape));
+    }
+    if (group.shapes.empty()) return xml_.error(node, "needs at least one shape");
+    return group;
+  }
+
+  Result<Region> readRegion(xml_node node) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material"}));
+    AVATARA_TRY(id, xml_.text(node, "id"));
+    if (!regionIds_.insert(id).second) return xml_.error(node, "a region with id '" + id + "' already exists");
+    AVATARA_TRY(meshId, xml_.text(node, "mesh"));
+    const MeshInstance* mesh = avatar_.findMesh(meshId);
+    if (!mesh) return xml_.error(node, "no mesh with id '" + meshId + "'");
+
+    // Shapes written directly inside <region> form one include group.
+    RegionDefinition definition;
+    RegionGroup direct;
+    for (xml_node child : node.children()) {
+      if (child.type() != pugi::node_element) continue;
+      const std::string_view name = child.name();
+      if (name == "include" || name == "exclude") {
+        AVATARA_CHECK(xml_.allowAttributes(child, {}));
+        AVATARA_TRY(group, readGroup(child));
+        (name == "include" ? definition.include : definition.exclude).push_back(std::move(group));
+      } else {
+        AVATARA_TRY(shape, readShape(child));
+        direct.shapes.push_back(std::move(shape));
+      }
+    }
+    if (!direct.shapes.empty()) definition.include.push_back(std::move(direct));
+    if (definition.include.empty()) return xml_.error(node, "needs at least one shape or <include>");
+    for (const RegionGroup& group : definition.include)
+      for (const RegionShape& shape : group.shapes)
+        for (std::uint32_t v : shape.vertices)
+          if (v >= mesh->mesh.vertexCount())
+            return xml_.error(node, "vertex " + std::to_string(v) + " is out of range (mesh '" + meshId +
+                                        "' has " + std::to_string(mesh->mesh.vertexCount()) + ")");
+
+    Region region = selectRegion(definition, mesh->mesh.positions);
+    region.id = id;
+    region.mesh = meshId;
+    if (region.vertices.empty()) return xml_.error(node, "selects no vertex of mesh '" + meshId + "'");
+    if (node.attribute("material")) {
+      region.material = node.attribute("material").value();
+      if (!avatar_.findMaterial(region.material))
+        return xml_.error(node, "no material with id '" + region.material + "' in <materials>");
+    }
+    return region;
+  }
+
+  Result<Landmark> readLandmark(xml_node node) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"name", "mesh", "position", "near"}));
+    AVATARA_CHECK(xml_.allowChildren(node, {}));
+    Landmark landmark;
+    AVATARA_TRY(name, xml_.text(node, "name"));
+    if (!landmarkNames_.insert(name).second) return xml_.error(node, "a landmark named '" + name + "' already exists");
+    landmark.name = name;
+    const bool hasPosition = bool(node.attribute("position"));
+    const bool hasNear = bool(node.attribute("near"));
+    if (hasPosition == hasNear) return xml_.error(node, "needs exactly one of 'position' or 'near'");
+    if (hasPosition) {
+      AVATARA_TRY(p, xml_.vec3(node, "position"));
+      landmark.position = p;
+      landmark.mesh = xml_.text(node, "mesh", "");
+      if (!landmark.mesh.empty() && !avatar_.findMesh(landmark.mesh))
+        return xml_.error(node, "no mesh with id '" + landmark.mesh + "'");
+      return landmark;
+    }
+    // near="x y z": snap to the closest vertex of the mesh, so the landmark sits on the skin.
+    AVATARA_TRY(meshId, xml_.text(node, "mesh"));
+    const MeshInstance* mesh = avatar_.findMesh(meshId);
+    if (!mesh) return xml_.error(node, "no mesh with id '" + meshId + "'");
+    AVATARA_TRY(target, xml_.vec3(node, "near"));
+    float best = std::numeric_limits<float>::max();
+    const auto& positions = mesh->mesh.positions;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      const glm::vec3 d = positions[i] - target;
+      const float d2 = glm::dot(d, d);
+      if (d2 < best) {
+        best = d2;
+        landmark.vertex = static_cast<std::uint32_t>(i);
+      }
+    }
+    if (!landmark.vertex) return xml_.error(node, "mesh '" + meshId + "' has no vertices");
+    landmark.mesh = meshId;
+    landmark.position = positions[*landmark.vertex];
+    return landmark;
+  }
+
+  const XmlFile& xml_;
+  const io::MeshImporter& importer_;
+  const DataSearchPath& searchPath_;
+  Avatar avatar_;
+  std::map<std::string, io::ImportedScene> scenes_;
+  std::map<std::pair<std::string, std::string>, std::string> adopted_;
+  std::set<std::string> meshIds_, regionIds_, landmarkNames_;
+};
+
+}  // namespace
+
+Result<Avatar> loadAvatar(const fs::path& description, const io::MeshImporter& importer,
+                          const DataSearchPath& searchPath) {
+  auto xml = XmlFile::load(description);
+  if (!xml) return xml.error();
+  return DescriptionReader(*xml, importer, searchPath).read();
+}
+
+}  // namespace avatara::model

@@ -1,0 +1,31 @@
+// One evaluated frame of an avatar: the deformed positions and normals of every mesh, in the
+// order the avatar lists them (parts, then their meshes). The renderer draws it; the player
+// refills it each frame without reallocating.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "runtime/model/avatar.h"
+
+namespace avatara::model {
+
+struct MeshFrame {
+  const MeshInstance* instance = nullptr;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+};
+
+struct AvatarFrame {
+  std::vector<MeshFrame> meshes;
+};
+
+// A frame holding the rest pose.
+AvatarFrame restFrame(const Avatar& avatar);
+
+// Resets `frame` to the rest pose, runs every part's deformers in order, and recomputes the
+// normals of the meshes a deformer touched.
+void evaluate(const Avatar& avatar, AvatarFrame& frame);
+
+}  // namespace avatara::model

@@ -1,0 +1,59 @@
+// A region names the vertices of a mesh that a motion or render model acts on (the head, the
+// lips, an eyelid, the inside of the mouth) with a weight per vertex in (0, 1]. Regions are
+// written as shapes in the mesh's space rather than vertex ids, so that one description fits
+// any mesh of similar proportions; explicit vertex lists are accepted too.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace avatara::model {
+
+// One selecting shape. Inside it the weight is 1; it falls smoothly to 0 over `falloff`
+// (mesh units) outside.
+struct RegionShape {
+  enum class Kind { Box, Sphere, Ellipsoid, HalfSpace, Vertices };
+  Kind kind = Kind::Box;
+  glm::vec3 a{0.0f};      // box min, sphere/ellipsoid centre, half-space point
+  glm::vec3 b{0.0f};      // box max, ellipsoid radii, half-space outward normal
+  float radius = 0.0f;    // sphere
+  float falloff = 0.0f;
+  std::vector<std::uint32_t> vertices;  // Kind::Vertices
+
+  // Signed distance outside the shape (≤ 0 inside), exact for box, sphere and half-space and
+  // scaled by the smallest radius for an ellipsoid.
+  float distance(const glm::vec3& p) const;
+  float weight(const glm::vec3& p, std::uint32_t vertex) const;
+};
+
+// All shapes of a group must hold (intersection).
+struct RegionGroup {
+  std::vector<RegionShape> shapes;
+  float weight(const glm::vec3& p, std::uint32_t vertex) const;
+};
+
+struct RegionDefinition {
+  std::vector<RegionGroup> include;  // union
+  std::vector<RegionGroup> exclude;  // subtracted
+};
+
+struct Region {
+  std::string id;
+  std::string mesh;                       // id of the mesh the vertices belong to
+  std::vector<std::uint32_t> vertices;    // ascending
+  std::vector<float> weights;             // parallel to vertices, in (0, 1]
+  std::string material;                   // optional: paint the region with this material
+
+  bool contains(std::uint32_t vertex) const;
+  float weightOf(std::uint32_t vertex) const;
+};
+
+// Evaluates a definition on a mesh's positions: weight = max over include groups, times
+// (1 − max over exclude groups); vertices of weight 0 are left out.
+Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions);
+
+}  // namespace avatara::model

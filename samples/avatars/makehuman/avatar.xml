@@ -1,0 +1,38 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The MakeHuman sample avatar on the human mesh of Debian's assimp-testmodels
+     (Collada/human.zae: a 1.66 m adult in A-pose, metres, Y up, facing +z).
+     The file is found through the data search path; see docs/avatar-description.md. -->
+<avatar name="MakeHuman" version="1" units="metre" up="+y" forward="+z">
+  <materials>
+    <!-- Skin: a warm mid tone with a wrapped diffuse for soft light past the terminator. -->
+    <material id="skin" diffuse="0.80 0.60 0.50" specular="0.22 0.20 0.19" shininess="24" wrap="0.35"/>
+    <!-- The inside of the mouth: dark, slightly red, barely glossy. -->
+    <material id="mouth-interior" diffuse="0.20 0.05 0.05" specular="0.05 0.03 0.03" shininess="12"/>
+  </materials>
+
+  <part name="body" kind="body">
+    <mesh id="skin" src="Collada/human.zae" object="human-base" material="skin"/>
+  </part>
+
+  <part name="head" kind="head">
+    <!-- No material: the eyes keep the file's Eye_brown with its brown_eye.png texture. -->
+    <mesh id="eyes" src="Collada/human.zae" object="human-highpolyeyes"/>
+
+    <!-- The head down to the upper neck. -->
+    <region id="head" mesh="skin">
+      <box min="-0.12 1.445 -0.14" max="0.12 1.70 0.22" falloff="0.03"/>
+    </region>
+    <!-- The mouth cavity behind the lips: inside the mouth's ellipsoid and behind the lip line. -->
+    <region id="mouth_interior" mesh="skin" material="mouth-interior">
+      <ellipsoid center="0 1.487 0.116" radii="0.0235 0.019 0.034"/>
+      <halfspace point="0 0 0.1432" normal="0 0 1"/>
+    </region>
+
+    <landmark name="mouth_corner_left" mesh="skin" near="0.0215 1.486 0.137"/>
+    <landmark name="mouth_corner_right" mesh="skin" near="-0.0215 1.486 0.137"/>
+    <landmark name="nose_tip" mesh="skin" near="0 1.517 0.160"/>
+    <landmark name="chin" mesh="skin" near="0 1.464 0.142"/>
+    <landmark name="eye_center_left" position="0.0288 1.554 0.117"/>
+    <landmark name="eye_center_right" position="-0.0288 1.554 0.117"/>
+  </part>
+</avatar>
