@@ -1,5 +1,9 @@
 #include "render/offscreen_renderer.h"
 
+#include <unistd.h>
+
+#include <QDir>
+#include <QFile>
 #include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -138,7 +142,16 @@ struct GuiSession::Impl {
 };
 
 GuiSession::GuiSession() : impl_(std::make_unique<Impl>()) {
-  if (!QGuiApplication::instance()) impl_->app = std::make_unique<QGuiApplication>(impl_->argc, impl_->argv);
+  if (QGuiApplication::instance()) return;
+  // Qt falls back to /tmp/runtime-$USER without XDG_RUNTIME_DIR but warns on stderr, which
+  // would muddle the one-line errors of command-line tools; make the fallback explicit.
+  if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+    const QString dir = QDir::tempPath() + "/runtime-" + QString::number(getuid());
+    QDir().mkpath(dir);
+    QFile::setPermissions(dir, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    qputenv("XDG_RUNTIME_DIR", dir.toLocal8Bit());
+  }
+  impl_->app = std::make_unique<QGuiApplication>(impl_->argc, impl_->argv);
 }
 
 GuiSession::~GuiSession() = default;

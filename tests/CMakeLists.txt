@@ -1,1 +1,34 @@
+# QtTest suites, one executable per concern, registered with ctest. Suites that need OpenGL
+# run under `xvfb-run -a` (Mesa's llvmpipe), so plain `ctest` works without a display.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+find_program(XVFB_RUN xvfb-run)
 
+function(avatara_add_test name)
+  cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Qt6::Test ${ARG_LIBS})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_compile_definitions(${name} PRIVATE
+    AVATARA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AVATARA_BINARY="$<TARGET_FILE:avatara>")
+  avatara_configure_target(${name})
+  if(ARG_GL)
+    if(NOT XVFB_RUN)
+      message(FATAL_ERROR "xvfb-run is needed for the OpenGL tests (scripts/setup.sh installs xvfb)")
+    endif()
+    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES LABELS gl ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+endfunction()
+
+avatara_add_test(test_weld SOURCES test_weld.cpp LIBS avatara_runtime)
+avatara_add_test(test_region SOURCES test_region.cpp LIBS avatara_runtime)
+avatara_add_test(test_data_path SOURCES test_data_path.cpp LIBS avatara_runtime)
+avatara_add_test(test_import SOURCES test_import.cpp LIBS avatara_plugin_assimp)
+avatara_add_test(test_avatar_description SOURCES test_avatar_description.cpp LIBS avatara_plugin_assimp)
+avatara_add_test(test_sample_avatar SOURCES test_sample_avatar.cpp LIBS avatara_plugin_assimp)
+avatara_add_test(test_render GL SOURCES test_render.cpp LIBS avatara_render avatara_plugin_assimp)
+avatara_add_test(test_cli GL SOURCES test_cli.cpp LIBS Qt6::Gui avatara_plugin_assimp)
+add_dependencies(test_cli avatara)

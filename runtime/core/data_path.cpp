@@ -35,7 +35,7 @@ Result<fs::path> DataSearchPath::resolve(const std::string& name, const fs::path
   const fs::path wanted(name);
   if (wanted.is_absolute()) {
     if (fs::is_regular_file(wanted, ec)) return wanted;
-    return errorAt(referrer.string(), "data file '" + name + "' does not exist");
+    return Error{"data file '" + name + "' does not exist"};
   }
 
   std::vector<fs::path> candidates;
@@ -47,8 +47,7 @@ Result<fs::path> DataSearchPath::resolve(const std::string& name, const fs::path
     if (fs::is_regular_file(path, ec)) return path;
     searched += (searched.empty() ? "" : ", ") + (folder.empty() ? std::string(".") : folder.string());
   }
-  return errorAt(referrer.string(), "data file '" + name + "' not found in " + searched +
-                                        " (set AVATARA_DATA_PATH to add folders)");
+  return Error{"data file '" + name + "' not found in " + searched + " (set AVATARA_DATA_PATH to add folders)"};
 }
 
 }  // namespace avatara

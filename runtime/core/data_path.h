@@ -20,7 +20,8 @@ class DataSearchPath {
   explicit DataSearchPath(std::vector<std::filesystem::path> folders = {});
 
   // Resolves `name` (as written in `referrer`, a file) to an existing file. Absolute names are
-  // taken as they are. The error lists every folder searched.
+  // taken as they are. The error lists every folder searched; the caller says where the name
+  // was written.
   Result<std::filesystem::path> resolve(const std::string& name,
                                         const std::filesystem::path& referrer) const;
 

@@ -1,0 +1,130 @@
+// Avatar descriptions that are wrong must say where and what: the file, the line, the element
+// and what was expected. Each case is a small description written to a temporary folder.
+#include <QtTest>
+
+#include <fstream>
+
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using namespace avatara;
+
+namespace {
+
+// A valid description; cases replace one marked piece of it.
+const char* const kValid = R"(<?xml version="1.0"?>
+<avatar name="t" version="1" units="metre">
+  <materials>
+    <material id="skin" diffuse="0.8 0.6 0.5" shininess="24"/>
+  </materials>
+  <part name="body" kind="body">
+    <mesh id="skin" src="Collada/human.zae" object="human-base" material="skin"/>
+  </part>
+  <part name="head" kind="head">
+    <region id="head" mesh="skin"><box min="-0.12 1.44 -0.14" max="0.12 1.70 0.22"/></region>
+    <landmark name="nose_tip" mesh="skin" near="0 1.517 0.160"/>
+  </part>
+</avatar>
+)";
+
+struct Written {
+  QTemporaryDir dir;
+  fs::path file;
+};
+
+std::unique_ptr<Written> write(const std::string& text) {
+  auto w = std::make_unique<Written>();
+  w->file = fs::path(w->dir.path().toStdString()) / "avatar.xml";
+  std::ofstream(w->file) << text;
+  return w;
+}
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string text = kValid;
+  const auto at = text.find(from);
+  if (at == std::string::npos) qFatal("test text not found: %s", from.c_str());
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+class TestAvatarDescription : public QObject {
+  Q_OBJECT
+ private slots:
+  void validDescriptionLoads() {
+    auto w = write(kValid);
+    auto avatar = test::loadAvatarFile(w->file.string());
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    QCOMPARE(avatar->parts.size(), std::size_t(2));
+    QVERIFY(avatar->findRegion("head"));
+    QVERIFY(avatar->findLandmark("nose_tip")->vertex.has_value());
+  }
+
+  void errorsNameFileLineAndProblem_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<int>("line");
+    QTest::addColumn<QString>("expected");
+
+    QTest::newRow("unknown element")
+        << QString::fromStdString(replaced("<landmark name", "<landmrk name")) << 11 << "unknown element <landmrk>";
+    QTest::newRow("unknown attribute")
+        << QString::fromStdString(replaced("shininess=\"24\"", "shinyness=\"24\"")) << 4 << "unknown attribute 'shinyness'";
+    QTest::newRow("attribute not a number")
+        << QString::fromStdString(replaced("shininess=\"24\"", "shininess=\"shiny\"")) << 4
+        << "attribute 'shininess' must be a finite number, got 'shiny'";
+    QTest::newRow("vector with two numbers")
+        << QString::fromStdString(replaced("diffuse=\"0.8 0.6 0.5\"", "diffuse=\"0.8 0.6\"")) << 4
+        << "attribute 'diffuse' must be three finite numbers";
+    QTest::newRow("missing mesh file")
+        << QString::fromStdString(replaced("Collada/human.zae", "Collada/nobody.zae")) << 7
+        << "data file 'Collada/nobody.zae' not found";
+    QTest::newRow("missing object")
+        << QString::fromStdString(replaced("object=\"human-base\"", "object=\"torso\"")) << 7 << "has no object 'torso'";
+    QTest::newRow("unknown material")
+        << QString::fromStdString(replaced("material=\"skin\"/>", "material=\"chrome\"/>")) << 7
+        << "no material with id 'chrome'";
+    QTest::newRow("region on unknown mesh")
+        << QString::fromStdString(replaced("<region id=\"head\" mesh=\"skin\"", "<region id=\"head\" mesh=\"hair\"")) << 10
+        << "no mesh with id 'hair'";
+    QTest::newRow("region selecting nothing")
+        << QString::fromStdString(replaced("min=\"-0.12 1.44 -0.14\" max=\"0.12 1.70 0.22\"", "min=\"5 5 5\" max=\"6 6 6\""))
+        << 10 << "selects no vertex";
+    QTest::newRow("bad part kind")
+        << QString::fromStdString(replaced("kind=\"head\"", "kind=\"hat\"")) << 9 << "must be head, body or accessory";
+    QTest::newRow("malformed XML")
+        << QString::fromStdString(replaced("</part>\n  <part name=\"head\"", "</prt>\n  <part name=\"head\"")) << 8
+        << "malformed XML";
+    QTest::newRow("wrong root")
+        << QString("<?xml version=\"1.0\"?>\n<figure name=\"t\"/>\n") << 2
+        << "the root element must be <avatar>";
+    QTest::newRow("duplicate mesh id")
+        << QString::fromStdString(replaced("<region id=\"head\"",
+                                           "<mesh id=\"skin\" src=\"Collada/human.zae\" object=\"human-base\"/>\n    <region id=\"head\""))
+        << 10 << "a mesh with id 'skin' already exists";
+    QTest::newRow("unsupported version")
+        << QString::fromStdString(replaced("version=\"1\"", "version=\"7\"")) << 2 << "version 7 is not supported";
+  }
+
+  void errorsNameFileLineAndProblem() {
+    QFETCH(QString, text);
+    QFETCH(int, line);
+    QFETCH(QString, expected);
+    auto w = write(text.toStdString());
+    auto avatar = test::loadAvatarFile(w->file.string());
+    QVERIFY(!avatar.ok());
+    const std::string& message = avatar.error().message;
+    const std::string where = w->file.string() + ":" + std::to_string(line) + ": ";
+    QVERIFY2(message.rfind(where, 0) == 0, ("expected to start with " + where + ", got: " + message).c_str());
+    QVERIFY2(message.find(expected.toStdString()) != std::string::npos, message.c_str());
+    QVERIFY2(message.find('\n') == std::string::npos, "an error is one line");
+  }
+
+  void missingDescription() {
+    auto avatar = test::loadAvatarFile("/nonexistent/avatar.xml");
+    QVERIFY(!avatar.ok());
+    QVERIFY(avatar.error().message.rfind("/nonexistent/avatar.xml: cannot open", 0) == 0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestAvatarDescription)
+#include "test_avatar_description.moc"

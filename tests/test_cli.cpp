@@ -1,0 +1,128 @@
+// The avatara command as a user meets it: exit codes, one-line errors naming the file and the
+// problem, JSON a program can read, and no half-written pictures.
+#include <QtTest>
+
+#include "test_support.h"
+
+namespace {
+
+struct Run {
+  int code = -1;
+  QByteArray out;
+  QByteArray err;
+};
+
+Run runAvatara(const QStringList& args) {
+  QProcess process;
+  process.start(AVATARA_BINARY, args);
+  Run run;
+  if (!process.waitForFinished(120000)) {
+    process.kill();
+    return run;
+  }
+  run.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
+  run.out = process.readAllStandardOutput();
+  run.err = process.readAllStandardError();
+  return run;
+}
+
+QString sample() { return QString::fromStdString(avatara::test::sampleAvatarPath()); }
+
+// Errors are one line (Qt's own start-up chatter aside) that names the culprit.
+void expectOneLineError(const Run& run, int code, const QString& mentions) {
+  QCOMPARE(run.code, code);
+  QByteArray ours;
+  for (const QByteArray& line : run.err.split('\n'))
+    if (line.startsWith("avatara")) ours += line + '\n';
+  QCOMPARE(ours.count('\n'), 1);
+  QVERIFY2(ours.contains(mentions.toUtf8()), ours.constData());
+}
+
+}  // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+ private slots:
+  void helpAndUsage() {
+    QCOMPARE(runAvatara({"--help"}).code, 0);
+    QCOMPARE(runAvatara({}).code, 2);
+    QCOMPARE(runAvatara({"info", "--help"}).code, 0);
+    QVERIFY(runAvatara({"render", "--help"}).out.contains("--view"));
+    expectOneLineError(runAvatara({"dance"}), 2, "unknown command 'dance'");
+    expectOneLineError(runAvatara({"info", "--avatar", sample(), "--colour"}), 2, "unknown flag '--colour'");
+    expectOneLineError(runAvatara({"info"}), 2, "--avatar FILE is required");
+    expectOneLineError(runAvatara({"render", "--avatar", sample(), "--size", "big", "--out", "x.png"}), 2, "--size");
+    expectOneLineError(runAvatara({"render", "--avatar", sample(), "--view", "feet", "--out", "x.png"}), 2, "--view");
+  }
+
+  void infoJson() {
+    const Run run = runAvatara({"info", "--avatar", sample(), "--json"});
+    QCOMPARE(run.code, 0);
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(run.out, &error);
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+    const QJsonObject root = doc.object();
+    QCOMPARE(root["units"].toString(), QString("metre"));
+    QCOMPARE(root["vertices"].toInt(), 13380 + 1064);
+    QCOMPARE(root["parts"].toArray().size(), 2);
+    QJsonObject skin;
+    for (const auto part : root["parts"].toArray())
+      for (const auto mesh : part.toObject()["meshes"].toArray())
+        if (mesh.toObject()["id"].toString() == "skin") skin = mesh.toObject();
+    QCOMPARE(skin["vertices"].toInt(), 13380);
+    QCOMPARE(skin["sourceFaces"].toInt(), 13378);
+    QVERIFY(root["landmarks"].toArray().size() >= 4);
+    const QJsonArray size = root["bounds"].toObject()["size"].toArray();
+    QVERIFY(std::abs(size[1].toDouble() - 1.66) < 0.01);
+  }
+
+  void infoText() {
+    const Run run = runAvatara({"info", "--avatar", sample()});
+    QCOMPARE(run.code, 0);
+    QVERIFY(run.out.contains("13380 vertices"));
+    QVERIFY(run.out.contains("landmark nose_tip"));
+  }
+
+  void badInputs() {
+    QTemporaryDir dir;
+    expectOneLineError(runAvatara({"info", "--avatar", dir.filePath("none.xml")}), 1, dir.filePath("none.xml"));
+
+    QFile bad(dir.filePath("bad.xml"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("<avatar>\n  <part name=\"body\" kind=\"body\">\n</avatar>\n");
+    bad.close();
+    expectOneLineError(runAvatara({"info", "--avatar", bad.fileName()}), 1, bad.fileName() + ":3: malformed XML");
+
+    // A mesh file that is not what its name says.
+    QFile corrupt(dir.filePath("corrupt.zae"));
+    QVERIFY(corrupt.open(QIODevice::WriteOnly));
+    corrupt.write(QByteArray(5000, 'x'));
+    corrupt.close();
+    QFile desc(dir.filePath("corrupt.xml"));
+    QVERIFY(desc.open(QIODevice::WriteOnly));
+    desc.write("<avatar>\n  <part name=\"body\" kind=\"body\">\n    <mesh id=\"skin\" src=\"corrupt.zae\"/>\n  </part>\n</avatar>\n");
+    desc.close();
+    expectOneLineError(runAvatara({"info", "--avatar", desc.fileName()}), 1, desc.fileName() + ":3:");
+    expectOneLineError(runAvatara({"render", "--avatar", desc.fileName(), "--out", dir.filePath("c.png")}), 1, "corrupt.zae");
+    QVERIFY(!QFile::exists(dir.filePath("c.png")));
+  }
+
+  void renderWritesAPng() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("face.png");
+    const Run run = runAvatara({"render", "--avatar", sample(), "--view", "face", "--size", "320x240", "--out", out});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QImage image(out);
+    QCOMPARE(image.size(), QSize(320, 240));
+  }
+
+  void renderToAnUnwritablePlaceFails() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("no/such/folder/face.png");
+    expectOneLineError(runAvatara({"render", "--avatar", sample(), "--size", "64x64", "--out", out}), 1, out);
+    QVERIFY(!QFile::exists(out));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

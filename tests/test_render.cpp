@@ -1,0 +1,148 @@
+// Real OpenGL (Mesa under Xvfb): the face view shows a lit, symmetric face with brown eyes,
+// the body view fits the whole figure, and the renderer draws the evaluated frame.
+#include <QtTest>
+
+#include "render/offscreen_renderer.h"
+#include "runtime/model/avatar_frame.h"
+#include "test_support.h"
+
+using namespace avatara;
+
+namespace {
+
+constexpr int kSize = 400;
+
+// The renderer's clear colour, 0.23 0.25 0.28, in 8 bits.
+bool isBackground(const std::uint8_t* p) {
+  return std::abs(p[0] - 59) + std::abs(p[1] - 64) + std::abs(p[2] - 71) < 12;
+}
+
+glm::ivec2 project(const render::Camera& camera, const glm::vec3& p, int width, int height) {
+  const glm::vec4 clip = camera.projection(float(width) / float(height)) * camera.view() * glm::vec4(p, 1.0f);
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  return {int((ndc.x * 0.5f + 0.5f) * width), int((0.5f - ndc.y * 0.5f) * height)};
+}
+
+float luminance(const std::uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
+
+}  // namespace
+
+class TestRender : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<render::GuiSession> gui_;
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  model::Avatar avatar_;
+
+  render::Image renderView(render::CameraPreset preset, const model::AvatarFrame& frame, render::Camera* used = nullptr) {
+    const render::Camera camera = render::frameAvatar(avatar_, preset, 1.0f);
+    if (used) *used = camera;
+    auto image = renderer_->render(frame, camera);
+    if (!image) qFatal("%s", image.error().message.c_str());
+    return std::move(image).value();
+  }
+
+ private slots:
+  void initTestCase() {
+    gui_ = std::make_unique<render::GuiSession>();
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    avatar_ = std::move(avatar).value();
+    render::RenderOptions options;
+    options.width = options.height = kSize;
+    auto renderer = render::OffscreenRenderer::create(options);
+    QVERIFY2(renderer.ok(), renderer.ok() ? "" : renderer.error().message.c_str());
+    renderer_ = std::move(renderer).value();
+    auto loaded = renderer_->load(avatar_);
+    QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().message.c_str());
+  }
+
+  void faceViewShowsALitFace() {
+    render::Camera camera;
+    const render::Image image = renderView(render::CameraPreset::Face, model::restFrame(avatar_), &camera);
+    QCOMPARE(image.width, kSize);
+    // The nose tip is on skin, and skin is lit warm: red over green over blue.
+    const glm::ivec2 nose = project(camera, avatar_.findLandmark("nose_tip")->position, kSize, kSize);
+    QVERIFY(nose.x > kSize / 3 && nose.x < 2 * kSize / 3 && nose.y > kSize / 3 && nose.y < 3 * kSize / 4);
+    const std::uint8_t* skin = image.pixel(nose.x, nose.y);
+    QVERIFY(!isBackground(skin));
+    QVERIFY2(skin[0] > skin[1] && skin[1] > skin[2] && luminance(skin) > 90.0f,
+             qPrintable(QString("nose pixel %1 %2 %3").arg(skin[0]).arg(skin[1]).arg(skin[2])));
+    // The face fills the middle of the picture; the corners are background.
+    QVERIFY(!isBackground(image.pixel(kSize / 2, kSize / 2)));
+    QVERIFY(isBackground(image.pixel(2, 2)) && isBackground(image.pixel(kSize - 3, 2)));
+  }
+
+  void irisesAreBrown() {
+    render::Camera camera;
+    const render::Image image = renderView(render::CameraPreset::Face, model::restFrame(avatar_), &camera);
+    for (float side : {-1.0f, 1.0f}) {
+      // The iris is at the front of the eyeball, in line with the eye centre.
+      const glm::vec3 centre = avatar_.findLandmark(side > 0 ? "eye_center_left" : "eye_center_right")->position;
+      const glm::ivec2 at = project(camera, centre + glm::vec3(0.0f, 0.0f, 0.017f), kSize, kSize);
+      // Look in a small window (the pupil is black, the glint white): most pixels there are
+      // brown — red over blue, and darker than the skin.
+      int brown = 0, total = 0;
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx, ++total) {
+          const std::uint8_t* p = image.pixel(at.x + dx, at.y + dy);
+          if (p[0] > p[2] + 8 && luminance(p) < 110.0f) ++brown;
+        }
+      QVERIFY2(brown * 2 > total, qPrintable(QString("eye side %1: %2 of %3 brown").arg(side).arg(brown).arg(total)));
+    }
+  }
+
+  void silhouetteIsSymmetric() {
+    const render::Image image = renderView(render::CameraPreset::Face, model::restFrame(avatar_));
+    int both = 0, either = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize / 2; ++x) {
+        const bool a = !isBackground(image.pixel(x, y));
+        const bool b = !isBackground(image.pixel(kSize - 1 - x, y));
+        both += a && b;
+        either += a || b;
+      }
+    QVERIFY(either > kSize * kSize / 8);
+    const double iou = double(both) / double(either);
+    QVERIFY2(iou > 0.97, qPrintable(QString("silhouette mirror IoU %1").arg(iou)));
+  }
+
+  void bodyViewFitsTheWholeFigure() {
+    const render::Image image = renderView(render::CameraPreset::Body, model::restFrame(avatar_));
+    int top = kSize, bottom = -1;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x)
+        if (!isBackground(image.pixel(x, y))) {
+          top = std::min(top, y);
+          bottom = std::max(bottom, y);
+        }
+    QVERIFY(top > 0 && bottom < kSize - 1);           // nothing cut off
+    QVERIFY(bottom - top > int(0.8 * kSize));         // and the figure fills the frame
+  }
+
+  void drawsTheEvaluatedFrame() {
+    // Lift the skin by 3 cm: the face view must change where the face was.
+    struct Lift final : model::Deformer {
+      std::string mesh = "skin";
+      const std::string& meshId() const override { return mesh; }
+      void deform(std::span<glm::vec3> positions) const override {
+        for (auto& p : positions) p.y += 0.03f;
+      }
+    };
+    model::Avatar lifted = avatar_;
+    lifted.parts[0].motion.deformers.push_back(std::make_shared<Lift>());
+    model::AvatarFrame frame = model::restFrame(lifted);
+    model::evaluate(lifted, frame);
+    const render::Image rest = renderView(render::CameraPreset::Face, model::restFrame(avatar_));
+    const render::Image moved = renderView(render::CameraPreset::Face, frame);
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < rest.rgba.size(); i += 4)
+      changed += std::abs(int(rest.rgba[i]) - int(moved.rgba[i])) > 20;
+    QVERIFY(changed > rest.rgba.size() / 4 / 20);
+  }
+
+  void cleanupTestCase() { renderer_.reset(); }
+};
+
+QTEST_APPLESS_MAIN(TestRender)
+#include "test_render.moc"

@@ -1,0 +1,121 @@
+// The bundled MakeHuman avatar: its parts, meshes, regions and landmarks are what the
+// description and the mesh file say, and the evaluated rest frame is the rest mesh.
+#include <QtTest>
+
+#include <glm/geometric.hpp>
+
+#include "runtime/model/avatar_frame.h"
+#include "test_support.h"
+
+using namespace avatara;
+
+class TestSampleAvatar : public QObject {
+  Q_OBJECT
+
+  model::Avatar avatar_;
+
+ private slots:
+  void initTestCase() {
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    avatar_ = std::move(avatar).value();
+  }
+
+  void partsAndCounts() {
+    QCOMPARE(avatar_.name, std::string("MakeHuman"));
+    QCOMPARE(avatar_.units, std::string("metre"));
+    const model::Part* body = avatar_.findPart("body");
+    const model::Part* head = avatar_.findPart("head");
+    QVERIFY(body && head);
+    QCOMPARE(body->kind, model::PartKind::Body);
+    QCOMPARE(head->kind, model::PartKind::Head);
+    const model::MeshInstance* skin = avatar_.findMesh("skin");
+    const model::MeshInstance* eyes = avatar_.findMesh("eyes");
+    QVERIFY(skin && eyes);
+    QCOMPARE(skin->mesh.vertexCount(), std::size_t(13380));
+    QCOMPARE(skin->mesh.sourceFaceCount, std::size_t(13378));
+    QCOMPARE(eyes->mesh.vertexCount(), std::size_t(1064));
+    QCOMPARE(avatar_.vertexCount(), std::size_t(13380 + 1064));
+  }
+
+  void aStandingAdultInMetres() {
+    const geometry::Aabb box = avatar_.bounds();
+    QVERIFY(std::abs(box.size().y - 1.66f) < 0.01f);  // 1.66 m tall, Y up
+    QVERIFY(box.min.y > -0.01f && box.min.y < 0.01f);  // standing on the floor
+    QVERIFY(std::abs(box.center().x) < 0.01f);         // centred left-right
+  }
+
+  void materials() {
+    const model::Material* skin = avatar_.findMaterial(avatar_.findMesh("skin")->material);
+    QVERIFY(skin);
+    QCOMPARE(skin->id, std::string("skin"));
+    const model::Material* eye = avatar_.findMaterial(avatar_.findMesh("eyes")->material);
+    QVERIFY(eye);
+    QVERIFY(!eye->diffuseMap.encoded.empty());  // brown_eye.png, from inside the .zae
+  }
+
+  void landmarksSitOnTheFace() {
+    const auto* nose = avatar_.findLandmark("nose_tip");
+    const auto* left = avatar_.findLandmark("mouth_corner_left");
+    const auto* right = avatar_.findLandmark("mouth_corner_right");
+    const auto* chin = avatar_.findLandmark("chin");
+    QVERIFY(nose && left && right && chin);
+    QVERIFY(nose->vertex && left->vertex);
+    QVERIFY(glm::length(nose->position - glm::vec3(0.0f, 1.517f, 0.160f)) < 0.003f);
+    // Snapped to real vertices, which the skin mesh holds at those ids.
+    QCOMPARE(avatar_.findMesh("skin")->mesh.positions[*nose->vertex], nose->position);
+    // The face is symmetric: the two corners mirror each other across x = 0.
+    QVERIFY(std::abs(left->position.x + right->position.x) < 1e-4f);
+    QVERIFY(std::abs(left->position.y - right->position.y) < 1e-4f);
+    QVERIFY(left->position.x > 0.0f);  // the avatar faces +z, so its left is +x
+    QVERIFY(chin->position.y < left->position.y && left->position.y < nose->position.y);
+  }
+
+  void regions() {
+    const model::Region* head = avatar_.findRegion("head");
+    const model::Region* mouth = avatar_.findRegion("mouth_interior");
+    QVERIFY(head && mouth);
+    QVERIFY(head->contains(*avatar_.findLandmark("nose_tip")->vertex));
+    // The head is a small part of the body mesh; its lowest full-weight vertex is at the neck.
+    QVERIFY(head->vertices.size() > 2000 && head->vertices.size() < 6000);
+    const auto& positions = avatar_.findMesh("skin")->mesh.positions;
+    for (std::size_t i = 0; i < head->vertices.size(); ++i) QVERIFY(positions[head->vertices[i]].y > 1.40f);
+    // The inside of the mouth lies behind the lips.
+    QVERIFY(!mouth->vertices.empty());
+    for (auto v : mouth->vertices) QVERIFY(positions[v].z < 0.1433f && std::abs(positions[v].x) < 0.024f);
+    QCOMPARE(mouth->material, std::string("mouth-interior"));
+  }
+
+  void restFrameIsTheRestMesh() {
+    const model::AvatarFrame frame = model::restFrame(avatar_);
+    QCOMPARE(frame.meshes.size(), std::size_t(2));
+    QCOMPARE(frame.meshes[0].positions, avatar_.findMesh("skin")->mesh.positions);
+  }
+
+  void deformersMoveTheirMeshAndNormalsFollow() {
+    // A deformer that shears the skin moves its vertices and re-derives its normals; the eyes,
+    // which it does not touch, stay put.
+    struct Shear final : model::Deformer {
+      std::string mesh = "skin";
+      const std::string& meshId() const override { return mesh; }
+      void deform(std::span<glm::vec3> positions) const override {
+        for (auto& p : positions) p.z += 0.5f * p.y;
+      }
+    };
+    model::Avatar sheared = avatar_;
+    sheared.parts[0].motion.deformers.push_back(std::make_shared<Shear>());
+    model::AvatarFrame frame = model::restFrame(sheared);
+    model::evaluate(sheared, frame);
+    const auto& rest = sheared.findMesh("skin")->mesh;
+    const std::size_t nose = *sheared.findLandmark("nose_tip")->vertex;
+    QVERIFY(std::abs(frame.meshes[0].positions[nose].z - (rest.positions[nose].z + 0.5f * rest.positions[nose].y)) < 1e-5f);
+    QVERIFY(glm::length(frame.meshes[0].normals[nose] - rest.normals[nose]) > 0.05f);
+    QCOMPARE(frame.meshes[1].positions, sheared.findMesh("eyes")->mesh.positions);
+    // Evaluating again starts from rest: deformations do not accumulate.
+    model::evaluate(sheared, frame);
+    QVERIFY(std::abs(frame.meshes[0].positions[nose].z - (rest.positions[nose].z + 0.5f * rest.positions[nose].y)) < 1e-5f);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestSampleAvatar)
+#include "test_sample_avatar.moc"
