@@ -67,10 +67,10 @@ Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspec
       margin = 1.15f;
       break;
     case CameraPreset::Bust: {
-      // From the top of the head down to about twice the head's height below the chin.
+      // Head and shoulders: from the crown to about one head height below the chin.
       subject = head;
-      subject.min.y = head.min.y - 1.6f * head.size().y;
-      const float halfWidth = 1.6f * head.size().x;
+      subject.min.y = head.min.y - 0.9f * head.size().y;
+      const float halfWidth = 1.2f * head.size().x;
       subject.min.x = head.center().x - halfWidth;
       subject.max.x = head.center().x + halfWidth;
       break;

@@ -1,0 +1,44 @@
+# The two commands of the README, and a few more for developers.
+#   make demo    install what is missing, build, render the sample avatar to out/
+#   make test    install what is missing, build, run every test
+#   make bench   build optimised and print the benchmark table
+#   make sanitize  build with ASan+UBSan and run every test
+
+BUILD     ?= build
+BUILD_REL ?= build-release
+BUILD_SAN ?= build-sanitize
+JOBS      ?= $(shell nproc)
+
+.PHONY: all setup build demo test bench sanitize clean
+
+all: build
+
+setup:
+	@scripts/setup.sh
+
+# Configure once; later runs only rebuild what changed.
+$(BUILD)/build.ninja: | setup
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+build: setup $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@scripts/demo.sh $(BUILD)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+bench: setup
+	cmake -S . -B $(BUILD_REL) -G Ninja -DCMAKE_BUILD_TYPE=Release -DAVATARA_BUILD_TESTS=OFF
+	cmake --build $(BUILD_REL) -j $(JOBS) --target avatara_bench
+	xvfb-run -a $(BUILD_REL)/bench/avatara_bench --benchmark_counters_tabular=true
+
+sanitize: setup
+	cmake -S . -B $(BUILD_SAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DAVATARA_SANITIZE=ON -DAVATARA_BUILD_BENCH=OFF
+	cmake --build $(BUILD_SAN) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(BUILD_SAN) --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) $(BUILD_REL) $(BUILD_SAN) out
