@@ -7,10 +7,16 @@ avatara_add_library(avatara_runtime
   core/xml_file.cpp
   geometry/mesh.cpp
   geometry/weld.cpp
+  face/face_rig.cpp
+  face/linear_muscle.cpp
+  face/muscle_layout.cpp
+  face/rotator.cpp
+  face/sphincter_muscle.cpp
   model/avatar.cpp
   model/avatar_description.cpp
   model/avatar_frame.cpp
   model/region.cpp
+  model/region_reader.cpp
 )
 target_include_directories(avatara_runtime PUBLIC "${PROJECT_BINARY_DIR}")
 target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml)

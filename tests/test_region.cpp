@@ -31,12 +31,12 @@ class TestRegion : public QObject {
  private slots:
   void sphereWithFalloff() {
     const RegionShape s = sphere({0, 0, 0}, 1.0f, 0.5f);
-    QCOMPARE(s.weight({0.5f, 0, 0}, 0), 1.0f);
-    QCOMPARE(s.weight({1.0f, 0, 0}, 0), 1.0f);
-    const float mid = s.weight({1.25f, 0, 0}, 0);
+    QCOMPARE(s.weight({0.5f, 0, 0}, {}, 0), 1.0f);
+    QCOMPARE(s.weight({1.0f, 0, 0}, {}, 0), 1.0f);
+    const float mid = s.weight({1.25f, 0, 0}, {}, 0);
     QVERIFY(mid > 0.4f && mid < 0.6f);
-    QVERIFY(s.weight({1.1f, 0, 0}, 0) > mid);  // falls monotonically
-    QCOMPARE(s.weight({1.5f, 0, 0}, 0), 0.0f);
+    QVERIFY(s.weight({1.1f, 0, 0}, {}, 0) > mid);  // falls monotonically
+    QCOMPARE(s.weight({1.5f, 0, 0}, {}, 0), 0.0f);
   }
 
   void boxDistanceIsExactOutside() {
@@ -56,7 +56,7 @@ class TestRegion : public QObject {
     definition.include.push_back(RegionGroup{{sphere({0, 0, 0}, 2.0f), halfSpace({1, 0, 0}, {1, 0, 0})}});
     definition.include.push_back(RegionGroup{{sphere({5, 0, 0}, 0.5f)}});
     definition.exclude.push_back(RegionGroup{{sphere({-1, 0, 0}, 0.1f)}});
-    const Region region = selectRegion(definition, points);
+    const Region region = selectRegion(definition, points, {});
     QCOMPARE(region.vertices, (std::vector<std::uint32_t>{1, 3}));
     QVERIFY(region.contains(3));
     QVERIFY(!region.contains(2));
@@ -71,7 +71,7 @@ class TestRegion : public QObject {
     RegionDefinition definition;
     definition.include.push_back(RegionGroup{{list}});
     const std::vector<glm::vec3> points(6, glm::vec3(0.0f));
-    QCOMPARE(selectRegion(definition, points).vertices, (std::vector<std::uint32_t>{2, 4}));
+    QCOMPARE(selectRegion(definition, points, {}).vertices, (std::vector<std::uint32_t>{2, 4}));
   }
 };
 

@@ -9,6 +9,7 @@
 
 #include "runtime/core/xml_file.h"
 #include "runtime/io/mesh_importer.h"
+#include "runtime/model/region_reader.h"
 
 namespace avatara::model {
 
@@ -193,73 +194,6 @@ class DescriptionReader {
     return {};
   }
 
-  Result<RegionShape> readShape(xml_node node) {
-    RegionShape shape;
-    const std::string kind = node.name();
-    AVATARA_CHECK(xml_.allowChildren(node, {}));
-    if (kind == "vertices") {
-      AVATARA_CHECK(xml_.allowAttributes(node, {}));
-      shape.kind = RegionShape::Kind::Vertices;
-      AVATARA_TRY(list, xml_.indices(node));
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-      shape.vertices = std::move(list);
-      return shape;
-    }
-    if (kind == "box") {
-      AVATARA_CHECK(xml_.allowAttributes(node, {"min", "max", "falloff"}));
-      shape.kind = RegionShape::Kind::Box;
-      AVATARA_TRY(lo, xml_.vec3(node, "min"));
-      AVATARA_TRY(hi, xml_.vec3(node, "max"));
-      if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z) return xml_.error(node, "'min' must not exceed 'max'");
-      shape.a = lo;
-      shape.b = hi;
-    } else if (kind == "sphere") {
-      AVATARA_CHECK(xml_.allowAttributes(node, {"center", "radius", "falloff"}));
-      shape.kind = RegionShape::Kind::Sphere;
-      AVATARA_TRY(center, xml_.vec3(node, "center"));
-      AVATARA_TRY(radius, xml_.number(node, "radius"));
-      if (radius <= 0.0f) return xml_.error(node, "attribute 'radius' must be positive");
-      shape.a = center;
-      shape.radius = radius;
-    } else if (kind == "ellipsoid") {
-      AVATARA_CHECK(xml_.allowAttributes(node, {"center", "radii", "falloff"}));
-      shape.kind = RegionShape::Kind::Ellipsoid;
-      AVATARA_TRY(center, xml_.vec3(node, "center"));
-      AVATARA_TRY(radii, xml_.vec3(node, "radii"));
-      if (radii.x <= 0.0f || radii.y <= 0.0f || radii.z <= 0.0f)
-        return xml_.error(node, "attribute 'radii' must be three positive numbers");
-      shape.a = center;
-      shape.b = radii;
-    } else if (kind == "halfspace") {
-      AVATARA_CHECK(xml_.allowAttributes(node, {"point", "normal", "falloff"}));
-      shape.kind = RegionShape::Kind::HalfSpace;
-      AVATARA_TRY(point, xml_.vec3(node, "point"));
-      AVATARA_TRY(normal, xml_.vec3(node, "normal"));
-      if (glm::length(normal) == 0.0f) return xml_.error(node, "attribute 'normal' must not be zero");
-      shape.a = point;
-      shape.b = normal;
-    } else {
-      return errorAt(xml_.path().string(), xml_.lineOf(node),
-                     "unknown element <" + kind + "> (expected <box>, <sphere>, <ellipsoid>, <halfspace> or <vertices>)");
-    }
-    AVATARA_TRY(falloff, xml_.number(node, "falloff", 0.0f));
-    if (falloff < 0.0f) return xml_.error(node, "attribute 'falloff' must not be negative");
-    shape.falloff = falloff;
-    return shape;
-  }
-
-  Result<RegionGroup> readGroup(xml_node node) {
-    RegionGroup group;
-    for (xml_node child : node.children()) {
-      if (child.type() != pugi::node_element) continue;
-      AVATARA_TRY(shape, readShape(child));
-      group.shapes.push_back(std::move(shape));
-    }
-    if (group.shapes.empty()) return xml_.error(node, "needs at least one shape");
-    return group;
-  }
-
   Result<Region> readRegion(xml_node node) {
     AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material"}));
     AVATARA_TRY(id, xml_.text(node, "id"));
@@ -268,31 +202,8 @@ class DescriptionReader {
     const MeshInstance* mesh = avatar_.findMesh(meshId);
     if (!mesh) return xml_.error(node, "no mesh with id '" + meshId + "'");
 
-    // Shapes written directly inside <region> form one include group.
-    RegionDefinition definition;
-    RegionGroup direct;
-    for (xml_node child : node.children()) {
-      if (child.type() != pugi::node_element) continue;
-      const std::string_view name = child.name();
-      if (name == "include" || name == "exclude") {
-        AVATARA_CHECK(xml_.allowAttributes(child, {}));
-        AVATARA_TRY(group, readGroup(child));
-        (name == "include" ? definition.include : definition.exclude).push_back(std::move(group));
-      } else {
-        AVATARA_TRY(shape, readShape(child));
-        direct.shapes.push_back(std::move(shape));
-      }
-    }
-    if (!direct.shapes.empty()) definition.include.push_back(std::move(direct));
-    if (definition.include.empty()) return xml_.error(node, "needs at least one shape or <include>");
-    for (const RegionGroup& group : definition.include)
-      for (const RegionShape& shape : group.shapes)
-        for (std::uint32_t v : shape.vertices)
-          if (v >= mesh->mesh.vertexCount())
-            return xml_.error(node, "vertex " + std::to_string(v) + " is out of range (mesh '" + meshId +
-                                        "' has " + std::to_string(mesh->mesh.vertexCount()) + ")");
-
-    Region region = selectRegion(definition, mesh->mesh.positions);
+    AVATARA_TRY(definition, readRegionDefinition(xml_, node, mesh->mesh.vertexCount()));
+    Region region = selectRegion(definition, mesh->mesh.positions, mesh->mesh.normals);
     region.id = id;
     region.mesh = meshId;
     if (region.vertices.empty()) return xml_.error(node, "selects no vertex of mesh '" + meshId + "'");

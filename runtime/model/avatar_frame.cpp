@@ -30,9 +30,18 @@ void evaluate(const Avatar& avatar, AvatarFrame& frame) {
   }
   for (std::size_t i = 0; i < frame.meshes.size(); ++i) {
     MeshFrame& m = frame.meshes[i];
-    if (touched[i]) geometry::computeVertexNormals(m.positions, m.instance->mesh.triangles, m.normals);
+    if (touched[i]) updateNormals(frame, i);
     else std::copy(m.instance->mesh.normals.begin(), m.instance->mesh.normals.end(), m.normals.begin());
   }
+}
+
+}  // namespace avatara::model
+
+namespace avatara::model {
+
+void updateNormals(AvatarFrame& frame, std::size_t meshIndex) {
+  MeshFrame& m = frame.meshes[meshIndex];
+  geometry::computeVertexNormals(m.positions, m.instance->mesh.triangles, m.normals);
 }
 
 }  // namespace avatara::model

@@ -28,4 +28,7 @@ AvatarFrame restFrame(const Avatar& avatar);
 // normals of the meshes a deformer touched.
 void evaluate(const Avatar& avatar, AvatarFrame& frame);
 
+// Recomputes the normals of one mesh of the frame from its current positions.
+void updateNormals(AvatarFrame& frame, std::size_t meshIndex);
+
 }  // namespace avatara::model

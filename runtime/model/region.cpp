@@ -24,25 +24,27 @@ float RegionShape::distance(const glm::vec3& p) const {
     }
     case Kind::HalfSpace:
       return glm::dot(p - a, glm::normalize(b));
+    case Kind::Facing:
     case Kind::Vertices:
       return 0.0f;
   }
   return 0.0f;
 }
 
-float RegionShape::weight(const glm::vec3& p, std::uint32_t vertex) const {
+float RegionShape::weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const {
   if (kind == Kind::Vertices)
     return std::binary_search(vertices.begin(), vertices.end(), vertex) ? 1.0f : 0.0f;
-  const float d = distance(p);
+  // Facing: "distance" is how far the cosine falls short of the least one allowed.
+  const float d = kind == Kind::Facing ? radius - glm::dot(normal, glm::normalize(b)) : distance(p);
   if (d <= 0.0f) return 1.0f;
   if (falloff <= 0.0f || d >= falloff) return 0.0f;
   return 1.0f - glm::smoothstep(0.0f, falloff, d);
 }
 
-float RegionGroup::weight(const glm::vec3& p, std::uint32_t vertex) const {
+float RegionGroup::weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const {
   float w = 1.0f;
   for (const RegionShape& shape : shapes) {
-    w = std::min(w, shape.weight(p, vertex));
+    w = std::min(w, shape.weight(p, normal, vertex));
     if (w == 0.0f) break;
   }
   return shapes.empty() ? 0.0f : w;
@@ -58,15 +60,17 @@ float Region::weightOf(std::uint32_t vertex) const {
   return weights[static_cast<std::size_t>(it - vertices.begin())];
 }
 
-Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions) {
+Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions,
+                    std::span<const glm::vec3> normals) {
   Region region;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const auto vertex = static_cast<std::uint32_t>(i);
+    const glm::vec3 normal = i < normals.size() ? normals[i] : glm::vec3(0.0f);
     float in = 0.0f;
-    for (const RegionGroup& group : definition.include) in = std::max(in, group.weight(positions[i], vertex));
+    for (const RegionGroup& group : definition.include) in = std::max(in, group.weight(positions[i], normal, vertex));
     if (in == 0.0f) continue;
     float out = 0.0f;
-    for (const RegionGroup& group : definition.exclude) out = std::max(out, group.weight(positions[i], vertex));
+    for (const RegionGroup& group : definition.exclude) out = std::max(out, group.weight(positions[i], normal, vertex));
     const float w = in * (1.0f - out);
     if (w <= 0.0f) continue;
     region.vertices.push_back(vertex);

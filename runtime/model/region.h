@@ -16,24 +16,26 @@ namespace avatara::model {
 // One selecting shape. Inside it the weight is 1; it falls smoothly to 0 over `falloff`
 // (mesh units) outside.
 struct RegionShape {
-  enum class Kind { Box, Sphere, Ellipsoid, HalfSpace, Vertices };
+  enum class Kind { Box, Sphere, Ellipsoid, HalfSpace, Facing, Vertices };
   Kind kind = Kind::Box;
   glm::vec3 a{0.0f};      // box min, sphere/ellipsoid centre, half-space point
-  glm::vec3 b{0.0f};      // box max, ellipsoid radii, half-space outward normal
-  float radius = 0.0f;    // sphere
+  glm::vec3 b{0.0f};      // box max, ellipsoid radii, half-space outward normal, facing direction
+  float radius = 0.0f;    // sphere radius; for Facing the least cosine between normal and direction
   float falloff = 0.0f;
   std::vector<std::uint32_t> vertices;  // Kind::Vertices
 
   // Signed distance outside the shape (≤ 0 inside), exact for box, sphere and half-space and
   // scaled by the smallest radius for an ellipsoid.
   float distance(const glm::vec3& p) const;
-  float weight(const glm::vec3& p, std::uint32_t vertex) const;
+  // `normal` is the vertex's rest normal; only Facing looks at it (the two lips of a closed
+  // mouth touch, but one faces down and the other up).
+  float weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const;
 };
 
 // All shapes of a group must hold (intersection).
 struct RegionGroup {
   std::vector<RegionShape> shapes;
-  float weight(const glm::vec3& p, std::uint32_t vertex) const;
+  float weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const;
 };
 
 struct RegionDefinition {
@@ -54,6 +56,7 @@ struct Region {
 
 // Evaluates a definition on a mesh's positions: weight = max over include groups, times
 // (1 − max over exclude groups); vertices of weight 0 are left out.
-Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions);
+Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions,
+                    std::span<const glm::vec3> normals);
 
 }  // namespace avatara::model

@@ -1,0 +1,160 @@
+#include "runtime/face/face_rig.h"
+
+#include <algorithm>
+
+#include "runtime/model/avatar.h"
+#include "runtime/model/avatar_frame.h"
+
+namespace avatara::face {
+
+namespace {
+
+std::optional<std::size_t> frameIndexOf(const model::Avatar& avatar, const std::string& meshId) {
+  std::size_t index = 0;
+  for (const model::Part& part : avatar.parts)
+    for (const model::MeshInstance& mesh : part.geometry.meshes) {
+      if (mesh.id == meshId) return index;
+      ++index;
+    }
+  return std::nullopt;
+}
+
+const model::MeshInstance* meshAt(const model::Avatar& avatar, std::size_t frameIndex) {
+  std::size_t index = 0;
+  for (const model::Part& part : avatar.parts)
+    for (const model::MeshInstance& mesh : part.geometry.meshes)
+      if (index++ == frameIndex) return &mesh;
+  return nullptr;
+}
+
+Result<model::Region> selectOn(const MuscleLayout& layout, const std::string& regionName, const std::string& what,
+                               const model::MeshInstance& mesh) {
+  const NamedRegion* named = layout.findRegion(regionName);
+  for (const auto* groups : {&named->definition.include, &named->definition.exclude})
+    for (const auto& group : *groups)
+      for (const auto& shape : group.shapes)
+        for (std::uint32_t v : shape.vertices)
+          if (v >= mesh.mesh.vertexCount())
+            return errorAt(layout.file.string(), "region '" + regionName + "' names vertex " + std::to_string(v) +
+                                                     " but mesh '" + mesh.id + "' has " +
+                                                     std::to_string(mesh.mesh.vertexCount()));
+  model::Region region = model::selectRegion(named->definition, mesh.mesh.positions, mesh.mesh.normals);
+  if (region.vertices.empty())
+    return errorAt(layout.file.string(), "region '" + regionName + "' of " + what + " selects no vertex of mesh '" +
+                                             mesh.id + "'");
+  return region;
+}
+
+std::vector<float> denseWeights(const model::Region& region, std::size_t count) {
+  std::vector<float> weights(count, 0.0f);
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) weights[region.vertices[i]] = region.weights[i];
+  return weights;
+}
+
+}  // namespace
+
+Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& avatar) {
+  FaceRig rig;
+  const auto face = frameIndexOf(avatar, layout.mesh);
+  if (!face) return errorAt(layout.file.string(), "the avatar has no mesh '" + layout.mesh + "' for the muscles");
+  rig.faceMesh_ = *face;
+  rig.meshes_.push_back(*face);
+  const model::MeshInstance& faceMesh = *meshAt(avatar, *face);
+  const auto& rest = faceMesh.mesh.positions;
+
+  auto restrictTo = [&](const std::string& region, const std::string& what) -> Result<std::vector<float>> {
+    if (region.empty()) return std::vector<float>{};
+    AVATARA_TRY(selected, selectOn(layout, region, what, faceMesh));
+    return denseWeights(selected, rest.size());
+  };
+
+  for (const LinearMuscleSpec& spec : layout.linear) {
+    AVATARA_TRY(weights, restrictTo(spec.region, "muscle '" + spec.muscle.name + "'"));
+    rig.channels_.push_back({spec.muscle.name, ChannelKind::LinearMuscle, rig.fields_.size()});
+    rig.fields_.push_back(face::bind(spec.muscle, rest, weights));
+  }
+  for (const SphincterSpec& spec : layout.sphincters) {
+    AVATARA_TRY(weights, restrictTo(spec.region, "sphincter '" + spec.muscle.name + "'"));
+    rig.channels_.push_back({spec.muscle.name, ChannelKind::Sphincter, rig.fields_.size()});
+    rig.fields_.push_back(face::bind(spec.muscle, rest, weights));
+  }
+  for (const RotatorSpec& spec : layout.rotators) {
+    std::vector<BoundRotation> bound;
+    for (const RotatorTarget& target : spec.targets) {
+      const auto index = frameIndexOf(avatar, target.mesh);
+      if (!index)
+        return errorAt(layout.file.string(), "rotator '" + spec.rotator.name + "' turns mesh '" + target.mesh +
+                                                 "', which the avatar does not have");
+      const model::MeshInstance& mesh = *meshAt(avatar, *index);
+      BoundRotation rotation;
+      rotation.mesh = static_cast<std::uint32_t>(*index);
+      rotation.pivot = spec.rotator.pivot;
+      if (target.region.empty()) {
+        rotation.vertices.resize(mesh.mesh.vertexCount());
+        for (std::size_t v = 0; v < rotation.vertices.size(); ++v) rotation.vertices[v] = static_cast<std::uint32_t>(v);
+        rotation.weights.assign(rotation.vertices.size(), 1.0f);
+      } else {
+        AVATARA_TRY(region, selectOn(layout, target.region, "rotator '" + spec.rotator.name + "'", mesh));
+        rotation.vertices = std::move(region.vertices);
+        rotation.weights = std::move(region.weights);
+      }
+      if (std::find(rig.meshes_.begin(), rig.meshes_.end(), *index) == rig.meshes_.end()) rig.meshes_.push_back(*index);
+      bound.push_back(std::move(rotation));
+    }
+    const ChannelKind kind = spec.rotator.kind == RotatorKind::Jaw ? ChannelKind::Jaw : ChannelKind::Eyelid;
+    rig.channels_.push_back({spec.rotator.name, kind, rig.rotators_.size()});
+    rig.rotators_.push_back(spec.rotator);
+    rig.rotations_.push_back(std::move(bound));
+  }
+  return rig;
+}
+
+std::optional<std::size_t> FaceRig::channel(const std::string& name) const {
+  for (std::size_t i = 0; i < channels_.size(); ++i)
+    if (channels_[i].name == name) return i;
+  return std::nullopt;
+}
+
+const Rotator* FaceRig::rotator(std::size_t channel) const {
+  const Channel& c = channels_[channel];
+  return c.kind == ChannelKind::Jaw || c.kind == ChannelKind::Eyelid ? &rotators_[c.index] : nullptr;
+}
+
+void FaceRig::clamp(FacePose& pose) const {
+  pose.values.resize(channels_.size(), 0.0f);
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    float& v = pose.values[i];
+    if (const Rotator* r = rotator(i)) v = r->clamp(v);
+    else v = std::clamp(v, 0.0f, 1.0f);
+  }
+}
+
+void FaceRig::apply(const FacePose& pose, model::AvatarFrame& frame) const {
+  auto& face = frame.meshes[faceMesh_].positions;
+  for (std::size_t i = 0; i < channels_.size() && i < pose.values.size(); ++i) {
+    const Channel& c = channels_[i];
+    if (c.kind == ChannelKind::LinearMuscle || c.kind == ChannelKind::Sphincter) fields_[c.index].apply(face, pose.values[i]);
+  }
+  for (std::size_t i = 0; i < channels_.size() && i < pose.values.size(); ++i) {
+    const Channel& c = channels_[i];
+    if (c.kind != ChannelKind::Jaw && c.kind != ChannelKind::Eyelid) continue;
+    for (const BoundRotation& rotation : rotations_[c.index])
+      rotation.apply(frame.meshes[rotation.mesh].positions, pose.values[i]);
+  }
+}
+
+std::size_t FaceRig::boundVertexCount() const {
+  std::size_t n = 0;
+  for (const auto& f : fields_) n += f.vertices.size();
+  for (const auto& r : rotations_)
+    for (const auto& b : r) n += b.vertices.size();
+  return n;
+}
+
+void evaluate(const model::Avatar& avatar, const FaceRig& rig, const FacePose& pose, model::AvatarFrame& frame) {
+  model::evaluate(avatar, frame);
+  rig.apply(pose, frame);
+  for (std::size_t mesh : rig.meshes()) model::updateNormals(frame, mesh);
+}
+
+}  // namespace avatara::face

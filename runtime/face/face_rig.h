@@ -1,0 +1,69 @@
+// A muscle layout bound to an avatar's meshes: for every muscle the vertices it reaches with
+// their displacement at full contraction, for every rotator its weighted vertices per mesh.
+// Evaluating a pose is then a sparse multiply-add per muscle and one turn per rotated vertex.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/core/result.h"
+#include "runtime/face/linear_muscle.h"
+#include "runtime/face/muscle_layout.h"
+#include "runtime/face/rotator.h"
+
+namespace avatara::model {
+struct Avatar;
+struct AvatarFrame;
+}  // namespace avatara::model
+
+namespace avatara::face {
+
+enum class ChannelKind { LinearMuscle, Sphincter, Jaw, Eyelid };
+
+// One value per channel of the rig: a contraction in [0, 1] for muscles, an angle in radians
+// for rotators.
+struct FacePose {
+  std::vector<float> values;
+};
+
+class FaceRig {
+ public:
+  static Result<FaceRig> bind(const MuscleLayout& layout, const model::Avatar& avatar);
+
+  std::size_t channelCount() const { return channels_.size(); }
+  std::optional<std::size_t> channel(const std::string& name) const;
+  const std::string& channelName(std::size_t channel) const { return channels_[channel].name; }
+  ChannelKind channelKind(std::size_t channel) const { return channels_[channel].kind; }
+  const Rotator* rotator(std::size_t channel) const;
+
+  FacePose neutral() const { return FacePose{std::vector<float>(channels_.size(), 0.0f)}; }
+  // Contractions into [0, 1], angles into the rotators' limits.
+  void clamp(FacePose& pose) const;
+
+  // Deforms the frame (which holds the pose-free positions): muscles first, on the face mesh,
+  // then rotators, which turn the displaced skin. Normals are left to the caller.
+  void apply(const FacePose& pose, model::AvatarFrame& frame) const;
+  // Frame indices of the meshes this rig moves.
+  const std::vector<std::size_t>& meshes() const { return meshes_; }
+  std::size_t faceMesh() const { return faceMesh_; }
+  std::size_t boundVertexCount() const;
+
+ private:
+  struct Channel {
+    std::string name;
+    ChannelKind kind;
+    std::size_t index;  // into fields_ or rotations_
+  };
+  std::vector<Channel> channels_;
+  std::vector<BoundField> fields_;
+  std::vector<Rotator> rotators_;
+  std::vector<std::vector<BoundRotation>> rotations_;  // per rotator, per target
+  std::vector<std::size_t> meshes_;
+  std::size_t faceMesh_ = 0;
+};
+
+// Rest pose, the avatar's own deformers, the face pose, then normals: one evaluated frame.
+void evaluate(const model::Avatar& avatar, const FaceRig& rig, const FacePose& pose, model::AvatarFrame& frame);
+
+}  // namespace avatara::face

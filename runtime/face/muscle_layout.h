@@ -1,0 +1,72 @@
+// A muscle layout: what an animator authors for a face (docs/muscle-layout.md). Muscles are
+// placed in the mesh's space, not on vertex ids, so one layout fits any mesh of similar
+// proportions. Regions restrict what a muscle or rotator may move (the upper lip, the jaw).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/core/result.h"
+#include "runtime/face/linear_muscle.h"
+#include "runtime/face/rotator.h"
+#include "runtime/face/sphincter_muscle.h"
+#include "runtime/model/region.h"
+
+namespace avatara::face {
+
+enum class Side { Centre, Left, Right };
+const char* toString(Side side);
+
+struct NamedRegion {
+  std::string name;
+  model::RegionDefinition definition;
+};
+
+struct LinearMuscleSpec {
+  LinearMuscle muscle;
+  Side side = Side::Centre;
+  std::string mirror;  // name of the partner on the other side, if any
+  std::string region;  // restrict to this layout region, or empty
+};
+
+struct SphincterSpec {
+  SphincterMuscle muscle;
+  std::string region;
+};
+
+// What a rotator turns: a region of one mesh, or a whole mesh (the lower teeth, the tongue).
+struct RotatorTarget {
+  std::string mesh;
+  std::string region;  // empty: every vertex of the mesh at weight 1
+};
+
+struct RotatorSpec {
+  Rotator rotator;
+  Side side = Side::Centre;
+  std::string mirror;
+  std::vector<RotatorTarget> targets;
+};
+
+struct MuscleLayout {
+  std::filesystem::path file;
+  std::string mesh;               // the face mesh muscles act on
+  float symmetryX = 0.0f;         // the face's symmetry plane x = symmetryX
+  std::vector<NamedRegion> regions;
+  std::vector<LinearMuscleSpec> linear;
+  std::vector<SphincterSpec> sphincters;
+  std::vector<RotatorSpec> rotators;
+
+  const NamedRegion* findRegion(const std::string& name) const;
+};
+
+// Reads a layout file. Parameters are checked (Rs < Rf, 0 < Ω < π, finite numbers, regions and
+// mirror partners that exist); errors name the file and line.
+Result<MuscleLayout> loadMuscleLayout(const std::filesystem::path& file);
+
+// Builds the partner of every left-side muscle and rotator that names a mirror not yet in the
+// layout, by reflecting across x = symmetryX. Regions are mirrored too ("_left" → "_right").
+void mirrorLeftToRight(MuscleLayout& layout);
+
+}  // namespace avatara::face

@@ -1,0 +1,44 @@
+// Jaw and eyelid rotators (paper eqs. 3–5): vertices of a weighted region turn about the x axis
+// through a pivot,
+//   y' = y·cosθ − z·sinθ,   z' = y·sinθ + z·cosθ      (relative to the pivot)
+// each by its region weight times θ, so the chin drops smoothly into the cheeks and an upper
+// lid slides over the eyeball about the eye's centre. θ > 0 turns the front of the face
+// downward: the jaw opens, an upper lid closes.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace avatara::face {
+
+enum class RotatorKind { Jaw, Eyelid };
+
+struct Rotator {
+  std::string name;
+  RotatorKind kind = RotatorKind::Jaw;
+  glm::vec3 pivot{0.0f};
+  float minAngle = 0.0f;  // radians
+  float maxAngle = 0.4f;
+
+  float clamp(float angle) const { return angle < minAngle ? minAngle : (angle > maxAngle ? maxAngle : angle); }
+};
+
+// A rotator bound to one mesh: the region's vertices with their weights.
+struct BoundRotation {
+  std::uint32_t mesh = 0;  // index of the mesh within the rig
+  glm::vec3 pivot{0.0f};
+  std::vector<std::uint32_t> vertices;
+  std::vector<float> weights;
+
+  // Turns the bound vertices of `positions` (which start at rest) by weight·θ.
+  void apply(std::span<glm::vec3> positions, float angle) const;
+};
+
+// The rotation of one point by θ about the x axis through a pivot (eqs. 3–5).
+glm::vec3 rotateAboutX(const glm::vec3& p, const glm::vec3& pivot, float angle);
+
+}  // namespace avatara::face

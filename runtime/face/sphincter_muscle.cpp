@@ -1,0 +1,35 @@
+#include "runtime/face/sphincter_muscle.h"
+
+#include <cmath>
+
+namespace avatara::face {
+
+float SphincterMuscle::falloff(const glm::vec3& p) const {
+  const float x = p.x - center.x;
+  const float y = p.y - center.y;
+  const float lx = semiAxes.x, ly = semiAxes.y;
+  const float f = 1.0f - std::sqrt(ly * ly * x * x + lx * lx * y * y) / (lx * ly);
+  return f > 0.0f ? f : 0.0f;
+}
+
+glm::vec3 SphincterMuscle::displacement(const glm::vec3& p, float contraction) const {
+  const float f = falloff(p);
+  if (f == 0.0f) return glm::vec3(0.0f);
+  const glm::vec3 towardCentre(center.x - p.x, center.y - p.y, 0.0f);
+  return contraction * f * (elasticity * towardCentre + glm::vec3(0.0f, 0.0f, push));
+}
+
+BoundField bind(const SphincterMuscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight) {
+  BoundField field;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const float w = weight.empty() ? 1.0f : weight[i];
+    if (w <= 0.0f) continue;
+    const glm::vec3 d = muscle.displacement(rest[i], 1.0f) * w;
+    if (d == glm::vec3(0.0f)) continue;
+    field.vertices.push_back(static_cast<std::uint32_t>(i));
+    field.full.push_back(d);
+  }
+  return field;
+}
+
+}  // namespace avatara::face
