@@ -2,7 +2,9 @@
 avatara_add_library(avatara_render
   avatar_drawable.cpp
   camera.cpp
+  contact_sheet.cpp
   image.cpp
+  occlusion_bake.cpp
   offscreen_renderer.cpp
   shaders.cpp
 )

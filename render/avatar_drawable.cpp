@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/camera.h"
+#include "render/occlusion_bake.h"
 #include "render/shaders.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
@@ -64,6 +65,7 @@ Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar
   const auto meshes = meshesInOrder(avatar);
   meshes_.resize(meshes.size());
   for (std::size_t i = 0; i < meshes.size(); ++i) AVATARA_CHECK(createMesh(avatar, *meshes[i], meshes_[i]));
+  bakeOcclusion(avatar);
   return success();
 }
 
@@ -122,9 +124,18 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
     gl.glEnableVertexAttribArray(location);
     gl.glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
   };
-  makeBuffer(gpu.positionBuffer, 0, 3, wedgeBytes, nullptr, GL_STREAM_DRAW);
-  makeBuffer(gpu.normalBuffer, 1, 3, wedgeBytes, nullptr, GL_STREAM_DRAW);
+  // The rest pose goes in first: the occlusion bake draws it.
+  std::vector<glm::vec3> wedgePositions(gpu.wedgeVertex.size()), wedgeNormals(gpu.wedgeVertex.size());
+  for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) {
+    wedgePositions[w] = mesh.positions[gpu.wedgeVertex[w]];
+    wedgeNormals[w] = mesh.normals[gpu.wedgeVertex[w]];
+  }
+  makeBuffer(gpu.positionBuffer, 0, 3, wedgeBytes, wedgePositions.data(), GL_STREAM_DRAW);
+  makeBuffer(gpu.normalBuffer, 1, 3, wedgeBytes, wedgeNormals.data(), GL_STREAM_DRAW);
   makeBuffer(gpu.uvBuffer, 2, 2, static_cast<GLsizeiptr>(wedgeUv.size() * sizeof(glm::vec2)), wedgeUv.data(), GL_STATIC_DRAW);
+  const std::vector<float> open(gpu.wedgeVertex.size(), 1.0f);
+  makeBuffer(gpu.exposureBuffer, 3, 1, static_cast<GLsizeiptr>(open.size() * sizeof(float)), open.data(), GL_STATIC_DRAW);
+  gpu.indexCount = static_cast<std::uint32_t>(indices.size());
   gl.glGenBuffers(1, &gpu.indexBuffer);
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
   gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
@@ -132,6 +143,30 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   gl.glBindVertexArray(0);
   gpu.staging.resize(gpu.wedgeVertex.size());
   return success();
+}
+
+void AvatarDrawable::bakeOcclusion(const model::Avatar& avatar) {
+  // The head, where cavities matter, at the bake's full resolution; the avatar's "head" region
+  // says where it is, else the whole avatar is baked.
+  geometry::Aabb focus;
+  if (const model::Region* head = avatar.findRegion("head"))
+    if (const model::MeshInstance* mesh = avatar.findMesh(head->mesh))
+      for (std::uint32_t v : head->vertices) focus.extend(mesh->mesh.positions[v]);
+  if (focus.empty()) focus = avatar.bounds();
+
+  const auto instances = meshesInOrder(avatar);
+  std::vector<OcclusionMesh> meshes;
+  for (std::size_t i = 0; i < instances.size(); ++i)
+    meshes.push_back({&instances[i]->mesh.positions, &instances[i]->mesh.normals, meshes_[i].vao, meshes_[i].indexCount});
+  const auto exposure = bakeExposure(*gl_, meshes, focus);
+  for (std::size_t i = 0; i < meshes_.size(); ++i) {
+    GpuMesh& gpu = meshes_[i];
+    std::vector<float> wedgeExposure(gpu.wedgeVertex.size());
+    for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgeExposure[w] = exposure[i][gpu.wedgeVertex[w]];
+    gl_->glBindBuffer(GL_ARRAY_BUFFER, gpu.exposureBuffer);
+    gl_->glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(wedgeExposure.size() * sizeof(float)), wedgeExposure.data());
+  }
+  gl_->glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 QOpenGLTexture* AvatarDrawable::textureFor(const model::Material& material, std::string& problem) {
@@ -206,8 +241,8 @@ void AvatarDrawable::release() {
   if (gl_) {
     for (GpuMesh& gpu : meshes_) {
       gl_->glDeleteVertexArrays(1, &gpu.vao);
-      unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.indexBuffer};
-      gl_->glDeleteBuffers(4, buffers);
+      unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.exposureBuffer, gpu.indexBuffer};
+      gl_->glDeleteBuffers(5, buffers);
     }
   }
   meshes_.clear();

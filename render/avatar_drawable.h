@@ -50,11 +50,13 @@ class AvatarDrawable {
   struct GpuMesh {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
     std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
-    unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, indexBuffer = 0;
+    unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, indexBuffer = 0;
+    std::uint32_t indexCount = 0;
     std::vector<MaterialGroup> groups;
   };
 
   Status createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu);
+  void bakeOcclusion(const model::Avatar& avatar);
   QOpenGLTexture* textureFor(const model::Material& material, std::string& problem);
 
   QOpenGLFunctions_3_3_Core* gl_ = nullptr;

@@ -6,6 +6,7 @@ const char* const kAvatarVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
+layout(location = 3) in float aExposure;
 
 uniform mat4 uView;
 uniform mat4 uProjection;
@@ -13,8 +14,10 @@ uniform mat4 uProjection;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
 out vec2 vUv;
+out float vExposure;
 
 void main() {
+  vExposure = aExposure;
   vec4 viewPosition = uView * vec4(aPosition, 1.0);
   vViewPosition = viewPosition.xyz;
   vViewNormal = mat3(uView) * aNormal;   // the view has no scale: its rotation is its normal matrix
@@ -29,6 +32,7 @@ const char* const kAvatarFragment = R"(#version 330 core
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec2 vUv;
+in float vExposure;
 
 uniform vec3 uDiffuse;
 uniform vec3 uSpecular;
@@ -78,6 +82,9 @@ void main() {
   // Hemisphere ambient: sky above, warm ground bounce below.
   float up = 0.5 + 0.5 * n.y;
   color += albedo * mix(vec3(0.10, 0.08, 0.07), vec3(0.16, 0.17, 0.20), up);
+
+  // Baked occlusion: open skin keeps its light, skin hidden at rest (inside the mouth) goes dark.
+  color *= mix(0.06, 1.0, smoothstep(0.02, 0.7, vExposure));
 
   fragColor = vec4(pow(color, vec3(1.0 / 2.2)), 1.0);
 }

@@ -16,7 +16,7 @@ packages=(
   # benchmarks
   libbenchmark-dev
   # headless OpenGL: Xvfb with Mesa's llvmpipe
-  xvfb xauth libgl1-mesa-dri libglx-mesa0
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
   # video
   ffmpeg
   # data: the MakeHuman mesh, CMU mocap, broken files for bad-input tests

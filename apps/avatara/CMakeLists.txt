@@ -2,7 +2,9 @@
 add_executable(avatara
   main.cpp
   command_line.cpp
+  face_command.cpp
   info_command.cpp
+  obj_writer.cpp
   render_command.cpp
 )
 target_link_libraries(avatara PRIVATE avatara_runtime avatara_render avatara_plugin_assimp Qt6::Core)

@@ -15,6 +15,7 @@ Avatara builds and plays 3D avatars that talk and gesture.
 commands:
   info      describe an avatar: parts, meshes, regions, landmarks, bounds
   render    render an avatar to a PNG (face, bust or body view)
+  face      pose the muscle face (expression, viseme, action units), render, measure, export
 
 Run 'avatara <command> --help' for a command's options.
 Data files named in avatar descriptions are searched in the description's folder, then in
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   if (command == "info") return avatara::cli::runInfo(args);
   if (command == "render") return avatara::cli::runRender(args);
+  if (command == "face") return avatara::cli::runFace(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;
 }

@@ -53,8 +53,16 @@ struct GeometryModel {
   std::vector<Landmark> landmarks;
 };
 
+// The files that author a head's motion model: its muscle layout and the knowledge bases that
+// turn action units, expressions and visemes into muscle contractions (runtime/face).
+struct FaceFiles {
+  std::filesystem::path muscles, actionUnits, expressions, visemes;
+  bool empty() const { return muscles.empty(); }
+};
+
 struct MotionModel {
   std::vector<std::shared_ptr<const Deformer>> deformers;
+  FaceFiles face;
 };
 
 struct RenderModel {

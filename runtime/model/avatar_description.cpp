@@ -65,7 +65,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -74,6 +74,11 @@ class DescriptionReader {
       if (!kind) return xml_.error(partNode, "attribute 'kind' must be head, body or accessory, got '" + kindText + "'");
       part.name = name;
       part.kind = *kind;
+      for (xml_node faceNode : partNode.children("face")) {
+        if (!part.motion.face.empty()) return xml_.error(faceNode, "a part has at most one <face>");
+        AVATARA_TRY(files, readFace(faceNode));
+        part.motion.face = std::move(files);
+      }
       for (xml_node meshNode : partNode.children("mesh")) {
         AVATARA_TRY(mesh, readMesh(meshNode));
         part.geometry.meshes.push_back(std::move(mesh));
@@ -128,6 +133,23 @@ class DescriptionReader {
       avatar_.materials.push_back(std::move(material));
     }
     return success();
+  }
+
+  Result<FaceFiles> readFace(xml_node node) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"muscles", "action-units", "expressions", "visemes"}));
+    AVATARA_CHECK(xml_.allowChildren(node, {}));
+    FaceFiles files;
+    const std::pair<const char*, fs::path*> entries[] = {{"muscles", &files.muscles},
+                                                         {"action-units", &files.actionUnits},
+                                                         {"expressions", &files.expressions},
+                                                         {"visemes", &files.visemes}};
+    for (auto [attribute, target] : entries) {
+      AVATARA_TRY(name, xml_.text(node, attribute));
+      auto file = searchPath_.resolve(name, xml_.path());
+      if (!file) return xml_.error(node, file.error().message);
+      *target = *file;
+    }
+    return files;
   }
 
   Result<const io::ImportedScene*> importFile(xml_node node, const std::string& src) {

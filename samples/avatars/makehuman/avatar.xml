@@ -18,6 +18,10 @@
     <!-- No material: the eyes keep the file's Eye_brown with its brown_eye.png texture. -->
     <mesh id="eyes" src="Collada/human.zae" object="human-highpolyeyes"/>
 
+    <!-- The motion model of the head: muscles, jaw and eyelids, and what they mean. -->
+    <face muscles="face/muscles.xml" action-units="face/action_units.xml"
+          expressions="face/expressions.xml" visemes="face/visemes.xml"/>
+
     <!-- The head down to the upper neck. -->
     <region id="head" mesh="skin">
       <box min="-0.12 1.445 -0.14" max="0.12 1.70 0.22" falloff="0.03"/>
@@ -32,6 +36,12 @@
     <landmark name="mouth_corner_right" mesh="skin" near="-0.0215 1.486 0.137"/>
     <landmark name="nose_tip" mesh="skin" near="0 1.517 0.160"/>
     <landmark name="chin" mesh="skin" near="0 1.464 0.142"/>
+    <landmark name="upper_lip_center" mesh="skin" near="0 1.4878 0.1469"/>
+    <landmark name="lower_lip_center" mesh="skin" near="0 1.4860 0.1477"/>
+    <landmark name="upper_lid_left" mesh="skin" near="0.0293 1.5565 0.1340"/>
+    <landmark name="lower_lid_left" mesh="skin" near="0.0294 1.5486 0.1334"/>
+    <landmark name="upper_lid_right" mesh="skin" near="-0.0293 1.5565 0.1340"/>
+    <landmark name="lower_lid_right" mesh="skin" near="-0.0294 1.5486 0.1334"/>
     <landmark name="eye_center_left" position="0.0288 1.554 0.117"/>
     <landmark name="eye_center_right" position="-0.0288 1.554 0.117"/>
   </part>

@@ -1,0 +1,90 @@
+// The face's knowledge bases (XML, docs/face-knowledge.md): FACS action units as muscle
+// contractions and rotator angles, named expressions as action-unit intensities, and the
+// paper's 20 visemes (Table 1) as poses. Everything a face shows is a blend of these.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/core/result.h"
+#include "runtime/face/face_rig.h"
+
+namespace avatara::face {
+
+// A channel's value at full intensity: a contraction (0..1), or for a rotator an angle in
+// degrees. `line` remembers where it was written, for errors found when binding to a rig.
+struct ChannelValue {
+  std::string channel;
+  float value = 0.0f;
+  int line = 0;
+};
+
+struct ActionUnit {
+  int id = 0;
+  std::string name;
+  std::vector<ChannelValue> channels;
+};
+
+using ActionUnitWeights = std::map<int, float>;  // AU id → intensity
+
+struct Expression {
+  std::string name;
+  std::string description;
+  ActionUnitWeights actionUnits;
+  int line = 0;
+};
+
+struct Viseme {
+  int id = 0;           // 1..20 as in the paper's Table 1
+  std::string name;
+  std::string mandarin;  // the Mandarin initials/finals it shows
+  std::string english;   // the English phonemes
+  std::string oculus;    // the Oculus/Meta viseme name, for export
+  ActionUnitWeights actionUnits;
+  std::vector<ChannelValue> channels;
+  int line = 0;
+};
+
+struct FaceKnowledge {
+  std::filesystem::path actionUnitFile, expressionFile, visemeFile;
+  std::vector<ActionUnit> actionUnits;
+  std::vector<Expression> expressions;
+  std::vector<Viseme> visemes;
+
+  const ActionUnit* findActionUnit(int id) const;
+  const Expression* findExpression(const std::string& name) const;
+  const Viseme* findViseme(int id) const;
+};
+
+Result<FaceKnowledge> loadFaceKnowledge(const std::filesystem::path& actionUnits,
+                                        const std::filesystem::path& expressions,
+                                        const std::filesystem::path& visemes);
+
+// Every channel named must exist in the rig, and every action unit an expression or viseme
+// uses must be defined; errors name the file and line.
+Status checkAgainst(const FaceKnowledge& knowledge, const FaceRig& rig);
+
+// A blend under construction: action-unit intensities and direct channel values add up; the
+// pose is clamped once, at the end, so a smile and a viseme can share the mouth.
+class FaceBlend {
+ public:
+  FaceBlend(const FaceRig& rig, const FaceKnowledge& knowledge) : rig_(rig), knowledge_(knowledge) {}
+
+  void addActionUnits(const ActionUnitWeights& weights, float scale = 1.0f);
+  void addExpression(const Expression& expression, float intensity = 1.0f);
+  void addViseme(const Viseme& viseme, float weight = 1.0f);
+  void addChannel(const std::string& channel, float value);  // degrees for rotators
+
+  FacePose pose() const;
+
+ private:
+  const FaceRig& rig_;
+  const FaceKnowledge& knowledge_;
+  ActionUnitWeights actionUnits_;
+  std::vector<std::pair<std::string, float>> channels_;
+};
+
+}  // namespace avatara::face

@@ -1,0 +1,40 @@
+// What a person would notice when a face moves, in the mesh's units: how far each region of
+// the muscle layout moved, where the mouth corners went, how wide the lips and eyelids are
+// open. Lips and lids are measured between landmarks of the avatar description
+// (upper_lip_center/lower_lip_center, upper_lid_left/lower_lid_left, ...), when it has them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace avatara::model {
+struct Avatar;
+struct AvatarFrame;
+}  // namespace avatara::model
+
+namespace avatara::face {
+
+struct FaceModel;
+
+struct RegionMotion {
+  std::string region;
+  float maxDisplacement = 0.0f;
+  float meanDisplacement = 0.0f;  // over the region's vertices, weighted by region weight
+};
+
+struct FaceMeasurements {
+  std::vector<RegionMotion> regions;
+  std::optional<glm::vec3> mouthCornerLeft, mouthCornerRight;  // displacement from rest
+  std::optional<float> lipGap, restLipGap;                      // vertical distance between the lip centres
+  std::optional<float> eyelidGapLeft, eyelidGapRight;           // vertical lid opening
+  std::optional<float> restEyelidGapLeft, restEyelidGapRight;
+  float maxDisplacement = 0.0f;
+};
+
+FaceMeasurements measure(const model::Avatar& avatar, const FaceModel& face, const model::AvatarFrame& rest,
+                         const model::AvatarFrame& posed);
+
+}  // namespace avatara::face

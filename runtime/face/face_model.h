@@ -1,0 +1,26 @@
+// The head's motion model, loaded: the muscle layout named by the avatar description, bound to
+// the avatar's meshes, and the knowledge bases checked against it.
+#pragma once
+
+#include "runtime/core/result.h"
+#include "runtime/face/face_knowledge.h"
+#include "runtime/face/face_rig.h"
+#include "runtime/face/muscle_layout.h"
+
+namespace avatara::model {
+struct Avatar;
+}
+
+namespace avatara::face {
+
+struct FaceModel {
+  MuscleLayout layout;
+  FaceRig rig;
+  FaceKnowledge knowledge;
+};
+
+// Finds the part with a <face> (the head), loads its files, mirrors left muscles to the right
+// and binds the rig. Errors name the file and line at fault.
+Result<FaceModel> loadFaceModel(const model::Avatar& avatar);
+
+}  // namespace avatara::face
