@@ -135,7 +135,6 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   makeBuffer(gpu.uvBuffer, 2, 2, static_cast<GLsizeiptr>(wedgeUv.size() * sizeof(glm::vec2)), wedgeUv.data(), GL_STATIC_DRAW);
   const std::vector<float> open(gpu.wedgeVertex.size(), 1.0f);
   makeBuffer(gpu.exposureBuffer, 3, 1, static_cast<GLsizeiptr>(open.size() * sizeof(float)), open.data(), GL_STATIC_DRAW);
-  gpu.indexCount = static_cast<std::uint32_t>(indices.size());
   gl.glGenBuffers(1, &gpu.indexBuffer);
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
   gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
@@ -156,8 +155,12 @@ void AvatarDrawable::bakeOcclusion(const model::Avatar& avatar) {
 
   const auto instances = meshesInOrder(avatar);
   std::vector<OcclusionMesh> meshes;
-  for (std::size_t i = 0; i < instances.size(); ++i)
-    meshes.push_back({&instances[i]->mesh.positions, &instances[i]->mesh.normals, meshes_[i].vao, meshes_[i].indexCount});
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    OcclusionMesh mesh{&instances[i]->mesh.positions, &instances[i]->mesh.normals, meshes_[i].vao, {}};
+    for (const MaterialGroup& group : meshes_[i].groups)
+      mesh.ranges.push_back({group.firstIndex, group.indexCount, group.texture ? group.texture->textureId() : 0u});
+    meshes.push_back(std::move(mesh));
+  }
   const auto exposure = bakeExposure(*gl_, meshes, focus);
   for (std::size_t i = 0; i < meshes_.size(); ++i) {
     GpuMesh& gpu = meshes_[i];

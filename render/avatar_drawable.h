@@ -51,7 +51,6 @@ class AvatarDrawable {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
     std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
     unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, indexBuffer = 0;
-    std::uint32_t indexCount = 0;
     std::vector<MaterialGroup> groups;
   };
 

@@ -14,11 +14,16 @@ namespace {
 
 const char* const kDepthVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
+layout(location = 2) in vec2 aUv;
 uniform mat4 uMatrix;
-void main() { gl_Position = uMatrix * vec4(aPosition, 1.0); }
+out vec2 vUv;
+void main() { vUv = aUv; gl_Position = uMatrix * vec4(aPosition, 1.0); }
 )";
 const char* const kDepthFragment = R"(#version 330 core
-void main() {}
+in vec2 vUv;
+uniform bool uHasTexture;
+uniform sampler2D uTexture;
+void main() { if (uHasTexture && texture(uTexture, vUv).a < 0.5) discard; }
 )";
 
 // Directions spread evenly over the sphere (a Fibonacci spiral).
@@ -76,6 +81,7 @@ std::vector<std::vector<float>> bakeExposure(QOpenGLFunctions_3_3_Core& gl, cons
   gl.glDisable(GL_CULL_FACE);
   gl.glViewport(0, 0, res, res);
   program.bind();
+  program.setUniformValue("uTexture", 0);
   for (const glm::vec3& d : sphereDirections(options.directions)) {
     if (!complete) break;
     const glm::vec3 up = std::abs(d.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
@@ -85,8 +91,15 @@ std::vector<std::vector<float>> bakeExposure(QOpenGLFunctions_3_3_Core& gl, cons
     gl.glClear(GL_DEPTH_BUFFER_BIT);
     for (const OcclusionMesh& mesh : meshes) {
       gl.glBindVertexArray(mesh.vao);
-      gl.glDrawElements(GL_TRIANGLES, GLsizei(mesh.indexCount), GL_UNSIGNED_INT, nullptr);
+      for (const OcclusionRange& range : mesh.ranges) {
+        program.setUniformValue("uHasTexture", range.texture != 0);
+        gl.glActiveTexture(GL_TEXTURE0);
+        gl.glBindTexture(GL_TEXTURE_2D, range.texture);
+        gl.glDrawElements(GL_TRIANGLES, GLsizei(range.indexCount), GL_UNSIGNED_INT,
+                          reinterpret_cast<const void*>(std::uintptr_t(range.firstIndex) * sizeof(std::uint32_t)));
+      }
     }
+    gl.glBindTexture(GL_TEXTURE_2D, 0);
     gl.glBindVertexArray(0);
     gl.glPixelStorei(GL_PACK_ALIGNMENT, 4);
     gl.glReadPixels(0, 0, res, res, GL_DEPTH_COMPONENT, GL_FLOAT, buffer.data());

@@ -15,11 +15,19 @@ class QOpenGLFunctions_3_3_Core;
 
 namespace avatara::render {
 
+// A range of a mesh's indices drawn with one texture, or none (0). Texels with alpha below
+// one half do not occlude: the cornea over the iris lets light through.
+struct OcclusionRange {
+  unsigned firstIndex = 0;
+  unsigned indexCount = 0;
+  unsigned texture = 0;
+};
+
 struct OcclusionMesh {
   const std::vector<glm::vec3>* positions;
   const std::vector<glm::vec3>* normals;
-  unsigned vao;            // draws the mesh's triangles with positions at attribute 0
-  unsigned indexCount;     // GL_UNSIGNED_INT indices bound to the VAO
+  unsigned vao;  // positions at attribute 0, texture coordinates at 2, GL_UNSIGNED_INT indices
+  std::vector<OcclusionRange> ranges;
 };
 
 struct OcclusionOptions {
