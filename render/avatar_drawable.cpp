@@ -26,26 +26,23 @@ std::vector<const model::MeshInstance*> meshesInOrder(const model::Avatar& avata
   return out;
 }
 
-// Which material each triangle shows: the mesh's own, unless every corner lies well inside a
-// region painted with another (the inside of the mouth).
-std::vector<const model::Material*> triangleMaterials(const model::Avatar& avatar,
-                                                      const model::MeshInstance& mesh) {
-  const model::Material* base = avatar.findMaterial(mesh.material);
-  std::vector<const model::Material*> out(mesh.mesh.triangleCount(), base);
+// Painted regions tint their vertices with the paint's colour, blended by the region weight,
+// so edges are as soft as the region's falloff and independent of the mesh's resolution.
+std::vector<glm::vec4> vertexPaint(const model::Avatar& avatar, const model::MeshInstance& mesh) {
+  std::vector<glm::vec4> paint(mesh.mesh.vertexCount(), glm::vec4(0.0f));
   for (const model::Part& part : avatar.parts) {
     for (const std::string& regionId : part.render.paintedRegions) {
       const model::Region* region = avatar.findRegion(regionId);
-      if (!region || region->mesh != mesh.id) continue;
-      const model::Material* paint = avatar.findMaterial(region->material);
-      std::vector<float> weight(mesh.mesh.vertexCount(), 0.0f);
-      for (std::size_t i = 0; i < region->vertices.size(); ++i) weight[region->vertices[i]] = region->weights[i];
-      for (std::size_t t = 0; t < out.size(); ++t) {
-        const auto& tri = mesh.mesh.triangles[t];
-        if (weight[tri[0]] >= 0.5f && weight[tri[1]] >= 0.5f && weight[tri[2]] >= 0.5f) out[t] = paint;
+      const model::Material* material = region ? avatar.findMaterial(region->material) : nullptr;
+      if (!material || region->mesh != mesh.id) continue;
+      for (std::size_t i = 0; i < region->vertices.size(); ++i) {
+        glm::vec4& p = paint[region->vertices[i]];
+        const float w = region->weights[i];
+        p = glm::vec4(glm::mix(glm::vec3(p), material->diffuse, w), std::max(p.a, w));
       }
     }
   }
-  return out;
+  return paint;
 }
 
 }  // namespace
@@ -89,21 +86,14 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
     }
   }
 
-  // Index ranges grouped by material, so each material is one draw call.
-  const auto materials = triangleMaterials(avatar, instance);
-  std::vector<const model::Material*> order;
-  for (const model::Material* m : materials)
-    if (std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);
-  std::vector<std::uint32_t> indices;
-  indices.reserve(cornerWedge.size());
-  for (const model::Material* m : order) {
+  // One material per mesh, one draw call.
+  const std::vector<std::uint32_t>& indices = cornerWedge;
+  {
+    const model::Material* m = avatar.findMaterial(instance.material);
     MaterialGroup group;
     group.material = m;
-    group.firstIndex = static_cast<std::uint32_t>(indices.size());
-    for (std::size_t t = 0; t < materials.size(); ++t)
-      if (materials[t] == m)
-        for (int c = 0; c < 3; ++c) indices.push_back(cornerWedge[3 * t + c]);
-    group.indexCount = static_cast<std::uint32_t>(indices.size()) - group.firstIndex;
+    group.firstIndex = 0;
+    group.indexCount = static_cast<std::uint32_t>(indices.size());
     if (m && !m->diffuseMap.empty()) {
       std::string problem;
       group.texture = textureFor(*m, problem);
@@ -135,6 +125,10 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   makeBuffer(gpu.uvBuffer, 2, 2, static_cast<GLsizeiptr>(wedgeUv.size() * sizeof(glm::vec2)), wedgeUv.data(), GL_STATIC_DRAW);
   const std::vector<float> open(gpu.wedgeVertex.size(), 1.0f);
   makeBuffer(gpu.exposureBuffer, 3, 1, static_cast<GLsizeiptr>(open.size() * sizeof(float)), open.data(), GL_STATIC_DRAW);
+  const std::vector<glm::vec4> paint = vertexPaint(avatar, instance);
+  std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
+  for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgePaint[w] = paint[gpu.wedgeVertex[w]];
+  makeBuffer(gpu.paintBuffer, 4, 4, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data(), GL_STATIC_DRAW);
   gl.glGenBuffers(1, &gpu.indexBuffer);
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
   gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
@@ -244,8 +238,8 @@ void AvatarDrawable::release() {
   if (gl_) {
     for (GpuMesh& gpu : meshes_) {
       gl_->glDeleteVertexArrays(1, &gpu.vao);
-      unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.exposureBuffer, gpu.indexBuffer};
-      gl_->glDeleteBuffers(5, buffers);
+      unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.exposureBuffer, gpu.paintBuffer, gpu.indexBuffer};
+      gl_->glDeleteBuffers(6, buffers);
     }
   }
   meshes_.clear();

@@ -1,6 +1,6 @@
 // The GPU side of an avatar: per mesh, vertex buffers of its "wedges" (a vertex paired with
-// one of its texture coordinates; a vertex on a UV seam has several) and one index range per
-// material. Positions and normals stream in each frame from an evaluated AvatarFrame.
+// one of its texture coordinates; a vertex on a UV seam has several), its material, the paint
+// of its painted regions and its baked occlusion. Positions and normals stream in each frame from an evaluated AvatarFrame.
 // Works in any current OpenGL 3.3 core context: offscreen or an editor viewport.
 #pragma once
 
@@ -50,7 +50,7 @@ class AvatarDrawable {
   struct GpuMesh {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
     std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
-    unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, indexBuffer = 0;
+    unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, paintBuffer = 0, indexBuffer = 0;
     std::vector<MaterialGroup> groups;
   };
 

@@ -7,6 +7,7 @@ layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
 layout(location = 3) in float aExposure;
+layout(location = 4) in vec4 aPaint;
 
 uniform mat4 uView;
 uniform mat4 uProjection;
@@ -14,10 +15,12 @@ uniform mat4 uProjection;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
 out vec2 vUv;
-out float vExposure;
+centroid out float vExposure;
+centroid out vec4 vPaint;
 
 void main() {
   vExposure = aExposure;
+  vPaint = aPaint;
   vec4 viewPosition = uView * vec4(aPosition, 1.0);
   vViewPosition = viewPosition.xyz;
   vViewNormal = mat3(uView) * aNormal;   // the view has no scale: its rotation is its normal matrix
@@ -32,7 +35,8 @@ const char* const kAvatarFragment = R"(#version 330 core
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec2 vUv;
-in float vExposure;
+centroid in float vExposure;
+centroid in vec4 vPaint;
 
 uniform vec3 uDiffuse;
 uniform vec3 uSpecular;
@@ -73,6 +77,10 @@ void main() {
     }
     albedo = toLinear(texel.rgb);
   }
+  // Regions painted on the skin (eyebrows, the inside of the mouth), blended by weight.
+  // Clamped: at the silhouette of a triangle, multisampling evaluates attributes a little
+  // outside it, where a steep paint gradient would overshoot.
+  albedo = mix(albedo, toLinear(clamp(vPaint.rgb, 0.0, 1.0)), clamp(vPaint.a, 0.0, 1.0));
 
   vec3 color = vec3(0.0);
   color += light(n, v, normalize(vec3(-0.45, 0.55, 0.70)), vec3(1.00, 0.95, 0.88) * 1.05, albedo);

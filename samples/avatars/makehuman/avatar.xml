@@ -7,6 +7,8 @@
     <!-- Skin: a warm mid tone with a wrapped diffuse for soft light past the terminator. -->
     <material id="skin" diffuse="0.80 0.60 0.50" specular="0.22 0.20 0.19" shininess="24" wrap="0.35"/>
     <!-- The inside of the mouth: dark, slightly red, barely glossy. -->
+    <!-- Eyebrows painted on the skin: without them a bald mesh hides what the brows do. -->
+    <material id="eyebrow" diffuse="0.23 0.15 0.10" specular="0.05 0.05 0.05" shininess="8" wrap="0.2"/>
     <material id="mouth-interior" diffuse="0.20 0.05 0.05" specular="0.05 0.03 0.03" shininess="12"/>
   </materials>
 
@@ -30,6 +32,15 @@
     <region id="mouth_interior" mesh="skin" material="mouth-interior">
       <ellipsoid center="0 1.487 0.116" radii="0.0235 0.019 0.034"/>
       <halfspace point="0 0 0.1432" normal="0 0 1"/>
+    </region>
+
+    <region id="eyebrow_left" mesh="skin" material="eyebrow">
+      <ellipsoid center="0.034 1.5755 0.122" radii="0.022 0.0035 0.035" falloff="0.003"/>
+      <halfspace point="0 0 0.115" normal="0 0 -1"/>
+    </region>
+    <region id="eyebrow_right" mesh="skin" material="eyebrow">
+      <ellipsoid center="-0.034 1.5755 0.122" radii="0.022 0.0035 0.035" falloff="0.003"/>
+      <halfspace point="0 0 0.115" normal="0 0 -1"/>
     </region>
 
     <landmark name="mouth_corner_left" mesh="skin" near="0.0215 1.486 0.137"/>

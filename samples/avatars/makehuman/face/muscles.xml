@@ -74,7 +74,7 @@
           zone-angle="30" inner-radius="0.042" outer-radius="0.060" elasticity="0.0045" region="brow_left"/>
   <linear name="lateral_corrugator_left" side="left" mirror="lateral_corrugator_right"
           attachment="0.004 1.557 0.136" insertion="0.026 1.578 0.140"
-          zone-angle="32" inner-radius="0.030" outer-radius="0.045" elasticity="0.0050" region="brow_left"/>
+          zone-angle="32" inner-radius="0.030" outer-radius="0.045" elasticity="0.0075" region="brow_left"/>
 
   <!-- Nose and upper lip. -->
   <linear name="levator_labii_alaeque_nasi_left" side="left" mirror="levator_labii_alaeque_nasi_right"
@@ -90,7 +90,7 @@
   <!-- The mouth corners. -->
   <linear name="zygomatic_major_left" side="left" mirror="zygomatic_major_right"
           attachment="0.058 1.535 0.110" insertion="0.0215 1.486 0.139"
-          zone-angle="26" inner-radius="0.064" outer-radius="0.086" elasticity="0.0085"/>
+          zone-angle="26" inner-radius="0.064" outer-radius="0.086" elasticity="0.0110"/>
   <linear name="risorius_left" side="left" mirror="risorius_right"
           attachment="0.062 1.480 0.090" insertion="0.0215 1.486 0.139"
           zone-angle="24" inner-radius="0.062" outer-radius="0.080" elasticity="0.0060"/>
