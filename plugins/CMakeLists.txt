@@ -1,1 +1,2 @@
 add_subdirectory(assimp)
+add_subdirectory(openmesh)

@@ -223,6 +223,7 @@ void AvatarDrawable::draw(const Camera& camera, float aspect) {
       gl.glUniform3fv(program_->uniformLocation("uSpecular"), 1, glm::value_ptr(m.specular));
       program_->setUniformValue("uShininess", m.shininess);
       program_->setUniformValue("uWrap", m.wrap);
+      program_->setUniformValue("uOcclusion", m.occlusion);
       program_->setUniformValue("uHasTexture", group.texture != nullptr);
       if (group.texture) group.texture->bind(0);
       gl.glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group.indexCount), GL_UNSIGNED_INT,

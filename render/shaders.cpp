@@ -42,6 +42,7 @@ uniform vec3 uDiffuse;
 uniform vec3 uSpecular;
 uniform float uShininess;
 uniform float uWrap;
+uniform float uOcclusion;
 uniform bool uHasTexture;
 uniform sampler2D uTexture;
 
@@ -92,7 +93,7 @@ void main() {
   color += albedo * mix(vec3(0.10, 0.08, 0.07), vec3(0.16, 0.17, 0.20), up);
 
   // Baked occlusion: open skin keeps its light, skin hidden at rest (inside the mouth) goes dark.
-  color *= mix(0.06, 1.0, smoothstep(0.02, 0.7, vExposure));
+  color *= mix(1.0, mix(0.06, 1.0, smoothstep(0.02, 0.7, vExposure)), uOcclusion);
 
   fragColor = vec4(pow(color, vec3(1.0 / 2.2)), 1.0);
 }

@@ -32,3 +32,4 @@ avatara_add_test(test_sample_avatar SOURCES test_sample_avatar.cpp LIBS avatara_
 avatara_add_test(test_render GL SOURCES test_render.cpp LIBS avatara_render avatara_plugin_assimp)
 avatara_add_test(test_cli GL SOURCES test_cli.cpp LIBS Qt6::Gui avatara_plugin_assimp)
 add_dependencies(test_cli avatara)
+avatara_add_test(test_face SOURCES test_face.cpp LIBS avatara_plugin_assimp avatara_plugin_openmesh)

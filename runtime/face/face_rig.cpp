@@ -101,6 +101,19 @@ Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& a
       if (std::find(rig.meshes_.begin(), rig.meshes_.end(), *index) == rig.meshes_.end()) rig.meshes_.push_back(*index);
       bound.push_back(std::move(rotation));
     }
+    std::vector<BoundSlide> slides;
+    for (const RotatorSlide& slide : spec.slides) {
+      const auto index = frameIndexOf(avatar, slide.mesh);
+      if (!index)
+        return errorAt(layout.file.string(), "rotator '" + spec.rotator.name + "' slides mesh '" + slide.mesh +
+                                                 "', which the avatar does not have");
+      AVATARA_TRY(region, selectOn(layout, slide.region, "rotator '" + spec.rotator.name + "'", *meshAt(avatar, *index)));
+      BoundSlide carried{*index, std::move(region.vertices), {}};
+      for (float w : region.weights) carried.offsets.push_back(w * slide.offset);
+      if (std::find(rig.meshes_.begin(), rig.meshes_.end(), *index) == rig.meshes_.end()) rig.meshes_.push_back(*index);
+      slides.push_back(std::move(carried));
+    }
+    rig.slides_.push_back(std::move(slides));
     const ChannelKind kind = spec.rotator.kind == RotatorKind::Jaw ? ChannelKind::Jaw : ChannelKind::Eyelid;
     rig.channels_.push_back({spec.rotator.name, kind, rig.rotators_.size()});
     rig.rotators_.push_back(spec.rotator);
@@ -140,6 +153,13 @@ void FaceRig::apply(const FacePose& pose, model::AvatarFrame& frame) const {
     if (c.kind != ChannelKind::Jaw && c.kind != ChannelKind::Eyelid) continue;
     for (const BoundRotation& rotation : rotations_[c.index])
       rotation.apply(frame.meshes[rotation.mesh].positions, pose.values[i]);
+    const float maxAngle = rotators_[c.index].maxAngle;
+    if (maxAngle <= 0.0f || pose.values[i] <= 0.0f) continue;
+    const float share = pose.values[i] / maxAngle;
+    for (const BoundSlide& slide : slides_[c.index]) {
+      auto& positions = frame.meshes[slide.mesh].positions;
+      for (std::size_t v = 0; v < slide.vertices.size(); ++v) positions[slide.vertices[v]] += share * slide.offsets[v];
+    }
   }
 }
 

@@ -58,7 +58,13 @@ class FaceRig {
   std::vector<Channel> channels_;
   std::vector<BoundField> fields_;
   std::vector<Rotator> rotators_;
+  struct BoundSlide {
+    std::size_t mesh;
+    std::vector<std::uint32_t> vertices;
+    std::vector<glm::vec3> offsets;  // at the rotator's largest angle, weighted
+  };
   std::vector<std::vector<BoundRotation>> rotations_;  // per rotator, per target
+  std::vector<std::vector<BoundSlide>> slides_;        // per rotator
   std::vector<std::size_t> meshes_;
   std::size_t faceMesh_ = 0;
 };

@@ -126,7 +126,7 @@ class LayoutReader {
 
   Status readRotator(xml_node node) {
     AVATARA_CHECK(xml_.allowAttributes(node, {"name", "side", "mirror", "pivot", "min-angle", "max-angle"}));
-    AVATARA_CHECK(xml_.allowChildren(node, {"turn"}));
+    AVATARA_CHECK(xml_.allowChildren(node, {"turn", "slide"}));
     RotatorSpec spec;
     AVATARA_TRY(name, xml_.text(node, "name"));
     AVATARA_CHECK(claimName(node, name));
@@ -146,6 +146,14 @@ class LayoutReader {
       RotatorTarget target{mesh, xml_.text(turn, "region", "")};
       AVATARA_CHECK(checkRegion(turn, target.region));
       spec.targets.push_back(std::move(target));
+    }
+    for (xml_node slide : node.children("slide")) {
+      AVATARA_CHECK(xml_.allowAttributes(slide, {"mesh", "region", "offset"}));
+      AVATARA_TRY(mesh, xml_.text(slide, "mesh"));
+      AVATARA_TRY(region, xml_.text(slide, "region"));
+      AVATARA_TRY(offset, xml_.vec3(slide, "offset"));
+      AVATARA_CHECK(checkRegion(slide, region));
+      spec.slides.push_back({mesh, region, offset});
     }
     if (spec.targets.empty()) return xml_.error(node, "needs at least one <turn mesh=\"...\"> saying what it turns");
     layout_.rotators.push_back(std::move(spec));
@@ -260,6 +268,10 @@ void mirrorLeftToRight(MuscleLayout& layout) {
     right.side = Side::Right;
     right.rotator.pivot = reflect(left.rotator.pivot, layout.symmetryX);
     for (RotatorTarget& target : right.targets) target.region = mirrorRegion(layout, target.region);
+    for (RotatorSlide& slide : right.slides) {
+      slide.region = mirrorRegion(layout, slide.region);
+      slide.offset.x = -slide.offset.x;
+    }
     layout.rotators.push_back(std::move(right));
   }
 }

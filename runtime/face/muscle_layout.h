@@ -42,11 +42,21 @@ struct RotatorTarget {
   std::string region;  // empty: every vertex of the mesh at weight 1
 };
 
+// Skin a rotator carries along rather than turns: at the rotator's largest angle the region
+// has moved by `offset`, in proportion below it. The jaw uses it to deepen the mouth's shallow
+// pocket as it opens, so that the teeth show instead of a curtain of stretched lip lining.
+struct RotatorSlide {
+  std::string mesh;
+  std::string region;
+  glm::vec3 offset{0.0f};
+};
+
 struct RotatorSpec {
   Rotator rotator;
   Side side = Side::Centre;
   std::string mirror;
   std::vector<RotatorTarget> targets;
+  std::vector<RotatorSlide> slides;
 };
 
 struct MuscleLayout {

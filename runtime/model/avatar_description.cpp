@@ -108,7 +108,7 @@ class DescriptionReader {
     AVATARA_CHECK(xml_.allowAttributes(node, {}));
     AVATARA_CHECK(xml_.allowChildren(node, {"material"}));
     for (xml_node m : node.children("material")) {
-      AVATARA_CHECK(xml_.allowAttributes(m, {"id", "diffuse", "specular", "shininess", "wrap", "texture"}));
+      AVATARA_CHECK(xml_.allowAttributes(m, {"id", "diffuse", "specular", "shininess", "wrap", "occlusion", "texture"}));
       AVATARA_CHECK(xml_.allowChildren(m, {}));
       Material material;
       AVATARA_TRY(id, xml_.text(m, "id"));
@@ -120,6 +120,9 @@ class DescriptionReader {
       AVATARA_TRY(wrap, xml_.number(m, "wrap", material.wrap));
       if (shininess <= 0.0f) return xml_.error(m, "attribute 'shininess' must be positive");
       if (wrap < 0.0f || wrap > 1.0f) return xml_.error(m, "attribute 'wrap' must be in [0, 1]");
+      AVATARA_TRY(occlusion, xml_.number(m, "occlusion", material.occlusion));
+      if (occlusion < 0.0f || occlusion > 1.0f) return xml_.error(m, "attribute 'occlusion' must be in [0, 1]");
+      material.occlusion = occlusion;
       material.diffuse = diffuse;
       material.specular = specular;
       material.shininess = shininess;

@@ -28,6 +28,7 @@ struct Material {
   glm::vec3 specular{0.2f};
   float shininess = 32.0f;  // Blinn–Phong exponent
   float wrap = 0.0f;        // 0 = Lambert; skin looks right around 0.3–0.5
+  float occlusion = 1.0f;   // how far baked ambient occlusion darkens it (teeth inside a mouth: less)
   TextureImage diffuseMap;
 };
 

@@ -9,6 +9,9 @@
     <!-- The inside of the mouth: dark, slightly red, barely glossy. -->
     <!-- Eyebrows painted on the skin: without them a bald mesh hides what the brows do. -->
     <material id="eyebrow" diffuse="0.23 0.15 0.10" specular="0.05 0.05 0.05" shininess="8" wrap="0.2"/>
+    <!-- Teeth and tongue live in the mouth's shadow; occlusion="0.45" keeps them from going black. -->
+    <material id="teeth" diffuse="0.93 0.90 0.82" specular="0.35 0.35 0.33" shininess="40" wrap="0.2" occlusion="0.45"/>
+    <material id="tongue" diffuse="0.78 0.38 0.38" specular="0.30 0.22 0.22" shininess="30" wrap="0.3" occlusion="0.55"/>
     <material id="mouth-interior" diffuse="0.20 0.05 0.05" specular="0.05 0.03 0.03" shininess="12"/>
   </materials>
 
@@ -55,5 +58,13 @@
     <landmark name="lower_lid_right" mesh="skin" near="-0.0294 1.5486 0.1334"/>
     <landmark name="eye_center_left" position="0.0288 1.554 0.117"/>
     <landmark name="eye_center_right" position="-0.0288 1.554 0.117"/>
+  </part>
+
+  <!-- The mesh has no teeth or tongue; these simple ones (accessories/make_mouth_parts.py)
+       stand in the mouth's opening. The jaw turns the lower teeth and the tongue. -->
+  <part name="mouth" kind="accessory">
+    <mesh id="teeth_upper" src="accessories/teeth.obj" object="teeth_upper" material="teeth"/>
+    <mesh id="teeth_lower" src="accessories/teeth.obj" object="teeth_lower" material="teeth"/>
+    <mesh id="tongue" src="accessories/tongue.obj" material="tongue"/>
   </part>
 </avatar>

@@ -47,6 +47,11 @@
     <exclude><sphere center="0.0215 1.486 0.137" radius="0.002" falloff="0.014"/></exclude>
     <exclude><sphere center="-0.0215 1.486 0.137" radius="0.002" falloff="0.014"/></exclude>
   </region>
+  <!-- The lining of the mouth's shallow pocket, behind the lips' contact. -->
+  <region name="mouth_pocket">
+    <ellipsoid center="0 1.487 0.120" radii="0.0225 0.020 0.0245" falloff="0.002"/>
+    <halfspace point="0 0 0.1445" normal="0 0 1"/>
+  </region>
   <region name="lips">
     <ellipsoid center="0 1.4866 0.13" radii="0.036 0.024 0.03" falloff="0.008"/>
   </region>
@@ -113,6 +118,9 @@
   <!-- The jaw turns about the line through both temporomandibular joints. -->
   <jaw name="jaw" pivot="0 1.530 0.030" min-angle="-2" max-angle="26">
     <turn mesh="skin" region="jaw"/>
+    <turn mesh="teeth_lower"/>
+    <turn mesh="tongue"/>
+    <slide mesh="skin" region="mouth_pocket" offset="0 0 -0.04"/>
   </jaw>
 
   <!-- The upper lids turn about the eyes' centres, sliding over the eyeballs. -->
