@@ -63,8 +63,8 @@ class TestCli : public QObject {
     QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
     const QJsonObject root = doc.object();
     QCOMPARE(root["units"].toString(), QString("metre"));
-    QCOMPARE(root["vertices"].toInt(), 13380 + 1064);
-    QCOMPARE(root["parts"].toArray().size(), 2);
+    QVERIFY(root["vertices"].toInt() > 13380 + 1064);  // skin, eyes and the mouth's accessories
+    QCOMPARE(root["parts"].toArray().size(), 3);
     QJsonObject skin;
     for (const auto part : root["parts"].toArray())
       for (const auto mesh : part.toObject()["meshes"].toArray())

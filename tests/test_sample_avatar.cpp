@@ -35,7 +35,14 @@ class TestSampleAvatar : public QObject {
     QCOMPARE(skin->mesh.vertexCount(), std::size_t(13380));
     QCOMPARE(skin->mesh.sourceFaceCount, std::size_t(13378));
     QCOMPARE(eyes->mesh.vertexCount(), std::size_t(1064));
-    QCOMPARE(avatar_.vertexCount(), std::size_t(13380 + 1064));
+    // The mouth's accessories: teeth and a tongue, which the mesh lacks.
+    const model::Part* mouth = avatar_.findPart("mouth");
+    QVERIFY(mouth);
+    QCOMPARE(mouth->kind, model::PartKind::Accessory);
+    QVERIFY(avatar_.findMesh("teeth_upper") && avatar_.findMesh("teeth_lower") && avatar_.findMesh("tongue"));
+    std::size_t accessories = 0;
+    for (const auto& mesh : mouth->geometry.meshes) accessories += mesh.mesh.vertexCount();
+    QCOMPARE(avatar_.vertexCount(), std::size_t(13380 + 1064) + accessories);
   }
 
   void aStandingAdultInMetres() {
@@ -88,7 +95,7 @@ class TestSampleAvatar : public QObject {
 
   void restFrameIsTheRestMesh() {
     const model::AvatarFrame frame = model::restFrame(avatar_);
-    QCOMPARE(frame.meshes.size(), std::size_t(2));
+    QCOMPARE(frame.meshes.size(), std::size_t(5));  // skin, eyes, upper and lower teeth, tongue
     QCOMPARE(frame.meshes[0].positions, avatar_.findMesh("skin")->mesh.positions);
   }
 
