@@ -10,7 +10,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins libgl-dev
   # geometry, math, storage, formats
   libglm-dev libtinygltf-dev libopenmesh-dev libeigen3-dev libsqlite3-dev
-  libassimp-dev libpugixml-dev
+  libassimp-dev libpugixml-dev libzip-dev
   # speech
   libespeak-ng-dev espeak-ng-data
   # benchmarks

@@ -116,6 +116,62 @@ class TestCli : public QObject {
     QCOMPARE(image.size(), QSize(320, 240));
   }
 
+  void faceJsonMeasuresASmile() {
+    const Run run = runAvatara({"face", "--avatar", sample(), "--expression", "joy", "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QJsonObject root = QJsonDocument::fromJson(run.out).object();
+    const QJsonArray left = root["mouthCornerLeft"].toArray(), right = root["mouthCornerRight"].toArray();
+    QVERIFY(left[1].toDouble() > 0.002 && right[1].toDouble() > 0.002);  // both corners rise
+    QVERIFY(left[0].toDouble() > 0.0 && right[0].toDouble() < 0.0);      // and move apart
+    QVERIFY(root["lipGap"].toDouble() > root["restLipGap"].toDouble());   // joy parts the lips
+    bool lips = false;
+    for (const auto r : root["regions"].toArray())
+      if (r.toObject()["region"].toString() == "lips") lips = r.toObject()["maxDisplacement"].toDouble() > 0.002;
+    QVERIFY(lips);
+  }
+
+  void faceObjKeepsTheFilesVertexOrder() {
+    QTemporaryDir dir;
+    const QString obj = dir.filePath("smile.obj");
+    const Run run = runAvatara({"face", "--avatar", sample(), "--au", "12:1", "--obj", obj});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QFile file(obj);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = file.readAll().split('\n');
+    QStringList objects;
+    int vertices = 0;
+    QByteArray firstVertex;
+    for (const QByteArray& line : lines) {
+      if (line.startsWith("o ")) objects << QString(line.mid(2));
+      if (line.startsWith("v ")) {
+        if (vertices == 0) firstVertex = line;
+        ++vertices;
+      }
+    }
+    QCOMPARE(objects.mid(0, 2), QStringList({"skin", "eyes"}));  // body, eyes, then accessories
+    QVERIFY(objects.size() >= 3);
+    QVERIFY(vertices > 13380 + 1064);
+    QCOMPARE(firstVertex, QByteArray("v -0.033000 1.556500 0.134500"));  // human.dae's first position
+  }
+
+  void faceErrors() {
+    expectOneLineError(runAvatara({"face", "--avatar", sample(), "--expression", "glee", "--json"}), 1, "no expression 'glee'");
+    expectOneLineError(runAvatara({"face", "--avatar", sample(), "--viseme", "21", "--json"}), 2, "--viseme");
+    expectOneLineError(runAvatara({"face", "--avatar", sample(), "--au", "12:2", "--json"}), 2, "--au");
+    expectOneLineError(runAvatara({"face", "--avatar", sample(), "--au", "99:1", "--json"}), 1, "AU99 is not defined");
+    expectOneLineError(runAvatara({"face", "--avatar", sample(), "--au", "12", "--viseme", "3", "--json"}), 2, "exactly one");
+  }
+
+  void faceSheet() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("visemes.png");
+    const Run run = runAvatara({"face", "--avatar", sample(), "--sheet", "visemes", "--size", "96x96", "--out", out});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QImage image(out);
+    QCOMPARE(image.width(), 5 * 96);  // 20 visemes in rows of 5
+    QVERIFY(image.height() > 4 * 96);
+  }
+
   void renderToAnUnwritablePlaceFails() {
     QTemporaryDir dir;
     const QString out = dir.filePath("no/such/folder/face.png");

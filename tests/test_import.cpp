@@ -49,6 +49,13 @@ class TestImport : public QObject {
     QCOMPARE(eyes->material, std::string("Eye_brown"));
     QVERIFY(geometry::validate(body->mesh).empty());
 
+    // In the file's own vertex order: the first and last positions of human-base-Position-array
+    // and the first of the eyes' (as written in human.dae).
+    // (assimp's float parser may differ from a correctly rounded one in the last bit.)
+    QVERIFY(glm::length(body->mesh.positions.front() - glm::vec3(-0.0330f, 1.5565f, 0.1345f)) < 1e-6f);
+    QVERIFY(glm::length(body->mesh.positions.back() - glm::vec3(0.0405f, 1.5515f, 0.1276f)) < 1e-6f);
+    QVERIFY(glm::length(eyes->mesh.positions.front() - glm::vec3(0.0256f, 1.5532f, 0.1336f)) < 1e-6f);
+
     // Welded: no two vertices share a position.
     std::set<std::tuple<float, float, float>> unique;
     for (const auto& p : body->mesh.positions) unique.insert({p.x, p.y, p.z});
@@ -106,6 +113,8 @@ class TestImport : public QObject {
     QCOMPARE(mesh.triangleCount(), std::size_t(12));
     QCOMPARE(mesh.sourceFaceCount, std::size_t(6));
     QVERIFY(mesh.hasUvs());
+    // The vertices come in the order of the file's "v" lines.
+    for (int v = 0; v < 8; ++v) QCOMPARE(mesh.positions[v], glm::vec3(float(v & 1), float((v >> 1) & 1), float((v >> 2) & 1)));
     // Corner normals of a cube vertex average three faces: each points away from the centre.
     for (std::size_t i = 0; i < 8; ++i)
       QVERIFY(glm::dot(mesh.normals[i], mesh.positions[i] - glm::vec3(0.5f)) > 0.0f);

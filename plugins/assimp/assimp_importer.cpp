@@ -10,6 +10,7 @@
 #include <assimp/scene.h>
 #include <glm/geometric.hpp>
 
+#include "plugins/assimp/source_order.h"
 #include "runtime/geometry/weld.h"
 
 namespace avatara::plugins {
@@ -154,6 +155,8 @@ Result<io::ImportedScene> AssimpImporter::read(const fs::path& file) const {
   io::ImportedScene out;
   out.file = file;
   collectObjects(*scene, *scene->mRootNode, aiMatrix4x4(), out);
+  // Vertex ids in the file's own order where the format makes it plain (OBJ, Collada).
+  for (io::ImportedMesh& m : out.meshes) reorderToSource(m.mesh, readSourcePositions(file, m.mesh.name));
   for (unsigned i = 0; i < scene->mNumMaterials; ++i)
     out.materials.push_back(readMaterial(*scene, *scene->mMaterials[i], file));
   for (const io::ImportedMesh& m : out.meshes) {
