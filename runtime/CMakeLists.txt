@@ -7,6 +7,9 @@ avatara_add_library(avatara_runtime
   core/xml_file.cpp
   geometry/mesh.cpp
   geometry/weld.cpp
+  body/bvh.cpp
+  body/clip.cpp
+  body/skeleton.cpp
   face/face_knowledge.cpp
   face/face_metrics.cpp
   face/face_model.cpp

@@ -33,3 +33,5 @@ avatara_add_test(test_render GL SOURCES test_render.cpp LIBS avatara_render avat
 avatara_add_test(test_cli GL SOURCES test_cli.cpp LIBS Qt6::Gui avatara_plugin_assimp)
 add_dependencies(test_cli avatara)
 avatara_add_test(test_face SOURCES test_face.cpp LIBS avatara_plugin_assimp avatara_plugin_openmesh)
+# assimp's own BVH importer is the independent reference the parser is checked against.
+avatara_add_test(test_bvh SOURCES test_bvh.cpp LIBS avatara_plugin_assimp assimp::assimp)
