@@ -199,6 +199,7 @@ class TestBvh : public QObject {
     QTest::newRow("absurd frame count") << head + "MOTION\nFrames: 99999999999\nFrame Time: 0.03\n" + good << 17 << "whole number";
     QTest::newRow("missing brace") << QString(head).replace(" {\n  OFFSET 0 10 0", "  OFFSET 0 10 0") + motion + good << 7 << "expected '{'";
     QTest::newRow("no hierarchy") << QString("ROOT Hips\n") << 1 << "expected HIERARCHY";
+    QTest::newRow("garbage") << QString("x\ny\n") << 1 << "expected HIERARCHY";
     QTest::newRow("empty") << QString("") << 1 << "expected HIERARCHY";
     QString deep = "HIERARCHY\nROOT J0\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n";
     for (int i = 1; i < 200; ++i) deep += QString("JOINT J%1\n{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n").arg(i);

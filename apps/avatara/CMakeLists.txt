@@ -1,6 +1,7 @@
 # The `avatara` command: git-style subcommands over the libraries, kept thin.
 add_executable(avatara
   main.cpp
+  bvh_command.cpp
   command_line.cpp
   face_command.cpp
   info_command.cpp

@@ -50,5 +50,6 @@ int usageError(const std::string& command, const std::string& message);
 int runInfo(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runFace(const std::vector<std::string>& args);
+int runBvh(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli

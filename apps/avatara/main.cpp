@@ -16,6 +16,7 @@ commands:
   info      describe an avatar: parts, meshes, regions, landmarks, bounds
   render    render an avatar to a PNG (face, bust or body view)
   face      pose the muscle face (expression, viseme, action units), render, measure, export
+  bvh info  describe a BVH motion-capture file
 
 Run 'avatara <command> --help' for a command's options.
 Data files named in avatar descriptions are searched in the description's folder, then in
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   if (command == "info") return avatara::cli::runInfo(args);
   if (command == "render") return avatara::cli::runRender(args);
   if (command == "face") return avatara::cli::runFace(args);
+  if (command == "bvh") return avatara::cli::runBvh(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;
 }

@@ -99,14 +99,18 @@ class BvhParser {
       : tokens_(text, name), limits_(limits) {}
 
   Result<BvhMotion> parse() {
-    if (tokens_.next() != "HIERARCHY") return tokens_.error("expected HIERARCHY at the start of a BVH file");
+    const int first = tokens_.line();
+    if (tokens_.next() != "HIERARCHY") return tokens_.errorOnLine(first, "expected HIERARCHY at the start of a BVH file");
     bool sawRoot = false;
     while (tokens_.peek() == "ROOT") {
       tokens_.next();
       AVATARA_CHECK(readJoint(-1, 0, false));
       sawRoot = true;
     }
-    if (!sawRoot) return tokens_.error("expected ROOT after HIERARCHY");
+    if (!sawRoot) {
+      const int line = tokens_.line();
+      return tokens_.errorOnLine(line, "expected ROOT after HIERARCHY");
+    }
     AVATARA_CHECK(readMotion());
     return std::move(motion_);
   }
