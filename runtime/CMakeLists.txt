@@ -10,6 +10,10 @@ avatara_add_library(avatara_runtime
   body/bvh.cpp
   body/clip.cpp
   body/skeleton.cpp
+  body/skin_weights.cpp
+  body/skinning.cpp
+  body/skinning_avx2.cpp
+  body/skinning_sse2.cpp
   face/face_knowledge.cpp
   face/face_metrics.cpp
   face/face_model.cpp
@@ -26,3 +30,5 @@ avatara_add_library(avatara_runtime
 )
 target_include_directories(avatara_runtime PUBLIC "${PROJECT_BINARY_DIR}")
 target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml)
+# Only this file is built for AVX2+FMA; SkinningJob calls it after checking the CPU.
+set_source_files_properties(body/skinning_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")

@@ -1,0 +1,38 @@
+// Skinning (paper eq. 6): V' = Σ_j w_j · M_j · L_j⁻¹ · V, for positions and normals. The caller
+// passes the skinning matrices M_j · L_j⁻¹ (animated joint transform times inverse bind).
+// Linear blend skinning blends the matrices and transforms once, in SIMD: an SSE2 path that any
+// x86-64 runs and an AVX2+FMA path chosen at run time. Dual-quaternion skinning is the option
+// for joints that twist, where LBS collapses the volume ("candy wrapper").
+#pragma once
+
+#include <span>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "runtime/body/skin_weights.h"
+
+namespace avatara::body {
+
+enum class SkinningMethod { LinearBlend, DualQuaternion };
+enum class SimdPath { Scalar, Sse2, Avx2 };
+
+// The best path this CPU runs.
+SimdPath bestSimdPath();
+const char* toString(SimdPath path);
+
+struct SkinningJob {
+  std::span<const glm::mat4> matrices;   // per joint: M_j · L_j⁻¹, rigid (no shear)
+  const SkinWeights* weights = nullptr;
+  std::span<const glm::vec3> positions;  // rest
+  std::span<const glm::vec3> normals;    // rest, may be empty
+  std::span<glm::vec3> outPositions;
+  std::span<glm::vec3> outNormals;       // same size as normals, or empty
+
+  // False when sizes disagree or a joint index is out of range.
+  bool validate() const;
+  // Validates, then skins; returns false (and does nothing) when invalid.
+  bool run(SkinningMethod method = SkinningMethod::LinearBlend, SimdPath path = bestSimdPath()) const;
+};
+
+}  // namespace avatara::body

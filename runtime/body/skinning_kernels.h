@@ -1,0 +1,24 @@
+// The per-path linear blend skinning kernels behind SkinningJob (skinning.cpp dispatches).
+// Each skins one batch of vertices that all have K influences.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "runtime/body/skin_weights.h"
+
+namespace avatara::body::kernels {
+
+struct Streams {
+  const glm::mat4* matrices;
+  const glm::vec3* positions;
+  const glm::vec3* normals;  // null: positions only
+  glm::vec3* outPositions;
+  glm::vec3* outNormals;
+};
+
+void skinScalar(const SkinWeights::Batch& batch, int influences, const Streams& s);
+void skinSse2(const SkinWeights::Batch& batch, int influences, const Streams& s);
+void skinAvx2(const SkinWeights::Batch& batch, int influences, const Streams& s);  // needs AVX2 + FMA
+
+}  // namespace avatara::body::kernels
