@@ -81,6 +81,14 @@ Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspec
       break;
   }
 
+  Camera camera = frameBox(subject, aspect, margin);
+  // Depth range around the whole avatar, so a hand raised in front of the face is not clipped.
+  camera.nearPlane = std::max(0.8f * (camera.eye.z - all.max.z), 0.02f * glm::length(camera.eye - camera.target));
+  camera.farPlane = (camera.eye.z - all.min.z) * 1.2f + 0.01f;
+  return camera;
+}
+
+Camera frameBox(const geometry::Aabb& subject, float aspect, float margin) {
   Camera camera;
   const glm::vec3 center = subject.center();
   const glm::vec3 size = subject.size();
@@ -90,9 +98,8 @@ Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspec
   const float distance = std::max(fitHeight, fitWidth) + 0.5f * size.z;
   camera.target = center;
   camera.eye = center + glm::vec3(0.0f, 0.0f, distance);
-  // Depth range around the whole avatar, so a hand raised in front of the face is not clipped.
-  camera.nearPlane = std::max(0.8f * (camera.eye.z - all.max.z), 0.02f * distance);
-  camera.farPlane = (camera.eye.z - all.min.z) * 1.2f + 0.01f;
+  camera.nearPlane = std::max(0.5f * (distance - 0.5f * size.z), 0.01f * distance);
+  camera.farPlane = distance + size.z + 0.01f;
   return camera;
 }
 

@@ -9,6 +9,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "runtime/geometry/aabb.h"
+
 namespace avatara::model {
 struct Avatar;
 }
@@ -32,5 +34,8 @@ struct Camera {
 
 // Frames `preset` for an image of the given aspect ratio (width / height).
 Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspect);
+
+// A front view that fits a box (a whole performance's extent), with a margin.
+Camera frameBox(const geometry::Aabb& box, float aspect, float margin = 1.08f);
 
 }  // namespace avatara::render

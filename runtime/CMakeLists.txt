@@ -7,13 +7,19 @@ avatara_add_library(avatara_runtime
   core/xml_file.cpp
   geometry/mesh.cpp
   geometry/weld.cpp
+  body/biped.cpp
   body/bvh.cpp
   body/clip.cpp
+  body/envelope_weights.cpp
+  body/marker_fit.cpp
+  body/retarget.cpp
+  body/rig.cpp
   body/skeleton.cpp
   body/skin_weights.cpp
   body/skinning.cpp
   body/skinning_avx2.cpp
   body/skinning_sse2.cpp
+  body/weight_smoothing.cpp
   face/face_knowledge.cpp
   face/face_metrics.cpp
   face/face_model.cpp
@@ -27,8 +33,10 @@ avatara_add_library(avatara_runtime
   model/avatar_frame.cpp
   model/region.cpp
   model/region_reader.cpp
+  player/avatar_evaluator.cpp
 )
 target_include_directories(avatara_runtime PUBLIC "${PROJECT_BINARY_DIR}")
-target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml PRIVATE Eigen3::Eigen)
 # Only this file is built for AVX2+FMA; SkinningJob calls it after checking the CPU.
 set_source_files_properties(body/skinning_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")

@@ -1,6 +1,7 @@
 # The `avatara` command: git-style subcommands over the libraries, kept thin.
 add_executable(avatara
   main.cpp
+  body_commands.cpp
   bvh_command.cpp
   command_line.cpp
   face_command.cpp

@@ -51,5 +51,7 @@ int runInfo(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runFace(const std::vector<std::string>& args);
 int runBvh(const std::vector<std::string>& args);
+int runRig(const std::vector<std::string>& args);
+int runPlay(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli

@@ -7,6 +7,7 @@
 #include <QJsonObject>
 
 #include "apps/avatara/command_line.h"
+#include "runtime/body/rig.h"
 
 namespace avatara::cli {
 
@@ -69,6 +70,18 @@ QJsonObject describe(const model::Avatar& avatar) {
     materials.append(QJsonObject{{"id", q(m.id)}, {"diffuse", toJson(m.diffuse)},
                                  {"textured", !m.diffuseMap.empty()}});
   root["materials"] = materials;
+  if (const body::Rig* rig = avatar.rig()) {
+    QJsonObject markers;
+    for (const auto& [name, p] : rig->markers) markers[q(name)] = toJson(p);
+    std::size_t perCount[body::kMaxInfluences] = {};
+    for (std::size_t k = 0; k < body::kMaxInfluences; ++k) perCount[k] = rig->weights.batches[k].vertices.size();
+    root["skeleton"] = QJsonObject{{"mesh", q(rig->mesh)},
+                                   {"joints", qint64(rig->skeleton.size())},
+                                   {"envelopes", qint64(rig->envelopes.size())},
+                                   {"verticesByInfluenceCount", QJsonArray{qint64(perCount[0]), qint64(perCount[1]),
+                                                                           qint64(perCount[2]), qint64(perCount[3])}},
+                                   {"markers", markers}};
+  }
   return root;
 }
 
@@ -79,6 +92,11 @@ std::string vec(const glm::vec3& v) {
 }
 
 void printText(const model::Avatar& avatar) {
+  if (const body::Rig* rig = avatar.rig()) {
+    std::cout << "skeleton   " << rig->skeleton.size() << " joints on mesh " << rig->mesh << ", " << rig->envelopes.size()
+              << " envelopes, " << rig->markers.size() << " markers\n";
+    for (const auto& [name, p] : rig->markers) std::cout << "  marker   " << name << " " << vec(p) << "\n";
+  }
   const geometry::Aabb box = avatar.bounds();
   std::cout << "avatar     " << avatar.name << "  (" << avatar.description.string() << ")\n"
             << "units      " << avatar.units << "\n"

@@ -17,6 +17,8 @@ commands:
   render    render an avatar to a PNG (face, bust or body view)
   face      pose the muscle face (expression, viseme, action units), render, measure, export
   bvh info  describe a BVH motion-capture file
+  rig       fit the biped skeleton to the avatar's body and keep its markers
+  play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
 
 Run 'avatara <command> --help' for a command's options.
 Data files named in avatar descriptions are searched in the description's folder, then in
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
   if (command == "render") return avatara::cli::runRender(args);
   if (command == "face") return avatara::cli::runFace(args);
   if (command == "bvh") return avatara::cli::runBvh(args);
+  if (command == "rig") return avatara::cli::runRig(args);
+  if (command == "play") return avatara::cli::runPlay(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;
 }

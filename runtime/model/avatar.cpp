@@ -1,5 +1,7 @@
 #include "runtime/model/avatar.h"
 
+#include "runtime/body/rig.h"
+
 namespace avatara::model {
 
 const char* toString(PartKind kind) {
@@ -49,6 +51,18 @@ const Material* Avatar::findMaterial(const std::string& id) const {
   for (const Material& material : materials)
     if (material.id == id) return &material;
   return nullptr;
+}
+
+const body::Rig* Avatar::rig() const {
+  for (const Part& part : parts)
+    if (part.motion.rig) return part.motion.rig.get();
+  return nullptr;
+}
+
+std::filesystem::path Avatar::jointMaps() const {
+  for (const Part& part : parts)
+    if (part.motion.rig) return part.motion.jointMaps;
+  return {};
 }
 
 geometry::Aabb Avatar::bounds() const {

@@ -16,6 +16,10 @@
 #include "runtime/model/material.h"
 #include "runtime/model/region.h"
 
+namespace avatara::body {
+struct Rig;
+}
+
 namespace avatara::model {
 
 enum class PartKind { Head, Body, Accessory };
@@ -63,6 +67,8 @@ struct FaceFiles {
 struct MotionModel {
   std::vector<std::shared_ptr<const Deformer>> deformers;
   FaceFiles face;
+  std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
+  std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
 };
 
 struct RenderModel {
@@ -92,6 +98,9 @@ struct Avatar {
   const Region* findRegion(const std::string& id) const;
   const Landmark* findLandmark(const std::string& name) const;
   const Material* findMaterial(const std::string& id) const;
+  // The rig of the body part, if the description has a <skeleton>.
+  const body::Rig* rig() const;
+  std::filesystem::path jointMaps() const;
 
   geometry::Aabb bounds() const;
   std::size_t vertexCount() const;

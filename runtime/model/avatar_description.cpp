@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 
 #include "runtime/core/xml_file.h"
+#include "runtime/body/biped.h"
+#include "runtime/body/rig.h"
 #include "runtime/io/mesh_importer.h"
 #include "runtime/model/region_reader.h"
 
@@ -65,7 +67,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face", "skeleton"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -98,6 +100,10 @@ class DescriptionReader {
       for (xml_node landmarkNode : partNode.children("landmark")) {
         AVATARA_TRY(landmark, readLandmark(landmarkNode));
         part.geometry.landmarks.push_back(std::move(landmark));
+      }
+      for (xml_node skeletonNode : partNode.children("skeleton")) {
+        if (part.motion.rig) return xml_.error(skeletonNode, "a part has at most one <skeleton>");
+        AVATARA_CHECK(readSkeleton(skeletonNode, part.motion));
       }
     }
     return std::move(avatar_);
@@ -153,6 +159,47 @@ class DescriptionReader {
       *target = *file;
     }
     return files;
+  }
+
+  // <skeleton template="biped.xml" joint-maps="maps.xml" mesh="skin"> with <attach> and
+  // optional <marker>s; without markers they are estimated from the mesh.
+  Status readSkeleton(xml_node node, MotionModel& motion) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"template", "joint-maps", "mesh"}));
+    AVATARA_CHECK(xml_.allowChildren(node, {"attach", "marker"}));
+    AVATARA_TRY(templateName, xml_.text(node, "template"));
+    auto templateFile = searchPath_.resolve(templateName, xml_.path());
+    if (!templateFile) return xml_.error(node, templateFile.error().message);
+    auto biped = body::loadBipedTemplate(*templateFile);
+    if (!biped) return xml_.error(node, biped.error().message);
+    if (node.attribute("joint-maps")) {
+      auto maps = searchPath_.resolve(node.attribute("joint-maps").value(), xml_.path());
+      if (!maps) return xml_.error(node, maps.error().message);
+      motion.jointMaps = *maps;
+    }
+    AVATARA_TRY(meshId, xml_.text(node, "mesh"));
+    const MeshInstance* mesh = avatar_.findMesh(meshId);
+    if (!mesh) return xml_.error(node, "no mesh with id '" + meshId + "'");
+
+    body::Markers markers;
+    for (xml_node m : node.children("marker")) {
+      AVATARA_CHECK(xml_.allowAttributes(m, {"name", "position"}));
+      AVATARA_TRY(name, xml_.text(m, "name"));
+      AVATARA_TRY(position, xml_.vec3(m, "position"));
+      if (!markers.emplace(name, position).second) return xml_.error(m, "the marker '" + name + "' is given twice");
+    }
+    auto rig = body::buildRig(*biped, meshId, mesh->mesh, markers.empty() ? nullptr : &markers);
+    if (!rig) return xml_.error(node, rig.error().message);
+    for (xml_node a : node.children("attach")) {
+      AVATARA_CHECK(xml_.allowAttributes(a, {"mesh", "joint"}));
+      AVATARA_TRY(attached, xml_.text(a, "mesh"));
+      AVATARA_TRY(jointName, xml_.text(a, "joint"));
+      if (!avatar_.findMesh(attached)) return xml_.error(a, "no mesh with id '" + attached + "'");
+      const auto joint = rig->skeleton.find(jointName);
+      if (!joint) return xml_.error(a, "the skeleton has no joint '" + jointName + "'");
+      rig->attachments.push_back({attached, *joint});
+    }
+    motion.rig = std::make_shared<const body::Rig>(std::move(rig).value());
+    return success();
   }
 
   Result<const io::ImportedScene*> importFile(xml_node node, const std::string& src) {

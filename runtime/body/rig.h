@@ -1,0 +1,43 @@
+// A rigged body: the biped fitted to the avatar's markers, its inverse bind matrices, Physique
+// envelope weights for the skin mesh, and the meshes that ride rigidly on a joint (the eyes and
+// the teeth on the head). Evaluating a body pose skins the skin mesh and moves those meshes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/body/envelope_weights.h"
+#include "runtime/body/marker_fit.h"
+#include "runtime/body/skeleton.h"
+#include "runtime/body/skin_weights.h"
+#include "runtime/core/result.h"
+#include "runtime/geometry/mesh.h"
+
+namespace avatara::body {
+
+struct RigidAttachment {
+  std::string mesh;
+  std::size_t joint = 0;
+};
+
+struct Rig {
+  std::string mesh;                       // the skinned mesh's id
+  Markers markers;
+  Skeleton skeleton;                      // rest pose = the mesh's pose; rest rotations identity
+  std::vector<glm::mat4> inverseBind;     // L_j⁻¹
+  std::vector<Envelope> envelopes;
+  SkinWeights weights;
+  std::vector<RigidAttachment> attachments;
+};
+
+// The skeleton's bind matrices, inverted.
+std::vector<glm::mat4> inverseBindMatrices(const Skeleton& skeleton);
+
+struct BipedTemplate;
+
+// Fits the template to the markers (or, without markers, to markers estimated from the mesh's
+// geometry), then computes envelopes, weights and inverse bind matrices for `mesh`.
+Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, const geometry::Mesh& mesh,
+                     const Markers* markers = nullptr);
+
+}  // namespace avatara::body

@@ -1,0 +1,48 @@
+// One frame of the whole avatar, in the paper's order: rest pose → face (muscles, jaw, lids, in
+// the head's rest space) → normals → skeleton pose → skinning of the body mesh and the rigid
+// meshes that ride on a joint (eyes, teeth). Expressions therefore ride on a moving head.
+// Scratch buffers are kept between frames: evaluating allocates nothing.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace avatara::model {
+struct Avatar;
+struct AvatarFrame;
+}  // namespace avatara::model
+namespace avatara::face {
+class FaceRig;
+struct FacePose;
+}  // namespace avatara::face
+namespace avatara::body {
+struct Rig;
+}
+
+namespace avatara::player {
+
+class AvatarEvaluator {
+ public:
+  // `face` may be null (no muscle face); the body rig comes from the avatar, if it has one.
+  AvatarEvaluator(const model::Avatar& avatar, const face::FaceRig* face);
+
+  // `facePose` may be null; `joints` are model-space transforms of the rig's skeleton, or empty
+  // for the rest pose.
+  void evaluate(const face::FacePose* facePose, std::span<const glm::mat4> joints, model::AvatarFrame& frame);
+
+  const body::Rig* rig() const { return rig_; }
+
+ private:
+  const model::Avatar& avatar_;
+  const face::FaceRig* face_;
+  const body::Rig* rig_;
+  std::size_t skinMesh_ = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> attached_;  // frame mesh index, joint
+  std::vector<glm::mat4> skinMatrices_;
+  std::vector<glm::vec3> scratchPositions_, scratchNormals_;
+};
+
+}  // namespace avatara::player
