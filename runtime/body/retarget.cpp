@@ -74,7 +74,8 @@ const JointMap* chooseJointMap(const std::vector<JointMap>& maps, const Skeleton
   return best;
 }
 
-Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skeleton& target, const JointMap& map) {
+Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skeleton& target, const JointMap& map,
+                            const RetargetOptions& options) {
   if (clip.jointCount != source.size()) return Error{"the clip does not belong to the source skeleton"};
   // Target joint → source joint.
   std::vector<std::optional<std::size_t>> from(target.size());
@@ -118,6 +119,13 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
 
   std::vector<glm::quat> sourceWorld(source.size()), targetWorld(target.size());
   const glm::vec3 start = clip.frameCount() ? clip.frame(0)[*from[0]].translation : glm::vec3(0.0f);
+  // The heading the capture starts with: where the root's rest forward (+z) points, on the floor.
+  glm::quat heading(1, 0, 0, 0);
+  if (options.faceForward && clip.frameCount()) {
+    glm::vec3 forward = clip.frame(0)[*from[0]].rotation * glm::vec3(0, 0, 1);
+    forward.y = 0.0f;
+    if (glm::length(forward) > 1e-3f) heading = glm::rotation(glm::normalize(forward), glm::vec3(0, 0, 1));
+  }
   for (std::size_t f = 0; f < clip.frameCount(); ++f) {
     const auto poses = clip.frame(f);
     for (std::size_t s = 0; s < source.size(); ++s) {
@@ -128,13 +136,13 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
     for (std::size_t t = 0; t < target.size(); ++t) {
       const int parent = target.joints[t].parent;
       const glm::quat parentWorld = parent < 0 ? glm::quat(1, 0, 0, 0) : targetWorld[std::size_t(parent)];
-      targetWorld[t] = from[t] ? glm::normalize(sourceWorld[*from[t]] * align[t]) : parentWorld;
+      targetWorld[t] = from[t] ? glm::normalize(heading * sourceWorld[*from[t]] * align[t]) : parentWorld;
       targetPoses[t].rotation = glm::normalize(glm::inverse(parentWorld) * targetWorld[t]);
       targetPoses[t].translation = target.joints[t].offset;
     }
     // The root travels as the source's root, scaled by the legs; it starts where the target
     // stands, at the height the scaled capture puts it.
-    const glm::vec3 travelled = (poses[*from[0]].translation - start) * out.scale;
+    const glm::vec3 travelled = heading * (poses[*from[0]].translation - start) * out.scale;
     const glm::vec3 rest = target.joints[0].offset;
     targetPoses[0].translation = glm::vec3(rest.x + travelled.x, start.y * out.scale + travelled.y, rest.z + travelled.z);
   }

@@ -32,7 +32,14 @@ struct Retargeted {
   std::size_t mappedJoints = 0;
 };
 
-Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skeleton& target, const JointMap& map);
+struct RetargetOptions {
+  // Turn the whole performance about the vertical so that it starts facing +z, the way the
+  // avatar faces, whatever direction the capture was made in.
+  bool faceForward = true;
+};
+
+Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skeleton& target, const JointMap& map,
+                            const RetargetOptions& options = {});
 
 // World positions of a skeleton's joints in its rest pose.
 std::vector<glm::vec3> restWorldPositions(const Skeleton& skeleton);

@@ -1,0 +1,249 @@
+// The body as a person sees it: the rest pose skins to the rest mesh, the thigh does not drag
+// the hand, dual quaternions keep a twisted forearm's volume where linear blending collapses it,
+// every SIMD path agrees, and a retargeted capture keeps the shape of its motion.
+#include <QtTest>
+
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "runtime/body/bvh.h"
+#include "runtime/body/retarget.h"
+#include "runtime/body/rig.h"
+#include "runtime/body/skinning.h"
+#include "runtime/model/avatar_frame.h"
+#include "runtime/player/avatar_evaluator.h"
+#include "test_support.h"
+
+using namespace avatara;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path dataFile(const std::string& name) {
+  auto path = DataSearchPath::fromEnvironment().resolve(name, "/");
+  if (!path) qFatal("%s", path.error().message.c_str());
+  return *path;
+}
+
+std::vector<glm::mat4> modelOf(const body::Skeleton& skeleton, std::vector<body::JointPose> pose) {
+  std::vector<glm::mat4> model(skeleton.size());
+  body::localToModel(skeleton, pose, model);
+  return model;
+}
+
+// A cylinder along +x from 0 to 2, radius 1, rings every 0.05; two joints at x=0 and x=1,
+// weights blending linearly over 0.6 < x < 1.4: a forearm and its wrist.
+struct Cylinder {
+  std::vector<glm::vec3> positions, normals;
+  body::SkinWeights weights;
+  Cylinder() {
+    std::vector<body::VertexInfluences> influences;
+    for (int ring = 0; ring <= 40; ++ring) {
+      const float x = 0.05f * float(ring);
+      const float w = std::clamp((x - 0.6f) / 0.8f, 0.0f, 1.0f);
+      for (int k = 0; k < 16; ++k) {
+        const float a = 6.2831853f * float(k) / 16.0f;
+        positions.emplace_back(x, std::cos(a), std::sin(a));
+        normals.emplace_back(0.0f, std::cos(a), std::sin(a));
+        influences.push_back({body::Influence{0, 1.0f - w}, body::Influence{1, w}});
+      }
+    }
+    weights = body::SkinWeights::fromInfluences(influences);
+  }
+  // Mean distance from the axis of the ring at x = 1, after skinning.
+  static float radiusAtMiddle(const std::vector<glm::vec3>& skinned) {
+    float sum = 0.0f;
+    for (int k = 0; k < 16; ++k) {
+      const glm::vec3 p = skinned[std::size_t(20 * 16 + k)];
+      sum += std::sqrt(p.y * p.y + p.z * p.z);
+    }
+    return sum / 16.0f;
+  }
+};
+
+}  // namespace
+
+class TestBody : public QObject {
+  Q_OBJECT
+
+  model::Avatar avatar_;
+  const body::Rig* rig_ = nullptr;
+
+ private slots:
+  void initTestCase() {
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    avatar_ = std::move(avatar).value();
+    rig_ = avatar_.rig();
+    QVERIFY(rig_);
+  }
+
+  void defaultJobIsInvalid() {
+    const body::SkinningJob job;
+    QVERIFY(!job.validate());
+    QVERIFY(!job.run());
+  }
+
+  void markersAreAnatomical() {
+    const auto& m = rig_->markers;
+    for (const char* side : {"_left", "_right"}) {
+      const std::string s = side;
+      QVERIFY(m.at("ankle" + s).y < m.at("knee" + s).y && m.at("knee" + s).y < m.at("hip" + s).y);
+      QVERIFY(m.at("hip" + s).y < m.at("shoulder" + s).y);
+      QVERIFY(std::abs(m.at("wrist" + s).x) > std::abs(m.at("elbow" + s).x));
+      QVERIFY(std::abs(m.at("elbow" + s).x) > std::abs(m.at("shoulder" + s).x));
+    }
+    QVERIFY(m.at("pelvis").y < m.at("chest").y && m.at("chest").y < m.at("neck").y && m.at("neck").y < m.at("head").y);
+    // Left and right mirror each other on a symmetric mesh.
+    QVERIFY(std::abs(m.at("knee_left").x + m.at("knee_right").x) < 1e-3f);
+    QVERIFY(std::abs(m.at("wrist_left").y - m.at("wrist_right").y) < 1e-3f);
+    // The skeleton is a biped with hands and fingers.
+    QVERIFY(rig_->skeleton.find("index_03_left") && rig_->skeleton.find("toes_right") && rig_->skeleton.find("head"));
+  }
+
+  void weightsAreNormalisedWithAtMostFour() {
+    const std::size_t n = avatar_.findMesh(rig_->mesh)->mesh.vertexCount();
+    QCOMPARE(rig_->weights.vertexCount, n);
+    std::size_t total = 0;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const auto influences = rig_->weights.of(v);
+      QVERIFY(!influences.empty() && influences.size() <= 4);
+      float sum = 0.0f;
+      for (const auto& i : influences) {
+        QVERIFY(i.weight > 0.0f);
+        sum += i.weight;
+      }
+      QVERIFY(std::abs(sum - 1.0f) < 1e-5f);
+      total += influences.size();
+    }
+    QVERIFY(total > n);  // joints blend somewhere
+  }
+
+  void bindPoseSkinsToTheRestMesh() {
+    player::AvatarEvaluator evaluator(avatar_, nullptr);
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    const auto joints = modelOf(rig_->skeleton, body::restPose(rig_->skeleton));
+    evaluator.evaluate(nullptr, joints, frame);
+    const model::AvatarFrame rest = model::restFrame(avatar_);
+    float worst = 0.0f;
+    for (std::size_t m = 0; m < frame.meshes.size(); ++m)
+      for (std::size_t v = 0; v < frame.meshes[m].positions.size(); ++v)
+        worst = std::max(worst, glm::length(frame.meshes[m].positions[v] - rest.meshes[m].positions[v]));
+    QVERIFY2(worst < 1e-5f, qPrintable(QString("bind pose moved a vertex by %1 m").arg(worst)));
+  }
+
+  void theThighDoesNotMoveTheHand() {
+    auto pose = body::restPose(rig_->skeleton);
+    const std::size_t thigh = *rig_->skeleton.find("thigh_left");
+    pose[thigh].rotation = glm::angleAxis(glm::radians(60.0f), glm::vec3(1, 0, 0));
+    player::AvatarEvaluator evaluator(avatar_, nullptr);
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    evaluator.evaluate(nullptr, modelOf(rig_->skeleton, pose), frame);
+    const auto& rest = avatar_.findMesh(rig_->mesh)->mesh.positions;
+    const auto& moved = frame.meshes[0].positions;
+    std::size_t handVertices = 0, legMoved = 0;
+    for (std::size_t v = 0; v < rest.size(); ++v) {
+      for (const char* side : {"wrist_left", "wrist_right"})
+        if (glm::length(rest[v] - rig_->markers.at(side)) < 0.12f && std::abs(rest[v].x) > std::abs(rig_->markers.at(side).x) - 0.02f) {
+          ++handVertices;
+          QVERIFY2(glm::length(moved[v] - rest[v]) < 1e-6f, qPrintable(QString("hand vertex %1 moved %2 m").arg(v).arg(glm::length(moved[v] - rest[v]))));
+        }
+      if (glm::length(rest[v] - rig_->markers.at("knee_left")) < 0.09f) legMoved += glm::length(moved[v] - rest[v]) > 0.1f;
+    }
+    QVERIFY(handVertices > 200);
+    QVERIFY(legMoved > 20);  // and the knee did swing forward
+  }
+
+  void dualQuaternionsKeepATwistedForearmsVolume() {
+    Cylinder arm;
+    // The wrist twists 170° about the forearm's axis.
+    const std::vector<glm::mat4> matrices = {glm::mat4(1.0f),
+                                             glm::rotate(glm::mat4(1.0f), glm::radians(170.0f), glm::vec3(1, 0, 0))};
+    std::vector<glm::vec3> lbs(arm.positions.size()), dqs(arm.positions.size()), nl(arm.positions.size()), nd(arm.positions.size());
+    QVERIFY((body::SkinningJob{matrices, &arm.weights, arm.positions, arm.normals, lbs, nl}.run(body::SkinningMethod::LinearBlend)));
+    QVERIFY((body::SkinningJob{matrices, &arm.weights, arm.positions, arm.normals, dqs, nd}.run(body::SkinningMethod::DualQuaternion)));
+    const float r0 = Cylinder::radiusAtMiddle(arm.positions);
+    const float rl = Cylinder::radiusAtMiddle(lbs), rd = Cylinder::radiusAtMiddle(dqs);
+    qInfo("twisted 170°: rest radius %.3f, linear blend %.3f, dual quaternion %.3f", double(r0), double(rl), double(rd));
+    QVERIFY(rl < 0.3f * r0);   // the candy wrapper
+    QVERIFY(rd > 0.97f * r0);  // kept
+  }
+
+  void simdPathsAgree() {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    std::vector<glm::mat4> matrices;
+    for (int j = 0; j < 12; ++j) {
+      glm::mat4 m = glm::rotate(glm::mat4(1.0f), 3.0f * unit(random), glm::normalize(glm::vec3(unit(random), unit(random), 1.0f)));
+      m[3] = glm::vec4(unit(random), unit(random), unit(random), 1.0f);
+      matrices.push_back(m);
+    }
+    std::vector<glm::vec3> positions, normals;
+    std::vector<body::VertexInfluences> influences;
+    for (int v = 0; v < 1000; ++v) {
+      positions.emplace_back(unit(random), unit(random), unit(random));
+      normals.emplace_back(unit(random), unit(random), unit(random));
+      body::VertexInfluences i{};
+      for (int k = 0; k <= v % 4; ++k) i[std::size_t(k)] = {std::uint16_t((v + 5 * k) % 12), 0.2f + float(k)};
+      influences.push_back(i);
+    }
+    const auto weights = body::SkinWeights::fromInfluences(influences);
+    for (std::size_t k = 0; k < 4; ++k) QVERIFY(!weights.batches[k].vertices.empty());
+    std::vector<glm::vec3> p[3], n[3];
+    const body::SimdPath paths[3] = {body::SimdPath::Scalar, body::SimdPath::Sse2, body::bestSimdPath()};
+    for (int i = 0; i < 3; ++i) {
+      p[i].resize(positions.size());
+      n[i].resize(positions.size());
+      QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p[i], n[i]}.run(body::SkinningMethod::LinearBlend, paths[i])));
+    }
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      for (int i = 1; i < 3; ++i) {
+        QVERIFY(glm::length(p[i][v] - p[0][v]) < 1e-5f);
+        QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
+      }
+  }
+
+  void retargetedHandFollowsTheCapturedPath() {
+    auto motion = body::readBvh(dataFile("BVH/01_01.bvh"));
+    QVERIFY(motion.ok());
+    auto maps = body::loadJointMaps(avatar_.jointMaps());
+    QVERIFY(maps.ok());
+    const body::JointMap* map = body::chooseJointMap(*maps, motion->skeleton);
+    QVERIFY(map);
+    QCOMPARE(map->name, std::string("cmu"));
+    const body::Clip source = motion->toClip();
+    body::RetargetOptions keepHeading;
+    keepHeading.faceForward = false;
+    auto retargeted = body::retarget(motion->skeleton, source, rig_->skeleton, *map, keepHeading);
+    QVERIFY2(retargeted.ok(), retargeted.ok() ? "" : retargeted.error().message.c_str());
+    QVERIFY(retargeted->mappedJoints >= 20);
+
+    const std::size_t sHand = *motion->skeleton.find("LeftHand"), tHand = *rig_->skeleton.find("hand_left");
+    std::vector<glm::vec3> sourcePath, targetPath;
+    std::vector<glm::mat4> sm(motion->skeleton.size()), tm(rig_->skeleton.size());
+    for (std::size_t f = 0; f < source.frameCount(); f += 8) {
+      body::localToModel(motion->skeleton, source.frame(f), sm);
+      body::localToModel(rig_->skeleton, retargeted->clip.frame(f), tm);
+      sourcePath.emplace_back(sm[sHand][3]);
+      targetPath.emplace_back(tm[tHand][3]);
+    }
+    // Compare the paths' shapes: each relative to its own start, the source scaled by the
+    // ratio of body sizes.
+    float error = 0.0f, extent = 0.0f;
+    for (std::size_t i = 0; i < sourcePath.size(); ++i) {
+      const glm::vec3 s = (sourcePath[i] - sourcePath[0]) * retargeted->scale;
+      const glm::vec3 t = targetPath[i] - targetPath[0];
+      error += glm::dot(s - t, s - t);
+      extent = std::max(extent, glm::length(s));
+    }
+    const float rms = std::sqrt(error / float(sourcePath.size()));
+    qInfo("hand path: extent %.3f m, shape error rms %.3f m (%.1f%%)", double(extent), double(rms), double(100.0f * rms / extent));
+    QVERIFY(extent > 0.2f);
+    QVERIFY(rms < 0.1f * extent);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestBody)
+#include "test_body.moc"
