@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample: describe the MakeHuman avatar, then render its face,
 # bust and body offscreen (under Xvfb when there is no display), then its muscle face: joy, and
-# contact sheets of the 20 visemes and of the expressions, into out/.
+# contact sheets of the 20 visemes and of the expressions, and the body playing captured motion,
+# into out/.
 set -euo pipefail
 build=${1:-build}
 avatara="$build/apps/avatara/avatara"
@@ -17,7 +18,13 @@ run=()
 "${run[@]}" "$avatara" face --avatar "$avatar" --expression joy --out out/joy.png >/dev/null
 "${run[@]}" "$avatara" face --avatar "$avatar" --sheet visemes --out out/visemes.png >/dev/null
 "${run[@]}" "$avatara" face --avatar "$avatar" --sheet expressions --size 160x160 --out out/expressions.png >/dev/null
+# The body performing motion capture from assimp-testmodels (found through the data search
+# path): CMU's walk and a boxing guard.
+"${run[@]}" "$avatara" play --avatar "$avatar" --clip BVH/01_01.bvh --to 6 --out out/walk.mp4 >/dev/null
+"${run[@]}" "$avatara" play --avatar "$avatar" --clip BVH/Boxing_Toes.bvh --from 2 --to 8 --out out/boxing.mp4 >/dev/null
 
 echo
 echo "pictures:"
 for f in face bust body joy visemes expressions; do echo "  $(pwd)/out/$f.png"; done
+echo "videos:"
+for f in walk boxing; do echo "  $(pwd)/out/$f.mp4"; done

@@ -4,6 +4,8 @@
 
 #include "test_support.h"
 
+using avatara::DataSearchPath;
+
 namespace {
 
 struct Run {
@@ -170,6 +172,52 @@ class TestCli : public QObject {
     QImage image(out);
     QCOMPARE(image.width(), 5 * 96);  // 20 visemes in rows of 5
     QVERIFY(image.height() > 4 * 96);
+  }
+
+  void bvhInfo() {
+    const QString clip = QString::fromStdString(DataSearchPath::fromEnvironment().resolve("BVH/01_01.bvh", "/").value().string());
+    const Run run = runAvatara({"bvh", "info", clip, "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QJsonObject root = QJsonDocument::fromJson(run.out).object();
+    QCOMPARE(root["joints"].toInt(), 31);
+    QCOMPARE(root["frames"].toInt(), 2752);
+    QVERIFY(std::abs(root["framesPerSecond"].toDouble() - 120.0) < 0.01);
+    QTemporaryDir dir;
+    QFile bad(dir.filePath("bad.bvh"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 zero\n");
+    bad.close();
+    expectOneLineError(runAvatara({"bvh", "info", bad.fileName()}), 1, bad.fileName() + ":4: expected an OFFSET value");
+  }
+
+  void rigWritesMarkersAndPlayRendersFrames() {
+    // Work on a copy of the sample, so the repository's description is left alone.
+    QTemporaryDir dir;
+    const QString root = QString::fromStdString(avatara::test::sourcePath("samples"));
+    QVERIFY(QProcess::execute("cp", {"-r", root, dir.path()}) == 0);
+    const QString avatar = dir.filePath("samples/avatars/makehuman/avatar.xml");
+    Run run = runAvatara({"rig", "--avatar", avatar, "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QFile written(avatar);
+    QVERIFY(written.open(QIODevice::ReadOnly));
+    const QByteArray text = written.readAll();
+    QVERIFY(text.contains("<marker name=\"wrist_left\""));
+    QVERIFY(text.contains("<face muscles="));  // the rest of the description is kept
+    // The markers written are the ones used: loading again gives the same skeleton.
+    run = runAvatara({"info", "--avatar", avatar, "--json"});
+    QCOMPARE(run.code, 0);
+    QCOMPARE(QJsonDocument::fromJson(run.out).object()["skeleton"].toObject()["joints"].toInt(), 65);
+
+    const QString clip = QString::fromStdString(DataSearchPath::fromEnvironment().resolve("BVH/Boxing_Toes.bvh", "/").value().string());
+    const QString frames = dir.filePath("frames");
+    run = runAvatara({"play", "--avatar", avatar, "--clip", clip, "--from", "1", "--to", "2", "--fps", "4",
+                      "--size", "96x128", "--out", frames, "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QCOMPARE(QJsonDocument::fromJson(run.out).object()["jointMap"].toString(), QString("collar-shoulder-elbow"));
+    QCOMPARE(QDir(frames).entryList({"*.png"}).size(), 5);
+    const QImage first(frames + "/frame_00000.png"), last(frames + "/frame_00004.png");
+    QCOMPARE(first.size(), QSize(96, 128));
+    QVERIFY(first != last);  // the avatar moved
   }
 
   void renderToAnUnwritablePlaceFails() {

@@ -159,7 +159,9 @@ int runPlay(const std::vector<std::string>& args) {
   if (avatar->jointMaps().empty()) return fail("play", *file + ": the <skeleton> names no joint-maps");
   auto maps = body::loadJointMaps(avatar->jointMaps());
   if (!maps) return fail("play", maps.error().message);
-  auto motion = body::readBvh(*clipFile);
+  auto clipPath = resolveDataArgument(*clipFile);
+  if (!clipPath) return fail("play", clipPath.error().message);
+  auto motion = body::readBvh(*clipPath);
   if (!motion) return fail("play", motion.error().message);
   const body::JointMap* map = body::chooseJointMap(*maps, motion->skeleton);
   if (!map) return fail("play", *clipFile + ": no joint map in " + avatar->jointMaps().string() + " names this skeleton's joints");
@@ -210,9 +212,8 @@ int runPlay(const std::vector<std::string>& args) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05zu.png", f);
     if (auto written = render::writePng(*image, folder / name); !written) return fail("play", written.error().message);
-    std::cerr << "\rframe " << (f + 1) << "/" << frames << std::flush;
+    reportProgress("frame", f + 1, frames);
   }
-  std::cerr << "\n";
   if (video) {
     // Encoded beside the target and renamed into place: no half-written video.
     const std::string partial = *out + ".partial.mp4";

@@ -36,6 +36,9 @@ int runBvh(const std::vector<std::string>& args) {
     return kExitOk;
   }
   if (file.empty()) return usageError("bvh", "bvh info needs a FILE.bvh");
+  auto path = resolveDataArgument(file);
+  if (!path) return fail("bvh", path.error().message);
+  file = *path;
   auto motion = body::readBvh(file);
   if (!motion) return fail("bvh", motion.error().message);
 

@@ -1,5 +1,8 @@
 #include "apps/avatara/command_line.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -58,9 +61,27 @@ std::string usage(const std::string& synopsis, const std::string& summary, const
   return out.str();
 }
 
+Result<std::string> resolveDataArgument(const std::string& name) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(name, ec)) return name;
+  auto found = DataSearchPath::fromEnvironment().resolve(name, std::filesystem::current_path(ec) / ".");
+  if (!found) return errorAt(name, found.error().message);
+  return found->string();
+}
+
 Result<model::Avatar> loadAvatarFile(const std::string& file) {
   const plugins::AssimpImporter importer;
   return model::loadAvatar(file, importer, DataSearchPath::fromEnvironment());
+}
+
+void reportProgress(const std::string& what, std::size_t done, std::size_t total) {
+  static const bool terminal = isatty(STDERR_FILENO);
+  if (terminal) {
+    std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
+    return;
+  }
+  const std::size_t quarter = std::max<std::size_t>(1, total / 4);
+  if (done == total || done % quarter == 0) std::cerr << what << " " << done << "/" << total << "\n";
 }
 
 int fail(const std::string& command, const std::string& message) {

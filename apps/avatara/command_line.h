@@ -40,8 +40,16 @@ class Flags {
 
 std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs);
 
+// A data file named on the command line: as given when it exists, else through the data
+// search path ($AVATARA_DATA_PATH, then the system folders), e.g. "BVH/01_01.bvh".
+Result<std::string> resolveDataArgument(const std::string& name);
+
 // Loads an avatar description with the assimp importer and the environment's data path.
 Result<model::Avatar> loadAvatarFile(const std::string& file);
+
+// Progress of long work on stderr: a line rewritten in place on a terminal, a line per quarter
+// otherwise (logs stay readable).
+void reportProgress(const std::string& what, std::size_t done, std::size_t total);
 
 // Prints "avatara <command>: message" to stderr and returns kExitFailure.
 int fail(const std::string& command, const std::string& message);

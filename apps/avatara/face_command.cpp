@@ -142,9 +142,8 @@ int drawSheet(const model::Avatar& avatar, const face::FaceModel& face, const st
     auto image = (*r)->renderer->render(frame, camera);
     if (!image) return fail("face", image.error().message);
     cells.push_back({std::move(image).value(), poses[i].first});
-    std::cerr << "\rrendering " << kind << " " << (i + 1) << "/" << poses.size() << std::flush;
+    reportProgress("rendering " + kind, i + 1, poses.size());
   }
-  std::cerr << "\n";
   const int columns = kind == "visemes" ? 5 : 10;
   const render::Image sheet = render::composeContactSheet(
       cells, columns, avatar.name + " — " + (kind == "visemes" ? "the 20 visemes (paper, Table 1)" : "expressions"));
