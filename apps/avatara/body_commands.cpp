@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <QDir>
@@ -53,27 +54,40 @@ bool parseFloat(const std::string& text, float& out) {
   return ec == std::errc() && end == text.data() + text.size() && std::isfinite(out);
 }
 
-// Replaces the <marker>s of the description's <skeleton> and writes the file atomically.
+// Replaces the <marker>s of the description's <skeleton> and writes the file atomically. The
+// text is spliced, not re-serialised, so the author's layout and comments stay as they were.
 Status writeMarkers(const fs::path& description, const body::Markers& markers) {
-  auto xml = XmlFile::load(description);
-  if (!xml) return xml.error();
+  std::ifstream in(description, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
   pugi::xml_document doc;
-  if (!doc.load_file(description.c_str(), pugi::parse_default | pugi::parse_comments)) return errorAt(description.string(), "cannot re-read");
-  pugi::xml_node skeleton = doc.select_node("//skeleton").node();
+  if (!doc.load_buffer(text.data(), text.size())) return errorAt(description.string(), "cannot re-read");
+  const pugi::xml_node skeleton = doc.select_node("//skeleton").node();
   if (!skeleton) return errorAt(description.string(), "has no <skeleton> to keep markers in");
-  while (pugi::xml_node old = skeleton.child("marker")) skeleton.remove_child(old);
-  for (const auto& [name, p] : markers) {
-    pugi::xml_node m = skeleton.append_child("marker");
-    m.append_attribute("name") = name.c_str();
-    char text[96];
-    std::snprintf(text, sizeof text, "%.4f %.4f %.4f", double(p.x), double(p.y), double(p.z));
-    m.append_attribute("position") = text;
+  const std::size_t open = std::size_t(skeleton.offset_debug());
+  const std::size_t close = text.find("</skeleton>", open);
+  if (close == std::string::npos) return errorAt(description.string(), "the <skeleton> must have a closing </skeleton>");
+  const std::size_t lineStart = text.rfind('\n', close) + 1;
+  const std::string closeIndent = text.substr(lineStart, close - lineStart);
+  // The body of the element without its old markers.
+  std::string body;
+  std::size_t pos = text.find('\n', open) + 1;
+  while (pos < lineStart) {
+    const std::size_t end = text.find('\n', pos) + 1;
+    const std::string line = text.substr(pos, end - pos);
+    if (line.find("<marker ") == std::string::npos) body += line;
+    pos = end;
   }
-  std::ostringstream out;
-  doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
+  for (const auto& [name, p] : markers) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%s  <marker name=\"%s\" position=\"%.4f %.4f %.4f\"/>\n", closeIndent.c_str(),
+                  name.c_str(), double(p.x), double(p.y), double(p.z));
+    body += line;
+  }
+  const std::size_t bodyStart = text.find('\n', open) + 1;
+  const std::string spliced = text.substr(0, bodyStart) + body + text.substr(lineStart);
   QSaveFile file(QString::fromStdString(description.string()));
-  const std::string text = out.str();
-  if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), qint64(text.size())) != qint64(text.size()) || !file.commit())
+  if (!file.open(QIODevice::WriteOnly) || file.write(spliced.data(), qint64(spliced.size())) != qint64(spliced.size()) ||
+      !file.commit())
     return errorAt(description.string(), "cannot write: " + file.errorString().toStdString());
   return success();
 }

@@ -24,6 +24,30 @@
       <attach mesh="teeth_upper" joint="head"/>
       <attach mesh="teeth_lower" joint="head"/>
       <attach mesh="tongue" joint="head"/>
+      <marker name="ankle_left" position="0.1879 0.0474 0.0341"/>
+      <marker name="ankle_right" position="-0.1879 0.0474 0.0341"/>
+      <marker name="chest" position="0.0000 1.2001 0.1061"/>
+      <marker name="chin" position="0.0000 1.4782 0.1494"/>
+      <marker name="elbow_left" position="0.3288 1.1543 0.0524"/>
+      <marker name="elbow_right" position="-0.3288 1.1543 0.0524"/>
+      <marker name="fingertip_left" position="0.5258 0.8891 0.2765"/>
+      <marker name="fingertip_right" position="-0.5258 0.8891 0.2765"/>
+      <marker name="head" position="0.0000 1.4977 0.0341"/>
+      <marker name="head_top" position="0.0000 1.6599 0.0341"/>
+      <marker name="hip_left" position="0.0842 0.8468 0.0369"/>
+      <marker name="hip_right" position="-0.0842 0.8468 0.0369"/>
+      <marker name="knee_left" position="0.1473 0.4747 0.0283"/>
+      <marker name="knee_right" position="-0.1473 0.4747 0.0283"/>
+      <marker name="neck" position="0.0000 1.4064 0.0208"/>
+      <marker name="pelvis" position="0.0000 0.8634 0.0169"/>
+      <marker name="shoulder_left" position="0.1742 1.3566 0.0208"/>
+      <marker name="shoulder_right" position="-0.1742 1.3566 0.0208"/>
+      <marker name="toe_left" position="0.1665 0.0178 0.1574"/>
+      <marker name="toe_right" position="-0.1665 0.0178 0.1574"/>
+      <marker name="toe_tip_left" position="0.1581 0.0148 0.2054"/>
+      <marker name="toe_tip_right" position="-0.1581 0.0148 0.2054"/>
+      <marker name="wrist_left" position="0.4515 1.0043 0.2132"/>
+      <marker name="wrist_right" position="-0.4515 1.0043 0.2132"/>
     </skeleton>
   </part>
 
