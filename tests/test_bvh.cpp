@@ -10,6 +10,7 @@
 #include <assimp/scene.h>
 #include <glm/geometric.hpp>
 
+#include "plugins/assimp/assimp_clip_importer.h"
 #include "runtime/body/bvh.h"
 #include "test_support.h"
 
@@ -215,6 +216,40 @@ class TestBvh : public QObject {
     const std::string& message = motion.error().message;
     QVERIFY2(message.rfind("bad.bvh:" + std::to_string(line) + ": ", 0) == 0, message.c_str());
     QVERIFY2(message.find(expected.toStdString()) != std::string::npos, message.c_str());
+  }
+
+  void assimpClipImporterAgreesWithTheParser() {
+    // The same capture through assimp's importer into our clip type, and through our parser.
+    auto imported = plugins::readClip(dataFile("BVH/Boxing_Toes.bvh"));
+    QVERIFY2(imported.ok(), imported.ok() ? "" : imported.error().message.c_str());
+    auto motion = body::readBvh(dataFile("BVH/Boxing_Toes.bvh"));
+    QVERIFY(motion.ok());
+    const body::Clip ours = motion->toClip();
+    QCOMPARE(imported->clip.frameCount(), ours.frameCount());
+    QVERIFY(std::abs(imported->clip.frameTime - ours.frameTime) < 1e-6f);
+    std::vector<glm::mat4> a(motion->skeleton.size()), b(imported->skeleton.size());
+    for (std::size_t f : {std::size_t(0), std::size_t(1000), ours.frameCount() - 1}) {
+      body::localToModel(motion->skeleton, ours.frame(f), a);
+      body::localToModel(imported->skeleton, imported->clip.frame(f), b);
+      for (std::size_t j = 0; j < motion->skeleton.size(); ++j) {
+        if (motion->skeleton.joints[j].endSite) continue;
+        const auto k = imported->skeleton.find(motion->skeleton.joints[j].name);
+        QVERIFY2(k, motion->skeleton.joints[j].name.c_str());
+        QVERIFY(glm::length(glm::vec3(a[j][3]) - glm::vec3(b[*k][3])) < 1e-3f);
+      }
+    }
+  }
+
+  void fbxClip() {
+    auto imported = plugins::readClip(dataFile("FBX/animation_with_skeleton.fbx"));
+    QVERIFY2(imported.ok(), imported.ok() ? "" : imported.error().message.c_str());
+    QVERIFY(imported->skeleton.size() >= 2);
+    QVERIFY(imported->clip.frameCount() >= 2);
+    QCOMPARE(imported->clip.jointCount, imported->skeleton.size());
+    // A mesh with no animation is an error, not an empty clip.
+    auto still = plugins::readClip(dataFile("Collada/human.zae"));
+    QVERIFY(!still.ok());
+    QVERIFY(still.error().message.find("holds no animation") != std::string::npos);
   }
 
   void goodSmallFile() {

@@ -17,6 +17,7 @@
 #include <pugixml.hpp>
 
 #include "apps/avatara/command_line.h"
+#include "plugins/assimp/assimp_clip_importer.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/body/bvh.h"
 #include "runtime/body/retarget.h"
@@ -40,7 +41,7 @@ const std::vector<FlagSpec> kRigFlags = {
 
 const std::vector<FlagSpec> kPlayFlags = {
     {"avatar", "FILE", "avatar description with a <skeleton>"},
-    {"clip", "FILE.bvh", "the motion to play"},
+    {"clip", "FILE", "the motion to play: BVH, or anything assimp reads (FBX, glTF, ...)"},
     {"from", "S", "start time in the clip, seconds (default 0)"},
     {"to", "S", "end time in the clip, seconds (default: its end)"},
     {"fps", "N", "frames per second of the output (default 30)"},
@@ -150,7 +151,7 @@ int runPlay(const std::vector<std::string>& args) {
   auto flags = Flags::parse(args, kPlayFlags);
   if (!flags) return usageError("play", flags.error().message);
   if (flags->wantsHelp()) {
-    std::cout << usage("avatara play --avatar FILE --clip FILE.bvh [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR",
+    std::cout << usage("avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR",
                        "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names),\n"
                        "skins the body and renders every frame offscreen (xvfb-run -a without a display); an .mp4\n"
                        "goes through ffmpeg, anything else is a folder of PNG frames.",
@@ -175,12 +176,23 @@ int runPlay(const std::vector<std::string>& args) {
   if (!maps) return fail("play", maps.error().message);
   auto clipPath = resolveDataArgument(*clipFile);
   if (!clipPath) return fail("play", clipPath.error().message);
-  auto motion = body::readBvh(*clipPath);
-  if (!motion) return fail("play", motion.error().message);
-  const body::JointMap* map = body::chooseJointMap(*maps, motion->skeleton);
+  // BVH through our own parser; FBX, glTF, Collada and the rest through assimp.
+  body::Skeleton sourceSkeleton;
+  body::Clip source;
+  if (fs::path(*clipPath).extension() == ".bvh" || fs::path(*clipPath).extension() == ".BVH") {
+    auto motion = body::readBvh(*clipPath);
+    if (!motion) return fail("play", motion.error().message);
+    sourceSkeleton = motion->skeleton;
+    source = motion->toClip(fs::path(*clipFile).stem().string());
+  } else {
+    auto imported = plugins::readClip(*clipPath);
+    if (!imported) return fail("play", imported.error().message);
+    sourceSkeleton = std::move(imported->skeleton);
+    source = std::move(imported->clip);
+  }
+  const body::JointMap* map = body::chooseJointMap(*maps, sourceSkeleton);
   if (!map) return fail("play", *clipFile + ": no joint map in " + avatar->jointMaps().string() + " names this skeleton's joints");
-  const body::Clip source = motion->toClip(fs::path(*clipFile).stem().string());
-  auto retargeted = body::retarget(motion->skeleton, source, rig->skeleton, *map);
+  auto retargeted = body::retarget(sourceSkeleton, source, rig->skeleton, *map);
   if (!retargeted) return fail("play", retargeted.error().message);
   const body::Clip& clip = retargeted->clip;
   if (to < 0.0f || to > clip.duration()) to = clip.duration();

@@ -117,12 +117,19 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
   out.clip.jointCount = target.size();
   out.clip.poses.resize(clip.frameCount() * target.size());
 
+  // The source's own rest orientation in world space: motion is measured from it, so sources
+  // whose joints rest rotated (FBX, glTF) retarget like BVH, whose rest rotations are identity.
+  std::vector<glm::quat> sourceRestWorld(source.size());
+  for (std::size_t s = 0; s < source.size(); ++s) {
+    const int parent = source.joints[s].parent;
+    sourceRestWorld[s] = (parent < 0 ? glm::quat(1, 0, 0, 0) : sourceRestWorld[std::size_t(parent)]) * source.joints[s].restRotation;
+  }
   std::vector<glm::quat> sourceWorld(source.size()), targetWorld(target.size());
   const glm::vec3 start = clip.frameCount() ? clip.frame(0)[*from[0]].translation : glm::vec3(0.0f);
   // The heading the capture starts with: where the root's rest forward (+z) points, on the floor.
   glm::quat heading(1, 0, 0, 0);
   if (options.faceForward && clip.frameCount()) {
-    glm::vec3 forward = clip.frame(0)[*from[0]].rotation * glm::vec3(0, 0, 1);
+    glm::vec3 forward = clip.frame(0)[*from[0]].rotation * glm::inverse(source.joints[*from[0]].restRotation) * glm::vec3(0, 0, 1);
     forward.y = 0.0f;
     if (glm::length(forward) > 1e-3f) heading = glm::rotation(glm::normalize(forward), glm::vec3(0, 0, 1));
   }
@@ -136,7 +143,8 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
     for (std::size_t t = 0; t < target.size(); ++t) {
       const int parent = target.joints[t].parent;
       const glm::quat parentWorld = parent < 0 ? glm::quat(1, 0, 0, 0) : targetWorld[std::size_t(parent)];
-      targetWorld[t] = from[t] ? glm::normalize(heading * sourceWorld[*from[t]] * align[t]) : parentWorld;
+      targetWorld[t] = from[t] ? glm::normalize(heading * sourceWorld[*from[t]] * glm::inverse(sourceRestWorld[*from[t]]) * align[t])
+                               : parentWorld;
       targetPoses[t].rotation = glm::normalize(glm::inverse(parentWorld) * targetWorld[t]);
       targetPoses[t].translation = target.joints[t].offset;
     }
