@@ -93,13 +93,6 @@ Status writeMarkers(const fs::path& description, const body::Markers& markers) {
   return success();
 }
 
-std::optional<std::pair<int, int>> parseSize(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, tail = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &tail) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 || h > 8192)
-    return std::nullopt;
-  return std::make_pair(w, h);
-}
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -59,6 +60,14 @@ std::string usage(const std::string& synopsis, const std::string& summary, const
   }
   out << "  --help                    show this help\n";
   return out.str();
+}
+
+std::optional<std::pair<int, int>> parseSize(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, tail = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &tail) != 3 || x != 'x') return std::nullopt;
+  if (w < 16 || h < 16 || w > 8192 || h > 8192) return std::nullopt;
+  return std::make_pair(w, h);
 }
 
 Result<std::string> resolveDataArgument(const std::string& name) {

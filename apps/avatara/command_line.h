@@ -40,6 +40,9 @@ class Flags {
 
 std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs);
 
+// "WxH" with each side in 16..8192, or nothing.
+std::optional<std::pair<int, int>> parseSize(const std::string& text);
+
 // A data file named on the command line: as given when it exists, else through the data
 // search path ($AVATARA_DATA_PATH, then the system folders), e.g. "BVH/01_01.bvh".
 Result<std::string> resolveDataArgument(const std::string& name);

@@ -58,13 +58,6 @@ Result<face::ActionUnitWeights> parseActionUnits(const std::string& text) {
   return weights;
 }
 
-std::optional<std::pair<int, int>> parseSize(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, tail = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &tail) != 3 || x != 'x') return std::nullopt;
-  if (w < 16 || h < 16 || w > 8192 || h > 8192) return std::nullopt;
-  return std::make_pair(w, h);
-}
 
 QJsonValue toJson(const std::optional<float>& v) { return v ? QJsonValue(double(*v)) : QJsonValue(); }
 QJsonValue toJson(const std::optional<glm::vec3>& v) {

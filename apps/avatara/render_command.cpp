@@ -18,17 +18,6 @@ const std::vector<FlagSpec> kFlags = {
     {"out", "FILE.png", "where to write the picture"},
 };
 
-std::optional<std::pair<int, int>> parseSize(const std::string& text) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) return std::nullopt;
-  int w = 0, h = 0;
-  auto [e1, ec1] = std::from_chars(text.data(), text.data() + x, w);
-  auto [e2, ec2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-  if (ec1 != std::errc() || ec2 != std::errc() || e1 != text.data() + x || e2 != text.data() + text.size())
-    return std::nullopt;
-  if (w < 16 || h < 16 || w > 8192 || h > 8192) return std::nullopt;
-  return std::make_pair(w, h);
-}
 
 }  // namespace
 

@@ -9,24 +9,6 @@ namespace avatara::face {
 
 namespace {
 
-std::optional<std::size_t> frameIndexOf(const model::Avatar& avatar, const std::string& meshId) {
-  std::size_t index = 0;
-  for (const model::Part& part : avatar.parts)
-    for (const model::MeshInstance& mesh : part.geometry.meshes) {
-      if (mesh.id == meshId) return index;
-      ++index;
-    }
-  return std::nullopt;
-}
-
-const model::MeshInstance* meshAt(const model::Avatar& avatar, std::size_t frameIndex) {
-  std::size_t index = 0;
-  for (const model::Part& part : avatar.parts)
-    for (const model::MeshInstance& mesh : part.geometry.meshes)
-      if (index++ == frameIndex) return &mesh;
-  return nullptr;
-}
-
 Result<model::Region> selectOn(const MuscleLayout& layout, const std::string& regionName, const std::string& what,
                                const model::MeshInstance& mesh) {
   const NamedRegion* named = layout.findRegion(regionName);
@@ -55,11 +37,11 @@ std::vector<float> denseWeights(const model::Region& region, std::size_t count) 
 
 Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& avatar) {
   FaceRig rig;
-  const auto face = frameIndexOf(avatar, layout.mesh);
+  const auto face = avatar.meshIndex(layout.mesh);
   if (!face) return errorAt(layout.file.string(), "the avatar has no mesh '" + layout.mesh + "' for the muscles");
   rig.faceMesh_ = *face;
   rig.meshes_.push_back(*face);
-  const model::MeshInstance& faceMesh = *meshAt(avatar, *face);
+  const model::MeshInstance& faceMesh = *avatar.meshAt(*face);
   const auto& rest = faceMesh.mesh.positions;
 
   auto restrictTo = [&](const std::string& region, const std::string& what) -> Result<std::vector<float>> {
@@ -81,11 +63,11 @@ Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& a
   for (const RotatorSpec& spec : layout.rotators) {
     std::vector<BoundRotation> bound;
     for (const RotatorTarget& target : spec.targets) {
-      const auto index = frameIndexOf(avatar, target.mesh);
+      const auto index = avatar.meshIndex(target.mesh);
       if (!index)
         return errorAt(layout.file.string(), "rotator '" + spec.rotator.name + "' turns mesh '" + target.mesh +
                                                  "', which the avatar does not have");
-      const model::MeshInstance& mesh = *meshAt(avatar, *index);
+      const model::MeshInstance& mesh = *avatar.meshAt(*index);
       BoundRotation rotation;
       rotation.mesh = static_cast<std::uint32_t>(*index);
       rotation.pivot = spec.rotator.pivot;
@@ -103,11 +85,11 @@ Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& a
     }
     std::vector<BoundSlide> slides;
     for (const RotatorSlide& slide : spec.slides) {
-      const auto index = frameIndexOf(avatar, slide.mesh);
+      const auto index = avatar.meshIndex(slide.mesh);
       if (!index)
         return errorAt(layout.file.string(), "rotator '" + spec.rotator.name + "' slides mesh '" + slide.mesh +
                                                  "', which the avatar does not have");
-      AVATARA_TRY(region, selectOn(layout, slide.region, "rotator '" + spec.rotator.name + "'", *meshAt(avatar, *index)));
+      AVATARA_TRY(region, selectOn(layout, slide.region, "rotator '" + spec.rotator.name + "'", *avatar.meshAt(*index)));
       BoundSlide carried{*index, std::move(region.vertices), {}};
       for (float w : region.weights) carried.offsets.push_back(w * slide.offset);
       if (std::find(rig.meshes_.begin(), rig.meshes_.end(), *index) == rig.meshes_.end()) rig.meshes_.push_back(*index);

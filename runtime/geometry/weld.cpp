@@ -1,7 +1,6 @@
 #include "runtime/geometry/weld.h"
 
 #include <bit>
-#include <cstring>
 #include <unordered_map>
 
 namespace avatara::geometry {

@@ -33,6 +33,24 @@ const MeshInstance* Avatar::findMesh(const std::string& id) const {
   return nullptr;
 }
 
+std::optional<std::size_t> Avatar::meshIndex(const std::string& id) const {
+  std::size_t index = 0;
+  for (const Part& part : parts)
+    for (const MeshInstance& mesh : part.geometry.meshes) {
+      if (mesh.id == id) return index;
+      ++index;
+    }
+  return std::nullopt;
+}
+
+const MeshInstance* Avatar::meshAt(std::size_t index) const {
+  for (const Part& part : parts) {
+    if (index < part.geometry.meshes.size()) return &part.geometry.meshes[index];
+    index -= part.geometry.meshes.size();
+  }
+  return nullptr;
+}
+
 const Region* Avatar::findRegion(const std::string& id) const {
   for (const Part& part : parts)
     for (const Region& region : part.geometry.regions)

@@ -95,6 +95,9 @@ struct Avatar {
 
   const Part* findPart(const std::string& name) const;
   const MeshInstance* findMesh(const std::string& id) const;
+  // Meshes are numbered in the order frames list them: parts, then their meshes.
+  std::optional<std::size_t> meshIndex(const std::string& id) const;
+  const MeshInstance* meshAt(std::size_t index) const;
   const Region* findRegion(const std::string& id) const;
   const Landmark* findLandmark(const std::string& name) const;
   const Material* findMaterial(const std::string& id) const;

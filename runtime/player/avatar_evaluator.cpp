@@ -10,25 +10,12 @@
 
 namespace avatara::player {
 
-namespace {
-
-std::size_t frameIndexOf(const model::Avatar& avatar, const std::string& meshId) {
-  std::size_t index = 0;
-  for (const model::Part& part : avatar.parts)
-    for (const model::MeshInstance& mesh : part.geometry.meshes) {
-      if (mesh.id == meshId) return index;
-      ++index;
-    }
-  return index;
-}
-
-}  // namespace
-
 AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRig* face)
     : avatar_(avatar), face_(face), rig_(avatar.rig()) {
   if (!rig_) return;
-  skinMesh_ = frameIndexOf(avatar, rig_->mesh);
-  for (const body::RigidAttachment& a : rig_->attachments) attached_.emplace_back(frameIndexOf(avatar, a.mesh), a.joint);
+  // The description reader checked that these meshes exist.
+  skinMesh_ = avatar.meshIndex(rig_->mesh).value();
+  for (const body::RigidAttachment& a : rig_->attachments) attached_.emplace_back(avatar.meshIndex(a.mesh).value(), a.joint);
   skinMatrices_.resize(rig_->skeleton.size());
 }
 
