@@ -1,2 +1,3 @@
 add_subdirectory(assimp)
 add_subdirectory(openmesh)
+add_subdirectory(espeak)

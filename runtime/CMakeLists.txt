@@ -34,9 +34,13 @@ avatara_add_library(avatara_runtime
   model/region.cpp
   model/region_reader.cpp
   player/avatar_evaluator.cpp
+  speech/phoneme_map.cpp
+  speech/tts_engine.cpp
+  speech/viseme_track.cpp
 )
 target_include_directories(avatara_runtime PUBLIC "${PROJECT_BINARY_DIR}")
 find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml PRIVATE Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml Threads::Threads PRIVATE Eigen3::Eigen)
 # Only this file is built for AVX2+FMA; SkinningJob calls it after checking the CPU.
 set_source_files_properties(body/skinning_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")

@@ -36,3 +36,4 @@ avatara_add_test(test_face SOURCES test_face.cpp LIBS avatara_plugin_assimp avat
 # assimp's own BVH importer is the independent reference the parser is checked against.
 avatara_add_test(test_bvh SOURCES test_bvh.cpp LIBS avatara_plugin_assimp assimp::assimp)
 avatara_add_test(test_body SOURCES test_body.cpp LIBS avatara_plugin_assimp)
+avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)

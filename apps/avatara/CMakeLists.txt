@@ -8,6 +8,7 @@ add_executable(avatara
   info_command.cpp
   obj_writer.cpp
   render_command.cpp
+  say_command.cpp
 )
-target_link_libraries(avatara PRIVATE avatara_runtime avatara_render avatara_plugin_assimp Qt6::Core)
+target_link_libraries(avatara PRIVATE avatara_runtime avatara_render avatara_plugin_assimp avatara_plugin_espeak Qt6::Core)
 avatara_configure_target(avatara)

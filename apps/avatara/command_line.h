@@ -64,5 +64,6 @@ int runFace(const std::vector<std::string>& args);
 int runBvh(const std::vector<std::string>& args);
 int runRig(const std::vector<std::string>& args);
 int runPlay(const std::vector<std::string>& args);
+int runSay(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli

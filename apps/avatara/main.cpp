@@ -19,6 +19,7 @@ commands:
   bvh info  describe a BVH motion-capture file
   rig       fit the biped skeleton to the avatar's body and keep its markers
   play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
+  say       make the avatar speak a sentence (espeak-ng, English or Mandarin) to an mp4
 
 Run 'avatara <command> --help' for a command's options.
 Data files named in avatar descriptions are searched in the description's folder, then in
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   if (command == "bvh") return avatara::cli::runBvh(args);
   if (command == "rig") return avatara::cli::runRig(args);
   if (command == "play") return avatara::cli::runPlay(args);
+  if (command == "say") return avatara::cli::runSay(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;
 }

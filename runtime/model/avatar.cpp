@@ -83,6 +83,12 @@ std::filesystem::path Avatar::jointMaps() const {
   return {};
 }
 
+std::filesystem::path Avatar::phonemeMap(const std::string& language) const {
+  for (const Part& part : parts)
+    if (auto it = part.motion.phonemeMaps.find(language); it != part.motion.phonemeMaps.end()) return it->second;
+  return {};
+}
+
 geometry::Aabb Avatar::bounds() const {
   geometry::Aabb box;
   for (const Part& part : parts)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -68,6 +69,7 @@ struct MotionModel {
   std::vector<std::shared_ptr<const Deformer>> deformers;
   FaceFiles face;
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
+  std::map<std::string, std::filesystem::path> phonemeMaps;  // language → phoneme-to-viseme map
   std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
 };
 
@@ -104,6 +106,8 @@ struct Avatar {
   // The rig of the body part, if the description has a <skeleton>.
   const body::Rig* rig() const;
   std::filesystem::path jointMaps() const;
+  // The phoneme → viseme map for a language, from the part that has one; empty if none.
+  std::filesystem::path phonemeMap(const std::string& language) const;
 
   geometry::Aabb bounds() const;
   std::size_t vertexCount() const;

@@ -67,7 +67,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face", "skeleton"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face", "skeleton", "phonemes"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -80,6 +80,16 @@ class DescriptionReader {
         if (!part.motion.face.empty()) return xml_.error(faceNode, "a part has at most one <face>");
         AVATARA_TRY(files, readFace(faceNode));
         part.motion.face = std::move(files);
+      }
+      for (xml_node phonemes : partNode.children("phonemes")) {
+        AVATARA_CHECK(xml_.allowAttributes(phonemes, {"language", "src"}));
+        AVATARA_CHECK(xml_.allowChildren(phonemes, {}));
+        AVATARA_TRY(language, xml_.text(phonemes, "language"));
+        AVATARA_TRY(src, xml_.text(phonemes, "src"));
+        auto file = searchPath_.resolve(src, xml_.path());
+        if (!file) return xml_.error(phonemes, file.error().message);
+        if (!part.motion.phonemeMaps.emplace(language, *file).second)
+          return xml_.error(phonemes, "a phoneme map for '" + language + "' is already given");
       }
       for (xml_node meshNode : partNode.children("mesh")) {
         AVATARA_TRY(mesh, readMesh(meshNode));

@@ -58,6 +58,9 @@
     <!-- The motion model of the head: muscles, jaw and eyelids, and what they mean. -->
     <face muscles="face/muscles.xml" action-units="face/action_units.xml"
           expressions="face/expressions.xml" visemes="face/visemes.xml"/>
+    <!-- What espeak-ng's phonemes look like on this face, per language. -->
+    <phonemes language="en" src="../../speech/phonemes_en.xml"/>
+    <phonemes language="zh" src="../../speech/phonemes_zh.xml"/>
 
     <!-- The head down to the upper neck. -->
     <region id="head" mesh="skin">

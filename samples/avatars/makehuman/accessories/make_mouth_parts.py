@@ -77,7 +77,7 @@ with open("teeth.obj", "w") as f:
     f.write("# Upper and lower teeth of the MakeHuman sample (authored, see make_mouth_parts.py)\n")
     # The upper incisors reach just below the lips' line and close in front of the lower ones
     # (an overbite), so both rows show as soon as the jaw drops.
-    n = write_teeth(f, "teeth_upper", 1.4965, 1.4850, 0.1398, 0)
+    n = write_teeth(f, "teeth_upper", 1.4965, 1.4857, 0.1398, 0)
     write_teeth(f, "teeth_lower", 1.4888, 1.4790, 0.1362, n)
 with open("tongue.obj", "w") as f:
     f.write("# Tongue of the MakeHuman sample (authored, see make_mouth_parts.py)\n")
