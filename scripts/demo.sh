@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample: describe the MakeHuman avatar, then render its face,
 # bust and body offscreen (under Xvfb when there is no display), then its muscle face: joy, and
-# contact sheets of the 20 visemes and of the expressions, and the body playing captured motion,
-# into out/.
+# contact sheets of the 20 visemes and of the expressions, the body playing captured motion, and
+# the avatar speaking English and Mandarin, into out/.
 set -euo pipefail
 build=${1:-build}
 avatara="$build/apps/avatara/avatara"
@@ -22,9 +22,14 @@ run=()
 # path): CMU's walk and a boxing guard.
 "${run[@]}" "$avatara" play --avatar "$avatar" --clip BVH/01_01.bvh --to 6 --out out/walk.mp4 >/dev/null
 "${run[@]}" "$avatara" play --avatar "$avatar" --clip BVH/Boxing_Toes.bvh --from 2 --to 8 --out out/boxing.mp4 >/dev/null
+# Speech: espeak-ng's English and Mandarin (tone-numbered pinyin) voices, lips on their phonemes.
+"${run[@]}" "$avatara" say --avatar "$avatar" --lang en --out out/hello-en.mp4 \
+  --text "Hello, I am Avatara. Bob met Pam by the pub, and we talked about maps." >/dev/null
+"${run[@]}" "$avatara" say --avatar "$avatar" --lang zh --out out/hello-zh.mp4 \
+  --text "ni3 hao3, wo3 shi4 a1 wa2 ta3 la1. ba4 ba5 he2 ma1 ma5 dou1 hen3 hao3." >/dev/null
 
 echo
 echo "pictures:"
 for f in face bust body joy visemes expressions; do echo "  $(pwd)/out/$f.png"; done
 echo "videos:"
-for f in walk boxing; do echo "  $(pwd)/out/$f.mp4"; done
+for f in walk boxing hello-en hello-zh; do echo "  $(pwd)/out/$f.mp4"; done
