@@ -113,7 +113,8 @@ class TestAvatarDescription : public QObject {
     auto avatar = test::loadAvatarFile(w->file.string());
     QVERIFY(!avatar.ok());
     const std::string& message = avatar.error().message;
-    const std::string where = w->file.string() + ":" + std::to_string(line) + ": ";
+    // "file:line: ..." or, for malformed XML, "file:line:column: ...".
+    const std::string where = w->file.string() + ":" + std::to_string(line) + ":";
     QVERIFY2(message.rfind(where, 0) == 0, ("expected to start with " + where + ", got: " + message).c_str());
     QVERIFY2(message.find(expected.toStdString()) != std::string::npos, message.c_str());
     QVERIFY2(message.find('\n') == std::string::npos, "an error is one line");

@@ -93,7 +93,7 @@ class TestCli : public QObject {
     QVERIFY(bad.open(QIODevice::WriteOnly));
     bad.write("<avatar>\n  <part name=\"body\" kind=\"body\">\n</avatar>\n");
     bad.close();
-    expectOneLineError(runAvatara({"info", "--avatar", bad.fileName()}), 1, bad.fileName() + ":3: malformed XML");
+    expectOneLineError(runAvatara({"info", "--avatar", bad.fileName()}), 1, bad.fileName() + ":3:");
 
     // A mesh file that is not what its name says.
     QFile corrupt(dir.filePath("corrupt.zae"));

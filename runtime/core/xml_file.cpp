@@ -69,8 +69,10 @@ Result<XmlFile> XmlFile::parse(std::string text, const std::filesystem::path& na
     const auto offset = static_cast<std::size_t>(std::max<std::ptrdiff_t>(parsed.offset, 0));
     const auto line = std::upper_bound(file.lineStarts_.begin(), file.lineStarts_.end(), offset) -
                       file.lineStarts_.begin();
+    // file:line:column, as compilers write it.
+    const std::size_t column = offset - file.lineStarts_[std::size_t(line - 1)] + 1;
     return errorAt(nameForErrors.string(), static_cast<int>(line),
-                   std::string("malformed XML: ") + parsed.description());
+                   std::to_string(column) + ": malformed XML: " + parsed.description());
   }
   if (!file.document_->document_element())
     return errorAt(nameForErrors.string(), "no root element");
@@ -82,6 +84,14 @@ int XmlFile::lineOf(const pugi::xml_node& node) const {
   if (offset < 0) return 0;
   return static_cast<int>(std::upper_bound(lineStarts_.begin(), lineStarts_.end(),
                                            static_cast<std::size_t>(offset)) - lineStarts_.begin());
+}
+
+int XmlFile::columnOf(const pugi::xml_node& node) const {
+  const std::ptrdiff_t offset = node.offset_debug();
+  const int line = lineOf(node);
+  if (offset < 0 || line < 1) return 0;
+  // The offset points at the element's name; its '<' is one column before.
+  return static_cast<int>(std::size_t(offset) - lineStarts_[std::size_t(line - 1)]);
 }
 
 Error XmlFile::error(const pugi::xml_node& node, const std::string& what) const {

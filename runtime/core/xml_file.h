@@ -28,6 +28,7 @@ class XmlFile {
   pugi::xml_node root() const { return document_->document_element(); }
 
   int lineOf(const pugi::xml_node& node) const;
+  int columnOf(const pugi::xml_node& node) const;
   Error error(const pugi::xml_node& node, const std::string& what) const;
 
   // Unknown attributes or child elements are errors: a misspelt name silently ignored is the
