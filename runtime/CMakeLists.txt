@@ -33,7 +33,11 @@ avatara_add_library(avatara_runtime
   model/avatar_frame.cpp
   model/region.cpp
   model/region_reader.cpp
+  pipeline/pipeline.cpp
+  pipeline/schedule.cpp
+  pipeline/stages.cpp
   player/avatar_evaluator.cpp
+  player/schedule_player.cpp
   speech/phoneme_map.cpp
   speech/tts_engine.cpp
   speech/viseme_track.cpp

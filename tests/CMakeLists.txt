@@ -38,3 +38,4 @@ avatara_add_test(test_face SOURCES test_face.cpp LIBS avatara_plugin_assimp avat
 avatara_add_test(test_bvh SOURCES test_bvh.cpp LIBS avatara_plugin_assimp assimp::assimp)
 avatara_add_test(test_body SOURCES test_body.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)
+avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)

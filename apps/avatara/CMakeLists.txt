@@ -7,6 +7,7 @@ add_executable(avatara
   face_command.cpp
   info_command.cpp
   obj_writer.cpp
+  performance.cpp
   render_command.cpp
   say_command.cpp
 )

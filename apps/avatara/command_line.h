@@ -65,5 +65,6 @@ int runBvh(const std::vector<std::string>& args);
 int runRig(const std::vector<std::string>& args);
 int runPlay(const std::vector<std::string>& args);
 int runSay(const std::vector<std::string>& args);
+int runSchedule(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli

@@ -19,7 +19,8 @@ commands:
   bvh info  describe a BVH motion-capture file
   rig       fit the biped skeleton to the avatar's body and keep its markers
   play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
-  say       make the avatar speak a sentence (espeak-ng, English or Mandarin) to an mp4
+  say       make the avatar perform a sentence or script (espeak-ng, English or Mandarin) to an mp4
+  schedule  run a sentence or script through the pipeline and write the XML control protocol
 
 Run 'avatara <command> --help' for a command's options.
 Data files named in avatar descriptions are searched in the description's folder, then in
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   if (command == "rig") return avatara::cli::runRig(args);
   if (command == "play") return avatara::cli::runPlay(args);
   if (command == "say") return avatara::cli::runSay(args);
+  if (command == "schedule") return avatara::cli::runSchedule(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;
 }

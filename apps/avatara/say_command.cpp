@@ -6,14 +6,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QSaveFile>
 #include <QTemporaryDir>
 
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/performance.h"
+#include "runtime/pipeline/schedule.h"
+#include "runtime/player/schedule_player.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/face/face_model.h"
@@ -27,42 +32,54 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<FlagSpec> kFlags = {
-    {"avatar", "FILE", "avatar description with a <face> and <phonemes> maps"},
-    {"text", "TEXT", "what to say (Mandarin in tone-numbered pinyin: \"ni3 hao3\")"},
-    {"lang", "en|zh", "the language (default en)"},
-    {"out", "FILE.mp4", "the video with sound"},
-    {"wav", "FILE.wav", "also write the speech alone"},
-    {"fps", "N", "frames per second (default 30)"},
-    {"view", "face|bust", "camera preset (default face)"},
-    {"size", "WxH", "frame size (default 640x640)"},
-    {"json", "", "print the viseme track as JSON"},
-};
+Status writeSchedule(const pugi::xml_document& tree, const std::string& file) {
+  std::ostringstream text;
+  tree.save(text, "  ");
+  QSaveFile out(QString::fromStdString(file));
+  const std::string bytes = text.str();
+  if (!out.open(QIODevice::WriteOnly) || out.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size()) || !out.commit())
+    return errorAt(file, "cannot write: " + out.errorString().toStdString());
+  return success();
+}
+
+}  // namespace
+
+namespace {
+
+std::vector<FlagSpec> sayFlags() {
+  std::vector<FlagSpec> flags = kPerformanceFlags;
+  flags.push_back({"out", "FILE.mp4", "the video with sound"});
+  flags.push_back({"wav", "FILE.wav", "also write the speech alone"});
+  flags.push_back({"schedule", "FILE.xml", "also write the control protocol"});
+  flags.push_back({"view", "face|bust", "camera preset (default face)"});
+  flags.push_back({"size", "WxH", "frame size (default 640x640)"});
+  flags.push_back({"json", "", "print the schedule's visemes and words as JSON"});
+  return flags;
+}
 
 }  // namespace
 
 int runSay(const std::vector<std::string>& args) {
+  const auto kFlags = sayFlags();
   auto flags = Flags::parse(args, kFlags);
   if (!flags) return usageError("say", flags.error().message);
   if (flags->wantsHelp()) {
-    std::cout << usage("avatara say --avatar FILE --text \"...\" [--lang en|zh] --out FILE.mp4 [--wav FILE.wav] [--fps 30]",
-                       "Makes the avatar say the text: speech from espeak-ng (voices en and cmn-latn-pinyin), lips\n"
-                       "from its phoneme timings, rendered offscreen (xvfb-run -a without a display) and muxed with\n"
-                       "the sound by ffmpeg.",
+    std::cout << usage("avatara say --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) --out FILE.mp4\n"
+                       "                   [--wav FILE.wav] [--schedule FILE.xml] [--fps 30] [--view face|bust]",
+                       "Makes the avatar perform: the script goes through the pipeline of XML transducers (parse,\n"
+                       "recommend, tts with espeak-ng, lipsync, compile), then every frame of the schedule is\n"
+                       "rendered offscreen (xvfb-run -a without a display) and muxed with the sound by ffmpeg.",
                        kFlags);
     return kExitOk;
   }
-  const auto file = flags->get("avatar"), text = flags->get("text");
-  if (!file || !text) return usageError("say", "--avatar and --text are required");
+  const auto file = flags->get("avatar");
+  if (!file) return usageError("say", "--avatar FILE is required");
+  auto request = performanceRequest(*flags);
+  if (!request) return usageError("say", request.error().message);
   const auto out = flags->get("out");
-  if (!out && !flags->has("wav") && !flags->has("json")) return usageError("say", "give --out, --wav or --json");
-  const std::string language = flags->get("lang").value_or("en");
-  if (language != "en" && language != "zh") return usageError("say", "--lang must be en or zh");
-  double fps = 30.0;
-  if (auto v = flags->get("fps")) {
-    auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), fps);
-    if (ec != std::errc() || end != v->data() + v->size() || fps < 5.0 || fps > 120.0) return usageError("say", "--fps must be 5..120");
-  }
+  if (!out && !flags->has("wav") && !flags->has("json") && !flags->has("schedule"))
+    return usageError("say", "give --out, --wav, --schedule or --json");
+  const double fps = request->framesPerSecond;
   const auto preset = render::cameraPresetFromString(flags->get("view").value_or("face"));
   if (!preset || *preset == render::CameraPreset::Body) return usageError("say", "--view must be face or bust");
   const auto size = parseSize(flags->get("size").value_or("640x640"));
@@ -70,19 +87,13 @@ int runSay(const std::vector<std::string>& args) {
 
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("say", avatar.error().message);
-  const fs::path mapFile = avatar->phonemeMap(language);
-  if (mapFile.empty()) return fail("say", *file + ": no <phonemes language=\"" + language + "\"> map");
-  auto map = speech::loadPhonemeMap(mapFile);
-  if (!map) return fail("say", map.error().message);
   auto face = face::loadFaceModel(*avatar);
   if (!face) return fail("say", face.error().message);
+  auto builder = PerformanceBuilder::create(*avatar, *request);
+  if (!builder) return fail("say", builder.error().message);
+  if (auto submitted = (*builder)->submit(); !submitted) return fail("say", submitted.error().message);
 
-  // The engine runs on its own thread; loading the renderer goes on meanwhile.
-  auto engine = plugins::EspeakEngine::create();
-  if (!engine) return fail("say", engine.error().message);
-  speech::TtsWorker tts(std::move(engine).value());
-  auto pending = tts.submit({*text, language, false});
-
+  // The pipeline's stages work in their threads while the renderer is made.
   std::unique_ptr<render::GuiSession> gui;
   std::unique_ptr<render::OffscreenRenderer> renderer;
   if (out) {
@@ -95,34 +106,34 @@ int runSay(const std::vector<std::string>& args) {
     renderer = std::move(created).value();
     if (auto loaded = renderer->load(*avatar); !loaded) return fail("say", loaded.error().message);
   }
+  auto job = (*builder)->wait("say");
+  if (!job) return fail("say", job.error().message);
+  auto schedule = pipeline::readSchedule(job->tree->document_element());
+  if (!schedule) return fail("say", schedule.error().message);
+  const speech::Speech& spoken = *job->audio;
 
-  auto spoken = pending.get();
-  if (!spoken) return fail("say", spoken.error().message);
-  speech::LipSyncOptions lipOptions;
-  lipOptions.framesPerSecond = fps;
-  const speech::VisemeTrack track = speech::lipSync(*spoken, *map, lipOptions);
-  for (const auto& unknown : track.unmapped)
-    std::cerr << "avatara say: warning: " << mapFile.string() << " does not map phoneme '" << unknown << "'; shown as neutral\n";
-
+  if (auto path = flags->get("schedule"))
+    if (auto written = writeSchedule(*job->tree, *path); !written) return fail("say", written.error().message);
   if (auto wav = flags->get("wav"))
-    if (auto written = speech::writeWav(*spoken, *wav); !written) return fail("say", written.error().message);
+    if (auto written = speech::writeWav(spoken, *wav); !written) return fail("say", written.error().message);
 
   if (out) {
     QTemporaryDir scratch;
     const fs::path folder = scratch.path().toStdString();
     const fs::path audio = folder / "speech.wav";
-    if (auto written = speech::writeWav(*spoken, audio.string()); !written) return fail("say", written.error().message);
+    if (auto written = speech::writeWav(spoken, audio.string()); !written) return fail("say", written.error().message);
     // A little silence after the last word, so the mouth is seen to close.
-    const std::size_t frames = std::size_t(std::ceil((spoken->duration() + 0.3) * fps));
+    const std::size_t frames = std::size_t(std::ceil((std::max(schedule->duration, spoken.duration()) + 0.4) * fps));
     const render::Camera camera = render::frameAvatar(*avatar, *preset, float(size->first) / float(size->second));
     player::AvatarEvaluator evaluator(*avatar, &face->rig);
+    player::SchedulePlayer performer(*schedule, *face, avatar->rig());
     model::AvatarFrame frame = model::restFrame(*avatar);
+    std::vector<glm::mat4> joints;
     for (std::size_t f = 0; f < frames; ++f) {
-      face::FaceBlend blend(face->rig, face->knowledge);
-      for (const auto& [viseme, weight] : track.weightsAt(double(f) / fps))
-        if (const face::Viseme* v = face->knowledge.findViseme(viseme)) blend.addViseme(*v, weight);
-      const face::FacePose pose = blend.pose();
-      evaluator.evaluate(&pose, {}, frame);
+      const double t = double(f) / fps;
+      const face::FacePose pose = performer.facePose(t);
+      performer.jointsAt(t, joints);
+      evaluator.evaluate(&pose, joints, frame);
       auto image = renderer->render(frame, camera);
       if (!image) return fail("say", image.error().message);
       char name[32];
@@ -146,26 +157,57 @@ int runSay(const std::vector<std::string>& args) {
   }
 
   if (flags->has("json")) {
-    QJsonArray segments;
-    for (const auto& s : track.segments)
-      segments.append(QJsonObject{{"viseme", s.viseme}, {"start", s.start}, {"end", s.end},
-                                  {"phonemes", QString::fromStdString(s.phonemes)}});
-    QJsonArray words;
-    for (const auto& e : spoken->events)
-      if (e.kind == speech::SpeechEventKind::Word)
-        words.append(QJsonObject{{"time", spoken->seconds(e.sample)},
-                                 {"text", QString::fromStdString(text->substr(std::size_t(std::max(e.textPosition - 1, 0)),
-                                                                              std::size_t(std::max(e.textLength, 0))))}});
-    std::cout << QJsonDocument(QJsonObject{{"language", QString::fromStdString(language)},
-                                           {"voice", QString::fromStdString(plugins::EspeakEngine::voiceFor(language))},
-                                           {"duration", spoken->duration()},
-                                           {"sampleRate", spoken->sampleRate},
+    QJsonArray segments, words, expressions, head;
+    for (const auto& s : schedule->visemes)
+      segments.append(QJsonObject{{"viseme", s.viseme}, {"start", s.start}, {"end", s.end}, {"phonemes", QString::fromStdString(s.phonemes)}});
+    for (const auto& w : schedule->words) words.append(QJsonObject{{"text", QString::fromStdString(w.text)}, {"start", w.start}, {"end", w.end}});
+    for (const auto& e : schedule->expressions)
+      expressions.append(QJsonObject{{"name", QString::fromStdString(e.name)}, {"peak", e.peak}, {"relax", e.relax}});
+    for (const auto& h : schedule->head) head.append(QJsonObject{{"action", QString::fromStdString(h.kind)}, {"start", h.start}});
+    std::cout << QJsonDocument(QJsonObject{{"language", QString::fromStdString(request->language)},
+                                           {"duration", schedule->duration},
+                                           {"sampleRate", spoken.sampleRate},
                                            {"words", words},
-                                           {"visemes", segments}})
+                                           {"visemes", segments},
+                                           {"expressions", expressions},
+                                           {"head", head},
+                                           {"gestures", qint64(schedule->gestures.size())}})
                      .toJson(QJsonDocument::Indented)
                      .toStdString();
   } else if (out) {
     std::cout << *out << "\n";
+  }
+  return kExitOk;
+}
+
+int runSchedule(const std::vector<std::string>& args) {
+  std::vector<FlagSpec> kFlags = kPerformanceFlags;
+  kFlags.push_back({"out", "FILE.xml", "where to write the control protocol (default: standard output)"});
+  auto flags = Flags::parse(args, kFlags);
+  if (!flags) return usageError("schedule", flags.error().message);
+  if (flags->wantsHelp()) {
+    std::cout << usage("avatara schedule --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) [--out FILE.xml]",
+                       "Runs the script through the pipeline and writes only the XML control protocol\n"
+                       "(docs/control-protocol.md).",
+                       kFlags);
+    return kExitOk;
+  }
+  const auto file = flags->get("avatar");
+  if (!file) return usageError("schedule", "--avatar FILE is required");
+  auto request = performanceRequest(*flags);
+  if (!request) return usageError("schedule", request.error().message);
+  auto avatar = loadAvatarFile(*file);
+  if (!avatar) return fail("schedule", avatar.error().message);
+  auto builder = PerformanceBuilder::create(*avatar, *request);
+  if (!builder) return fail("schedule", builder.error().message);
+  if (auto submitted = (*builder)->submit(); !submitted) return fail("schedule", submitted.error().message);
+  auto job = (*builder)->wait("schedule");
+  if (!job) return fail("schedule", job.error().message);
+  if (auto out = flags->get("out")) {
+    if (auto written = writeSchedule(*job->tree, *out); !written) return fail("schedule", written.error().message);
+    std::cout << *out << "\n";
+  } else {
+    job->tree->save(std::cout, "  ");
   }
   return kExitOk;
 }

@@ -89,6 +89,18 @@ std::filesystem::path Avatar::phonemeMap(const std::string& language) const {
   return {};
 }
 
+std::map<std::string, std::filesystem::path> Avatar::phonemeMaps() const {
+  std::map<std::string, std::filesystem::path> all;
+  for (const Part& part : parts) all.insert(part.motion.phonemeMaps.begin(), part.motion.phonemeMaps.end());
+  return all;
+}
+
+std::map<std::string, std::filesystem::path> Avatar::behaviourRules() const {
+  std::map<std::string, std::filesystem::path> all;
+  for (const Part& part : parts) all.insert(part.motion.behaviourRules.begin(), part.motion.behaviourRules.end());
+  return all;
+}
+
 geometry::Aabb Avatar::bounds() const {
   geometry::Aabb box;
   for (const Part& part : parts)

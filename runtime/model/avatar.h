@@ -69,7 +69,8 @@ struct MotionModel {
   std::vector<std::shared_ptr<const Deformer>> deformers;
   FaceFiles face;
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
-  std::map<std::string, std::filesystem::path> phonemeMaps;  // language → phoneme-to-viseme map
+  std::map<std::string, std::filesystem::path> phonemeMaps;     // language → phoneme-to-viseme map
+  std::map<std::string, std::filesystem::path> behaviourRules;  // language → behaviour recommendation rules
   std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
 };
 
@@ -108,6 +109,8 @@ struct Avatar {
   std::filesystem::path jointMaps() const;
   // The phoneme → viseme map for a language, from the part that has one; empty if none.
   std::filesystem::path phonemeMap(const std::string& language) const;
+  std::map<std::string, std::filesystem::path> phonemeMaps() const;
+  std::map<std::string, std::filesystem::path> behaviourRules() const;
 
   geometry::Aabb bounds() const;
   std::size_t vertexCount() const;

@@ -67,7 +67,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face", "skeleton", "phonemes"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -81,15 +81,19 @@ class DescriptionReader {
         AVATARA_TRY(files, readFace(faceNode));
         part.motion.face = std::move(files);
       }
-      for (xml_node phonemes : partNode.children("phonemes")) {
-        AVATARA_CHECK(xml_.allowAttributes(phonemes, {"language", "src"}));
-        AVATARA_CHECK(xml_.allowChildren(phonemes, {}));
-        AVATARA_TRY(language, xml_.text(phonemes, "language"));
-        AVATARA_TRY(src, xml_.text(phonemes, "src"));
+      // Per-language speech knowledge: <phonemes> maps and <behaviour-rules>.
+      for (xml_node node : partNode.children()) {
+        const std::string_view element = node.name();
+        if (element != "phonemes" && element != "behaviour-rules") continue;
+        AVATARA_CHECK(xml_.allowAttributes(node, {"language", "src"}));
+        AVATARA_CHECK(xml_.allowChildren(node, {}));
+        AVATARA_TRY(language, xml_.text(node, "language"));
+        AVATARA_TRY(src, xml_.text(node, "src"));
         auto file = searchPath_.resolve(src, xml_.path());
-        if (!file) return xml_.error(phonemes, file.error().message);
-        if (!part.motion.phonemeMaps.emplace(language, *file).second)
-          return xml_.error(phonemes, "a phoneme map for '" + language + "' is already given");
+        if (!file) return xml_.error(node, file.error().message);
+        auto& table = element == "phonemes" ? part.motion.phonemeMaps : part.motion.behaviourRules;
+        if (!table.emplace(language, *file).second)
+          return xml_.error(node, "a file for language '" + language + "' is already given");
       }
       for (xml_node meshNode : partNode.children("mesh")) {
         AVATARA_TRY(mesh, readMesh(meshNode));

@@ -31,6 +31,7 @@ struct Job {
   std::shared_ptr<speech::Speech> audio;
   std::vector<std::string> warnings;
   std::string source;  // file name or "<text>", for messages
+  std::string script;  // the script's text, which the parse stage reads (with line numbers)
 };
 
 class PipelineStage {

@@ -13,27 +13,40 @@ bool mustBeSeen(int viseme) { return viseme == 1 || viseme == 2; }
 }  // namespace
 
 VisemeTrack lipSync(const Speech& speech, const PhonemeMap& map, const LipSyncOptions& options) {
+  std::vector<PhonemeTiming> phonemes;
+  for (const SpeechEvent& e : speech.events)
+    if (e.kind == SpeechEventKind::Phoneme) phonemes.push_back({e.name, speech.seconds(e.sample)});
+  return lipSync(phonemes, speech.duration(), map, options);
+}
+
+VisemeTrack trackOf(std::vector<VisemeSegment> segments, double duration, const LipSyncOptions& options) {
+  VisemeTrack track;
+  track.segments = std::move(segments);
+  track.duration = duration;
+  track.options = options;
+  return track;
+}
+
+VisemeTrack lipSync(const std::vector<PhonemeTiming>& unsorted, double duration, const PhonemeMap& map,
+                    const LipSyncOptions& options) {
   VisemeTrack track;
   track.options = options;
-  track.duration = speech.duration();
-  // Phoneme events in time order; each lasts until the next one.
-  std::vector<const SpeechEvent*> phonemes;
-  for (const SpeechEvent& e : speech.events)
-    if (e.kind == SpeechEventKind::Phoneme) phonemes.push_back(&e);
-  std::stable_sort(phonemes.begin(), phonemes.end(), [](auto* a, auto* b) { return a->sample < b->sample; });
+  track.duration = duration;
+  std::vector<PhonemeTiming> phonemes = unsorted;
+  std::stable_sort(phonemes.begin(), phonemes.end(), [](auto& a, auto& b) { return a.start < b.start; });
   for (std::size_t i = 0; i < phonemes.size(); ++i) {
-    const double start = speech.seconds(phonemes[i]->sample);
-    const double end = i + 1 < phonemes.size() ? speech.seconds(phonemes[i + 1]->sample) : track.duration;
+    const double start = phonemes[i].start;
+    const double end = i + 1 < phonemes.size() ? phonemes[i + 1].start : track.duration;
     if (end <= start) continue;
     int viseme = kNeutralViseme;
-    if (auto v = map.visemeOf(phonemes[i]->name)) viseme = *v;
-    else if (std::find(track.unmapped.begin(), track.unmapped.end(), phonemes[i]->name) == track.unmapped.end())
-      track.unmapped.push_back(phonemes[i]->name);
+    if (auto v = map.visemeOf(phonemes[i].name)) viseme = *v;
+    else if (std::find(track.unmapped.begin(), track.unmapped.end(), phonemes[i].name) == track.unmapped.end())
+      track.unmapped.push_back(phonemes[i].name);
     if (!track.segments.empty() && track.segments.back().viseme == viseme && track.segments.back().end >= start - 1e-9) {
       track.segments.back().end = end;
-      track.segments.back().phonemes += " " + phonemes[i]->name;
+      track.segments.back().phonemes += " " + phonemes[i].name;
     } else {
-      track.segments.push_back({viseme, start, end, phonemes[i]->name});
+      track.segments.push_back({viseme, start, end, phonemes[i].name});
     }
   }
 

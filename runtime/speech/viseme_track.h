@@ -42,6 +42,16 @@ struct VisemeTrack {
   const VisemeSegment* segmentAt(double t) const;
 };
 
+struct PhonemeTiming {
+  std::string name;
+  double start = 0.0;  // seconds; each lasts until the next one starts
+};
+
+VisemeTrack lipSync(const std::vector<PhonemeTiming>& phonemes, double duration, const PhonemeMap& map,
+                    const LipSyncOptions& options = {});
 VisemeTrack lipSync(const Speech& speech, const PhonemeMap& map, const LipSyncOptions& options = {});
+
+// A track from segments already made (read back from a schedule), for blending.
+VisemeTrack trackOf(std::vector<VisemeSegment> segments, double duration, const LipSyncOptions& options = {});
 
 }  // namespace avatara::speech

@@ -1,0 +1,80 @@
+#include "apps/avatara/performance.h"
+
+#include <charconv>
+#include <fstream>
+#include <iostream>
+
+#include "plugins/espeak/espeak_engine.h"
+#include "runtime/pipeline/stages.h"
+
+namespace avatara::cli {
+
+const std::vector<FlagSpec> kPerformanceFlags = {
+    {"avatar", "FILE", "avatar description (its <phonemes> maps and <behaviour-rules>)"},
+    {"text", "TEXT", "plain text to say (Mandarin in tone-numbered pinyin: \"ni3 hao3\")"},
+    {"lang", "en|zh", "language of --text (default en)"},
+    {"script", "FILE.xml", "an XML-tagged script or BML 1.0 (docs/script.md)"},
+    {"config", "FILE.xml", "a pipeline configuration (default: parse, recommend, tts, lipsync, compile)"},
+    {"fps", "N", "frames per second (default 30)"},
+};
+
+Result<PerformanceRequest> performanceRequest(const Flags& flags) {
+  PerformanceRequest r;
+  r.text = flags.get("text");
+  r.script = flags.get("script");
+  r.config = flags.get("config");
+  if (bool(r.text) == bool(r.script)) return Error{"give exactly one of --text or --script"};
+  r.language = flags.get("lang").value_or("en");
+  if (r.language != "en" && r.language != "zh") return Error{"--lang must be en or zh"};
+  if (auto v = flags.get("fps")) {
+    auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), r.framesPerSecond);
+    if (ec != std::errc() || end != v->data() + v->size() || r.framesPerSecond < 5.0 || r.framesPerSecond > 120.0)
+      return Error{"--fps must be 5..120"};
+  }
+  return r;
+}
+
+PerformanceBuilder::~PerformanceBuilder() = default;
+
+Result<std::unique_ptr<PerformanceBuilder>> PerformanceBuilder::create(const model::Avatar& avatar, const PerformanceRequest& request) {
+  std::unique_ptr<PerformanceBuilder> b(new PerformanceBuilder());
+  b->request_ = request;
+  AVATARA_TRY(engine, plugins::EspeakEngine::create());
+  b->engine_ = std::move(engine);
+  pipeline::StageContext context;
+  context.tts = b->engine_.get();
+  context.phonemeMaps = avatar.phonemeMaps();
+  context.behaviourRules = avatar.behaviourRules();
+  context.framesPerSecond = request.framesPerSecond;
+  const auto registry = pipeline::StageRegistry::withBuiltins();
+  if (request.config) {
+    AVATARA_TRY(p, pipeline::Pipeline::fromConfig(*request.config, registry, context));
+    b->pipeline_ = std::move(p);
+  } else {
+    AVATARA_TRY(p, pipeline::Pipeline::standard(registry, context));
+    b->pipeline_ = std::move(p);
+  }
+  return b;
+}
+
+Status PerformanceBuilder::submit() {
+  pipeline::Job job;
+  if (request_.script) {
+    std::ifstream in(*request_.script, std::ios::binary);
+    if (!in) return errorAt(*request_.script, "cannot open");
+    job = pipeline::scriptJob(std::string(std::istreambuf_iterator<char>(in), {}), *request_.script);
+  } else {
+    job = pipeline::textJob(*request_.text, request_.language);
+  }
+  pending_ = pipeline_->submit(std::move(job));
+  return success();
+}
+
+Result<pipeline::Job> PerformanceBuilder::wait(const std::string& command) {
+  auto done = pending_->get();
+  if (!done) return done.error();
+  for (const auto& w : done->warnings) std::cerr << "avatara " << command << ": warning: " << w << "\n";
+  return std::move(done).value();
+}
+
+}  // namespace avatara::cli

@@ -1,0 +1,18 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Behaviour recommendation for English (BEAT-style): behaviours attached to words the script
+     did not tag. A word already carrying a behaviour of the same type is left alone. -->
+<behaviour-rules version="1" language="en">
+  <rule words="hello hi hey welcome greetings morning evening afternoon" behaviour="gesture" function="greeting"/>
+  <rule words="goodbye bye farewell" behaviour="gesture" function="farewell"/>
+  <rule words="no not never nothing nobody none don't can't won't isn't aren't doesn't didn't" behaviour="head" action="shake"/>
+  <rule words="yes yeah sure okay ok right exactly indeed agreed" behaviour="head" action="nod"/>
+  <rule words="you your yours" behaviour="gesture" function="point-addressee"/>
+  <rule words="i me my mine myself" behaviour="gesture" function="point-self"/>
+  <rule words="here this these" behaviour="gesture" function="offer"/>
+  <rule words="first second third finally" behaviour="gesture" function="enumeration"/>
+  <rule words="maybe perhaps possibly" behaviour="gesture" function="uncertainty-shrug"/>
+  <rule words="stop wait" behaviour="gesture" function="stop"/>
+  <rule emphasis="true" behaviour="gesture" function="emphasis-beat"/>
+  <rule emphasis="true" behaviour="expression" name="interest" intensity="0.8"/>
+  <rule question="true" behaviour="expression" name="interest" intensity="0.7"/>
+</behaviour-rules>

@@ -1,0 +1,187 @@
+// The pipeline of XML transducers with the real TTS: scripts and BML become control protocols,
+// strokes land on their words, rules add behaviours, errors and unknown tags are reported with
+// line and column, several scripts at once give what one at a time gives, and a user's stage
+// can be put into the chain by configuration.
+#include <QtTest>
+
+#include <fstream>
+
+#include "plugins/espeak/espeak_engine.h"
+#include "runtime/pipeline/schedule.h"
+#include "runtime/pipeline/stages.h"
+#include "test_support.h"
+
+using namespace avatara;
+
+namespace {
+
+// A user filter stage, as a plugin would register one: drops every gesture.
+class NoGestures final : public pipeline::PipelineStage {
+ public:
+  const std::string& name() const override { return name_; }
+  Status process(pipeline::Job& job) override {
+    for (pugi::xml_node u : job.tree->child("performance").children("utterance"))
+      while (pugi::xml_node g = u.find_child_by_attribute("behaviour", "type", "gesture")) u.remove_child(g);
+    return success();
+  }
+
+ private:
+  std::string name_ = "no-gestures";
+};
+
+}  // namespace
+
+class TestPipeline : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<plugins::EspeakEngine> engine_;
+  pipeline::StageContext context_;
+  std::unique_ptr<pipeline::Pipeline> pipeline_;
+
+  Result<pipeline::Job> run(pipeline::Job job) { return pipeline_->submit(std::move(job)).get(); }
+
+  pipeline::Schedule scheduleOf(const pipeline::Job& job) {
+    auto s = pipeline::readSchedule(job.tree->document_element());
+    if (!s) qFatal("%s", s.error().message.c_str());
+    return std::move(s).value();
+  }
+
+ private slots:
+  void initTestCase() {
+    auto engine = plugins::EspeakEngine::create();
+    QVERIFY(engine.ok());
+    engine_ = std::move(engine).value();
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY(avatar.ok());
+    context_.tts = engine_.get();
+    context_.phonemeMaps = avatar->phonemeMaps();
+    context_.behaviourRules = avatar->behaviourRules();
+    auto p = pipeline::Pipeline::standard(pipeline::StageRegistry::withBuiltins(), context_);
+    QVERIFY2(p.ok(), p.ok() ? "" : p.error().message.c_str());
+    pipeline_ = std::move(p).value();
+    QCOMPARE(pipeline_->stageCount(), std::size_t(5));
+  }
+
+  void strokesLandOnTheirWords() {
+    auto job = run(pipeline::scriptJob(R"(<script version="1"><sentence>Please take <gesture function="offer">this</gesture> form and <head action="nod"/>sign it.</sentence></script>)",
+                                       "offer.xml"));
+    QVERIFY2(job.ok(), job.ok() ? "" : job.error().message.c_str());
+    const auto s = scheduleOf(*job);
+    auto word = [&](const std::string& text) {
+      for (const auto& w : s.words)
+        if (w.text == text) return w;
+      qFatal("no word %s", text.c_str());
+    };
+    bool offer = false;
+    for (const auto& g : s.gestures)
+      if (g.kind == "offer") {
+        offer = true;
+        QCOMPARE(g.stroke, word("this").start);
+        QVERIFY(g.start < g.stroke && g.stroke < g.end);
+      }
+    QVERIFY(offer);
+    QCOMPARE(s.head.size(), std::size_t(1));
+    QCOMPARE(s.head[0].start, word("sign").start);
+    // Words come in order, within the speech, and visemes cover it.
+    for (std::size_t i = 1; i < s.words.size(); ++i) QVERIFY(s.words[i].start >= s.words[i - 1].start);
+    QVERIFY(s.words.back().end <= s.duration + 1e-9);
+    QVERIFY(s.visemes.size() > 10);
+    QVERIFY(job->audio && job->audio->duration() > 1.0);
+  }
+
+  void rulesAddBehavioursToUntaggedWords() {
+    auto job = run(pipeline::textJob("Hello! No, I do not know. Is it here?", "en"));
+    QVERIFY(job.ok());
+    const auto s = scheduleOf(*job);
+    auto has = [](const auto& list, const std::string& kind) {
+      return std::any_of(list.begin(), list.end(), [&](const auto& m) { return m.kind == kind; });
+    };
+    QVERIFY(has(s.gestures, "greeting"));
+    QVERIFY(has(s.head, "shake"));
+    QVERIFY(has(s.gestures, "point-self"));
+    // The question raises the brows on its last word.
+    bool brows = false;
+    for (const auto& e : s.expressions) brows = brows || (e.name == "interest" && e.peak > s.words.back().start - 0.3);
+    QVERIFY(brows);
+  }
+
+  void bmlIsAccepted() {
+    std::ifstream in(test::sourcePath("samples/scripts/greeting.bml"));
+    auto job = run(pipeline::scriptJob(std::string(std::istreambuf_iterator<char>(in), {}), "greeting.bml"));
+    QVERIFY2(job.ok(), job.ok() ? "" : job.error().message.c_str());
+    const auto s = scheduleOf(*job);
+    QCOMPARE(s.expressions.front().name, std::string("joy"));
+    // faceLexeme start="s1:w1" is the word after <sync id="w1"/>: "morning".
+    QVERIFY(std::abs(s.expressions.front().peak - 0.1 - s.words[1].start) < 1e-6);
+    QCOMPARE(s.head.size(), std::size_t(1));
+    QCOMPARE(s.head[0].start, s.words[4].start);  // "meet", after <sync id="w2"/>
+    QCOMPARE(s.gaze.size(), std::size_t(1));
+  }
+
+  void badXmlNamesLineAndColumn() {
+    auto job = run(pipeline::scriptJob("<script version=\"1\">\n  <sentence>Hello <emphasis>there</sentence>\n</script>\n", "bad.xml"));
+    QVERIFY(!job.ok());
+    QVERIFY2(job.error().message.find("bad.xml:2:") != std::string::npos, job.error().message.c_str());
+    QVERIFY(job.error().message.find("malformed XML") != std::string::npos);
+  }
+
+  void unknownTagsAreReportedAndSkipped() {
+    auto job = run(pipeline::scriptJob("<script version=\"1\">\n <sentence>Hello <sparkle>bright</sparkle> world.</sentence>\n</script>", "tags.xml"));
+    QVERIFY(job.ok());
+    QCOMPARE(job->warnings.size(), std::size_t(1));
+    QVERIFY2(job->warnings[0].rfind("tags.xml:2:", 0) == 0, job->warnings[0].c_str());
+    QVERIFY(job->warnings[0].find("<sparkle>") != std::string::npos);
+    const auto s = scheduleOf(*job);
+    QCOMPARE(s.words.size(), std::size_t(3));  // its word is still spoken
+  }
+
+  void emptyTextGivesASilentValidSchedule() {
+    auto job = run(pipeline::textJob("", "en"));
+    QVERIFY2(job.ok(), job.ok() ? "" : job.error().message.c_str());
+    const auto s = scheduleOf(*job);
+    QVERIFY(s.words.empty() && s.visemes.empty());
+    QCOMPARE(s.duration, 0.0);
+  }
+
+  void severalAtOnceEqualOneAtATime() {
+    const std::vector<std::pair<std::string, std::string>> texts = {
+        {"Good morning, how are you?", "en"}, {"ni3 hao3, xie4 xie4", "zh"}, {"Please sign here.", "en"}, {"Bob met Pam.", "en"}};
+    std::vector<std::future<Result<pipeline::Job>>> together;
+    for (const auto& [text, lang] : texts) together.push_back(pipeline_->submit(pipeline::textJob(text, lang)));
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      auto a = together[i].get();
+      auto b = run(pipeline::textJob(texts[i].first, texts[i].second));
+      QVERIFY(a.ok() && b.ok());
+      const auto sa = scheduleOf(*a), sb = scheduleOf(*b);
+      QCOMPARE(sa.words.size(), sb.words.size());
+      QCOMPARE(sa.visemes.size(), sb.visemes.size());
+      for (std::size_t k = 0; k < sa.visemes.size(); ++k) QCOMPARE(sa.visemes[k].viseme, sb.visemes[k].viseme);
+      QCOMPARE(sa.gestures.size(), sb.gestures.size());
+    }
+  }
+
+  void configuredPipelineWithAUserStage() {
+    QTemporaryDir dir;
+    const std::string config = dir.filePath("pipeline.xml").toStdString();
+    std::ofstream(config) << "<pipeline version=\"1\">\n <stage name=\"parse\"/>\n <stage name=\"recommend\"/>\n"
+                             " <stage name=\"no-gestures\"/>\n <stage name=\"tts\"/>\n <stage name=\"lipsync\"/>\n <stage name=\"compile\"/>\n</pipeline>\n";
+    auto registry = pipeline::StageRegistry::withBuiltins();
+    registry.add("no-gestures", [](const pipeline::StageContext&, const pugi::xml_node&) -> Result<std::unique_ptr<pipeline::PipelineStage>> {
+      return std::unique_ptr<pipeline::PipelineStage>(new NoGestures());
+    });
+    auto p = pipeline::Pipeline::fromConfig(config, registry, context_);
+    QVERIFY2(p.ok(), p.ok() ? "" : p.error().message.c_str());
+    QCOMPARE((*p)->stageCount(), std::size_t(6));
+    auto job = (*p)->submit(pipeline::textJob("Hello, you are welcome here.", "en")).get();
+    QVERIFY(job.ok());
+    QVERIFY(scheduleOf(*job).gestures.empty());
+    // An unknown stage is an error on its line.
+    std::ofstream(config) << "<pipeline version=\"1\">\n <stage name=\"parse\"/>\n <stage name=\"sparkle\"/>\n</pipeline>\n";
+    auto bad = pipeline::Pipeline::fromConfig(config, registry, context_);
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.error().message.rfind(config + ":3:", 0) == 0, bad.error().message.c_str());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPipeline)
+#include "test_pipeline.moc"
