@@ -32,4 +32,6 @@ echo
 echo "pictures:"
 for f in face bust body joy visemes expressions; do echo "  $(pwd)/out/$f.png"; done
 echo "videos:"
-for f in walk boxing hello-en hello-zh; do echo "  $(pwd)/out/$f.mp4"; done
+"${run[@]}" "$avatara" say --avatar "$avatar" --script samples/scripts/welcome.xml --view bust --out out/welcome.mp4 \
+  --schedule out/welcome-schedule.xml >/dev/null
+for f in walk boxing hello-en hello-zh welcome; do echo "  $(pwd)/out/$f.mp4"; done
