@@ -27,11 +27,14 @@ run=()
   --text "Hello, I am Avatara. Bob met Pam by the pub, and we talked about maps." >/dev/null
 "${run[@]}" "$avatara" say --avatar "$avatar" --lang zh --out out/hello-zh.mp4 \
   --text "ni3 hao3, wo3 shi4 a1 wa2 ta3 la1. ba4 ba5 he2 ma1 ma5 dou1 hen3 hao3." >/dev/null
+# A tagged script through the whole pipeline: gestures, expressions and nods on their words.
+"${run[@]}" "$avatara" say --avatar "$avatar" --script samples/scripts/welcome.xml --view bust --out out/welcome.mp4 \
+  --schedule out/welcome-schedule.xml >/dev/null
 
 echo
 echo "pictures:"
 for f in face bust body joy visemes expressions; do echo "  $(pwd)/out/$f.png"; done
 echo "videos:"
-"${run[@]}" "$avatara" say --avatar "$avatar" --script samples/scripts/welcome.xml --view bust --out out/welcome.mp4 \
-  --schedule out/welcome-schedule.xml >/dev/null
 for f in walk boxing hello-en hello-zh welcome; do echo "  $(pwd)/out/$f.mp4"; done
+echo "schedule:"
+echo "  $(pwd)/out/welcome-schedule.xml"
