@@ -38,6 +38,7 @@ avatara_add_library(avatara_runtime
   pipeline/stages.cpp
   player/avatar_evaluator.cpp
   player/schedule_player.cpp
+  speech/event_lip_sync.cpp
   speech/phoneme_map.cpp
   speech/tts_engine.cpp
   speech/viseme_track.cpp

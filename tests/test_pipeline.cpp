@@ -160,6 +160,36 @@ class TestPipeline : public QObject {
     }
   }
 
+  void eventBasedAndTimeBasedSchedulesAgree() {
+    pipeline::StageContext eventContext = context_;
+    eventContext.eventBased = true;
+    auto events = pipeline::Pipeline::standard(pipeline::StageRegistry::withBuiltins(), eventContext);
+    QVERIFY(events.ok());
+    std::ifstream in(test::sourcePath("samples/scripts/welcome.xml"));
+    const std::string script(std::istreambuf_iterator<char>(in), {});
+    auto a = (*events)->submit(pipeline::scriptJob(script, "welcome.xml")).get();
+    auto b = run(pipeline::scriptJob(script, "welcome.xml"));
+    QVERIFY(a.ok() && b.ok());
+    const auto sa = scheduleOf(*a), sb = scheduleOf(*b);
+    QCOMPARE(sa.visemes.size(), sb.visemes.size());
+    // Two syntheses differ by espeak-ng's run-to-run variation, which adds up over sentences; so
+    // each viseme is compared where it stands within its word.
+    auto withinWord = [](const pipeline::Schedule& s, double t) {
+      std::size_t k = 0;
+      for (std::size_t w = 0; w < s.words.size(); ++w)
+        if (s.words[w].start <= t + 1e-9) k = w;
+      return std::make_pair(k, s.words.empty() ? t : t - s.words[k].start);
+    };
+    for (std::size_t i = 0; i < sa.visemes.size(); ++i) {
+      QCOMPARE(sa.visemes[i].viseme, sb.visemes[i].viseme);
+      const auto [wa, ta] = withinWord(sa, sa.visemes[i].start);
+      const auto [wb, tb] = withinWord(sb, sb.visemes[i].start);
+      QCOMPARE(wa, wb);
+      QVERIFY2(std::abs(ta - tb) <= 1.0 / 30.0, qPrintable(QString("viseme %1: %2 vs %3 into word %4").arg(i).arg(ta).arg(tb).arg(wa)));
+    }
+    QCOMPARE(sa.gestures.size(), sb.gestures.size());
+  }
+
   void configuredPipelineWithAUserStage() {
     QTemporaryDir dir;
     const std::string config = dir.filePath("pipeline.xml").toStdString();

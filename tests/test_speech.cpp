@@ -10,6 +10,7 @@
 #include "runtime/face/face_metrics.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar_frame.h"
+#include "runtime/speech/event_lip_sync.h"
 #include "runtime/speech/viseme_track.h"
 #include "test_support.h"
 
@@ -191,6 +192,44 @@ class TestSpeech : public QObject {
       QVERIFY2(nearest <= 1.0 / fps + 1e-9, qPrintable(QString("segment at %1 s is %2 s from a phoneme").arg(s.start).arg(nearest)));
       // Lasts at least a frame: too short a viseme was absorbed or stretched, never shown alone.
       QVERIFY2(s.end - s.start >= 1.0 / fps - 1e-6, qPrintable(QString("%1 s long").arg(s.end - s.start)));
+    }
+  }
+
+  void eventBasedAgreesWithTimeBased_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << "The quick brown fox jumps over the lazy dog, and Bob met Pam by the pub." << "en";
+    QTest::newRow("zh") << "ni3 hao3, wo3 men5 qu4 chi1 fan4 ba5. ba4 ba5 ma1 ma5 dou1 lai2 le5." << "zh";
+  }
+
+  void eventBasedAgreesWithTimeBased() {
+    QFETCH(QString, text);
+    QFETCH(QString, language);
+    const auto& map = language == "en" ? english_ : mandarin_;
+    const double fps = 30.0;
+    speech::LipSyncOptions options;
+    options.framesPerSecond = fps;
+    // Event-based: visemes handed on while espeak-ng is still producing the speech.
+    std::vector<speech::VisemeSegment> live;
+    std::size_t eventsSeen = 0, emittedWhileSpeaking = 0;
+    const int rate = engine_->sampleRate();
+    speech::EventLipSync events(map, options, [&](const speech::VisemeSegment& s) { live.push_back(s); });
+    auto spoken = engine_->synthesize({text.toStdString(), language.toStdString(), false}, [&](const speech::SpeechEvent& e) {
+      ++eventsSeen;
+      events.onEvent(e, rate);
+    });
+    QVERIFY(spoken.ok());
+    emittedWhileSpeaking = live.size();
+    events.finish(spoken->duration());
+    // Time-based: from the finished timings.
+    const auto track = speech::lipSync(*spoken, map, options);
+    QVERIFY(eventsSeen > 20);
+    QVERIFY2(emittedWhileSpeaking > track.segments.size() / 2, "most visemes are decided before the speech ends");
+    QCOMPARE(live.size(), track.segments.size());
+    for (std::size_t i = 0; i < live.size(); ++i) {
+      QCOMPARE(live[i].viseme, track.segments[i].viseme);
+      QVERIFY(std::abs(live[i].start - track.segments[i].start) <= 1.0 / fps);
+      QVERIFY(std::abs(live[i].end - track.segments[i].end) <= 1.0 / fps);
     }
   }
 

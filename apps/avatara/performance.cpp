@@ -16,6 +16,7 @@ const std::vector<FlagSpec> kPerformanceFlags = {
     {"script", "FILE.xml", "an XML-tagged script or BML 1.0 (docs/script.md)"},
     {"config", "FILE.xml", "a pipeline configuration (default: parse, recommend, tts, lipsync, compile)"},
     {"fps", "N", "frames per second (default 30)"},
+    {"mode", "time|event", "scheduling: from the finished timings, or from the TTS's events as it speaks"},
 };
 
 Result<PerformanceRequest> performanceRequest(const Flags& flags) {
@@ -25,6 +26,9 @@ Result<PerformanceRequest> performanceRequest(const Flags& flags) {
   r.config = flags.get("config");
   if (bool(r.text) == bool(r.script)) return Error{"give exactly one of --text or --script"};
   r.language = flags.get("lang").value_or("en");
+  const std::string mode = flags.get("mode").value_or("time");
+  if (mode != "time" && mode != "event") return Error{"--mode must be time or event"};
+  r.eventBased = mode == "event";
   if (r.language != "en" && r.language != "zh") return Error{"--lang must be en or zh"};
   if (auto v = flags.get("fps")) {
     auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), r.framesPerSecond);
@@ -46,6 +50,7 @@ Result<std::unique_ptr<PerformanceBuilder>> PerformanceBuilder::create(const mod
   context.phonemeMaps = avatar.phonemeMaps();
   context.behaviourRules = avatar.behaviourRules();
   context.framesPerSecond = request.framesPerSecond;
+  context.eventBased = request.eventBased;
   const auto registry = pipeline::StageRegistry::withBuiltins();
   if (request.config) {
     AVATARA_TRY(p, pipeline::Pipeline::fromConfig(*request.config, registry, context));

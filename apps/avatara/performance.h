@@ -15,6 +15,7 @@ struct PerformanceRequest {
   std::optional<std::string> text, script, config;
   std::string language = "en";
   double framesPerSecond = 30.0;
+  bool eventBased = false;
 };
 
 class PerformanceBuilder {

@@ -14,18 +14,19 @@ std::mutex& espeakLock() {
   return lock;
 }
 
-int sampleRate = 0;
+int engineRate = 0;
 
 // The synthesis under way: the callback appends to it (espeak calls back on the thread that
 // called espeak_Synth, in synchronous mode).
 speech::Speech* current = nullptr;
+const speech::EventSink* currentSink = nullptr;
 
 int onSynth(short* wav, int count, espeak_EVENT* events) {
   if (!current) return 1;
   if (wav && count > 0) current->samples.insert(current->samples.end(), wav, wav + count);
   for (espeak_EVENT* e = events; e && e->type != espeakEVENT_LIST_TERMINATED; ++e) {
     speech::SpeechEvent event;
-    event.sample = std::size_t(std::max(e->audio_position, 0)) * std::size_t(sampleRate) / 1000;
+    event.sample = std::size_t(std::max(e->audio_position, 0)) * std::size_t(engineRate) / 1000;
     event.textPosition = e->text_position;
     event.textLength = e->length;
     switch (e->type) {
@@ -41,12 +42,15 @@ int onSynth(short* wav, int count, espeak_EVENT* events) {
       case espeakEVENT_END: event.kind = speech::SpeechEventKind::SentenceEnd; break;
       default: continue;
     }
+    if (currentSink && *currentSink) (*currentSink)(event);
     current->events.push_back(std::move(event));
   }
   return 0;
 }
 
 }  // namespace
+
+int EspeakEngine::sampleRate() const { return engineRate; }
 
 std::string EspeakEngine::voiceFor(const std::string& language) {
   if (language == "zh" || language == "cmn" || language == "zh-pinyin" || language == "mandarin") return "cmn-latn-pinyin";
@@ -55,10 +59,10 @@ std::string EspeakEngine::voiceFor(const std::string& language) {
 
 Result<std::unique_ptr<EspeakEngine>> EspeakEngine::create() {
   std::lock_guard lock(espeakLock());
-  if (sampleRate == 0) {
-    sampleRate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_PHONEME_EVENTS);
-    if (sampleRate <= 0) {
-      sampleRate = 0;
+  if (engineRate == 0) {
+    engineRate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_PHONEME_EVENTS);
+    if (engineRate <= 0) {
+      engineRate = 0;
       return Error{"cannot initialise libespeak-ng (is espeak-ng-data installed?)"};
     }
     espeak_SetSynthCallback(onSynth);
@@ -66,19 +70,21 @@ Result<std::unique_ptr<EspeakEngine>> EspeakEngine::create() {
   return std::unique_ptr<EspeakEngine>(new EspeakEngine());
 }
 
-Result<speech::Speech> EspeakEngine::synthesize(const speech::SpeechRequest& request) {
+Result<speech::Speech> EspeakEngine::synthesize(const speech::SpeechRequest& request, const speech::EventSink& sink) {
   std::lock_guard lock(espeakLock());
   const std::string voice = voiceFor(request.language);
   if (espeak_SetVoiceByName(voice.c_str()) != EE_OK)
     return Error{"espeak-ng has no voice '" + voice + "' for language '" + request.language + "'"};
   speech::Speech speech;
-  speech.sampleRate = sampleRate;
+  speech.sampleRate = engineRate;
   current = &speech;
+  currentSink = &sink;
   unsigned int flags = espeakCHARS_UTF8 | (request.ssml ? espeakSSML : 0u);
   const espeak_ERROR status =
       espeak_Synth(request.text.c_str(), request.text.size() + 1, 0, POS_CHARACTER, 0, flags, nullptr, nullptr);
   if (status == EE_OK) espeak_Synchronize();
   current = nullptr;
+  currentSink = nullptr;
   if (status != EE_OK) return Error{"espeak-ng could not synthesise the text"};
   return speech;
 }

@@ -14,8 +14,10 @@ class EspeakEngine final : public speech::TtsEngine {
   // Fails when libespeak-ng or its data cannot be initialised.
   static Result<std::unique_ptr<EspeakEngine>> create();
 
-  Result<speech::Speech> synthesize(const speech::SpeechRequest& request) override;
+  using speech::TtsEngine::synthesize;
+  Result<speech::Speech> synthesize(const speech::SpeechRequest& request, const speech::EventSink& sink) override;
   std::vector<std::string> languages() const override { return {"en", "zh"}; }
+  int sampleRate() const override;
 
   // The espeak-ng voice a language is spoken with.
   static std::string voiceFor(const std::string& language);

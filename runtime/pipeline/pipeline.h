@@ -48,6 +48,9 @@ struct StageContext {
   std::map<std::string, std::filesystem::path> phonemeMaps;  // language → map file
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → rules file
   double framesPerSecond = 30.0;
+  // Event-based scheduling: the TTS stage decides visemes from the engine's events as it speaks
+  // (the lipsync stage then has nothing left to do); time-based otherwise.
+  bool eventBased = false;
 };
 
 using StageFactory = std::function<Result<std::unique_ptr<PipelineStage>>(const StageContext&, const pugi::xml_node& config)>;

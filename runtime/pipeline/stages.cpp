@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "runtime/core/xml_file.h"
+#include "runtime/speech/event_lip_sync.h"
 #include "runtime/speech/viseme_track.h"
 
 namespace avatara::pipeline {
@@ -379,7 +380,8 @@ Result<std::vector<Rule>> loadRules(const std::filesystem::path& file) {
 
 class TtsStage final : public NamedStage {
  public:
-  explicit TtsStage(speech::TtsEngine* engine) : NamedStage("tts"), engine_(engine) {}
+  TtsStage(speech::TtsEngine* engine, std::map<std::string, speech::PhonemeMap> eventMaps, double fps)
+      : NamedStage("tts"), engine_(engine), eventMaps_(std::move(eventMaps)), fps_(fps) {}
 
   Status process(Job& job) override {
     job.audio = std::make_shared<speech::Speech>();
@@ -400,8 +402,25 @@ class TtsStage final : public NamedStage {
       const double offset = job.audio->duration();
       double end = offset;
       if (!words.empty()) {
-        auto spoken = engine_->synthesize({ssml, u.attribute("lang").value(), true});
+        // Event-based: visemes are decided from the phoneme events while the engine speaks.
+        std::unique_ptr<speech::EventLipSync> live;
+        speech::EventSink sink;
+        const int rate = engine_->sampleRate();
+        if (auto map = eventMaps_.find(u.attribute("lang").value()); map != eventMaps_.end()) {
+          speech::LipSyncOptions options;
+          options.framesPerSecond = fps_;
+          live = std::make_unique<speech::EventLipSync>(map->second, options, [&u, offset](const speech::VisemeSegment& s) {
+            xml_node v = u.append_child("viseme");
+            v.append_attribute("id") = s.viseme;
+            v.append_attribute("start") = offset + s.start;
+            v.append_attribute("end") = offset + s.end;
+            v.append_attribute("phonemes") = s.phonemes.c_str();
+          });
+          sink = [&](const speech::SpeechEvent& e) { live->onEvent(e, rate); };
+        }
+        auto spoken = engine_->synthesize({ssml, u.attribute("lang").value(), true}, sink);
         if (!spoken) return spoken.error();
+        if (live) live->finish(spoken->duration());
         if (job.audio->sampleRate == 0) job.audio->sampleRate = spoken->sampleRate;
         const std::size_t base = job.audio->samples.size();
         job.audio->samples.insert(job.audio->samples.end(), spoken->samples.begin(), spoken->samples.end());
@@ -448,6 +467,8 @@ class TtsStage final : public NamedStage {
 
  private:
   speech::TtsEngine* engine_;
+  std::map<std::string, speech::PhonemeMap> eventMaps_;
+  double fps_;
 };
 
 // ---- lipsync ---------------------------------------------------------------------------------
@@ -459,6 +480,7 @@ class LipSyncStage final : public NamedStage {
   Status process(Job& job) override {
     for (xml_node u : job.tree->child("performance").children("utterance")) {
       const std::string language = u.attribute("lang").value();
+      if (u.child("viseme")) continue;  // decided already, event-based, by the TTS stage
       auto map = maps_.find(language);
       if (map == maps_.end()) return Error{"no phoneme map for language '" + language + "'"};
       std::vector<speech::PhonemeTiming> phonemes;
@@ -574,9 +596,16 @@ Result<std::unique_ptr<PipelineStage>> makeRecommendStage(const StageContext& co
   return std::unique_ptr<PipelineStage>(new RecommendStage(std::move(rules)));
 }
 
-Result<std::unique_ptr<PipelineStage>> makeTtsStage(const StageContext& context, const pugi::xml_node&) {
+Result<std::unique_ptr<PipelineStage>> makeTtsStage(const StageContext& context, const pugi::xml_node& config) {
   if (!context.tts) return Error{"the tts stage needs a TTS engine"};
-  return std::unique_ptr<PipelineStage>(new TtsStage(context.tts));
+  std::map<std::string, speech::PhonemeMap> eventMaps;
+  const bool eventBased = context.eventBased || std::string_view(config.attribute("mode").value()) == "event";
+  if (eventBased)
+    for (const auto& [language, file] : context.phonemeMaps) {
+      AVATARA_TRY(map, speech::loadPhonemeMap(file));
+      eventMaps[language] = std::move(map);
+    }
+  return std::unique_ptr<PipelineStage>(new TtsStage(context.tts, std::move(eventMaps), context.framesPerSecond));
 }
 
 Result<std::unique_ptr<PipelineStage>> makeLipSyncStage(const StageContext& context, const pugi::xml_node&) {

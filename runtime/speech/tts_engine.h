@@ -44,11 +44,18 @@ struct Speech {
   double seconds(std::size_t sample) const { return sampleRate ? double(sample) / sampleRate : 0.0; }
 };
 
+// Called for every event the moment the engine produces it, while it is still speaking
+// (event-based scheduling, paper 4.5); on the synthesising thread.
+using EventSink = std::function<void(const SpeechEvent& event)>;
+
 class TtsEngine {
  public:
   virtual ~TtsEngine() = default;
-  virtual Result<Speech> synthesize(const SpeechRequest& request) = 0;
+  virtual Result<Speech> synthesize(const SpeechRequest& request, const EventSink& sink) = 0;
+  Result<Speech> synthesize(const SpeechRequest& request) { return synthesize(request, EventSink()); }
   virtual std::vector<std::string> languages() const = 0;
+  // Samples per second of what synthesize() returns (events carry sample positions).
+  virtual int sampleRate() const = 0;
 };
 
 // One thread that owns the engine; requests queue and are answered in order.
