@@ -36,6 +36,7 @@ avatara_add_library(avatara_runtime
   pipeline/pipeline.cpp
   pipeline/schedule.cpp
   pipeline/stages.cpp
+  pipeline/streaming.cpp
   player/avatar_evaluator.cpp
   player/schedule_player.cpp
   speech/event_lip_sync.cpp

@@ -9,6 +9,7 @@
 #include "plugins/espeak/espeak_engine.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/pipeline/stages.h"
+#include "runtime/pipeline/streaming.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -188,6 +189,45 @@ class TestPipeline : public QObject {
       QVERIFY2(std::abs(ta - tb) <= 1.0 / 30.0, qPrintable(QString("viseme %1: %2 vs %3 into word %4").arg(i).arg(ta).arg(tb).arg(wa)));
     }
     QCOMPARE(sa.gestures.size(), sb.gestures.size());
+  }
+
+  void tenThousandWordsStreamInBoundedMemory() {
+    // 1,000 sentences of ten words; memory read after the first hundred and at the end.
+    const char* words[] = {"the", "avatar", "shows", "people", "where", "forms", "are", "kept", "each", "day"};
+    std::string script = "<script version=\"1\" lang=\"en\">\n";
+    for (int s = 0; s < 1000; ++s) {
+      script += "<sentence>";
+      for (const char* w : words) script += std::string(w) + " ";
+      script += "</sentence>\n";
+    }
+    script += "</script>\n";
+    auto residentKb = [] {
+      QFile status("/proc/self/status");
+      status.open(QIODevice::ReadOnly);
+      for (const QByteArray& line : status.readAll().split('\n'))
+        if (line.startsWith("VmRSS:")) return line.mid(6).trimmed().split(' ').first().toLong();
+      return 0L;
+    };
+    std::size_t spoken = 0, sentences = 0;
+    long early = 0;
+    double last = -1.0;
+    auto summary = pipeline::streamScript(*pipeline_, script, "long.xml", [&](const pipeline::Job&, const pugi::xml_node& protocol, double at) {
+      for (pugi::xml_node w : protocol.children("word")) {
+        ++spoken;
+        if (at + w.attribute("start").as_double() < last - 1e-9) return Status(Error{"words out of order"});
+        last = at + w.attribute("start").as_double();
+      }
+      if (++sentences == 100) early = residentKb();
+      return success();
+    });
+    QVERIFY2(summary.ok(), summary.ok() ? "" : summary.error().message.c_str());
+    const long late = residentKb();
+    qInfo("10,000 words: %zu sentences, %.0f s of speech; resident %ld kB after 100 sentences, %ld kB after 1,000",
+          summary->sentences, summary->duration, early, late);
+    QCOMPARE(spoken, std::size_t(10000));
+    QCOMPARE(summary->sentences, std::size_t(1000));
+    QVERIFY(summary->duration > 1000.0);
+    QVERIFY2(late - early < 20 * 1024, "memory grew with the script's length");
   }
 
   void configuredPipelineWithAUserStage() {

@@ -6,6 +6,7 @@
 
 #include "plugins/espeak/espeak_engine.h"
 #include "runtime/pipeline/stages.h"
+#include "runtime/pipeline/streaming.h"
 
 namespace avatara::cli {
 
@@ -72,6 +73,31 @@ Status PerformanceBuilder::submit() {
     job = pipeline::textJob(*request_.text, request_.language);
   }
   pending_ = pipeline_->submit(std::move(job));
+  return success();
+}
+
+Status PerformanceBuilder::stream(pugi::xml_document& into) {
+  std::string text, source = "<text>";
+  if (request_.script) {
+    std::ifstream in(*request_.script, std::ios::binary);
+    if (!in) return errorAt(*request_.script, "cannot open");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+    source = *request_.script;
+  } else {
+    text = pipeline::textJob(*request_.text, request_.language).script;
+  }
+  pugi::xml_node protocol = into.append_child("control-protocol");
+  protocol.append_attribute("version") = pipeline::kControlProtocolVersion;
+  protocol.append_attribute("audio-offset") = 0.0;
+  std::size_t done = 0;
+  auto summary = pipeline::streamScript(*pipeline_, text, source, [&](const pipeline::Job&, const pugi::xml_node& sentence, double at) {
+    pipeline::appendShifted(protocol, sentence, at);
+    if (++done % 100 == 0) std::cerr << "sentences scheduled: " << done << "\n";
+    return success();
+  });
+  if (!summary) return summary.error();
+  for (const auto& w : summary->warnings) std::cerr << "avatara schedule: warning: " << w << "\n";
+  protocol.append_attribute("duration") = summary->duration;
   return success();
 }
 

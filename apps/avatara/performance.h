@@ -26,6 +26,8 @@ class PerformanceBuilder {
   Status submit();
   // Waits for the control protocol; warnings are printed to stderr.
   Result<pipeline::Job> wait(const std::string& command);
+  // Sentence by sentence (pipeline/streaming.h), gathering the control protocol into `into`.
+  Status stream(pugi::xml_document& into);
 
  private:
   PerformanceBuilder() = default;

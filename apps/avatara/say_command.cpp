@@ -183,6 +183,7 @@ int runSay(const std::vector<std::string>& args) {
 int runSchedule(const std::vector<std::string>& args) {
   std::vector<FlagSpec> kFlags = kPerformanceFlags;
   kFlags.push_back({"out", "FILE.xml", "where to write the control protocol (default: standard output)"});
+  kFlags.push_back({"stream", "", "sentence by sentence, in bounded memory, for long scripts"});
   auto flags = Flags::parse(args, kFlags);
   if (!flags) return usageError("schedule", flags.error().message);
   if (flags->wantsHelp()) {
@@ -200,14 +201,21 @@ int runSchedule(const std::vector<std::string>& args) {
   if (!avatar) return fail("schedule", avatar.error().message);
   auto builder = PerformanceBuilder::create(*avatar, *request);
   if (!builder) return fail("schedule", builder.error().message);
-  if (auto submitted = (*builder)->submit(); !submitted) return fail("schedule", submitted.error().message);
-  auto job = (*builder)->wait("schedule");
-  if (!job) return fail("schedule", job.error().message);
+  pugi::xml_document result;
+  if (flags->has("stream")) {
+    auto streamed = (*builder)->stream(result);
+    if (!streamed) return fail("schedule", streamed.error().message);
+  } else {
+    if (auto submitted = (*builder)->submit(); !submitted) return fail("schedule", submitted.error().message);
+    auto job = (*builder)->wait("schedule");
+    if (!job) return fail("schedule", job.error().message);
+    result.reset(*job->tree);
+  }
   if (auto out = flags->get("out")) {
-    if (auto written = writeSchedule(*job->tree, *out); !written) return fail("schedule", written.error().message);
+    if (auto written = writeSchedule(result, *out); !written) return fail("schedule", written.error().message);
     std::cout << *out << "\n";
   } else {
-    job->tree->save(std::cout, "  ");
+    result.save(std::cout, "  ");
   }
   return kExitOk;
 }
