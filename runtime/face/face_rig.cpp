@@ -89,9 +89,16 @@ Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& a
       if (!index)
         return errorAt(layout.file.string(), "rotator '" + spec.rotator.name + "' slides mesh '" + slide.mesh +
                                                  "', which the avatar does not have");
-      AVATARA_TRY(region, selectOn(layout, slide.region, "rotator '" + spec.rotator.name + "'", *avatar.meshAt(*index)));
-      BoundSlide carried{*index, std::move(region.vertices), {}};
-      for (float w : region.weights) carried.offsets.push_back(w * slide.offset);
+      BoundSlide carried{*index, {}, {}};
+      if (slide.region.empty()) {
+        const std::size_t n = avatar.meshAt(*index)->mesh.vertexCount();
+        for (std::size_t v = 0; v < n; ++v) carried.vertices.push_back(std::uint32_t(v));
+        carried.offsets.assign(n, slide.offset);
+      } else {
+        AVATARA_TRY(region, selectOn(layout, slide.region, "rotator '" + spec.rotator.name + "'", *avatar.meshAt(*index)));
+        carried.vertices = std::move(region.vertices);
+        for (float w : region.weights) carried.offsets.push_back(w * slide.offset);
+      }
       if (std::find(rig.meshes_.begin(), rig.meshes_.end(), *index) == rig.meshes_.end()) rig.meshes_.push_back(*index);
       slides.push_back(std::move(carried));
     }

@@ -150,7 +150,7 @@ class LayoutReader {
     for (xml_node slide : node.children("slide")) {
       AVATARA_CHECK(xml_.allowAttributes(slide, {"mesh", "region", "offset"}));
       AVATARA_TRY(mesh, xml_.text(slide, "mesh"));
-      AVATARA_TRY(region, xml_.text(slide, "region"));
+      const std::string region = xml_.text(slide, "region", "");  // none: the whole mesh
       AVATARA_TRY(offset, xml_.vec3(slide, "offset"));
       AVATARA_CHECK(checkRegion(slide, region));
       spec.slides.push_back({mesh, region, offset});

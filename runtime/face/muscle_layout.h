@@ -47,7 +47,7 @@ struct RotatorTarget {
 // pocket as it opens, so that the teeth show instead of a curtain of stretched lip lining.
 struct RotatorSlide {
   std::string mesh;
-  std::string region;
+  std::string region;  // empty: the whole mesh
   glm::vec3 offset{0.0f};
 };
 

@@ -75,10 +75,11 @@ def write_tongue(out, center, radii, rings=8, segments=16):
 
 with open("teeth.obj", "w") as f:
     f.write("# Upper and lower teeth of the MakeHuman sample (authored, see make_mouth_parts.py)\n")
-    # The upper incisors reach just below the lips' line and close in front of the lower ones
-    # (an overbite), so both rows show as soon as the jaw drops.
-    n = write_teeth(f, "teeth_upper", 1.4965, 1.4857, 0.1398, 0)
-    write_teeth(f, "teeth_lower", 1.4888, 1.4790, 0.1362, n)
+    # At rest both rows keep clear of the hairline gap between the closed lips (y ~ 1.4866),
+    # so a closed mouth shows no teeth; the jaw lowers the upper row into view as it opens
+    # (muscles.xml) and turns the lower row with the chin.
+    n = write_teeth(f, "teeth_upper", 1.4975, 1.4874, 0.1398, 0)
+    write_teeth(f, "teeth_lower", 1.4856, 1.4770, 0.1362, n)
 with open("tongue.obj", "w") as f:
     f.write("# Tongue of the MakeHuman sample (authored, see make_mouth_parts.py)\n")
     write_tongue(f, (0.0, 1.4785, 0.1320), (0.0150, 0.0035, 0.0060))

@@ -121,6 +121,9 @@
     <turn mesh="teeth_lower"/>
     <turn mesh="tongue"/>
     <slide mesh="skin" region="mouth_pocket" offset="0 0 -0.04"/>
+    <!-- The upper teeth rest above the lips' hairline gap, so a closed mouth shows none; as the
+         mouth opens they come into view below the upper lip. -->
+    <slide mesh="teeth_upper" offset="0 -0.003 0"/>
   </jaw>
 
   <!-- The upper lids turn about the eyes' centres, sliding over the eyeballs. -->
