@@ -10,6 +10,7 @@ add_executable(avatara
   performance.cpp
   render_command.cpp
   say_command.cpp
+  video.cpp
 )
 target_link_libraries(avatara PRIVATE avatara_runtime avatara_render avatara_plugin_assimp avatara_plugin_espeak Qt6::Core)
 avatara_configure_target(avatara)

@@ -17,6 +17,7 @@
 #include <pugixml.hpp>
 
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/video.h"
 #include "plugins/assimp/assimp_clip_importer.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/body/bvh.h"
@@ -228,25 +229,11 @@ int runPlay(const std::vector<std::string>& args) {
     evaluator.evaluate(nullptr, joints, frame);
     auto image = (*renderer)->render(frame, camera);
     if (!image) return fail("play", image.error().message);
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%05zu.png", f);
-    if (auto written = render::writePng(*image, folder / name); !written) return fail("play", written.error().message);
+    if (auto written = render::writePng(*image, folder / frameName(f)); !written) return fail("play", written.error().message);
     reportProgress("frame", f + 1, frames);
   }
-  if (video) {
-    // Encoded beside the target and renamed into place: no half-written video.
-    const std::string partial = *out + ".partial.mp4";
-    QProcess ffmpeg;
-    ffmpeg.start("ffmpeg", {"-y", "-loglevel", "error", "-framerate", QString::number(double(fps)), "-i",
-                            QString::fromStdString((folder / "frame_%05d.png").string()), "-c:v", "libx264", "-pix_fmt",
-                            "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", QString::fromStdString(partial)});
-    if (!ffmpeg.waitForFinished(-1) || ffmpeg.exitStatus() != QProcess::NormalExit || ffmpeg.exitCode() != 0) {
-      fs::remove(partial, ec);
-      return fail("play", *out + ": ffmpeg failed: " + ffmpeg.readAllStandardError().trimmed().toStdString());
-    }
-    fs::rename(partial, *out, ec);
-    if (ec) return fail("play", *out + ": " + ec.message());
-  }
+  if (video)
+    if (auto encoded = encodeVideo(folder, double(fps), {}, *out); !encoded) return fail("play", encoded.error().message);
   if (flags->has("json")) {
     std::cout << QJsonDocument(QJsonObject{{"clip", QString::fromStdString(*clipFile)},
                                            {"jointMap", QString::fromStdString(map->name)},

@@ -16,6 +16,7 @@
 #include <QTemporaryDir>
 
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/video.h"
 #include "apps/avatara/performance.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/player/schedule_player.h"
@@ -136,24 +137,10 @@ int runSay(const std::vector<std::string>& args) {
       evaluator.evaluate(&pose, joints, frame);
       auto image = renderer->render(frame, camera);
       if (!image) return fail("say", image.error().message);
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%05zu.png", f);
-      if (auto written = render::writePng(*image, folder / name); !written) return fail("say", written.error().message);
+      if (auto written = render::writePng(*image, folder / frameName(f)); !written) return fail("say", written.error().message);
       reportProgress("frame", f + 1, frames);
     }
-    const std::string partial = *out + ".partial.mp4";
-    QProcess ffmpeg;
-    ffmpeg.start("ffmpeg", {"-y", "-loglevel", "error", "-framerate", QString::number(fps), "-i",
-                            QString::fromStdString((folder / "frame_%05d.png").string()), "-i",
-                            QString::fromStdString(audio.string()), "-c:v", "libx264", "-pix_fmt", "yuv420p", "-vf",
-                            "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:a", "aac", QString::fromStdString(partial)});
-    std::error_code ec;
-    if (!ffmpeg.waitForFinished(-1) || ffmpeg.exitStatus() != QProcess::NormalExit || ffmpeg.exitCode() != 0) {
-      fs::remove(partial, ec);
-      return fail("say", *out + ": ffmpeg failed: " + ffmpeg.readAllStandardError().trimmed().toStdString());
-    }
-    fs::rename(partial, *out, ec);
-    if (ec) return fail("say", *out + ": " + ec.message());
+    if (auto encoded = encodeVideo(folder, fps, audio, *out); !encoded) return fail("say", encoded.error().message);
   }
 
   if (flags->has("json")) {
