@@ -220,6 +220,35 @@ class TestCli : public QObject {
     QVERIFY(first != last);  // the avatar moved
   }
 
+  void scheduleAndSay() {
+    QTemporaryDir dir;
+    const QString protocol = dir.filePath("hello.xml");
+    Run run = runAvatara({"schedule", "--avatar", sample(), "--text", "Hello, Bob met Pam.", "--out", protocol});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QFile file(protocol);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray xml = file.readAll();
+    QVERIFY(xml.contains("<control-protocol version=\"1\""));
+    QVERIFY(xml.contains("<viseme id=\"1\""));  // the b of Bob, the m of Pam
+    QVERIFY(xml.contains("function=\"greeting\""));
+
+    const QString video = dir.filePath("hello.mp4");
+    run = runAvatara({"say", "--avatar", sample(), "--lang", "zh", "--text", "ni3 hao3", "--fps", "10", "--size", "64x64",
+                      "--out", video, "--wav", dir.filePath("hello.wav")});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QVERIFY(QFileInfo(video).size() > 1000);
+    QVERIFY(QFileInfo(dir.filePath("hello.wav")).size() > 10000);
+
+    QFile bad(dir.filePath("bad.xml"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("<script version=\"1\">\n  <sentence>Hello</sentense>\n</script>\n");
+    bad.close();
+    expectOneLineError(runAvatara({"say", "--avatar", sample(), "--script", bad.fileName(), "--out", dir.filePath("x.mp4")}), 1,
+                       bad.fileName() + ":2:");
+    QVERIFY(!QFile::exists(dir.filePath("x.mp4")));
+    expectOneLineError(runAvatara({"say", "--avatar", sample(), "--text", "hi", "--lang", "fr", "--out", "x.mp4"}), 2, "--lang");
+  }
+
   void renderToAnUnwritablePlaceFails() {
     QTemporaryDir dir;
     const QString out = dir.filePath("no/such/folder/face.png");
