@@ -17,15 +17,10 @@
 #include "test_support.h"
 
 using namespace avatara;
+using avatara::test::dataFile;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path dataFile(const std::string& name) {
-  auto path = DataSearchPath::fromEnvironment().resolve(name, "/");
-  if (!path) qFatal("%s", path.error().message.c_str());
-  return *path;
-}
 
 std::vector<glm::mat4> modelOf(const body::Skeleton& skeleton, std::vector<body::JointPose> pose) {
   std::vector<glm::mat4> model(skeleton.size());

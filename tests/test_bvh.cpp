@@ -15,15 +15,10 @@
 #include "test_support.h"
 
 using namespace avatara;
+using avatara::test::dataFile;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path dataFile(const std::string& name) {
-  auto path = DataSearchPath::fromEnvironment().resolve(name, "/");
-  if (!path) qFatal("%s", path.error().message.c_str());
-  return *path;
-}
 
 // World positions of assimp's nodes at a frame, by node name.
 std::map<std::string, glm::vec3> assimpWorld(const aiScene& scene, unsigned frame) {

@@ -12,14 +12,9 @@
 
 namespace fs = std::filesystem;
 using namespace avatara;
+using avatara::test::dataFile;
 
 namespace {
-
-fs::path dataFile(const std::string& name) {
-  auto path = DataSearchPath::fromEnvironment().resolve(name, "/");
-  if (!path) qFatal("%s", path.error().message.c_str());
-  return *path;
-}
 
 const io::ImportedMesh* object(const io::ImportedScene& scene, const std::string& name) {
   for (const auto& m : scene.meshes)

@@ -40,17 +40,4 @@ void BoundField::apply(std::span<glm::vec3> positions, float contraction) const 
   for (std::size_t i = 0; i < n; ++i) positions[vertices[i]] += contraction * full[i];
 }
 
-BoundField bind(const LinearMuscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight) {
-  BoundField field;
-  for (std::size_t i = 0; i < rest.size(); ++i) {
-    const float w = weight.empty() ? 1.0f : weight[i];
-    if (w <= 0.0f) continue;
-    const glm::vec3 d = muscle.displacement(rest[i], 1.0f) * w;
-    if (d == glm::vec3(0.0f)) continue;
-    field.vertices.push_back(static_cast<std::uint32_t>(i));
-    field.full.push_back(d);
-  }
-  return field;
-}
-
 }  // namespace avatara::face

@@ -42,8 +42,24 @@ struct BoundField {
   void apply(std::span<glm::vec3> positions, float contraction) const;
 };
 
-// Binds a linear muscle to rest positions; `weight`, if not empty, scales each vertex (a region
-// restricting the muscle, e.g. to the upper lip), one per position.
-BoundField bind(const LinearMuscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight = {});
+// Binds any muscle with a `displacement(p, c)` to rest positions; `weight`, if not empty, scales
+// each vertex (a region restricting the muscle, e.g. to the upper lip), one per position.
+template <typename Muscle>
+BoundField bindMuscle(const Muscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight) {
+  BoundField field;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const float w = weight.empty() ? 1.0f : weight[i];
+    if (w <= 0.0f) continue;
+    const glm::vec3 d = muscle.displacement(rest[i], 1.0f) * w;
+    if (d == glm::vec3(0.0f)) continue;
+    field.vertices.push_back(static_cast<std::uint32_t>(i));
+    field.full.push_back(d);
+  }
+  return field;
+}
+
+inline BoundField bind(const LinearMuscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight = {}) {
+  return bindMuscle(muscle, rest, weight);
+}
 
 }  // namespace avatara::face

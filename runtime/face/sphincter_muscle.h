@@ -27,6 +27,8 @@ struct SphincterMuscle {
   glm::vec3 displacement(const glm::vec3& p, float contraction) const;
 };
 
-BoundField bind(const SphincterMuscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight = {});
+inline BoundField bind(const SphincterMuscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight = {}) {
+  return bindMuscle(muscle, rest, weight);
+}
 
 }  // namespace avatara::face
