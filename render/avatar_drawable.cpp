@@ -18,14 +18,6 @@ namespace avatara::render {
 
 namespace {
 
-// The avatar's meshes in frame order (parts, then their meshes), as AvatarFrame lists them.
-std::vector<const model::MeshInstance*> meshesInOrder(const model::Avatar& avatar) {
-  std::vector<const model::MeshInstance*> out;
-  for (const model::Part& part : avatar.parts)
-    for (const model::MeshInstance& mesh : part.geometry.meshes) out.push_back(&mesh);
-  return out;
-}
-
 // Painted regions tint their vertices with the paint's colour, blended by the region weight,
 // so edges are as soft as the region's falloff and independent of the mesh's resolution.
 std::vector<glm::vec4> vertexPaint(const model::Avatar& avatar, const model::MeshInstance& mesh) {
@@ -59,9 +51,11 @@ Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar
       !program_->link())
     return Error{"cannot build the avatar shader: " + program_->log().toStdString()};
 
-  const auto meshes = meshesInOrder(avatar);
-  meshes_.resize(meshes.size());
-  for (std::size_t i = 0; i < meshes.size(); ++i) AVATARA_CHECK(createMesh(avatar, *meshes[i], meshes_[i]));
+  // One GPU mesh per avatar mesh, in the order frames list them.
+  for (std::size_t i = 0; const model::MeshInstance* mesh = avatar.meshAt(i); ++i) {
+    meshes_.emplace_back();
+    AVATARA_CHECK(createMesh(avatar, *mesh, meshes_.back()));
+  }
   bakeOcclusion(avatar);
   return success();
 }
@@ -147,10 +141,10 @@ void AvatarDrawable::bakeOcclusion(const model::Avatar& avatar) {
       for (std::uint32_t v : head->vertices) focus.extend(mesh->mesh.positions[v]);
   if (focus.empty()) focus = avatar.bounds();
 
-  const auto instances = meshesInOrder(avatar);
   std::vector<OcclusionMesh> meshes;
-  for (std::size_t i = 0; i < instances.size(); ++i) {
-    OcclusionMesh mesh{&instances[i]->mesh.positions, &instances[i]->mesh.normals, meshes_[i].vao, {}};
+  for (std::size_t i = 0; i < meshes_.size(); ++i) {
+    const model::MeshInstance& instance = *avatar.meshAt(i);
+    OcclusionMesh mesh{&instance.mesh.positions, &instance.mesh.normals, meshes_[i].vao, {}};
     for (const MaterialGroup& group : meshes_[i].groups)
       mesh.ranges.push_back({group.firstIndex, group.indexCount, group.texture ? group.texture->textureId() : 0u});
     meshes.push_back(std::move(mesh));

@@ -21,6 +21,7 @@ VisemeTrack lipSync(const Speech& speech, const PhonemeMap& map, const LipSyncOp
 
 VisemeTrack trackOf(std::vector<VisemeSegment> segments, double duration, const LipSyncOptions& options) {
   VisemeTrack track;
+  std::stable_sort(segments.begin(), segments.end(), [](auto& a, auto& b) { return a.start < b.start; });
   track.segments = std::move(segments);
   track.duration = duration;
   track.options = options;
@@ -107,10 +108,15 @@ VisemeTrack lipSync(const std::vector<PhonemeTiming>& unsorted, double duration,
 std::vector<std::pair<int, float>> VisemeTrack::weightsAt(double t) const {
   std::map<int, double> dominance;
   double total = 0.0;
-  for (const VisemeSegment& s : segments) {
+  // Segments are in time order and dominance beyond 0.4 s is negligible: visit only the few
+  // around t, so a frame costs the same at any point of a long performance.
+  constexpr double kReach = 0.4;
+  auto first = std::lower_bound(segments.begin(), segments.end(), t - kReach,
+                                [](const VisemeSegment& s, double time) { return s.end < time; });
+  for (auto it = first; it != segments.end() && it->start <= t + kReach; ++it) {
+    const VisemeSegment& s = *it;
     const double half = std::max(0.5 * (s.end - s.start), 1e-3);
     const double centre = 0.5 * (s.start + s.end);
-    if (t < s.start - 0.4 || t > s.end + 0.4) continue;  // beyond any reach worth computing
     const double tau = t - centre;
     // θ such that the dominance has fallen to `reach` at the segment's edge.
     const double reach = tau < 0.0 ? options.reachBefore : options.reachAfter;
@@ -129,9 +135,8 @@ std::vector<std::pair<int, float>> VisemeTrack::weightsAt(double t) const {
 }
 
 const VisemeSegment* VisemeTrack::segmentAt(double t) const {
-  for (const VisemeSegment& s : segments)
-    if (t >= s.start && t < s.end) return &s;
-  return nullptr;
+  auto it = std::upper_bound(segments.begin(), segments.end(), t, [](double time, const VisemeSegment& s) { return time < s.end; });
+  return it != segments.end() && t >= it->start ? &*it : nullptr;
 }
 
 }  // namespace avatara::speech
