@@ -28,6 +28,7 @@ find_package(assimp CONFIG REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui OpenGL)
 
 add_subdirectory(runtime)
+add_subdirectory(motiondb)
 add_subdirectory(plugins)
 add_subdirectory(render)
 add_subdirectory(apps)

@@ -10,6 +10,7 @@ avatara_add_library(avatara_runtime
   body/biped.cpp
   body/bvh.cpp
   body/clip.cpp
+  body/keyframe_clip.cpp
   body/envelope_weights.cpp
   body/marker_fit.cpp
   body/retarget.cpp
@@ -37,6 +38,9 @@ avatara_add_library(avatara_runtime
   pipeline/schedule.cpp
   pipeline/stages.cpp
   pipeline/streaming.cpp
+  motion/blend.cpp
+  motion/point_cloud.cpp
+  motion/splicer.cpp
   player/avatar_evaluator.cpp
   player/schedule_player.cpp
   speech/event_lip_sync.cpp

@@ -9,7 +9,7 @@ packages=(
   # Qt6: base, OpenGL, widgets, the xcb platform for Xvfb
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins libgl-dev
   # geometry, math, storage, formats
-  libglm-dev libtinygltf-dev libopenmesh-dev libeigen3-dev libsqlite3-dev
+  libglm-dev libtinygltf-dev libopenmesh-dev libeigen3-dev libsqlite3-dev libxxhash-dev
   libassimp-dev libpugixml-dev libzip-dev
   # speech
   libespeak-ng-dev espeak-ng-data

@@ -47,6 +47,7 @@ const std::vector<FlagSpec> kPlayFlags = {
     {"to", "S", "end time in the clip, seconds (default: its end)"},
     {"fps", "N", "frames per second of the output (default 30)"},
     {"size", "WxH", "frame size (default 540x720)"},
+    {"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front)"},
     {"out", "FILE.mp4|DIR", "an H.264 video, or a folder for PNG frames"},
     {"json", "", "print what was played as JSON"},
 };
@@ -154,7 +155,8 @@ int runPlay(const std::vector<std::string>& args) {
   }
   const auto file = flags->get("avatar"), clipFile = flags->get("clip"), out = flags->get("out");
   if (!file || !clipFile || !out) return usageError("play", "--avatar, --clip and --out are required");
-  float from = 0.0f, to = -1.0f, fps = 30.0f;
+  float from = 0.0f, to = -1.0f, fps = 30.0f, angle = 0.0f;
+  if (auto v = flags->get("angle"); v && (!parseFloat(*v, angle) || std::abs(angle) > 360.0f)) return usageError("play", "--angle must be degrees");
   if (auto v = flags->get("from"); v && !parseFloat(*v, from)) return usageError("play", "--from must be seconds");
   if (auto v = flags->get("to"); v && !parseFloat(*v, to)) return usageError("play", "--to must be seconds");
   if (auto v = flags->get("fps"); v && (!parseFloat(*v, fps) || fps < 1.0f || fps > 240.0f)) return usageError("play", "--fps must be 1..240");
@@ -214,7 +216,13 @@ int runPlay(const std::vector<std::string>& args) {
   auto renderer = render::OffscreenRenderer::create(options);
   if (!renderer) return fail("play", renderer.error().message);
   if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("play", loaded.error().message);
-  const render::Camera camera = render::frameBox(extent, float(size->first) / float(size->second));
+  render::Camera camera = render::frameBox(extent, float(size->first) / float(size->second));
+  if (angle != 0.0f) {
+    // Orbit about the subject: the same distance, seen from the side.
+    const glm::vec3 offset = camera.eye - camera.target;
+    const float a = glm::radians(angle);
+    camera.eye = camera.target + glm::vec3(offset.z * std::sin(a), offset.y, offset.z * std::cos(a));
+  }
 
   const bool video = fs::path(*out).extension() == ".mp4";
   QTemporaryDir scratch;

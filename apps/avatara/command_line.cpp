@@ -13,7 +13,7 @@
 
 namespace avatara::cli {
 
-Result<Flags> Flags::parse(const std::vector<std::string>& args, const std::vector<FlagSpec>& specs) {
+Result<Flags> Flags::parse(const std::vector<std::string>& args, const std::vector<FlagSpec>& specs, bool positional) {
   Flags flags;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
@@ -21,7 +21,11 @@ Result<Flags> Flags::parse(const std::vector<std::string>& args, const std::vect
       flags.values_["help"] = "";
       continue;
     }
-    if (arg.rfind("--", 0) != 0) return Error{"unexpected argument '" + arg + "'"};
+    if (arg.rfind("--", 0) != 0) {
+      if (!positional) return Error{"unexpected argument '" + arg + "'"};
+      flags.positional_.push_back(arg);
+      continue;
+    }
     std::string name = arg.substr(2);
     std::optional<std::string> inlineValue;
     if (auto eq = name.find('='); eq != std::string::npos) {
@@ -41,6 +45,7 @@ Result<Flags> Flags::parse(const std::vector<std::string>& args, const std::vect
       if (i + 1 >= args.size()) return Error{"flag '--" + name + "' needs a value (" + spec->valueName + ")"};
       flags.values_[name] = args[++i];
     }
+    flags.all_[name].push_back(flags.values_[name]);
   }
   return flags;
 }
@@ -49,6 +54,11 @@ std::optional<std::string> Flags::get(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   return it->second;
+}
+
+std::vector<std::string> Flags::getAll(const std::string& name) const {
+  auto it = all_.find(name);
+  return it == all_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs) {

@@ -28,14 +28,20 @@ class Flags {
  public:
   // Parses "--name value", "--name=value" and switches; unknown flags and missing values are
   // errors. --help is always accepted.
-  static Result<Flags> parse(const std::vector<std::string>& args, const std::vector<FlagSpec>& specs);
+  // With `positional`, arguments that are not flags are kept in order instead of refused.
+  static Result<Flags> parse(const std::vector<std::string>& args, const std::vector<FlagSpec>& specs, bool positional = false);
 
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   std::optional<std::string> get(const std::string& name) const;
+  // Every value of a flag given more than once, in order.
+  std::vector<std::string> getAll(const std::string& name) const;
+  const std::vector<std::string>& positional() const { return positional_; }
   bool wantsHelp() const { return has("help"); }
 
  private:
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> all_;
+  std::vector<std::string> positional_;
 };
 
 std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs);
@@ -66,5 +72,6 @@ int runRig(const std::vector<std::string>& args);
 int runPlay(const std::vector<std::string>& args);
 int runSay(const std::vector<std::string>& args);
 int runSchedule(const std::vector<std::string>& args);
+int runDb(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli

@@ -21,6 +21,8 @@ commands:
   play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
   say       make the avatar perform a sentence or script (espeak-ng, English or Mandarin) to an mp4
   schedule  run a sentence or script through the pipeline and write the XML control protocol
+  db        the motion database: init, import, segment, annotate, list, query, build-graph,
+            splice, check
 
 Run 'avatara <command> --help' for a command's options.
 Data files named in avatar descriptions are searched in the description's folder, then in
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
   if (command == "play") return avatara::cli::runPlay(args);
   if (command == "say") return avatara::cli::runSay(args);
   if (command == "schedule") return avatara::cli::runSchedule(args);
+  if (command == "db") return avatara::cli::runDb(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;
 }

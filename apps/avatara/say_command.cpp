@@ -15,6 +15,7 @@
 #include <QSaveFile>
 #include <QTemporaryDir>
 
+#include "apps/avatara/body_language.h"
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/video.h"
 #include "apps/avatara/performance.h"
@@ -52,7 +53,8 @@ std::vector<FlagSpec> sayFlags() {
   flags.push_back({"out", "FILE.mp4", "the video with sound"});
   flags.push_back({"wav", "FILE.wav", "also write the speech alone"});
   flags.push_back({"schedule", "FILE.xml", "also write the control protocol"});
-  flags.push_back({"view", "face|bust", "camera preset (default face)"});
+  flags.push_back({"view", "face|bust|body", "camera preset (default face; body shows the gestures)"});
+  flags.push_back({"motion-db", "FILE", "a motion database (avatara db) to gesture from: the schedule's gestures are spliced onto the body"});
   flags.push_back({"size", "WxH", "frame size (default 640x640)"});
   flags.push_back({"json", "", "print the schedule's visemes and words as JSON"});
   return flags;
@@ -66,7 +68,8 @@ int runSay(const std::vector<std::string>& args) {
   if (!flags) return usageError("say", flags.error().message);
   if (flags->wantsHelp()) {
     std::cout << usage("avatara say --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) --out FILE.mp4\n"
-                       "                   [--wav FILE.wav] [--schedule FILE.xml] [--fps 30] [--view face|bust]",
+                       "                   [--wav FILE.wav] [--schedule FILE.xml] [--fps 30] [--view face|bust|body]\n"
+                       "                   [--motion-db FILE.db]",
                        "Makes the avatar perform: the script goes through the pipeline of XML transducers (parse,\n"
                        "recommend, tts with espeak-ng, lipsync, compile), then every frame of the schedule is\n"
                        "rendered offscreen (xvfb-run -a without a display) and muxed with the sound by ffmpeg.",
@@ -82,7 +85,7 @@ int runSay(const std::vector<std::string>& args) {
     return usageError("say", "give --out, --wav, --schedule or --json");
   const double fps = request->framesPerSecond;
   const auto preset = render::cameraPresetFromString(flags->get("view").value_or("face"));
-  if (!preset || *preset == render::CameraPreset::Body) return usageError("say", "--view must be face or bust");
+  if (!preset) return usageError("say", "--view must be face, bust or body");
   const auto size = parseSize(flags->get("size").value_or("640x640"));
   if (!size) return usageError("say", "--size must be WxH");
 
@@ -118,20 +121,35 @@ int runSay(const std::vector<std::string>& args) {
   if (auto wav = flags->get("wav"))
     if (auto written = speech::writeWav(spoken, *wav); !written) return fail("say", written.error().message);
 
+  // A little silence after the last word, so the mouth is seen to close.
+  const double length = std::max(schedule->duration, spoken.duration()) + 0.4;
+  std::optional<BodyLanguage> gestures;
+  if (auto db = flags->get("motion-db")) {
+    auto realised = realiseGestures(*db, *schedule, length);
+    if (!realised) return fail("say", realised.error().message);
+    for (const std::string& function : realised->skipped)
+      std::cerr << "avatara say: warning: " << *db << " has no unit for '" << function << "'; that gesture is left out\n";
+    gestures = std::move(*realised);
+  }
+  // The video starts `lead` seconds before the speech when the body must prepare a gesture.
+  const double lead = gestures ? gestures->lead : 0.0;
+  const std::size_t frames = std::size_t(std::ceil((length + lead) * fps));
+
   if (out) {
     QTemporaryDir scratch;
     const fs::path folder = scratch.path().toStdString();
     const fs::path audio = folder / "speech.wav";
-    if (auto written = speech::writeWav(spoken, audio.string()); !written) return fail("say", written.error().message);
-    // A little silence after the last word, so the mouth is seen to close.
-    const std::size_t frames = std::size_t(std::ceil((std::max(schedule->duration, spoken.duration()) + 0.4) * fps));
+    speech::Speech delayed = spoken;
+    delayed.samples.insert(delayed.samples.begin(), std::size_t(std::lround(lead * spoken.sampleRate)), std::int16_t(0));
+    if (auto written = speech::writeWav(delayed, audio.string()); !written) return fail("say", written.error().message);
     const render::Camera camera = render::frameAvatar(*avatar, *preset, float(size->first) / float(size->second));
     player::AvatarEvaluator evaluator(*avatar, &face->rig);
     player::SchedulePlayer performer(*schedule, *face, avatar->rig());
+    if (gestures) performer.setBodyMotion(gestures->splice.clip, gestures->skeleton, lead);
     model::AvatarFrame frame = model::restFrame(*avatar);
     std::vector<glm::mat4> joints;
     for (std::size_t f = 0; f < frames; ++f) {
-      const double t = double(f) / fps;
+      const double t = double(f) / fps - lead;
       const face::FacePose pose = performer.facePose(t);
       performer.jointsAt(t, joints);
       evaluator.evaluate(&pose, joints, frame);
@@ -144,7 +162,15 @@ int runSay(const std::vector<std::string>& args) {
   }
 
   if (flags->has("json")) {
-    QJsonArray segments, words, expressions, head;
+    QJsonArray segments, words, expressions, head, gestureList;
+    if (gestures)
+      for (const auto& u : gestures->splice.units)
+        gestureList.append(QJsonObject{{"function", QString::fromStdString(u.function)}, {"unit", u.unit},
+                                       {"start", u.start - lead}, {"stroke", u.stroke - lead},
+                                       {"requested", u.requested - lead}, {"end", u.end - lead}});
+    else
+      for (const auto& g : schedule->gestures)
+        gestureList.append(QJsonObject{{"function", QString::fromStdString(g.kind)}, {"stroke", g.stroke}});
     for (const auto& s : schedule->visemes)
       segments.append(QJsonObject{{"viseme", s.viseme}, {"start", s.start}, {"end", s.end}, {"phonemes", QString::fromStdString(s.phonemes)}});
     for (const auto& w : schedule->words) words.append(QJsonObject{{"text", QString::fromStdString(w.text)}, {"start", w.start}, {"end", w.end}});
@@ -152,13 +178,14 @@ int runSay(const std::vector<std::string>& args) {
       expressions.append(QJsonObject{{"name", QString::fromStdString(e.name)}, {"peak", e.peak}, {"relax", e.relax}});
     for (const auto& h : schedule->head) head.append(QJsonObject{{"action", QString::fromStdString(h.kind)}, {"start", h.start}});
     std::cout << QJsonDocument(QJsonObject{{"language", QString::fromStdString(request->language)},
+                                           {"lead", lead},
                                            {"duration", schedule->duration},
                                            {"sampleRate", spoken.sampleRate},
                                            {"words", words},
                                            {"visemes", segments},
                                            {"expressions", expressions},
                                            {"head", head},
-                                           {"gestures", qint64(schedule->gestures.size())}})
+                                           {"gestures", gestureList}})
                      .toJson(QJsonDocument::Indented)
                      .toStdString();
   } else if (out) {

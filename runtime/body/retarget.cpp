@@ -37,8 +37,22 @@ std::vector<glm::vec3> restWorldPositions(const Skeleton& skeleton) {
   return out;
 }
 
+namespace {
+Result<std::vector<JointMap>> readJointMaps(const XmlFile& xml);
+}
+
 Result<std::vector<JointMap>> loadJointMaps(const std::filesystem::path& file) {
   AVATARA_TRY(xml, XmlFile::load(file));
+  return readJointMaps(xml);
+}
+
+Result<std::vector<JointMap>> parseJointMaps(std::string text, const std::string& nameForErrors) {
+  AVATARA_TRY(xml, XmlFile::parse(std::move(text), nameForErrors));
+  return readJointMaps(xml);
+}
+
+namespace {
+Result<std::vector<JointMap>> readJointMaps(const XmlFile& xml) {
   if (std::string_view(xml.root().name()) != "joint-maps") return xml.error(xml.root(), "the root element must be <joint-maps>");
   AVATARA_CHECK(xml.allowAttributes(xml.root(), {"version"}));
   AVATARA_CHECK(xml.allowChildren(xml.root(), {"map"}));
@@ -59,6 +73,7 @@ Result<std::vector<JointMap>> loadJointMaps(const std::filesystem::path& file) {
   }
   return maps;
 }
+}  // namespace
 
 const JointMap* chooseJointMap(const std::vector<JointMap>& maps, const Skeleton& source) {
   const JointMap* best = nullptr;

@@ -22,6 +22,8 @@ struct JointMap {
 };
 
 Result<std::vector<JointMap>> loadJointMaps(const std::filesystem::path& file);
+// The same from the file's text (as a motion database keeps it).
+Result<std::vector<JointMap>> parseJointMaps(std::string text, const std::string& nameForErrors);
 
 // The map naming most joints of `source`, or null when none names its root's hips and two more.
 const JointMap* chooseJointMap(const std::vector<JointMap>& maps, const Skeleton& source);

@@ -32,12 +32,34 @@ face::FacePose SchedulePlayer::facePose(double t) const {
   return blend.pose();
 }
 
+void SchedulePlayer::setBodyMotion(body::Clip motion, const body::Skeleton& skeleton, double lead) {
+  body_ = std::move(motion);
+  lead_ = lead;
+  bodyJoint_.assign(rig_ ? rig_->skeleton.size() : 0, -1);
+  bodyOffset_.clear();
+  for (const auto& j : skeleton.joints) bodyOffset_.push_back(j.offset);
+  for (std::size_t j = 0; j < bodyJoint_.size(); ++j)
+    if (auto found = skeleton.find(rig_->skeleton.joints[j].name)) bodyJoint_[j] = int(*found);
+}
+
 void SchedulePlayer::jointsAt(double t, std::vector<glm::mat4>& joints) const {
   if (!rig_) {
     joints.clear();
     return;
   }
   std::vector<body::JointPose> pose = body::restPose(rig_->skeleton);
+  if (body_.frameCount() > 0) {
+    std::vector<body::JointPose> motion(body_.jointCount);
+    body_.sample(float(t + lead_), motion);
+    for (std::size_t j = 0; j < pose.size(); ++j) {
+      const int k = bodyJoint_[j];
+      if (k < 0) continue;
+      pose[j].rotation = motion[std::size_t(k)].rotation;
+      // Roots carry the motion's displacement from its own rest position.
+      if (rig_->skeleton.joints[j].parent < 0)
+        pose[j].translation += motion[std::size_t(k)].translation - bodyOffset_[std::size_t(k)];
+    }
+  }
   // A nod is two dips of the head, a shake three turns, easing in and out over the movement.
   for (const auto& h : schedule_.head) {
     if (t < h.start || t > h.end || head_ < 0) continue;

@@ -9,6 +9,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "runtime/body/clip.h"
 #include "runtime/face/face_rig.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/speech/viseme_track.h"
@@ -30,6 +31,11 @@ class SchedulePlayer {
   // Model-space joint transforms of the rig at t (empty without a rig).
   void jointsAt(double t, std::vector<glm::mat4>& joints) const;
   const pipeline::Schedule& schedule() const { return schedule_; }
+  // Body motion for the performance, on `skeleton` (matched to the rig's joints by name; a
+  // motion database's biped has the rig's joint names and frames). The motion's time is the
+  // schedule's plus `lead`: a motion that starts preparing its first gesture before the
+  // speech does.
+  void setBodyMotion(body::Clip motion, const body::Skeleton& skeleton, double lead = 0.0);
 
  private:
   pipeline::Schedule schedule_;
@@ -37,6 +43,10 @@ class SchedulePlayer {
   const face::FaceModel& face_;
   const body::Rig* rig_;
   int head_ = -1, neck_ = -1;
+  body::Clip body_;
+  double lead_ = 0.0;
+  std::vector<int> bodyJoint_;  // per rig joint, its joint in body_, or −1
+  std::vector<glm::vec3> bodyOffset_;
 };
 
 }  // namespace avatara::player

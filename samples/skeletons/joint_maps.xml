@@ -74,4 +74,60 @@
     <joint from="mixamorig:RightFoot" to="foot_right"/>
     <joint from="mixamorig:RightToeBase" to="toes_right"/>
   </map>
+  <!-- The biped itself (motion spliced from a motion database, exported as BVH): every joint
+       to itself. -->
+  <map name="biped">
+    <joint from="pelvis" to="pelvis"/>
+    <joint from="spine_01" to="spine_01"/>
+    <joint from="spine_02" to="spine_02"/>
+    <joint from="spine_03" to="spine_03"/>
+    <joint from="neck" to="neck"/>
+    <joint from="head" to="head"/>
+    <joint from="clavicle_left" to="clavicle_left"/>
+    <joint from="upperarm_left" to="upperarm_left"/>
+    <joint from="forearm_left" to="forearm_left"/>
+    <joint from="hand_left" to="hand_left"/>
+    <joint from="thumb_01_left" to="thumb_01_left"/>
+    <joint from="thumb_02_left" to="thumb_02_left"/>
+    <joint from="thumb_03_left" to="thumb_03_left"/>
+    <joint from="index_01_left" to="index_01_left"/>
+    <joint from="index_02_left" to="index_02_left"/>
+    <joint from="index_03_left" to="index_03_left"/>
+    <joint from="middle_01_left" to="middle_01_left"/>
+    <joint from="middle_02_left" to="middle_02_left"/>
+    <joint from="middle_03_left" to="middle_03_left"/>
+    <joint from="ring_01_left" to="ring_01_left"/>
+    <joint from="ring_02_left" to="ring_02_left"/>
+    <joint from="ring_03_left" to="ring_03_left"/>
+    <joint from="pinky_01_left" to="pinky_01_left"/>
+    <joint from="pinky_02_left" to="pinky_02_left"/>
+    <joint from="pinky_03_left" to="pinky_03_left"/>
+    <joint from="thigh_left" to="thigh_left"/>
+    <joint from="calf_left" to="calf_left"/>
+    <joint from="foot_left" to="foot_left"/>
+    <joint from="toes_left" to="toes_left"/>
+    <joint from="clavicle_right" to="clavicle_right"/>
+    <joint from="upperarm_right" to="upperarm_right"/>
+    <joint from="forearm_right" to="forearm_right"/>
+    <joint from="hand_right" to="hand_right"/>
+    <joint from="thumb_01_right" to="thumb_01_right"/>
+    <joint from="thumb_02_right" to="thumb_02_right"/>
+    <joint from="thumb_03_right" to="thumb_03_right"/>
+    <joint from="index_01_right" to="index_01_right"/>
+    <joint from="index_02_right" to="index_02_right"/>
+    <joint from="index_03_right" to="index_03_right"/>
+    <joint from="middle_01_right" to="middle_01_right"/>
+    <joint from="middle_02_right" to="middle_02_right"/>
+    <joint from="middle_03_right" to="middle_03_right"/>
+    <joint from="ring_01_right" to="ring_01_right"/>
+    <joint from="ring_02_right" to="ring_02_right"/>
+    <joint from="ring_03_right" to="ring_03_right"/>
+    <joint from="pinky_01_right" to="pinky_01_right"/>
+    <joint from="pinky_02_right" to="pinky_02_right"/>
+    <joint from="pinky_03_right" to="pinky_03_right"/>
+    <joint from="thigh_right" to="thigh_right"/>
+    <joint from="calf_right" to="calf_right"/>
+    <joint from="foot_right" to="foot_right"/>
+    <joint from="toes_right" to="toes_right"/>
+  </map>
 </joint-maps>

@@ -1,0 +1,17 @@
+# libavatara_motiondb: the unit database (SQLite) — import, segmentation, annotation, pose
+# features, the transition graph — and the runtime's UnitLibrary over it.
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+
+avatara_add_library(avatara_motiondb
+  clip_codec.cpp
+  database.cpp
+  database_unit_library.cpp
+  pose_features.cpp
+  schema.cpp
+  segmentation.cpp
+  sqlite.cpp
+  transition_graph.cpp
+)
+target_link_libraries(avatara_motiondb PUBLIC avatara_runtime PRIVATE SQLite::SQLite3 PkgConfig::XXHASH)

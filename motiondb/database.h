@@ -1,0 +1,150 @@
+// The motion database (docs/motion-database.md): one SQLite file holding the skeleton every
+// clip is stored on, the clips themselves, the units they are cut into, the communicative
+// functions units are annotated with, their gesture phases, pose features and the transition
+// graph. Every import and every edit is one transaction, so a crash leaves the old state or
+// the new one; statements take their values only through bound parameters.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "motiondb/segmentation.h"
+#include "motiondb/sqlite.h"
+#include "motiondb/transition_graph.h"
+#include "runtime/body/clip.h"
+#include "runtime/body/skeleton.h"
+#include "runtime/core/result.h"
+
+namespace avatara::motiondb {
+
+using Progress = std::function<void(const std::string& stage, std::size_t done, std::size_t total)>;
+
+struct ClipRow {
+  long long id = 0;
+  std::string name, source, contentHash, importedAt;
+  std::size_t frames = 0;
+};
+
+struct AnnotationRow {
+  long long id = 0;
+  std::string function, annotator, note, createdAt;
+  float intensity = 1.0f;
+};
+
+struct UnitRow {
+  long long id = 0, clip = 0;
+  std::string clipName, kind;          // kind: segment, gesture or rest
+  std::size_t first = 0, last = 0;     // clip frames, inclusive
+  std::vector<AnnotationRow> annotations;
+  std::map<std::string, float> phases; // sync point → clip frame
+};
+
+struct FunctionRow {
+  std::string name, gestureType, description;
+  std::size_t units = 0;
+};
+
+// What an import stores: a clip already on the database's skeleton and at its frame rate.
+struct NewClip {
+  std::string name, source, contentHash;
+  body::Clip clip;
+  // An authored gesture comes annotated: it becomes one unit with this function and phases
+  // (seconds from its start). Without it the clip is cut into units automatically.
+  struct Annotation {
+    std::string function;
+    float intensity = 1.0f;
+    std::map<std::string, float> phases;
+  };
+  std::optional<Annotation> annotation;
+  SegmentationOptions segmentation;
+};
+
+struct ImportResult {
+  long long clip = 0;
+  bool alreadyPresent = false;
+  std::size_t frames = 0;
+  std::vector<long long> units;
+};
+
+struct CheckReport {
+  std::vector<std::string> problems;  // empty: the database is sound
+  std::size_t clips = 0, units = 0, annotations = 0, transitions = 0;
+};
+
+struct GraphSummary {
+  std::size_t frames = 0, candidates = 0, distances = 0, localMinima = 0, pruned = 0, transitions = 0;
+};
+
+class Database {
+ public:
+  // Makes a new database for clips on `skeleton`; the joint maps (XML text) say how captured
+  // skeletons map onto it. An existing file is refused.
+  static Result<Database> create(const std::filesystem::path& file, const std::string& skeletonName,
+                                 const body::Skeleton& skeleton, const std::string& jointMaps, float framesPerSecond = 30.0f);
+  // Opens a database of ours, migrating an older schema; a foreign or corrupt file is refused.
+  static Result<Database> open(const std::filesystem::path& file);
+
+  const std::filesystem::path& file() const { return db_.file(); }
+  const Connection& connection() const { return db_; }
+  int schemaVersion() const;
+  int openedAtVersion() const { return openedAt_; }
+  const body::Skeleton& skeleton() const { return skeleton_; }
+  const std::string& skeletonName() const { return skeletonName_; }
+  const std::string& jointMaps() const { return jointMaps_; }
+  float framesPerSecond() const { return framesPerSecond_; }
+
+  // A clip whose content hash is already stored is a no-op (alreadyPresent).
+  Result<ImportResult> importClip(const NewClip& clip, const Progress& progress = {});
+
+  Result<std::vector<ClipRow>> clips() const;
+  Result<body::Clip> clipMotion(long long clip) const;
+  // Units, optionally only those of one clip or annotated with one function.
+  Result<std::vector<UnitRow>> units(std::optional<long long> clip = {}, std::optional<std::string> function = {}) const;
+  Result<UnitRow> unit(long long id) const;
+  Result<std::vector<FunctionRow>> functions() const;
+
+  // Annotates a unit; sync points are seconds from the unit's first frame and replace the
+  // ones it had. An unknown function is an error listing the taxonomy.
+  Result<long long> annotate(long long unit, const std::string& function, float intensity, const std::string& annotator,
+                             const std::string& note, const std::map<std::string, float>& phases = {});
+  Status addFunction(const std::string& name, const std::string& gestureType, const std::string& description);
+
+  // Cuts a clip's units again; refused while some of them are annotated.
+  Result<std::vector<long long>> segment(long long clip, const SegmentationOptions& options);
+  // Splits a unit at a clip frame inside it: the unit keeps the first part (and its
+  // annotations), a new one gets the rest.
+  Result<long long> split(long long unit, std::size_t frame);
+  // Merges a unit with the one that follows it in the same clip.
+  Status merge(long long unit, long long next);
+  // New first and last clip frames; sync points outside are dropped.
+  Status trim(long long unit, std::size_t first, std::size_t last);
+
+  Result<GraphSummary> buildGraph(const GraphOptions& options, const Progress& progress = {});
+  Result<CheckReport> check() const;
+
+ private:
+  explicit Database(Connection db) : db_(std::move(db)) {}
+  Status load();
+  Result<std::size_t> clipFrames(long long clip) const;
+  // The edits without their transaction, for use inside a larger one.
+  Result<long long> annotateIn(long long unit, const std::string& function, float intensity, const std::string& annotator,
+                               const std::string& note, const std::map<std::string, float>& phases);
+  Result<std::vector<long long>> insertUnits(long long clip, const std::vector<std::pair<std::size_t, std::size_t>>& ranges,
+                                             const std::string& kind);
+
+  Connection db_;
+  int openedAt_ = 0;
+  long long skeletonId_ = 0;
+  std::string skeletonName_, jointMaps_;
+  body::Skeleton skeleton_;
+  float framesPerSecond_ = 30.0f;
+};
+
+// A content hash of a file's bytes (XXH3, 128 bits, hex).
+Result<std::string> hashFile(const std::filesystem::path& file);
+
+}  // namespace avatara::motiondb

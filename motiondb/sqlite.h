@@ -1,0 +1,97 @@
+// A thin RAII layer over the SQLite C API: a connection, prepared statements with bound
+// parameters (the only way values reach SQL here), and a transaction that rolls back unless
+// committed. Errors come back as Result values carrying SQLite's own message.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "runtime/core/result.h"
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace avatara::motiondb {
+
+class Statement {
+ public:
+  Statement() = default;
+  Statement(Statement&& other) noexcept;
+  Statement& operator=(Statement&& other) noexcept;
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  ~Statement();
+
+  // Parameters are numbered from 1, as in SQL's ?1, ?2, ...
+  Statement& bind(int index, long long value);
+  Statement& bind(int index, double value);
+  Statement& bind(int index, std::string_view text);
+  Statement& bind(int index, std::span<const std::byte> blob);
+  Statement& bindNull(int index);
+
+  // Steps once: true while a row is ready, false when done; an error on failure.
+  Result<bool> step();
+  // Steps to the end (statements without rows).
+  Status run();
+  void reset();
+
+  long long integer(int column) const;
+  double real(int column) const;
+  std::string text(int column) const;
+  std::vector<std::byte> blob(int column) const;
+  bool isNull(int column) const;
+
+ private:
+  friend class Connection;
+  Statement(sqlite3* db, sqlite3_stmt* statement) : db_(db), statement_(statement) {}
+  sqlite3* db_ = nullptr;
+  sqlite3_stmt* statement_ = nullptr;
+};
+
+class Connection {
+ public:
+  enum class Mode { ReadWrite, ReadWriteCreate, ReadOnly };
+  static Result<Connection> open(const std::filesystem::path& file, Mode mode);
+
+  Connection(Connection&& other) noexcept;
+  Connection& operator=(Connection&& other) noexcept;
+  Connection(const Connection&) = delete;
+  ~Connection();
+
+  Result<Statement> prepare(std::string_view sql) const;
+  // Runs statements without parameters (schema scripts, pragmas).
+  Status execute(std::string_view sql) const;
+  // The first column of the first row of a query without parameters.
+  Result<long long> scalar(std::string_view sql) const;
+  long long lastInsertId() const;
+  int changes() const;
+  std::string lastError() const;
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  Connection() = default;
+  sqlite3* db_ = nullptr;
+  std::filesystem::path file_;
+};
+
+// BEGIN IMMEDIATE (the write lock up front, so two writers queue on the busy timeout rather
+// than deadlock on an upgrade), rolled back by the destructor unless commit() was called.
+class Transaction {
+ public:
+  static Result<Transaction> begin(const Connection& connection);
+  Transaction(Transaction&& other) noexcept : connection_(other.connection_) { other.connection_ = nullptr; }
+  Transaction(const Transaction&) = delete;
+  ~Transaction();
+  Status commit();
+
+ private:
+  explicit Transaction(const Connection* c) : connection_(c) {}
+  const Connection* connection_;
+};
+
+}  // namespace avatara::motiondb

@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The right index raised before the chest, wagging: keyed by hand on the biped, relative to the standing pose. -->
+<gesture-clip version="1" name="finger-wag" function="reprimand" type="emblem" base="poses/standing.xml" intensity="0.8"
+              description="the right index raised before the chest, wagging">
+  <phases ready="0.45" strokeStart="0.5" stroke="0.62" strokeEnd="1.25" relax="1.4"/>
+  <key time="0"/>
+  <key time="0.45">
+    <joint name="upperarm_right" rotate="-25 0 -20"/>
+    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="middle_01_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-85 0 0"/>
+    <joint name="pinky_01_right" rotate="-85 0 0"/>
+  </key>
+  <key time="0.62">
+    <joint name="upperarm_right" rotate="-25 0 -20"/>
+    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="hand_right" rotate="0 0 -18"/>
+    <joint name="middle_01_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-85 0 0"/>
+    <joint name="pinky_01_right" rotate="-85 0 0"/>
+  </key>
+  <key time="0.82">
+    <joint name="upperarm_right" rotate="-25 0 -20"/>
+    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="hand_right" rotate="0 0 18"/>
+    <joint name="middle_01_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-85 0 0"/>
+    <joint name="pinky_01_right" rotate="-85 0 0"/>
+  </key>
+  <key time="1.02">
+    <joint name="upperarm_right" rotate="-25 0 -20"/>
+    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="hand_right" rotate="0 0 -18"/>
+    <joint name="middle_01_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-85 0 0"/>
+    <joint name="pinky_01_right" rotate="-85 0 0"/>
+  </key>
+  <key time="1.25">
+    <joint name="upperarm_right" rotate="-25 0 -20"/>
+    <joint name="forearm_right" rotate="-112 -40 0"/>
+    <joint name="middle_01_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-85 0 0"/>
+    <joint name="pinky_01_right" rotate="-85 0 0"/>
+  </key>
+  <key time="1.8"/>
+</gesture-clip>

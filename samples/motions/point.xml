@@ -1,0 +1,29 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The right index points at the listener: keyed by hand on the biped, relative to the standing pose. -->
+<gesture-clip version="1" name="point" function="point-addressee" type="deictic" base="poses/standing.xml" intensity="0.8"
+              description="the right index points at the listener">
+  <phases ready="0.35" strokeStart="0.4" stroke="0.52" strokeEnd="0.9" relax="1.05"/>
+  <key time="0"/>
+  <key time="0.35">
+    <joint name="upperarm_right" rotate="-55 0 -12"/>
+    <joint name="forearm_right" rotate="-30 -20 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="pinky_01_right" rotate="-75 0 0"/>
+  </key>
+  <key time="0.52">
+    <joint name="upperarm_right" rotate="-72 0 -14"/>
+    <joint name="forearm_right" rotate="-12 -20 0"/>
+    <joint name="middle_01_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-85 0 0"/>
+    <joint name="pinky_01_right" rotate="-85 0 0"/>
+  </key>
+  <key time="0.9">
+    <joint name="upperarm_right" rotate="-70 0 -14"/>
+    <joint name="forearm_right" rotate="-14 -20 0"/>
+    <joint name="middle_01_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-85 0 0"/>
+    <joint name="pinky_01_right" rotate="-85 0 0"/>
+  </key>
+  <key time="1.5"/>
+</gesture-clip>
