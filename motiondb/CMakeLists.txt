@@ -6,6 +6,7 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 avatara_add_library(avatara_motiondb
   clip_codec.cpp
+  clip_import.cpp
   database.cpp
   database_unit_library.cpp
   pose_features.cpp

@@ -105,8 +105,7 @@ Result<Database> Database::open(const fs::path& file) {
                                       std::to_string(kSchemaVersion));
   AVATARA_CHECK(wrap(db.db_, db.db_.execute("PRAGMA foreign_keys = ON")));
   // WAL: readers go on while one writer imports; a crash leaves the log to replay or drop.
-  auto mode = db.db_.prepare("PRAGMA journal_mode = WAL");
-  if (mode) (void)mode->step();
+  if (auto mode = db.db_.prepare("PRAGMA journal_mode = WAL")) (void)mode->run();
   db.openedAt_ = int(version);
   if (version < kSchemaVersion) {
     AVATARA_TRY(tx, Transaction::begin(db.db_));

@@ -39,3 +39,6 @@ avatara_add_test(test_bvh SOURCES test_bvh.cpp LIBS avatara_plugin_assimp assimp
 avatara_add_test(test_body SOURCES test_body.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)
 avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)
+find_package(SQLite3 REQUIRED)
+avatara_add_test(test_motiondb SOURCES test_motiondb.cpp cli_support.h LIBS avatara_motiondb avatara_plugin_assimp SQLite::SQLite3)
+add_dependencies(test_motiondb avatara)

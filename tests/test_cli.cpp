@@ -2,31 +2,15 @@
 // problem, JSON a program can read, and no half-written pictures.
 #include <QtTest>
 
+#include "cli_support.h"
 #include "test_support.h"
 
 using avatara::DataSearchPath;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  QByteArray out;
-  QByteArray err;
-};
-
-Run runAvatara(const QStringList& args) {
-  QProcess process;
-  process.start(AVATARA_BINARY, args);
-  Run run;
-  if (!process.waitForFinished(120000)) {
-    process.kill();
-    return run;
-  }
-  run.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
-}
+using avatara::test::Run;
+using avatara::test::runAvatara;
 
 QString sample() { return QString::fromStdString(avatara::test::sampleAvatarPath()); }
 

@@ -86,7 +86,8 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
   Placement best;
   const double strokeSeconds = v.seconds(v.info.phases.stroke);
 
-  const auto consider = [&](Placement p, double earliest, double prep) {
+  // holdUntil: the previous unit's stroke hold ends then; leaving it earlier costs.
+  const auto consider = [&](Placement p, double earliest, double prep, double holdUntil) {
     // prep: seconds of v before its stroke from the entry frame, at captured speed.
     double enter = wanted - prep;
     p.speedUp = 1.0;
@@ -103,7 +104,7 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     p.enter = enter;
     if (!p.viaRest) p.leavePrevious = enter;
     p.cost = p.transitionCost + c.options.timingWeight * std::abs(p.stroke - wanted) +
-             c.options.speedUpWeight * (p.speedUp - 1.0);
+             c.options.speedUpWeight * (p.speedUp - 1.0) + c.options.holdCutWeight * std::max(0.0, holdUntil - p.enter);
     if (p.cost < best.cost) best = p;
   };
 
@@ -111,13 +112,15 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     Placement p;
     p.viaRest = true;
     p.transitionCost = c.rest ? blendCost(*c.rest, 0, v, 0, c.k) : 0.0;
-    consider(p, 0.0, strokeSeconds);
+    consider(p, 0.0, strokeSeconds, 0.0);
     return best;
   }
 
   const double uStrokeSeconds = u->seconds(u->info.phases.stroke);
   const double uEnd = endOf(*u, uStroke);
   const double uStrokeEnd = uStroke + u->seconds(u->info.phases.strokeEnd) - uStrokeSeconds;
+  // The stroke's hold may be cut short, down to a minimum, when the next stroke is near.
+  const double uEarliest = std::min(uStrokeEnd, uStroke + c.options.minimumHold);
   const double natural = wanted - strokeSeconds;
 
   // A detour through rest when the gap is long enough to show it.
@@ -126,14 +129,14 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     p.viaRest = true;
     p.leavePrevious = std::max(uStrokeEnd, uEnd - c.blend);
     p.transitionCost = blendCost(*u, double(u->clip.frameCount()), *c.rest, 0, c.k) + blendCost(*c.rest, 0, v, 0, c.k);
-    consider(p, p.leavePrevious + c.blend, strokeSeconds);
+    consider(p, p.leavePrevious + c.blend, strokeSeconds, uStrokeEnd);
   }
   // A direct blend from wherever u is when v begins (not before u's stroke has ended).
   {
     Placement p;
-    const double leave = std::clamp(natural, uStrokeEnd, std::max(uStrokeEnd, uEnd));
+    const double leave = std::clamp(natural, uEarliest, std::max(uEarliest, uEnd));
     p.transitionCost = blendCost(*u, u->info.phases.stroke + (leave - uStroke) / u->clip.frameTime, v, 0, c.k);
-    consider(p, uStrokeEnd, strokeSeconds);
+    consider(p, uEarliest, strokeSeconds, uStrokeEnd);
     if (best.enter > leave + 1e-9 && !best.viaRest) {
       // u was left later than measured; measure again where it actually is left.
       best.transitionCost = blendCost(*u, u->info.phases.stroke + (best.enter - uStroke) / u->clip.frameTime, v, 0, c.k);
@@ -141,7 +144,7 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
   }
   // Transitions the motion graph found from u's retraction into v's preparation.
   for (const UnitTransition& t : c.library.transitions(u->info.id, v.info.id)) {
-    if (t.fromFrame < u->info.phases.strokeEnd || t.toFrame > v.info.phases.strokeStart) continue;
+    if (t.fromFrame < u->info.phases.stroke || t.toFrame > v.info.phases.strokeStart) continue;
     Placement p;
     p.graph = true;
     p.enterFrame = t.toFrame;
@@ -155,7 +158,9 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     if (p.speedUp > c.options.maxSpeedUp || p.speedUp < 1.0 / c.options.maxSpeedUp) continue;
     p.enter = p.leavePrevious = leave;
     p.stroke = wanted;
-    p.cost = p.transitionCost + c.options.speedUpWeight * std::abs(p.speedUp - 1.0);
+    p.cost = p.transitionCost + c.options.speedUpWeight * std::abs(p.speedUp - 1.0) +
+             c.options.holdCutWeight * std::max(0.0, uStrokeEnd - leave);
+    if (leave < uEarliest) continue;
     if (p.cost < best.cost) best = p;
   }
   return best;

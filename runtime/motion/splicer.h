@@ -31,6 +31,8 @@ struct SpliceOptions {
   double timingWeight = 10.0;     // cost per second a stroke misses its time
   double speedUpWeight = 0.05;    // cost per unit of speed-up beyond 1
   double intensityWeight = 0.05;  // cost per unit of intensity difference
+  double minimumHold = 0.2;       // a stroke is held at least this long before the next motion takes over
+  double holdCutWeight = 0.1;     // cost per second a stroke's hold is cut short
 };
 
 struct SplicedUnit {

@@ -1,0 +1,44 @@
+#include "motiondb/clip_import.h"
+
+#include "runtime/body/keyframe_clip.h"
+#include "runtime/body/retarget.h"
+
+namespace avatara::motiondb {
+
+namespace {
+
+Result<NewClip> described(const std::filesystem::path& file) {
+  NewClip out;
+  out.name = file.stem().string();
+  out.source = std::filesystem::absolute(file).lexically_normal().string();
+  AVATARA_TRY(hash, hashFile(file));
+  out.contentHash = hash;
+  return out;
+}
+
+}  // namespace
+
+Result<NewClip> capturedClip(const Database& db, const std::filesystem::path& file, const body::Skeleton& source,
+                             const body::Clip& clip) {
+  AVATARA_TRY(out, described(file));
+  AVATARA_TRY(maps, body::parseJointMaps(db.jointMaps(), db.file().string() + " (joint maps)"));
+  const body::JointMap* map = body::chooseJointMap(maps, source);
+  if (!map)
+    return errorAt(file.string(), "no joint map of the database names this skeleton's joints (root '" +
+                                      (source.joints.empty() ? std::string() : source.joints[0].name) + "')");
+  AVATARA_TRY(retargeted, body::retarget(source, clip, db.skeleton(), *map));
+  out.clip = retargeted.clip.resampled(db.framesPerSecond());
+  out.clip.name = out.name;
+  return out;
+}
+
+Result<NewClip> authoredClip(const Database& db, const std::filesystem::path& file) {
+  AVATARA_TRY(out, described(file));
+  AVATARA_TRY(authored, body::loadKeyframedClip(file, db.skeleton(), db.framesPerSecond()));
+  out.name = authored.clip.name;
+  out.clip = std::move(authored.clip);
+  out.annotation = NewClip::Annotation{authored.function, authored.intensity, authored.phases};
+  return out;
+}
+
+}  // namespace avatara::motiondb
