@@ -30,11 +30,23 @@ run=()
 # A tagged script through the whole pipeline: gestures, expressions and nods on their words.
 "${run[@]}" "$avatara" say --avatar "$avatar" --script samples/scripts/welcome.xml --view bust --out out/welcome.mp4 \
   --schedule out/welcome-schedule.xml >/dev/null
+# The motion database: authored conversational gestures and the CMU captures, cut into units,
+# annotated, joined by a transition graph; then a sentence whose greeting and offer (and the
+# pointing at "you") are spliced from it, each stroke on its word.
+rm -f out/gestures.db out/gestures.db-wal out/gestures.db-shm
+"$avatara" db init out/gestures.db --avatar "$avatar" >/dev/null
+"$avatara" db import out/gestures.db samples/motions/*.xml BVH/01_01.bvh BVH/Boxing_Toes.bvh >/dev/null
+"$avatara" db build-graph out/gestures.db >/dev/null
+"$avatara" db check out/gestures.db
+"${run[@]}" "$avatara" say --avatar "$avatar" --motion-db out/gestures.db --view body --size 480x640 --out out/gestures.mp4 \
+  --text "Hello, and welcome! Here is the form you need." >/dev/null
 
 echo
 echo "pictures:"
 for f in face bust body joy visemes expressions; do echo "  $(pwd)/out/$f.png"; done
 echo "videos:"
-for f in walk boxing hello-en hello-zh welcome; do echo "  $(pwd)/out/$f.mp4"; done
+for f in walk boxing hello-en hello-zh welcome gestures; do echo "  $(pwd)/out/$f.mp4"; done
 echo "schedule:"
 echo "  $(pwd)/out/welcome-schedule.xml"
+echo "motion database:"
+echo "  $(pwd)/out/gestures.db"

@@ -5,39 +5,39 @@
   <phases ready="0.45" strokeStart="0.5" stroke="0.62" strokeEnd="1.25" relax="1.4"/>
   <key time="0"/>
   <key time="0.45">
-    <joint name="upperarm_right" rotate="-25 0 -20"/>
-    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="upperarm_right" rotate="-35 0 4"/>
+    <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="middle_01_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-85 0 0"/>
     <joint name="pinky_01_right" rotate="-85 0 0"/>
   </key>
   <key time="0.62">
-    <joint name="upperarm_right" rotate="-25 0 -20"/>
-    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="upperarm_right" rotate="-35 0 4"/>
+    <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="hand_right" rotate="0 0 -18"/>
     <joint name="middle_01_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-85 0 0"/>
     <joint name="pinky_01_right" rotate="-85 0 0"/>
   </key>
   <key time="0.82">
-    <joint name="upperarm_right" rotate="-25 0 -20"/>
-    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="upperarm_right" rotate="-35 0 4"/>
+    <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="hand_right" rotate="0 0 18"/>
     <joint name="middle_01_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-85 0 0"/>
     <joint name="pinky_01_right" rotate="-85 0 0"/>
   </key>
   <key time="1.02">
-    <joint name="upperarm_right" rotate="-25 0 -20"/>
-    <joint name="forearm_right" rotate="-115 -40 0"/>
+    <joint name="upperarm_right" rotate="-35 0 4"/>
+    <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="hand_right" rotate="0 0 -18"/>
     <joint name="middle_01_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-85 0 0"/>
     <joint name="pinky_01_right" rotate="-85 0 0"/>
   </key>
   <key time="1.25">
-    <joint name="upperarm_right" rotate="-25 0 -20"/>
-    <joint name="forearm_right" rotate="-112 -40 0"/>
+    <joint name="upperarm_right" rotate="-35 0 4"/>
+    <joint name="forearm_right" rotate="-106 0 -6"/>
     <joint name="middle_01_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-85 0 0"/>
     <joint name="pinky_01_right" rotate="-85 0 0"/>

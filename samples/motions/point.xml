@@ -5,21 +5,21 @@
   <phases ready="0.35" strokeStart="0.4" stroke="0.52" strokeEnd="0.9" relax="1.05"/>
   <key time="0"/>
   <key time="0.35">
-    <joint name="upperarm_right" rotate="-55 0 -12"/>
+    <joint name="upperarm_right" rotate="-48 0 -6"/>
     <joint name="forearm_right" rotate="-30 -20 0"/>
     <joint name="middle_01_right" rotate="-70 0 0"/>
     <joint name="ring_01_right" rotate="-75 0 0"/>
     <joint name="pinky_01_right" rotate="-75 0 0"/>
   </key>
   <key time="0.52">
-    <joint name="upperarm_right" rotate="-72 0 -14"/>
+    <joint name="upperarm_right" rotate="-62 0 -8"/>
     <joint name="forearm_right" rotate="-12 -20 0"/>
     <joint name="middle_01_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-85 0 0"/>
     <joint name="pinky_01_right" rotate="-85 0 0"/>
   </key>
   <key time="0.9">
-    <joint name="upperarm_right" rotate="-70 0 -14"/>
+    <joint name="upperarm_right" rotate="-60 0 -8"/>
     <joint name="forearm_right" rotate="-14 -20 0"/>
     <joint name="middle_01_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-85 0 0"/>
