@@ -15,8 +15,9 @@ option(AVATARA_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # Where the toolkit looks for data files (meshes, textures) named by relative paths in avatar
 # descriptions, after the description's own folder and $AVATARA_DATA_PATH. Debian installs
-# assimp's test models, among them the MakeHuman mesh, under /usr/share/assimp/models.
-set(AVATARA_SYSTEM_DATA_PATH "${CMAKE_INSTALL_PREFIX}/share/avatara:/usr/share/avatara:/usr/share/assimp/models"
+# assimp's test models, among them the MakeHuman mesh, under /usr/share/assimp/models, and
+# Rime's pinyin dictionaries (hanzi → pinyin for Mandarin) under /usr/share/rime-data.
+set(AVATARA_SYSTEM_DATA_PATH "${CMAKE_INSTALL_PREFIX}/share/avatara:/usr/share/avatara:/usr/share/assimp/models:/usr/share/rime-data"
     CACHE STRING "Colon-separated data folders searched last")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

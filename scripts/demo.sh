@@ -22,11 +22,12 @@ run=()
 # path): CMU's walk and a boxing guard.
 "${run[@]}" "$avatara" play --avatar "$avatar" --clip BVH/01_01.bvh --to 6 --out out/walk.mp4 >/dev/null
 "${run[@]}" "$avatara" play --avatar "$avatar" --clip BVH/Boxing_Toes.bvh --from 2 --to 8 --out out/boxing.mp4 >/dev/null
-# Speech: espeak-ng's English and Mandarin (tone-numbered pinyin) voices, lips on their phonemes.
+# Speech: espeak-ng's English and Mandarin voices (Chinese characters read as tone-numbered pinyin),
+# lips on their phonemes.
 "${run[@]}" "$avatara" say --avatar "$avatar" --lang en --out out/hello-en.mp4 \
   --text "Hello, I am Avatara. Bob met Pam by the pub, and we talked about maps." >/dev/null
 "${run[@]}" "$avatara" say --avatar "$avatar" --lang zh --out out/hello-zh.mp4 \
-  --text "ni3 hao3, wo3 shi4 a1 wa2 ta3 la1. ba4 ba5 he2 ma1 ma5 dou1 hen3 hao3." >/dev/null
+  --text "你好，我是阿瓦塔拉。爸爸和妈妈都很好。" >/dev/null
 # A tagged script through the whole pipeline: gestures, expressions and nods on their words.
 "${run[@]}" "$avatara" say --avatar "$avatar" --script samples/scripts/welcome.xml --view bust --out out/welcome.mp4 \
   --schedule out/welcome-schedule.xml >/dev/null

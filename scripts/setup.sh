@@ -13,6 +13,8 @@ packages=(
   libassimp-dev libpugixml-dev libzip-dev
   # speech
   libespeak-ng-dev espeak-ng-data
+  # hanzi → pinyin readings for Mandarin (the Rime Terra Pinyin dictionary)
+  rime-data-terra-pinyin
   # benchmarks
   libbenchmark-dev
   # headless OpenGL: Xvfb with Mesa's llvmpipe

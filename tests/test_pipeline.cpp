@@ -57,6 +57,7 @@ class TestPipeline : public QObject {
     context_.tts = engine_.get();
     context_.phonemeMaps = avatar->phonemeMaps();
     context_.behaviourRules = avatar->behaviourRules();
+    context_.readings = avatar->readings();
     auto p = pipeline::Pipeline::standard(pipeline::StageRegistry::withBuiltins(), context_);
     QVERIFY2(p.ok(), p.ok() ? "" : p.error().message.c_str());
     pipeline_ = std::move(p).value();
@@ -134,6 +135,31 @@ class TestPipeline : public QObject {
     QVERIFY(job->warnings[0].find("<sparkle>") != std::string::npos);
     const auto s = scheduleOf(*job);
     QCOMPARE(s.words.size(), std::size_t(3));  // its word is still spoken
+  }
+
+  void chineseCharactersAreReadAsPinyin() {
+    // 爸爸 is read as a phrase (ba4 ba5: the second syllable in the neutral tone), and the
+    // schedule has the same words and lip closures as the pinyin written out.
+    auto hanzi = run(pipeline::textJob("爸爸妈妈，你好！", "zh"));
+    auto pinyin = run(pipeline::textJob("ba4 ba5 ma1 ma1, ni3 hao3!", "zh"));
+    QVERIFY2(hanzi.ok(), hanzi.ok() ? "" : hanzi.error().message.c_str());
+    QVERIFY(hanzi->warnings.empty());
+    const auto a = scheduleOf(*hanzi), b = scheduleOf(*pinyin);
+    std::vector<std::string> words;
+    for (const auto& w : a.words) words.push_back(w.text);
+    QCOMPARE(words, (std::vector<std::string>{"ba4", "ba5", "ma1", "ma1", "ni3", "hao3"}));
+    const auto closures = [](const pipeline::Schedule& s) {
+      return std::count_if(s.visemes.begin(), s.visemes.end(), [](const auto& v) { return v.viseme == 1; });
+    };
+    QCOMPARE(closures(a), closures(b));
+    QVERIFY(closures(a) >= 4);
+    QVERIFY2(std::abs(a.duration - b.duration) < 0.05, qPrintable(QString("%1 vs %2 s").arg(a.duration).arg(b.duration)));
+    // A character the dictionary does not have is reported, not spoken as noise.
+    auto unknown = run(pipeline::textJob("你好\xF0\xAA\x9C\x80", "zh"));  // U+2A700, a rare extension-C ideograph
+    QVERIFY(unknown.ok());
+    QCOMPARE(unknown->warnings.size(), std::size_t(1));
+    QVERIFY2(unknown->warnings[0].find("no reading") != std::string::npos, unknown->warnings[0].c_str());
+    QCOMPARE(scheduleOf(*unknown).words.size(), std::size_t(2));
   }
 
   void emptyTextGivesASilentValidSchedule() {

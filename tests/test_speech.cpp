@@ -3,6 +3,8 @@
 // shorter than a frame flickers, and the engine answers from its own thread in order.
 #include <QtTest>
 
+#include "runtime/speech/pinyin_dictionary.h"
+
 #include <set>
 #include <thread>
 
@@ -132,13 +134,23 @@ class TestSpeech : public QObject {
     QTest::addColumn<int>("bilabials");
     QTest::newRow("Bob met Pam by the pub") << "Bob met Pam by the pub." << "en" << 8;
     QTest::newRow("ba ba ma ma") << "ba4 ba5 ma1 ma5" << "zh" << 4;
+    QTest::newRow("爸爸妈妈") << "爸爸妈妈" << "zh" << 4;
   }
 
   void lipsMeetOnEveryBilabial() {
     QFETCH(QString, text);
     QFETCH(QString, language);
     QFETCH(int, bilabials);
-    const auto spoken = say(text.toStdString(), language.toStdString());
+    std::string read = text.toStdString();
+    if (speech::PinyinDictionary::hasHan(read)) {
+      // Chinese characters are read as pinyin with the avatar's reading dictionary, as the
+      // pipeline's parse stage does.
+      auto dictionary = speech::PinyinDictionary::load(avatar_.readings().at("zh"));
+      QVERIFY2(dictionary.ok(), dictionary.ok() ? "" : dictionary.error().message.c_str());
+      read = dictionary->toPinyin(read);
+      QCOMPARE(QString::fromStdString(read).left(7), QString("ba4 ba5"));
+    }
+    const auto spoken = say(read, language.toStdString());
     const auto& map = language == "en" ? english_ : mandarin_;
     const auto track = speech::lipSync(spoken, map);
     QVERIFY(track.unmapped.empty());

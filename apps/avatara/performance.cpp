@@ -50,6 +50,7 @@ Result<std::unique_ptr<PerformanceBuilder>> PerformanceBuilder::create(const mod
   context.tts = b->engine_.get();
   context.phonemeMaps = avatar.phonemeMaps();
   context.behaviourRules = avatar.behaviourRules();
+  context.readings = avatar.readings();
   context.framesPerSecond = request.framesPerSecond;
   context.eventBased = request.eventBased;
   const auto registry = pipeline::StageRegistry::withBuiltins();

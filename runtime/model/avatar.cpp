@@ -95,6 +95,12 @@ std::map<std::string, std::filesystem::path> Avatar::phonemeMaps() const {
   return all;
 }
 
+std::map<std::string, std::filesystem::path> Avatar::readings() const {
+  std::map<std::string, std::filesystem::path> all;
+  for (const Part& part : parts) all.insert(part.motion.readings.begin(), part.motion.readings.end());
+  return all;
+}
+
 std::map<std::string, std::filesystem::path> Avatar::behaviourRules() const {
   std::map<std::string, std::filesystem::path> all;
   for (const Part& part : parts) all.insert(part.motion.behaviourRules.begin(), part.motion.behaviourRules.end());

@@ -71,6 +71,7 @@ struct MotionModel {
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
   std::map<std::string, std::filesystem::path> phonemeMaps;     // language → phoneme-to-viseme map
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → behaviour recommendation rules
+  std::map<std::string, std::filesystem::path> readings;        // language → reading dictionary (hanzi → pinyin)
   std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
 };
 
@@ -111,6 +112,7 @@ struct Avatar {
   std::filesystem::path phonemeMap(const std::string& language) const;
   std::map<std::string, std::filesystem::path> phonemeMaps() const;
   std::map<std::string, std::filesystem::path> behaviourRules() const;
+  std::map<std::string, std::filesystem::path> readings() const;
 
   geometry::Aabb bounds() const;
   std::size_t vertexCount() const;

@@ -67,7 +67,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules", "reading"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -81,17 +81,20 @@ class DescriptionReader {
         AVATARA_TRY(files, readFace(faceNode));
         part.motion.face = std::move(files);
       }
-      // Per-language speech knowledge: <phonemes> maps and <behaviour-rules>.
+      // Per-language speech knowledge: <phonemes> maps, <behaviour-rules> and <reading>
+      // dictionaries (how a language's script is read aloud).
       for (xml_node node : partNode.children()) {
         const std::string_view element = node.name();
-        if (element != "phonemes" && element != "behaviour-rules") continue;
+        if (element != "phonemes" && element != "behaviour-rules" && element != "reading") continue;
         AVATARA_CHECK(xml_.allowAttributes(node, {"language", "src"}));
         AVATARA_CHECK(xml_.allowChildren(node, {}));
         AVATARA_TRY(language, xml_.text(node, "language"));
         AVATARA_TRY(src, xml_.text(node, "src"));
         auto file = searchPath_.resolve(src, xml_.path());
         if (!file) return xml_.error(node, file.error().message);
-        auto& table = element == "phonemes" ? part.motion.phonemeMaps : part.motion.behaviourRules;
+        auto& table = element == "phonemes" ? part.motion.phonemeMaps
+                      : element == "reading" ? part.motion.readings
+                                             : part.motion.behaviourRules;
         if (!table.emplace(language, *file).second)
           return xml_.error(node, "a file for language '" + language + "' is already given");
       }

@@ -47,6 +47,7 @@ struct StageContext {
   speech::TtsEngine* tts = nullptr;  // used by the TTS stage from its own thread only
   std::map<std::string, std::filesystem::path> phonemeMaps;  // language → map file
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → rules file
+  std::map<std::string, std::filesystem::path> readings;  // language → dictionary its script is read with (zh: hanzi → pinyin)
   double framesPerSecond = 30.0;
   // Event-based scheduling: the TTS stage decides visemes from the engine's events as it speaks
   // (the lipsync stage then has nothing left to do); time-based otherwise.

@@ -1,5 +1,7 @@
 #include "runtime/pipeline/stages.h"
 
+#include "runtime/speech/pinyin_dictionary.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -56,7 +58,8 @@ class NamedStage : public PipelineStage {
 
 class ParseStage final : public NamedStage {
  public:
-  ParseStage() : NamedStage("parse") {}
+  explicit ParseStage(std::map<std::string, std::filesystem::path> readings)
+      : NamedStage("parse"), readings_(std::move(readings)) {}
 
   Status process(Job& job) override {
     AVATARA_TRY(xml, XmlFile::parse(job.script, job.source));
@@ -82,6 +85,8 @@ class ParseStage final : public NamedStage {
     xml_node behaviour;
     const char* attribute;
   };
+  std::map<std::string, std::filesystem::path> readings_;  // language → reading dictionary
+  std::shared_ptr<speech::PinyinDictionary> pinyin_;       // loaded when first needed
 
   void warn(const xml_node& node, const std::string& what) {
     job_->warnings.push_back(job_->source + ":" + std::to_string(xml_->lineOf(node)) + ":" +
@@ -102,7 +107,31 @@ class ParseStage final : public NamedStage {
     return word;
   }
 
-  void addText(const std::string& text, bool emphasis) {
+  // Text of a Mandarin utterance written in Chinese characters is read as pinyin first: that
+  // is what the Mandarin voice pronounces, and what words and visemes are made from.
+  std::string readable(const xml_node& node, const std::string& text) {
+    if (std::string_view(utterance_.attribute("lang").value()) != "zh" || !speech::PinyinDictionary::hasHan(text)) return text;
+    if (!pinyin_) {
+      auto file = readings_.find("zh");
+      if (file == readings_.end()) {
+        warn(node, "Chinese characters need a <reading language=\"zh\"> dictionary in the avatar description; skipped");
+        return {};
+      }
+      auto loaded = speech::PinyinDictionary::load(file->second);
+      if (!loaded) {
+        warn(node, loaded.error().message);
+        return {};
+      }
+      pinyin_ = std::make_shared<speech::PinyinDictionary>(std::move(*loaded));
+    }
+    std::size_t unknown = 0;
+    std::string out = pinyin_->toPinyin(text, &unknown);
+    if (unknown) warn(node, std::to_string(unknown) + " Chinese character(s) have no reading in the dictionary; skipped");
+    return out;
+  }
+
+  void addText(const xml_node& node, const std::string& raw, bool emphasis) {
+    const std::string text = readable(node, raw);
     std::istringstream tokens(text);
     std::string token;
     while (tokens >> token)
@@ -119,7 +148,7 @@ class ParseStage final : public NamedStage {
   void walk(const xml_node& node, bool emphasis) {
     for (xml_node child : node.children()) {
       if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
-        addText(child.value(), emphasis);
+        addText(child, child.value(), emphasis);
         continue;
       }
       if (child.type() != pugi::node_element) continue;
@@ -208,7 +237,7 @@ class ParseStage final : public NamedStage {
       for (xml_node part : text.children()) {
         if (part.type() == pugi::node_pcdata) {
           const std::size_t before = words_;
-          addText(part.value(), false);
+          addText(part, part.value(), false);
           if (first.empty() && words_ > before) first = "w" + std::to_string(before);
         } else if (std::string_view(part.name()) == "sync" || std::string_view(part.name()) == "mark") {
           syncs[id + ":" + part.attribute("id").value()] = "w" + std::to_string(words_);
@@ -583,8 +612,8 @@ Job textJob(const std::string& text, const std::string& language) {
   return scriptJob("<script version=\"1\" lang=\"" + language + "\"><sentence>" + escape(text) + "</sentence></script>", "<text>");
 }
 
-Result<std::unique_ptr<PipelineStage>> makeParseStage(const StageContext&, const pugi::xml_node&) {
-  return std::unique_ptr<PipelineStage>(new ParseStage());
+Result<std::unique_ptr<PipelineStage>> makeParseStage(const StageContext& context, const pugi::xml_node&) {
+  return std::unique_ptr<PipelineStage>(new ParseStage(context.readings));
 }
 
 Result<std::unique_ptr<PipelineStage>> makeRecommendStage(const StageContext& context, const pugi::xml_node&) {
