@@ -20,7 +20,7 @@ Result<BodyLanguage> realiseGestures(const std::string& database, const pipeline
       if (skipped.insert(g.kind).second) out.skipped.push_back(g.kind);
       continue;
     }
-    requests.push_back({g.kind, 1.0f, g.stroke});
+    requests.push_back({g.kind, g.intensity, g.stroke});
   }
   std::stable_sort(requests.begin(), requests.end(), [](const auto& a, const auto& b) { return a.stroke < b.stroke; });
   if (!requests.empty()) {

@@ -152,6 +152,8 @@ int runSay(const std::vector<std::string>& args) {
       const double t = double(f) / fps - lead;
       const face::FacePose pose = performer.facePose(t);
       performer.jointsAt(t, joints);
+      const player::SchedulePlayer::Gaze gaze = performer.gazeAt(t);
+      evaluator.setGaze(gaze.yaw, gaze.pitch);
       evaluator.evaluate(&pose, joints, frame);
       auto image = renderer->render(frame, camera);
       if (!image) return fail("say", image.error().message);

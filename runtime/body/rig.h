@@ -18,6 +18,7 @@ namespace avatara::body {
 struct RigidAttachment {
   std::string mesh;
   std::size_t joint = 0;
+  bool eyes = false;  // eyeballs: each half of the mesh (left, right of the midplane) turns for gaze
 };
 
 struct Rig {

@@ -207,13 +207,15 @@ class DescriptionReader {
     auto rig = body::buildRig(*biped, meshId, mesh->mesh, markers.empty() ? nullptr : &markers);
     if (!rig) return xml_.error(node, rig.error().message);
     for (xml_node a : node.children("attach")) {
-      AVATARA_CHECK(xml_.allowAttributes(a, {"mesh", "joint"}));
+      AVATARA_CHECK(xml_.allowAttributes(a, {"mesh", "joint", "eyes"}));
       AVATARA_TRY(attached, xml_.text(a, "mesh"));
       AVATARA_TRY(jointName, xml_.text(a, "joint"));
       if (!avatar_.findMesh(attached)) return xml_.error(a, "no mesh with id '" + attached + "'");
       const auto joint = rig->skeleton.find(jointName);
       if (!joint) return xml_.error(a, "the skeleton has no joint '" + jointName + "'");
-      rig->attachments.push_back({attached, *joint});
+      const std::string eyes = xml_.text(a, "eyes", "false");
+      if (eyes != "true" && eyes != "false") return xml_.error(a, "attribute 'eyes' must be true or false");
+      rig->attachments.push_back({attached, *joint, eyes == "true"});
     }
     motion.rig = std::make_shared<const body::Rig>(std::move(rig).value());
     return success();

@@ -43,7 +43,7 @@ Result<Schedule> readSchedule(const pugi::xml_node& protocol) {
                         n.attribute("end").as_double()});
     else if (kind == "gesture")
       s.gestures.push_back({n.attribute("function").value(), n.attribute("start").as_double(), n.attribute("stroke").as_double(),
-                            n.attribute("end").as_double()});
+                            n.attribute("end").as_double(), n.attribute("intensity").as_float(1.0f)});
     else if (kind == "gaze")
       s.gaze.push_back({n.attribute("target").value(), n.attribute("start").as_double(), n.attribute("start").as_double(),
                         n.attribute("end").as_double()});

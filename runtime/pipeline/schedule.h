@@ -24,6 +24,7 @@ struct ScheduledExpression {
 struct ScheduledMovement {
   std::string kind;  // head action ("nod", "shake"), gesture function or gaze target
   double start = 0, stroke = 0, end = 0;
+  float intensity = 1.0f;  // of a gesture, 0..1
 };
 
 struct ScheduledWord {

@@ -171,6 +171,7 @@ class ParseStage final : public NamedStage {
       } else if (name == "gesture") {
         xml_node b = behaviour("gesture");
         b.append_attribute("function") = child.attribute("function").value();
+        if (child.attribute("intensity")) b.append_attribute("intensity") = std::clamp(child.attribute("intensity").as_double(1.0), 0.0, 1.0);
         pending_.push_back({b, "stroke"});
         walk(child, emphasis);
       } else if (name == "head") {
@@ -579,6 +580,7 @@ class CompileStage final : public NamedStage {
           g.append_attribute("start") = std::max(0.0, stroke - 0.6);
           g.append_attribute("stroke") = stroke;
           g.append_attribute("end") = stroke + 0.8;
+          if (b.attribute("intensity")) g.append_attribute("intensity") = b.attribute("intensity").as_double();
         } else if (type == "head") {
           const double start = at("start").first;
           xml_node h = protocol.append_child("head");

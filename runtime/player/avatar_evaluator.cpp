@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "runtime/body/rig.h"
 #include "runtime/body/skinning.h"
 #include "runtime/face/face_rig.h"
@@ -15,7 +17,20 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
   if (!rig_) return;
   // The description reader checked that these meshes exist.
   skinMesh_ = avatar.meshIndex(rig_->mesh).value();
-  for (const body::RigidAttachment& a : rig_->attachments) attached_.emplace_back(avatar.meshIndex(a.mesh).value(), a.joint);
+  for (const body::RigidAttachment& a : rig_->attachments) {
+    const std::size_t mesh = avatar.meshIndex(a.mesh).value();
+    attached_.emplace_back(mesh, a.joint);
+    if (!a.eyes) continue;
+    // Each eyeball's centre: the middle of its half's bounding box.
+    Eyes e{mesh, {}};
+    glm::vec3 lo[2] = {glm::vec3(1e9f), glm::vec3(1e9f)}, hi[2] = {glm::vec3(-1e9f), glm::vec3(-1e9f)};
+    for (const glm::vec3& p : avatar.meshAt(mesh)->mesh.positions) {
+      const int side = p.x >= 0.0f;
+      lo[side] = glm::min(lo[side], p), hi[side] = glm::max(hi[side], p);
+    }
+    for (int side = 0; side < 2; ++side) e.centre[side] = 0.5f * (lo[side] + hi[side]);
+    eyes_.push_back(e);
+  }
   skinMatrices_.resize(rig_->skeleton.size());
 }
 
@@ -25,6 +40,19 @@ void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const g
   else model::evaluate(avatar_, frame);
   if (!rig_ || joints.size() != rig_->skeleton.size()) return;
 
+  if (gazeYaw_ != 0.0f || gazePitch_ != 0.0f) {
+    // Turn each eyeball in the head's rest space, before it rides on the head.
+    const glm::mat3 turn = glm::mat3(glm::rotate(glm::mat4(1.0f), gazeYaw_, glm::vec3(0, 1, 0)) *
+                                     glm::rotate(glm::mat4(1.0f), -gazePitch_, glm::vec3(1, 0, 0)));
+    for (const Eyes& e : eyes_) {
+      model::MeshFrame& m = frame.meshes[e.mesh];
+      for (std::size_t v = 0; v < m.positions.size(); ++v) {
+        const glm::vec3& c = e.centre[m.positions[v].x >= 0.0f];
+        m.positions[v] = c + turn * (m.positions[v] - c);
+        m.normals[v] = turn * m.normals[v];
+      }
+    }
+  }
   for (std::size_t j = 0; j < joints.size(); ++j) skinMatrices_[j] = joints[j] * rig_->inverseBind[j];
   model::MeshFrame& skin = frame.meshes[skinMesh_];
   scratchPositions_.assign(skin.positions.begin(), skin.positions.end());

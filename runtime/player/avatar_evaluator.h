@@ -34,6 +34,9 @@ class AvatarEvaluator {
   void evaluate(const face::FacePose* facePose, std::span<const glm::mat4> joints, model::AvatarFrame& frame);
 
   const body::Rig* rig() const { return rig_; }
+  // Where the eyes look, as turns from straight ahead (radians; yaw toward the avatar's left,
+  // pitch up). Eyeball meshes (<attach eyes="true">) turn about each eye's centre.
+  void setGaze(float yaw, float pitch) { gazeYaw_ = yaw, gazePitch_ = pitch; }
 
  private:
   const model::Avatar& avatar_;
@@ -41,6 +44,12 @@ class AvatarEvaluator {
   const body::Rig* rig_;
   std::size_t skinMesh_ = 0;
   std::vector<std::pair<std::size_t, std::size_t>> attached_;  // frame mesh index, joint
+  struct Eyes {
+    std::size_t mesh = 0;
+    glm::vec3 centre[2];  // rest centres of the halves x < 0 and x ≥ 0
+  };
+  std::vector<Eyes> eyes_;
+  float gazeYaw_ = 0.0f, gazePitch_ = 0.0f;
   std::vector<glm::mat4> skinMatrices_;
   std::vector<glm::vec3> scratchPositions_, scratchNormals_;
 };

@@ -1,6 +1,8 @@
 #include "runtime/player/schedule_player.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -30,6 +32,37 @@ face::FacePose SchedulePlayer::facePose(double t) const {
     if (const face::Expression* expression = face_.knowledge.findExpression(e.name)) blend.addExpression(*expression, w);
   }
   return blend.pose();
+}
+
+std::optional<SchedulePlayer::Gaze> SchedulePlayer::gazeTarget(const std::string& name) {
+  // Eyes turn up to about 30° before the head would follow; these stay well inside.
+  static const std::map<std::string, Gaze> targets = {
+      {"addressee", {0.0f, 0.0f}}, {"listener", {0.0f, 0.0f}}, {"camera", {0.0f, 0.0f}}, {"front", {0.0f, 0.0f}},
+      {"left", {0.35f, 0.0f}},     {"right", {-0.35f, 0.0f}},  {"up", {0.0f, 0.25f}},    {"down", {0.0f, -0.3f}},
+      {"away", {-0.3f, 0.08f}},    {"aside", {-0.3f, 0.08f}},  {"up-left", {0.3f, 0.2f}}, {"up-right", {-0.3f, 0.2f}},
+      {"down-left", {0.3f, -0.25f}}, {"down-right", {-0.3f, -0.25f}}, {"thinking", {-0.25f, 0.22f}},
+  };
+  auto it = targets.find(name);
+  if (it == targets.end()) return std::nullopt;
+  return it->second;
+}
+
+SchedulePlayer::Gaze SchedulePlayer::gazeAt(double t) const {
+  // Each gaze holds from its start to its end, the eyes moving there and back in 0.15 s (a
+  // saccade with its settling).
+  constexpr double kMove = 0.15;
+  Gaze g;
+  for (const auto& s : schedule_.gaze) {
+    if (t < s.start || t > s.end + kMove) continue;
+    const auto target = gazeTarget(s.kind);
+    if (!target) continue;
+    const double in = std::clamp((t - s.start) / kMove, 0.0, 1.0), out = std::clamp((s.end + kMove - t) / kMove, 0.0, 1.0);
+    const float w = float(std::min(in, out));
+    const float e = w * w * (3.0f - 2.0f * w);
+    g.yaw = glm::mix(g.yaw, target->yaw, e);
+    g.pitch = glm::mix(g.pitch, target->pitch, e);
+  }
+  return g;
 }
 
 void SchedulePlayer::setBodyMotion(body::Clip motion, const body::Skeleton& skeleton, double lead) {

@@ -4,6 +4,7 @@
 // commands stay in the schedule for the motion database to realise on the body.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,6 +29,15 @@ class SchedulePlayer {
   SchedulePlayer(pipeline::Schedule schedule, const face::FaceModel& face, const body::Rig* rig);
 
   face::FacePose facePose(double t) const;
+  // Where the eyes look at t: turns from straight ahead in radians (yaw toward the avatar's
+  // left, pitch up), easing between the schedule's gaze targets.
+  struct Gaze {
+    float yaw = 0.0f, pitch = 0.0f;
+  };
+  Gaze gazeAt(double t) const;
+  // The direction of a named gaze target (addressee, away, left, right, up, down, ...), or
+  // nothing for a name the player does not know (the eyes then stay on the addressee).
+  static std::optional<Gaze> gazeTarget(const std::string& name);
   // Model-space joint transforms of the rig at t (empty without a rig).
   void jointsAt(double t, std::vector<glm::mat4>& joints) const;
   const pipeline::Schedule& schedule() const { return schedule_; }

@@ -20,7 +20,7 @@
     <!-- The biped fitted to the mesh; `avatara rig` writes the markers it is fitted to. The
          eyes and the mouth's parts ride on the head (the jaw turns the lower ones inside it). -->
     <skeleton template="../../skeletons/biped.xml" joint-maps="../../skeletons/joint_maps.xml" mesh="skin">
-      <attach mesh="eyes" joint="head"/>
+      <attach mesh="eyes" joint="head" eyes="true"/>
       <attach mesh="teeth_upper" joint="head"/>
       <attach mesh="teeth_lower" joint="head"/>
       <attach mesh="tongue" joint="head"/>
