@@ -13,12 +13,17 @@ option(AVATARA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(AVATARA_BUILD_TESTS "Build the QtTest suites" ON)
 option(AVATARA_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
-# Where the toolkit looks for data files (meshes, textures) named by relative paths in avatar
-# descriptions, after the description's own folder and $AVATARA_DATA_PATH. Debian installs
-# assimp's test models, among them the MakeHuman mesh, under /usr/share/assimp/models, and
-# Rime's pinyin dictionaries (hanzi → pinyin for Mandarin) under /usr/share/rime-data.
-set(AVATARA_SYSTEM_DATA_PATH "${CMAKE_INSTALL_PREFIX}/share/avatara:/usr/share/avatara:/usr/share/assimp/models:/usr/share/rime-data"
-    CACHE STRING "Colon-separated data folders searched last")
+# Where the toolkit looks for data files (meshes, textures, dictionaries) named by relative
+# paths in avatar descriptions, after the description's own folder and $AVATARA_DATA_PATH.
+# Debian installs assimp's test models, among them the MakeHuman mesh, under
+# /usr/share/assimp/models, and Rime's pinyin dictionaries (hanzi → pinyin for Mandarin) under
+# /usr/share/rime-data. The defaults are not cached, so a build folder configured before a
+# folder was added still gets it; AVATARA_EXTRA_DATA_PATH adds folders of one's own.
+set(AVATARA_EXTRA_DATA_PATH "" CACHE STRING "Colon-separated data folders searched before the system ones")
+set(AVATARA_SYSTEM_DATA_PATH "${CMAKE_INSTALL_PREFIX}/share/avatara:/usr/share/avatara:/usr/share/assimp/models:/usr/share/rime-data")
+if(AVATARA_EXTRA_DATA_PATH)
+  set(AVATARA_SYSTEM_DATA_PATH "${AVATARA_EXTRA_DATA_PATH}:${AVATARA_SYSTEM_DATA_PATH}")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AvataraTargets)

@@ -50,11 +50,9 @@ Result<std::unique_ptr<DatabaseUnitLibrary>> DatabaseUnitLibrary::load(const Dat
       library->units_.push_back(entry);
     }
   }
-  const auto window = db.connection().prepare("SELECT value FROM settings WHERE key = 'graph_window'");
-  if (window) {
-    auto& w = const_cast<Statement&>(window.value());
-    if (auto row = w.step(); row && *row) library->blendFrames_ = std::size_t(std::max(1, std::atoi(w.text(0).c_str())));
-  }
+  // Transitions blend over the window the graph was built with.
+  if (auto window = db.connection().prepare("SELECT value FROM settings WHERE key = 'graph_window'"))
+    if (auto row = window->step(); row && *row) library->blendFrames_ = std::size_t(std::max(1, std::atoi(window->text(0).c_str())));
   const auto unitAt = [&](long long clip, double frame) -> const UnitRow* {
     auto it = byClip.find(clip);
     if (it == byClip.end()) return nullptr;

@@ -27,7 +27,6 @@ std::vector<std::size_t> poseJoints(const body::Skeleton& skeleton) {
   std::vector<std::size_t> joints;
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     const body::Joint& joint = skeleton.joints[j];
-    if (joint.endSite || joint.name.ends_with("_end")) continue;
     if (std::any_of(std::begin(kFingers), std::end(kFingers), [&](const char* f) { return joint.name.find(f) != std::string::npos; }))
       continue;
     joints.push_back(j);

@@ -28,8 +28,9 @@ struct FloorTransform {
   FloorTransform after(const FloorTransform& first) const;
 };
 
-// The joints whose positions describe a body pose: every animated joint but the fingers'
-// (they are short and would only add noise) and the End Sites.
+// The joints whose positions describe a body pose: every joint but the fingers' (they are short
+// and would only add noise). Bone tips count: the top of the head is what shows a nod, since
+// the head joint itself sits at the pivot.
 std::vector<std::size_t> poseJoints(const body::Skeleton& skeleton);
 
 // Model-space positions of `joints` for every frame of a clip, frame-major.
