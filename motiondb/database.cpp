@@ -190,7 +190,7 @@ Result<ImportResult> Database::importClip(const NewClip& in, const Progress& pro
     std::map<std::string, float> phases;
     for (const auto& [name, seconds] : in.annotation->phases) phases[name] = seconds;
     auto annotation = annotateIn(result.units.front(), in.annotation->function, in.annotation->intensity, "import", in.source, phases);
-    if (!annotation) return annotation.error();
+    if (!annotation) return Error{in.source + ": " + annotation.error().message};
   }
   AVATARA_CHECK(wrap(db_, tx->commit()));
   if (progress) progress("imported " + in.name, 3, 3);
