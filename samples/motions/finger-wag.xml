@@ -7,40 +7,60 @@
   <key time="0.45">
     <joint name="upperarm_right" rotate="-35 0 4"/>
     <joint name="forearm_right" rotate="-110 0 -6"/>
-    <joint name="middle_01_right" rotate="-80 0 0"/>
-    <joint name="ring_01_right" rotate="-85 0 0"/>
-    <joint name="pinky_01_right" rotate="-85 0 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="0.62">
     <joint name="upperarm_right" rotate="-35 0 4"/>
     <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="hand_right" rotate="0 0 -18"/>
-    <joint name="middle_01_right" rotate="-80 0 0"/>
-    <joint name="ring_01_right" rotate="-85 0 0"/>
-    <joint name="pinky_01_right" rotate="-85 0 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="0.82">
     <joint name="upperarm_right" rotate="-35 0 4"/>
     <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="hand_right" rotate="0 0 18"/>
-    <joint name="middle_01_right" rotate="-80 0 0"/>
-    <joint name="ring_01_right" rotate="-85 0 0"/>
-    <joint name="pinky_01_right" rotate="-85 0 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="1.02">
     <joint name="upperarm_right" rotate="-35 0 4"/>
     <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="hand_right" rotate="0 0 -18"/>
-    <joint name="middle_01_right" rotate="-80 0 0"/>
-    <joint name="ring_01_right" rotate="-85 0 0"/>
-    <joint name="pinky_01_right" rotate="-85 0 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="1.25">
     <joint name="upperarm_right" rotate="-35 0 4"/>
     <joint name="forearm_right" rotate="-106 0 -6"/>
-    <joint name="middle_01_right" rotate="-80 0 0"/>
-    <joint name="ring_01_right" rotate="-85 0 0"/>
-    <joint name="pinky_01_right" rotate="-85 0 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="1.8"/>
 </gesture-clip>

@@ -8,22 +8,34 @@
     <joint name="upperarm_right" rotate="-48 0 -6"/>
     <joint name="forearm_right" rotate="-30 -20 0"/>
     <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
     <joint name="ring_01_right" rotate="-75 0 0"/>
-    <joint name="pinky_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="0.52">
     <joint name="upperarm_right" rotate="-62 0 -8"/>
     <joint name="forearm_right" rotate="-12 -20 0"/>
-    <joint name="middle_01_right" rotate="-80 0 0"/>
-    <joint name="ring_01_right" rotate="-85 0 0"/>
-    <joint name="pinky_01_right" rotate="-85 0 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="0.9">
     <joint name="upperarm_right" rotate="-60 0 -8"/>
     <joint name="forearm_right" rotate="-14 -20 0"/>
-    <joint name="middle_01_right" rotate="-80 0 0"/>
-    <joint name="ring_01_right" rotate="-85 0 0"/>
-    <joint name="pinky_01_right" rotate="-85 0 0"/>
+    <joint name="middle_01_right" rotate="-70 0 0"/>
+    <joint name="middle_02_right" rotate="-80 0 0"/>
+    <joint name="ring_01_right" rotate="-75 0 0"/>
+    <joint name="ring_02_right" rotate="-80 0 0"/>
+    <joint name="pinky_01_right" rotate="-80 0 0"/>
+    <joint name="pinky_02_right" rotate="-80 0 0"/>
+    <joint name="thumb_02_right" rotate="-20 0 0"/>
   </key>
   <key time="1.5"/>
 </gesture-clip>
