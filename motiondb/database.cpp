@@ -308,7 +308,23 @@ Result<long long> Database::annotateIn(long long unitId, const std::string& func
   insert.bind(1, unitId).bind(2, functionId).bind(3, double(intensity)).bind(4, annotator).bind(5, note);
   AVATARA_CHECK(wrap(db_, insert.run()));
   const long long id = db_.lastInsertId();
-  if (!phases.empty()) {
+  if (phases.empty()) {
+    // A unit annotated without sync points for the first time gets them from its motion.
+    DB_PREPARE(existing, "SELECT count(*), (SELECT clip_id FROM units WHERE id = ?1) FROM phases WHERE unit_id = ?1");
+    existing.bind(1, unitId);
+    AVATARA_TRY(row, existing.step());
+    const bool none = row && existing.integer(0) == 0;
+    const long long clip = row ? existing.integer(1) : 0;
+    existing.reset();
+    if (none) {
+      AVATARA_TRY(motion, clipMotion(clip));
+      DB_PREPARE(put, "INSERT INTO phases (unit_id, sync_point, frame) VALUES (?1, ?2, ?3)");
+      for (const auto& [name, frame] : estimatePhases(skeleton_, motion, std::size_t(first), std::size_t(last))) {
+        put.bind(1, unitId).bind(2, name).bind(3, double(frame));
+        AVATARA_CHECK(wrap(db_, put.run()));
+      }
+    }
+  } else {
     // Sync points in order, inside the unit.
     std::map<std::string, float> merged;
     {

@@ -107,8 +107,10 @@ class Database {
   Result<UnitRow> unit(long long id) const;
   Result<std::vector<FunctionRow>> functions() const;
 
-  // Annotates a unit; sync points are seconds from the unit's first frame and replace the
-  // ones it had. An unknown function is an error listing the taxonomy.
+  // Annotates a unit; sync points are seconds from the unit's first frame and replace those of
+  // the same name (all of them must then be in order); a unit annotated without any gets them
+  // estimated from its motion (estimatePhases). An unknown function is an error listing the
+  // taxonomy.
   Result<long long> annotate(long long unit, const std::string& function, float intensity, const std::string& annotator,
                              const std::string& note, const std::map<std::string, float>& phases = {});
   Status addFunction(const std::string& name, const std::string& gestureType, const std::string& description);

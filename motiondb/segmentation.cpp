@@ -70,4 +70,45 @@ std::vector<std::pair<std::size_t, std::size_t>> segmentAtLowSpeed(const body::S
   return units;
 }
 
+std::map<std::string, float> estimatePhases(const body::Skeleton& skeleton, const body::Clip& clip, std::size_t first,
+                                            std::size_t last) {
+  last = std::min(last, clip.frameCount() - 1);
+  std::map<std::string, float> phases;
+  if (last <= first + 2) return phases;
+  // The hands, or every pose joint on a skeleton without them.
+  std::vector<std::size_t> joints;
+  for (const char* name : {"hand_left", "hand_right"})
+    if (auto j = skeleton.find(name)) joints.push_back(*j);
+  if (joints.empty()) joints = motion::poseJoints(skeleton);
+  std::size_t root = 0;
+  while (root < skeleton.size() && skeleton.joints[root].parent >= 0) ++root;
+  std::vector<std::size_t> withRoot = {root};
+  withRoot.insert(withRoot.end(), joints.begin(), joints.end());
+  const motion::PointClouds clouds = motion::pointClouds(skeleton, clip, withRoot);
+  std::vector<float> speed(last - first + 1, 0.0f);
+  for (std::size_t f = first + 1; f <= last; ++f) {
+    const auto a = clouds.frame(f - 1), b = clouds.frame(f);
+    for (std::size_t k = 1; k < withRoot.size(); ++k)
+      speed[f - first] = std::max(speed[f - first], glm::length((b[k] - b[0]) - (a[k] - a[0])) / clip.frameTime);
+  }
+  speed[0] = speed[1];
+  // The peak, away from the unit's ends (which belong to the transitions).
+  const std::size_t n = speed.size(), margin = n / 10;
+  std::size_t peak = margin;
+  for (std::size_t i = margin; i + margin < n; ++i)
+    if (speed[i] > speed[peak]) peak = i;
+  std::size_t begin = peak, end = peak;
+  while (begin > 0 && speed[begin - 1] >= 0.5f * speed[peak]) --begin;
+  while (end + 1 < n && speed[end + 1] >= 0.5f * speed[peak]) ++end;
+  const auto at = [&](std::size_t i) { return float(first + i); };
+  phases["start"] = at(0);
+  phases["ready"] = at(begin);  // no hold before the stroke, none after it
+  phases["strokeStart"] = at(begin);
+  phases["stroke"] = at(peak);
+  phases["strokeEnd"] = at(end);
+  phases["relax"] = at(end);
+  phases["end"] = at(n - 1);
+  return phases;
+}
+
 }  // namespace avatara::motiondb

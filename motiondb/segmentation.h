@@ -3,6 +3,8 @@
 // its local minima taken as cut points, subject to a shortest and a longest unit length.
 #pragma once
 
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -23,5 +25,12 @@ std::vector<float> jointSpeed(const body::Skeleton& skeleton, const body::Clip& 
 // Frame ranges [first, last] that tile the clip; consecutive units share their boundary frame.
 std::vector<std::pair<std::size_t, std::size_t>> segmentAtLowSpeed(const body::Skeleton& skeleton, const body::Clip& clip,
                                                                    const SegmentationOptions& options = {});
+
+// Gesture phases of frames [first, last] of a clip estimated from its motion, for a unit
+// annotated without them: the stroke at the peak speed of the faster hand (relative to the
+// root), the stroke phase where that speed stays above half its peak, preparation before and
+// retraction after. Clip frames, keyed by BML sync point.
+std::map<std::string, float> estimatePhases(const body::Skeleton& skeleton, const body::Clip& clip, std::size_t first,
+                                            std::size_t last);
 
 }  // namespace avatara::motiondb

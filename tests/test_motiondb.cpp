@@ -17,6 +17,7 @@
 #include "motiondb/schema.h"
 #include "motiondb/segmentation.h"
 #include "runtime/body/bvh.h"
+#include "runtime/body/keyframe_clip.h"
 #include "runtime/body/rig.h"
 #include "runtime/motion/blend.h"
 #include "runtime/motion/splicer.h"
@@ -229,6 +230,43 @@ class TestMotionDb : public QObject {
     QVERIFY(!db.annotate(1, "offer", 1.0f, "test", "", {{"stroke", 100.0f}}).ok());
     QVERIFY(!db.annotate(1, "offer", 1.5f, "test", "").ok());
     QCOMPARE(count(db, "annotations"), 0);  // each refused edit left nothing behind
+  }
+
+  void annotatingWithoutSyncPointsEstimatesThem() {
+    QTemporaryDir dir;
+    Database db = makeDatabase(dir.filePath("m.db"));
+    importCapture(db, "BVH/Boxing_Toes.bvh");
+    auto units = db.units(1ll);
+    const motiondb::UnitRow u = (*units)[units->size() / 2];
+    QVERIFY(db.annotate(u.id, "emphasis-beat", 0.8f, "test", "").ok());
+    const auto phases = db.unit(u.id)->phases;
+    QCOMPARE(phases.size(), std::size_t(7));
+    // In order, inside the unit, and the stroke where a hand moves fastest.
+    float previous = float(u.first);
+    for (const char* sync : body::kSyncPoints) {
+      QVERIFY2(phases.count(sync), sync);
+      QVERIFY(phases.at(sync) >= previous && phases.at(sync) <= float(u.last));
+      previous = phases.at(sync);
+    }
+    auto motion = db.clipMotion(1);
+    const body::Skeleton& skeleton = db.skeleton();
+    const auto handSpeed = [&](std::size_t f) {
+      const auto a = worldPositions(skeleton, motion->frame(f - 1)), b = worldPositions(skeleton, motion->frame(f));
+      float v = 0;
+      for (const char* hand : {"hand_left", "hand_right"}) {
+        const std::size_t h = *skeleton.find(hand);
+        v = std::max(v, glm::length((b[h] - b[0]) - (a[h] - a[0])));
+      }
+      return v;
+    };
+    const std::size_t stroke = std::size_t(phases.at("stroke"));
+    const std::size_t margin = (u.last - u.first + 1) / 10;
+    for (std::size_t f = u.first + margin + 1; f + margin <= u.last; ++f) QVERIFY(handSpeed(stroke) >= handSpeed(f) - 1e-6f);
+    // Given sync points replace the estimates (and must stay in order with those kept).
+    QVERIFY(!db.annotate(u.id, "emphasis-beat", 0.8f, "test", "", {{"stroke", 0.0f}}).ok());
+    QVERIFY(db.annotate(u.id, "emphasis-beat", 0.8f, "test", "",
+                        {{"ready", 0.05f}, {"strokeStart", 0.08f}, {"stroke", 0.1f}, {"strokeEnd", 0.2f}, {"relax", 0.25f}}).ok());
+    QCOMPARE(db.unit(u.id)->phases.at("stroke"), float(u.first) + 3.0f);
   }
 
   void olderSchemaMigrates() {
