@@ -86,25 +86,29 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
   Placement best;
   const double strokeSeconds = v.seconds(v.info.phases.stroke);
 
-  // holdUntil: the previous unit's stroke hold ends then; leaving it earlier costs.
-  const auto consider = [&](Placement p, double earliest, double prep, double holdUntil) {
-    // prep: seconds of v before its stroke from the entry frame, at captured speed.
-    double enter = wanted - prep;
+  // When v begins: `prep` seconds of it (at captured speed) before its stroke, not before
+  // `earliest`; a preparation that does not fit is sped up, at most maxSpeedUp, and beyond
+  // that the stroke lands late.
+  const auto time = [&](Placement& p, double earliest, double prep) {
     p.speedUp = 1.0;
     p.stroke = wanted;
-    if (enter < earliest) {
+    p.enter = wanted - prep;
+    if (p.enter < earliest) {
       const double room = wanted - earliest;
       p.speedUp = room > 1e-6 ? prep / room : kInfinity;
       if (p.speedUp > c.options.maxSpeedUp) {
         p.speedUp = c.options.maxSpeedUp;
         p.stroke = earliest + prep / p.speedUp;
       }
-      enter = earliest;
+      p.enter = earliest;
     }
-    p.enter = enter;
-    if (!p.viaRest) p.leavePrevious = enter;
+    if (!p.viaRest) p.leavePrevious = p.enter;
+  };
+  // holdUntil: the previous unit's stroke hold ends then; leaving it earlier costs.
+  const auto consider = [&](Placement p, double holdUntil) {
     p.cost = p.transitionCost + c.options.timingWeight * std::abs(p.stroke - wanted) +
-             c.options.speedUpWeight * (p.speedUp - 1.0) + c.options.holdCutWeight * std::max(0.0, holdUntil - p.enter);
+             c.options.speedUpWeight * std::abs(p.speedUp - 1.0) +
+             c.options.holdCutWeight * std::max(0.0, holdUntil - p.leavePrevious);
     if (p.cost < best.cost) best = p;
   };
 
@@ -112,7 +116,8 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     Placement p;
     p.viaRest = true;
     p.transitionCost = c.rest ? blendCost(*c.rest, 0, v, 0, c.k) : 0.0;
-    consider(p, 0.0, strokeSeconds, 0.0);
+    time(p, 0.0, strokeSeconds);
+    consider(p, 0.0);
     return best;
   }
 
@@ -129,18 +134,16 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     p.viaRest = true;
     p.leavePrevious = std::max(uStrokeEnd, uEnd - c.blend);
     p.transitionCost = blendCost(*u, double(u->clip.frameCount()), *c.rest, 0, c.k) + blendCost(*c.rest, 0, v, 0, c.k);
-    consider(p, p.leavePrevious + c.blend, strokeSeconds, uStrokeEnd);
+    time(p, p.leavePrevious + c.blend, strokeSeconds);
+    consider(p, uStrokeEnd);
   }
-  // A direct blend from wherever u is when v begins (not before u's stroke has ended).
+  // A direct blend from wherever u is when v begins (once u's stroke has been held its minimum).
   {
     Placement p;
-    const double leave = std::clamp(natural, uEarliest, std::max(uEarliest, uEnd));
+    time(p, uEarliest, strokeSeconds);
+    const double leave = std::min(p.enter, std::max(uEarliest, uEnd));
     p.transitionCost = blendCost(*u, u->info.phases.stroke + (leave - uStroke) / u->clip.frameTime, v, 0, c.k);
-    consider(p, uEarliest, strokeSeconds, uStrokeEnd);
-    if (best.enter > leave + 1e-9 && !best.viaRest) {
-      // u was left later than measured; measure again where it actually is left.
-      best.transitionCost = blendCost(*u, u->info.phases.stroke + (best.enter - uStroke) / u->clip.frameTime, v, 0, c.k);
-    }
+    consider(p, uStrokeEnd);
   }
   // Transitions the motion graph found from u's retraction into v's preparation.
   for (const UnitTransition& t : c.library.transitions(u->info.id, v.info.id)) {
@@ -150,6 +153,7 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     p.enterFrame = t.toFrame;
     p.transitionCost = t.cost;
     const double leave = uStroke + u->seconds(t.fromFrame) - uStrokeSeconds;
+    if (leave < uEarliest) continue;
     // The graph fixes where u is left; v's preparation is warped to fit the time that leaves.
     const double prep = strokeSeconds - v.seconds(t.toFrame);
     const double room = wanted - leave;
@@ -158,10 +162,7 @@ Placement place(const Context& c, const UnitData* u, double uStroke, const UnitD
     if (p.speedUp > c.options.maxSpeedUp || p.speedUp < 1.0 / c.options.maxSpeedUp) continue;
     p.enter = p.leavePrevious = leave;
     p.stroke = wanted;
-    p.cost = p.transitionCost + c.options.speedUpWeight * std::abs(p.speedUp - 1.0) +
-             c.options.holdCutWeight * std::max(0.0, uStrokeEnd - leave);
-    if (leave < uEarliest) continue;
-    if (p.cost < best.cost) best = p;
+    consider(p, uStrokeEnd);
   }
   return best;
 }
