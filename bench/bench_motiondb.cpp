@@ -7,9 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "bench_support.h"
 #include "motiondb/clip_import.h"
@@ -45,11 +43,8 @@ Library& library() {
     out.folder = std::filesystem::temp_directory_path() / ("avatara-bench-" + std::to_string(::getpid()));
     std::filesystem::create_directories(out.folder);
     const model::Avatar& avatar = bench::sampleAvatar();
-    std::ifstream in(avatar.jointMaps());
-    std::ostringstream maps;
-    maps << in.rdbuf();
     out.db = std::make_unique<motiondb::Database>(
-        orExit(motiondb::Database::create(out.folder / "bench.db", "makehuman", avatar.rig()->skeleton, maps.str())));
+        orExit(motiondb::Database::create(out.folder / "bench.db", "makehuman", avatar.rig()->skeleton, avatar.jointMaps())));
     for (const char* name : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
       const auto path = orExit(DataSearchPath::fromEnvironment().resolve(name, "/"));
       const auto motion = orExit(body::readBvh(path));

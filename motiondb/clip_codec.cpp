@@ -10,17 +10,15 @@ namespace avatara::motiondb {
 
 namespace {
 
-std::size_t rootCount(const body::Skeleton& s) {
-  std::size_t n = 0;
-  for (const auto& j : s.joints) n += j.parent < 0;
-  return n;
-}
-
-std::size_t frameBytes(const body::Skeleton& s) { return rootCount(s) * 12 + s.size() * 8; }
-
 std::int16_t quantise(float v) { return std::int16_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f)); }
 
 }  // namespace
+
+std::size_t frameBytes(const body::Skeleton& skeleton) {
+  std::size_t roots = 0;
+  for (const auto& j : skeleton.joints) roots += j.parent < 0;
+  return roots * 12 + skeleton.size() * 8;
+}
 
 std::vector<std::byte> encodeFrames(const body::Skeleton& skeleton, const body::Clip& clip) {
   std::vector<std::byte> out(frameBytes(skeleton) * clip.frameCount());

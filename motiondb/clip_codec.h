@@ -14,6 +14,9 @@
 
 namespace avatara::motiondb {
 
+// Bytes one encoded frame of `skeleton` takes.
+std::size_t frameBytes(const body::Skeleton& skeleton);
+
 std::vector<std::byte> encodeFrames(const body::Skeleton& skeleton, const body::Clip& clip);
 // The inverse; a blob of the wrong size for `frameCount` frames is an error.
 Result<body::Clip> decodeFrames(const body::Skeleton& skeleton, std::span<const std::byte> blob, std::size_t frameCount,

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include <xxhash.h>
 
@@ -62,9 +63,16 @@ Result<std::string> hashFile(const fs::path& file) {
 }
 
 Result<Database> Database::create(const fs::path& file, const std::string& skeletonName, const body::Skeleton& skeleton,
-                                  const std::string& jointMaps, float framesPerSecond) {
+                                  const fs::path& jointMapsFile, float framesPerSecond) {
   std::error_code ec;
   if (fs::exists(file, ec)) return errorAt(file.string(), "already exists (avatara db init makes a new database)");
+  std::string jointMaps = "<joint-maps version=\"1\"/>";
+  if (!jointMapsFile.empty()) {
+    std::ifstream in(jointMapsFile, std::ios::binary);
+    std::ostringstream text;
+    if (!in || !(text << in.rdbuf())) return errorAt(jointMapsFile.string(), "cannot be read (joint maps)");
+    jointMaps = text.str();
+  }
   // Built under a temporary name and renamed, so a failed init leaves no half-made database.
   const fs::path partial = file.string() + ".partial";
   fs::remove(partial, ec);
@@ -229,13 +237,26 @@ Result<body::Clip> Database::clipMotion(long long clip) const {
 }
 
 Result<std::vector<UnitRow>> Database::units(std::optional<long long> clip, std::optional<std::string> function) const {
+  return selectUnits(clip, function, std::nullopt);
+}
+
+Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip, std::optional<std::string> function,
+                                                   std::optional<long long> unit) const {
+  // One filter for the units and for the annotations and sync points read with them.
+  static const std::string filter =
+      "(?1 IS NULL OR u.clip_id = ?1) AND (?3 IS NULL OR u.id = ?3) AND (?2 IS NULL OR EXISTS (SELECT 1 FROM annotations a "
+      "JOIN functions f ON f.id = a.function_id WHERE a.unit_id = u.id AND f.name = ?2))";
+  const auto bind = [&](Statement& statement) {
+    if (clip) statement.bind(1, *clip);
+    else statement.bindNull(1);
+    if (function) statement.bind(2, *function);
+    else statement.bindNull(2);
+    if (unit) statement.bind(3, *unit);
+    else statement.bindNull(3);
+  };
   DB_PREPARE(s, "SELECT u.id, u.clip_id, c.name, u.kind, u.first_frame, u.last_frame FROM units u JOIN clips c ON c.id = u.clip_id "
-                "WHERE (?1 IS NULL OR u.clip_id = ?1) AND (?2 IS NULL OR EXISTS (SELECT 1 FROM annotations a JOIN functions f "
-                "ON f.id = a.function_id WHERE a.unit_id = u.id AND f.name = ?2)) ORDER BY u.clip_id, u.first_frame");
-  if (clip) s.bind(1, *clip);
-  else s.bindNull(1);
-  if (function) s.bind(2, *function);
-  else s.bindNull(2);
+                "WHERE " + filter + " ORDER BY u.clip_id, u.first_frame");
+  bind(s);
   std::vector<UnitRow> out;
   std::map<long long, std::size_t> index;
   for (;;) {
@@ -248,29 +269,27 @@ Result<std::vector<UnitRow>> Database::units(std::optional<long long> clip, std:
     out.push_back(std::move(u));
   }
   DB_PREPARE(a, "SELECT a.unit_id, a.id, f.name, a.intensity, a.annotator, a.note, a.created_at FROM annotations a "
-                "JOIN functions f ON f.id = a.function_id ORDER BY a.id");
+                "JOIN functions f ON f.id = a.function_id WHERE a.unit_id IN (SELECT u.id FROM units u WHERE " + filter + ") ORDER BY a.id");
+  bind(a);
   for (;;) {
     AVATARA_TRY(row, a.step());
     if (!row) break;
-    auto it = index.find(a.integer(0));
-    if (it == index.end()) continue;
-    out[it->second].annotations.push_back({a.integer(1), a.text(2), a.text(4), a.text(5), a.text(6), float(a.real(3))});
+    out[index.at(a.integer(0))].annotations.push_back({a.integer(1), a.text(2), a.text(4), a.text(5), a.text(6), float(a.real(3))});
   }
-  DB_PREPARE(p, "SELECT unit_id, sync_point, frame FROM phases");
+  DB_PREPARE(p, "SELECT p.unit_id, p.sync_point, p.frame FROM phases p WHERE p.unit_id IN (SELECT u.id FROM units u WHERE " + filter + ")");
+  bind(p);
   for (;;) {
     AVATARA_TRY(row, p.step());
     if (!row) break;
-    auto it = index.find(p.integer(0));
-    if (it != index.end()) out[it->second].phases[p.text(1)] = float(p.real(2));
+    out[index.at(p.integer(0))].phases[p.text(1)] = float(p.real(2));
   }
   return out;
 }
 
 Result<UnitRow> Database::unit(long long id) const {
-  AVATARA_TRY(all, units());
-  for (UnitRow& u : all)
-    if (u.id == id) return std::move(u);
-  return at(db_, "no unit " + std::to_string(id));
+  AVATARA_TRY(found, selectUnits(std::nullopt, std::nullopt, id));
+  if (found.empty()) return at(db_, "no unit " + std::to_string(id));
+  return std::move(found.front());
 }
 
 Result<std::vector<FunctionRow>> Database::functions() const {
@@ -568,13 +587,11 @@ Result<CheckReport> Database::check() const {
                         "a transition's blend runs past its clip"));
   // Frame blobs decode to the frames they claim.
   DB_PREPARE(c, "SELECT id, frame_count, length(frames) FROM clips");
-  std::size_t rootCount = 0;
-  for (const auto& j : skeleton_.joints) rootCount += j.parent < 0;
   for (;;) {
     AVATARA_TRY(row, c.step());
     if (!row) break;
     ++report.clips;
-    if (std::size_t(c.integer(2)) != std::size_t(c.integer(1)) * (rootCount * 12 + skeleton_.size() * 8))
+    if (std::size_t(c.integer(2)) != std::size_t(c.integer(1)) * frameBytes(skeleton_))
       report.problems.push_back("clip " + std::to_string(c.integer(0)) + ": frame data does not match its frame count");
   }
   AVATARA_TRY(units, db_.scalar("SELECT count(*) FROM units"));

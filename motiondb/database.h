@@ -81,10 +81,12 @@ struct GraphSummary {
 
 class Database {
  public:
-  // Makes a new database for clips on `skeleton`; the joint maps (XML text) say how captured
-  // skeletons map onto it. An existing file is refused.
+  // Makes a new database for clips on `skeleton`; the joint-maps file (its text is stored, so
+  // the database stands alone) says how captured skeletons map onto it — none when the path is
+  // empty. An existing file is refused.
   static Result<Database> create(const std::filesystem::path& file, const std::string& skeletonName,
-                                 const body::Skeleton& skeleton, const std::string& jointMaps, float framesPerSecond = 30.0f);
+                                 const body::Skeleton& skeleton, const std::filesystem::path& jointMaps,
+                                 float framesPerSecond = 30.0f);
   // Opens a database of ours, migrating an older schema; a foreign or corrupt file is refused.
   static Result<Database> open(const std::filesystem::path& file);
 
@@ -132,6 +134,8 @@ class Database {
   explicit Database(Connection db) : db_(std::move(db)) {}
   Status load();
   Result<std::size_t> clipFrames(long long clip) const;
+  Result<std::vector<UnitRow>> selectUnits(std::optional<long long> clip, std::optional<std::string> function,
+                                           std::optional<long long> unit) const;
   // The edits without their transaction, for use inside a larger one.
   Result<long long> annotateIn(long long unit, const std::string& function, float intensity, const std::string& annotator,
                                const std::string& note, const std::map<std::string, float>& phases);

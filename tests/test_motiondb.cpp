@@ -38,14 +38,14 @@ std::string readText(const std::filesystem::path& file) {
 // The sample avatar's biped and joint maps, loaded once.
 struct Biped {
   body::Skeleton skeleton;
-  std::string jointMaps;
+  std::filesystem::path jointMaps;
 };
 
 const Biped& biped() {
   static const Biped b = [] {
     auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
     if (!avatar || !avatar->rig()) qFatal("the sample avatar has no rig");
-    return Biped{avatar->rig()->skeleton, readText(avatar->jointMaps())};
+    return Biped{avatar->rig()->skeleton, avatar->jointMaps()};
   }();
   return b;
 }

@@ -1,6 +1,5 @@
 // avatara rig: fit the biped to the avatar's body and keep the markers in its description.
 // avatara play: retarget a motion-capture clip onto the avatar and render it to video or frames.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -51,11 +50,6 @@ const std::vector<FlagSpec> kPlayFlags = {
     {"out", "FILE.mp4|DIR", "an H.264 video, or a folder for PNG frames"},
     {"json", "", "print what was played as JSON"},
 };
-
-bool parseFloat(const std::string& text, float& out) {
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && end == text.data() + text.size() && std::isfinite(out);
-}
 
 // Replaces the <marker>s of the description's <skeleton> and writes the file atomically. The
 // text is spliced, not re-serialised, so the author's layout and comments stay as they were.
@@ -156,10 +150,10 @@ int runPlay(const std::vector<std::string>& args) {
   const auto file = flags->get("avatar"), clipFile = flags->get("clip"), out = flags->get("out");
   if (!file || !clipFile || !out) return usageError("play", "--avatar, --clip and --out are required");
   float from = 0.0f, to = -1.0f, fps = 30.0f, angle = 0.0f;
-  if (auto v = flags->get("angle"); v && (!parseFloat(*v, angle) || std::abs(angle) > 360.0f)) return usageError("play", "--angle must be degrees");
-  if (auto v = flags->get("from"); v && !parseFloat(*v, from)) return usageError("play", "--from must be seconds");
-  if (auto v = flags->get("to"); v && !parseFloat(*v, to)) return usageError("play", "--to must be seconds");
-  if (auto v = flags->get("fps"); v && (!parseFloat(*v, fps) || fps < 1.0f || fps > 240.0f)) return usageError("play", "--fps must be 1..240");
+  if (auto v = flags->get("angle"); v && (!parseNumber(*v, angle) || std::abs(angle) > 360.0f)) return usageError("play", "--angle must be degrees");
+  if (auto v = flags->get("from"); v && !parseNumber(*v, from)) return usageError("play", "--from must be seconds");
+  if (auto v = flags->get("to"); v && !parseNumber(*v, to)) return usageError("play", "--to must be seconds");
+  if (auto v = flags->get("fps"); v && (!parseNumber(*v, fps) || fps < 1.0f || fps > 240.0f)) return usageError("play", "--fps must be 1..240");
   const auto size = parseSize(flags->get("size").value_or("540x720"));
   if (!size) return usageError("play", "--size must be WxH");
 

@@ -3,9 +3,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <type_traits>
 
 #include "plugins/assimp/assimp_importer.h"
 #include "runtime/core/data_path.h"
@@ -55,6 +58,17 @@ std::optional<std::string> Flags::get(const std::string& name) const {
   if (it == values_.end()) return std::nullopt;
   return it->second;
 }
+
+template <typename T>
+bool parseNumber(const std::string& text, T& out) {
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  if (ec != std::errc() || end != text.data() + text.size()) return false;
+  if constexpr (std::is_floating_point_v<T>) return std::isfinite(out);
+  return true;
+}
+template bool parseNumber(const std::string&, float&);
+template bool parseNumber(const std::string&, double&);
+template bool parseNumber(const std::string&, long long&);
 
 std::vector<std::string> Flags::getAll(const std::string& name) const {
   auto it = all_.find(name);

@@ -46,6 +46,22 @@ class Flags {
 
 std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs);
 
+// A whole argument as a number (finite, nothing after it): float, double or long long.
+template <typename T>
+bool parseNumber(const std::string& text, T& out);
+
+// A numeric flag within [lo, hi]: absent, `out` keeps its value and the answer is true; given
+// but not a number in range, false (the caller says what was expected).
+template <typename T>
+bool numberFlag(const Flags& flags, const std::string& name, double lo, double hi, T& out) {
+  const auto text = flags.get(name);
+  if (!text) return true;
+  double value = 0;
+  if (!parseNumber(*text, value) || value < lo || value > hi) return false;
+  out = T(value);
+  return true;
+}
+
 // "WxH" with each side in 16..8192, or nothing.
 std::optional<std::pair<int, int>> parseSize(const std::string& text);
 

@@ -1,11 +1,8 @@
 // avatara db: build and inspect a motion database — init, import, segment, annotate, list,
 // query, build-graph, splice, check. Every command takes the database file first and --json
 // for programs; imports and graph builds report progress on stderr.
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -49,14 +46,7 @@ Run 'avatara db <command> --help' for a command's options.
 void print(const QJsonObject& o) { std::cout << QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString(); }
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-bool parseNumber(const std::string& text, double& out) {
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && end == text.data() + text.size() && std::isfinite(out);
-}
-bool parseId(const std::string& text, long long& out) {
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && end == text.data() + text.size() && out >= 0;
-}
+bool parseId(const std::string& text, long long& out) { return parseNumber(text, out) && out >= 0; }
 
 // Parses the command line; with --help prints usage and returns nothing with exit 0.
 struct Command {
@@ -79,6 +69,14 @@ std::optional<int> parse(const std::string& name, const std::vector<std::string>
   out.name = command;
   out.db = flags->positional().front();
   out.flags = std::move(*flags);
+  return std::nullopt;
+}
+
+// --min and --max of import and segment: the shortest and longest automatic unit.
+std::optional<int> readSegmentation(const Command& c, motiondb::SegmentationOptions& options) {
+  if (!numberFlag(c.flags, "min", 1e-3, 600.0, options.minSeconds)) return usageError(c.name, "--min must be seconds > 0");
+  if (!numberFlag(c.flags, "max", options.minSeconds + 1e-3, 3600.0, options.maxSeconds))
+    return usageError(c.name, "--max must be seconds > --min");
   return std::nullopt;
 }
 
@@ -113,20 +111,13 @@ int runInit(const std::vector<std::string>& args) {
   const auto avatarFile = c.flags.get("avatar");
   if (!avatarFile) return usageError(c.name, "--avatar FILE is required");
   double fps = 30;
-  if (auto v = c.flags.get("fps"); v && (!parseNumber(*v, fps) || fps < 1 || fps > 240)) return usageError(c.name, "--fps must be 1..240");
+  if (!numberFlag(c.flags, "fps", 1, 240, fps)) return usageError(c.name, "--fps must be 1..240");
   auto avatar = loadAvatarFile(*avatarFile);
   if (!avatar) return fail(c.name, avatar.error().message);
   const body::Rig* rig = avatar->rig();
   if (!rig) return fail(c.name, *avatarFile + ": no part has a <skeleton>");
-  std::string maps;
-  if (!avatar->jointMaps().empty()) {
-    std::ifstream in(avatar->jointMaps(), std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    maps = text.str();
-  }
-  if (maps.empty()) maps = "<joint-maps version=\"1\"/>";
-  auto db = Database::create(c.db, fs::path(*avatarFile).parent_path().filename().string(), rig->skeleton, maps, float(fps));
+  auto db = Database::create(c.db, fs::path(*avatarFile).parent_path().filename().string(), rig->skeleton,
+                             avatar->jointMaps(), float(fps));
   if (!db) return fail(c.name, db.error().message);
   if (c.flags.has("json"))
     print({{"database", q(c.db)}, {"schema", db->schemaVersion()}, {"joints", qint64(db->skeleton().size())}, {"fps", fps}});
@@ -149,15 +140,7 @@ int runImport(const std::vector<std::string>& args) {
   const std::vector<std::string> files(c.flags.positional().begin() + 1, c.flags.positional().end());
   if (files.empty()) return usageError(c.name, "name at least one clip file to import");
   motiondb::SegmentationOptions segmentation;
-  double v = 0;
-  if (auto s = c.flags.get("min")) {
-    if (!parseNumber(*s, v) || v <= 0) return usageError(c.name, "--min must be seconds > 0");
-    segmentation.minSeconds = float(v);
-  }
-  if (auto s = c.flags.get("max")) {
-    if (!parseNumber(*s, v) || v <= segmentation.minSeconds) return usageError(c.name, "--max must be seconds > --min");
-    segmentation.maxSeconds = float(v);
-  }
+  if (auto bad = readSegmentation(c, segmentation)) return *bad;
   auto db = Database::open(c.db);
   if (!db) return fail(c.name, db.error().message);
   QJsonArray results;
@@ -207,9 +190,7 @@ int runSegment(const std::vector<std::string>& args) {
   if (auto clip = c.flags.get("clip")) {
     if (!parseId(*clip, a)) return usageError(c.name, "--clip must be a clip id");
     motiondb::SegmentationOptions options;
-    double v = 0;
-    if (auto s = c.flags.get("min"); s && parseNumber(*s, v) && v > 0) options.minSeconds = float(v);
-    if (auto s = c.flags.get("max"); s && parseNumber(*s, v) && v > options.minSeconds) options.maxSeconds = float(v);
+    if (auto bad = readSegmentation(c, options)) return *bad;
     auto units = db->segment(a, options);
     if (!units) return fail(c.name, units.error().message);
     QJsonArray ids;
@@ -262,7 +243,7 @@ int runAnnotate(const std::vector<std::string>& args) {
   if (!c.flags.get("unit") || !parseId(*c.flags.get("unit"), unit)) return usageError(c.name, "--unit N is required");
   if (!function) return usageError(c.name, "--function NAME is required");
   double intensity = 1;
-  if (auto v = c.flags.get("intensity"); v && (!parseNumber(*v, intensity) || intensity < 0 || intensity > 1))
+  if (!numberFlag(c.flags, "intensity", 0, 1, intensity))
     return usageError(c.name, "--intensity must be within 0..1");
   std::map<std::string, float> phases;
   for (const char* sync : body::kSyncPoints)
@@ -361,19 +342,9 @@ int runBuildGraph(const std::vector<std::string>& args) {
                         c))
     return *done;
   motiondb::GraphOptions options;
-  double v = 0;
-  if (auto s = c.flags.get("window")) {
-    if (!parseNumber(*s, v) || v < 2 || v > 120) return usageError(c.name, "--window must be 2..120 frames");
-    options.window = std::size_t(v);
-  }
-  if (auto s = c.flags.get("threshold")) {
-    if (!parseNumber(*s, v) || v <= 0) return usageError(c.name, "--threshold must be metres > 0");
-    options.threshold = float(v);
-  }
-  if (auto s = c.flags.get("neighbours")) {
-    if (!parseNumber(*s, v) || v < 1 || v > 1000) return usageError(c.name, "--neighbours must be 1..1000");
-    options.neighbours = std::size_t(v);
-  }
+  if (!numberFlag(c.flags, "window", 2, 120, options.window)) return usageError(c.name, "--window must be 2..120 frames");
+  if (!numberFlag(c.flags, "threshold", 1e-6, 10.0, options.threshold)) return usageError(c.name, "--threshold must be metres > 0");
+  if (!numberFlag(c.flags, "neighbours", 1, 1000, options.neighbours)) return usageError(c.name, "--neighbours must be 1..1000");
   auto db = Database::open(c.db);
   if (!db) return fail(c.name, db.error().message);
   auto summary = db->buildGraph(options, [](const std::string& stage, std::size_t done, std::size_t total) {
@@ -414,7 +385,7 @@ int runSplice(const std::vector<std::string>& args) {
   }
   motion::SpliceOptions options;
   double duration = 0;
-  if (auto s = c.flags.get("duration"); s && (!parseNumber(*s, duration) || duration < 0)) return usageError(c.name, "--duration must be seconds");
+  if (!numberFlag(c.flags, "duration", 0, 86400, duration)) return usageError(c.name, "--duration must be seconds");
   options.duration = duration;
   auto db = Database::open(c.db);
   if (!db) return fail(c.name, db.error().message);
