@@ -33,8 +33,8 @@ void BM_TextToFirstFrame(benchmark::State& state) {
   for (auto _ : state) {
     auto spoken = (*engine)->synthesize({kSentence, "en", false});
     const auto track = speech::lipSync(*spoken, *map);
-    face::FaceBlend blend(face->rig, face->knowledge);
-    for (const auto& [v, w] : track.weightsAt(0.0)) blend.addViseme(*face->knowledge.findViseme(v), w);
+    face::FaceBlend blend(face->rig, face->bound);
+    for (const auto& [v, w] : track.weightsAt(0.0)) blend.addViseme(*face->bound.viseme(v), w);
     const face::FacePose pose = blend.pose();
     evaluator.evaluate(&pose, {}, frame);
     benchmark::DoNotOptimize(frame.meshes[0].positions.data());
@@ -72,8 +72,7 @@ void BM_ScriptToFirstFrameThroughPipeline(benchmark::State& state) {
   model::AvatarFrame frame = model::restFrame(avatar);
   for (auto _ : state) {
     auto job = (*p)->submit(pipeline::textJob(kSentence, "en")).get();
-    auto schedule = pipeline::readSchedule(job->tree->document_element());
-    player::SchedulePlayer performer(*schedule, *face, avatar.rig());
+    player::SchedulePlayer performer(*job->schedule, &*face, avatar.rig());
     const face::FacePose pose = performer.facePose(0.0);
     evaluator.evaluate(&pose, {}, frame);
     benchmark::DoNotOptimize(frame.meshes[0].positions.data());

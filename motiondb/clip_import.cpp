@@ -41,4 +41,10 @@ Result<NewClip> authoredClip(const Database& db, const std::filesystem::path& fi
   return out;
 }
 
+Result<NewClip> clipFromFile(const Database& db, const std::filesystem::path& file, const io::ClipImporters& importers) {
+  if (io::lowerExtension(file) == ".xml") return authoredClip(db, file);
+  AVATARA_TRY(imported, importers.read(file));
+  return capturedClip(db, file, imported.skeleton, imported.clip);
+}
+
 }  // namespace avatara::motiondb

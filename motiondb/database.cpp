@@ -1,5 +1,7 @@
 #include "motiondb/database.h"
 
+#include "runtime/core/atomic_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -74,8 +76,8 @@ Result<Database> Database::create(const fs::path& file, const std::string& skele
     jointMaps = text.str();
   }
   // Built under a temporary name and renamed, so a failed init leaves no half-made database.
-  const fs::path partial = file.string() + ".partial";
-  fs::remove(partial, ec);
+  AVATARA_TRY(reserved, AtomicFile::reserve(file));
+  const fs::path partial = reserved.temporary();
   {
     AVATARA_TRY(db, Connection::open(partial, Connection::Mode::ReadWriteCreate));
     AVATARA_CHECK(wrap(db, db.execute("PRAGMA foreign_keys = ON")));
@@ -89,8 +91,7 @@ Result<Database> Database::create(const fs::path& file, const std::string& skele
     AVATARA_CHECK(wrap(db, rate.run()));
     AVATARA_CHECK(wrap(db, tx.commit()));
   }
-  fs::rename(partial, file, ec);
-  if (ec) return errorAt(file.string(), "cannot be written (" + ec.message() + ")");
+  AVATARA_CHECK(reserved.commit());
   return open(file);
 }
 

@@ -1,3 +1,4 @@
 add_subdirectory(assimp)
 add_subdirectory(openmesh)
 add_subdirectory(espeak)
+add_subdirectory(ffmpeg)

@@ -3,6 +3,8 @@ avatara_add_library(avatara_render
   avatar_drawable.cpp
   camera.cpp
   contact_sheet.cpp
+  frame_recorder.cpp
+  frame_sink.cpp
   image.cpp
   occlusion_bake.cpp
   offscreen_renderer.cpp

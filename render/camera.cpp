@@ -103,4 +103,14 @@ Camera frameBox(const geometry::Aabb& subject, float aspect, float margin) {
   return camera;
 }
 
+Camera orbit(const Camera& camera, float degrees) {
+  Camera turned = camera;
+  const glm::vec3 offset = camera.eye - camera.target;
+  const float a = glm::radians(degrees);
+  // A rotation about +y; the framing cameras look down −z, so this is the old formula for them.
+  turned.eye = camera.target + glm::vec3(offset.x * std::cos(a) + offset.z * std::sin(a), offset.y,
+                                         -offset.x * std::sin(a) + offset.z * std::cos(a));
+  return turned;
+}
+
 }  // namespace avatara::render

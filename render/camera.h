@@ -38,4 +38,8 @@ Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspec
 // A front view that fits a box (a whole performance's extent), with a margin.
 Camera frameBox(const geometry::Aabb& box, float aspect, float margin = 1.08f);
 
+// The same camera moved about the vertical through its target, `degrees` toward the avatar's
+// left, at the same distance: a side view of the same framing.
+Camera orbit(const Camera& camera, float degrees);
+
 }  // namespace avatara::render

@@ -1,5 +1,7 @@
 #include "render/occlusion_bake.h"
 
+#include "runtime/core/angles.h"
+
 #include <cmath>
 
 #include <QOpenGLFunctions_3_3_Core>
@@ -29,7 +31,7 @@ void main() { if (uHasTexture && texture(uTexture, vUv).a < 0.5) discard; }
 // Directions spread evenly over the sphere (a Fibonacci spiral).
 std::vector<glm::vec3> sphereDirections(int n) {
   std::vector<glm::vec3> out;
-  const float golden = 3.14159265f * (3.0f - std::sqrt(5.0f));
+  const float golden = kPiF * (3.0f - std::sqrt(5.0f));
   for (int i = 0; i < n; ++i) {
     const float y = 1.0f - 2.0f * (float(i) + 0.5f) / float(n);
     const float r = std::sqrt(std::max(0.0f, 1.0f - y * y));

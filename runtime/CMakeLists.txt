@@ -2,7 +2,9 @@
 configure_file(core/build_config.h.in "${PROJECT_BINARY_DIR}/runtime/core/build_config.h" @ONLY)
 
 avatara_add_library(avatara_runtime
+  core/atomic_file.cpp
   core/data_path.cpp
+  core/json_writer.cpp
   core/result.cpp
   core/xml_file.cpp
   geometry/mesh.cpp
@@ -21,6 +23,8 @@ avatara_add_library(avatara_runtime
   body/skinning_avx2.cpp
   body/skinning_sse2.cpp
   body/weight_smoothing.cpp
+  face/bound_knowledge.cpp
+  face/face_blend.cpp
   face/face_knowledge.cpp
   face/face_metrics.cpp
   face/face_model.cpp
@@ -29,19 +33,32 @@ avatara_add_library(avatara_runtime
   face/muscle_layout.cpp
   face/rotator.cpp
   face/sphincter_muscle.cpp
+  io/clip_importer.cpp
+  io/exporters.cpp
   model/avatar.cpp
   model/avatar_description.cpp
   model/avatar_frame.cpp
+  model/marker_writer.cpp
   model/region.cpp
   model/region_reader.cpp
+  pipeline/compile_stage.cpp
+  pipeline/control_protocol.cpp
+  pipeline/lipsync_stage.cpp
+  pipeline/parse_stage.cpp
   pipeline/pipeline.cpp
+  pipeline/recommend_stage.cpp
   pipeline/schedule.cpp
+  pipeline/scheduler.cpp
   pipeline/stages.cpp
   pipeline/streaming.cpp
+  pipeline/tts_stage.cpp
   motion/blend.cpp
   motion/point_cloud.cpp
   motion/splicer.cpp
   player/avatar_evaluator.cpp
+  player/body_language.cpp
+  player/clip_player.cpp
+  player/performance_player.cpp
   player/schedule_player.cpp
   speech/event_lip_sync.cpp
   speech/phoneme_map.cpp

@@ -4,6 +4,8 @@
 // moves a subdivided or decimated copy of the face the same way.
 #include <QtTest>
 
+#include "runtime/core/angles.h"
+
 #include <fstream>
 #include <unordered_map>
 
@@ -20,7 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 struct Posed {
   model::AvatarFrame rest, frame;
@@ -28,7 +29,7 @@ struct Posed {
 };
 
 Posed pose(const model::Avatar& avatar, const face::FaceModel& face, const face::ActionUnitWeights& units) {
-  face::FaceBlend blend(face.rig, face.knowledge);
+  face::FaceBlend blend(face.rig, face.bound);
   blend.addActionUnits(units);
   Posed p{model::restFrame(avatar), model::restFrame(avatar), {}};
   face::evaluate(avatar, face.rig, blend.pose(), p.frame);
@@ -106,7 +107,7 @@ class TestFace : public QObject {
   }
 
   void watersFalloff() {
-    face::LinearMuscle m{"test", {0, 0, 0}, {0, 0, 1}, 30.0f * kPi / 180.0f, 1.0f, 2.0f, 0.1f};
+    face::LinearMuscle m{"test", {0, 0, 0}, {0, 0, 1}, 30.0f * kPiF / 180.0f, 1.0f, 2.0f, 0.1f};
     // Strongest on the axis at Rs, pulled toward V1.
     const glm::vec3 d = m.displacement({0, 0, 1}, 1.0f);
     QVERIFY(std::abs(d.z + 0.1f) < 1e-6f && std::abs(d.x) < 1e-7f);
@@ -124,7 +125,7 @@ class TestFace : public QObject {
     // The angular factor is cos(μ/Ω·π/2): at half the zone angle, cos(π/4) of the axis value.
     const float half = omega / 2.0f;
     const float atHalf = glm::length(m.displacement({std::sin(half), 0, std::cos(half)}, 1.0f));
-    QVERIFY(std::abs(atHalf - 0.1f * std::cos(kPi / 4.0f)) < 1e-5f);
+    QVERIFY(std::abs(atHalf - 0.1f * std::cos(kPiF / 4.0f)) < 1e-5f);
   }
 
   void smileLiftsAndWidensTheMouthCornersEvenly() {
@@ -151,7 +152,7 @@ class TestFace : public QObject {
 
   void jawOpensTheLipsByItsAngle() {
     const Posed p = pose(avatar_, face_, {{26, 1.0f}});
-    const float angle = 13.0f * kPi / 180.0f;  // AU26 in action_units.xml
+    const float angle = 13.0f * kPiF / 180.0f;  // AU26 in action_units.xml
     // The lower lip's centre turns about the jaw's pivot: the gap grows by its drop.
     const glm::vec3 lower = avatar_.findLandmark("lower_lip_center")->position;
     const glm::vec3 pivot = face_.layout.rotators[0].rotator.pivot;
@@ -176,9 +177,9 @@ class TestFace : public QObject {
 
   void speechOnASmilingFace() {
     // Joy and the open viseme "a" at once: the corners stay up while the jaw opens.
-    face::FaceBlend blend(face_.rig, face_.knowledge);
-    blend.addExpression(*face_.knowledge.findExpression("joy"));
-    blend.addViseme(*face_.knowledge.findViseme(9));
+    face::FaceBlend blend(face_.rig, face_.bound);
+    blend.addExpression(*face_.bound.expression("joy"));
+    blend.addViseme(*face_.bound.viseme(9));
     model::AvatarFrame rest = model::restFrame(avatar_), frame = model::restFrame(avatar_);
     face::evaluate(avatar_, face_.rig, blend.pose(), frame);
     const auto m = face::measure(avatar_, face_, rest, frame);
@@ -208,7 +209,9 @@ class TestFace : public QObject {
     QVERIFY2(rig.ok(), rig.ok() ? "" : rig.error().message.c_str());
 
     const face::ActionUnitWeights smileAndOpen = {{12, 1.0f}, {26, 1.0f}, {4, 1.0f}, {45, 1.0f}};
-    face::FaceBlend a(face_.rig, face_.knowledge), b(*rig, face_.knowledge);
+    auto bound = face::BoundKnowledge::bind(face_.knowledge, *rig);
+    QVERIFY2(bound.ok(), bound.ok() ? "" : bound.error().message.c_str());
+    face::FaceBlend a(face_.rig, face_.bound), b(*rig, *bound);
     a.addActionUnits(smileAndOpen);
     b.addActionUnits(smileAndOpen);
     model::AvatarFrame fa = model::restFrame(avatar_), fb = model::restFrame(other);

@@ -47,9 +47,8 @@ class TestPipeline : public QObject {
   Result<pipeline::Job> run(pipeline::Job job) { return pipeline_->submit(std::move(job)).get(); }
 
   pipeline::Schedule scheduleOf(const pipeline::Job& job) {
-    auto s = pipeline::readSchedule(job.tree->document_element());
-    if (!s) qFatal("%s", s.error().message.c_str());
-    return std::move(s).value();
+    if (!job.schedule) qFatal("the job has no schedule");
+    return *job.schedule;
   }
 
  private slots:
@@ -175,7 +174,7 @@ class TestPipeline : public QObject {
     QCOMPARE(s.gaze.size(), std::size_t(1));
     auto face = face::loadFaceModel(*avatar_);
     QVERIFY(face.ok());
-    player::SchedulePlayer performer(s, *face, avatar_->rig());
+    player::SchedulePlayer performer(s, &*face, avatar_->rig());
     const double during = 0.5 * (s.gaze[0].start + s.gaze[0].end);
     QVERIFY(performer.gazeAt(during).yaw > 0.3f);
     QCOMPARE(performer.gazeAt(s.gaze[0].start - 0.01).yaw, 0.0f);
@@ -275,11 +274,11 @@ class TestPipeline : public QObject {
     std::size_t spoken = 0, sentences = 0;
     long early = 0;
     double last = -1.0;
-    auto summary = pipeline::streamScript(*pipeline_, script, "long.xml", [&](const pipeline::Job&, const pugi::xml_node& protocol, double at) {
-      for (pugi::xml_node w : protocol.children("word")) {
+    auto summary = pipeline::streamScript(*pipeline_, script, "long.xml", [&](const pipeline::Job&, const pipeline::Schedule& sentence, double at) {
+      for (const auto& w : sentence.words) {
         ++spoken;
-        if (at + w.attribute("start").as_double() < last - 1e-9) return Status(Error{"words out of order"});
-        last = at + w.attribute("start").as_double();
+        if (at + w.start < last - 1e-9) return Status(Error{"words out of order"});
+        last = at + w.start;
       }
       if (++sentences == 100) early = residentKb();
       return success();

@@ -122,17 +122,8 @@ class TestRender : public QObject {
 
   void drawsTheEvaluatedFrame() {
     // Lift the skin by 3 cm: the face view must change where the face was.
-    struct Lift final : model::Deformer {
-      std::string mesh = "skin";
-      const std::string& meshId() const override { return mesh; }
-      void deform(std::span<glm::vec3> positions) const override {
-        for (auto& p : positions) p.y += 0.03f;
-      }
-    };
-    model::Avatar lifted = avatar_;
-    lifted.parts[0].motion.deformers.push_back(std::make_shared<Lift>());
-    model::AvatarFrame frame = model::restFrame(lifted);
-    model::evaluate(lifted, frame);
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    for (auto& p : frame.meshes[0].positions) p.y += 0.03f;
     const render::Image rest = renderView(render::CameraPreset::Face, model::restFrame(avatar_));
     const render::Image moved = renderView(render::CameraPreset::Face, frame);
     std::size_t changed = 0;

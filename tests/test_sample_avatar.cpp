@@ -99,28 +99,19 @@ class TestSampleAvatar : public QObject {
     QCOMPARE(frame.meshes[0].positions, avatar_.findMesh("skin")->mesh.positions);
   }
 
-  void deformersMoveTheirMeshAndNormalsFollow() {
-    // A deformer that shears the skin moves its vertices and re-derives its normals; the eyes,
-    // which it does not touch, stay put.
-    struct Shear final : model::Deformer {
-      std::string mesh = "skin";
-      const std::string& meshId() const override { return mesh; }
-      void deform(std::span<glm::vec3> positions) const override {
-        for (auto& p : positions) p.z += 0.5f * p.y;
-      }
-    };
-    model::Avatar sheared = avatar_;
-    sheared.parts[0].motion.deformers.push_back(std::make_shared<Shear>());
-    model::AvatarFrame frame = model::restFrame(sheared);
-    model::evaluate(sheared, frame);
-    const auto& rest = sheared.findMesh("skin")->mesh;
-    const std::size_t nose = *sheared.findLandmark("nose_tip")->vertex;
-    QVERIFY(std::abs(frame.meshes[0].positions[nose].z - (rest.positions[nose].z + 0.5f * rest.positions[nose].y)) < 1e-5f);
+  void framesStartFromRestAndNormalsFollowTheirMesh() {
+    // Shear the skin in a frame and re-derive its normals: the nose's normal turns; the eyes,
+    // not touched, stay put; resetting the frame brings the rest pose back exactly.
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    for (auto& p : frame.meshes[0].positions) p.z += 0.5f * p.y;
+    model::updateNormals(frame, 0);
+    const auto& rest = avatar_.findMesh("skin")->mesh;
+    const std::size_t nose = *avatar_.findLandmark("nose_tip")->vertex;
     QVERIFY(glm::length(frame.meshes[0].normals[nose] - rest.normals[nose]) > 0.05f);
-    QCOMPARE(frame.meshes[1].positions, sheared.findMesh("eyes")->mesh.positions);
-    // Evaluating again starts from rest: deformations do not accumulate.
-    model::evaluate(sheared, frame);
-    QVERIFY(std::abs(frame.meshes[0].positions[nose].z - (rest.positions[nose].z + 0.5f * rest.positions[nose].y)) < 1e-5f);
+    QCOMPARE(frame.meshes[1].positions, avatar_.findMesh("eyes")->mesh.positions);
+    model::resetToRest(avatar_, frame);
+    QCOMPARE(frame.meshes[0].positions, rest.positions);
+    QCOMPARE(frame.meshes[0].normals, rest.normals);
   }
 };
 

@@ -158,8 +158,8 @@ class TestSpeech : public QObject {
     QVERIFY(face.ok());
     const model::AvatarFrame rest = model::restFrame(avatar_);
     auto gapAt = [&](double t) {
-      face::FaceBlend blend(face->rig, face->knowledge);
-      for (const auto& [v, w] : track.weightsAt(t)) blend.addViseme(*face->knowledge.findViseme(v), w);
+      face::FaceBlend blend(face->rig, face->bound);
+      for (const auto& [v, w] : track.weightsAt(t)) blend.addViseme(*face->bound.viseme(v), w);
       model::AvatarFrame frame = rest;
       face::evaluate(avatar_, face->rig, blend.pose(), frame);
       const auto m = face::measure(avatar_, *face, rest, frame);

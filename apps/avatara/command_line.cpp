@@ -59,17 +59,6 @@ std::optional<std::string> Flags::get(const std::string& name) const {
   return it->second;
 }
 
-template <typename T>
-bool parseNumber(const std::string& text, T& out) {
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  if (ec != std::errc() || end != text.data() + text.size()) return false;
-  if constexpr (std::is_floating_point_v<T>) return std::isfinite(out);
-  return true;
-}
-template bool parseNumber(const std::string&, float&);
-template bool parseNumber(const std::string&, double&);
-template bool parseNumber(const std::string&, long long&);
-
 std::vector<std::string> Flags::getAll(const std::string& name) const {
   auto it = all_.find(name);
   return it == all_.end() ? std::vector<std::string>{} : it->second;

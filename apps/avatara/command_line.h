@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/core/number.h"
 #include "runtime/core/result.h"
 #include "runtime/model/avatar.h"
 
@@ -45,10 +46,6 @@ class Flags {
 };
 
 std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs);
-
-// A whole argument as a number (finite, nothing after it): float, double or long long.
-template <typename T>
-bool parseNumber(const std::string& text, T& out);
 
 // A numeric flag within [lo, hi]: absent, `out` keeps its value and the answer is true; given
 // but not a number in range, false (the caller says what was expected).

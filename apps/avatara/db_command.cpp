@@ -8,7 +8,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include "apps/avatara/clip_source.h"
+#include "motiondb/clip_import.h"
+#include "plugins/assimp/assimp_clip_importer.h"
 #include "apps/avatara/command_line.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
@@ -144,10 +145,11 @@ int runImport(const std::vector<std::string>& args) {
   auto db = Database::open(c.db);
   if (!db) return fail(c.name, db.error().message);
   QJsonArray results;
+  const io::ClipImporters importers = plugins::clipImporters();
   for (std::size_t i = 0; i < files.size(); ++i) {
     const auto path = resolveDataArgument(files[i]);
     if (!path) return fail(c.name, path.error().message);
-    auto clip = readClipFor(*db, *path);
+    auto clip = motiondb::clipFromFile(*db, *path, importers);
     if (!clip) return fail(c.name, clip.error().message);
     clip->segmentation = segmentation;
     auto imported = db->importClip(*clip, [&](const std::string& stage, std::size_t done, std::size_t total) {

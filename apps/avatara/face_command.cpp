@@ -1,6 +1,5 @@
 // avatara face: pose the muscle face with an expression, a viseme or action units; render it,
 // measure it, export it; or draw a contact sheet of every expression or viseme.
-#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -10,11 +9,12 @@
 #include <QJsonObject>
 
 #include "apps/avatara/command_line.h"
-#include "apps/avatara/obj_writer.h"
 #include "render/contact_sheet.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/face/face_metrics.h"
+#include "runtime/core/angles.h"
 #include "runtime/face/face_model.h"
+#include "runtime/io/exporter.h"
 #include "runtime/model/avatar_frame.h"
 
 namespace avatara::cli {
@@ -44,13 +44,8 @@ Result<face::ActionUnitWeights> parseActionUnits(const std::string& text) {
     int id = 0;
     float value = 1.0f;
     const std::string idText = item.substr(0, colon);
-    auto [end, ec] = std::from_chars(idText.data(), idText.data() + idText.size(), id);
-    bool good = ec == std::errc() && end == idText.data() + idText.size();
-    if (good && colon != std::string::npos) {
-      const std::string valueText = item.substr(colon + 1);
-      auto [vend, vec] = std::from_chars(valueText.data(), valueText.data() + valueText.size(), value);
-      good = vec == std::errc() && vend == valueText.data() + valueText.size() && value >= 0.0f && value <= 1.0f;
-    }
+    bool good = parseNumber(idText, id);
+    if (good && colon != std::string::npos) good = parseNumber(item.substr(colon + 1), value, 0.0, 1.0);
     if (!good) return Error{"--au expects AU:intensity pairs like 12:0.8,6:0.5 (intensity in 0..1), got '" + item + "'"};
     weights[id] += value;
   }
@@ -74,7 +69,7 @@ QJsonObject describe(const face::FaceMeasurements& m, const face::FaceModel& fac
   for (std::size_t i = 0; i < face.rig.channelCount(); ++i)
     if (pose.values[i] != 0.0f) {
       const bool rotator = face.rig.rotator(i) != nullptr;
-      channels[QString::fromStdString(face.rig.channelName(i))] = rotator ? double(pose.values[i]) * 180.0 / 3.14159265358979 : double(pose.values[i]);
+      channels[QString::fromStdString(face.rig.channelName(i))] = rotator ? degrees(double(pose.values[i])) : double(pose.values[i]);
     }
   return QJsonObject{{"units", "metre"},
                      {"regions", regions},
@@ -111,15 +106,16 @@ int drawSheet(const model::Avatar& avatar, const face::FaceModel& face, const st
   std::vector<std::pair<std::string, face::FacePose>> poses;
   if (kind == "expressions") {
     poses.emplace_back("neutral", face.rig.neutral());
-    for (const auto& e : face.knowledge.expressions) {
-      face::FaceBlend blend(face.rig, face.knowledge);
+    for (std::size_t e = 0; e < face.knowledge.expressions.size(); ++e) {
+      face::FaceBlend blend(face.rig, face.bound);
       blend.addExpression(e);
-      poses.emplace_back(e.name, blend.pose());
+      poses.emplace_back(face.knowledge.expressions[e].name, blend.pose());
     }
   } else if (kind == "visemes") {
-    for (const auto& v : face.knowledge.visemes) {
-      face::FaceBlend blend(face.rig, face.knowledge);
-      blend.addViseme(v);
+    for (std::size_t i = 0; i < face.knowledge.visemes.size(); ++i) {
+      const face::Viseme& v = face.knowledge.visemes[i];
+      face::FaceBlend blend(face.rig, face.bound);
+      blend.addViseme(i);
       poses.emplace_back(std::to_string(v.id) + "  " + v.name + "  /" + v.english + "/", blend.pose());
     }
   } else {
@@ -169,8 +165,7 @@ int runFace(const std::vector<std::string>& args) {
   if (!size) return usageError("face", "--size must be WxH with each side in 16..8192");
   float intensity = 1.0f;
   if (auto text = flags->get("intensity")) {
-    auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), intensity);
-    if (ec != std::errc() || end != text->data() + text->size() || intensity < 0.0f || intensity > 2.0f)
+    if (!parseNumber(*text, intensity, 0.0, 2.0))
       return usageError("face", "--intensity must be a number in 0..2");
   }
   const auto out = flags->get("out");
@@ -183,15 +178,14 @@ int runFace(const std::vector<std::string>& args) {
   if (!face) return fail("face", face.error().message);
   if (flags->has("sheet")) return drawSheet(*avatar, *face, *flags->get("sheet"), *out, *preset, *size);
 
-  face::FaceBlend blend(face->rig, face->knowledge);
+  face::FaceBlend blend(face->rig, face->bound);
   if (auto name = flags->get("expression")) {
-    const face::Expression* e = face->knowledge.findExpression(*name);
+    const auto e = face->bound.expression(*name);
     if (!e) return fail("face", "no expression '" + *name + "' in " + face->knowledge.expressionFile.string());
     blend.addExpression(*e, intensity);
   } else if (auto number = flags->get("viseme")) {
     int id = 0;
-    auto [end, ec] = std::from_chars(number->data(), number->data() + number->size(), id);
-    const face::Viseme* v = ec == std::errc() && end == number->data() + number->size() ? face->knowledge.findViseme(id) : nullptr;
+    const auto v = parseNumber(*number, id) ? face->bound.viseme(id) : std::nullopt;
     if (!v) return usageError("face", "--viseme must be a number in 1..20");
     blend.addViseme(*v, intensity);
   } else {
@@ -216,7 +210,8 @@ int runFace(const std::vector<std::string>& args) {
     if (auto written = render::writePng(*image, *out); !written) return fail("face", written.error().message);
   }
   if (auto obj = flags->get("obj")) {
-    if (auto written = writeObj(*avatar, frame, *obj); !written) return fail("face", written.error().message);
+    const io::ExportSubject posed{.avatar = &*avatar, .frame = &frame};
+    if (auto written = io::Exporters().named("obj")->write(posed, *obj); !written) return fail("face", written.error().message);
   }
   if (flags->has("json")) {
     const auto measured = face::measure(*avatar, *face, rest, frame);

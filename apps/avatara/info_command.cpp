@@ -60,8 +60,7 @@ QJsonObject describe(const model::Avatar& avatar) {
     parts.append(QJsonObject{{"name", q(part.name)},
                              {"kind", model::toString(part.kind)},
                              {"meshes", meshes},
-                             {"regions", regions},
-                             {"deformers", qint64(part.motion.deformers.size())}});
+                             {"regions", regions}});
   }
   root["parts"] = parts;
   root["landmarks"] = landmarks;

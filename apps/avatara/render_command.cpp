@@ -43,8 +43,7 @@ int runRender(const std::vector<std::string>& args) {
   options.width = size->first;
   options.height = size->second;
   if (auto samples = flags->get("samples")) {
-    auto [end, ec] = std::from_chars(samples->data(), samples->data() + samples->size(), options.samples);
-    if (ec != std::errc() || end != samples->data() + samples->size() || options.samples < 0 || options.samples > 16)
+    if (!parseNumber(*samples, options.samples, 0, 16))
       return usageError("render", "--samples must be an integer in 0..16");
   }
 

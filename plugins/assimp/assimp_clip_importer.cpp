@@ -99,4 +99,14 @@ Result<ImportedClip> readClip(const std::filesystem::path& file) {
   return out;
 }
 
+bool AssimpClipImporter::reads(const std::string& extension) const {
+  return !extension.empty() && Assimp::Importer().IsExtensionSupported(extension.c_str());
+}
+
+io::ClipImporters clipImporters() {
+  io::ClipImporters importers;
+  importers.add(std::make_unique<AssimpClipImporter>());
+  return importers;
+}
+
 }  // namespace avatara::plugins

@@ -5,17 +5,24 @@
 
 #include <filesystem>
 
-#include "runtime/body/clip.h"
-#include "runtime/body/skeleton.h"
 #include "runtime/core/result.h"
+#include "runtime/io/clip_importer.h"
 
 namespace avatara::plugins {
 
-struct ImportedClip {
-  body::Skeleton skeleton;
-  body::Clip clip;
-};
+using io::ImportedClip;
 
 Result<ImportedClip> readClip(const std::filesystem::path& file);
+
+// Every extension assimp reads, asked after the built-in BVH reader.
+class AssimpClipImporter final : public io::ClipImporter {
+ public:
+  std::string name() const override { return "assimp"; }
+  bool reads(const std::string& extension) const override;
+  Result<ImportedClip> read(const std::filesystem::path& file) const override { return readClip(file); }
+};
+
+// The importers a program linking this plugin has: BVH, then assimp's formats.
+io::ClipImporters clipImporters();
 
 }  // namespace avatara::plugins

@@ -34,7 +34,7 @@ std::vector<float> parseFloats(std::string_view text) {
     if (p >= end) break;
     float value = 0.0f;
     auto [next, ec] = std::from_chars(p, end, value);
-    if (ec != std::errc()) return {};
+    if (ec != std::errc() || !std::isfinite(value)) return {};
     out.push_back(value);
     p = next;
   }

@@ -1,5 +1,10 @@
 #include "runtime/body/bvh.h"
 
+#include "runtime/core/angles.h"
+#include "runtime/core/number.h"
+
+#include "runtime/core/atomic_file.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -14,7 +19,6 @@ namespace avatara::body {
 
 namespace {
 
-constexpr float kDegree = 3.14159265358979f / 180.0f;
 
 // A line-oriented tokenizer: words separated by spaces, tabs and line ends (LF or CRLF),
 // remembering the line of each word for errors.
@@ -77,12 +81,6 @@ class Tokens {
   std::size_t pos_ = 0;
   int line_ = 1;
 };
-
-bool parseNumber(std::string_view word, float& out) {
-  if (!word.empty() && word.front() == '+') word.remove_prefix(1);
-  auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
-  return ec == std::errc() && end == word.data() + word.size() && std::isfinite(out);
-}
 
 std::optional<BvhChannel> channelFromString(std::string_view word) {
   static const std::pair<const char*, BvhChannel> names[] = {
@@ -382,23 +380,7 @@ std::string formatBvh(const BvhMotion& motion) {
 }
 
 Status writeBvh(const BvhMotion& motion, const std::filesystem::path& file) {
-  // Written beside the target and renamed over it: a failed write leaves the old file.
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return errorAt(file.string(), std::string("cannot write: ") + std::strerror(errno));
-    const std::string text = formatBvh(motion);
-    out.write(text.data(), std::streamsize(text.size()));
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(temporary, ec);
-      return errorAt(file.string(), "cannot write the whole file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) return errorAt(file.string(), "cannot write: " + ec.message());
-  return success();
+  return writeFileAtomically(file, formatBvh(motion));
 }
 
 BvhMotion toBvh(const Skeleton& skeleton, const Clip& clip) {

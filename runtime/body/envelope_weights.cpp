@@ -1,5 +1,7 @@
 #include "runtime/body/envelope_weights.h"
 
+#include "runtime/core/angles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,7 +34,7 @@ float Envelope::weight(const glm::vec3& p) const {
   const float d = distance(p);
   if (d <= inner) return 1.0f;
   if (d >= outer) return 0.0f;
-  return 0.5f + 0.5f * std::cos(3.14159265f * (d - inner) / (outer - inner));
+  return 0.5f + 0.5f * std::cos(kPiF * (d - inner) / (outer - inner));
 }
 
 std::vector<Envelope> fitEnvelopes(const Skeleton& skeleton, std::span<const glm::vec3> positions,

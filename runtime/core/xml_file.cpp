@@ -1,5 +1,7 @@
 #include "runtime/core/xml_file.h"
 
+#include "runtime/core/number.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -13,15 +15,11 @@ namespace avatara {
 
 namespace {
 
-// Parses a whole float (no trailing junk); from_chars is locale-independent, unlike strtof.
+// A whole finite float, spaces around it allowed.
 std::optional<float> parseFloat(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  float value = 0.0f;
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
+  return toNumber<float>(s);
 }
 
 std::vector<std::string_view> splitWords(std::string_view s) {
@@ -175,8 +173,7 @@ Result<std::vector<std::uint32_t>> XmlFile::indices(const pugi::xml_node& node) 
   std::vector<std::uint32_t> out;
   for (std::string_view word : splitWords(node.text().get())) {
     std::uint32_t value = 0;
-    auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-    if (ec != std::errc() || end != word.data() + word.size())
+    if (!parseNumber(word, value))
       return error(node, "expected vertex indices (non-negative integers), got '" + std::string(word) + "'");
     out.push_back(value);
   }

@@ -1,5 +1,7 @@
 #include "runtime/face/face_knowledge.h"
 
+#include "runtime/face/bound_knowledge.h"
+
 #include <algorithm>
 #include <set>
 
@@ -10,7 +12,6 @@ namespace avatara::face {
 namespace {
 
 using pugi::xml_node;
-constexpr float kDegree = 3.14159265358979f / 180.0f;
 
 Result<int> readId(const XmlFile& xml, xml_node node, const char* attribute, int lo, int hi) {
   AVATARA_TRY(value, xml.number(node, attribute));
@@ -173,60 +174,9 @@ Result<FaceKnowledge> loadFaceKnowledge(const std::filesystem::path& actionUnits
 }
 
 Status checkAgainst(const FaceKnowledge& kb, const FaceRig& rig) {
-  auto checkChannels = [&](const std::filesystem::path& file, const std::vector<ChannelValue>& channels) -> Status {
-    for (const ChannelValue& c : channels)
-      if (!rig.channel(c.channel))
-        return errorAt(file.string(), c.line, "unknown muscle or rotator '" + c.channel + "' (not in the muscle layout)");
-    return success();
-  };
-  auto checkUnits = [&](const std::filesystem::path& file, int line, const ActionUnitWeights& units) -> Status {
-    for (const auto& [id, w] : units)
-      if (!kb.findActionUnit(id))
-        return errorAt(file.string(), line, "AU" + std::to_string(id) + " is not defined in " + kb.actionUnitFile.string());
-    return success();
-  };
-  for (const ActionUnit& au : kb.actionUnits) AVATARA_CHECK(checkChannels(kb.actionUnitFile, au.channels));
-  for (const Expression& e : kb.expressions) AVATARA_CHECK(checkUnits(kb.expressionFile, e.line, e.actionUnits));
-  for (const Viseme& v : kb.visemes) {
-    AVATARA_CHECK(checkUnits(kb.visemeFile, v.line, v.actionUnits));
-    AVATARA_CHECK(checkChannels(kb.visemeFile, v.channels));
-  }
+  AVATARA_TRY(bound, BoundKnowledge::bind(kb, rig));
+  (void)bound;
   return success();
-}
-
-void FaceBlend::addActionUnits(const ActionUnitWeights& weights, float scale) {
-  for (const auto& [id, w] : weights) actionUnits_[id] += w * scale;
-}
-
-void FaceBlend::addExpression(const Expression& expression, float intensity) {
-  addActionUnits(expression.actionUnits, intensity);
-}
-
-void FaceBlend::addViseme(const Viseme& viseme, float weight) {
-  addActionUnits(viseme.actionUnits, weight);
-  for (const ChannelValue& c : viseme.channels) channels_.emplace_back(c.channel, c.value * weight);
-}
-
-void FaceBlend::addChannel(const std::string& channel, float value) { channels_.emplace_back(channel, value); }
-
-FacePose FaceBlend::pose() const {
-  FacePose pose = rig_.neutral();
-  auto add = [&](const std::string& name, float value) {
-    const auto index = rig_.channel(name);
-    if (!index) return;  // checkAgainst reports these when the knowledge is loaded
-    pose.values[*index] += rig_.rotator(*index) ? value * kDegree : value;
-  };
-  for (const auto& [id, intensity] : actionUnits_) {
-    const ActionUnit* au = knowledge_.findActionUnit(id);
-    if (!au) continue;
-    // An action unit's own intensity saturates at 1; blending two expressions that both
-    // smile does not pull harder than a full smile.
-    const float level = std::clamp(intensity, 0.0f, 1.0f);
-    for (const ChannelValue& c : au->channels) add(c.channel, c.value * level);
-  }
-  for (const auto& [name, value] : channels_) add(name, value);
-  rig_.clamp(pose);
-  return pose;
 }
 
 }  // namespace avatara::face

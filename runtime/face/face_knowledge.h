@@ -64,27 +64,8 @@ Result<FaceKnowledge> loadFaceKnowledge(const std::filesystem::path& actionUnits
                                         const std::filesystem::path& visemes);
 
 // Every channel named must exist in the rig, and every action unit an expression or viseme
-// uses must be defined; errors name the file and line.
+// uses must be defined; errors name the file and line. (BoundKnowledge::bind does this while
+// compiling the tables; this is for a check alone.)
 Status checkAgainst(const FaceKnowledge& knowledge, const FaceRig& rig);
-
-// A blend under construction: action-unit intensities and direct channel values add up; the
-// pose is clamped once, at the end, so a smile and a viseme can share the mouth.
-class FaceBlend {
- public:
-  FaceBlend(const FaceRig& rig, const FaceKnowledge& knowledge) : rig_(rig), knowledge_(knowledge) {}
-
-  void addActionUnits(const ActionUnitWeights& weights, float scale = 1.0f);
-  void addExpression(const Expression& expression, float intensity = 1.0f);
-  void addViseme(const Viseme& viseme, float weight = 1.0f);
-  void addChannel(const std::string& channel, float value);  // degrees for rotators
-
-  FacePose pose() const;
-
- private:
-  const FaceRig& rig_;
-  const FaceKnowledge& knowledge_;
-  ActionUnitWeights actionUnits_;
-  std::vector<std::pair<std::string, float>> channels_;
-};
 
 }  // namespace avatara::face

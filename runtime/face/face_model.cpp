@@ -18,7 +18,8 @@ Result<FaceModel> loadFaceModel(const model::Avatar& avatar) {
   face.rig = std::move(rig);
   AVATARA_TRY(knowledge, loadFaceKnowledge(files->actionUnits, files->expressions, files->visemes));
   face.knowledge = std::move(knowledge);
-  AVATARA_CHECK(checkAgainst(face.knowledge, face.rig));
+  AVATARA_TRY(bound, BoundKnowledge::bind(face.knowledge, face.rig));
+  face.bound = std::move(bound);
   return face;
 }
 

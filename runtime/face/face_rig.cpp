@@ -161,7 +161,7 @@ std::size_t FaceRig::boundVertexCount() const {
 }
 
 void evaluate(const model::Avatar& avatar, const FaceRig& rig, const FacePose& pose, model::AvatarFrame& frame) {
-  model::evaluate(avatar, frame);
+  model::resetToRest(avatar, frame);
   rig.apply(pose, frame);
   for (std::size_t mesh : rig.meshes()) model::updateNormals(frame, mesh);
 }

@@ -69,7 +69,7 @@ class FaceRig {
   std::size_t faceMesh_ = 0;
 };
 
-// Rest pose, the avatar's own deformers, the face pose, then normals: one evaluated frame.
+// Rest pose, the face pose, then normals of the meshes the face moved: one evaluated frame.
 void evaluate(const model::Avatar& avatar, const FaceRig& rig, const FacePose& pose, model::AvatarFrame& frame);
 
 }  // namespace avatara::face

@@ -1,5 +1,7 @@
 #include "runtime/face/muscle_layout.h"
 
+#include "runtime/core/angles.h"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -13,7 +15,6 @@ namespace avatara::face {
 namespace {
 
 using pugi::xml_node;
-constexpr float kDegree = 3.14159265358979f / 180.0f;
 
 Result<Side> readSide(const XmlFile& xml, xml_node node) {
   const std::string side = xml.text(node, "side", "centre");

@@ -43,15 +43,6 @@ struct MeshInstance {
   std::string material;              // id in the avatar's material table
 };
 
-// Moves a part's vertices for one frame. Face muscles and skinning implement this; the avatar
-// evaluates deformers of a part in the order its motion model lists them.
-class Deformer {
- public:
-  virtual ~Deformer() = default;
-  virtual const std::string& meshId() const = 0;
-  virtual void deform(std::span<glm::vec3> positions) const = 0;
-};
-
 struct GeometryModel {
   std::vector<MeshInstance> meshes;
   std::vector<Region> regions;
@@ -66,7 +57,6 @@ struct FaceFiles {
 };
 
 struct MotionModel {
-  std::vector<std::shared_ptr<const Deformer>> deformers;
   FaceFiles face;
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
   std::map<std::string, std::filesystem::path> phonemeMaps;     // language → phoneme-to-viseme map

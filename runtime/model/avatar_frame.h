@@ -24,9 +24,9 @@ struct AvatarFrame {
 // A frame holding the rest pose.
 AvatarFrame restFrame(const Avatar& avatar);
 
-// Resets `frame` to the rest pose, runs every part's deformers in order, and recomputes the
-// normals of the meshes a deformer touched.
-void evaluate(const Avatar& avatar, AvatarFrame& frame);
+// Puts the rest pose back into `frame` (made from `avatar`), keeping its storage: where every
+// frame's evaluation starts (face, then skinning; player/avatar_evaluator.h).
+void resetToRest(const Avatar& avatar, AvatarFrame& frame);
 
 // Recomputes the normals of one mesh of the frame from its current positions.
 void updateNormals(AvatarFrame& frame, std::size_t meshIndex);

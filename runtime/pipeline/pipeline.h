@@ -24,11 +24,15 @@
 
 namespace avatara::pipeline {
 
+struct Schedule;
+
 // What travels down the pipeline: the tree, the audio a TTS stage made (trees do not carry
-// audio), and warnings for the user (an unknown tag skipped).
+// audio), the typed schedule the compile stage made, and warnings for the user (an unknown tag
+// skipped).
 struct Job {
   std::shared_ptr<pugi::xml_document> tree = std::make_shared<pugi::xml_document>();
   std::shared_ptr<speech::Speech> audio;
+  std::shared_ptr<const Schedule> schedule;  // what the compile stage made of the tree
   std::vector<std::string> warnings;
   std::string source;  // file name or "<text>", for messages
   std::string script;  // the script's text, which the parse stage reads (with line numbers)
@@ -73,7 +77,7 @@ class Pipeline {
   static Result<std::unique_ptr<Pipeline>> fromConfig(const std::filesystem::path& config, const StageRegistry& registry,
                                                       const StageContext& context);
   static Result<std::unique_ptr<Pipeline>> fromStages(std::vector<std::unique_ptr<PipelineStage>> stages);
-  // The default stage list, as samples/pipeline/default.xml has it.
+  // The default stage list: parse, recommend, tts, lipsync, compile (samples/pipeline/default.xml).
   static Result<std::unique_ptr<Pipeline>> standard(const StageRegistry& registry, const StageContext& context);
   ~Pipeline();
 

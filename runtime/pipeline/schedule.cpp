@@ -1,56 +1,54 @@
 #include "runtime/pipeline/schedule.h"
 
 #include <algorithm>
-#include <cmath>
 
-#include "runtime/pipeline/stages.h"
+#include "runtime/core/easing.h"
 
 namespace avatara::pipeline {
 
-namespace {
-
-float smooth(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return float(x * x * (3.0 - 2.0 * x));
-}
-
-}  // namespace
-
 float ScheduledExpression::weightAt(double t) const {
   if (t <= approach || t >= end) return 0.0f;
-  if (t < peak) return intensity * smooth((t - approach) / std::max(peak - approach, 1e-6));
+  if (t < peak) return intensity * float(smoothstep((t - approach) / std::max(peak - approach, 1e-6)));
   if (t <= relax) return intensity;
-  return intensity * (1.0f - smooth((t - relax) / std::max(end - relax, 1e-6)));
+  return intensity * (1.0f - float(smoothstep((t - relax) / std::max(end - relax, 1e-6))));
 }
 
-Result<Schedule> readSchedule(const pugi::xml_node& protocol) {
-  if (std::string_view(protocol.name()) != "control-protocol") return Error{"not a <control-protocol>"};
-  if (protocol.attribute("version").as_int() != kControlProtocolVersion)
-    return Error{"control protocol version " + std::string(protocol.attribute("version").value()) + " is not supported"};
-  Schedule s;
-  s.duration = protocol.attribute("duration").as_double();
-  s.audioOffset = protocol.attribute("audio-offset").as_double();
-  for (pugi::xml_node n : protocol.children()) {
-    const std::string_view kind = n.name();
-    if (kind == "viseme")
-      s.visemes.push_back({n.attribute("id").as_int(speech::kNeutralViseme), n.attribute("start").as_double(),
-                           n.attribute("end").as_double(), n.attribute("phonemes").value()});
-    else if (kind == "expression")
-      s.expressions.push_back({n.attribute("name").value(), n.attribute("intensity").as_float(1.0f), n.attribute("approach").as_double(),
-                               n.attribute("peak").as_double(), n.attribute("relax").as_double(), n.attribute("end").as_double()});
-    else if (kind == "head")
-      s.head.push_back({n.attribute("action").value(), n.attribute("start").as_double(), n.attribute("start").as_double(),
-                        n.attribute("end").as_double()});
-    else if (kind == "gesture")
-      s.gestures.push_back({n.attribute("function").value(), n.attribute("start").as_double(), n.attribute("stroke").as_double(),
-                            n.attribute("end").as_double(), n.attribute("intensity").as_float(1.0f)});
-    else if (kind == "gaze")
-      s.gaze.push_back({n.attribute("target").value(), n.attribute("start").as_double(), n.attribute("start").as_double(),
-                        n.attribute("end").as_double()});
-    else if (kind == "word")
-      s.words.push_back({n.attribute("text").value(), n.attribute("start").as_double(), n.attribute("end").as_double()});
+void Schedule::append(const Schedule& other, double offset) {
+  for (speech::VisemeSegment v : other.visemes) {
+    v.start += offset, v.end += offset;
+    visemes.push_back(std::move(v));
   }
-  return s;
+  for (ScheduledExpression e : other.expressions) {
+    e.approach += offset, e.peak += offset, e.relax += offset, e.end += offset;
+    expressions.push_back(std::move(e));
+  }
+  auto shifted = [offset](std::vector<ScheduledMovement>& into, const std::vector<ScheduledMovement>& from) {
+    for (ScheduledMovement m : from) {
+      m.start += offset, m.stroke += offset, m.end += offset;
+      into.push_back(std::move(m));
+    }
+  };
+  shifted(head, other.head);
+  shifted(gestures, other.gestures);
+  shifted(gaze, other.gaze);
+  for (ScheduledWord w : other.words) {
+    w.start += offset, w.end += offset;
+    words.push_back(std::move(w));
+  }
+  duration = std::max(duration, offset + other.duration);
+}
+
+ScheduledExpression expressionOver(std::string name, float intensity, double firstWordStart, double lastWordEnd) {
+  const double peak = firstWordStart + 0.1, relax = std::max(peak, lastWordEnd);
+  return {std::move(name), intensity, std::max(0.0, firstWordStart - 0.25), peak, relax, relax + 0.35};
+}
+
+ScheduledMovement headMovementAt(std::string action, double wordStart) {
+  return {std::move(action), wordStart, wordStart, wordStart + 0.7, 1.0f};
+}
+
+ScheduledMovement gestureStrokingAt(std::string function, double stroke, float intensity) {
+  return {std::move(function), std::max(0.0, stroke - 0.6), stroke, stroke + 0.8, intensity};
 }
 
 }  // namespace avatara::pipeline

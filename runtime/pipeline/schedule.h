@@ -1,14 +1,12 @@
-// The XML control protocol read back (docs/control-protocol.md): what the player needs to
-// evaluate any time t of a performance — visemes, expressions with their approach, peak and
-// relax times, head movements, gestures with their strokes, and the words.
+// The typed schedule of a performance: what the compile stage makes and the player evaluates at
+// any time t — visemes, expressions with their approach, peak and relax times, head movements,
+// gestures with their strokes, gaze, and the words. In one process it travels as this type; the
+// XML control protocol (control_protocol.h) is its form between processes and on disk.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include <pugixml.hpp>
-
-#include "runtime/core/result.h"
 #include "runtime/speech/viseme_track.h"
 
 namespace avatara::pipeline {
@@ -17,7 +15,7 @@ struct ScheduledExpression {
   std::string name;
   float intensity = 1.0f;
   double approach = 0, peak = 0, relax = 0, end = 0;
-  // 0 before approach, easing to 1 at peak, holding to relax, easing to 0 at end.
+  // 0 before approach, easing to `intensity` at peak, holding to relax, easing to 0 at end.
   float weightAt(double t) const;
 };
 
@@ -39,8 +37,19 @@ struct Schedule {
   std::vector<ScheduledExpression> expressions;
   std::vector<ScheduledMovement> head, gestures, gaze;
   std::vector<ScheduledWord> words;
+
+  // Appends another schedule's commands with their times shifted by `offset` (the sentences of
+  // a streamed script, each following the one before).
+  void append(const Schedule& other, double offset);
 };
 
-Result<Schedule> readSchedule(const pugi::xml_node& protocol);
+// The shapes of the commands, decided here once for the compile stage (which times them on
+// words) and the player (which evaluates them): an expression approaches 0.25 s before its first
+// word and peaks 0.1 s into it, holds to the end of its last word and relaxes over 0.35 s; a
+// head movement lasts 0.7 s from its word; a gesture prepares 0.6 s before its stroke and
+// retracts by 0.8 s after it.
+ScheduledExpression expressionOver(std::string name, float intensity, double firstWordStart, double lastWordEnd);
+ScheduledMovement headMovementAt(std::string action, double wordStart);
+ScheduledMovement gestureStrokingAt(std::string function, double stroke, float intensity);
 
 }  // namespace avatara::pipeline

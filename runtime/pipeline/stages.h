@@ -5,8 +5,9 @@
 //              to words the script left untagged (BEAT-style)
 //   tts        SSML with a mark before every word → audio, word and phoneme timings
 //   lipsync    phonemes → visemes (dropping what is too short to be seen)
-//   compile    → the XML control protocol (docs/control-protocol.md): visemes, expressions with
-//              approach/peak/relax, gestures with their strokes on words, head and gaze
+//   compile    → the typed schedule (schedule.h; as XML, the control protocol of
+//              docs/control-protocol.md): visemes, expressions with approach/peak/relax,
+//              gestures with their strokes on words, head and gaze
 #pragma once
 
 #include "runtime/pipeline/pipeline.h"
@@ -22,7 +23,5 @@ Result<std::unique_ptr<PipelineStage>> makeCompileStage(const StageContext& cont
 // A job for a script file's text, or for plain text in one language.
 Job scriptJob(std::string scriptText, std::string source);
 Job textJob(const std::string& text, const std::string& language);
-
-inline constexpr int kControlProtocolVersion = 1;
 
 }  // namespace avatara::pipeline

@@ -8,20 +8,6 @@
 
 namespace avatara::pipeline {
 
-namespace {
-
-const char* const kTimeAttributes[] = {"start", "end", "stroke", "approach", "peak", "relax"};
-
-}  // namespace
-
-void appendShifted(pugi::xml_node into, const pugi::xml_node& protocol, double offset) {
-  for (pugi::xml_node command : protocol.children()) {
-    pugi::xml_node copy = into.append_copy(command);
-    for (const char* a : kTimeAttributes)
-      if (pugi::xml_attribute attribute = copy.attribute(a)) attribute = attribute.as_double() + offset;
-  }
-}
-
 Result<StreamSummary> streamScript(Pipeline& pipeline, const std::string& scriptText, const std::string& source,
                                    const SentenceSink& sink, std::size_t inFlight) {
   AVATARA_TRY(xml, XmlFile::parse(scriptText, source));
@@ -57,9 +43,9 @@ Result<StreamSummary> streamScript(Pipeline& pipeline, const std::string& script
     pending.pop_front();
     fill();
     if (!job) return job.error();
-    const pugi::xml_node protocol = job->tree->document_element();
-    AVATARA_CHECK(sink(*job, protocol, summary.duration));
-    summary.duration += std::max(protocol.attribute("duration").as_double(), job->audio ? job->audio->duration() : 0.0);
+    if (!job->schedule) return Error{source + ": the pipeline has no compile stage, so it makes no schedule"};
+    AVATARA_CHECK(sink(*job, *job->schedule, summary.duration));
+    summary.duration += std::max(job->schedule->duration, job->audio ? job->audio->duration() : 0.0);
     summary.warnings.insert(summary.warnings.end(), job->warnings.begin(), job->warnings.end());
     ++summary.sentences;
   }

@@ -8,11 +8,12 @@
 #include <string>
 
 #include "runtime/pipeline/pipeline.h"
+#include "runtime/pipeline/schedule.h"
 
 namespace avatara::pipeline {
 
-// Called per sentence, in order, with its compiled control protocol and the time it starts at.
-using SentenceSink = std::function<Status(const Job& job, const pugi::xml_node& protocol, double startsAt)>;
+// Called per sentence, in order, with its compiled schedule and the time it starts at.
+using SentenceSink = std::function<Status(const Job& job, const Schedule& schedule, double startsAt)>;
 
 struct StreamSummary {
   std::size_t sentences = 0;
@@ -22,8 +23,5 @@ struct StreamSummary {
 
 Result<StreamSummary> streamScript(Pipeline& pipeline, const std::string& scriptText, const std::string& source,
                                    const SentenceSink& sink, std::size_t inFlight = 4);
-
-// Appends a sentence's commands to `into`, shifting every time attribute by `offset`.
-void appendShifted(pugi::xml_node into, const pugi::xml_node& protocol, double offset);
 
 }  // namespace avatara::pipeline

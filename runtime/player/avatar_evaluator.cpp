@@ -37,7 +37,7 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
 void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const glm::mat4> joints,
                                model::AvatarFrame& frame) {
   if (face_ && facePose) face::evaluate(avatar_, *face_, *facePose, frame);
-  else model::evaluate(avatar_, frame);
+  else model::resetToRest(avatar_, frame);
   if (!rig_ || joints.size() != rig_->skeleton.size()) return;
 
   if (gazeYaw_ != 0.0f || gazePitch_ != 0.0f) {

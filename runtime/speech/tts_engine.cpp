@@ -1,5 +1,7 @@
 #include "runtime/speech/tts_engine.h"
 
+#include "runtime/core/atomic_file.h"
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -42,32 +44,25 @@ void TtsWorker::run() {
 }
 
 Status writeWav(const Speech& speech, const std::string& file) {
-  const std::string partial = file + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) return errorAt(file, std::string("cannot write: ") + std::strerror(errno));
-    const std::uint32_t dataBytes = std::uint32_t(speech.samples.size() * 2);
-    auto u32 = [&](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
-    auto u16 = [&](std::uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
-    out.write("RIFF", 4);
-    u32(36 + dataBytes);
-    out.write("WAVEfmt ", 8);
-    u32(16);
-    u16(1);  // PCM
-    u16(1);  // mono
-    u32(std::uint32_t(speech.sampleRate));
-    u32(std::uint32_t(speech.sampleRate) * 2);
-    u16(2);
-    u16(16);
-    out.write("data", 4);
-    u32(dataBytes);
-    out.write(reinterpret_cast<const char*>(speech.samples.data()), std::streamsize(dataBytes));
-    if (!out) return errorAt(file, "cannot write the whole file");
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, file, ec);
-  if (ec) return errorAt(file, "cannot write: " + ec.message());
-  return success();
+  const std::uint32_t dataBytes = std::uint32_t(speech.samples.size() * 2);
+  std::string bytes;
+  bytes.reserve(44 + dataBytes);
+  auto u32 = [&](std::uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), 4); };
+  auto u16 = [&](std::uint16_t v) { bytes.append(reinterpret_cast<const char*>(&v), 2); };
+  bytes += "RIFF";
+  u32(36 + dataBytes);
+  bytes += "WAVEfmt ";
+  u32(16);
+  u16(1);  // PCM
+  u16(1);  // mono
+  u32(std::uint32_t(speech.sampleRate));
+  u32(std::uint32_t(speech.sampleRate) * 2);
+  u16(2);
+  u16(16);
+  bytes += "data";
+  u32(dataBytes);
+  bytes.append(reinterpret_cast<const char*>(speech.samples.data()), dataBytes);
+  return writeFileAtomically(file, bytes);
 }
 
 }  // namespace avatara::speech

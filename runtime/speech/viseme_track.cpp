@@ -105,8 +105,9 @@ VisemeTrack lipSync(const std::vector<PhonemeTiming>& unsorted, double duration,
   return track;
 }
 
-std::vector<std::pair<int, float>> VisemeTrack::weightsAt(double t) const {
-  std::map<int, double> dominance;
+void VisemeTrack::weightsAt(double t, VisemeWeights& weights) const {
+  weights.fill(0.0f);
+  std::array<double, kNeutralViseme + 1> dominance{};
   double total = 0.0;
   // Segments are in time order and dominance beyond 0.4 s is negligible: visit only the few
   // around t, so a frame costs the same at any point of a long performance.
@@ -115,6 +116,7 @@ std::vector<std::pair<int, float>> VisemeTrack::weightsAt(double t) const {
                                 [](const VisemeSegment& s, double time) { return s.end < time; });
   for (auto it = first; it != segments.end() && it->start <= t + kReach; ++it) {
     const VisemeSegment& s = *it;
+    if (s.viseme < 1 || s.viseme > kNeutralViseme) continue;
     const double half = std::max(0.5 * (s.end - s.start), 1e-3);
     const double centre = 0.5 * (s.start + s.end);
     const double tau = t - centre;
@@ -123,14 +125,24 @@ std::vector<std::pair<int, float>> VisemeTrack::weightsAt(double t) const {
     const double theta = -std::log(reach) / std::pow(half, options.exponent);
     const double alpha = mustBeSeen(s.viseme) ? options.closureDominance : options.vowelDominance;
     const double d = alpha * std::exp(-theta * std::pow(std::abs(tau), options.exponent));
-    dominance[s.viseme] += d;
+    dominance[std::size_t(s.viseme)] += d;
     total += d;
   }
+  if (total <= 0.0) {
+    weights[kNeutralViseme] = 1.0f;
+    return;
+  }
+  for (std::size_t v = 1; v < dominance.size(); ++v)
+    if (dominance[v] / total > 1e-3) weights[v] = float(dominance[v] / total);
+}
+
+std::vector<std::pair<int, float>> VisemeTrack::weightsAt(double t) const {
+  VisemeWeights weights;
+  weightsAt(t, weights);
   std::vector<std::pair<int, float>> out;
-  if (total <= 0.0) return {{kNeutralViseme, 1.0f}};
-  for (const auto& [v, d] : dominance)
-    if (d / total > 1e-3) out.emplace_back(v, float(d / total));
-  std::sort(out.begin(), out.end(), [](auto& a, auto& b) { return a.second > b.second; });
+  for (std::size_t v = 1; v < weights.size(); ++v)
+    if (weights[v] > 0.0f) out.emplace_back(int(v), weights[v]);
+  std::stable_sort(out.begin(), out.end(), [](auto& a, auto& b) { return a.second > b.second; });
   return out;
 }
 

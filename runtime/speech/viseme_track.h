@@ -5,6 +5,7 @@
 // separate rates before and after a segment's centre, normalised: F(t) = Σ D_s·T_s / Σ D_s.
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +39,9 @@ struct VisemeTrack {
 
   // The normalised blend weights of the visemes at time t (seconds), strongest first.
   std::vector<std::pair<int, float>> weightsAt(double t) const;
+  // The same weights by viseme id (index 0 unused), for a player's frame: no allocation.
+  using VisemeWeights = std::array<float, kNeutralViseme + 1>;
+  void weightsAt(double t, VisemeWeights& weights) const;
   // The segment covering t, or null.
   const VisemeSegment* segmentAt(double t) const;
 };

@@ -1,22 +1,17 @@
-#include "apps/avatara/body_language.h"
+#include "runtime/player/body_language.h"
 
 #include <algorithm>
 #include <set>
 
-#include "motiondb/database.h"
-#include "motiondb/database_unit_library.h"
+namespace avatara::player {
 
-namespace avatara::cli {
-
-Result<BodyLanguage> realiseGestures(const std::string& database, const pipeline::Schedule& schedule, double duration) {
-  AVATARA_TRY(db, motiondb::Database::open(database));
-  AVATARA_TRY(library, motiondb::DatabaseUnitLibrary::load(db));
+Result<BodyLanguage> realiseGestures(const motion::UnitLibrary& library, const pipeline::Schedule& schedule, double duration) {
   BodyLanguage out;
-  out.skeleton = db.skeleton();
+  out.skeleton = library.skeleton();
   std::vector<motion::GestureRequest> requests;
   std::set<std::string> skipped;
   for (const pipeline::ScheduledMovement& g : schedule.gestures) {
-    if (library->unitsFor(g.kind).empty()) {
+    if (library.unitsFor(g.kind).empty()) {
       if (skipped.insert(g.kind).second) out.skipped.push_back(g.kind);
       continue;
     }
@@ -26,16 +21,16 @@ Result<BodyLanguage> realiseGestures(const std::string& database, const pipeline
   if (!requests.empty()) {
     // The quickest natural preparation among the first gesture's units.
     double prepare = 1e9;
-    for (const motion::UnitInfo& u : library->unitsFor(requests.front().function))
-      prepare = std::min(prepare, double(u.phases.stroke) / double(library->framesPerSecond()));
+    for (const motion::UnitInfo& u : library.unitsFor(requests.front().function))
+      prepare = std::min(prepare, double(u.phases.stroke) / double(library.framesPerSecond()));
     out.lead = std::max(0.0, prepare - requests.front().stroke);
     for (auto& r : requests) r.stroke += out.lead;
   }
   motion::SpliceOptions options;
   options.duration = duration + out.lead;
-  AVATARA_TRY(spliced, motion::splice(*library, requests, options));
+  AVATARA_TRY(spliced, motion::splice(library, requests, options));
   out.splice = std::move(spliced);
   return out;
 }
 
-}  // namespace avatara::cli
+}  // namespace avatara::player

@@ -1,0 +1,92 @@
+// avatara play: a motion-capture clip retargeted onto the avatar and rendered to video or frames.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/avatara/command_line.h"
+#include "plugins/assimp/assimp_clip_importer.h"
+#include "plugins/ffmpeg/ffmpeg_video.h"
+#include "render/frame_recorder.h"
+#include "render/frame_sink.h"
+#include "render/offscreen_renderer.h"
+#include "runtime/core/json_writer.h"
+#include "runtime/model/avatar_frame.h"
+#include "runtime/player/clip_player.h"
+
+namespace avatara::cli {
+
+namespace {
+
+const std::vector<FlagSpec> kPlayFlags = {
+    {"avatar", "FILE", "avatar description with a <skeleton>"},
+    {"clip", "FILE", "the motion to play: BVH, or anything assimp reads (FBX, glTF, ...)"},
+    {"from", "S", "start time in the clip, seconds (default 0)"},
+    {"to", "S", "end time in the clip, seconds (default: its end)"},
+    {"fps", "N", "frames per second of the output (default 30)"},
+    {"size", "WxH", "frame size (default 540x720)"},
+    {"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front)"},
+    {"out", "FILE.mp4|DIR", "an H.264 video, or a folder for PNG frames"},
+    {"json", "", "print what was played as JSON"},
+};
+
+}  // namespace
+
+int runPlay(const std::vector<std::string>& args) {
+  auto flags = Flags::parse(args, kPlayFlags);
+  if (!flags) return usageError("play", flags.error().message);
+  if (flags->wantsHelp()) {
+    std::cout << usage("avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR",
+                       "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names),\n"
+                       "skins the body and renders every frame offscreen (xvfb-run -a without a display); an .mp4\n"
+                       "is streamed into ffmpeg, anything else is a folder of PNG frames.",
+                       kPlayFlags);
+    return kExitOk;
+  }
+  const auto file = flags->get("avatar"), clipFile = flags->get("clip"), out = flags->get("out");
+  if (!file || !clipFile || !out) return usageError("play", "--avatar, --clip and --out are required");
+  double from = 0.0, to = -1.0, fps = 30.0, angle = 0.0;
+  if (!numberFlag(*flags, "angle", -360, 360, angle)) return usageError("play", "--angle must be degrees");
+  if (!numberFlag(*flags, "from", 0, 1e6, from)) return usageError("play", "--from must be seconds");
+  if (!numberFlag(*flags, "to", 0, 1e6, to)) return usageError("play", "--to must be seconds");
+  if (!numberFlag(*flags, "fps", 1, 240, fps)) return usageError("play", "--fps must be 1..240");
+  const auto size = parseSize(flags->get("size").value_or("540x720"));
+  if (!size) return usageError("play", "--size must be WxH");
+
+  auto avatar = loadAvatarFile(*file);
+  if (!avatar) return fail("play", avatar.error().message);
+  auto clipPath = resolveDataArgument(*clipFile);
+  if (!clipPath) return fail("play", clipPath.error().message);
+  auto source = plugins::clipImporters().read(*clipPath);
+  if (!source) return fail("play", source.error().message);
+  auto player = player::ClipPlayer::create(*avatar, *source, *clipFile);
+  if (!player) return fail("play", player.error().message);
+  if (to < 0.0 || to > player->duration()) to = player->duration();
+  if (from > to) return usageError("play", "--from must lie between 0 and --to");
+  const render::Timeline timeline{from, fps, std::size_t(std::floor((to - from) * fps)) + 1};
+
+  render::GuiSession gui;
+  auto renderer = render::OffscreenRenderer::create({size->first, size->second, 4});
+  if (!renderer) return fail("play", renderer.error().message);
+  if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("play", loaded.error().message);
+  // The camera frames the whole performance, seen from the side when asked.
+  const float aspect = float(size->first) / float(size->second);
+  const render::Camera camera = render::orbit(render::frameBox(player->extent(from, timeline.frames, fps), aspect), float(angle));
+  const bool video = std::filesystem::path(*out).extension() == ".mp4";
+  auto sink = video ? plugins::openVideo(*out, {fps}) : render::pngFolder(*out);
+  if (!sink) return fail("play", sink.error().message);
+  model::AvatarFrame frame = model::restFrame(*avatar);
+  auto recorded = render::recordFrames(**renderer, camera, timeline, [&](double t, model::AvatarFrame& f) { player->evaluate(t, f); },
+                                       frame, **sink, [](std::size_t done, std::size_t total) { reportProgress("frame", done, total); });
+  if (!recorded) return fail("play", recorded.error().message);
+  if (flags->has("json")) {
+    JsonWriter json;
+    json.beginObject().key("clip").value(*clipFile).key("jointMap").value(player->jointMap()).key("mappedJoints").value(player->mappedJoints());
+    json.key("scale").value(double(player->scale())).key("frames").value(timeline.frames).key("fps").value(fps).key("out").value(*out);
+    std::cout << json.endObject().text();
+  } else {
+    std::cout << *out << "  (" << timeline.frames << " frames, joint map " << player->jointMap() << ", scale " << player->scale() << ")\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace avatara::cli

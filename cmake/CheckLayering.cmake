@@ -1,0 +1,46 @@
+# The layering rule of DESIGN.md, checked on every build: arrows go one way (apps → plugins,
+# render, motiondb → runtime), so a lower layer never includes a higher one, and the runtime
+# includes no Qt, SQLite or plugin library. Run as `cmake -DROOT=<source dir> -DSTAMP=<file>
+# -P CheckLayering.cmake`; it fails naming the file, the line and the rule broken.
+
+# layer → project folders its files may include from, and outside headers it must not use.
+set(allowed_runtime "runtime")
+set(allowed_motiondb "runtime;motiondb")
+set(allowed_render "runtime;render")
+set(allowed_plugins "runtime;render;plugins")
+set(forbidden_runtime "^<Q;^<sqlite3;^<assimp/;^<espeak;^<xxhash;^<pocketsphinx;^<tiny_gltf;^<OpenMesh/")
+set(forbidden_motiondb "^<Q;^<assimp/;^<espeak")
+set(forbidden_render "^<sqlite3;^<assimp/;^<espeak")
+set(forbidden_plugins "^<sqlite3")
+
+set(problems "")
+foreach(layer runtime motiondb render plugins)
+  file(GLOB_RECURSE sources "${ROOT}/${layer}/*.h" "${ROOT}/${layer}/*.cpp")
+  foreach(source IN LISTS sources)
+    file(RELATIVE_PATH relative "${ROOT}" "${source}")
+    file(STRINGS "${source}" lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(line IN LISTS lines)
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*" "" included "${line}")
+      if(included MATCHES "^\"([a-z_]+)/")
+        set(folder "${CMAKE_MATCH_1}")
+        if(folder MATCHES "^(runtime|motiondb|render|plugins|apps|editor)$")
+          list(FIND allowed_${layer} "${folder}" found)
+          if(found EQUAL -1)
+            string(APPEND problems "  ${relative}: ${line} — ${layer}/ may include only ${allowed_${layer}}\n")
+          endif()
+        endif()
+      else()
+        foreach(pattern IN LISTS forbidden_${layer})
+          if(included MATCHES "${pattern}")
+            string(APPEND problems "  ${relative}: ${line} — ${layer}/ must not use this library\n")
+          endif()
+        endforeach()
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(problems)
+  message(FATAL_ERROR "layering broken (DESIGN.md, 'Layout and dependency rules'):\n${problems}")
+endif()
+file(WRITE "${STAMP}" "layering checked\n")

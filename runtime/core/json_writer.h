@@ -1,0 +1,43 @@
+// JSON for programs that read our results (`--json`, schedule exports), written without a JSON
+// library: objects and arrays opened and closed in order, strings escaped, numbers in their
+// shortest exact form, and non-finite numbers written as null (JSON has no NaN).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace avatara {
+
+class JsonWriter {
+ public:
+  JsonWriter& beginObject();
+  JsonWriter& endObject();
+  JsonWriter& beginArray();
+  JsonWriter& endArray();
+  // Inside an object: the next value's name.
+  JsonWriter& key(std::string_view name);
+  JsonWriter& value(std::string_view text);
+  JsonWriter& value(const char* text) { return value(std::string_view(text)); }
+  JsonWriter& value(double number);
+  JsonWriter& value(long long number);
+  JsonWriter& value(int number) { return value((long long)number); }
+  JsonWriter& value(std::size_t number) { return value((long long)number); }
+  JsonWriter& value(bool flag);
+  JsonWriter& null();
+
+  // The document, indented by two spaces, ending in a newline.
+  const std::string& text();
+
+ private:
+  void separate();
+  void writeString(std::string_view text);
+  std::string out_;
+  struct Level {
+    bool array = false, empty = true;
+  };
+  std::vector<Level> levels_;
+  bool afterKey_ = false;
+};
+
+}  // namespace avatara

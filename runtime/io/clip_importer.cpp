@@ -1,0 +1,54 @@
+#include "runtime/io/clip_importer.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "runtime/body/bvh.h"
+
+namespace avatara::io {
+
+namespace {
+
+class BvhImporter final : public ClipImporter {
+ public:
+  std::string name() const override { return "bvh"; }
+  bool reads(const std::string& extension) const override { return extension == ".bvh"; }
+  Result<ImportedClip> read(const std::filesystem::path& file) const override {
+    AVATARA_TRY(motion, body::readBvh(file));
+    ImportedClip out;
+    out.skeleton = motion.skeleton;
+    out.clip = motion.toClip(file.stem().string());
+    return out;
+  }
+};
+
+}  // namespace
+
+std::string lowerExtension(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return extension;
+}
+
+ClipImporters::ClipImporters() { add(std::make_unique<BvhImporter>()); }
+
+void ClipImporters::add(std::unique_ptr<ClipImporter> importer) { importers_.push_back(std::move(importer)); }
+
+const ClipImporter* ClipImporters::forFile(const std::filesystem::path& file) const {
+  const std::string extension = lowerExtension(file);
+  for (const auto& importer : importers_)
+    if (importer->reads(extension)) return importer.get();
+  return nullptr;
+}
+
+Result<ImportedClip> ClipImporters::read(const std::filesystem::path& file) const {
+  const ClipImporter* importer = forFile(file);
+  if (!importer) {
+    std::string names;
+    for (const auto& i : importers_) names += (names.empty() ? "" : ", ") + i->name();
+    return errorAt(file.string(), "no importer reads '" + file.extension().string() + "' files (registered: " + names + ")");
+  }
+  return importer->read(file);
+}
+
+}  // namespace avatara::io

@@ -1,0 +1,173 @@
+#include "runtime/io/exporter.h"
+
+#include <cstdio>
+
+#include "runtime/body/bvh.h"
+#include "runtime/core/atomic_file.h"
+#include "runtime/core/json_writer.h"
+#include "runtime/io/clip_importer.h"
+#include "runtime/model/avatar.h"
+#include "runtime/model/avatar_frame.h"
+#include "runtime/pipeline/control_protocol.h"
+#include "runtime/pipeline/schedule.h"
+#include "runtime/player/body_language.h"
+
+namespace avatara::io {
+
+namespace {
+
+// Every mesh as an object ("o id"), in the avatar's order (body, eyes, then accessories),
+// vertices in the mesh's own units and order, normals, triangles.
+class ObjExporter final : public Exporter {
+ public:
+  std::string name() const override { return "obj"; }
+  bool writes(const std::string& extension) const override { return extension == ".obj"; }
+  std::optional<std::string> missing(const ExportSubject& s) const override {
+    if (!s.avatar || !s.frame) return "a posed avatar";
+    return std::nullopt;
+  }
+  Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
+    std::string text = "# " + s.avatar->name + " (" + s.avatar->units + "), written by avatara\n";
+    char line[128];
+    std::size_t base = 1;
+    for (const model::MeshFrame& mesh : s.frame->meshes) {
+      text += "o " + mesh.instance->id + "\n";
+      for (const auto& p : mesh.positions) {
+        std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", double(p.x), double(p.y), double(p.z));
+        text += line;
+      }
+      for (const auto& n : mesh.normals) {
+        std::snprintf(line, sizeof line, "vn %.5f %.5f %.5f\n", double(n.x), double(n.y), double(n.z));
+        text += line;
+      }
+      for (const auto& t : mesh.instance->mesh.triangles) {
+        const std::size_t a = base + t[0], b = base + t[1], c = base + t[2];
+        std::snprintf(line, sizeof line, "f %zu//%zu %zu//%zu %zu//%zu\n", a, a, b, b, c, c);
+        text += line;
+      }
+      base += mesh.positions.size();
+    }
+    return writeFileAtomically(file, text);
+  }
+};
+
+class BvhExporter final : public Exporter {
+ public:
+  std::string name() const override { return "bvh"; }
+  bool writes(const std::string& extension) const override { return extension == ".bvh"; }
+  std::optional<std::string> missing(const ExportSubject& s) const override {
+    if (!s.skeleton || !s.clip) return "a motion (a skeleton and a clip)";
+    return std::nullopt;
+  }
+  Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
+    return body::writeBvh(body::toBvh(*s.skeleton, *s.clip), file);
+  }
+};
+
+class ControlProtocolExporter final : public Exporter {
+ public:
+  std::string name() const override { return "control-protocol"; }
+  bool writes(const std::string& extension) const override { return extension == ".xml"; }
+  std::optional<std::string> missing(const ExportSubject& s) const override {
+    if (!s.schedule) return "a schedule";
+    return std::nullopt;
+  }
+  Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
+    return pipeline::saveControlProtocol(*s.schedule, file);
+  }
+};
+
+class ScheduleJsonExporter final : public Exporter {
+ public:
+  std::string name() const override { return "schedule-json"; }
+  bool writes(const std::string& extension) const override { return extension == ".json"; }
+  std::optional<std::string> missing(const ExportSubject& s) const override {
+    if (!s.schedule) return "a schedule";
+    return std::nullopt;
+  }
+  Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
+    return writeFileAtomically(file, scheduleJson(s));
+  }
+};
+
+}  // namespace
+
+std::string scheduleJson(const ExportSubject& s) {
+  const pipeline::Schedule& schedule = *s.schedule;
+  const double lead = s.bodyLanguage ? s.bodyLanguage->lead : 0.0;
+  JsonWriter json;
+  json.beginObject();
+  json.key("language").value(s.language);
+  json.key("lead").value(lead);
+  json.key("duration").value(schedule.duration);
+  json.key("sampleRate").value(s.sampleRate);
+  json.key("words").beginArray();
+  for (const auto& w : schedule.words)
+    json.beginObject().key("text").value(w.text).key("start").value(w.start).key("end").value(w.end).endObject();
+  json.endArray();
+  json.key("visemes").beginArray();
+  for (const auto& v : schedule.visemes)
+    json.beginObject().key("viseme").value(v.viseme).key("start").value(v.start).key("end").value(v.end).key("phonemes").value(v.phonemes).endObject();
+  json.endArray();
+  json.key("expressions").beginArray();
+  for (const auto& e : schedule.expressions)
+    json.beginObject().key("name").value(e.name).key("intensity").value(double(e.intensity)).key("approach").value(e.approach)
+        .key("peak").value(e.peak).key("relax").value(e.relax).key("end").value(e.end).endObject();
+  json.endArray();
+  json.key("head").beginArray();
+  for (const auto& h : schedule.head)
+    json.beginObject().key("action").value(h.kind).key("start").value(h.start).key("end").value(h.end).endObject();
+  json.endArray();
+  json.key("gaze").beginArray();
+  for (const auto& g : schedule.gaze)
+    json.beginObject().key("target").value(g.kind).key("start").value(g.start).key("end").value(g.end).endObject();
+  json.endArray();
+  // Gestures as spliced when a motion database realised them (times on the speech's clock),
+  // as scheduled otherwise.
+  json.key("gestures").beginArray();
+  if (s.bodyLanguage)
+    for (const auto& u : s.bodyLanguage->splice.units)
+      json.beginObject().key("function").value(u.function).key("unit").value(u.unit).key("start").value(u.start - lead)
+          .key("stroke").value(u.stroke - lead).key("requested").value(u.requested - lead).key("end").value(u.end - lead).endObject();
+  else
+    for (const auto& g : schedule.gestures)
+      json.beginObject().key("function").value(g.kind).key("stroke").value(g.stroke).key("intensity").value(double(g.intensity)).endObject();
+  json.endArray();
+  json.endObject();
+  return json.text();
+}
+
+Exporters::Exporters() {
+  add(std::make_unique<ObjExporter>());
+  add(std::make_unique<BvhExporter>());
+  add(std::make_unique<ControlProtocolExporter>());
+  add(std::make_unique<ScheduleJsonExporter>());
+}
+
+void Exporters::add(std::unique_ptr<Exporter> exporter) { exporters_.push_back(std::move(exporter)); }
+
+const Exporter* Exporters::forFile(const std::filesystem::path& file) const {
+  const std::string extension = lowerExtension(file);
+  for (const auto& e : exporters_)
+    if (e->writes(extension)) return e.get();
+  return nullptr;
+}
+
+const Exporter* Exporters::named(const std::string& name) const {
+  for (const auto& e : exporters_)
+    if (e->name() == name) return e.get();
+  return nullptr;
+}
+
+Status Exporters::write(const ExportSubject& subject, const std::filesystem::path& file) const {
+  const Exporter* exporter = forFile(file);
+  if (!exporter) {
+    std::string names;
+    for (const auto& e : exporters_) names += (names.empty() ? "" : ", ") + e->name();
+    return errorAt(file.string(), "no exporter writes '" + file.extension().string() + "' files (registered: " + names + ")");
+  }
+  if (auto lacking = exporter->missing(subject)) return errorAt(file.string(), "the " + exporter->name() + " exporter needs " + *lacking);
+  return exporter->write(subject, file);
+}
+
+}  // namespace avatara::io

@@ -1,0 +1,271 @@
+#include "runtime/pipeline/stages.h"
+
+#include <map>
+#include <sstream>
+
+#include "runtime/core/xml_file.h"
+#include "runtime/speech/pinyin_dictionary.h"
+#include "runtime/pipeline/stage_support.h"
+
+namespace avatara::pipeline {
+
+namespace {
+
+using pugi::xml_node;
+
+class ParseStage final : public NamedStage {
+ public:
+  explicit ParseStage(std::map<std::string, std::filesystem::path> readings)
+      : NamedStage("parse"), readings_(std::move(readings)) {}
+
+  Status process(Job& job) override {
+    AVATARA_TRY(xml, XmlFile::parse(job.script, job.source));
+    xml_ = &xml;
+    job_ = &job;
+    out_ = std::make_shared<pugi::xml_document>();
+    performance_ = out_->append_child("performance");
+    performance_.append_attribute("version") = 1;
+    performance_.append_attribute("source") = job.source.c_str();
+    words_ = 0;
+    const xml_node root = xml.root();
+    const std::string kind = root.name();
+    if (kind == "script") AVATARA_CHECK(readScript(root));
+    else if (kind == "bml") AVATARA_CHECK(readBml(root));
+    else return xml.error(root, "the root element must be <script> or <bml>");
+    job.tree = out_;
+    xml_ = nullptr;
+    return success();
+  }
+
+ private:
+  struct Pending {
+    xml_node behaviour;
+    const char* attribute;
+  };
+  std::map<std::string, std::filesystem::path> readings_;  // language → reading dictionary
+  std::shared_ptr<speech::PinyinDictionary> pinyin_;       // loaded when first needed
+
+  void warn(const xml_node& node, const std::string& what) {
+    job_->warnings.push_back(job_->source + ":" + std::to_string(xml_->lineOf(node)) + ":" +
+                             std::to_string(xml_->columnOf(node)) + ": " + what);
+  }
+
+  xml_node addWord(const std::string& token, bool emphasis) {
+    xml_node word = utterance_.append_child("word");
+    const std::string id = "w" + std::to_string(words_++);
+    word.append_attribute("id") = id.c_str();
+    word.append_attribute("text") = bareWord(token).c_str();
+    word.append_attribute("spoken") = token.c_str();
+    if (emphasis) word.append_attribute("emphasis") = 1;
+    if (!token.empty() && token.back() == '?') word.append_attribute("question") = 1;
+    for (Pending& p : pending_) p.behaviour.append_attribute(p.attribute) = id.c_str();
+    pending_.clear();
+    lastWord_ = id;
+    return word;
+  }
+
+  // Text of a Mandarin utterance written in Chinese characters is read as pinyin first: that
+  // is what the Mandarin voice pronounces, and what words and visemes are made from.
+  std::string readable(const xml_node& node, const std::string& text) {
+    if (std::string_view(utterance_.attribute("lang").value()) != "zh" || !speech::PinyinDictionary::hasHan(text)) return text;
+    if (!pinyin_) {
+      auto file = readings_.find("zh");
+      if (file == readings_.end()) {
+        warn(node, "Chinese characters need a <reading language=\"zh\"> dictionary in the avatar description; skipped");
+        return {};
+      }
+      auto loaded = speech::PinyinDictionary::load(file->second);
+      if (!loaded) {
+        warn(node, loaded.error().message);
+        return {};
+      }
+      pinyin_ = std::make_shared<speech::PinyinDictionary>(std::move(*loaded));
+    }
+    std::size_t unknown = 0;
+    std::string out = pinyin_->toPinyin(text, &unknown);
+    if (unknown) warn(node, std::to_string(unknown) + " Chinese character(s) have no reading in the dictionary; skipped");
+    return out;
+  }
+
+  void addText(const xml_node& node, const std::string& raw, bool emphasis) {
+    const std::string text = readable(node, raw);
+    std::istringstream tokens(text);
+    std::string token;
+    while (tokens >> token)
+      if (!bareWord(token).empty()) addWord(token, emphasis);
+  }
+
+  xml_node behaviour(const char* type) {
+    xml_node b = utterance_.append_child("behaviour");
+    b.append_attribute("type") = type;
+    return b;
+  }
+
+  // Mixed content of a <sentence>: words, and tags around or between them.
+  void walk(const xml_node& node, bool emphasis) {
+    for (xml_node child : node.children()) {
+      if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
+        addText(child, child.value(), emphasis);
+        continue;
+      }
+      if (child.type() != pugi::node_element) continue;
+      const std::string name = child.name();
+      if (name == "emphasis") {
+        walk(child, true);
+      } else if (name == "pause" || name == "break") {
+        xml_node pause = utterance_.append_child("pause");
+        pause.append_attribute("after") = lastWord_.c_str();
+        pause.append_attribute("ms") = child.attribute("ms").as_int(child.attribute("time").as_int(300));
+      } else if (name == "expression") {
+        xml_node b = behaviour("expression");
+        b.append_attribute("name") = child.attribute("name").value();
+        b.append_attribute("intensity") = child.attribute("intensity").as_double(1.0);
+        pending_.push_back({b, "start"});
+        walk(child, emphasis);
+        if (b.attribute("start")) b.append_attribute("end") = lastWord_.c_str();
+        else utterance_.remove_child(b);
+        pending_.erase(std::remove_if(pending_.begin(), pending_.end(), [&](auto& p) { return p.behaviour == b; }), pending_.end());
+      } else if (name == "gesture") {
+        xml_node b = behaviour("gesture");
+        b.append_attribute("function") = child.attribute("function").value();
+        if (child.attribute("intensity")) b.append_attribute("intensity") = std::clamp(child.attribute("intensity").as_double(1.0), 0.0, 1.0);
+        pending_.push_back({b, "stroke"});
+        walk(child, emphasis);
+      } else if (name == "head") {
+        xml_node b = behaviour("head");
+        b.append_attribute("action") = child.attribute("action").value();
+        pending_.push_back({b, "start"});
+        walk(child, emphasis);
+      } else if (name == "gaze") {
+        xml_node b = behaviour("gaze");
+        b.append_attribute("target") = child.attribute("target").value();
+        pending_.push_back({b, "start"});
+        walk(child, emphasis);
+      } else {
+        warn(child, "unknown element <" + name + "> skipped (its text is spoken)");
+        walk(child, emphasis);
+      }
+    }
+  }
+
+  // Behaviours still waiting for a word take the last one; with no words at all they go.
+  void closeUtterance() {
+    for (Pending& p : pending_) {
+      if (!lastWord_.empty()) p.behaviour.append_attribute(p.attribute) = lastWord_.c_str();
+      else utterance_.remove_child(p.behaviour);
+    }
+    pending_.clear();
+  }
+
+  xml_node newUtterance(const std::string& language) {
+    utterance_ = performance_.append_child("utterance");
+    utterance_.append_attribute("id") = ("u" + std::to_string(utterances_++)).c_str();
+    utterance_.append_attribute("lang") = language.c_str();
+    lastWord_.clear();
+    return utterance_;
+  }
+
+  Status readScript(const xml_node& root) {
+    AVATARA_CHECK(xml_->allowAttributes(root, {"version", "lang"}));
+    const std::string language = xml_->text(root, "lang", "en");
+    for (xml_node child : root.children()) {
+      if (child.type() != pugi::node_element) continue;
+      if (std::string_view(child.name()) != "sentence") {
+        warn(child, std::string("unknown element <") + child.name() + "> skipped (expected <sentence>)");
+        continue;
+      }
+      const std::string lang = xml_->text(child, "lang", language);
+      if (lang != "en" && lang != "zh") return xml_->error(child, "attribute 'lang' must be en or zh, got '" + lang + "'");
+      newUtterance(lang);
+      walk(child, false);
+      closeUtterance();
+    }
+    return success();
+  }
+
+  Status readBml(const xml_node& root) {
+    const std::string language = xml_->text(root, "lang", xml_->text(root, "xml:lang", "en"));
+    newUtterance(language == "zh" ? "zh" : "en");
+    std::map<std::string, std::string> syncs;  // "speech:sync" → word id
+    // Speech first: the other behaviours refer to its sync points.
+    for (xml_node speech : root.children("speech")) {
+      const std::string id = speech.attribute("id").value();
+      const xml_node text = speech.child("text") ? speech.child("text") : speech;
+      std::string first;
+      for (xml_node part : text.children()) {
+        if (part.type() == pugi::node_pcdata) {
+          const std::size_t before = words_;
+          addText(part, part.value(), false);
+          if (first.empty() && words_ > before) first = "w" + std::to_string(before);
+        } else if (std::string_view(part.name()) == "sync" || std::string_view(part.name()) == "mark") {
+          syncs[id + ":" + part.attribute("id").value()] = "w" + std::to_string(words_);
+        }
+      }
+      syncs[id + ":start"] = first;
+      syncs[id + ":end"] = lastWord_;
+    }
+    auto resolve = [&](const xml_node& node, const char* attribute) -> std::string {
+      const std::string ref = node.attribute(attribute).value();
+      if (ref.empty()) return lastWord_.empty() ? "" : "w0";
+      auto it = syncs.find(ref);
+      if (it != syncs.end() && !it->second.empty() && it->second != "w" + std::to_string(words_)) return it->second;
+      if (it != syncs.end()) return lastWord_;  // a sync after the last word
+      warn(node, "cannot resolve " + std::string(attribute) + "=\"" + ref + "\" (only speech sync points are supported)");
+      return "";
+    };
+    for (xml_node node : root.children()) {
+      if (node.type() != pugi::node_element) continue;
+      const std::string name = node.name();
+      if (name == "speech") continue;
+      if (name == "faceLexeme" || name == "face") {
+        xml_node b = behaviour("expression");
+        b.append_attribute("name") = toLower(node.attribute("lexeme").value()).c_str();
+        b.append_attribute("intensity") = node.attribute("amount").as_double(1.0);
+        b.append_attribute("start") = resolve(node, "start").c_str();
+        b.append_attribute("end") = (node.attribute("end") ? resolve(node, "end") : lastWord_).c_str();
+      } else if (name == "head") {
+        xml_node b = behaviour("head");
+        const std::string lexeme = toLower(node.attribute("lexeme").value());
+        b.append_attribute("action") = lexeme == "shake" ? "shake" : "nod";
+        b.append_attribute("start") = resolve(node, "start").c_str();
+      } else if (name == "gaze") {
+        xml_node b = behaviour("gaze");
+        b.append_attribute("target") = node.attribute("target").value();
+        b.append_attribute("start") = resolve(node, "start").c_str();
+      } else if (name == "gesture") {
+        xml_node b = behaviour("gesture");
+        b.append_attribute("function") = toLower(node.attribute("lexeme") ? node.attribute("lexeme").value() : node.attribute("type").value()).c_str();
+        b.append_attribute("stroke") = resolve(node, node.attribute("stroke") ? "stroke" : "start").c_str();
+      } else {
+        warn(node, "BML behaviour <" + name + "> is not supported; skipped");
+      }
+    }
+    // Behaviours whose sync points did not resolve are dropped.
+    for (xml_node b = utterance_.child("behaviour"); b;) {
+      xml_node next = b.next_sibling("behaviour");
+      for (const char* a : {"start", "end", "stroke"})
+        if (b.attribute(a) && !*b.attribute(a).value()) {
+          utterance_.remove_child(b);
+          break;
+        }
+      b = next;
+    }
+    return success();
+  }
+
+  const XmlFile* xml_ = nullptr;
+  Job* job_ = nullptr;
+  std::shared_ptr<pugi::xml_document> out_;
+  xml_node performance_, utterance_;
+  std::size_t words_ = 0, utterances_ = 0;
+  std::string lastWord_;
+  std::vector<Pending> pending_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<PipelineStage>> makeParseStage(const StageContext& context, const pugi::xml_node&) {
+  return std::unique_ptr<PipelineStage>(new ParseStage(context.readings));
+}
+
+}  // namespace avatara::pipeline

@@ -1,0 +1,67 @@
+#include "runtime/pipeline/scheduler.h"
+
+#include <fstream>
+
+#include "runtime/model/avatar.h"
+#include "runtime/pipeline/schedule.h"
+#include "runtime/pipeline/stages.h"
+
+namespace avatara::pipeline {
+
+StageContext stageContextFor(const model::Avatar& avatar, speech::TtsEngine* tts, double framesPerSecond, bool eventBased) {
+  StageContext context;
+  context.tts = tts;
+  context.phonemeMaps = avatar.phonemeMaps();
+  context.behaviourRules = avatar.behaviourRules();
+  context.readings = avatar.readings();
+  context.framesPerSecond = framesPerSecond;
+  context.eventBased = eventBased;
+  return context;
+}
+
+Scheduler::~Scheduler() = default;
+
+Result<std::unique_ptr<Scheduler>> Scheduler::create(const model::Avatar& avatar, speech::TtsEngine& tts,
+                                                     const ScheduleRequest& request, const StageRegistry& registry) {
+  if (bool(request.text) == bool(request.script)) return Error{"give exactly one of a text or a script"};
+  std::unique_ptr<Scheduler> s(new Scheduler());
+  s->request_ = request;
+  const StageContext context = stageContextFor(avatar, &tts, request.framesPerSecond, request.eventBased);
+  if (request.config) {
+    AVATARA_TRY(p, Pipeline::fromConfig(*request.config, registry, context));
+    s->pipeline_ = std::move(p);
+  } else {
+    AVATARA_TRY(p, Pipeline::standard(registry, context));
+    s->pipeline_ = std::move(p);
+  }
+  return s;
+}
+
+Result<Job> Scheduler::job() const {
+  if (!request_.script) return textJob(*request_.text, request_.language);
+  std::ifstream in(*request_.script, std::ios::binary);
+  if (!in) return errorAt(request_.script->string(), "cannot open");
+  return scriptJob(std::string(std::istreambuf_iterator<char>(in), {}), request_.script->string());
+}
+
+Status Scheduler::submit() {
+  AVATARA_TRY(j, job());
+  pending_ = pipeline_->submit(std::move(j));
+  return success();
+}
+
+Result<Job> Scheduler::wait() {
+  if (!pending_) AVATARA_CHECK(submit());
+  auto done = pending_->get();
+  pending_.reset();
+  if (!done) return done.error();
+  if (!done->schedule) return Error{done->source + ": the pipeline has no compile stage, so it makes no schedule"};
+  return std::move(done).value();
+}
+
+Result<StreamSummary> Scheduler::stream(const SentenceSink& sink) {
+  AVATARA_TRY(j, job());
+  return streamScript(*pipeline_, j.script, j.source, sink);
+}
+
+}  // namespace avatara::pipeline

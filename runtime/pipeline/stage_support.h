@@ -1,0 +1,51 @@
+// What the built-in stages share: text helpers for words in the performance tree, and the base
+// that holds a stage's name.
+#pragma once
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "runtime/pipeline/pipeline.h"
+
+namespace avatara::pipeline {
+
+inline std::string toLower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+// A word's text without the punctuation around it (kept for speaking, not for matching).
+inline std::string bareWord(const std::string& token) {
+  std::size_t a = 0, b = token.size();
+  while (a < b && std::ispunct(static_cast<unsigned char>(token[a])) && token[a] != '\'') ++a;
+  while (b > a && std::ispunct(static_cast<unsigned char>(token[b - 1])) && token[b - 1] != '\'') --b;
+  return token.substr(a, b - a);
+}
+
+// Text made safe for XML content and attribute values (SSML for the TTS, scripts from text).
+inline std::string escapeXml(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+class NamedStage : public PipelineStage {
+ public:
+  explicit NamedStage(std::string name) : name_(std::move(name)) {}
+  const std::string& name() const override { return name_; }
+
+ private:
+  std::string name_;
+};
+
+}  // namespace avatara::pipeline

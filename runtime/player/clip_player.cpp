@@ -1,0 +1,48 @@
+#include "runtime/player/clip_player.h"
+
+#include "runtime/body/retarget.h"
+#include "runtime/body/rig.h"
+#include "runtime/model/avatar.h"
+#include "runtime/model/avatar_frame.h"
+
+namespace avatara::player {
+
+ClipPlayer::ClipPlayer(const model::Avatar& avatar, body::Clip clip)
+    : avatar_(&avatar), clip_(std::move(clip)), evaluator_(avatar, nullptr), pose_(clip_.jointCount), joints_(clip_.jointCount) {}
+
+Result<ClipPlayer> ClipPlayer::create(const model::Avatar& avatar, const io::ImportedClip& source, const std::string& clipName) {
+  const body::Rig* rig = avatar.rig();
+  if (!rig) return errorAt(avatar.description.string(), "no part has a <skeleton> to play motion on");
+  if (avatar.jointMaps().empty()) return errorAt(avatar.description.string(), "the <skeleton> names no joint-maps");
+  AVATARA_TRY(maps, body::loadJointMaps(avatar.jointMaps()));
+  const body::JointMap* map = body::chooseJointMap(maps, source.skeleton);
+  if (!map) return errorAt(clipName, "no joint map in " + avatar.jointMaps().string() + " names this skeleton's joints");
+  AVATARA_TRY(retargeted, body::retarget(source.skeleton, source.clip, rig->skeleton, *map));
+  ClipPlayer player(avatar, std::move(retargeted.clip));
+  player.jointMap_ = map->name;
+  player.mappedJoints_ = retargeted.mappedJoints;
+  player.scale_ = retargeted.scale;
+  return player;
+}
+
+geometry::Aabb ClipPlayer::extent(double from, std::size_t frames, double fps) const {
+  geometry::Aabb box;
+  const geometry::Aabb rest = avatar_->bounds();
+  const glm::vec3 restRoot = avatar_->rig()->skeleton.joints[0].offset;
+  std::vector<body::JointPose> pose(clip_.jointCount);
+  for (std::size_t f = 0; f < frames; ++f) {
+    clip_.sample(float(from + double(f) / fps), pose);
+    const glm::vec3 moved = pose[0].translation - restRoot;
+    box.extend(rest.min + moved);
+    box.extend(rest.max + moved);
+  }
+  return box;
+}
+
+void ClipPlayer::evaluate(double t, model::AvatarFrame& frame) {
+  clip_.sample(float(t), pose_);
+  body::localToModel(avatar_->rig()->skeleton, pose_, joints_);
+  evaluator_.evaluate(nullptr, joints_, frame);
+}
+
+}  // namespace avatara::player

@@ -1,0 +1,75 @@
+// A performance, played: one object that takes an avatar, a typed schedule and optionally a
+// unit library for the gestures, and gives the evaluated frame — face pose, joints, gaze,
+// skinned meshes — at any time t. `avatara say`, the bench, the editor's preview and the
+// exporters all play through this. Evaluating a frame allocates nothing.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "runtime/face/face_rig.h"
+#include "runtime/player/avatar_evaluator.h"
+#include "runtime/player/body_language.h"
+#include "runtime/player/schedule_player.h"
+
+namespace avatara::model {
+struct Avatar;
+struct AvatarFrame;
+}  // namespace avatara::model
+namespace avatara::face {
+struct FaceModel;
+}
+
+namespace avatara::player {
+
+struct PerformanceOptions {
+  double audioDuration = 0.0;  // the speech may run past the schedule's last command
+  double tail = 0.4;           // silence after the last word, so the mouth is seen to close
+};
+
+class PerformancePlayer {
+ public:
+  // `face` may be null (an avatar without a muscle face); avatar and face must outlive the player.
+  PerformancePlayer(const model::Avatar& avatar, const face::FaceModel* face, pipeline::Schedule schedule,
+                    const PerformanceOptions& options = {});
+
+  // Splices the schedule's gestures from `library` onto the body. Afterwards the performance
+  // begins `lead()` seconds before the speech, for the first preparation.
+  Result<const BodyLanguage*> realiseGestures(const motion::UnitLibrary& library);
+  const BodyLanguage* bodyLanguage() const { return body_ ? &*body_ : nullptr; }
+
+  // The timeline, in seconds of the schedule (speech starts at 0): [begin, end].
+  double lead() const { return body_ ? body_->lead : 0.0; }
+  double begin() const { return -lead(); }
+  double end() const { return length_; }
+  double duration() const { return end() - begin(); }
+  // Frame f of a recording at `fps`, and how many frames one holds (the last at or after end).
+  std::size_t frameCount(double fps) const;
+  double timeOfFrame(std::size_t frame, double fps) const { return begin() + double(frame) / fps; }
+
+  // Everything the avatar shows at t, into `frame` (from model::restFrame of the avatar).
+  void evaluate(double t, model::AvatarFrame& frame);
+  // What the last evaluate() computed, for inspection and export.
+  const face::FacePose& facePose() const { return pose_; }
+  const std::vector<glm::mat4>& joints() const { return joints_; }
+  Gaze gaze() const { return gaze_; }
+
+  const pipeline::Schedule& schedule() const { return channels_.schedule(); }
+  const SchedulePlayer& channels() const { return channels_; }
+
+ private:
+  const model::Avatar& avatar_;
+  const face::FaceModel* face_;
+  SchedulePlayer channels_;
+  AvatarEvaluator evaluator_;
+  std::optional<BodyLanguage> body_;
+  double length_ = 0.0;
+  face::FacePose pose_;
+  std::vector<glm::mat4> joints_;
+  Gaze gaze_;
+};
+
+}  // namespace avatara::player
