@@ -54,6 +54,8 @@ avatara_add_library(avatara_runtime
   pipeline/tts_stage.cpp
   motion/blend.cpp
   motion/point_cloud.cpp
+  motion/splice_placement.cpp
+  motion/splice_timeline.cpp
   motion/splicer.cpp
   player/avatar_evaluator.cpp
   player/body_language.cpp

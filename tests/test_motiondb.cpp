@@ -16,6 +16,7 @@
 #include "motiondb/database_unit_library.h"
 #include "motiondb/schema.h"
 #include "motiondb/segmentation.h"
+#include "runtime/core/easing.h"
 #include "runtime/body/bvh.h"
 #include "runtime/body/keyframe_clip.h"
 #include "runtime/body/rig.h"
@@ -376,7 +377,7 @@ class TestMotionDb : public QObject {
       for (std::size_t p = 0; p < k; ++p) {
         std::vector<body::JointPose> incoming(b.frame(j + p).begin(), b.frame(j + p).end()), blended(skeleton.size());
         motion::alignPose(incoming, skeleton, align);
-        motion::blendPoses(a.frame(i + p), incoming, motion::easeInOut(float(p) / float(k - 1)), blended);
+        motion::blendPoses(a.frame(i + p), incoming, smoothstep(float(p) / float(k - 1)), blended);
         frames.push_back(worldPositions(skeleton, blended));
         if (p > 0) {
           natural = std::max(natural, largestStep(worldPositions(skeleton, a.frame(i + p)), worldPositions(skeleton, a.frame(i + p - 1))));

@@ -4,11 +4,6 @@
 
 namespace avatara::motion {
 
-float easeInOut(float u) {
-  u = std::clamp(u, 0.0f, 1.0f);
-  return u * u * (3.0f - 2.0f * u);
-}
-
 void alignPose(std::span<body::JointPose> pose, const body::Skeleton& skeleton, const FloorTransform& transform) {
   const glm::quat turn = transform.rotation();
   for (std::size_t j = 0; j < skeleton.size() && j < pose.size(); ++j) {

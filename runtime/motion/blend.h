@@ -10,9 +10,6 @@
 
 namespace avatara::motion {
 
-// 3u² − 2u³: zero slope at 0 and 1.
-float easeInOut(float u);
-
 // Moves the roots (joints without a parent) of `pose` by `transform`.
 void alignPose(std::span<body::JointPose> pose, const body::Skeleton& skeleton, const FloorTransform& transform);
 
