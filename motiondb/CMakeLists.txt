@@ -8,6 +8,10 @@ avatara_add_library(avatara_motiondb
   clip_codec.cpp
   clip_import.cpp
   database.cpp
+  database_check.cpp
+  database_edits.cpp
+  database_graph.cpp
+  database_import.cpp
   database_unit_library.cpp
   pose_features.cpp
   schema.cpp

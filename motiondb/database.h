@@ -2,7 +2,10 @@
 // clip is stored on, the clips themselves, the units they are cut into, the communicative
 // functions units are annotated with, their gesture phases, pose features and the transition
 // graph. Every import and every edit is one transaction, so a crash leaves the old state or
-// the new one; statements take their values only through bound parameters.
+// the new one; statements take their values only through bound parameters. One connection,
+// its work in one file per concern: opening and queries (database.cpp), import
+// (database_import.cpp), the unit edits an editor's undo commands call (database_edits.cpp),
+// the transition graph (database_graph.cpp) and the integrity check (database_check.cpp).
 #pragma once
 
 #include <filesystem>
