@@ -14,6 +14,7 @@
 #include "runtime/body/skinning.h"
 #include "runtime/model/avatar_frame.h"
 #include "runtime/player/avatar_evaluator.h"
+#include "fixtures/sample_files.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -73,6 +74,18 @@ class TestBody : public QObject {
     avatar_ = std::move(avatar).value();
     rig_ = avatar_.rig();
     QVERIFY(rig_);
+  }
+
+  void theSmallBipedFixtureIsTheRigsSkeleton() {
+    // Suites about motion use test::sampleBiped() instead of loading the meshes; it must be the
+    // very skeleton the avatar's rig is fitted to.
+    const body::Skeleton& small = test::sampleBiped();
+    QCOMPARE(small.size(), rig_->skeleton.size());
+    for (std::size_t j = 0; j < small.size(); ++j) {
+      QCOMPARE(small.joints[j].name, rig_->skeleton.joints[j].name);
+      QCOMPARE(small.joints[j].parent, rig_->skeleton.joints[j].parent);
+      QVERIFY(glm::length(small.joints[j].offset - rig_->skeleton.joints[j].offset) < 1e-6f);
+    }
   }
 
   void defaultJobIsInvalid() {

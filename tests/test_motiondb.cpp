@@ -22,6 +22,7 @@
 #include "runtime/body/rig.h"
 #include "runtime/motion/blend.h"
 #include "runtime/motion/splicer.h"
+#include "fixtures/sample_files.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -42,12 +43,9 @@ struct Biped {
   std::filesystem::path jointMaps;
 };
 
+// The sample avatar's biped from its description's markers; the meshes are not needed here.
 const Biped& biped() {
-  static const Biped b = [] {
-    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
-    if (!avatar || !avatar->rig()) qFatal("the sample avatar has no rig");
-    return Biped{avatar->rig()->skeleton, avatar->jointMaps()};
-  }();
+  static const Biped b{test::sampleBiped(), test::sampleJointMaps()};
   return b;
 }
 

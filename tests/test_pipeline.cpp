@@ -7,13 +7,11 @@
 #include <fstream>
 
 #include "plugins/espeak/espeak_engine.h"
-#include "runtime/face/face_model.h"
-#include "runtime/model/avatar_frame.h"
 #include "runtime/pipeline/schedule.h"
-#include "runtime/player/avatar_evaluator.h"
 #include "runtime/player/schedule_player.h"
 #include "runtime/pipeline/stages.h"
 #include "runtime/pipeline/streaming.h"
+#include "fixtures/sample_files.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -42,7 +40,6 @@ class TestPipeline : public QObject {
   std::unique_ptr<plugins::EspeakEngine> engine_;
   pipeline::StageContext context_;
   std::unique_ptr<pipeline::Pipeline> pipeline_;
-  std::optional<model::Avatar> avatar_;
 
   Result<pipeline::Job> run(pipeline::Job job) { return pipeline_->submit(std::move(job)).get(); }
 
@@ -56,13 +53,7 @@ class TestPipeline : public QObject {
     auto engine = plugins::EspeakEngine::create();
     QVERIFY(engine.ok());
     engine_ = std::move(engine).value();
-    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
-    QVERIFY(avatar.ok());
-    context_.tts = engine_.get();
-    context_.phonemeMaps = avatar->phonemeMaps();
-    context_.behaviourRules = avatar->behaviourRules();
-    context_.readings = avatar->readings();
-    avatar_ = std::move(*avatar);
+    context_ = test::sampleStageContext(engine_.get());
     auto p = pipeline::Pipeline::standard(pipeline::StageRegistry::withBuiltins(), context_);
     QVERIFY2(p.ok(), p.ok() ? "" : p.error().message.c_str());
     pipeline_ = std::move(p).value();
@@ -167,36 +158,17 @@ class TestPipeline : public QObject {
     QCOMPARE(scheduleOf(*unknown).words.size(), std::size_t(2));
   }
 
-  void gazeTurnsTheEyes() {
+  void gazeIsScheduledOnItsWord() {
     auto job = run(pipeline::scriptJob("<script version=\"1\"><sentence>Look <gaze target=\"left\"/>over there, by the window.</sentence></script>", "gaze.xml"));
     QVERIFY2(job.ok(), job.ok() ? "" : job.error().message.c_str());
     const auto s = scheduleOf(*job);
     QCOMPARE(s.gaze.size(), std::size_t(1));
-    auto face = face::loadFaceModel(*avatar_);
-    QVERIFY(face.ok());
-    player::SchedulePlayer performer(s, &*face, avatar_->rig());
-    const double during = 0.5 * (s.gaze[0].start + s.gaze[0].end);
-    QVERIFY(performer.gazeAt(during).yaw > 0.3f);
+    QCOMPARE(s.gaze[0].kind, std::string("left"));
+    QCOMPARE(s.gaze[0].start, s.words[1].start);  // from "over" to the end of the sentence
+    QVERIFY(s.gaze[0].end >= s.words.back().start);
+    const player::SchedulePlayer performer(s, nullptr, nullptr);
+    QVERIFY(performer.gazeAt(0.5 * (s.gaze[0].start + s.gaze[0].end)).yaw > 0.3f);
     QCOMPARE(performer.gazeAt(s.gaze[0].start - 0.01).yaw, 0.0f);
-    // The front of each eyeball (its cornea) moves toward the avatar's left; the eyes' centres
-    // stay where they were.
-    player::AvatarEvaluator evaluator(*avatar_, &face->rig);
-    const std::size_t eyes = avatar_->meshIndex("eyes").value();
-    model::AvatarFrame ahead = model::restFrame(*avatar_), turned = ahead;
-    std::vector<glm::mat4> joints;
-    performer.jointsAt(during, joints);
-    evaluator.evaluate(nullptr, joints, ahead);
-    const auto g = performer.gazeAt(during);
-    evaluator.setGaze(g.yaw, g.pitch);
-    evaluator.evaluate(nullptr, joints, turned);
-    for (int side = 0; side < 2; ++side) {
-      std::size_t front = 0;
-      const auto& rest = avatar_->meshAt(eyes)->mesh.positions;
-      for (std::size_t v = 0; v < rest.size(); ++v)
-        if ((rest[v].x >= 0) == bool(side) && ((rest[front].x >= 0) != bool(side) || rest[v].z > rest[front].z)) front = v;
-      const glm::vec3 moved = turned.meshes[eyes].positions[front] - ahead.meshes[eyes].positions[front];
-      QVERIFY2(moved.x > 0.003f, qPrintable(QString("side %1 moved %2 m").arg(side).arg(moved.x)));
-    }
   }
 
   void emptyTextGivesASilentValidSchedule() {

@@ -1,0 +1,184 @@
+// runtime/player: a performance played frame by frame from a typed schedule — the smile rises
+// to its peak and goes, the lips meet on a bilabial, the head nods, the eyes turn, gestures
+// spliced from a unit library stroke on their words — and evaluating a frame, gestures and all,
+// allocates nothing.
+#include <QtTest>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "fixtures/keyed_unit_library.h"
+#include "runtime/body/rig.h"
+#include "runtime/face/face_metrics.h"
+#include "runtime/face/face_model.h"
+#include "runtime/model/avatar_frame.h"
+#include "runtime/player/performance_player.h"
+#include "test_support.h"
+
+// Every allocation of the process is counted, so a test can say that a stretch of code made none.
+namespace {
+std::atomic<long> allocations{0};
+}
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace avatara;
+
+namespace {
+
+// A performance as the compile stage would make it: a few words with their visemes, a smile,
+// a nod, a glance away and two gestures.
+pipeline::Schedule sampleSchedule() {
+  pipeline::Schedule s;
+  s.duration = 3.0;
+  s.words = {{"hello", 0.2, 0.8}, {"nice", 1.0, 1.4}, {"to", 1.4, 1.6}, {"meet", 1.6, 2.1}, {"you", 2.1, 2.6}};
+  s.visemes = {{20, 0.0, 0.2, ""},  {5, 0.2, 0.3, "h"}, {14, 0.3, 0.45, "E"}, {4, 0.45, 0.55, "l"}, {13, 0.55, 0.8, "oU"},
+               {20, 0.8, 1.0, ""},  {3, 1.0, 1.1, "n"}, {11, 1.1, 1.4, "aI"}, {3, 1.4, 1.5, "t"},  {18, 1.5, 1.6, "u:"},
+               {1, 1.6, 1.72, "m"}, {17, 1.72, 2.1, "i:"}, {17, 2.1, 2.3, "j"}, {18, 2.3, 2.6, "u:"}, {20, 2.6, 3.0, ""}};
+  s.expressions = {pipeline::expressionOver("joy", 1.0f, 0.2, 2.6)};
+  s.head = {pipeline::headMovementAt("nod", 1.6)};
+  s.gaze = {{"away", 1.0, 1.0, 1.4, 1.0f}};
+  s.gestures = {pipeline::gestureStrokingAt("greeting", 0.2, 0.8f), pipeline::gestureStrokingAt("offer", 1.6, 1.0f)};
+  return s;
+}
+
+}  // namespace
+
+class TestPlayer : public QObject {
+  Q_OBJECT
+
+  std::optional<model::Avatar> avatar_;
+  std::optional<face::FaceModel> face_;
+  model::AvatarFrame rest_;
+
+  face::FaceMeasurements measuredAt(player::PerformancePlayer& player, double t) {
+    model::AvatarFrame frame = model::restFrame(*avatar_);
+    player.evaluate(t, frame);
+    return face::measure(*avatar_, *face_, rest_, frame);
+  }
+
+ private slots:
+  void initTestCase() {
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    avatar_ = std::move(*avatar);
+    auto face = face::loadFaceModel(*avatar_);
+    QVERIFY2(face.ok(), face.ok() ? "" : face.error().message.c_str());
+    face_ = std::move(*face);
+    rest_ = model::restFrame(*avatar_);
+  }
+
+  void theSmileRisesAndGoes() {
+    pipeline::Schedule s;
+    s.duration = 3.0;
+    s.expressions = {pipeline::expressionOver("joy", 1.0f, 1.0, 1.5)};
+    player::PerformancePlayer player(*avatar_, &*face_, s);
+    const auto before = measuredAt(player, 0.5), peak = measuredAt(player, 1.3), after = measuredAt(player, 2.5);
+    QVERIFY(before.mouthCornerLeft->y < 1e-5f);
+    QVERIFY2(peak.mouthCornerLeft->y > 0.003f && peak.mouthCornerRight->y > 0.003f,
+             qPrintable(QString("corners rose %1 / %2 m").arg(peak.mouthCornerLeft->y).arg(peak.mouthCornerRight->y)));
+    QVERIFY(std::abs(after.mouthCornerLeft->y) < 1e-5f);
+  }
+
+  void theLipsMeetOnABilabial() {
+    pipeline::Schedule s = sampleSchedule();
+    s.expressions.clear();  // speech alone (a smile on top is issue 18's: it keeps the lips apart)
+    player::PerformancePlayer player(*avatar_, &*face_, s);
+    const auto m = measuredAt(player, 1.66), open = measuredAt(player, 1.25);
+    QVERIFY2(*m.lipGap < *open.lipGap - 0.004f, qPrintable(QString("lip gap %1 on 'm', %2 on 'aI'").arg(*m.lipGap).arg(*open.lipGap)));
+    QVERIFY2(*m.lipGap - *m.restLipGap < 0.002f, qPrintable(QString("lips %1 m apart beyond rest").arg(*m.lipGap - *m.restLipGap)));
+  }
+
+  void theHeadNodsAndTheEyesTurn() {
+    player::PerformancePlayer player(*avatar_, &*face_, sampleSchedule());
+    const std::size_t head = *avatar_->rig()->skeleton.find("head");
+    model::AvatarFrame frame = model::restFrame(*avatar_);
+    player.evaluate(1.5, frame);
+    const glm::mat4 before = player.joints()[head];
+    player.evaluate(1.6 + 0.175, frame);  // a quarter into the nod: the first dip
+    const glm::mat4 during = player.joints()[head];
+    const glm::vec3 forwardBefore = glm::mat3(before) * glm::vec3(0, 0, 1), forwardDuring = glm::mat3(during) * glm::vec3(0, 0, 1);
+    QVERIFY2(forwardDuring.y < forwardBefore.y - 0.05f, "the face does not dip");
+    player.evaluate(1.2, frame);
+    QVERIFY(player.gaze().yaw < -0.2f);  // "away" is toward the avatar's right
+    player.evaluate(2.5, frame);
+    QCOMPARE(player.gaze().yaw, 0.0f);
+  }
+
+  void theEyesTurnInTheirSockets() {
+    // Looking left: the front of each eyeball (its cornea) moves toward the avatar's left; the
+    // eyes' centres stay where they were.
+    pipeline::Schedule s;
+    s.duration = 2.0;
+    s.gaze = {{"left", 0.5, 0.5, 1.5, 1.0f}};
+    player::PerformancePlayer player(*avatar_, &*face_, s);
+    const std::size_t eyes = avatar_->meshIndex("eyes").value();
+    model::AvatarFrame ahead = model::restFrame(*avatar_), turned = ahead;
+    player.evaluate(0.2, ahead);
+    player.evaluate(1.0, turned);
+    const auto& rest = avatar_->meshAt(eyes)->mesh.positions;
+    for (int side = 0; side < 2; ++side) {
+      std::size_t front = 0;
+      for (std::size_t v = 0; v < rest.size(); ++v)
+        if ((rest[v].x >= 0) == bool(side) && ((rest[front].x >= 0) != bool(side) || rest[v].z > rest[front].z)) front = v;
+      const glm::vec3 moved = turned.meshes[eyes].positions[front] - ahead.meshes[eyes].positions[front];
+      QVERIFY2(moved.x > 0.003f, qPrintable(QString("side %1 moved %2 m").arg(side).arg(moved.x)));
+    }
+  }
+
+  void gesturesStrokeOnTheirWordsAndTheTimelineLeadsThem() {
+    test::KeyedUnitLibrary library(avatar_->rig()->skeleton, {"rest.xml", "wave.xml", "offer.xml"});
+    player::PerformancePlayer player(*avatar_, &*face_, sampleSchedule(), {2.8});
+    auto realised = player.realiseGestures(library);
+    QVERIFY2(realised.ok(), realised.ok() ? "" : realised.error().message.c_str());
+    const player::BodyLanguage& body = **realised;
+    QCOMPARE(body.splice.units.size(), std::size_t(2));
+    // The wave prepares for 0.62 s and strokes on "hello" at 0.2 s: the video starts early.
+    QVERIFY(std::abs(body.lead - 0.42) < 1e-6);
+    QCOMPARE(player.begin(), -body.lead);
+    for (const auto& u : body.splice.units) QVERIFY(std::abs((u.stroke - body.lead) - u.requested + body.lead) < 1.0 / 30.0);
+    QCOMPARE(player.end(), 3.0 + 0.4);  // the schedule outlasts the audio here
+    QCOMPARE(player.frameCount(30.0), std::size_t(std::ceil((player.end() - player.begin()) * 30.0 - 1e-9)));
+    // The right hand is up at the wave's stroke and down before it starts.
+    const std::size_t hand = *avatar_->rig()->skeleton.find("hand_right");
+    model::AvatarFrame frame = model::restFrame(*avatar_);
+    player.evaluate(player.begin(), frame);
+    const float low = player.joints()[hand][3].y;
+    player.evaluate(0.2, frame);
+    const float high = player.joints()[hand][3].y;
+    QVERIFY2(high > low + 0.25f, qPrintable(QString("the hand rose %1 m for the wave").arg(high - low)));
+  }
+
+  void evaluatingAFrameAllocatesNothing() {
+    test::KeyedUnitLibrary library(avatar_->rig()->skeleton, {"rest.xml", "wave.xml", "offer.xml"});
+    player::PerformancePlayer player(*avatar_, &*face_, sampleSchedule(), {2.8});
+    QVERIFY(player.realiseGestures(library).ok());
+    model::AvatarFrame frame = model::restFrame(*avatar_);
+    player.evaluate(player.begin(), frame);  // the first frame may size the scratch buffers
+    const long before = allocations.load();
+    const std::size_t frames = player.frameCount(30.0);
+    for (std::size_t f = 0; f < frames; ++f) player.evaluate(player.timeOfFrame(f, 30.0), frame);
+    const long made = allocations.load() - before;
+    QVERIFY2(made == 0, qPrintable(QString("%1 allocations over %2 frames").arg(made).arg(frames)));
+  }
+
+  void withoutAFaceTheBodyStillPlays() {
+    player::PerformancePlayer player(*avatar_, nullptr, sampleSchedule());
+    model::AvatarFrame frame = model::restFrame(*avatar_);
+    player.evaluate(1.0, frame);
+    QVERIFY(player.facePose().values.empty());
+    QCOMPARE(player.joints().size(), avatar_->rig()->skeleton.size());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPlayer)
+#include "test_player.moc"
