@@ -39,7 +39,7 @@ avatara_add_test(test_data_path QUICK SOURCES test_data_path.cpp LIBS avatara_ru
 avatara_add_test(test_import QUICK SOURCES test_import.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_avatar_description QUICK SOURCES test_avatar_description.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_sample_avatar QUICK SOURCES test_sample_avatar.cpp LIBS avatara_plugin_assimp)
-avatara_add_test(test_render GL QUICK SOURCES test_render.cpp LIBS avatara_render avatara_plugin_assimp)
+avatara_add_test(test_render GL QUICK SOURCES test_render.cpp LIBS Qt6::Gui avatara_render avatara_plugin_assimp)
 avatara_add_test(test_cli GL SOURCES test_cli.cpp LIBS Qt6::Gui avatara_plugin_assimp)
 add_dependencies(test_cli avatara)
 avatara_add_test(test_face QUICK SOURCES test_face.cpp LIBS avatara_plugin_assimp avatara_plugin_openmesh)
@@ -55,3 +55,6 @@ avatara_add_test(test_core QUICK SOURCES test_core.cpp LIBS avatara_runtime)
 avatara_add_test(test_schedule QUICK SOURCES test_schedule.cpp LIBS avatara_runtime)
 avatara_add_test(test_motion QUICK SOURCES test_motion.cpp fixtures/keyed_unit_library.h fixtures/sample_files.h LIBS avatara_runtime)
 avatara_add_test(test_player QUICK SOURCES test_player.cpp fixtures/keyed_unit_library.h LIBS avatara_plugin_assimp)
+# The central path with only the libraries linked: no `avatara` command involved.
+avatara_add_test(test_performance GL SOURCES test_performance.cpp cli_support.h
+                 LIBS Qt6::Gui avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_ffmpeg)

@@ -2,6 +2,8 @@
 // problem, JSON a program can read, and no half-written pictures.
 #include <QtTest>
 
+#include <cmath>
+
 #include "cli_support.h"
 #include "test_support.h"
 
@@ -220,8 +222,20 @@ class TestCli : public QObject {
     run = runAvatara({"say", "--avatar", sample(), "--lang", "zh", "--text", "ni3 hao3", "--fps", "10", "--size", "64x64",
                       "--out", video, "--wav", dir.filePath("hello.wav")});
     QVERIFY2(run.code == 0, run.err.constData());
-    QVERIFY(QFileInfo(video).size() > 1000);
-    QVERIFY(QFileInfo(dir.filePath("hello.wav")).size() > 10000);
+    // The video holds the speech and the 0.4 s after it, at 10 frames a second, and its sound
+    // lasts as long as its picture.
+    const double speech = double(QFileInfo(dir.filePath("hello.wav")).size() - 44) / 2.0 / 22050.0;
+    QVERIFY2(speech > 0.4, qPrintable(QString("%1 s of speech").arg(speech)));
+    const avatara::test::Media media = avatara::test::probeMedia(video);
+    QCOMPARE(media.videoFrames, int(std::ceil((speech + 0.4) * 10.0 - 1e-9)));
+    QVERIFY2(std::abs(media.audioDuration - media.videoDuration) < 0.05,
+             qPrintable(QString("picture %1 s, sound %2 s").arg(media.videoDuration).arg(media.audioDuration)));
+    // Its middle frame shows the face: skin, not the background of the corners.
+    const QImage frame = avatara::test::videoFrame(video, 0.5 * media.videoDuration, dir.filePath("middle.png"));
+    QCOMPARE(frame.size(), QSize(64, 64));
+    const QColor centre = frame.pixelColor(32, 30), corner = frame.pixelColor(1, 1);
+    QVERIFY2(centre.red() > corner.red() + 60 && centre.red() > centre.blue() + 30,
+             qPrintable(QString("centre %1, corner %2").arg(centre.name(), corner.name())));
 
     QFile bad(dir.filePath("bad.xml"));
     QVERIFY(bad.open(QIODevice::WriteOnly));

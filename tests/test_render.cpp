@@ -1,8 +1,16 @@
 // Real OpenGL (Mesa under Xvfb): the face view shows a lit, symmetric face with brown eyes,
-// the body view fits the whole figure, and the renderer draws the evaluated frame.
+// the body view fits the whole figure, the renderer draws the evaluated frame, the baked
+// occlusion keeps an opened mouth dark inside, cameras frame and orbit, contact sheets lay out
+// their cells, and the frame recorder hands every frame to its sink.
 #include <QtTest>
 
+#include <QImage>
+
+#include "render/contact_sheet.h"
+#include "render/frame_recorder.h"
+#include "render/frame_sink.h"
 #include "render/offscreen_renderer.h"
+#include "runtime/face/face_model.h"
 #include "runtime/model/avatar_frame.h"
 #include "test_support.h"
 
@@ -130,6 +138,83 @@ class TestRender : public QObject {
     for (std::size_t i = 0; i < rest.rgba.size(); i += 4)
       changed += std::abs(int(rest.rgba[i]) - int(moved.rgba[i])) > 20;
     QVERIFY(changed > rest.rgba.size() / 4 / 20);
+  }
+
+  void anOpenedMouthIsDarkInside() {
+    // The occlusion baked at load darkens what the rest pose hides: with the jaw dropped, the
+    // mouth between the lips is far darker than the cheek beside it.
+    auto face = face::loadFaceModel(avatar_);
+    QVERIFY(face.ok());
+    face::FaceBlend blend(face->rig, face->bound);
+    blend.addActionUnits({{26, 1.0f}, {27, 1.0f}});
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    face::evaluate(avatar_, face->rig, blend.pose(), frame);
+    render::Camera camera;
+    const render::Image image = renderView(render::CameraPreset::Face, frame, &camera);
+    const auto& skin = frame.meshes[avatar_.meshIndex("skin").value()].positions;
+    const glm::vec3 upper = skin[*avatar_.findLandmark("upper_lip_center")->vertex];
+    const glm::vec3 lower = skin[*avatar_.findLandmark("lower_lip_center")->vertex];
+    const glm::ivec2 mouth = project(camera, 0.5f * (upper + lower), kSize, kSize);
+    const glm::vec3 cornerLeft = skin[*avatar_.findLandmark("mouth_corner_left")->vertex];
+    const glm::ivec2 cheek = project(camera, cornerLeft + glm::vec3(0.02f, 0.02f, 0.0f), kSize, kSize);
+    const float inside = luminance(image.pixel(mouth.x, mouth.y)), outside = luminance(image.pixel(cheek.x, cheek.y));
+    QVERIFY2(inside < 0.5f * outside, qPrintable(QString("mouth %1, cheek %2").arg(inside).arg(outside)));
+  }
+
+  void camerasFrameAndOrbit() {
+    geometry::Aabb box;
+    box.extend(glm::vec3(-0.5f, 0.0f, -0.2f));
+    box.extend(glm::vec3(0.5f, 1.8f, 0.3f));
+    const render::Camera front = render::frameBox(box, 0.75f);
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z);
+      const glm::ivec2 at = project(front, p, 300, 400);
+      QVERIFY2(at.x >= 0 && at.x < 300 && at.y >= 0 && at.y < 400, qPrintable(QString("corner %1 at %2,%3").arg(corner).arg(at.x).arg(at.y)));
+    }
+    // A quarter turn toward the avatar's left (+x) at the same distance, still on the target.
+    const render::Camera side = render::orbit(front, 90.0f);
+    QCOMPARE(side.target, front.target);
+    QVERIFY(std::abs(glm::length(side.eye - side.target) - glm::length(front.eye - front.target)) < 1e-5f);
+    QVERIFY(side.eye.x - side.target.x > 0.99f * glm::length(front.eye - front.target));
+    const render::Camera back = render::orbit(front, 180.0f);
+    QVERIFY(back.eye.z < back.target.z);
+  }
+
+  void contactSheetsLayOutTheirCells() {
+    std::vector<render::SheetCell> cells;
+    for (std::uint8_t shade : {40, 120, 200}) {
+      render::SheetCell cell{{30, 20, std::vector<std::uint8_t>(30 * 20 * 4, shade)}, "cell"};
+      for (std::size_t i = 3; i < cell.image.rgba.size(); i += 4) cell.image.rgba[i] = 255;
+      cells.push_back(std::move(cell));
+    }
+    const render::Image sheet = render::composeContactSheet(cells, 2, "title");
+    QCOMPARE(sheet.width, 60);
+    QVERIFY(sheet.height > 2 * 20);  // two rows, with labels and a title
+    // Each cell's shade appears where reading order puts it; the empty fourth place is background.
+    int first = -1, second = -1;
+    for (int y = 0; y < sheet.height; ++y) {
+      if (first < 0 && sheet.pixel(15, y)[0] == 40) first = y;
+      if (second < 0 && sheet.pixel(15, y)[0] == 200) second = y;
+    }
+    QVERIFY(first >= 0 && second > first + 20);
+    QCOMPARE(int(sheet.pixel(45, first + 10)[0]), 120);
+    QCOMPARE(int(sheet.pixel(15, first + 10)[0]), 40);
+    QVERIFY(isBackground(sheet.pixel(45, second + 10)));
+  }
+
+  void theRecorderHandsEveryFrameToItsSink() {
+    QTemporaryDir dir;
+    auto sink = render::pngFolder(dir.filePath("frames").toStdString());
+    QVERIFY(sink.ok());
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    std::vector<double> times;
+    const render::Timeline timeline{-0.5, 4.0, 3};
+    const auto recorded = render::recordFrames(*renderer_, render::frameAvatar(avatar_, render::CameraPreset::Face, 1.0f), timeline,
+                                               [&](double t, model::AvatarFrame&) { times.push_back(t); }, frame, **sink);
+    QVERIFY(recorded.ok());
+    QCOMPARE(times, (std::vector<double>{-0.5, -0.25, 0.0}));
+    QCOMPARE(QDir(dir.filePath("frames")).entryList({"*.png"}), (QStringList{"frame_00000.png", "frame_00001.png", "frame_00002.png"}));
+    QCOMPARE(QImage(dir.filePath("frames/frame_00002.png")).size(), QSize(kSize, kSize));
   }
 
   void cleanupTestCase() { renderer_.reset(); }
