@@ -56,5 +56,5 @@ avatara_add_test(test_schedule QUICK SOURCES test_schedule.cpp LIBS avatara_runt
 avatara_add_test(test_motion QUICK SOURCES test_motion.cpp fixtures/keyed_unit_library.h fixtures/sample_files.h LIBS avatara_runtime)
 avatara_add_test(test_player QUICK SOURCES test_player.cpp fixtures/keyed_unit_library.h LIBS avatara_plugin_assimp)
 # The central path with only the libraries linked: no `avatara` command involved.
-avatara_add_test(test_performance GL SOURCES test_performance.cpp cli_support.h
+avatara_add_test(test_performance GL SOURCES test_performance.cpp media_support.h
                  LIBS Qt6::Gui avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_ffmpeg)

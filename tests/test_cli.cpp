@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli_support.h"
+#include "media_support.h"
 #include "test_support.h"
 
 using avatara::DataSearchPath;

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "cli_support.h"
+#include "media_support.h"
 #include "motiondb/clip_import.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
