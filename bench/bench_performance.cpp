@@ -1,0 +1,169 @@
+// The player and the recording path. A frame of a spliced performance through the runtime's
+// PerformancePlayer — the sample script's visemes, expressions, head and gaze, gestures spliced
+// from a motion database of the sample's keyed gestures, skinning of the whole avatar — with
+// its allocations counted (budget ≤ 1 ms CPU, none). And the video encoding rate: frames per
+// second streamed raw into ffmpeg through a pipe, against the PNG-per-frame path it replaced.
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+
+#include <unistd.h>
+
+#include "bench_support.h"
+#include "motiondb/clip_import.h"
+#include "motiondb/database.h"
+#include "motiondb/database_unit_library.h"
+#include "plugins/assimp/assimp_clip_importer.h"
+#include "plugins/espeak/espeak_engine.h"
+#include "plugins/ffmpeg/ffmpeg_video.h"
+#include "render/frame_sink.h"
+#include "render/offscreen_renderer.h"
+#include "runtime/body/rig.h"
+#include "runtime/face/face_model.h"
+#include "runtime/model/avatar_frame.h"
+#include "runtime/pipeline/scheduler.h"
+#include "runtime/player/performance_player.h"
+
+// Allocations made by this program, counted so a benchmark can report them per iteration.
+namespace {
+std::atomic<long> allocations{0};
+}
+// operator new is malloc here, so free is its match; GCC cannot see that.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace {
+
+using namespace avatara;
+namespace fs = std::filesystem;
+
+template <typename T>
+T orExit(Result<T> r) {
+  if (!r) std::fprintf(stderr, "%s\n", r.error().message.c_str()), std::exit(1);
+  return std::move(r).value();
+}
+
+struct Performance {
+  fs::path folder;
+  face::FaceModel face;
+  pipeline::Job job;
+};
+
+Performance& performance() {
+  static Performance p = [] {
+    Performance out;
+    const model::Avatar& avatar = bench::sampleAvatar();
+    out.face = orExit(face::loadFaceModel(avatar));
+    out.folder = fs::temp_directory_path() / ("avatara-bench-performance-" + std::to_string(::getpid()));
+    fs::create_directories(out.folder);
+    auto db = orExit(motiondb::Database::create(out.folder / "gestures.db", "makehuman", avatar.rig()->skeleton, avatar.jointMaps()));
+    const io::ClipImporters importers = plugins::clipImporters();
+    for (const auto& entry : fs::directory_iterator(std::string(AVATARA_SOURCE_DIR) + "/samples/motions"))
+      if (entry.path().extension() == ".xml") orExit(db.importClip(orExit(motiondb::clipFromFile(db, entry.path(), importers))));
+    orExit(db.buildGraph({}));
+    auto engine = orExit(plugins::EspeakEngine::create());
+    pipeline::ScheduleRequest request;
+    request.script = std::string(AVATARA_SOURCE_DIR) + "/samples/scripts/welcome.xml";
+    auto scheduler = orExit(pipeline::Scheduler::create(avatar, *engine, request));
+    out.job = orExit(scheduler->wait());
+    std::atexit([] { fs::remove_all(performance().folder); });
+    return out;
+  }();
+  return p;
+}
+
+void BM_SplicedPerformanceFrame(benchmark::State& state) {
+  Performance& p = performance();
+  const model::Avatar& avatar = bench::sampleAvatar();
+  // The player over the loaded face, with the script's gestures spliced from the database.
+  player::PerformancePlayer player(avatar, &p.face, *p.job.schedule, {p.job.audio->duration()});
+  {
+    auto db = orExit(motiondb::Database::open(p.folder / "gestures.db"));
+    auto library = orExit(motiondb::DatabaseUnitLibrary::load(db));
+    orExit(player.realiseGestures(*library));
+  }
+  model::AvatarFrame frame = model::restFrame(avatar);
+  const std::size_t frames = player.frameCount(30.0);
+  player.evaluate(player.begin(), frame);
+  std::size_t f = 0;
+  const long before = allocations.load();
+  for (auto _ : state) {
+    player.evaluate(player.timeOfFrame(f, 30.0), frame);
+    benchmark::DoNotOptimize(frame.meshes[0].positions.data());
+    f = (f + 1) % frames;
+  }
+  state.counters["allocs_per_frame"] = double(allocations.load() - before) / double(std::max<std::int64_t>(1, state.iterations()));
+  state.counters["gestures"] = double(player.bodyLanguage()->splice.units.size());
+  state.counters["frames"] = double(frames);
+}
+BENCHMARK(BM_SplicedPerformanceFrame)->Unit(benchmark::kMicrosecond);
+
+// 30 distinct frames of the performance, rendered once at 640x640, to encode again and again.
+const std::vector<render::Image>& renderedFrames() {
+  static const std::vector<render::Image> images = [] {
+    Performance& p = performance();
+    const model::Avatar& avatar = bench::sampleAvatar();
+    static render::GuiSession gui;  // for the program's life: other benchmarks render too
+    auto renderer = orExit(render::OffscreenRenderer::create({640, 640, 4}));
+    orExit(renderer->load(avatar));
+    player::PerformancePlayer player(avatar, &p.face, *p.job.schedule, {p.job.audio->duration()});
+    model::AvatarFrame frame = model::restFrame(avatar);
+    const render::Camera camera = render::frameAvatar(avatar, render::CameraPreset::Face, 1.0f);
+    std::vector<render::Image> out;
+    for (std::size_t f = 0; f < 30; ++f) {
+      player.evaluate(player.timeOfFrame(f, 30.0), frame);
+      out.push_back(orExit(renderer->render(frame, camera)));
+    }
+    return out;
+  }();
+  return images;
+}
+
+constexpr std::size_t kEncodedFrames = 90;
+
+void BM_VideoEncodeThroughPipe(benchmark::State& state) {
+  const auto& images = renderedFrames();
+  const fs::path out = performance().folder / "pipe.mp4";
+  for (auto _ : state) {
+    auto video = orExit(plugins::openVideo(out, {30.0}));
+    for (std::size_t f = 0; f < kEncodedFrames; ++f) orExit(video->write(images[f % images.size()]));
+    orExit(video->finish());
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations() * kEncodedFrames), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_VideoEncodeThroughPipe)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// What `say` did before: every frame a PNG on disk, then ffmpeg reading the folder.
+void BM_VideoEncodeThroughPngFiles(benchmark::State& state) {
+  const auto& images = renderedFrames();
+  const fs::path folder = performance().folder / "png";
+  const fs::path out = performance().folder / "png.mp4";
+  for (auto _ : state) {
+    auto sink = orExit(render::pngFolder(folder));
+    for (std::size_t f = 0; f < kEncodedFrames; ++f) orExit(sink->write(images[f % images.size()]));
+    const std::string command = "ffmpeg -nostdin -y -loglevel error -framerate 30 -i '" + (folder / "frame_%05d.png").string() +
+                                "' -c:v libx264 -preset medium -pix_fmt yuv420p -f mp4 '" + out.string() + "'";
+    if (std::system(command.c_str()) != 0) {
+      state.SkipWithError("ffmpeg failed");
+      return;
+    }
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations() * kEncodedFrames), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_VideoEncodeThroughPngFiles)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
