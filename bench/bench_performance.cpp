@@ -5,10 +5,8 @@
 // second streamed raw into ffmpeg through a pipe, against the PNG-per-frame path it replaced.
 #include <benchmark/benchmark.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
-#include <new>
 
 #include <unistd.h>
 
@@ -27,24 +25,7 @@
 #include "runtime/pipeline/scheduler.h"
 #include "runtime/player/performance_player.h"
 
-// Allocations made by this program, counted so a benchmark can report them per iteration.
-namespace {
-std::atomic<long> allocations{0};
-}
-// operator new is malloc here, so free is its match; GCC cannot see that.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "../tests/support/allocation_count.h"
 
 namespace {
 
@@ -100,13 +81,13 @@ void BM_SplicedPerformanceFrame(benchmark::State& state) {
   const std::size_t frames = player.frameCount(30.0);
   player.evaluate(player.begin(), frame);
   std::size_t f = 0;
-  const long before = allocations.load();
+  const long before = test::allocationCount();
   for (auto _ : state) {
     player.evaluate(player.timeOfFrame(f, 30.0), frame);
     benchmark::DoNotOptimize(frame.meshes[0].positions.data());
     f = (f + 1) % frames;
   }
-  state.counters["allocs_per_frame"] = double(allocations.load() - before) / double(std::max<std::int64_t>(1, state.iterations()));
+  state.counters["allocs_per_frame"] = double(test::allocationCount() - before) / double(std::max<std::int64_t>(1, state.iterations()));
   state.counters["gestures"] = double(player.bodyLanguage()->splice.units.size());
   state.counters["frames"] = double(frames);
 }

@@ -4,9 +4,6 @@
 // allocates nothing.
 #include <QtTest>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "fixtures/keyed_unit_library.h"
 #include "runtime/body/rig.h"
@@ -16,24 +13,7 @@
 #include "runtime/player/performance_player.h"
 #include "test_support.h"
 
-// Every allocation of the process is counted, so a test can say that a stretch of code made none.
-namespace {
-std::atomic<long> allocations{0};
-}
-// operator new is malloc here, so free is its match; GCC cannot see that.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "support/allocation_count.h"
 
 using namespace avatara;
 
@@ -168,11 +148,15 @@ class TestPlayer : public QObject {
     QVERIFY(player.realiseGestures(library).ok());
     model::AvatarFrame frame = model::restFrame(*avatar_);
     player.evaluate(player.begin(), frame);  // the first frame may size the scratch buffers
-    const long before = allocations.load();
+    const long before = test::allocationCount();
     const std::size_t frames = player.frameCount(30.0);
     for (std::size_t f = 0; f < frames; ++f) player.evaluate(player.timeOfFrame(f, 30.0), frame);
-    const long made = allocations.load() - before;
+    const long made = test::allocationCount() - before;
     QVERIFY2(made == 0, qPrintable(QString("%1 allocations over %2 frames").arg(made).arg(frames)));
+    // And the count does see allocations: building the player's own storage makes some.
+    const long again = test::allocationCount();
+    player::PerformancePlayer another(*avatar_, &*face_, sampleSchedule());
+    QVERIFY(test::allocationCount() > again);
   }
 
   void withoutAFaceTheBodyStillPlays() {

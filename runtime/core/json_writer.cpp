@@ -33,25 +33,23 @@ JsonWriter& JsonWriter::beginArray() {
 }
 
 JsonWriter& JsonWriter::endObject() {
-  const bool empty = levels_.back().empty;
-  levels_.pop_back();
-  if (!empty) {
-    out_ += '\n';
-    out_.append(2 * levels_.size(), ' ');
-  }
-  out_ += '}';
+  close('}');
   return *this;
 }
 
 JsonWriter& JsonWriter::endArray() {
+  close(']');
+  return *this;
+}
+
+void JsonWriter::close(char bracket) {
   const bool empty = levels_.back().empty;
   levels_.pop_back();
   if (!empty) {
     out_ += '\n';
     out_.append(2 * levels_.size(), ' ');
   }
-  out_ += ']';
-  return *this;
+  out_ += bracket;
 }
 
 JsonWriter& JsonWriter::key(std::string_view name) {

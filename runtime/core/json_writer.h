@@ -31,6 +31,7 @@ class JsonWriter {
 
  private:
   void separate();
+  void close(char bracket);
   void writeString(std::string_view text);
   std::string out_;
   struct Level {
