@@ -3,6 +3,7 @@ avatara_add_library(avatara_render
   avatar_drawable.cpp
   camera.cpp
   contact_sheet.cpp
+  face_sheet.cpp
   frame_recorder.cpp
   frame_sink.cpp
   image.cpp

@@ -38,6 +38,7 @@ avatara_add_library(avatara_runtime
   model/avatar.cpp
   model/avatar_description.cpp
   model/avatar_frame.cpp
+  model/avatar_report.cpp
   model/marker_writer.cpp
   model/region.cpp
   model/region_reader.cpp

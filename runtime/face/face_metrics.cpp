@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/core/angles.h"
+#include "runtime/core/json_writer.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
@@ -69,6 +71,44 @@ FaceMeasurements measure(const model::Avatar& avatar, const FaceModel& face, con
   m.restEyelidGapRight = gap(avatar, rest, faceMesh, "upper_lid_right", "lower_lid_right");
   m.eyelidGapRight = gap(avatar, posed, faceMesh, "upper_lid_right", "lower_lid_right");
   return m;
+}
+
+namespace {
+
+void optionalVec3(JsonWriter& json, const char* name, const std::optional<glm::vec3>& v) {
+  json.key(name);
+  if (v) json.beginArray().value(double(v->x)).value(double(v->y)).value(double(v->z)).endArray();
+  else json.null();
+}
+
+void optionalNumber(JsonWriter& json, const char* name, const std::optional<float>& v) {
+  json.key(name);
+  if (v) json.value(double(*v));
+  else json.null();
+}
+
+}  // namespace
+
+std::string toJson(const FaceMeasurements& m, const FaceRig& rig, const FacePose& pose) {
+  JsonWriter json;
+  json.beginObject().key("units").value("metre").key("regions").beginArray();
+  for (const auto& r : m.regions)
+    json.beginObject().key("region").value(r.region).key("maxDisplacement").value(double(r.maxDisplacement))
+        .key("meanDisplacement").value(double(r.meanDisplacement)).endObject();
+  json.endArray().key("maxDisplacement").value(double(m.maxDisplacement));
+  optionalVec3(json, "mouthCornerLeft", m.mouthCornerLeft);
+  optionalVec3(json, "mouthCornerRight", m.mouthCornerRight);
+  optionalNumber(json, "lipGap", m.lipGap);
+  optionalNumber(json, "restLipGap", m.restLipGap);
+  optionalNumber(json, "eyelidGapLeft", m.eyelidGapLeft);
+  optionalNumber(json, "eyelidGapRight", m.eyelidGapRight);
+  optionalNumber(json, "restEyelidGapLeft", m.restEyelidGapLeft);
+  optionalNumber(json, "restEyelidGapRight", m.restEyelidGapRight);
+  json.key("channels").beginObject();
+  for (std::size_t i = 0; i < rig.channelCount() && i < pose.values.size(); ++i)
+    if (pose.values[i] != 0.0f) json.key(rig.channelName(i)).value(rig.rotator(i) ? degrees(double(pose.values[i])) : double(pose.values[i]));
+  json.endObject().endObject();
+  return json.text();
 }
 
 }  // namespace avatara::face

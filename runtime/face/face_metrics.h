@@ -37,4 +37,10 @@ struct FaceMeasurements {
 FaceMeasurements measure(const model::Avatar& avatar, const FaceModel& face, const model::AvatarFrame& rest,
                          const model::AvatarFrame& posed);
 
+struct FacePose;
+class FaceRig;
+
+// The measurements and the pose's non-zero channels (rotators in degrees) as JSON, in metres.
+std::string toJson(const FaceMeasurements& measured, const FaceRig& rig, const FacePose& pose);
+
 }  // namespace avatara::face

@@ -1,0 +1,115 @@
+#include "runtime/model/avatar_report.h"
+
+#include <cstdio>
+
+#include "runtime/body/rig.h"
+#include "runtime/core/json_writer.h"
+#include "runtime/model/avatar.h"
+
+namespace avatara::model {
+
+namespace {
+
+void vec3(JsonWriter& json, const glm::vec3& v) {
+  json.beginArray().value(double(v.x)).value(double(v.y)).value(double(v.z)).endArray();
+}
+
+std::string text(const glm::vec3& v) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "(%.4f, %.4f, %.4f)", double(v.x), double(v.y), double(v.z));
+  return buffer;
+}
+
+}  // namespace
+
+std::string avatarReportJson(const Avatar& avatar) {
+  JsonWriter json;
+  json.beginObject();
+  json.key("name").value(avatar.name).key("description").value(avatar.description.string()).key("units").value(avatar.units);
+  json.key("metresPerUnit").value(double(avatar.metresPerUnit));
+  const geometry::Aabb box = avatar.bounds();
+  json.key("bounds").beginObject();
+  json.key("min");
+  vec3(json, box.min);
+  json.key("max");
+  vec3(json, box.max);
+  json.key("size");
+  vec3(json, box.size());
+  json.endObject();
+  json.key("vertices").value(avatar.vertexCount()).key("triangles").value(avatar.triangleCount());
+  json.key("parts").beginArray();
+  for (const Part& part : avatar.parts) {
+    json.beginObject().key("name").value(part.name).key("kind").value(toString(part.kind));
+    json.key("meshes").beginArray();
+    for (const MeshInstance& m : part.geometry.meshes)
+      json.beginObject().key("id").value(m.id).key("object").value(m.mesh.name).key("source").value(m.source.string())
+          .key("vertices").value(m.mesh.vertexCount()).key("triangles").value(m.mesh.triangleCount())
+          .key("sourceFaces").value(m.mesh.sourceFaceCount).key("material").value(m.material).endObject();
+    json.endArray().key("regions").beginArray();
+    for (const Region& r : part.geometry.regions) {
+      json.beginObject().key("id").value(r.id).key("mesh").value(r.mesh).key("vertices").value(r.vertices.size());
+      if (!r.material.empty()) json.key("material").value(r.material);
+      json.endObject();
+    }
+    json.endArray().endObject();
+  }
+  json.endArray().key("landmarks").beginArray();
+  for (const Part& part : avatar.parts)
+    for (const Landmark& l : part.geometry.landmarks) {
+      json.beginObject().key("name").value(l.name).key("part").value(part.name).key("position");
+      vec3(json, l.position);
+      if (!l.mesh.empty()) json.key("mesh").value(l.mesh);
+      if (l.vertex) json.key("vertex").value(std::size_t(*l.vertex));
+      json.endObject();
+    }
+  json.endArray().key("materials").beginArray();
+  for (const Material& m : avatar.materials) {
+    json.beginObject().key("id").value(m.id).key("diffuse");
+    vec3(json, m.diffuse);
+    json.key("textured").value(!m.diffuseMap.empty()).endObject();
+  }
+  json.endArray();
+  if (const body::Rig* rig = avatar.rig()) {
+    json.key("skeleton").beginObject().key("mesh").value(rig->mesh).key("joints").value(rig->skeleton.size());
+    json.key("envelopes").value(rig->envelopes.size()).key("verticesByInfluenceCount").beginArray();
+    for (std::size_t k = 0; k < body::kMaxInfluences; ++k) json.value(rig->weights.batches[k].vertices.size());
+    json.endArray().key("markers").beginObject();
+    for (const auto& [name, p] : rig->markers) {
+      json.key(name);
+      vec3(json, p);
+    }
+    json.endObject().endObject();
+  }
+  json.endObject();
+  return json.text();
+}
+
+std::string avatarReportText(const Avatar& avatar) {
+  std::string out;
+  if (const body::Rig* rig = avatar.rig()) {
+    out += "skeleton   " + std::to_string(rig->skeleton.size()) + " joints on mesh " + rig->mesh + ", " +
+           std::to_string(rig->envelopes.size()) + " envelopes, " + std::to_string(rig->markers.size()) + " markers\n";
+    for (const auto& [name, p] : rig->markers) out += "  marker   " + name + " " + text(p) + "\n";
+  }
+  const geometry::Aabb box = avatar.bounds();
+  out += "avatar     " + avatar.name + "  (" + avatar.description.string() + ")\n";
+  out += "units      " + avatar.units + "\n";
+  out += "bounds     min " + text(box.min) + "  max " + text(box.max) + "  size " + text(box.size()) + "\n";
+  out += "total      " + std::to_string(avatar.vertexCount()) + " vertices, " + std::to_string(avatar.triangleCount()) + " triangles\n";
+  for (const Part& part : avatar.parts) {
+    out += "part       " + part.name + " (" + toString(part.kind) + ")\n";
+    for (const MeshInstance& m : part.geometry.meshes)
+      out += "  mesh     " + m.id + ": '" + m.mesh.name + "' " + std::to_string(m.mesh.vertexCount()) + " vertices, " +
+             std::to_string(m.mesh.triangleCount()) + " triangles (" + std::to_string(m.mesh.sourceFaceCount) +
+             " faces in the file), material " + (m.material.empty() ? "-" : m.material) + "\n";
+    for (const Region& r : part.geometry.regions)
+      out += "  region   " + r.id + ": " + std::to_string(r.vertices.size()) + " vertices of " + r.mesh +
+             (r.material.empty() ? "" : ", painted " + r.material) + "\n";
+    for (const Landmark& l : part.geometry.landmarks)
+      out += "  landmark " + l.name + " " + text(l.position) +
+             (l.vertex ? "  vertex " + std::to_string(*l.vertex) + " of " + l.mesh : "") + "\n";
+  }
+  return out;
+}
+
+}  // namespace avatara::model
