@@ -3,7 +3,11 @@ add_executable(avatara
   main.cpp
   bvh_command.cpp
   command_line.cpp
+  db_clips_command.cpp
   db_command.cpp
+  db_graph_command.cpp
+  db_support.cpp
+  db_units_command.cpp
   face_command.cpp
   info_command.cpp
   performance.cpp
