@@ -10,10 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "runtime/geometry/aabb.h"
-
-namespace avatara::model {
-struct Avatar;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::render {
 

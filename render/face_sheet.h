@@ -11,13 +11,7 @@
 #include "render/camera.h"
 #include "render/image.h"
 #include "runtime/core/result.h"
-
-namespace avatara::model {
-struct Avatar;
-}
-namespace avatara::face {
-struct FaceModel;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::render {
 

@@ -8,10 +8,7 @@
 
 #include "render/camera.h"
 #include "runtime/core/result.h"
-
-namespace avatara::model {
-struct AvatarFrame;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::render {
 

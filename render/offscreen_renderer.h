@@ -8,11 +8,7 @@
 #include "render/camera.h"
 #include "render/image.h"
 #include "runtime/core/result.h"
-
-namespace avatara::model {
-struct Avatar;
-struct AvatarFrame;
-}  // namespace avatara::model
+#include "runtime/fwd.h"
 
 namespace avatara::render {
 

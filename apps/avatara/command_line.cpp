@@ -53,6 +53,18 @@ Result<Flags> Flags::parse(const std::vector<std::string>& args, const std::vect
   return flags;
 }
 
+std::optional<int> parseCommand(const std::string& command, const std::vector<std::string>& args, const std::vector<FlagSpec>& specs,
+                                const CommandHelp& help, Flags& flags, bool positional) {
+  auto parsed = Flags::parse(args, specs, positional);
+  if (!parsed) return usageError(command, parsed.error().message);
+  if (parsed->wantsHelp()) {
+    std::cout << usage(help.synopsis, help.summary, specs);
+    return kExitOk;
+  }
+  flags = std::move(*parsed);
+  return std::nullopt;
+}
+
 std::optional<std::string> Flags::get(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;

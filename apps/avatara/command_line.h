@@ -47,6 +47,14 @@ class Flags {
 
 std::string usage(const std::string& synopsis, const std::string& summary, const std::vector<FlagSpec>& specs);
 
+// How every command begins: its flags parsed into `flags`; with --help the usage printed. Gives
+// the exit code when the command is done already (help, or a bad command line), else nothing.
+struct CommandHelp {
+  std::string synopsis, summary;
+};
+std::optional<int> parseCommand(const std::string& command, const std::vector<std::string>& args, const std::vector<FlagSpec>& specs,
+                                const CommandHelp& help, Flags& flags, bool positional = false);
+
 // A numeric flag within [lo, hi]: absent, `out` keeps its value and the answer is true; given
 // but not a number in range, false (the caller says what was expected).
 template <typename T>

@@ -14,17 +14,11 @@ bool parseId(const std::string& text, long long& out) { return parseNumber(text,
 std::optional<int> parse(const std::string& name, const std::vector<std::string>& args, std::vector<FlagSpec> specs,
                          const std::string& synopsis, const std::string& summary, Command& out) {
   specs.push_back({"json", "", "print the result as JSON"});
-  auto flags = Flags::parse(args, specs, true);
   const std::string command = "db " + name;
-  if (!flags) return usageError(command, flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara db " + name + " DB " + synopsis, summary, specs);
-    return kExitOk;
-  }
-  if (flags->positional().empty()) return usageError(command, "the database file is required (avatara db " + name + " DB ...)");
+  if (auto exit = parseCommand(command, args, specs, {"avatara db " + name + " DB " + synopsis, summary}, out.flags, true)) return exit;
+  if (out.flags.positional().empty()) return usageError(command, "the database file is required (avatara db " + name + " DB ...)");
   out.name = command;
-  out.db = flags->positional().front();
-  out.flags = std::move(*flags);
+  out.db = out.flags.positional().front();
   return std::nullopt;
 }
 

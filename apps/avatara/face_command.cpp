@@ -68,34 +68,32 @@ std::optional<int> blendFromFlags(const Flags& flags, const face::FaceModel& fac
   return std::nullopt;
 }
 
+const CommandHelp kHelp = {
+    "avatara face --avatar FILE (--expression NAME | --viseme N | --au LIST) [--intensity X]\n"
+    "                    [--out FILE.png] [--obj FILE.obj] [--json]\n"
+    "       avatara face --avatar FILE --sheet expressions|visemes --out FILE.png",
+    "Poses the avatar's muscle face and renders it (under xvfb-run -a without a display),\n"
+    "measures how far it moved, and writes the deformed avatar as OBJ."};
+
 }  // namespace
 
 int runFace(const std::vector<std::string>& args) {
-  auto flags = Flags::parse(args, kFlags);
-  if (!flags) return usageError("face", flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara face --avatar FILE (--expression NAME | --viseme N | --au LIST) [--intensity X]\n"
-                       "                    [--out FILE.png] [--obj FILE.obj] [--json]\n"
-                       "       avatara face --avatar FILE --sheet expressions|visemes --out FILE.png",
-                       "Poses the avatar's muscle face and renders it (under xvfb-run -a without a display),\n"
-                       "measures how far it moved, and writes the deformed avatar as OBJ.",
-                       kFlags);
-    return kExitOk;
-  }
-  const auto file = flags->get("avatar"), out = flags->get("out");
+  Flags flags;
+  if (auto exit = parseCommand("face", args, kFlags, kHelp, flags)) return *exit;
+  const auto file = flags.get("avatar"), out = flags.get("out");
   if (!file || file->empty()) return usageError("face", "--avatar FILE is required");
-  const int chosen = int(flags->has("expression")) + int(flags->has("viseme")) + int(flags->has("au")) + int(flags->has("sheet"));
+  const int chosen = int(flags.has("expression")) + int(flags.has("viseme")) + int(flags.has("au")) + int(flags.has("sheet"));
   if (chosen != 1) return usageError("face", "give exactly one of --expression, --viseme, --au or --sheet");
-  const auto preset = render::cameraPresetFromString(flags->get("view").value_or("face"));
+  const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("face", "--view must be face, bust or body");
-  const auto size = parseSize(flags->get("size").value_or(flags->has("sheet") ? "240x240" : "800x800"));
+  const auto size = parseSize(flags.get("size").value_or(flags.has("sheet") ? "240x240" : "800x800"));
   if (!size) return usageError("face", "--size must be WxH with each side in 16..8192");
   float intensity = 1.0f;
-  if (!numberFlag(*flags, "intensity", 0.0, 2.0, intensity)) return usageError("face", "--intensity must be a number in 0..2");
-  const auto sheet = flags->has("sheet") ? render::faceSheetFromString(*flags->get("sheet")) : std::nullopt;
-  if (flags->has("sheet") && !sheet) return usageError("face", "--sheet must be expressions or visemes");
+  if (!numberFlag(flags, "intensity", 0.0, 2.0, intensity)) return usageError("face", "--intensity must be a number in 0..2");
+  const auto sheet = flags.has("sheet") ? render::faceSheetFromString(*flags.get("sheet")) : std::nullopt;
+  if (flags.has("sheet") && !sheet) return usageError("face", "--sheet must be expressions or visemes");
   if (sheet && !out) return usageError("face", "--sheet needs --out FILE.png");
-  if (!out && !flags->has("obj") && !flags->has("json")) return usageError("face", "give --out, --obj or --json");
+  if (!out && !flags.has("obj") && !flags.has("json")) return usageError("face", "give --out, --obj or --json");
 
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("face", avatar.error().message);
@@ -103,7 +101,7 @@ int runFace(const std::vector<std::string>& args) {
   if (!face) return fail("face", face.error().message);
   face::FaceBlend blend(face->rig, face->bound);
   if (!sheet)
-    if (auto exit = blendFromFlags(*flags, *face, intensity, blend)) return *exit;
+    if (auto exit = blendFromFlags(flags, *face, intensity, blend)) return *exit;
   const face::FacePose pose = blend.pose();
   const model::AvatarFrame rest = model::restFrame(*avatar);
   model::AvatarFrame frame = rest;
@@ -116,16 +114,16 @@ int runFace(const std::vector<std::string>& args) {
     if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("face", loaded.error().message);
     const render::Camera camera = render::frameAvatar(*avatar, *preset, float(size->first) / float(size->second));
     auto image = sheet ? render::drawFaceSheet(**renderer, *avatar, *face, *sheet, camera,
-                                               [&](std::size_t done, std::size_t total) { reportProgress("rendering " + *flags->get("sheet"), done, total); })
+                                               [&](std::size_t done, std::size_t total) { reportProgress("rendering " + *flags.get("sheet"), done, total); })
                        : (*renderer)->render(frame, camera);
     if (!image) return fail("face", image.error().message);
     if (auto written = render::writePng(*image, *out); !written) return fail("face", written.error().message);
   }
-  if (auto obj = flags->get("obj")) {
+  if (auto obj = flags.get("obj")) {
     const io::ExportSubject posed{.avatar = &*avatar, .frame = &frame};
     if (auto written = io::Exporters().named("obj")->write(posed, *obj); !written) return fail("face", written.error().message);
   }
-  if (flags->has("json") && !sheet) std::cout << face::toJson(face::measure(*avatar, *face, rest, frame), face->rig, pose);
+  if (flags.has("json") && !sheet) std::cout << face::toJson(face::measure(*avatar, *face, rest, frame), face->rig, pose);
   else if (out) std::cout << *out << "\n";
   return kExitOk;
 }

@@ -13,23 +13,21 @@ const std::vector<FlagSpec> kFlags = {
     {"json", "", "print JSON instead of text"},
 };
 
+const CommandHelp kHelp = {
+    "avatara info --avatar FILE [--json]",
+    "Loads an avatar description and prints its parts, meshes (vertex and triangle counts),\n"
+    "regions, landmarks, materials, units and bounding box."};
+
 }  // namespace
 
 int runInfo(const std::vector<std::string>& args) {
-  auto flags = Flags::parse(args, kFlags);
-  if (!flags) return usageError("info", flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara info --avatar FILE [--json]",
-                       "Loads an avatar description and prints its parts, meshes (vertex and triangle counts),\n"
-                       "regions, landmarks, materials, units and bounding box.",
-                       kFlags);
-    return kExitOk;
-  }
-  const auto file = flags->get("avatar");
+  Flags flags;
+  if (auto exit = parseCommand("info", args, kFlags, kHelp, flags)) return *exit;
+  const auto file = flags.get("avatar");
   if (!file || file->empty()) return usageError("info", "--avatar FILE is required");
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("info", avatar.error().message);
-  std::cout << (flags->has("json") ? model::avatarReportJson(*avatar) : model::avatarReportText(*avatar));
+  std::cout << (flags.has("json") ? model::avatarReportJson(*avatar) : model::avatarReportText(*avatar));
   return kExitOk;
 }
 

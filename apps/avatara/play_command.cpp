@@ -29,27 +29,25 @@ const std::vector<FlagSpec> kPlayFlags = {
     {"json", "", "print what was played as JSON"},
 };
 
+const CommandHelp kHelp = {
+    "avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR",
+    "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names),\n"
+    "skins the body and renders every frame offscreen (xvfb-run -a without a display); an .mp4\n"
+    "is streamed into ffmpeg, anything else is a folder of PNG frames."};
+
 }  // namespace
 
 int runPlay(const std::vector<std::string>& args) {
-  auto flags = Flags::parse(args, kPlayFlags);
-  if (!flags) return usageError("play", flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR",
-                       "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names),\n"
-                       "skins the body and renders every frame offscreen (xvfb-run -a without a display); an .mp4\n"
-                       "is streamed into ffmpeg, anything else is a folder of PNG frames.",
-                       kPlayFlags);
-    return kExitOk;
-  }
-  const auto file = flags->get("avatar"), clipFile = flags->get("clip"), out = flags->get("out");
+  Flags flags;
+  if (auto exit = parseCommand("play", args, kPlayFlags, kHelp, flags)) return *exit;
+  const auto file = flags.get("avatar"), clipFile = flags.get("clip"), out = flags.get("out");
   if (!file || !clipFile || !out) return usageError("play", "--avatar, --clip and --out are required");
   double from = 0.0, to = -1.0, fps = 30.0, angle = 0.0;
-  if (!numberFlag(*flags, "angle", -360, 360, angle)) return usageError("play", "--angle must be degrees");
-  if (!numberFlag(*flags, "from", 0, 1e6, from)) return usageError("play", "--from must be seconds");
-  if (!numberFlag(*flags, "to", 0, 1e6, to)) return usageError("play", "--to must be seconds");
-  if (!numberFlag(*flags, "fps", 1, 240, fps)) return usageError("play", "--fps must be 1..240");
-  const auto size = parseSize(flags->get("size").value_or("540x720"));
+  if (!numberFlag(flags, "angle", -360, 360, angle)) return usageError("play", "--angle must be degrees");
+  if (!numberFlag(flags, "from", 0, 1e6, from)) return usageError("play", "--from must be seconds");
+  if (!numberFlag(flags, "to", 0, 1e6, to)) return usageError("play", "--to must be seconds");
+  if (!numberFlag(flags, "fps", 1, 240, fps)) return usageError("play", "--fps must be 1..240");
+  const auto size = parseSize(flags.get("size").value_or("540x720"));
   if (!size) return usageError("play", "--size must be WxH");
 
   auto avatar = loadAvatarFile(*file);
@@ -78,7 +76,7 @@ int runPlay(const std::vector<std::string>& args) {
   auto recorded = render::recordFrames(**renderer, camera, timeline, [&](double t, model::AvatarFrame& f) { player->evaluate(t, f); },
                                        frame, **sink, [](std::size_t done, std::size_t total) { reportProgress("frame", done, total); });
   if (!recorded) return fail("play", recorded.error().message);
-  if (flags->has("json")) {
+  if (flags.has("json")) {
     JsonWriter json;
     json.beginObject().key("clip").value(*clipFile).key("jointMap").value(player->jointMap()).key("mappedJoints").value(player->mappedJoints());
     json.key("scale").value(double(player->scale())).key("frames").value(timeline.frames).key("fps").value(fps).key("out").value(*out);

@@ -19,30 +19,28 @@ const std::vector<FlagSpec> kFlags = {
 };
 
 
+const CommandHelp kHelp = {
+    "avatara render --avatar FILE [--view face|bust|body] [--size WxH] --out FILE.png",
+    "Renders the avatar in its rest pose offscreen (OpenGL 3.3 core; under Xvfb when there\n"
+    "is no display: xvfb-run -a avatara render ...) and writes a PNG."};
+
 }  // namespace
 
 int runRender(const std::vector<std::string>& args) {
-  auto flags = Flags::parse(args, kFlags);
-  if (!flags) return usageError("render", flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara render --avatar FILE [--view face|bust|body] [--size WxH] --out FILE.png",
-                       "Renders the avatar in its rest pose offscreen (OpenGL 3.3 core; under Xvfb when there\n"
-                       "is no display: xvfb-run -a avatara render ...) and writes a PNG.",
-                       kFlags);
-    return kExitOk;
-  }
-  const auto file = flags->get("avatar");
+  Flags flags;
+  if (auto exit = parseCommand("render", args, kFlags, kHelp, flags)) return *exit;
+  const auto file = flags.get("avatar");
   if (!file || file->empty()) return usageError("render", "--avatar FILE is required");
-  const auto out = flags->get("out");
+  const auto out = flags.get("out");
   if (!out || out->empty()) return usageError("render", "--out FILE.png is required");
-  const auto preset = render::cameraPresetFromString(flags->get("view").value_or("face"));
+  const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("render", "--view must be face, bust or body");
-  const auto size = parseSize(flags->get("size").value_or("1280x720"));
+  const auto size = parseSize(flags.get("size").value_or("1280x720"));
   if (!size) return usageError("render", "--size must be WxH with each side in 16..8192, e.g. 1280x720");
   render::RenderOptions options;
   options.width = size->first;
   options.height = size->second;
-  if (auto samples = flags->get("samples")) {
+  if (auto samples = flags.get("samples")) {
     if (!parseNumber(*samples, options.samples, 0, 16))
       return usageError("render", "--samples must be an integer in 0..16");
   }

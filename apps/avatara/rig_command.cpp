@@ -17,28 +17,26 @@ const std::vector<FlagSpec> kRigFlags = {
     {"json", "", "print the result as JSON"},
 };
 
+const CommandHelp kHelp = {
+    "avatara rig --avatar FILE [--refit] [--json]",
+    "Fits the biped template to the avatar's body: estimates the markers (ankles, knees, hips,\n"
+    "pelvis, chest, neck, head, shoulders, elbows, wrists, toes) from the mesh where the\n"
+    "description has none, computes Physique envelope weights, and writes the markers into the\n"
+    "description's <skeleton> so an animator can move them."};
+
 }  // namespace
 
 int runRig(const std::vector<std::string>& args) {
-  auto flags = Flags::parse(args, kRigFlags);
-  if (!flags) return usageError("rig", flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara rig --avatar FILE [--refit] [--json]",
-                       "Fits the biped template to the avatar's body: estimates the markers (ankles, knees, hips,\n"
-                       "pelvis, chest, neck, head, shoulders, elbows, wrists, toes) from the mesh where the\n"
-                       "description has none, computes Physique envelope weights, and writes the markers into the\n"
-                       "description's <skeleton> so an animator can move them.",
-                       kRigFlags);
-    return kExitOk;
-  }
-  const auto file = flags->get("avatar");
+  Flags flags;
+  if (auto exit = parseCommand("rig", args, kRigFlags, kHelp, flags)) return *exit;
+  const auto file = flags.get("avatar");
   if (!file) return usageError("rig", "--avatar FILE is required");
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("rig", avatar.error().message);
   const body::Rig* rig = avatar->rig();
   if (!rig) return fail("rig", *file + ": no part has a <skeleton>");
   body::Markers markers = rig->markers;
-  if (flags->has("refit")) {
+  if (flags.has("refit")) {
     auto fitted = body::fitMarkers(avatar->findMesh(rig->mesh)->mesh);
     if (!fitted) return fail("rig", fitted.error().message);
     markers = *fitted;
@@ -46,7 +44,7 @@ int runRig(const std::vector<std::string>& args) {
   if (auto written = model::writeSkeletonMarkers(*file, markers); !written) return fail("rig", written.error().message);
   std::size_t counts[body::kMaxInfluences];
   for (std::size_t k = 0; k < body::kMaxInfluences; ++k) counts[k] = rig->weights.batches[k].vertices.size();
-  if (flags->has("json")) {
+  if (flags.has("json")) {
     JsonWriter json;
     json.beginObject().key("avatar").value(*file).key("joints").value(rig->skeleton.size()).key("markers").value(markers.size());
     json.key("envelopes").value(rig->envelopes.size()).key("verticesByInfluenceCount").beginArray();

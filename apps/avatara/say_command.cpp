@@ -33,31 +33,29 @@ std::vector<FlagSpec> sayFlags() {
   return flags;
 }
 
+const CommandHelp kHelp = {
+    "avatara say --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) --out FILE.mp4\n"
+    "                   [--wav FILE.wav] [--schedule FILE.xml] [--fps 30] [--view face|bust|body]\n"
+    "                   [--motion-db FILE.db]",
+    "Makes the avatar perform: the script goes through the pipeline of XML transducers (parse,\n"
+    "recommend, tts with espeak-ng, lipsync, compile), then every frame of the schedule is\n"
+    "rendered offscreen (xvfb-run -a without a display) and streamed into ffmpeg with the sound."};
+
 }  // namespace
 
 int runSay(const std::vector<std::string>& args) {
   const auto kFlags = sayFlags();
-  auto flags = Flags::parse(args, kFlags);
-  if (!flags) return usageError("say", flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara say --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) --out FILE.mp4\n"
-                       "                   [--wav FILE.wav] [--schedule FILE.xml] [--fps 30] [--view face|bust|body]\n"
-                       "                   [--motion-db FILE.db]",
-                       "Makes the avatar perform: the script goes through the pipeline of XML transducers (parse,\n"
-                       "recommend, tts with espeak-ng, lipsync, compile), then every frame of the schedule is\n"
-                       "rendered offscreen (xvfb-run -a without a display) and streamed into ffmpeg with the sound.",
-                       kFlags);
-    return kExitOk;
-  }
-  const auto file = flags->get("avatar"), out = flags->get("out");
+  Flags flags;
+  if (auto exit = parseCommand("say", args, kFlags, kHelp, flags)) return *exit;
+  const auto file = flags.get("avatar"), out = flags.get("out");
   if (!file) return usageError("say", "--avatar FILE is required");
-  auto request = performanceRequest(*flags);
+  auto request = performanceRequest(flags);
   if (!request) return usageError("say", request.error().message);
-  if (!out && !flags->has("wav") && !flags->has("json") && !flags->has("schedule"))
+  if (!out && !flags.has("wav") && !flags.has("json") && !flags.has("schedule"))
     return usageError("say", "give --out, --wav, --schedule or --json");
-  const auto preset = render::cameraPresetFromString(flags->get("view").value_or("face"));
+  const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("say", "--view must be face, bust or body");
-  const auto size = parseSize(flags->get("size").value_or("640x640"));
+  const auto size = parseSize(flags.get("size").value_or("640x640"));
   if (!size) return usageError("say", "--size must be WxH");
 
   auto avatar = loadAvatarFile(*file);
@@ -86,7 +84,7 @@ int runSay(const std::vector<std::string>& args) {
   const speech::Speech& spoken = *job->audio;
 
   player::PerformancePlayer performance(*avatar, &*face, *job->schedule, {spoken.duration()});
-  if (auto db = flags->get("motion-db")) {
+  if (auto db = flags.get("motion-db")) {
     auto database = motiondb::Database::open(*db);
     if (!database) return fail("say", database.error().message);
     auto library = motiondb::DatabaseUnitLibrary::load(*database);
@@ -98,9 +96,9 @@ int runSay(const std::vector<std::string>& args) {
   }
   const io::ExportSubject subject{.schedule = job->schedule.get(), .bodyLanguage = performance.bodyLanguage(),
                                   .language = request->language, .sampleRate = spoken.sampleRate};
-  if (auto path = flags->get("schedule"))
+  if (auto path = flags.get("schedule"))
     if (auto written = io::Exporters().write(subject, *path); !written) return fail("say", written.error().message);
-  if (auto wav = flags->get("wav"))
+  if (auto wav = flags.get("wav"))
     if (auto written = speech::writeWav(spoken, *wav); !written) return fail("say", written.error().message);
 
   if (out) {
@@ -115,7 +113,7 @@ int runSay(const std::vector<std::string>& args) {
                                          frame, **video, [](std::size_t done, std::size_t total) { reportProgress("frame", done, total); });
     if (!recorded) return fail("say", recorded.error().message);
   }
-  if (flags->has("json")) std::cout << io::scheduleJson(subject);
+  if (flags.has("json")) std::cout << io::scheduleJson(subject);
   else if (out) std::cout << *out << "\n";
   return kExitOk;
 }

@@ -9,22 +9,24 @@
 
 namespace avatara::cli {
 
+namespace {
+
+const CommandHelp kHelp = {
+    "avatara schedule --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) [--out FILE.xml]",
+    "Runs the script through the pipeline and writes only the XML control protocol\n"
+    "(docs/control-protocol.md)."};
+
+}  // namespace
+
 int runSchedule(const std::vector<std::string>& args) {
   std::vector<FlagSpec> kFlags = kPerformanceFlags;
   kFlags.push_back({"out", "FILE.xml", "where to write the control protocol (default: standard output)"});
   kFlags.push_back({"stream", "", "sentence by sentence, in bounded memory, for long scripts"});
-  auto flags = Flags::parse(args, kFlags);
-  if (!flags) return usageError("schedule", flags.error().message);
-  if (flags->wantsHelp()) {
-    std::cout << usage("avatara schedule --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) [--out FILE.xml]",
-                       "Runs the script through the pipeline and writes only the XML control protocol\n"
-                       "(docs/control-protocol.md).",
-                       kFlags);
-    return kExitOk;
-  }
-  const auto file = flags->get("avatar");
+  Flags flags;
+  if (auto exit = parseCommand("schedule", args, kFlags, kHelp, flags)) return *exit;
+  const auto file = flags.get("avatar");
   if (!file) return usageError("schedule", "--avatar FILE is required");
-  auto request = performanceRequest(*flags);
+  auto request = performanceRequest(flags);
   if (!request) return usageError("schedule", request.error().message);
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("schedule", avatar.error().message);
@@ -34,7 +36,7 @@ int runSchedule(const std::vector<std::string>& args) {
   if (!scheduler) return fail("schedule", scheduler.error().message);
 
   pipeline::Schedule schedule;
-  if (flags->has("stream")) {
+  if (flags.has("stream")) {
     std::size_t done = 0;
     auto summary = (*scheduler)->stream([&](const pipeline::Job&, const pipeline::Schedule& sentence, double at) {
       schedule.append(sentence, at);
@@ -50,7 +52,7 @@ int runSchedule(const std::vector<std::string>& args) {
     printWarnings("schedule", job->warnings);
     schedule = *job->schedule;
   }
-  if (auto out = flags->get("out")) {
+  if (auto out = flags.get("out")) {
     if (auto written = pipeline::saveControlProtocol(schedule, *out); !written) return fail("schedule", written.error().message);
     std::cout << *out << "\n";
   } else {

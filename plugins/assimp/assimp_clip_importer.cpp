@@ -99,7 +99,7 @@ Result<ImportedClip> readClip(const std::filesystem::path& file) {
   return out;
 }
 
-bool AssimpClipImporter::reads(const std::string& extension) const {
+bool AssimpClipImporter::handles(const std::string& extension) const {
   return !extension.empty() && Assimp::Importer().IsExtensionSupported(extension.c_str());
 }
 

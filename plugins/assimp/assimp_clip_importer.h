@@ -18,7 +18,7 @@ Result<ImportedClip> readClip(const std::filesystem::path& file);
 class AssimpClipImporter final : public io::ClipImporter {
  public:
   std::string name() const override { return "assimp"; }
-  bool reads(const std::string& extension) const override;
+  bool handles(const std::string& extension) const override;
   Result<ImportedClip> read(const std::filesystem::path& file) const override { return readClip(file); }
 };
 

@@ -8,10 +8,7 @@
 
 #include "render/frame_sink.h"
 #include "runtime/core/result.h"
-
-namespace avatara::speech {
-struct Speech;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::plugins {
 

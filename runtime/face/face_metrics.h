@@ -10,10 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace avatara::model {
-struct Avatar;
-struct AvatarFrame;
-}  // namespace avatara::model
+#include "runtime/fwd.h"
 
 namespace avatara::face {
 

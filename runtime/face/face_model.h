@@ -8,10 +8,7 @@
 #include "runtime/face/face_knowledge.h"
 #include "runtime/face/face_rig.h"
 #include "runtime/face/muscle_layout.h"
-
-namespace avatara::model {
-struct Avatar;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::face {
 

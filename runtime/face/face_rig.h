@@ -11,11 +11,7 @@
 #include "runtime/face/linear_muscle.h"
 #include "runtime/face/muscle_layout.h"
 #include "runtime/face/rotator.h"
-
-namespace avatara::model {
-struct Avatar;
-struct AvatarFrame;
-}  // namespace avatara::model
+#include "runtime/fwd.h"
 
 namespace avatara::face {
 

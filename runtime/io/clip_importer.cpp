@@ -12,7 +12,7 @@ namespace {
 class BvhImporter final : public ClipImporter {
  public:
   std::string name() const override { return "bvh"; }
-  bool reads(const std::string& extension) const override { return extension == ".bvh"; }
+  bool handles(const std::string& extension) const override { return extension == ".bvh"; }
   Result<ImportedClip> read(const std::filesystem::path& file) const override {
     AVATARA_TRY(motion, body::readBvh(file));
     ImportedClip out;
@@ -32,22 +32,9 @@ std::string lowerExtension(const std::filesystem::path& file) {
 
 ClipImporters::ClipImporters() { add(std::make_unique<BvhImporter>()); }
 
-void ClipImporters::add(std::unique_ptr<ClipImporter> importer) { importers_.push_back(std::move(importer)); }
-
-const ClipImporter* ClipImporters::forFile(const std::filesystem::path& file) const {
-  const std::string extension = lowerExtension(file);
-  for (const auto& importer : importers_)
-    if (importer->reads(extension)) return importer.get();
-  return nullptr;
-}
-
 Result<ImportedClip> ClipImporters::read(const std::filesystem::path& file) const {
   const ClipImporter* importer = forFile(file);
-  if (!importer) {
-    std::string names;
-    for (const auto& i : importers_) names += (names.empty() ? "" : ", ") + i->name();
-    return errorAt(file.string(), "no importer reads '" + file.extension().string() + "' files (registered: " + names + ")");
-  }
+  if (!importer) return errorAt(file.string(), "no importer reads '" + file.extension().string() + "' files (registered: " + names() + ")");
   return importer->read(file);
 }
 

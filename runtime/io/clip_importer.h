@@ -12,6 +12,7 @@
 #include "runtime/body/clip.h"
 #include "runtime/body/skeleton.h"
 #include "runtime/core/result.h"
+#include "runtime/io/registry.h"
 
 namespace avatara::io {
 
@@ -25,25 +26,17 @@ class ClipImporter {
   virtual ~ClipImporter() = default;
   virtual std::string name() const = 0;
   // Whether this importer reads files with this extension (lower case, with the dot: ".fbx").
-  virtual bool reads(const std::string& extension) const = 0;
+  virtual bool handles(const std::string& extension) const = 0;
   virtual Result<ImportedClip> read(const std::filesystem::path& file) const = 0;
 };
 
-// ".BVH" → ".bvh".
-std::string lowerExtension(const std::filesystem::path& file);
-
-class ClipImporters {
+// Registered later means asked later: the first importer that reads an extension wins.
+class ClipImporters : public Registry<ClipImporter> {
  public:
   // BVH only; plugins add theirs.
   ClipImporters();
-  // Registered later means asked later: the first importer that reads an extension wins.
-  void add(std::unique_ptr<ClipImporter> importer);
-  const ClipImporter* forFile(const std::filesystem::path& file) const;
-  // Reads with the importer chosen for the file, or says which extensions are known.
+  // Reads with the importer chosen for the file, or says which importers there are.
   Result<ImportedClip> read(const std::filesystem::path& file) const;
-
- private:
-  std::vector<std::unique_ptr<ClipImporter>> importers_;
 };
 
 }  // namespace avatara::io

@@ -12,21 +12,8 @@
 #include <vector>
 
 #include "runtime/core/result.h"
-
-namespace avatara::model {
-struct Avatar;
-struct AvatarFrame;
-}  // namespace avatara::model
-namespace avatara::body {
-struct Skeleton;
-struct Clip;
-}  // namespace avatara::body
-namespace avatara::pipeline {
-struct Schedule;
-}
-namespace avatara::player {
-struct BodyLanguage;
-}
+#include "runtime/io/registry.h"
+#include "runtime/fwd.h"
 
 namespace avatara::io {
 
@@ -46,25 +33,19 @@ class Exporter {
  public:
   virtual ~Exporter() = default;
   virtual std::string name() const = 0;
-  virtual bool writes(const std::string& extension) const = 0;  // lower case, with the dot
+  virtual bool handles(const std::string& extension) const = 0;  // lower case, with the dot
   // What the subject lacks for this exporter ("a posed avatar"), or nothing.
   virtual std::optional<std::string> missing(const ExportSubject& subject) const = 0;
   // Writes the file atomically.
   virtual Status write(const ExportSubject& subject, const std::filesystem::path& file) const = 0;
 };
 
-class Exporters {
+class Exporters : public Registry<Exporter> {
  public:
   Exporters();  // the built-in ones
-  void add(std::unique_ptr<Exporter> exporter);
-  const Exporter* forFile(const std::filesystem::path& file) const;
-  const Exporter* named(const std::string& name) const;
   // Chooses by extension and writes; an unknown extension or a subject lacking what the
   // exporter needs is an error naming the file.
   Status write(const ExportSubject& subject, const std::filesystem::path& file) const;
-
- private:
-  std::vector<std::unique_ptr<Exporter>> exporters_;
 };
 
 // The schedule JSON alone, for printing (`avatara say --json`).

@@ -5,7 +5,7 @@
 #include "runtime/body/bvh.h"
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/json_writer.h"
-#include "runtime/io/clip_importer.h"
+#include "runtime/io/registry.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
 #include "runtime/pipeline/control_protocol.h"
@@ -21,7 +21,7 @@ namespace {
 class ObjExporter final : public Exporter {
  public:
   std::string name() const override { return "obj"; }
-  bool writes(const std::string& extension) const override { return extension == ".obj"; }
+  bool handles(const std::string& extension) const override { return extension == ".obj"; }
   std::optional<std::string> missing(const ExportSubject& s) const override {
     if (!s.avatar || !s.frame) return "a posed avatar";
     return std::nullopt;
@@ -54,7 +54,7 @@ class ObjExporter final : public Exporter {
 class BvhExporter final : public Exporter {
  public:
   std::string name() const override { return "bvh"; }
-  bool writes(const std::string& extension) const override { return extension == ".bvh"; }
+  bool handles(const std::string& extension) const override { return extension == ".bvh"; }
   std::optional<std::string> missing(const ExportSubject& s) const override {
     if (!s.skeleton || !s.clip) return "a motion (a skeleton and a clip)";
     return std::nullopt;
@@ -67,7 +67,7 @@ class BvhExporter final : public Exporter {
 class ControlProtocolExporter final : public Exporter {
  public:
   std::string name() const override { return "control-protocol"; }
-  bool writes(const std::string& extension) const override { return extension == ".xml"; }
+  bool handles(const std::string& extension) const override { return extension == ".xml"; }
   std::optional<std::string> missing(const ExportSubject& s) const override {
     if (!s.schedule) return "a schedule";
     return std::nullopt;
@@ -80,7 +80,7 @@ class ControlProtocolExporter final : public Exporter {
 class ScheduleJsonExporter final : public Exporter {
  public:
   std::string name() const override { return "schedule-json"; }
-  bool writes(const std::string& extension) const override { return extension == ".json"; }
+  bool handles(const std::string& extension) const override { return extension == ".json"; }
   std::optional<std::string> missing(const ExportSubject& s) const override {
     if (!s.schedule) return "a schedule";
     return std::nullopt;
@@ -144,28 +144,9 @@ Exporters::Exporters() {
   add(std::make_unique<ScheduleJsonExporter>());
 }
 
-void Exporters::add(std::unique_ptr<Exporter> exporter) { exporters_.push_back(std::move(exporter)); }
-
-const Exporter* Exporters::forFile(const std::filesystem::path& file) const {
-  const std::string extension = lowerExtension(file);
-  for (const auto& e : exporters_)
-    if (e->writes(extension)) return e.get();
-  return nullptr;
-}
-
-const Exporter* Exporters::named(const std::string& name) const {
-  for (const auto& e : exporters_)
-    if (e->name() == name) return e.get();
-  return nullptr;
-}
-
 Status Exporters::write(const ExportSubject& subject, const std::filesystem::path& file) const {
   const Exporter* exporter = forFile(file);
-  if (!exporter) {
-    std::string names;
-    for (const auto& e : exporters_) names += (names.empty() ? "" : ", ") + e->name();
-    return errorAt(file.string(), "no exporter writes '" + file.extension().string() + "' files (registered: " + names + ")");
-  }
+  if (!exporter) return errorAt(file.string(), "no exporter writes '" + file.extension().string() + "' files (registered: " + names() + ")");
   if (auto lacking = exporter->missing(subject)) return errorAt(file.string(), "the " + exporter->name() + " exporter needs " + *lacking);
   return exporter->write(subject, file);
 }

@@ -16,10 +16,7 @@
 #include "runtime/geometry/mesh.h"
 #include "runtime/model/material.h"
 #include "runtime/model/region.h"
-
-namespace avatara::body {
-struct Rig;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::model {
 

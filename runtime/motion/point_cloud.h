@@ -11,10 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
-namespace avatara::body {
-struct Skeleton;
-struct Clip;
-}  // namespace avatara::body
+#include "runtime/fwd.h"
 
 namespace avatara::motion {
 

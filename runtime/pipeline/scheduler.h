@@ -12,10 +12,7 @@
 
 #include "runtime/pipeline/pipeline.h"
 #include "runtime/pipeline/streaming.h"
-
-namespace avatara::model {
-struct Avatar;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::pipeline {
 

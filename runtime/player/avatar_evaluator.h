@@ -10,17 +10,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-namespace avatara::model {
-struct Avatar;
-struct AvatarFrame;
-}  // namespace avatara::model
-namespace avatara::face {
-class FaceRig;
-struct FacePose;
-}  // namespace avatara::face
-namespace avatara::body {
-struct Rig;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::player {
 

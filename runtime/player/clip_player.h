@@ -12,11 +12,7 @@
 #include "runtime/geometry/aabb.h"
 #include "runtime/io/clip_importer.h"
 #include "runtime/player/avatar_evaluator.h"
-
-namespace avatara::model {
-struct Avatar;
-struct AvatarFrame;
-}  // namespace avatara::model
+#include "runtime/fwd.h"
 
 namespace avatara::player {
 

@@ -14,14 +14,7 @@
 #include "runtime/player/avatar_evaluator.h"
 #include "runtime/player/body_language.h"
 #include "runtime/player/schedule_player.h"
-
-namespace avatara::model {
-struct Avatar;
-struct AvatarFrame;
-}  // namespace avatara::model
-namespace avatara::face {
-struct FaceModel;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::player {
 

@@ -17,13 +17,7 @@
 #include "runtime/face/face_blend.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/speech/viseme_track.h"
-
-namespace avatara::face {
-struct FaceModel;
-}
-namespace avatara::body {
-struct Rig;
-}
+#include "runtime/fwd.h"
 
 namespace avatara::player {
 
