@@ -108,6 +108,15 @@ Result<model::Avatar> loadAvatarFile(const std::string& file) {
   return model::loadAvatar(file, importer, DataSearchPath::fromEnvironment());
 }
 
+std::optional<int> loadAvatarFlag(const std::string& command, const Flags& flags, std::optional<model::Avatar>& avatar) {
+  const auto file = flags.get("avatar");
+  if (!file || file->empty()) return usageError(command, "--avatar FILE is required");
+  auto loaded = loadAvatarFile(*file);
+  if (!loaded) return fail(command, loaded.error().message);
+  avatar = std::move(*loaded);
+  return std::nullopt;
+}
+
 void reportProgress(const std::string& what, std::size_t done, std::size_t total) {
   static const bool terminal = isatty(STDERR_FILENO);
   if (terminal) {

@@ -76,6 +76,9 @@ Result<std::string> resolveDataArgument(const std::string& name);
 
 // Loads an avatar description with the assimp importer and the environment's data path.
 Result<model::Avatar> loadAvatarFile(const std::string& file);
+// The avatar --avatar names, loaded into `avatar`; or the exit code: the usage error when the
+// flag is missing, the failure when the file does not load.
+std::optional<int> loadAvatarFlag(const std::string& command, const Flags& flags, std::optional<model::Avatar>& avatar);
 
 // Progress of long work on stderr: a line rewritten in place on a terminal, a line per quarter
 // otherwise (logs stay readable).

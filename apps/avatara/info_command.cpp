@@ -23,10 +23,8 @@ const CommandHelp kHelp = {
 int runInfo(const std::vector<std::string>& args) {
   Flags flags;
   if (auto exit = parseCommand("info", args, kFlags, kHelp, flags)) return *exit;
-  const auto file = flags.get("avatar");
-  if (!file || file->empty()) return usageError("info", "--avatar FILE is required");
-  auto avatar = loadAvatarFile(*file);
-  if (!avatar) return fail("info", avatar.error().message);
+  std::optional<model::Avatar> avatar;
+  if (auto exit = loadAvatarFlag("info", flags, avatar)) return *exit;
   std::cout << (flags.has("json") ? model::avatarReportJson(*avatar) : model::avatarReportText(*avatar));
   return kExitOk;
 }

@@ -29,31 +29,30 @@ const CommandHelp kHelp = {
 int runRig(const std::vector<std::string>& args) {
   Flags flags;
   if (auto exit = parseCommand("rig", args, kRigFlags, kHelp, flags)) return *exit;
-  const auto file = flags.get("avatar");
-  if (!file) return usageError("rig", "--avatar FILE is required");
-  auto avatar = loadAvatarFile(*file);
-  if (!avatar) return fail("rig", avatar.error().message);
+  std::optional<model::Avatar> avatar;
+  if (auto exit = loadAvatarFlag("rig", flags, avatar)) return *exit;
+  const std::string file = *flags.get("avatar");
   const body::Rig* rig = avatar->rig();
-  if (!rig) return fail("rig", *file + ": no part has a <skeleton>");
+  if (!rig) return fail("rig", file + ": no part has a <skeleton>");
   body::Markers markers = rig->markers;
   if (flags.has("refit")) {
     auto fitted = body::fitMarkers(avatar->findMesh(rig->mesh)->mesh);
     if (!fitted) return fail("rig", fitted.error().message);
     markers = *fitted;
   }
-  if (auto written = model::writeSkeletonMarkers(*file, markers); !written) return fail("rig", written.error().message);
+  if (auto written = model::writeSkeletonMarkers(file, markers); !written) return fail("rig", written.error().message);
   std::size_t counts[body::kMaxInfluences];
   for (std::size_t k = 0; k < body::kMaxInfluences; ++k) counts[k] = rig->weights.batches[k].vertices.size();
   if (flags.has("json")) {
     JsonWriter json;
-    json.beginObject().key("avatar").value(*file).key("joints").value(rig->skeleton.size()).key("markers").value(markers.size());
+    json.beginObject().key("avatar").value(file).key("joints").value(rig->skeleton.size()).key("markers").value(markers.size());
     json.key("envelopes").value(rig->envelopes.size()).key("verticesByInfluenceCount").beginArray();
     for (std::size_t count : counts) json.value(count);
     std::cout << json.endArray().endObject().text();
   } else {
     std::cout << "rigged " << rig->mesh << ": " << rig->skeleton.size() << " joints, " << rig->envelopes.size()
               << " envelopes; vertices with 1/2/3/4 influences: " << counts[0] << "/" << counts[1] << "/" << counts[2]
-              << "/" << counts[3] << "\nmarkers written to " << *file << "\n";
+              << "/" << counts[3] << "\nmarkers written to " << file << "\n";
   }
   return kExitOk;
 }

@@ -24,12 +24,10 @@ int runSchedule(const std::vector<std::string>& args) {
   kFlags.push_back({"stream", "", "sentence by sentence, in bounded memory, for long scripts"});
   Flags flags;
   if (auto exit = parseCommand("schedule", args, kFlags, kHelp, flags)) return *exit;
-  const auto file = flags.get("avatar");
-  if (!file) return usageError("schedule", "--avatar FILE is required");
   auto request = performanceRequest(flags);
   if (!request) return usageError("schedule", request.error().message);
-  auto avatar = loadAvatarFile(*file);
-  if (!avatar) return fail("schedule", avatar.error().message);
+  std::optional<model::Avatar> avatar;
+  if (auto exit = loadAvatarFlag("schedule", flags, avatar)) return *exit;
   auto engine = plugins::EspeakEngine::create();
   if (!engine) return fail("schedule", engine.error().message);
   auto scheduler = pipeline::Scheduler::create(*avatar, **engine, *request);

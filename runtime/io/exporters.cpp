@@ -16,16 +16,34 @@ namespace avatara::io {
 
 namespace {
 
-// Every mesh as an object ("o id"), in the avatar's order (body, eyes, then accessories),
-// vertices in the mesh's own units and order, normals, triangles.
-class ObjExporter final : public Exporter {
+// What a built-in exporter needs of the subject.
+enum class Needs { PosedAvatar, Motion, Schedule };
+
+// A built-in exporter: one extension, one kind of subject.
+class BuiltIn : public Exporter {
  public:
-  std::string name() const override { return "obj"; }
-  bool handles(const std::string& extension) const override { return extension == ".obj"; }
+  BuiltIn(std::string name, std::string extension, Needs needs) : name_(std::move(name)), extension_(std::move(extension)), needs_(needs) {}
+  std::string name() const override { return name_; }
+  bool handles(const std::string& extension) const override { return extension == extension_; }
   std::optional<std::string> missing(const ExportSubject& s) const override {
-    if (!s.avatar || !s.frame) return "a posed avatar";
+    switch (needs_) {
+      case Needs::PosedAvatar: return s.avatar && s.frame ? std::nullopt : std::optional<std::string>("a posed avatar");
+      case Needs::Motion: return s.skeleton && s.clip ? std::nullopt : std::optional<std::string>("a motion (a skeleton and a clip)");
+      case Needs::Schedule: return s.schedule ? std::nullopt : std::optional<std::string>("a schedule");
+    }
     return std::nullopt;
   }
+
+ private:
+  std::string name_, extension_;
+  Needs needs_;
+};
+
+// Every mesh as an object ("o id"), in the avatar's order (body, eyes, then accessories),
+// vertices in the mesh's own units and order, normals, triangles.
+class ObjExporter final : public BuiltIn {
+ public:
+  ObjExporter() : BuiltIn("obj", ".obj", Needs::PosedAvatar) {}
   Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
     std::string text = "# " + s.avatar->name + " (" + s.avatar->units + "), written by avatara\n";
     char line[128];
@@ -51,40 +69,25 @@ class ObjExporter final : public Exporter {
   }
 };
 
-class BvhExporter final : public Exporter {
+class BvhExporter final : public BuiltIn {
  public:
-  std::string name() const override { return "bvh"; }
-  bool handles(const std::string& extension) const override { return extension == ".bvh"; }
-  std::optional<std::string> missing(const ExportSubject& s) const override {
-    if (!s.skeleton || !s.clip) return "a motion (a skeleton and a clip)";
-    return std::nullopt;
-  }
+  BvhExporter() : BuiltIn("bvh", ".bvh", Needs::Motion) {}
   Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
     return body::writeBvh(body::toBvh(*s.skeleton, *s.clip), file);
   }
 };
 
-class ControlProtocolExporter final : public Exporter {
+class ControlProtocolExporter final : public BuiltIn {
  public:
-  std::string name() const override { return "control-protocol"; }
-  bool handles(const std::string& extension) const override { return extension == ".xml"; }
-  std::optional<std::string> missing(const ExportSubject& s) const override {
-    if (!s.schedule) return "a schedule";
-    return std::nullopt;
-  }
+  ControlProtocolExporter() : BuiltIn("control-protocol", ".xml", Needs::Schedule) {}
   Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
     return pipeline::saveControlProtocol(*s.schedule, file);
   }
 };
 
-class ScheduleJsonExporter final : public Exporter {
+class ScheduleJsonExporter final : public BuiltIn {
  public:
-  std::string name() const override { return "schedule-json"; }
-  bool handles(const std::string& extension) const override { return extension == ".json"; }
-  std::optional<std::string> missing(const ExportSubject& s) const override {
-    if (!s.schedule) return "a schedule";
-    return std::nullopt;
-  }
+  ScheduleJsonExporter() : BuiltIn("schedule-json", ".json", Needs::Schedule) {}
   Status write(const ExportSubject& s, const std::filesystem::path& file) const override {
     return writeFileAtomically(file, scheduleJson(s));
   }
