@@ -58,3 +58,4 @@ avatara_add_test(test_player QUICK SOURCES test_player.cpp fixtures/keyed_unit_l
 # The central path with only the libraries linked: no `avatara` command involved.
 avatara_add_test(test_performance GL SOURCES test_performance.cpp media_support.h
                  LIBS Qt6::Gui avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_ffmpeg)
+avatara_add_test(test_io QUICK SOURCES test_io.cpp LIBS avatara_plugin_assimp)
