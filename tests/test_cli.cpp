@@ -101,8 +101,12 @@ class TestCli : public QObject {
     const QString out = dir.filePath("face.png");
     const Run run = runAvatara({"render", "--avatar", sample(), "--view", "face", "--size", "320x240", "--out", out});
     QVERIFY2(run.code == 0, run.err.constData());
-    QImage image(out);
-    QCOMPARE(image.size(), QSize(320, 240));
+    const QImage face(out);
+    QCOMPARE(face.size(), QSize(320, 240));
+    // The face fills the middle, lit warm; the corners are the background.
+    const QColor middle = face.pixelColor(160, 120), corner = face.pixelColor(2, 2);
+    QVERIFY2(middle.red() > corner.red() + 60 && middle.red() > middle.blue() + 30,
+             qPrintable(QString("middle %1, corner %2").arg(middle.name(), corner.name())));
   }
 
   void faceJsonMeasuresASmile() {

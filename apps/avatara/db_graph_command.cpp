@@ -13,12 +13,25 @@ namespace avatara::cli::db {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+const std::vector<FlagSpec> kGraphFlags = {
+    {"window", "K", "frames compared and blended over (default 10)"},
+    {"threshold", "M", "largest point-cloud distance of a transition, metres rms (default 0.05)"},
+    {"neighbours", "N", "candidates examined per frame (default 12)"},
+};
+
+const std::vector<FlagSpec> kSpliceFlags = {
+    {"request", "FUNCTION@SECONDS[:INTENSITY]", "a gesture whose stroke lands at that time (repeatable)"},
+    {"duration", "S", "the motion lasts at least this long"},
+    {"out", "FILE.bvh", "write the spliced motion as BVH"},
+};
+
+}  // namespace
+
 int runBuildGraph(const std::vector<std::string>& args) {
   Command c;
-  if (auto done = parse("build-graph", args, {{"window", "K", "frames compared and blended over (default 10)"},
-                                              {"threshold", "M", "largest point-cloud distance of a transition, metres rms (default 0.05)"},
-                                              {"neighbours", "N", "candidates examined per frame (default 12)"}},
-                        "[--window K] [--threshold M] [--neighbours N]",
+  if (auto done = parse("build-graph", args, kGraphFlags, "[--window K] [--threshold M] [--neighbours N]",
                         "Finds transitions between all frames of all clips (Kovar motion graph: point-cloud distance over\n"
                         "K frames after 2D alignment, local minima under the threshold, dead ends pruned) and stores\n"
                         "them, replacing the previous graph, in one transaction.",
@@ -45,10 +58,7 @@ int runBuildGraph(const std::vector<std::string>& args) {
 
 int runSplice(const std::vector<std::string>& args) {
   Command c;
-  if (auto done = parse("splice", args, {{"request", "FUNCTION@SECONDS[:INTENSITY]", "a gesture whose stroke lands at that time (repeatable)"},
-                                         {"duration", "S", "the motion lasts at least this long"},
-                                         {"out", "FILE.bvh", "write the spliced motion as BVH"}},
-                        "--request greeting@0.5 [--request offer@2.0 ...] [--out seq.bvh]",
+  if (auto done = parse("splice", args, kSpliceFlags, "--request greeting@0.5 [--request offer@2.0 ...] [--out seq.bvh]",
                         "Chooses a unit per request and the transitions between them (dynamic programming over\n"
                         "transition cost and timing error), time-warps each so its stroke lands on time, fills gaps\n"
                         "with rest motion, and writes the result.",
