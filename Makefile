@@ -2,7 +2,8 @@
 #   make demo    install what is missing, build, render the sample avatar to out/
 #   make test    install what is missing, build, run every test
 #   make bench   build optimised and print the benchmark table
-#   make sanitize  build with ASan+UBSan and run every test
+#   make sanitize  build with ASan+UBSan and run every test (a small quarantine, so the
+#                  bounded-memory test measures our memory, not ASan's freed-block cache)
 
 BUILD     ?= build
 BUILD_REL ?= build-release
@@ -37,7 +38,7 @@ bench: setup
 sanitize: setup
 	cmake -S . -B $(BUILD_SAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DAVATARA_SANITIZE=ON -DAVATARA_BUILD_BENCH=OFF
 	cmake --build $(BUILD_SAN) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=8 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(BUILD_SAN) --output-on-failure -j $(JOBS)
 
 clean:
