@@ -31,7 +31,11 @@ Result<AtomicFile> AtomicFile::open(const fs::path& requested) {
   if (requested.empty() || !requested.has_filename()) return errorAt(requested.string(), "is not a file name");
   std::error_code ec;
   fs::path target = requested;
-  if (fs::is_symlink(fs::symlink_status(requested, ec))) target = fs::weakly_canonical(requested, ec);
+  if (fs::is_symlink(fs::symlink_status(requested, ec))) {
+    const fs::path resolved = fs::weakly_canonical(requested, ec);
+    if (ec || resolved.empty()) return errorAt(requested.string(), "is a symbolic link that cannot be followed");
+    target = resolved;
+  }
   const fs::file_status status = fs::status(target, ec);
   mode_t mode = 0666;
   if (fs::exists(status)) {
