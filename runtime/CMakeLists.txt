@@ -35,6 +35,7 @@ avatara_add_library(avatara_runtime
   face/sphincter_muscle.cpp
   io/clip_importer.cpp
   io/exporters.cpp
+  io/registry.cpp
   model/avatar.cpp
   model/avatar_description.cpp
   model/avatar_frame.cpp

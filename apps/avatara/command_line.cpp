@@ -3,12 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <sstream>
-#include <type_traits>
 
 #include "plugins/assimp/assimp_importer.h"
 #include "runtime/core/data_path.h"

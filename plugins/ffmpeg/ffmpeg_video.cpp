@@ -31,13 +31,13 @@ std::string number(double v) {
   return text;
 }
 
-// A temporary file in the system's temporary folder, removed when this goes.
+// A temporary file in the system's temporary folder, ending in `suffix`, removed when this goes.
 struct ScratchFile {
   std::string path;
   int fd = -1;
-  explicit ScratchFile(const char* stem) {
-    path = (fs::temp_directory_path() / (std::string(stem) + "-XXXXXX")).string();
-    fd = ::mkostemp(path.data(), O_CLOEXEC);
+  ScratchFile(const char* stem, const std::string& suffix) {
+    path = (fs::temp_directory_path() / (std::string(stem) + "-XXXXXX" + suffix)).string();
+    fd = ::mkostemps(path.data(), int(suffix.size()), O_CLOEXEC);
     if (fd < 0) path.clear();
   }
   ~ScratchFile() {
@@ -91,10 +91,9 @@ bool writeAll(int fd, const std::uint8_t* data, std::size_t size, int& error) {
 class FfmpegVideo final : public render::FrameSink {
  public:
   FfmpegVideo(fs::path out, VideoOptions options, AtomicFile target)
-      : out_(std::move(out)), options_(std::move(options)), target_(std::move(target)), log_("avatara-ffmpeg-log"), wav_("avatara-speech") {}
+      : out_(std::move(out)), options_(std::move(options)), target_(std::move(target)), log_("avatara-ffmpeg-log", ".txt"), wav_("avatara-speech", ".wav") {}
 
   ~FfmpegVideo() override {
-    if (!wavPath_.empty()) ::unlink(wavPath_.c_str());
     if (pid_ > 0) {
       if (pipe_ >= 0) ::close(pipe_);
       ::kill(pid_, SIGTERM);
@@ -105,7 +104,7 @@ class FfmpegVideo final : public render::FrameSink {
 
   Status prepareAudio() {
     if (!options_.audio) return success();
-    if (wav_.fd < 0) return errorAt(out_.string(), "cannot make a temporary file for the sound");
+    if (wav_.path.empty()) return errorAt(out_.string(), "cannot make a temporary file for the sound");
     // The speech delayed and cut or padded to the video's length.
     const speech::Speech& s = *options_.audio;
     const int rate = s.sampleRate > 0 ? s.sampleRate : 22050;
@@ -115,9 +114,7 @@ class FfmpegVideo final : public render::FrameSink {
     const std::size_t total = std::size_t(std::lround(std::max(0.0, options_.duration) * rate));
     fitted.samples.assign(total, 0);
     for (std::size_t i = 0; i < s.samples.size() && delay + i < total; ++i) fitted.samples[delay + i] = s.samples[i];
-    wavPath_ = wav_.path + ".wav";
-    AVATARA_CHECK(speech::writeWav(fitted, wavPath_));
-    return success();
+    return speech::writeWav(fitted, wav_.path);
   }
 
   Status write(const render::Image& frame) override {
@@ -134,6 +131,7 @@ class FfmpegVideo final : public render::FrameSink {
   }
 
   Status finish() override {
+    if (failed_) return errorAt(out_.string(), "ffmpeg failed earlier");
     if (pid_ < 0) return errorAt(out_.string(), "no frames to encode");
     ::close(pipe_);
     pipe_ = -1;
@@ -147,9 +145,9 @@ class FfmpegVideo final : public render::FrameSink {
     std::vector<std::string> args = {"ffmpeg", "-nostdin", "-y", "-loglevel", "error",
                                      "-f", "rawvideo", "-pix_fmt", "rgba", "-s", std::to_string(width) + "x" + std::to_string(height),
                                      "-framerate", number(options_.framesPerSecond), "-i", "pipe:0"};
-    if (!wavPath_.empty()) args.insert(args.end(), {"-i", wavPath_});
+    if (options_.audio) args.insert(args.end(), {"-i", wav_.path});
     args.insert(args.end(), {"-c:v", "libx264", "-preset", options_.preset, "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
-    if (!wavPath_.empty()) args.insert(args.end(), {"-c:a", "aac"});
+    if (options_.audio) args.insert(args.end(), {"-c:a", "aac"});
     args.insert(args.end(), {"-f", "mp4", target_.temporary().string()});
 
     int fds[2];
@@ -196,8 +194,7 @@ class FfmpegVideo final : public render::FrameSink {
   fs::path out_;
   VideoOptions options_;
   AtomicFile target_;
-  ScratchFile log_, wav_;
-  std::string wavPath_;
+  ScratchFile log_, wav_;  // ffmpeg's messages; the fitted speech (replaced in place by writeWav)
   pid_t pid_ = -1;
   int pipe_ = -1;
   int width_ = 0, height_ = 0;

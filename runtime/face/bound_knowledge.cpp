@@ -10,7 +10,6 @@ namespace avatara::face {
 
 Result<BoundKnowledge> BoundKnowledge::bind(const FaceKnowledge& kb, const FaceRig& rig) {
   BoundKnowledge b;
-  b.channelCount_ = rig.channelCount();
   for (const ActionUnit& au : kb.actionUnits) b.actionUnitIds_.push_back(au.id);
 
   auto begin = [&] { return Range{std::uint32_t(b.terms_.size()), 0}; };

@@ -34,9 +34,6 @@ class BoundKnowledge {
   std::optional<std::size_t> viseme(int id) const;  // 1..20
 
   std::size_t actionUnitCount() const { return actionUnitChannels_.size(); }
-  std::size_t expressionCount() const { return expressionUnits_.size(); }
-  std::size_t visemeCount() const { return visemeUnits_.size(); }
-  std::size_t channelCount() const { return channelCount_; }
 
   std::span<const Term> actionUnitChannels(std::size_t au) const { return actionUnitChannels_[au].view(terms_); }
   std::span<const Term> expressionUnits(std::size_t e) const { return expressionUnits_[e].view(terms_); }
@@ -52,7 +49,6 @@ class BoundKnowledge {
   std::vector<Range> actionUnitChannels_, expressionUnits_, visemeUnits_, visemeChannels_;
   std::vector<int> actionUnitIds_, visemeIds_;
   std::vector<std::string> expressionNames_;
-  std::size_t channelCount_ = 0;
 };
 
 }  // namespace avatara::face

@@ -12,8 +12,6 @@ void FaceBlend::clear() {
   std::fill(channels_.begin(), channels_.end(), 0.0f);
 }
 
-void FaceBlend::addActionUnit(std::size_t index, float intensity) { actionUnits_[index] += intensity; }
-
 void FaceBlend::addActionUnits(const ActionUnitWeights& weights, float scale) {
   for (const auto& [id, w] : weights)
     if (const auto index = knowledge_.actionUnit(id)) actionUnits_[*index] += w * scale;

@@ -16,7 +16,6 @@ class FaceBlend {
   FaceBlend(const FaceRig& rig, const BoundKnowledge& knowledge);
 
   void clear();
-  void addActionUnit(std::size_t index, float intensity);
   // By FACS number, for authored lists (`avatara face --au 12:0.8`); unknown numbers are skipped.
   void addActionUnits(const ActionUnitWeights& weights, float scale = 1.0f);
   void addExpression(std::size_t index, float intensity = 1.0f);

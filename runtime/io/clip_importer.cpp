@@ -1,8 +1,5 @@
 #include "runtime/io/clip_importer.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "runtime/body/bvh.h"
 
 namespace avatara::io {
@@ -23,12 +20,6 @@ class BvhImporter final : public ClipImporter {
 };
 
 }  // namespace
-
-std::string lowerExtension(const std::filesystem::path& file) {
-  std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return extension;
-}
 
 ClipImporters::ClipImporters() { add(std::make_unique<BvhImporter>()); }
 

@@ -12,8 +12,7 @@ namespace avatara::player {
 
 PerformancePlayer::PerformancePlayer(const model::Avatar& avatar, const face::FaceModel* face, pipeline::Schedule schedule,
                                      const PerformanceOptions& options)
-    : avatar_(avatar),
-      face_(face),
+    : face_(face),
       channels_(std::move(schedule), face, avatar.rig()),
       evaluator_(avatar, face ? &face->rig : nullptr),
       length_(std::max(channels_.schedule().duration, options.audioDuration) + options.tail) {
@@ -30,7 +29,7 @@ Result<const BodyLanguage*> PerformancePlayer::realiseGestures(const motion::Uni
 
 std::size_t PerformancePlayer::frameCount(double fps) const {
   // Frames at begin, begin + 1/fps, ... up to the first at or past the end; the recording then
-  // lasts frameCount / fps, and the sound is cut or padded to that (render/video_writer.h).
+  // lasts frameCount / fps, and the sound is cut or padded to that (plugins/ffmpeg/ffmpeg_video.h).
   return std::size_t(std::ceil(duration() * fps - 1e-9));
 }
 

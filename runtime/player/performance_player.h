@@ -4,7 +4,6 @@
 // exporters all play through this. Evaluating a frame allocates nothing.
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -51,10 +50,8 @@ class PerformancePlayer {
   Gaze gaze() const { return gaze_; }
 
   const pipeline::Schedule& schedule() const { return channels_.schedule(); }
-  const SchedulePlayer& channels() const { return channels_; }
 
  private:
-  const model::Avatar& avatar_;
   const face::FaceModel* face_;
   SchedulePlayer channels_;
   AvatarEvaluator evaluator_;
