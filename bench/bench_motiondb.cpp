@@ -25,7 +25,7 @@ using namespace avatara;
 
 // A database in a temporary folder with the CMU captures and the authored gestures.
 struct Library {
-  std::filesystem::path folder;
+  bench::ScratchFolder folder{"avatara-bench"};  // first, so it goes last
   std::unique_ptr<motiondb::Database> db;
   std::unique_ptr<motiondb::DatabaseUnitLibrary> units;
   std::vector<body::Clip> clips;  // every clip, as stored
@@ -40,11 +40,9 @@ T orExit(Result<T> r) {
 Library& library() {
   static Library l = [] {
     Library out;
-    out.folder = std::filesystem::temp_directory_path() / ("avatara-bench-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(out.folder);
     const model::Avatar& avatar = bench::sampleAvatar();
     out.db = std::make_unique<motiondb::Database>(
-        orExit(motiondb::Database::create(out.folder / "bench.db", "makehuman", avatar.rig()->skeleton, avatar.jointMaps())));
+        orExit(motiondb::Database::create(out.folder.path / "bench.db", "makehuman", avatar.rig()->skeleton, avatar.jointMaps())));
     for (const char* name : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
       const auto path = orExit(DataSearchPath::fromEnvironment().resolve(name, "/"));
       const auto motion = orExit(body::readBvh(path));
@@ -55,7 +53,6 @@ Library& library() {
     orExit(out.db->buildGraph({}));
     for (const auto& row : orExit(out.db->clips())) out.clips.push_back(orExit(out.db->clipMotion(row.id)));
     out.units = orExit(motiondb::DatabaseUnitLibrary::load(*out.db));
-    std::atexit([] { std::filesystem::remove_all(library().folder); });
     return out;
   }();
   return l;

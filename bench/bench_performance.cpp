@@ -39,7 +39,7 @@ T orExit(Result<T> r) {
 }
 
 struct Performance {
-  fs::path folder;
+  bench::ScratchFolder folder{"avatara-bench-performance"};  // first, so it goes last
   face::FaceModel face;
   pipeline::Job job;
 };
@@ -49,9 +49,7 @@ Performance& performance() {
     Performance out;
     const model::Avatar& avatar = bench::sampleAvatar();
     out.face = orExit(face::loadFaceModel(avatar));
-    out.folder = fs::temp_directory_path() / ("avatara-bench-performance-" + std::to_string(::getpid()));
-    fs::create_directories(out.folder);
-    auto db = orExit(motiondb::Database::create(out.folder / "gestures.db", "makehuman", avatar.rig()->skeleton, avatar.jointMaps()));
+    auto db = orExit(motiondb::Database::create(out.folder.path / "gestures.db", "makehuman", avatar.rig()->skeleton, avatar.jointMaps()));
     const io::ClipImporters importers = plugins::clipImporters();
     for (const auto& entry : fs::directory_iterator(std::string(AVATARA_SOURCE_DIR) + "/samples/motions"))
       if (entry.path().extension() == ".xml") orExit(db.importClip(orExit(motiondb::clipFromFile(db, entry.path(), importers))));
@@ -61,7 +59,6 @@ Performance& performance() {
     request.script = std::string(AVATARA_SOURCE_DIR) + "/samples/scripts/welcome.xml";
     auto scheduler = orExit(pipeline::Scheduler::create(avatar, *engine, request));
     out.job = orExit(scheduler->wait());
-    std::atexit([] { fs::remove_all(performance().folder); });
     return out;
   }();
   return p;
@@ -73,7 +70,7 @@ void BM_SplicedPerformanceFrame(benchmark::State& state) {
   // The player over the loaded face, with the script's gestures spliced from the database.
   player::PerformancePlayer player(avatar, &p.face, *p.job.schedule, {p.job.audio->duration()});
   {
-    auto db = orExit(motiondb::Database::open(p.folder / "gestures.db"));
+    auto db = orExit(motiondb::Database::open(p.folder.path / "gestures.db"));
     auto library = orExit(motiondb::DatabaseUnitLibrary::load(db));
     orExit(player.realiseGestures(*library));
   }
@@ -118,7 +115,7 @@ constexpr std::size_t kEncodedFrames = 90;
 
 void BM_VideoEncodeThroughPipe(benchmark::State& state) {
   const auto& images = renderedFrames();
-  const fs::path out = performance().folder / "pipe.mp4";
+  const fs::path out = performance().folder.path / "pipe.mp4";
   for (auto _ : state) {
     auto video = orExit(plugins::openVideo(out, {30.0}));
     for (std::size_t f = 0; f < kEncodedFrames; ++f) orExit(video->write(images[f % images.size()]));
@@ -131,8 +128,8 @@ BENCHMARK(BM_VideoEncodeThroughPipe)->Unit(benchmark::kMillisecond)->UseRealTime
 // What `say` did before: every frame a PNG on disk, then ffmpeg reading the folder.
 void BM_VideoEncodeThroughPngFiles(benchmark::State& state) {
   const auto& images = renderedFrames();
-  const fs::path folder = performance().folder / "png";
-  const fs::path out = performance().folder / "png.mp4";
+  const fs::path folder = performance().folder.path / "png";
+  const fs::path out = performance().folder.path / "png.mp4";
   for (auto _ : state) {
     auto sink = orExit(render::pngFolder(folder));
     for (std::size_t f = 0; f < kEncodedFrames; ++f) orExit(sink->write(images[f % images.size()]));
