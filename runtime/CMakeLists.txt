@@ -7,7 +7,9 @@ avatara_add_library(avatara_runtime
   core/json_writer.cpp
   core/result.cpp
   core/xml_file.cpp
+  core/xml_text.cpp
   geometry/mesh.cpp
+  geometry/triangle_bvh.cpp
   geometry/weld.cpp
   body/biped.cpp
   body/bvh.cpp
@@ -31,6 +33,7 @@ avatara_add_library(avatara_runtime
   face/face_rig.cpp
   face/linear_muscle.cpp
   face/muscle_layout.cpp
+  face/muscle_layout_writer.cpp
   face/rotator.cpp
   face/sphincter_muscle.cpp
   io/clip_importer.cpp

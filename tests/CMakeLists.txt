@@ -51,6 +51,7 @@ avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_ass
 find_package(SQLite3 REQUIRED)
 avatara_add_test(test_motiondb SOURCES test_motiondb.cpp cli_support.h LIBS avatara_motiondb avatara_plugin_assimp SQLite::SQLite3)
 add_dependencies(test_motiondb avatara)
+avatara_add_test(test_authoring QUICK SOURCES test_authoring.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_core QUICK SOURCES test_core.cpp LIBS avatara_runtime)
 avatara_add_test(test_schedule QUICK SOURCES test_schedule.cpp LIBS avatara_runtime)
 avatara_add_test(test_motion QUICK SOURCES test_motion.cpp fixtures/keyed_unit_library.h fixtures/sample_files.h LIBS avatara_runtime)

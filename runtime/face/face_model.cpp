@@ -13,7 +13,7 @@ Result<FaceModel> loadFaceModel(const model::Avatar& avatar) {
   FaceModel face;
   AVATARA_TRY(layout, loadMuscleLayout(files->muscles));
   face.layout = std::move(layout);
-  mirrorLeftToRight(face.layout);
+  mirrorPartners(face.layout);
   AVATARA_TRY(rig, FaceRig::bind(face.layout, avatar));
   face.rig = std::move(rig);
   AVATARA_TRY(knowledge, loadFaceKnowledge(files->actionUnits, files->expressions, files->visemes));

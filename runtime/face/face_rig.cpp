@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "runtime/geometry/mesh.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
 
@@ -12,14 +13,10 @@ namespace {
 Result<model::Region> selectOn(const MuscleLayout& layout, const std::string& regionName, const std::string& what,
                                const model::MeshInstance& mesh) {
   const NamedRegion* named = layout.findRegion(regionName);
-  for (const auto* groups : {&named->definition.include, &named->definition.exclude})
-    for (const auto& group : *groups)
-      for (const auto& shape : group.shapes)
-        for (std::uint32_t v : shape.vertices)
-          if (v >= mesh.mesh.vertexCount())
-            return errorAt(layout.file.string(), "region '" + regionName + "' names vertex " + std::to_string(v) +
-                                                     " but mesh '" + mesh.id + "' has " +
-                                                     std::to_string(mesh.mesh.vertexCount()));
+  const std::string misfit =
+      model::checkVertexShapes(named->definition, mesh.mesh.vertexCount(), geometry::meshSignature(mesh.mesh));
+  if (!misfit.empty())
+    return errorAt(layout.file.string(), "region '" + regionName + "' does not fit mesh '" + mesh.id + "': " + misfit);
   model::Region region = model::selectRegion(named->definition, mesh.mesh.positions, mesh.mesh.normals);
   if (region.vertices.empty())
     return errorAt(layout.file.string(), "region '" + regionName + "' of " + what + " selects no vertex of mesh '" +

@@ -30,6 +30,7 @@ struct LinearMuscle {
   float influence(const glm::vec3& p) const;
   // The displacement of p at contraction c (before region weighting).
   glm::vec3 displacement(const glm::vec3& p, float contraction) const;
+  bool operator==(const LinearMuscle&) const = default;
 };
 
 // A muscle, rotator or sphincter bound to a mesh: the vertices it can move, and for each the

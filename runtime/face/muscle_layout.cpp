@@ -189,17 +189,14 @@ model::RegionShape reflect(model::RegionShape shape, float planeX) {
       shape.b.x = -shape.b.x;
       break;
     case Kind::Vertices:
+    case Kind::Painted:
       break;  // vertex ids have no mirror without a symmetry map of the mesh
   }
   return shape;
 }
 
-std::string mirroredName(const std::string& name) {
-  const std::string left = "_left";
-  if (name.size() > left.size() && name.compare(name.size() - left.size(), left.size(), left) == 0)
-    return name.substr(0, name.size() - left.size()) + "_right";
-  return name;
-}
+Side opposite(Side side) { return side == Side::Left ? Side::Right : side == Side::Right ? Side::Left : Side::Centre; }
+
 
 // The mirrored region's name, creating it the first time.
 std::string mirrorRegion(MuscleLayout& layout, const std::string& name) {
@@ -238,7 +235,16 @@ Result<MuscleLayout> loadMuscleLayout(const std::filesystem::path& file) {
   return LayoutReader(*xml).read();
 }
 
-void mirrorLeftToRight(MuscleLayout& layout) {
+std::string mirroredName(const std::string& name) {
+  for (auto [from, to] : {std::pair<std::string_view, std::string_view>{"_left", "_right"}, {"_right", "_left"}})
+    if (name.size() > from.size() && name.compare(name.size() - from.size(), from.size(), from) == 0)
+      return name.substr(0, name.size() - from.size()) + std::string(to);
+  return name;
+}
+
+glm::vec3 mirrorPoint(const glm::vec3& p, float symmetryX) { return reflect(p, symmetryX); }
+
+void mirrorPartners(MuscleLayout& layout) {
   auto exists = [&](const std::string& name) {
     for (const auto& m : layout.linear)
       if (m.muscle.name == name) return true;
@@ -249,11 +255,11 @@ void mirrorLeftToRight(MuscleLayout& layout) {
   const std::size_t linearCount = layout.linear.size();
   for (std::size_t i = 0; i < linearCount; ++i) {
     const LinearMuscleSpec& left = layout.linear[i];
-    if (left.side != Side::Left || left.mirror.empty() || exists(left.mirror)) continue;
+    if (left.side == Side::Centre || left.mirror.empty() || exists(left.mirror)) continue;
     LinearMuscleSpec right = left;
     right.muscle.name = left.mirror;
     right.mirror = left.muscle.name;
-    right.side = Side::Right;
+    right.side = opposite(left.side);
     right.muscle.attachment = reflect(left.muscle.attachment, layout.symmetryX);
     right.muscle.insertion = reflect(left.muscle.insertion, layout.symmetryX);
     right.region = mirrorRegion(layout, left.region);
@@ -262,11 +268,11 @@ void mirrorLeftToRight(MuscleLayout& layout) {
   const std::size_t rotatorCount = layout.rotators.size();
   for (std::size_t i = 0; i < rotatorCount; ++i) {
     const RotatorSpec& left = layout.rotators[i];
-    if (left.side != Side::Left || left.mirror.empty() || exists(left.mirror)) continue;
+    if (left.side == Side::Centre || left.mirror.empty() || exists(left.mirror)) continue;
     RotatorSpec right = left;
     right.rotator.name = left.mirror;
     right.mirror = left.rotator.name;
-    right.side = Side::Right;
+    right.side = opposite(left.side);
     right.rotator.pivot = reflect(left.rotator.pivot, layout.symmetryX);
     for (RotatorTarget& target : right.targets) target.region = mirrorRegion(layout, target.region);
     for (RotatorSlide& slide : right.slides) {

@@ -22,6 +22,7 @@ const char* toString(Side side);
 struct NamedRegion {
   std::string name;
   model::RegionDefinition definition;
+  bool operator==(const NamedRegion&) const = default;
 };
 
 struct LinearMuscleSpec {
@@ -29,17 +30,20 @@ struct LinearMuscleSpec {
   Side side = Side::Centre;
   std::string mirror;  // name of the partner on the other side, if any
   std::string region;  // restrict to this layout region, or empty
+  bool operator==(const LinearMuscleSpec&) const = default;
 };
 
 struct SphincterSpec {
   SphincterMuscle muscle;
   std::string region;
+  bool operator==(const SphincterSpec&) const = default;
 };
 
 // What a rotator turns: a region of one mesh, or a whole mesh (the lower teeth, the tongue).
 struct RotatorTarget {
   std::string mesh;
   std::string region;  // empty: every vertex of the mesh at weight 1
+  bool operator==(const RotatorTarget&) const = default;
 };
 
 // Skin a rotator carries along rather than turns: at the rotator's largest angle the region
@@ -49,6 +53,7 @@ struct RotatorSlide {
   std::string mesh;
   std::string region;  // empty: the whole mesh
   glm::vec3 offset{0.0f};
+  bool operator==(const RotatorSlide&) const = default;
 };
 
 struct RotatorSpec {
@@ -57,6 +62,7 @@ struct RotatorSpec {
   std::string mirror;
   std::vector<RotatorTarget> targets;
   std::vector<RotatorSlide> slides;
+  bool operator==(const RotatorSpec&) const = default;
 };
 
 struct MuscleLayout {
@@ -75,8 +81,13 @@ struct MuscleLayout {
 // mirror partners that exist); errors name the file and line.
 Result<MuscleLayout> loadMuscleLayout(const std::filesystem::path& file);
 
-// Builds the partner of every left-side muscle and rotator that names a mirror not yet in the
-// layout, by reflecting across x = symmetryX. Regions are mirrored too ("_left" → "_right").
-void mirrorLeftToRight(MuscleLayout& layout);
+// Builds the partner of every sided muscle and rotator that names a mirror not yet in the
+// layout, by reflecting across x = symmetryX: a file holds one side of a symmetric face and
+// the other follows it. Regions are mirrored too ("_left" ↔ "_right").
+void mirrorPartners(MuscleLayout& layout);
+
+// "x_left" ↔ "x_right"; other names are their own mirror.
+std::string mirroredName(const std::string& name);
+glm::vec3 mirrorPoint(const glm::vec3& p, float symmetryX);
 
 }  // namespace avatara::face

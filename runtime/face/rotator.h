@@ -25,6 +25,7 @@ struct Rotator {
   float maxAngle = 0.4f;
 
   float clamp(float angle) const { return angle < minAngle ? minAngle : (angle > maxAngle ? maxAngle : angle); }
+  bool operator==(const Rotator&) const = default;
 };
 
 // A rotator bound to one mesh: the region's vertices with their weights.

@@ -25,6 +25,7 @@ struct SphincterMuscle {
 
   float falloff(const glm::vec3& p) const;  // f, 0 outside the ellipse
   glm::vec3 displacement(const glm::vec3& p, float contraction) const;
+  bool operator==(const SphincterMuscle&) const = default;
 };
 
 inline BoundField bind(const SphincterMuscle& muscle, std::span<const glm::vec3> rest, std::span<const float> weight = {}) {

@@ -1,6 +1,7 @@
 #include "runtime/geometry/mesh.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
 
@@ -34,6 +35,20 @@ std::string validate(const Mesh& mesh) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       return "a vertex position is not a finite number";
   return {};
+}
+
+std::string meshSignature(const Mesh& mesh) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (const Triangle& t : mesh.triangles)
+    for (std::uint32_t v : t)
+      for (int byte = 0; byte < 4; ++byte) {
+        hash ^= (v >> (8 * byte)) & 0xffu;
+        hash *= 1099511628211ull;
+      }
+  char text[64];
+  std::snprintf(text, sizeof text, "%zuv%zut-%016llx", mesh.vertexCount(), mesh.triangleCount(),
+                static_cast<unsigned long long>(hash));
+  return text;
 }
 
 }  // namespace avatara::geometry

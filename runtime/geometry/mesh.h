@@ -36,6 +36,11 @@ struct Mesh {
 void computeVertexNormals(const std::vector<glm::vec3>& positions,
                           const std::vector<Triangle>& triangles, std::vector<glm::vec3>& normals);
 
+// Names a mesh's topology: "<vertices>v<triangles>t-<FNV-1a of the triangles' indices>". Data
+// tied to vertex ids (painted weights) carries it, so that it is refused on another mesh
+// rather than silently misapplied; a mesh only moved or deformed keeps its signature.
+std::string meshSignature(const Mesh& mesh);
+
 // Checks the invariants every consumer relies on; returns what is wrong, or empty.
 std::string validate(const Mesh& mesh);
 

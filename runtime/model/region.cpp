@@ -26,6 +26,7 @@ float RegionShape::distance(const glm::vec3& p) const {
       return glm::dot(p - a, glm::normalize(b));
     case Kind::Facing:
     case Kind::Vertices:
+    case Kind::Painted:
       return 0.0f;
   }
   return 0.0f;
@@ -34,6 +35,11 @@ float RegionShape::distance(const glm::vec3& p) const {
 float RegionShape::weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const {
   if (kind == Kind::Vertices)
     return std::binary_search(vertices.begin(), vertices.end(), vertex) ? 1.0f : 0.0f;
+  if (kind == Kind::Painted) {
+    const auto it = std::lower_bound(vertices.begin(), vertices.end(), vertex);
+    if (it == vertices.end() || *it != vertex) return 0.0f;
+    return weights[static_cast<std::size_t>(it - vertices.begin())];
+  }
   // Facing: "distance" is how far the cosine falls short of the least one allowed.
   const float d = kind == Kind::Facing ? radius - glm::dot(normal, glm::normalize(b)) : distance(p);
   if (d <= 0.0f) return 1.0f;
@@ -58,6 +64,28 @@ float Region::weightOf(std::uint32_t vertex) const {
   auto it = std::lower_bound(vertices.begin(), vertices.end(), vertex);
   if (it == vertices.end() || *it != vertex) return 0.0f;
   return weights[static_cast<std::size_t>(it - vertices.begin())];
+}
+
+const RegionShape* RegionDefinition::painted() const {
+  for (const RegionGroup& group : include)
+    for (const RegionShape& shape : group.shapes)
+      if (shape.kind == RegionShape::Kind::Painted) return &shape;
+  return nullptr;
+}
+
+std::string checkVertexShapes(const RegionDefinition& definition, std::size_t vertexCount,
+                              const std::string& meshSignature) {
+  for (const auto* groups : {&definition.include, &definition.exclude})
+    for (const RegionGroup& group : *groups)
+      for (const RegionShape& shape : group.shapes) {
+        if (shape.kind == RegionShape::Kind::Painted && shape.signature != meshSignature)
+          return "its weights were painted on mesh " + shape.signature + ", not on this one (" + meshSignature +
+                 "); repaint them, or use shapes, which fit any mesh";
+        for (std::uint32_t v : shape.vertices)
+          if (v >= vertexCount)
+            return "it names vertex " + std::to_string(v) + " but the mesh has " + std::to_string(vertexCount);
+      }
+  return {};
 }
 
 Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions,

@@ -14,15 +14,21 @@
 namespace avatara::model {
 
 // One selecting shape. Inside it the weight is 1; it falls smoothly to 0 over `falloff`
-// (mesh units) outside.
+// (mesh units) outside. Two kinds name vertices instead of space: a vertex list (weight 1)
+// and painted weights, which belong to one mesh and carry its signature
+// (geometry::meshSignature) so that they are refused on any other.
 struct RegionShape {
-  enum class Kind { Box, Sphere, Ellipsoid, HalfSpace, Facing, Vertices };
+  enum class Kind { Box, Sphere, Ellipsoid, HalfSpace, Facing, Vertices, Painted };
   Kind kind = Kind::Box;
   glm::vec3 a{0.0f};      // box min, sphere/ellipsoid centre, half-space point
   glm::vec3 b{0.0f};      // box max, ellipsoid radii, half-space outward normal, facing direction
   float radius = 0.0f;    // sphere radius; for Facing the least cosine between normal and direction
   float falloff = 0.0f;
-  std::vector<std::uint32_t> vertices;  // Kind::Vertices
+  std::vector<std::uint32_t> vertices;  // Kind::Vertices and Kind::Painted, ascending
+  std::vector<float> weights;           // Kind::Painted: parallel to vertices, in (0, 1]
+  std::string signature;                // Kind::Painted: the mesh the weights were painted on
+
+  bool operator==(const RegionShape&) const = default;
 
   // Signed distance outside the shape (≤ 0 inside), exact for box, sphere and half-space and
   // scaled by the smallest radius for an ellipsoid.
@@ -35,12 +41,17 @@ struct RegionShape {
 // All shapes of a group must hold (intersection).
 struct RegionGroup {
   std::vector<RegionShape> shapes;
+  bool operator==(const RegionGroup&) const = default;
   float weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const;
 };
 
 struct RegionDefinition {
   std::vector<RegionGroup> include;  // union
   std::vector<RegionGroup> exclude;  // subtracted
+  bool operator==(const RegionDefinition&) const = default;
+
+  // The painted shape of the definition, if it has one (an include group of its own).
+  const RegionShape* painted() const;
 };
 
 struct Region {
@@ -56,6 +67,11 @@ struct Region {
 
 // Evaluates a definition on a mesh's positions: weight = max over include groups, times
 // (1 − max over exclude groups); vertices of weight 0 are left out.
+// Where a definition's painted or listed vertices do not fit the mesh (an index past its end,
+// or weights painted on a mesh of another signature): what is wrong, or empty.
+std::string checkVertexShapes(const RegionDefinition& definition, std::size_t vertexCount,
+                              const std::string& meshSignature);
+
 Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions,
                     std::span<const glm::vec3> normals);
 

@@ -1,6 +1,9 @@
 #include "runtime/model/region_reader.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 
@@ -21,6 +24,40 @@ Result<RegionShape> readShape(const XmlFile& xml, xml_node node) {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
     shape.vertices = std::move(list);
+    return shape;
+  }
+  if (kind == "painted") {
+    // "vertex weight" pairs, as the editor's brush leaves them.
+    AVATARA_CHECK(xml.allowAttributes(node, {"signature"}));
+    shape.kind = RegionShape::Kind::Painted;
+    AVATARA_TRY(signature, xml.text(node, "signature"));
+    shape.signature = signature;
+    std::vector<std::pair<std::uint32_t, float>> pairs;
+    const std::string text = node.child_value();
+    const char* p = text.c_str();
+    while (true) {
+      while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+      if (!*p) break;
+      char* end = nullptr;
+      const unsigned long vertex = std::strtoul(p, &end, 10);
+      if (end == p || (*end != ' ' && *end != '\t' && *end != '\n' && *end != '\r'))
+        return xml.error(node, "expected 'vertex weight' pairs, got '" + std::string(p, std::min<std::size_t>(std::strlen(p), 20)) + "'");
+      p = end;
+      const float weight = std::strtof(p, &end);
+      if (end == p || !std::isfinite(weight) || !(weight > 0.0f) || weight > 1.0f)
+        return xml.error(node, "vertex " + std::to_string(vertex) + " needs a weight in (0, 1]");
+      if (vertex > 0xffffffffu) return xml.error(node, "vertex " + std::to_string(vertex) + " is out of range");
+      pairs.emplace_back(static_cast<std::uint32_t>(vertex), weight);
+      p = end;
+    }
+    std::sort(pairs.begin(), pairs.end());
+    for (std::size_t i = 1; i < pairs.size(); ++i)
+      if (pairs[i].first == pairs[i - 1].first)
+        return xml.error(node, "vertex " + std::to_string(pairs[i].first) + " is painted twice");
+    for (const auto& [vertex, weight] : pairs) {
+      shape.vertices.push_back(vertex);
+      shape.weights.push_back(weight);
+    }
     return shape;
   }
   if (kind == "box") {
@@ -68,7 +105,7 @@ Result<RegionShape> readShape(const XmlFile& xml, xml_node node) {
   } else {
     return errorAt(xml.path().string(), xml.lineOf(node),
                    "unknown element <" + kind +
-                       "> (expected <box>, <sphere>, <ellipsoid>, <halfspace>, <facing> or <vertices>)");
+                       "> (expected <box>, <sphere>, <ellipsoid>, <halfspace>, <facing>, <vertices> or <painted>)");
   }
   AVATARA_TRY(falloff, xml.number(node, "falloff", 0.0f));
   if (falloff < 0.0f) return xml.error(node, "attribute 'falloff' must not be negative");

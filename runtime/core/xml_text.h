@@ -1,0 +1,40 @@
+// Writing XML that people also edit by hand. Numbers are written in the shortest form that
+// reads back to the same float (so load → save → load keeps the model exactly), and a saved
+// file is spliced into the text it came from, element by element, so that an animator's
+// comments and layout survive every element the save did not change.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+namespace avatara::xml_text {
+
+// The shortest decimal d such that float(d) · scale == value: for a value stored in one unit
+// and written in another (radians written as degrees, scale = π/180), and scale 1 for plain
+// numbers. Never "-0".
+std::string number(float value, float scale = 1.0f);
+std::string vec3(const glm::vec3& v);
+
+// `text` with &, <, > and " escaped for a double-quoted attribute value.
+std::string escape(std::string_view text);
+
+struct Span {
+  std::size_t begin = 0, end = 0;  // [begin, end) of the text
+  bool operator==(const Span&) const = default;
+};
+
+// The element whose '<' is at `open`: its start tag through its end tag (or "/>"), reading
+// quoted attribute values, comments, CDATA and nested elements correctly. {open, open} when the
+// text is not well formed there.
+Span elementSpan(std::string_view text, std::size_t open);
+// Its start tag alone, through '>'.
+Span startTagSpan(std::string_view text, std::size_t open);
+// The span widened to whole lines when only blanks share them: what to cut to remove it.
+Span wholeLines(std::string_view text, Span span);
+// The blanks before `open` on its line: the indentation of an element written there.
+std::string indentAt(std::string_view text, std::size_t open);
+
+}  // namespace avatara::xml_text

@@ -1,0 +1,236 @@
+// What the editor writes and picks with, in the libraries where the command line can use it
+// too: a muscle layout saves and loads back number for number; saving over the sample keeps
+// its text wherever nothing changed (byte for byte when nothing did) and its comments where
+// something did; painted weights are refused on another mesh; a ray finds the same surface
+// point as testing every triangle, on the real face, deformed.
+#include <QtTest>
+
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "runtime/core/angles.h"
+#include "runtime/core/xml_text.h"
+#include "runtime/face/face_model.h"
+#include "runtime/face/muscle_layout_writer.h"
+#include "runtime/geometry/triangle_bvh.h"
+#include "runtime/model/avatar_frame.h"
+#include "test_support.h"
+
+using namespace avatara;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readAll(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+fs::path sampleLayoutPath() { return test::sourcePath("samples/avatars/makehuman/face/muscles.xml"); }
+
+face::MuscleLayout loadOrFail(const fs::path& file) {
+  auto layout = face::loadMuscleLayout(file);
+  if (!layout) qFatal("%s", layout.error().message.c_str());
+  return std::move(layout).value();
+}
+
+// Every triangle, no hierarchy: the reference the tree must agree with.
+std::optional<geometry::SurfaceHit> bruteForce(const geometry::Ray& ray, std::span<const glm::vec3> positions,
+                                               std::span<const geometry::Triangle> triangles) {
+  geometry::TriangleBvh one;
+  std::optional<geometry::SurfaceHit> best;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    one.build(positions, triangles.subspan(t, 1));
+    auto hit = one.intersect(ray, positions);
+    if (hit && (!best || hit->distance < best->distance)) {
+      hit->triangle = static_cast<std::uint32_t>(t);
+      best = hit;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+class TestAuthoring : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+  fs::path folder() const { return dir_.path().toStdString(); }
+
+ private slots:
+  void numbersReadBackExactly() {
+    for (float v : {0.0f, 1.0f, -0.0065f, 0.1f, 1.4867f, 3.0e-7f, 12345.678f, -2.5e6f}) {
+      const std::string text = xml_text::number(v);
+      QCOMPARE(std::stof(text), v);
+    }
+    QCOMPARE(xml_text::number(28.0f * kDegree, kDegree), std::string("28"));
+    const float odd = 0.4321987f;
+    QCOMPARE(std::stof(xml_text::number(odd, kDegree)) * kDegree, odd);
+    QCOMPARE(xml_text::number(-0.0f), std::string("0"));
+  }
+
+  void elementSpansReadQuotesCommentsAndNesting() {
+    const std::string text = "<a>\n  <b x=\"1>2\"/>\n  <c><!-- </c> --><c/></c>\n</a>\n";
+    const std::size_t b = text.find("<b"), c = text.find("<c>");
+    QCOMPARE(text.substr(b, xml_text::elementSpan(text, b).end - b), std::string("<b x=\"1>2\"/>"));
+    QCOMPARE(text.substr(c, xml_text::elementSpan(text, c).end - c), std::string("<c><!-- </c> --><c/></c>"));
+    const auto lines = xml_text::wholeLines(text, xml_text::elementSpan(text, b));
+    QCOMPARE(text.substr(lines.begin, lines.end - lines.begin), std::string("  <b x=\"1>2\"/>\n"));
+    QCOMPARE(xml_text::elementSpan("<a><b></a>", 0).end, std::size_t(0));  // not well formed
+  }
+
+  void aLayoutRoundTrips() {
+    const face::MuscleLayout sample = loadOrFail(sampleLayoutPath());
+    const fs::path fresh = folder() / "fresh.xml";
+    std::ofstream(fresh) << face::formatMuscleLayout(sample);
+    face::MuscleLayout again = loadOrFail(fresh);
+    QCOMPARE(again.regions.size(), sample.regions.size());
+    QVERIFY(again.regions == sample.regions);
+    QVERIFY(again.linear == sample.linear);
+    QVERIFY(again.sphincters == sample.sphincters);
+    QVERIFY(again.rotators == sample.rotators);
+    QCOMPARE(again.mesh, sample.mesh);
+    // And the fresh text is itself stable.
+    QCOMPARE(face::formatMuscleLayout(again), face::formatMuscleLayout(sample));
+  }
+
+  void savingAnUnchangedLayoutKeepsEveryByte() {
+    const fs::path copy = folder() / "unchanged.xml";
+    fs::copy_file(sampleLayoutPath(), copy, fs::copy_options::overwrite_existing);
+    QVERIFY(face::saveMuscleLayout(loadOrFail(copy), copy).ok());
+    QCOMPARE(readAll(copy), readAll(sampleLayoutPath()));
+  }
+
+  void savingAChangeRewritesOnlyThatElement() {
+    const fs::path copy = folder() / "changed.xml";
+    fs::copy_file(sampleLayoutPath(), copy, fs::copy_options::overwrite_existing);
+    face::MuscleLayout layout = loadOrFail(copy);
+    QVERIFY(layout.linear.size() > 3);
+    layout.linear[1].muscle.elasticity = 0.0123f;
+    layout.linear[1].muscle.insertion.y += 0.001f;
+    const std::string removed = layout.linear[2].muscle.name;
+    layout.linear.erase(layout.linear.begin() + 2);
+    face::LinearMuscleSpec added = layout.linear[0];
+    added.muscle.name = "risorius_test_left";
+    added.mirror = "risorius_test_right";
+    layout.linear.push_back(added);
+    model::RegionShape painted;
+    painted.kind = model::RegionShape::Kind::Painted;
+    painted.signature = "13380v26756t-0123456789abcdef";
+    painted.vertices = {3, 17, 4000};
+    painted.weights = {1.0f, 0.25f, 0.5f};
+    layout.regions.push_back({"painted_test", {{model::RegionGroup{{painted}}}, {}}});
+    QVERIFY(face::saveMuscleLayout(layout, copy).ok());
+
+    const face::MuscleLayout again = loadOrFail(copy);
+    QVERIFY(again.linear == layout.linear);
+    QVERIFY(again.regions == layout.regions);
+    QVERIFY(again.rotators == layout.rotators);
+    const std::string before = readAll(sampleLayoutPath()), after = readAll(copy);
+    // The comments stay, the removed muscle goes, and the text around the changes is the
+    // original's: the file grew by about what was added, not by a reformatting.
+    QVERIFY(after.find("<!-- Brow muscles. -->") != std::string::npos);
+    QVERIFY(after.find("<!-- Regions restricting what may move. -->") != std::string::npos);
+    QVERIFY(after.find("\"" + removed + "\"") == std::string::npos);
+    QVERIFY(after.find("risorius_test_left") != std::string::npos);
+    QCOMPARE(after.substr(0, 400), before.substr(0, 400));
+    QVERIFY(std::abs(double(after.size()) - double(before.size())) < 1200);
+  }
+
+  void mirroringWorksFromEitherSide() {
+    face::MuscleLayout layout;
+    layout.mesh = "skin";
+    layout.symmetryX = 0.01f;
+    face::LinearMuscleSpec right;
+    right.muscle = {"buccinator_right", {-0.03f, 1.49f, 0.09f}, {-0.04f, 1.48f, 0.12f}, 0.5f, 0.03f, 0.05f, 0.005f};
+    right.side = face::Side::Right;
+    right.mirror = "buccinator_left";
+    layout.linear.push_back(right);
+    face::mirrorPartners(layout);
+    QCOMPARE(layout.linear.size(), std::size_t(2));
+    const face::LinearMuscleSpec& left = layout.linear[1];
+    QCOMPARE(left.muscle.name, std::string("buccinator_left"));
+    QCOMPARE(left.side, face::Side::Left);
+    QVERIFY(std::abs(left.muscle.attachment.x - 0.05f) < 1e-6f);
+    QCOMPARE(face::mirroredName("zygomatic_left"), std::string("zygomatic_right"));
+    QCOMPARE(face::mirroredName("orbicularis"), std::string("orbicularis"));
+  }
+
+  void paintedWeightsAreRefusedOnAnotherMesh() {
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    face::MuscleLayout layout = loadOrFail(sampleLayoutPath());
+    const geometry::Mesh& skin = avatar->findMesh("skin")->mesh;
+    model::RegionShape painted;
+    painted.kind = model::RegionShape::Kind::Painted;
+    painted.signature = geometry::meshSignature(skin);
+    painted.vertices = {10, 11};
+    painted.weights = {0.5f, 1.0f};
+    layout.regions.push_back({"cheek_paint", {{model::RegionGroup{{painted}}}, {}}});
+    layout.linear[0].region = "cheek_paint";
+    auto rig = face::FaceRig::bind(layout, *avatar);
+    QVERIFY2(rig.ok(), rig.ok() ? "" : rig.error().message.c_str());
+
+    layout.regions.back().definition.include[0].shapes[0].signature = "100v196t-00000000000000ff";
+    auto refused = face::FaceRig::bind(layout, *avatar);
+    QVERIFY(!refused.ok());
+    QVERIFY2(refused.error().message.find("cheek_paint") != std::string::npos, refused.error().message.c_str());
+    QVERIFY2(refused.error().message.find("painted on mesh 100v196t") != std::string::npos, refused.error().message.c_str());
+
+    // And through the file: a <painted> region reads back with its weights.
+    const fs::path file = folder() / "painted.xml";
+    layout.regions.back().definition.include[0].shapes[0].signature = geometry::meshSignature(skin);
+    QVERIFY(face::saveMuscleLayout(layout, file).ok());
+    const face::MuscleLayout again = loadOrFail(file);
+    QVERIFY(again.regions.back() == layout.regions.back());
+  }
+
+  void aBadPaintedRegionNamesItsLine() {
+    const fs::path file = folder() / "bad_paint.xml";
+    std::ofstream(file) << "<muscle-layout version=\"1\" mesh=\"skin\">\n  <region name=\"r\">\n"
+                           "    <painted signature=\"x\">1 0.5 2 nan</painted>\n  </region>\n</muscle-layout>\n";
+    auto layout = face::loadMuscleLayout(file);
+    QVERIFY(!layout.ok());
+    QVERIFY2(layout.error().message.find("bad_paint.xml:3") != std::string::npos, layout.error().message.c_str());
+    QVERIFY2(layout.error().message.find("vertex 2") != std::string::npos, layout.error().message.c_str());
+  }
+
+  void theTreeFindsWhatEveryTriangleFinds() {
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY(avatar.ok());
+    auto face = face::loadFaceModel(*avatar);
+    QVERIFY(face.ok());
+    // Smiling, so the tree is tested refitted to a deformed face, not only at rest.
+    face::FaceBlend blend(face->rig, face->bound);
+    blend.addActionUnits({{12, 1.0f}, {26, 0.6f}});
+    model::AvatarFrame frame = model::restFrame(*avatar);
+    const geometry::Mesh& skin = avatar->findMesh("skin")->mesh;
+    geometry::TriangleBvh tree;
+    tree.build(skin.positions, skin.triangles);
+    face::evaluate(*avatar, face->rig, blend.pose(), frame);
+    const auto& positions = frame.meshes[face->rig.faceMesh()].positions;
+    tree.refit(positions);
+    int hits = 0;
+    for (float x = -0.06f; x <= 0.06f; x += 0.02f)
+      for (float y = 1.46f; y <= 1.60f; y += 0.035f) {
+        const geometry::Ray ray{{x, y, 1.0f}, {0.05f * x, 0.0f, -1.0f}};
+        const auto fast = tree.intersect(ray, positions);
+        const auto slow = bruteForce(ray, positions, skin.triangles);
+        QCOMPARE(fast.has_value(), slow.has_value());
+        if (!fast) continue;
+        ++hits;
+        QCOMPARE(fast->triangle, slow->triangle);
+        QVERIFY(std::abs(fast->distance - slow->distance) < 1e-5f);
+        QVERIFY(glm::dot(fast->normal, ray.direction) < 0.0f);
+      }
+    QVERIFY(hits > 20);  // the rays were on the face
+    QVERIFY(!tree.intersect({{0.0f, 1.5f, 1.0f}, {0.0f, 0.0f, 1.0f}}, positions));  // looking away
+  }
+};
+
+QTEST_GUILESS_MAIN(TestAuthoring)
+#include "test_authoring.moc"
