@@ -48,6 +48,7 @@ add_subdirectory(motiondb)
 add_subdirectory(plugins)
 add_subdirectory(render)
 add_subdirectory(apps)
+add_subdirectory(editor)
 
 if(AVATARA_BUILD_TESTS)
   enable_testing()

@@ -114,6 +114,12 @@ std::optional<std::size_t> FaceRig::channel(const std::string& name) const {
   return std::nullopt;
 }
 
+const BoundField* FaceRig::field(std::size_t channel) const {
+  const Channel& c = channels_[channel];
+  if (c.kind != ChannelKind::LinearMuscle && c.kind != ChannelKind::Sphincter) return nullptr;
+  return &fields_[c.index];
+}
+
 const Rotator* FaceRig::rotator(std::size_t channel) const {
   const Channel& c = channels_[channel];
   return c.kind == ChannelKind::Jaw || c.kind == ChannelKind::Eyelid ? &rotators_[c.index] : nullptr;

@@ -32,6 +32,8 @@ class FaceRig {
   const std::string& channelName(std::size_t channel) const { return channels_[channel].name; }
   ChannelKind channelKind(std::size_t channel) const { return channels_[channel].kind; }
   const Rotator* rotator(std::size_t channel) const;
+  // What a muscle channel moves at full contraction (for an influence view); null for rotators.
+  const BoundField* field(std::size_t channel) const;
 
   FacePose neutral() const { return FacePose{std::vector<float>(channels_.size(), 0.0f)}; }
   // Contractions into [0, 1], angles into the rotators' limits.

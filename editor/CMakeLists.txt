@@ -1,0 +1,52 @@
+# The editor (Tiled's layout: libtiled + tiledapp). avatara_editor holds everything, so tests
+# and benchmarks drive the same widgets; avatara-editor only parses its command line.
+find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+
+avatara_add_library(avatara_editor
+  application.cpp
+  editor_state.cpp
+  main_window.cpp
+  screenshot.cpp
+  commands/add_muscle_command.cpp
+  commands/change_muscle_value_command.cpp
+  commands/move_muscle_end_command.cpp
+  commands/muscle_command.cpp
+  commands/paint_region_command.cpp
+  commands/remove_muscle_command.cpp
+  commands/replace_layout_command.cpp
+  commands/set_mirroring_command.cpp
+  document/avatar_document.cpp
+  panels/expression_panel.cpp
+  panels/issues_panel.cpp
+  panels/muscle_list_model.cpp
+  panels/muscle_panel.cpp
+  panels/region_panel.cpp
+  tools/muscle_drag.cpp
+  tools/muscle_tool.cpp
+  tools/region_brush_tool.cpp
+  tools/select_tool.cpp
+  tools/tool.cpp
+  tools/tool_manager.cpp
+  viewport/muscle_gizmo.cpp
+  viewport/orbit_camera.cpp
+  viewport/viewport.cpp
+  # headers with Q_OBJECT, for moc
+  document/avatar_document.h
+  editor_state.h
+  main_window.h
+  panels/expression_panel.h
+  panels/issues_panel.h
+  panels/muscle_list_model.h
+  panels/muscle_panel.h
+  panels/region_panel.h
+  tools/tool_manager.h
+  viewport/viewport.h
+)
+set_target_properties(avatara_editor PROPERTIES AUTOMOC ON)
+target_link_libraries(avatara_editor
+  PUBLIC avatara_runtime Qt6::Widgets Qt6::OpenGLWidgets
+  PRIVATE avatara_render avatara_plugin_assimp Qt6::OpenGL)
+
+add_executable(avatara-editor app/main.cpp)
+target_link_libraries(avatara-editor PRIVATE avatara_editor)
+avatara_configure_target(avatara-editor)

@@ -1,0 +1,73 @@
+// avatara-editor: the authoring application. All of it lives in the avatara_editor library;
+// this only reads the command line and opens the window.
+#include <cstdio>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+
+#include "editor/application.h"
+#include "editor/main_window.h"
+#include "editor/screenshot.h"
+
+int main(int argc, char** argv) {
+  avatara::editor::prepareApplication();
+  QApplication app(argc, argv);
+  QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Avatara's editor: place the muscles of a face on its mesh, paint regions, and see expressions and visemes live.\n"
+      "See docs/editor.md."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(QStringLiteral("avatar"), QStringLiteral("An avatar description (.xml) to open."), QStringLiteral("[avatar]"));
+  const QCommandLineOption autosave(QStringLiteral("autosave-seconds"),
+                                    QStringLiteral("Idle seconds after a change before the recovery file is written (default 60)."),
+                                    QStringLiteral("seconds"), QStringLiteral("60"));
+  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                      QStringLiteral("Open the avatar, show it as --select and --contraction say, save the window as a PNG and quit."),
+                                      QStringLiteral("png"));
+  const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("With --screenshot: the muscle to select."), QStringLiteral("muscle"));
+  const QCommandLineOption contraction(QStringLiteral("contraction"), QStringLiteral("With --screenshot: its contraction, 0 to 1."),
+                                       QStringLiteral("value"), QStringLiteral("0"));
+  parser.addOptions({autosave, screenshot, select, contraction});
+  parser.process(app);
+
+  bool ok = false;
+  const int seconds = parser.value(autosave).toInt(&ok);
+  if (!ok || seconds < 1 || seconds > 86400) {
+    std::fprintf(stderr, "avatara-editor: --autosave-seconds must be a whole number of seconds from 1 to 86400, got '%s'\n",
+                 qPrintable(parser.value(autosave)));
+    return 2;
+  }
+  const QStringList files = parser.positionalArguments();
+  if (files.size() > 1) {
+    std::fprintf(stderr, "avatara-editor: one avatar at a time (got %lld files)\n", static_cast<long long>(files.size()));
+    return 2;
+  }
+
+  if (parser.isSet(screenshot)) {
+    if (files.isEmpty()) {
+      std::fprintf(stderr, "avatara-editor: --screenshot needs an avatar to open\n");
+      return 2;
+    }
+    const float value = parser.value(contraction).toFloat(&ok);
+    if (!ok || !(value >= 0.0f && value <= 1.0f)) {
+      std::fprintf(stderr, "avatara-editor: --contraction must be a number from 0 to 1, got '%s'\n", qPrintable(parser.value(contraction)));
+      return 2;
+    }
+    avatara::editor::ScreenshotRequest request{files.front(), parser.value(screenshot), parser.value(select), value};
+    const auto result = avatara::editor::takeScreenshot(request);
+    if (!result.ok()) {
+      std::fprintf(stderr, "avatara-editor: %s\n", result.error().message.c_str());
+      return 1;
+    }
+    return 0;
+  }
+
+  avatara::editor::MainWindow window(avatara::editor::EditorOptions{seconds});
+  window.show();
+  if (!files.isEmpty()) QTimer::singleShot(0, &window, [&] { window.openFile(files.front()); });
+  return app.exec();
+}

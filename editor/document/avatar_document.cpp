@@ -1,0 +1,187 @@
+#include "editor/document/avatar_document.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include <QFileInfo>
+#include <QUndoStack>
+
+#include "plugins/assimp/assimp_importer.h"
+#include "runtime/core/angles.h"
+#include "runtime/core/atomic_file.h"
+#include "runtime/core/data_path.h"
+#include "runtime/face/muscle_layout_writer.h"
+#include "runtime/model/avatar_description.h"
+
+namespace avatara::editor {
+
+namespace fs = std::filesystem;
+
+AvatarDocument::AvatarDocument() : undo_(new QUndoStack(this)) {
+  connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+AvatarDocument::~AvatarDocument() = default;
+
+Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& description) {
+  const plugins::AssimpImporter importer;
+  AVATARA_TRY(avatar, model::loadAvatar(description, importer, DataSearchPath::fromEnvironment()));
+  std::unique_ptr<AvatarDocument> document(new AvatarDocument);
+  document->description_ = description;
+  document->avatar_ = std::make_unique<model::Avatar>(std::move(avatar));
+  AVATARA_TRY(face, face::loadFaceModel(*document->avatar_));
+  document->layoutPath_ = face.layout.file;
+  // loadFaceModel mirrors; the document keeps the file's own layout to save.
+  AVATARA_TRY(layout, face::loadMuscleLayout(face.layout.file));
+  document->layout_ = std::move(layout);
+  document->face_ = std::move(face);
+  return document;
+}
+
+QString AvatarDocument::displayName() const {
+  return QString::fromStdString(avatar_->name.empty() ? description_.filename().string() : avatar_->name);
+}
+
+bool AvatarDocument::isModified() const { return !undo_->isClean(); }
+
+std::optional<AvatarDocument::Owner> AvatarDocument::ownerOf(const std::string& muscle) const {
+  if (findLinear(muscle)) return Owner{muscle, false};
+  for (const face::LinearMuscleSpec& spec : layout_.linear)
+    if (spec.mirror == muscle && spec.side != face::Side::Centre) return Owner{spec.muscle.name, true};
+  return std::nullopt;
+}
+
+const face::LinearMuscleSpec* AvatarDocument::findLinear(const std::string& name) const {
+  const auto index = linearIndex(name);
+  return index ? &layout_.linear[*index] : nullptr;
+}
+
+std::optional<std::size_t> AvatarDocument::linearIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < layout_.linear.size(); ++i)
+    if (layout_.linear[i].muscle.name == name) return i;
+  return std::nullopt;
+}
+
+std::string AvatarDocument::freeName(const std::string& stem, face::Side side) const {
+  const std::string suffix = side == face::Side::Left ? "_left" : side == face::Side::Right ? "_right" : "";
+  auto used = [&](const std::string& name) {
+    return face_.rig.channel(name).has_value() || face_.rig.channel(face::mirroredName(name)).has_value() ||
+           ownerOf(name).has_value();
+  };
+  for (int n = 1;; ++n) {
+    const std::string name = stem + "_" + std::to_string(n) + suffix;
+    if (!used(name)) return name;
+  }
+}
+
+std::vector<Problem> AvatarDocument::problems() const {
+  std::vector<Problem> found;
+  for (const face::LinearMuscleSpec& spec : layout_.linear) {
+    const face::LinearMuscle& m = spec.muscle;
+    auto add = [&](const std::string& message) { found.push_back({m.name, message}); };
+    if (m.attachment == m.insertion) add("the attachment and the insertion are the same point");
+    if (!(m.zoneAngle > 0.0f && m.zoneAngle < kPiF)) add("the zone angle must be in (0°, 180°)");
+    if (!(m.innerRadius > 0.0f)) add("the inner radius Rs must be positive");
+    if (!(m.outerRadius > m.innerRadius)) add("the outer radius Rf must exceed the inner radius Rs");
+    if (!(m.elasticity >= 0.0f)) add("the elasticity K must not be negative");
+    if (!spec.region.empty() && !layout_.findRegion(spec.region)) add("names region '" + spec.region + "', which is not in the layout");
+  }
+  if (!bindProblem_.empty()) found.push_back({"", bindProblem_});
+  return found;
+}
+
+void AvatarDocument::rebind() {
+  face::MuscleLayout mirrored = layout_;
+  face::mirrorPartners(mirrored);
+  auto rig = face::FaceRig::bind(mirrored, *avatar_);
+  if (!rig) {
+    // The old face keeps playing; the problem is listed until an edit resolves it.
+    bindProblem_ = rig.error().message;
+    emit problemsChanged();
+    return;
+  }
+  auto bound = face::BoundKnowledge::bind(face_.knowledge, *rig);
+  if (!bound) {
+    bindProblem_ = bound.error().message;
+    emit problemsChanged();
+    return;
+  }
+  bindProblem_.clear();
+  face_.layout = std::move(mirrored);
+  face_.rig = std::move(rig).value();
+  face_.bound = std::move(bound).value();
+  emit faceRebound();
+  emit problemsChanged();
+}
+
+void AvatarDocument::replaceLinear(const std::string& name, const std::optional<face::LinearMuscleSpec>& spec,
+                                   std::optional<std::size_t> index) {
+  const auto at = linearIndex(name);
+  if (at && spec) layout_.linear[*at] = *spec;
+  else if (at) layout_.linear.erase(layout_.linear.begin() + std::ptrdiff_t(*at));
+  else if (spec) layout_.linear.insert(layout_.linear.begin() + std::ptrdiff_t(std::min(index.value_or(layout_.linear.size()), layout_.linear.size())), *spec);
+  rebind();
+  emit muscleChanged(QString::fromStdString(name));
+  if (spec && spec->muscle.name != name) emit muscleChanged(QString::fromStdString(spec->muscle.name));
+}
+
+void AvatarDocument::replaceRegion(const std::string& name, const std::optional<face::NamedRegion>& region) {
+  auto it = std::find_if(layout_.regions.begin(), layout_.regions.end(), [&](auto& r) { return r.name == name; });
+  if (it != layout_.regions.end() && region) *it = *region;
+  else if (it != layout_.regions.end()) layout_.regions.erase(it);
+  else if (region) layout_.regions.push_back(*region);
+  rebind();
+  emit regionChanged(QString::fromStdString(name));
+}
+
+void AvatarDocument::replaceLayout(const face::MuscleLayout& layout) {
+  layout_ = layout;
+  rebind();
+  emit layoutChanged();
+}
+
+Status AvatarDocument::save() {
+  for (const Problem& problem : problems())
+    return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
+                                            " (fix it before saving)");
+  AVATARA_CHECK(face::saveMuscleLayout(layout_, layoutPath_));
+  undo_->setClean();
+  discardRecovery();
+  return success();
+}
+
+fs::path AvatarDocument::recoveryPath() const {
+  return layoutPath_.parent_path() / (layoutPath_.filename().string() + ".recovery");
+}
+
+Status AvatarDocument::writeRecovery() const {
+  std::string text;
+  {
+    std::ifstream in(layoutPath_, std::ios::binary);
+    const std::string original((std::istreambuf_iterator<char>(in)), {});
+    auto before = face::loadMuscleLayout(layoutPath_);
+    text = before ? face::mergeMuscleLayout(original, *before, layout_) : face::formatMuscleLayout(layout_);
+  }
+  return writeFileAtomically(recoveryPath(), text);
+}
+
+std::optional<face::MuscleLayout> AvatarDocument::pendingRecovery() const {
+  std::error_code ec;
+  if (!fs::exists(recoveryPath(), ec)) return std::nullopt;
+  auto recovered = face::loadMuscleLayout(recoveryPath());
+  if (!recovered) return std::nullopt;
+  face::MuscleLayout layout = std::move(recovered).value();
+  layout.file = layout_.file;
+  const bool same = layout.regions == layout_.regions && layout.linear == layout_.linear &&
+                    layout.sphincters == layout_.sphincters && layout.rotators == layout_.rotators;
+  if (same) return std::nullopt;
+  return layout;
+}
+
+void AvatarDocument::discardRecovery() const {
+  std::error_code ec;
+  fs::remove(recoveryPath(), ec);
+}
+
+}  // namespace avatara::editor

@@ -1,0 +1,109 @@
+// An avatar open in the editor: its description, the muscle layout it names (as the file holds
+// it: one side of each mirrored pair), and that layout mirrored and bound to the meshes as the
+// runtime plays it. Every change goes through a QUndoCommand (editor/commands) that calls the
+// replace* functions below; the document rebinds the face and says what changed, so that
+// views update the one muscle or region instead of reloading everything.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "runtime/core/result.h"
+#include "runtime/face/face_model.h"
+#include "runtime/model/avatar.h"
+
+class QUndoStack;
+
+namespace avatara::editor {
+
+// Something the runtime would refuse or an author would regret, found while editing.
+struct Problem {
+  std::string element;  // the muscle or region it is about
+  std::string message;
+};
+
+class AvatarDocument : public QObject {
+  Q_OBJECT
+
+ public:
+  // Loads the description, its meshes and its face; errors are the runtime's "file:line: ...".
+  static Result<std::unique_ptr<AvatarDocument>> open(const std::filesystem::path& description);
+  ~AvatarDocument() override;
+
+  const std::filesystem::path& descriptionPath() const { return description_; }
+  const std::filesystem::path& layoutPath() const { return layoutPath_; }
+  QString displayName() const;
+
+  const model::Avatar& avatar() const { return *avatar_; }
+  // The layout as its file holds it, which is what is saved.
+  const face::MuscleLayout& layout() const { return layout_; }
+  // The layout with its mirrored partners, bound, with the knowledge bases: what plays.
+  const face::FaceModel& face() const { return face_; }
+  std::size_t faceMesh() const { return face_.rig.faceMesh(); }
+
+  QUndoStack* undoStack() const { return undo_; }
+  bool isModified() const;
+
+  // The muscle of the file that a (possibly derived) muscle follows, and whether it is derived.
+  struct Owner {
+    std::string name;
+    bool mirrored = false;
+  };
+  std::optional<Owner> ownerOf(const std::string& muscle) const;
+  const face::LinearMuscleSpec* findLinear(const std::string& name) const;
+  // Linear muscles of the bound face (both sides), with the name of the file's muscle each
+  // follows: what a view lists and draws.
+  const std::vector<face::LinearMuscleSpec>& boundLinear() const { return face_.layout.linear; }
+  // A name not yet used by any muscle or rotator, from `stem` ("muscle" → "muscle_3_left").
+  std::string freeName(const std::string& stem, face::Side side) const;
+
+  // Values the runtime would refuse (Rs ≥ Rf, Ω outside (0°, 180°), a region that selects
+  // nothing) and the problems binding found; saving refuses while any remain.
+  std::vector<Problem> problems() const;
+
+  // For commands: put a muscle (by name) to `spec`, insert it at `index`, or remove it.
+  void replaceLinear(const std::string& name, const std::optional<face::LinearMuscleSpec>& spec,
+                     std::optional<std::size_t> index = std::nullopt);
+  void replaceRegion(const std::string& name, const std::optional<face::NamedRegion>& region);
+  void replaceLayout(const face::MuscleLayout& layout);
+  std::optional<std::size_t> linearIndex(const std::string& name) const;
+
+  // Writes the layout into its file, atomically, keeping the file's text where nothing changed.
+  Status save();
+
+  // Autosave: the layout beside its file under another name, never over it; found on the next
+  // open after a crash.
+  std::filesystem::path recoveryPath() const;
+  Status writeRecovery() const;
+  // A recovery file that differs from what was loaded, read; nullopt when there is none.
+  std::optional<face::MuscleLayout> pendingRecovery() const;
+  void discardRecovery() const;
+
+ signals:
+  void muscleChanged(const QString& name);
+  void regionChanged(const QString& name);
+  void layoutChanged();  // several things at once (recovery, mirroring)
+  // The face was rebound: every evaluated pose is out of date.
+  void faceRebound();
+  void modifiedChanged(bool modified);
+  void problemsChanged();
+
+ private:
+  AvatarDocument();
+  void rebind();
+
+  std::filesystem::path description_, layoutPath_;
+  std::unique_ptr<model::Avatar> avatar_;
+  face::MuscleLayout layout_;
+  face::FaceModel face_;
+  std::string bindProblem_;
+  QUndoStack* undo_ = nullptr;
+};
+
+}  // namespace avatara::editor

@@ -1,0 +1,344 @@
+#include "editor/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoGroup>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QVBoxLayout>
+
+#include "editor/commands/remove_muscle_command.h"
+#include "editor/commands/replace_layout_command.h"
+#include "editor/document/avatar_document.h"
+#include "editor/panels/expression_panel.h"
+#include "editor/panels/issues_panel.h"
+#include "editor/panels/muscle_panel.h"
+#include "editor/panels/region_panel.h"
+#include "editor/tools/muscle_tool.h"
+#include "editor/tools/region_brush_tool.h"
+#include "editor/tools/select_tool.h"
+#include "editor/tools/tool_manager.h"
+#include "editor/viewport/viewport.h"
+
+namespace avatara::editor {
+
+MainWindow::MainWindow(EditorOptions options, QWidget* parent)
+    : QMainWindow(parent),
+      options_(options),
+      tools_(new ToolManager(this)),
+      undoGroup_(new QUndoGroup(this)),
+      autosaveTimer_(new QTimer(this)),
+      hover_(new QLabel) {
+  setObjectName(QStringLiteral("MainWindow"));
+  tools_->add(std::make_unique<SelectTool>());
+  tools_->add(std::make_unique<MuscleTool>());
+  tools_->add(std::make_unique<RegionBrushTool>());
+  viewport_ = new Viewport(ToolContext{nullptr, &state_, nullptr}, tools_);
+  viewport_->setObjectName(QStringLiteral("viewport"));
+  setCentralWidget(viewport_);
+  createDocks();
+  createActions();
+  statusBar()->addPermanentWidget(hover_);
+  connect(viewport_, &Viewport::hovered, hover_, &QLabel::setText);
+  connect(tools_, &ToolManager::currentChanged, this, [this](Tool*, Tool* current) {
+    if (current) statusBar()->showMessage(current->statusText());
+  });
+  // Autosave after a minute without edits, not a minute after the first one: an animator
+  // dragging a handle is not interrupted by a write.
+  autosaveTimer_->setSingleShot(true);
+  autosaveTimer_->setInterval(options_.autosaveSeconds * 1000);
+  connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
+  setAcceptDrops(true);
+  resize(1400, 900);
+  updateTitle();
+}
+
+MainWindow::~MainWindow() {
+  // The views hold pointers into the document and the state: detach them before those go.
+  if (document_) undoGroup_->removeStack(document_->undoStack());
+  setDocument(nullptr);
+}
+
+void MainWindow::createDocks() {
+  auto dock = [this](const QString& title, const QString& name, QWidget* widget, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(widget);
+    addDockWidget(area, d);
+    return d;
+  };
+  musclePanel_ = new MusclePanel(&state_);
+  regionPanel_ = new RegionPanel(&state_);
+  expressionPanel_ = new ExpressionPanel(&state_);
+  issuesPanel_ = new IssuesPanel;
+  auto* muscles = dock(tr("Muscles"), QStringLiteral("musclesDock"), musclePanel_, Qt::RightDockWidgetArea);
+  auto* regions = dock(tr("Regions"), QStringLiteral("regionsDock"), regionPanel_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(muscles, regions);
+  muscles->raise();
+  dock(tr("Face"), QStringLiteral("faceDock"), expressionPanel_, Qt::LeftDockWidgetArea);
+  issuesDock_ = dock(tr("Issues"), QStringLiteral("issuesDock"), issuesPanel_, Qt::BottomDockWidgetArea);
+  auto* history = new QUndoView(undoGroup_);
+  history->setObjectName(QStringLiteral("history"));
+  history->setEmptyLabel(tr("<opened>"));
+  auto* historyDock = dock(tr("History"), QStringLiteral("historyDock"), history, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(issuesDock_, historyDock);
+  connect(issuesPanel_, &IssuesPanel::issuesChanged, this, [this](int count) {
+    issuesDock_->setWindowTitle(count ? tr("Issues (%1)").arg(count) : tr("Issues"));
+    if (count) issuesDock_->raise();
+  });
+}
+
+void MainWindow::createActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open…"), this, [this] {
+    const QString name = QFileDialog::getOpenFileName(this, tr("Open avatar"), QString(), tr("Avatar descriptions (*.xml)"));
+    if (!name.isEmpty()) openFile(name);
+  });
+  open->setShortcut(QKeySequence::Open);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+  QAction* saveAction = file->addAction(tr("&Save"), this, [this] { save(); });
+  saveAction->setShortcut(QKeySequence::Save);
+  QAction* close = file->addAction(tr("&Close"), this, [this] { closeDocument(); });
+  close->setShortcut(QKeySequence::Close);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undoGroup_->createUndoAction(this);
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undoGroup_->createRedoAction(this);
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  QAction* remove = edit->addAction(tr("&Delete Muscle"), this, [this] {
+    if (!document_) return;
+    if (const auto owner = document_->ownerOf(state_.selectedMuscle())) {
+      document_->undoStack()->push(new RemoveMuscleCommand(document_.get(), *document_->findLinear(owner->name)));
+      state_.selectMuscle({});
+    }
+  });
+  remove->setShortcut(QKeySequence::Delete);
+  QAction* deselect = edit->addAction(tr("Select &None"), this, [this] {
+    if (auto* tool = dynamic_cast<MuscleTool*>(tools_->find(QStringLiteral("muscle")))) tool->cancel();
+    state_.selectMuscle({});
+    viewport_->update();
+  });
+  deselect->setShortcut(Qt::Key_Escape);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  const std::pair<QString, ViewPreset> presets[] = {{tr("&Face"), ViewPreset::Face}, {tr("&Bust"), ViewPreset::Bust},
+                                                    {tr("Bod&y"), ViewPreset::Body}, {tr("&Left"), ViewPreset::Left},
+                                                    {tr("&Right"), ViewPreset::Right}};
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setObjectName(QStringLiteral("toolBar"));
+  int key = Qt::Key_1;
+  for (const auto& [name, preset] : presets) {
+    QAction* a = view->addAction(name, this, [this, p = preset] { viewport_->setPreset(p); });
+    a->setShortcut(QKeySequence(key++));
+  }
+  view->addSeparator();
+  QAction* frame = view->addAction(tr("Frame &Selected"), this, [this] { viewport_->frameSelected(); });
+  frame->setShortcut(Qt::Key_F);
+  QAction* wire = view->addAction(tr("&Wireframe"));
+  wire->setCheckable(true);
+  wire->setShortcut(Qt::Key_W);
+  connect(wire, &QAction::toggled, viewport_, &Viewport::setWireframe);
+  QAction* influence = view->addAction(tr("Muscle &Influence"));
+  influence->setCheckable(true);
+  influence->setChecked(state_.influenceOverlay());
+  influence->setShortcut(Qt::Key_I);
+  connect(influence, &QAction::toggled, &state_, &EditorState::setInfluenceOverlay);
+
+  QMenu* toolsMenu = menuBar()->addMenu(tr("&Tools"));
+  for (QAction* a : tools_->actions()) {
+    toolsMenu->addAction(a);
+    bar->addAction(a);
+  }
+  bar->addSeparator();
+  bar->addAction(undo);
+  bar->addAction(redo);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
+  keys->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Slash));
+  // Every action is the window's, so its shortcut works wherever the focus is.
+  for (QMenu* menu : {file, edit, view, toolsMenu, help}) addActions(menu->actions());
+}
+
+void MainWindow::showShortcuts() {
+  auto* dialog = new QDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setObjectName(QStringLiteral("shortcuts"));
+  dialog->setWindowTitle(tr("Keyboard Shortcuts"));
+  auto* table = new QTableWidget(0, 2);
+  table->setHorizontalHeaderLabels({tr("Action"), tr("Shortcut")});
+  table->horizontalHeader()->setStretchLastSection(true);
+  table->verticalHeader()->hide();
+  for (QAction* a : actions()) {
+    if (a->text().isEmpty() || a->shortcut().isEmpty()) continue;
+    const int row = table->rowCount();
+    table->insertRow(row);
+    table->setItem(row, 0, new QTableWidgetItem(a->text().remove(QLatin1Char('&'))));
+    table->setItem(row, 1, new QTableWidgetItem(a->shortcut().toString(QKeySequence::NativeText)));
+  }
+  table->resizeColumnsToContents();
+  auto* layout = new QVBoxLayout(dialog);
+  layout->addWidget(table);
+  dialog->resize(460, 520);
+  dialog->show();
+}
+
+bool MainWindow::openFile(const QString& file) {
+  if (!closeDocument()) return false;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  auto opened = AvatarDocument::open(file.toStdString());
+  QApplication::restoreOverrideCursor();
+  if (!opened) {
+    issuesPanel_->setDocument(nullptr);
+    issuesPanel_->showLoadError(opened.error().message);
+    statusBar()->showMessage(tr("Could not open %1").arg(file));
+    return false;
+  }
+  setDocument(std::move(opened).value());
+  rememberRecent(QFileInfo(file).absoluteFilePath());
+  offerRecovery();
+  return true;
+}
+
+void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
+  // The views let go of the old document before it goes.
+  viewport_->setDocument(nullptr);
+  musclePanel_->setDocument(nullptr);
+  regionPanel_->setDocument(nullptr);
+  expressionPanel_->setDocument(nullptr);
+  issuesPanel_->setDocument(nullptr);
+  state_.selectMuscle({});
+  state_.selectRegion({});
+  state_.clearPreview();
+  document_ = std::move(document);
+  AvatarDocument* d = document_.get();
+  if (d) {
+    undoGroup_->addStack(d->undoStack());
+    undoGroup_->setActiveStack(d->undoStack());
+    connect(d, &AvatarDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(d->undoStack(), &QUndoStack::indexChanged, this, [this] {
+      if (document_ && document_->isModified()) autosaveTimer_->start();
+    });
+  }
+  viewport_->setDocument(d);
+  musclePanel_->setDocument(d);
+  regionPanel_->setDocument(d);
+  expressionPanel_->setDocument(d);
+  issuesPanel_->setDocument(d);
+  updateTitle();
+}
+
+void MainWindow::offerRecovery() {
+  auto recovered = document_->pendingRecovery();
+  if (!recovered) return;
+  QMessageBox ask(QMessageBox::Question, tr("Recover unsaved changes?"),
+                  tr("The editor stopped with unsaved changes to %1. Recover them?\n\nThey were kept in %2.")
+                      .arg(QString::fromStdString(document_->layoutPath().filename().string()),
+                           QString::fromStdString(document_->recoveryPath().string())),
+                  QMessageBox::NoButton, this);
+  ask.setObjectName(QStringLiteral("recoverQuestion"));
+  QPushButton* recover = ask.addButton(tr("Recover"), QMessageBox::AcceptRole);
+  ask.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+  ask.exec();
+  if (ask.clickedButton() == static_cast<QAbstractButton*>(recover)) {
+    document_->undoStack()->push(new ReplaceLayoutCommand(document_.get(), *recovered, tr("Recover unsaved changes")));
+  } else {
+    document_->discardRecovery();
+  }
+}
+
+bool MainWindow::save() {
+  if (!document_) return false;
+  if (Status saved = document_->save(); !saved) {
+    QMessageBox::warning(this, tr("Save"), QString::fromStdString(saved.error().message));
+    return false;
+  }
+  autosaveTimer_->stop();
+  statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(document_->layoutPath().string())), 4000);
+  return true;
+}
+
+bool MainWindow::closeDocument() {
+  if (!document_) return true;
+  if (document_->isModified()) {
+    const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
+                                              tr("Save the changes to %1?").arg(document_->displayName()),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel) return false;
+    if (answer == QMessageBox::Save && !save()) return false;
+  }
+  autosaveTimer_->stop();
+  document_->discardRecovery();  // saved, or knowingly discarded
+  undoGroup_->removeStack(document_->undoStack());
+  setDocument(nullptr);
+  return true;
+}
+
+void MainWindow::autosave() {
+  if (!document_ || !document_->isModified()) return;
+  if (Status written = document_->writeRecovery(); !written)
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(written.error().message)));
+  else
+    statusBar()->showMessage(tr("Autosaved to %1").arg(QString::fromStdString(document_->recoveryPath().string())), 3000);
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(document_ ? QStringLiteral("%1[*] — Avatara Editor").arg(document_->displayName()) : tr("Avatara Editor"));
+  setWindowModified(document_ && document_->isModified());
+}
+
+void MainWindow::rememberRecent(const QString& file) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+  recent.removeAll(file);
+  recent.prepend(file);
+  while (recent.size() > 10) recent.removeLast();
+  settings.setValue(QStringLiteral("recentFiles"), recent);
+}
+
+void MainWindow::fillRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+  for (const QString& file : recent) recentMenu_->addAction(file, this, [this, file] { openFile(file); });
+  if (recent.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (closeDocument()) event->accept();
+  else event->ignore();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) openFile(urls.front().toLocalFile());
+}
+
+}  // namespace avatara::editor

@@ -1,0 +1,89 @@
+// The editor's window (Tiled's MainWindow): the viewport in the middle; docks for muscles,
+// regions, the face's expressions and action units, issues and the undo history; menus and a
+// tool bar for every action, each with a shortcut. Owns the open document, its autosave and
+// its recovery after a crash.
+#pragma once
+
+#include <memory>
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include "editor/editor_state.h"
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QTimer;
+class QUndoGroup;
+
+namespace avatara::editor {
+
+class AvatarDocument;
+class ExpressionPanel;
+class IssuesPanel;
+class MusclePanel;
+class RegionPanel;
+class ToolManager;
+class Viewport;
+
+struct EditorOptions {
+  int autosaveSeconds = 60;  // of idle time after a change
+};
+
+class MainWindow final : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(EditorOptions options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens an avatar description; on failure the issues panel says why. Asks first when the
+  // open document has unsaved changes.
+  bool openFile(const QString& file);
+  bool save();
+  // False when the user cancelled.
+  bool closeDocument();
+
+  AvatarDocument* document() const { return document_.get(); }
+  EditorState* state() { return &state_; }
+  Viewport* viewport() const { return viewport_; }
+  ToolManager* tools() const { return tools_; }
+  MusclePanel* musclePanel() const { return musclePanel_; }
+  IssuesPanel* issuesPanel() const { return issuesPanel_; }
+  QUndoGroup* undoGroup() const { return undoGroup_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void createActions();
+  void createDocks();
+  void setDocument(std::unique_ptr<AvatarDocument> document);
+  void offerRecovery();
+  void autosave();
+  void updateTitle();
+  void rememberRecent(const QString& file);
+  void fillRecentMenu();
+  void showShortcuts();
+
+  EditorOptions options_;
+  EditorState state_;
+  std::unique_ptr<AvatarDocument> document_;
+  ToolManager* tools_;
+  QUndoGroup* undoGroup_;
+  Viewport* viewport_;
+  MusclePanel* musclePanel_;
+  RegionPanel* regionPanel_;
+  ExpressionPanel* expressionPanel_;
+  IssuesPanel* issuesPanel_;
+  QDockWidget* issuesDock_ = nullptr;
+  QTimer* autosaveTimer_;
+  QMenu* recentMenu_ = nullptr;
+  QLabel* hover_;
+};
+
+}  // namespace avatara::editor

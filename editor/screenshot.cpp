@@ -1,0 +1,49 @@
+#include "editor/screenshot.h"
+
+#include <QApplication>
+#include <QBuffer>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QPixmap>
+
+#include "editor/document/avatar_document.h"
+#include "editor/main_window.h"
+#include "editor/viewport/viewport.h"
+#include "runtime/core/atomic_file.h"
+#include "editor/editor_state.h"
+
+namespace avatara::editor {
+
+Status takeScreenshot(const ScreenshotRequest& request) {
+  MainWindow window;
+  window.resize(request.width, request.height);
+  window.show();
+  window.activateWindow();
+  if (!window.openFile(request.avatar)) return errorAt(request.avatar.toStdString(), "cannot be opened (see the message above)");
+  if (!request.muscle.isEmpty()) {
+    const std::string name = request.muscle.toStdString();
+    if (!window.document()->ownerOf(name)) return errorAt(request.avatar.toStdString(), "has no muscle named '" + name + "'");
+    window.state()->selectMuscle(name);
+    window.state()->setContraction(name, request.contraction);
+    window.viewport()->frameSelected();
+    // Close enough to see the muscle's cone and its neighbours.
+    OrbitCamera camera = window.viewport()->camera();
+    camera.orbit(18.0f, 4.0f);
+    window.viewport()->setCamera(camera);
+  }
+  // Let the window map, the GL widget initialise and draw.
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 1500 || window.viewport()->framesDrawn() < 2) {
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+    if (clock.elapsed() > 20000) return Error{"the viewport did not draw within 20 s"};
+  }
+  const QImage image = window.grab().toImage();
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) return errorAt(request.png.toStdString(), "cannot encode the screenshot");
+  return writeFileAtomically(request.png.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
+}
+
+}  // namespace avatara::editor

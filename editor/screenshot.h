@@ -1,0 +1,23 @@
+// A picture of the editor as an animator sees it, for the README and docs/editor.md: the
+// window with an avatar open, a muscle selected with its gizmo and influence overlay, and the
+// face deformed by its contraction. `avatara-editor --screenshot` and `make demo` use it.
+#pragma once
+
+#include <QString>
+
+#include "runtime/core/result.h"
+
+namespace avatara::editor {
+
+struct ScreenshotRequest {
+  QString avatar;
+  QString png;
+  QString muscle;           // empty: none selected
+  float contraction = 0.0f;
+  int width = 1400, height = 900;
+};
+
+// Needs a QApplication; shows the window while it draws.
+Status takeScreenshot(const ScreenshotRequest& request);
+
+}  // namespace avatara::editor

@@ -1,0 +1,368 @@
+#include "editor/viewport/viewport.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QMouseEvent>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <QPainter>
+#include <QWheelEvent>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "editor/document/avatar_document.h"
+#include "editor/editor_state.h"
+#include "editor/tools/tool_manager.h"
+#include "editor/viewport/muscle_gizmo.h"
+#include "render/avatar_drawable.h"
+#include "render/camera.h"
+#include "runtime/face/face_rig.h"
+
+namespace avatara::editor {
+
+namespace {
+
+// Influence: blue where a muscle barely moves the skin, through green and yellow to red where
+// it moves it most; transparent where it does not reach.
+glm::vec4 heat(float t) {
+  t = std::clamp(t, 0.0f, 1.0f);
+  const glm::vec3 stops[] = {{0.15f, 0.3f, 1.0f}, {0.1f, 0.9f, 0.4f}, {1.0f, 0.9f, 0.1f}, {1.0f, 0.15f, 0.1f}};
+  const float x = t * 3.0f;
+  const int i = std::min(int(x), 2);
+  const glm::vec3 c = glm::mix(stops[i], stops[i + 1], x - float(i));
+  return {c, 0.35f + 0.55f * std::sqrt(t)};
+}
+
+}  // namespace
+
+// Gizmos are drawn by a transparent child widget with the raster painter: QPainter into the
+// GL widget's framebuffer drew nothing in a core-profile context under Mesa.
+class Viewport::Overlay final : public QWidget {
+ public:
+  explicit Overlay(Viewport* viewport) : QWidget(viewport), viewport_(viewport) {
+    setAttribute(Qt::WA_TransparentForMouseEvents);
+    setAttribute(Qt::WA_NoSystemBackground);
+    setAttribute(Qt::WA_TranslucentBackground);
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    if (!viewport_->context_.document) return;
+    QPainter painter(this);
+    viewport_->paintGizmos(painter);
+    if (Tool* tool = viewport_->tools_->current()) tool->paint(viewport_->context_, painter);
+  }
+
+ private:
+  Viewport* viewport_;
+};
+
+Viewport::Viewport(ToolContext context, ToolManager* tools, QWidget* parent)
+    : QOpenGLWidget(parent), context_(context), tools_(tools), drawable_(std::make_unique<render::AvatarDrawable>()) {
+  context_.viewport = this;
+  overlay_ = new Overlay(this);
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 240);
+  connect(context_.state, &EditorState::previewChanged, this, &Viewport::refreshPose);
+  connect(context_.state, &EditorState::overlayChanged, this, [this] {
+    overlayDirty_ = true;
+    update();
+  });
+  connect(context_.state, &EditorState::selectionChanged, this, [this] {
+    overlayDirty_ = true;
+    update();
+  });
+  connect(tools_, &ToolManager::currentChanged, this, [this](Tool* previous, Tool* current) {
+    if (previous) previous->deactivate(context_);
+    if (current) {
+      current->activate(context_);
+      setCursor(current->cursor());
+    }
+    overlayDirty_ = true;
+    update();
+  });
+  if (tools_->current()) setCursor(tools_->current()->cursor());
+}
+
+Viewport::~Viewport() {
+  if (gl_) {
+    makeCurrent();
+    drawable_->release();
+    doneCurrent();
+  }
+}
+
+void Viewport::setDocument(AvatarDocument* document) {
+  if (context_.document) disconnect(context_.document, nullptr, this, nullptr);
+  context_.document = document;
+  needsUpload_ = true;
+  if (document) {
+    frame_ = model::restFrame(document->avatar());
+    const geometry::Mesh& face = document->avatar().meshAt(document->faceMesh())->mesh;
+    bvh_.build(face.positions, face.triangles);
+    connect(document, &AvatarDocument::faceRebound, this, [this] {
+      overlayDirty_ = true;
+      refreshPose();
+    });
+    setPreset(ViewPreset::Face);
+    refreshPose();
+  }
+  update();
+}
+
+void Viewport::setCamera(const OrbitCamera& camera) {
+  camera_ = camera;
+  update();
+}
+
+float Viewport::aspect() const { return height() > 0 ? float(width()) / float(height()) : 1.0f; }
+
+void Viewport::setPreset(ViewPreset preset) {
+  if (!context_.document) return;
+  const model::Avatar& avatar = context_.document->avatar();
+  switch (preset) {
+    case ViewPreset::Face: camera_ = OrbitCamera::from(render::frameAvatar(avatar, render::CameraPreset::Face, aspect())); break;
+    case ViewPreset::Bust: camera_ = OrbitCamera::from(render::frameAvatar(avatar, render::CameraPreset::Bust, aspect())); break;
+    case ViewPreset::Body: camera_ = OrbitCamera::from(render::frameAvatar(avatar, render::CameraPreset::Body, aspect())); break;
+    case ViewPreset::Left:
+      camera_ = OrbitCamera::from(render::frameAvatar(avatar, render::CameraPreset::Face, aspect()));
+      camera_.orbit(90.0f, 0.0f);
+      break;
+    case ViewPreset::Right:
+      camera_ = OrbitCamera::from(render::frameAvatar(avatar, render::CameraPreset::Face, aspect()));
+      camera_.orbit(-90.0f, 0.0f);
+      break;
+  }
+  update();
+}
+
+void Viewport::frameSelected() {
+  if (!context_.document) return;
+  const face::LinearMuscleSpec* muscle = nullptr;
+  for (const auto& spec : context_.document->boundLinear())
+    if (spec.muscle.name == context_.state->selectedMuscle()) muscle = &spec;
+  if (!muscle) {
+    setPreset(ViewPreset::Face);
+    return;
+  }
+  camera_.target = 0.5f * (muscle->muscle.attachment + muscle->muscle.insertion);
+  const float reach = std::max(muscle->muscle.outerRadius, 0.01f) * 1.1f;
+  camera_.distance = reach / std::tan(0.5f * camera_.verticalFovDegrees * 3.14159265f / 180.0f);
+  update();
+}
+
+void Viewport::setWireframe(bool on) {
+  wireframe_ = on;
+  update();
+}
+
+void Viewport::refreshPose() {
+  AvatarDocument* document = context_.document;
+  if (!document) return;
+  const face::FacePose pose = context_.state->pose(*document);
+  face::evaluate(document->avatar(), document->face().rig, pose, frame_);
+  bvh_.refit(frame_.meshes[document->faceMesh()].positions);
+  frameDirty_ = true;
+  update();
+}
+
+void Viewport::updateOverlay() {
+  overlayDirty_ = false;
+  AvatarDocument* document = context_.document;
+  const std::size_t mesh = document->faceMesh();
+  const std::string& region = context_.state->selectedRegion();
+  if (tools_->current() && tools_->current()->id() == QLatin1String("brush") && !region.empty()) {
+    // Painting: the region's weights, as the runtime selects them on the rest mesh.
+    const geometry::Mesh& rest = document->avatar().meshAt(mesh)->mesh;
+    std::vector<glm::vec4> colours(rest.positions.size(), glm::vec4(0.0f));
+    if (const face::NamedRegion* named = document->layout().findRegion(region)) {
+      const model::Region selected = model::selectRegion(named->definition, rest.positions, rest.normals);
+      for (std::size_t i = 0; i < selected.vertices.size(); ++i)
+        colours[selected.vertices[i]] = glm::vec4(0.75f, 0.2f, 0.9f, 0.25f + 0.65f * selected.weights[i]);
+    }
+    drawable_->setOverlay(mesh, colours);
+    return;
+  }
+  const std::string& selected = context_.state->selectedMuscle();
+  if (!context_.state->influenceOverlay() || selected.empty()) {
+    drawable_->setOverlay(mesh, {});
+    return;
+  }
+  // How far each vertex moves at full contraction of the muscle and its mirrored partner.
+  const face::FaceRig& rig = document->face().rig;
+  std::vector<float> reach(frame_.meshes[mesh].positions.size(), 0.0f);
+  std::vector<std::string> names{selected};
+  if (auto owner = document->ownerOf(selected)) {
+    names.push_back(owner->name);
+    if (const auto* spec = document->findLinear(owner->name)) names.push_back(spec->mirror);
+  }
+  for (const std::string& name : names) {
+    const auto channel = rig.channel(name);
+    const face::BoundField* field = channel ? rig.field(*channel) : nullptr;
+    if (!field) continue;
+    for (std::size_t i = 0; i < field->vertices.size(); ++i)
+      reach[field->vertices[i]] = std::max(reach[field->vertices[i]], glm::length(field->full[i]));
+  }
+  const float most = *std::max_element(reach.begin(), reach.end());
+  std::vector<glm::vec4> colours(reach.size(), glm::vec4(0.0f));
+  if (most > 0.0f)
+    for (std::size_t v = 0; v < reach.size(); ++v)
+      if (reach[v] > most * 0.01f) colours[v] = heat(reach[v] / most);
+  drawable_->setOverlay(mesh, colours);
+}
+
+std::optional<geometry::SurfaceHit> Viewport::pick(const QPointF& point) const {
+  if (!context_.document) return std::nullopt;
+  return bvh_.intersect(rayAt(point), frame_.meshes[context_.document->faceMesh()].positions);
+}
+
+geometry::Ray Viewport::rayAt(const QPointF& point) const {
+  const render::Camera c = camera_.camera();
+  const glm::mat4 inverse = glm::inverse(c.projection(aspect()) * c.view());
+  const float x = float(2.0 * point.x() / std::max(1, width()) - 1.0);
+  const float y = float(1.0 - 2.0 * point.y() / std::max(1, height()));
+  glm::vec4 nearPoint = inverse * glm::vec4(x, y, -1.0f, 1.0f), farPoint = inverse * glm::vec4(x, y, 1.0f, 1.0f);
+  nearPoint /= nearPoint.w;
+  farPoint /= farPoint.w;
+  return {glm::vec3(nearPoint), glm::normalize(glm::vec3(farPoint - nearPoint))};
+}
+
+std::optional<QPointF> Viewport::project(const glm::vec3& p) const {
+  const render::Camera c = camera_.camera();
+  const glm::vec4 clip = c.projection(aspect()) * c.view() * glm::vec4(p, 1.0f);
+  if (clip.w <= 1e-6f) return std::nullopt;
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  return QPointF((ndc.x + 1.0) * 0.5 * width(), (1.0 - ndc.y) * 0.5 * height());
+}
+
+glm::vec3 Viewport::onViewPlane(const QPointF& point, const glm::vec3& anchor) const {
+  const geometry::Ray ray = rayAt(point);
+  const glm::vec3 normal = glm::normalize(camera_.target - camera_.eye());
+  const float denominator = glm::dot(ray.direction, normal);
+  if (std::abs(denominator) < 1e-6f) return anchor;
+  return ray.origin + ray.direction * (glm::dot(anchor - ray.origin, normal) / denominator);
+}
+
+float Viewport::pixelsPerUnit(const glm::vec3& at) const {
+  const auto a = project(at), b = project(at + camera_.right() * 0.01f);
+  if (!a || !b) return 0.0f;
+  return float(std::hypot(b->x() - a->x(), b->y() - a->y()) / 0.01);
+}
+
+void Viewport::initializeGL() {
+  gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(context());
+  if (!gl_) qFatal("avatara-editor: the viewport needs OpenGL 3.3 core (Mesa's llvmpipe provides it)");
+  gl_->initializeOpenGLFunctions();
+  needsUpload_ = true;
+}
+
+void Viewport::upload() {
+  needsUpload_ = false;
+  drawable_->release();
+  if (!context_.document) return;
+  if (Status status = drawable_->create(*gl_, context_.document->avatar()); !status)
+    qWarning("avatara-editor: %s", status.error().message.c_str());
+  frameDirty_ = overlayDirty_ = true;
+}
+
+void Viewport::resizeGL(int, int) {}
+
+void Viewport::paintGL() {
+  gl_->glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
+  gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (needsUpload_) upload();
+  if (!context_.document) return;
+  if (frameDirty_) {
+    drawable_->update(frame_);
+    frameDirty_ = false;
+  }
+  if (overlayDirty_) updateOverlay();
+  const render::Camera camera = camera_.camera();
+  drawable_->draw(camera, aspect());
+  if (wireframe_) drawable_->drawWireframe(camera, aspect(), glm::vec4(0.05f, 0.05f, 0.08f, 0.35f));
+  framesDrawn_ += 1;
+
+  overlay_->update();
+}
+
+void Viewport::resizeEvent(QResizeEvent* event) {
+  QOpenGLWidget::resizeEvent(event);
+  overlay_->setGeometry(rect());
+}
+
+void Viewport::paintGizmos(QPainter& painter) {
+  const std::string& selected = context_.state->selectedMuscle();
+  const auto owner = context_.document->ownerOf(selected);
+  for (const face::LinearMuscleSpec& spec : context_.document->boundLinear()) {
+    const bool isSelected = spec.muscle.name == selected;
+    // The partner of the selection moves with it: drawn as its mirror.
+    const bool partner = !isSelected && owner &&
+                         (spec.muscle.name == owner->name ||
+                          (context_.document->findLinear(owner->name) && context_.document->findLinear(owner->name)->mirror == spec.muscle.name));
+    paintMuscleGizmo(painter, *this, spec.muscle,
+                     isSelected ? GizmoStyle::Selected : partner ? GizmoStyle::Mirrored : GizmoStyle::Plain);
+  }
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+  last_ = event->position();
+  if (event->button() == Qt::MiddleButton) {
+    drag_ = Drag::Pan;
+    return;
+  }
+  if (event->button() == Qt::RightButton || (event->modifiers() & Qt::AltModifier)) {
+    drag_ = Drag::Orbit;
+    return;
+  }
+  if (Tool* tool = tools_->current(); tool && context_.document && tool->mousePressed(context_, event)) {
+    drag_ = Drag::Tool;
+    update();
+    return;
+  }
+  drag_ = Drag::Orbit;  // an empty drag turns the view
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF delta = event->position() - last_;
+  last_ = event->position();
+  switch (drag_) {
+    case Drag::Orbit:
+      camera_.orbit(float(-delta.x()) * 0.4f, float(delta.y()) * 0.4f);
+      update();
+      return;
+    case Drag::Pan: {
+      const float perPixel = 1.0f / std::max(pixelsPerUnit(camera_.target), 1e-3f);
+      camera_.pan(float(-delta.x()) * perPixel, float(delta.y()) * perPixel);
+      update();
+      return;
+    }
+    case Drag::Tool:
+    case Drag::None:
+      break;
+  }
+  if (Tool* tool = tools_->current(); tool && context_.document && tool->mouseMoved(context_, event)) update();
+  if (drag_ == Drag::None && context_.document) {
+    if (const auto hit = pick(event->position()))
+      emit hovered(QStringLiteral("vertex %1   (%2, %3, %4)")
+                       .arg(hit->vertex)
+                       .arg(double(hit->point.x), 0, 'f', 4)
+                       .arg(double(hit->point.y), 0, 'f', 4)
+                       .arg(double(hit->point.z), 0, 'f', 4));
+  }
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+  if (drag_ == Drag::Tool)
+    if (Tool* tool = tools_->current(); tool && context_.document) tool->mouseReleased(context_, event);
+  drag_ = Drag::None;
+  update();
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+  camera_.zoom(std::pow(1.0015f, float(event->angleDelta().y())));
+  update();
+}
+
+}  // namespace avatara::editor
