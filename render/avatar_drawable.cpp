@@ -119,9 +119,9 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   makeBuffer(gpu.uvBuffer, 2, 2, static_cast<GLsizeiptr>(wedgeUv.size() * sizeof(glm::vec2)), wedgeUv.data(), GL_STATIC_DRAW);
   const std::vector<float> open(gpu.wedgeVertex.size(), 1.0f);
   makeBuffer(gpu.exposureBuffer, 3, 1, static_cast<GLsizeiptr>(open.size() * sizeof(float)), open.data(), GL_STATIC_DRAW);
-  const std::vector<glm::vec4> paint = vertexPaint(avatar, instance);
+  gpu.regionPaint = vertexPaint(avatar, instance);
   std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
-  for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgePaint[w] = paint[gpu.wedgeVertex[w]];
+  for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgePaint[w] = gpu.regionPaint[gpu.wedgeVertex[w]];
   makeBuffer(gpu.paintBuffer, 4, 4, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data(), GL_STATIC_DRAW);
   gl.glGenBuffers(1, &gpu.indexBuffer);
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
@@ -198,11 +198,47 @@ void AvatarDrawable::update(const model::AvatarFrame& frame) {
   gl.glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void AvatarDrawable::draw(const Camera& camera, float aspect) {
+void AvatarDrawable::setOverlay(std::size_t mesh, std::span<const glm::vec4> colours) {
+  if (mesh >= meshes_.size()) return;
+  GpuMesh& gpu = meshes_[mesh];
+  const bool clear = colours.size() != gpu.regionPaint.size();
+  std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
+  for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) {
+    const std::uint32_t v = gpu.wedgeVertex[w];
+    const glm::vec4 under = gpu.regionPaint[v];
+    if (clear || colours[v].a <= 0.0f) {
+      wedgePaint[w] = under;
+    } else {
+      const glm::vec4 over = colours[v];
+      wedgePaint[w] = glm::vec4(glm::mix(glm::vec3(under), glm::vec3(over), over.a / std::max(over.a, under.a)),
+                                std::max(over.a, under.a));
+    }
+  }
+  gl_->glBindBuffer(GL_ARRAY_BUFFER, gpu.paintBuffer);
+  gl_->glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data());
+  gl_->glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void AvatarDrawable::drawWireframe(const Camera& camera, float aspect, const glm::vec4& colour) {
+  auto& gl = *gl_;
+  // Lines drawn a little toward the viewer, so that they win the depth test against the
+  // surface they lie on and lose it against surfaces in front.
+  gl.glEnable(GL_POLYGON_OFFSET_LINE);
+  gl.glPolygonOffset(-1.0f, -1.0f);
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  drawWith(camera, aspect, colour);
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.glDisable(GL_POLYGON_OFFSET_LINE);
+}
+
+void AvatarDrawable::draw(const Camera& camera, float aspect) { drawWith(camera, aspect, glm::vec4(0.0f)); }
+
+void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec4& flat) {
   auto& gl = *gl_;
   gl.glEnable(GL_DEPTH_TEST);
   gl.glDisable(GL_CULL_FACE);  // MakeHuman-style meshes are seen from inside at the lips
   program_->bind();
+  gl.glUniform4fv(program_->uniformLocation("uFlat"), 1, glm::value_ptr(flat));
   const glm::mat4 view = camera.view();
   const glm::mat4 projection = camera.projection(aspect);
   gl.glUniformMatrix4fv(program_->uniformLocation("uView"), 1, GL_FALSE, glm::value_ptr(view));

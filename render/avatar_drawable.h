@@ -5,10 +5,12 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "runtime/core/result.h"
 
@@ -38,6 +40,11 @@ class AvatarDrawable {
   Status create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar& avatar);
   void update(const model::AvatarFrame& frame);
   void draw(const Camera& camera, float aspect);
+  // The mesh's edges in one flat colour, over what draw() left (the editor's wireframe).
+  void drawWireframe(const Camera& camera, float aspect, const glm::vec4& colour);
+  // Colours laid over a mesh's vertices (one per vertex; alpha 0 leaves a vertex alone), e.g.
+  // a muscle's influence or a region's weights; an empty span takes the overlay off.
+  void setOverlay(std::size_t mesh, std::span<const glm::vec4> colours);
   void release();
 
  private:
@@ -50,10 +57,12 @@ class AvatarDrawable {
   struct GpuMesh {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
     std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
+    std::vector<glm::vec4> regionPaint;      // per vertex: the painted regions, under any overlay
     unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, paintBuffer = 0, indexBuffer = 0;
     std::vector<MaterialGroup> groups;
   };
 
+  void drawWith(const Camera& camera, float aspect, const glm::vec4& flat);
   Status createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu);
   void bakeOcclusion(const model::Avatar& avatar);
   QOpenGLTexture* textureFor(const model::Material& material, std::string& problem);

@@ -45,6 +45,7 @@ uniform float uWrap;
 uniform float uOcclusion;
 uniform bool uHasTexture;
 uniform sampler2D uTexture;
+uniform vec4 uFlat;  // alpha > 0: one flat colour (wireframes), no lighting
 
 out vec4 fragColor;
 
@@ -60,6 +61,10 @@ vec3 light(vec3 n, vec3 v, vec3 l, vec3 color, vec3 albedo) {
 }
 
 void main() {
+  if (uFlat.a > 0.0) {
+    fragColor = uFlat;
+    return;
+  }
   vec3 n = normalize(vViewNormal);
   // The mesh is seen from both sides (the inside of the lips); light the side facing us.
   if (!gl_FrontFacing) n = -n;

@@ -39,9 +39,9 @@ float valueOf(const face::LinearMuscle& muscle, MuscleValue value) {
 }
 
 ChangeMuscleValueCommand::ChangeMuscleValueCommand(AvatarDocument* document, const face::LinearMuscleSpec& muscle,
-                                                   MuscleValue value, float to)
+                                                   MuscleValue value, float to, int gesture)
     : MuscleCommand(document, muscle, changed(muscle, value, to),
-                    QStringLiteral("Change %1 of %2").arg(toString(value), QString::fromStdString(muscle.muscle.name))),
+                    QStringLiteral("Change %1 of %2").arg(toString(value), QString::fromStdString(muscle.muscle.name)), gesture),
       value_(value) {}
 
 int ChangeMuscleValueCommand::id() const { return kChangeMuscleValue; }

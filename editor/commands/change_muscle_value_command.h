@@ -12,7 +12,8 @@ float valueOf(const face::LinearMuscle& muscle, MuscleValue value);
 
 class ChangeMuscleValueCommand final : public MuscleCommand {
  public:
-  ChangeMuscleValueCommand(AvatarDocument* document, const face::LinearMuscleSpec& muscle, MuscleValue value, float to);
+  ChangeMuscleValueCommand(AvatarDocument* document, const face::LinearMuscleSpec& muscle, MuscleValue value, float to,
+                           int gesture = 0);
   int id() const override;
   bool mergeWith(const QUndoCommand* other) override;
 

@@ -20,8 +20,8 @@ QString describe(const face::LinearMuscleSpec& spec, MuscleEnd end) {
 }  // namespace
 
 MoveMuscleEndCommand::MoveMuscleEndCommand(AvatarDocument* document, const face::LinearMuscleSpec& muscle, MuscleEnd end,
-                                           const glm::vec3& to)
-    : MuscleCommand(document, muscle, moved(muscle, end, to), describe(muscle, end)), end_(end) {}
+                                           const glm::vec3& to, int gesture)
+    : MuscleCommand(document, muscle, moved(muscle, end, to), describe(muscle, end), gesture), end_(end) {}
 
 int MoveMuscleEndCommand::id() const { return kMoveMuscleEnd; }
 

@@ -9,7 +9,8 @@ enum class MuscleEnd { Attachment, Insertion };
 
 class MoveMuscleEndCommand final : public MuscleCommand {
  public:
-  MoveMuscleEndCommand(AvatarDocument* document, const face::LinearMuscleSpec& muscle, MuscleEnd end, const glm::vec3& to);
+  MoveMuscleEndCommand(AvatarDocument* document, const face::LinearMuscleSpec& muscle, MuscleEnd end, const glm::vec3& to,
+                       int gesture);
   int id() const override;
   bool mergeWith(const QUndoCommand* other) override;
 

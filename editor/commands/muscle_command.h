@@ -17,8 +17,10 @@ class AvatarDocument;
 
 class MuscleCommand : public QUndoCommand {
  public:
+  // Commands merge only within one gesture: the moves of one drag (each drag has its own id),
+  // or the edits of one value typed or stepped in a panel (gesture 0).
   MuscleCommand(AvatarDocument* document, std::optional<face::LinearMuscleSpec> before,
-                std::optional<face::LinearMuscleSpec> after, const QString& text);
+                std::optional<face::LinearMuscleSpec> after, const QString& text, int gesture = 0);
 
   void undo() override;
   void redo() override;
@@ -31,6 +33,7 @@ class MuscleCommand : public QUndoCommand {
 
  private:
   AvatarDocument* document_;
+  int gesture_;
   std::string name_;                  // the muscle's name before the edit
   std::optional<std::size_t> index_;  // its place in the layout, for removals undone
   std::optional<face::LinearMuscleSpec> before_, after_;

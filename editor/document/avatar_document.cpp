@@ -34,7 +34,10 @@ Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& des
   document->layoutPath_ = face.layout.file;
   // loadFaceModel mirrors; the document keeps the file's own layout to save.
   AVATARA_TRY(layout, face::loadMuscleLayout(face.layout.file));
-  document->layout_ = std::move(layout);
+  document->layout_ = layout;
+  document->openedLayout_ = std::move(layout);
+  std::ifstream in(face.layout.file, std::ios::binary);
+  document->openedText_.assign(std::istreambuf_iterator<char>(in), {});
   document->face_ = std::move(face);
   return document;
 }
@@ -145,7 +148,7 @@ Status AvatarDocument::save() {
   for (const Problem& problem : problems())
     return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
                                             " (fix it before saving)");
-  AVATARA_CHECK(face::saveMuscleLayout(layout_, layoutPath_));
+  AVATARA_CHECK(writeFileAtomically(layoutPath_, face::mergeMuscleLayout(openedText_, openedLayout_, layout_)));
   undo_->setClean();
   discardRecovery();
   return success();
@@ -156,14 +159,7 @@ fs::path AvatarDocument::recoveryPath() const {
 }
 
 Status AvatarDocument::writeRecovery() const {
-  std::string text;
-  {
-    std::ifstream in(layoutPath_, std::ios::binary);
-    const std::string original((std::istreambuf_iterator<char>(in)), {});
-    auto before = face::loadMuscleLayout(layoutPath_);
-    text = before ? face::mergeMuscleLayout(original, *before, layout_) : face::formatMuscleLayout(layout_);
-  }
-  return writeFileAtomically(recoveryPath(), text);
+  return writeFileAtomically(recoveryPath(), face::mergeMuscleLayout(openedText_, openedLayout_, layout_));
 }
 
 std::optional<face::MuscleLayout> AvatarDocument::pendingRecovery() const {

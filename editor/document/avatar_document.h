@@ -101,6 +101,10 @@ class AvatarDocument : public QObject {
   std::filesystem::path description_, layoutPath_;
   std::unique_ptr<model::Avatar> avatar_;
   face::MuscleLayout layout_;
+  // The layout file as opened: saves are spliced into this text, so that an element changed
+  // and changed back is written as it was, whatever was saved in between.
+  std::string openedText_;
+  face::MuscleLayout openedLayout_;
   face::FaceModel face_;
   std::string bindProblem_;
   QUndoStack* undo_ = nullptr;

@@ -5,6 +5,7 @@
 #include <QFormLayout>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListView>
 #include <QPushButton>
 #include <QSlider>
@@ -31,7 +32,9 @@ QDoubleSpinBox* spin(const QString& name, double lo, double hi, int decimals, do
   box->setDecimals(decimals);
   box->setSingleStep(step);
   box->setSuffix(suffix);
-  box->setKeyboardTracking(true);  // checked as typed, not only on Enter
+  // Applied on Enter, a step or leaving the box (one command, not one per key); checked as
+  // typed (MusclePanel::check).
+  box->setKeyboardTracking(false);
   return box;
 }
 
@@ -101,8 +104,14 @@ MusclePanel::MusclePanel(EditorState* state, QWidget* parent) : QWidget(parent),
     const QSignalBlocker block(contraction_);
     contraction_->setValue(int(std::lround(state_->contraction(state_->selectedMuscle()) * 100.0f)));
   });
-  for (QDoubleSpinBox* box : {zoneAngle_, innerRadius_, outerRadius_, elasticity_})
+  for (QDoubleSpinBox* box : {zoneAngle_, innerRadius_, outerRadius_, elasticity_}) {
     connect(box, &QDoubleSpinBox::valueChanged, this, &MusclePanel::valueEdited);
+    // The spin box's own textChanged waits for Enter without keyboard tracking; its editor's
+    // signal comes with every key.
+    connect(box->findChild<QLineEdit*>(), &QLineEdit::textEdited, this, [this] {
+      if (!updating_) check();
+    });
+  }
   connect(contraction_, &QSlider::valueChanged, this, [this](int value) {
     if (!updating_) state_->setContraction(state_->selectedMuscle(), float(value) / 100.0f);
   });
@@ -156,12 +165,10 @@ void MusclePanel::showSelection() {
   updating_ = false;
 }
 
-void MusclePanel::valueEdited() {
-  if (updating_ || !document_) return;
-  const auto owner = document_->ownerOf(state_->selectedMuscle());
-  if (!owner) return;
-  const face::LinearMuscleSpec spec = *document_->findLinear(owner->name);
-  const double omega = zoneAngle_->value(), rs = innerRadius_->value(), rf = outerRadius_->value(), k = elasticity_->value();
+bool MusclePanel::check() {
+  // What is typed, not yet applied: the spin boxes' text as they would read it.
+  auto typed = [](QDoubleSpinBox* box) { return box->valueFromText(box->cleanText()); };
+  const double omega = typed(zoneAngle_), rs = typed(innerRadius_), rf = typed(outerRadius_), k = typed(elasticity_);
   // The runtime's own limits (face/muscle_layout.cpp), said where the value is typed.
   QString problem;
   QDoubleSpinBox* wrong = nullptr;
@@ -172,7 +179,15 @@ void MusclePanel::valueEdited() {
   for (QDoubleSpinBox* box : {zoneAngle_, innerRadius_, outerRadius_, elasticity_})
     box->setStyleSheet(box == wrong ? QStringLiteral("background: #6a2020; color: white;") : QString());
   problem_->setText(problem);
-  if (wrong) return;
+  return wrong == nullptr;
+}
+
+void MusclePanel::valueEdited() {
+  if (updating_ || !document_) return;
+  const auto owner = document_->ownerOf(state_->selectedMuscle());
+  if (!owner || !check()) return;
+  const face::LinearMuscleSpec spec = *document_->findLinear(owner->name);
+  const double omega = zoneAngle_->value(), rs = innerRadius_->value(), rf = outerRadius_->value(), k = elasticity_->value();
   const std::pair<MuscleValue, float> values[] = {{MuscleValue::ZoneAngle, float(omega) * kDegree},
                                                   {MuscleValue::InnerRadius, float(rs)},
                                                   {MuscleValue::OuterRadius, float(rf)},

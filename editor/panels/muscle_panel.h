@@ -31,6 +31,7 @@ class MusclePanel final : public QWidget {
  private:
   void showSelection();
   void valueEdited();
+  bool check();  // shows what is wrong with the typed values; true when nothing is
   void deleteSelected();
 
   AvatarDocument* document_ = nullptr;

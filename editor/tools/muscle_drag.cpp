@@ -39,6 +39,8 @@ bool MuscleDrag::begin(ToolContext& context, const QPointF& point) {
   if (!spec) return false;
   handle_ = handleAt(*context.viewport, spec->muscle, point);
   muscle_ = spec->muscle.name;
+  static int drags = 0;
+  gesture_ = ++drags;
   return active();
 }
 
@@ -65,7 +67,8 @@ void MuscleDrag::move(ToolContext& context, const QPointF& point) {
       }
       const glm::vec3 other = attachment ? m.insertion : m.attachment;
       if (glm::distance(to, other) < 1e-4f) return;  // the runtime refuses V1 = V2
-      undo->push(new MoveMuscleEndCommand(&document, owned, attachment ? MuscleEnd::Attachment : MuscleEnd::Insertion, toOwner(to)));
+      undo->push(new MoveMuscleEndCommand(&document, owned, attachment ? MuscleEnd::Attachment : MuscleEnd::Insertion, toOwner(to),
+                                         gesture_));
       break;
     }
     case MuscleHandle::InnerRadius:
@@ -74,10 +77,10 @@ void MuscleDrag::move(ToolContext& context, const QPointF& point) {
       // Rs < Rf is kept while dragging: the ring being dragged stops short of the other.
       if (handle_ == MuscleHandle::InnerRadius)
         undo->push(new ChangeMuscleValueCommand(&document, owned, MuscleValue::InnerRadius,
-                                                std::clamp(r, 1e-3f, m.outerRadius * 0.95f)));
+                                                std::clamp(r, 1e-3f, m.outerRadius * 0.95f), gesture_));
       else
         undo->push(new ChangeMuscleValueCommand(&document, owned, MuscleValue::OuterRadius,
-                                                std::max(r, m.innerRadius * 1.05f)));
+                                                std::max(r, m.innerRadius * 1.05f), gesture_));
       break;
     }
     case MuscleHandle::ZoneAngle: {
@@ -86,7 +89,7 @@ void MuscleDrag::move(ToolContext& context, const QPointF& point) {
       const glm::vec3 axis = glm::normalize(m.insertion - m.attachment);
       const float angle = std::acos(std::clamp(glm::dot(glm::normalize(w), axis), -1.0f, 1.0f));
       undo->push(new ChangeMuscleValueCommand(&document, owned, MuscleValue::ZoneAngle,
-                                              std::clamp(angle, 1.0f * kDegree, 179.0f * kDegree)));
+                                              std::clamp(angle, 1.0f * kDegree, 179.0f * kDegree), gesture_));
       break;
     }
     case MuscleHandle::None: break;

@@ -27,6 +27,7 @@ class MuscleDrag {
 
  private:
   MuscleHandle handle_ = MuscleHandle::None;
+  int gesture_ = 0;
   std::string muscle_;
 };
 

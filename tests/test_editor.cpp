@@ -1,0 +1,464 @@
+// The editor driven as an animator drives it — QTest mouse and key events on the real widgets,
+// the real sample avatar, real OpenGL under Xvfb: a muscle placed by two clicks lands on the
+// surface with its mirror across the face; the contraction slider moves the mouth corner as
+// the runtime computes; undoing everything saves the original file byte for byte; a painted
+// region keeps its weights; a killed editor's changes come back; a malformed layout is an
+// issue, not a crash; and the viewport shows the face.
+#include <QtTest>
+
+#include <csignal>
+#include <fstream>
+#include <iterator>
+
+#include <QAbstractItemModelTester>
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QListView>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QSlider>
+#include <QStyleOptionSlider>
+#include <QTableWidget>
+#include <QUndoStack>
+#include <glm/geometric.hpp>
+
+#include "editor/application.h"
+#include "editor/document/avatar_document.h"
+#include "editor/editor_state.h"
+#include "editor/main_window.h"
+#include "editor/panels/issues_panel.h"
+#include "editor/panels/muscle_list_model.h"
+#include "editor/panels/muscle_panel.h"
+#include "editor/tools/tool.h"
+#include "editor/tools/tool_manager.h"
+#include "editor/viewport/viewport.h"
+#include "runtime/face/face_blend.h"
+#include "runtime/face/muscle_layout_writer.h"
+#include "runtime/model/avatar_frame.h"
+#include "test_support.h"
+
+using namespace avatara;
+using editor::MainWindow;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readAll(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The samples folder copied, so that saving writes to a copy and relative paths still hold.
+fs::path copySamples(const QTemporaryDir& dir, const std::string& name) {
+  const fs::path root = fs::path(dir.path().toStdString()) / name;
+  fs::create_directories(root);
+  fs::copy(test::sourcePath("samples"), root / "samples", fs::copy_options::recursive);
+  return root / "samples/avatars/makehuman/avatar.xml";
+}
+
+fs::path layoutOf(const fs::path& avatar) { return avatar.parent_path() / "face/muscles.xml"; }
+
+QPoint toPoint(const QPointF& p) { return p.toPoint(); }
+
+bool waitForFrames(editor::Viewport* viewport, double frames) {
+  return QTest::qWaitFor([&] { return viewport->framesDrawn() >= frames; }, 20000);
+}
+
+QPoint sliderHandle(QSlider* slider) {
+  QStyleOptionSlider option;
+  option.initFrom(slider);
+  option.orientation = slider->orientation();
+  option.minimum = slider->minimum();
+  option.maximum = slider->maximum();
+  option.sliderPosition = slider->sliderPosition();
+  option.sliderValue = slider->value();
+  option.subControls = QStyle::SC_All;
+  return slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider).center();
+}
+
+void clickRow(QListView* list, const QModelIndex& index) {
+  list->scrollTo(index);
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualRect(index).center());
+}
+
+// Clicks a button of the next modal message box, as a user answering it.
+void answerNextMessageBox(const QString& buttonText) {
+  QTimer::singleShot(0, [buttonText] {
+    QTest::qWaitFor([] { return qobject_cast<QMessageBox*>(QApplication::activeModalWidget()) != nullptr; }, 20000);
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box) return;
+    for (QAbstractButton* button : box->buttons())
+      if (button->text() == buttonText) {
+        QTest::mouseClick(button, Qt::LeftButton);
+        return;
+      }
+  });
+}
+
+}  // namespace
+
+class TestEditor : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+  fs::path avatar_;
+  std::string original_;
+  std::unique_ptr<MainWindow> window_;
+
+  editor::Viewport* viewport() { return window_->viewport(); }
+  editor::AvatarDocument* document() { return window_->document(); }
+
+  glm::vec3 landmark(const std::string& name) {
+    const model::Landmark* l = document()->avatar().findLandmark(name);
+    if (!l) qFatal("no landmark %s", name.c_str());
+    return l->position;
+  }
+
+ private slots:
+  void initTestCase() {
+    avatar_ = copySamples(dir_, "main");
+    original_ = readAll(layoutOf(avatar_));
+    window_ = std::make_unique<MainWindow>(editor::EditorOptions{60});
+    window_->resize(1280, 860);
+    window_->show();
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QVERIFY(window_->openFile(QString::fromStdString(avatar_.string())));
+    QVERIFY(waitForFrames(viewport(), 1));
+    QCOMPARE(window_->issuesPanel()->count(), 0);
+  }
+
+  void theViewportShowsTheFace() {
+    const QImage image = viewport()->grabFramebuffer();
+    QVERIFY(!image.isNull());
+    // The nose tip's pixel and its surroundings are the avatar, not the background.
+    const auto nose = viewport()->project(landmark("nose_tip"));
+    QVERIFY(nose);
+    const QColor background(41, 43, 48);
+    int face = 0, total = 0;
+    const double scale = double(image.width()) / viewport()->width();
+    for (int dy = -40; dy <= 40; dy += 8)
+      for (int dx = -40; dx <= 40; dx += 8) {
+        const QColor c = image.pixelColor(int((nose->x() + dx) * scale), int((nose->y() + dy) * scale));
+        ++total;
+        if (std::abs(c.red() - background.red()) + std::abs(c.green() - background.green()) + std::abs(c.blue() - background.blue()) > 60)
+          ++face;
+      }
+    QVERIFY2(face > total * 9 / 10, qPrintable(QStringLiteral("%1 of %2 pixels are the face").arg(face).arg(total)));
+    // And far off to the side, the background.
+    const QColor corner = image.pixelColor(3, 3);
+    QVERIFY(std::abs(corner.red() - background.red()) < 12);
+  }
+
+  void theMuscleListPassesTheModelTester() {
+    QAbstractItemModelTester tester(window_->musclePanel()->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QCOMPARE(window_->musclePanel()->model()->rowCount(), int(document()->boundLinear().size()));
+    QVERIFY(window_->musclePanel()->model()->rowCount() >= 26);
+  }
+
+  void aMuscleIsPlacedByTwoClicks() {
+    QTest::keyClick(window_.get(), Qt::Key_M);
+    QCOMPARE(window_->tools()->current()->id(), QStringLiteral("muscle"));
+    const glm::vec3 v1Skin = landmark("lower_lid_left"), v2Skin = landmark("mouth_corner_left");
+    const auto p1 = viewport()->project(v1Skin), p2 = viewport()->project(v2Skin);
+    QVERIFY(p1 && p2);
+    const std::size_t before = document()->layout().linear.size();
+    const int commands = document()->undoStack()->count();
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, toPoint(*p1));
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, toPoint(*p2));
+    QCOMPARE(document()->layout().linear.size(), before + 1);
+    QCOMPARE(document()->undoStack()->count(), commands + 1);
+    const face::LinearMuscleSpec placed = document()->layout().linear.back();
+    QCOMPARE(window_->state()->selectedMuscle(), placed.muscle.name);
+
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    QVERIFY(!document()->isModified());
+    auto saved = face::loadMuscleLayout(layoutOf(avatar_));
+    QVERIFY2(saved.ok(), saved.ok() ? "" : saved.error().message.c_str());
+    const face::LinearMuscleSpec* found = nullptr;
+    for (const auto& spec : saved->linear)
+      if (spec.muscle.name == placed.muscle.name) found = &spec;
+    QVERIFY(found);
+    // V2 on the skin where clicked (a pixel is a fraction of a millimetre here); V1 under the
+    // skin by the attachment depth.
+    QVERIFY2(glm::distance(found->muscle.insertion, v2Skin) < 1e-3f,
+             qPrintable(QStringLiteral("V2 is %1 mm from the mouth corner").arg(1000.0 * glm::distance(found->muscle.insertion, v2Skin))));
+    const float depth = glm::distance(found->muscle.attachment, v1Skin);
+    QVERIFY2(std::abs(depth - window_->state()->attachmentDepth()) < 1.5e-3f, qPrintable(QString::number(depth)));
+    QVERIFY(found->muscle.attachment.z < v1Skin.z);  // inside the head, not in front of it
+    // Its mirror, across the face.
+    QCOMPARE(found->side, face::Side::Left);
+    face::MuscleLayout mirrored = *saved;
+    face::mirrorPartners(mirrored);
+    const face::LinearMuscleSpec* partner = nullptr;
+    for (const auto& spec : mirrored.linear)
+      if (spec.muscle.name == found->mirror) partner = &spec;
+    QVERIFY(partner);
+    QVERIFY(std::abs(partner->muscle.insertion.x + found->muscle.insertion.x - 2.0f * saved->symmetryX) < 1e-6f);
+    QVERIFY(glm::distance(partner->muscle.insertion, landmark("mouth_corner_right")) < 2e-3f);
+    // The mirror is drawn and bound too.
+    QVERIFY(document()->face().rig.channel(found->mirror).has_value());
+  }
+
+  void aHandleDragIsOneStepOfTheHistory() {
+    const std::string muscle = window_->state()->selectedMuscle();
+    const face::LinearMuscleSpec before = *document()->findLinear(muscle);
+    const auto v2 = viewport()->project(before.muscle.insertion);
+    QVERIFY(v2);
+    const int commands = document()->undoStack()->count();
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*v2));
+    for (int i = 1; i <= 5; ++i) QTest::mouseMove(viewport(), toPoint(*v2 + QPointF(0, -3.0 * i)));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*v2 + QPointF(0, -15)));
+    QCOMPARE(document()->undoStack()->count(), commands + 1);
+    const face::LinearMuscleSpec after = *document()->findLinear(muscle);
+    QVERIFY(after.muscle.insertion.y > before.muscle.insertion.y + 1e-3f);  // dragged up the face
+    // Still on the skin: the drag snaps to the surface.
+    const auto hit = viewport()->pick(*viewport()->project(after.muscle.insertion));
+    QVERIFY(hit && glm::distance(hit->point, after.muscle.insertion) < 1e-3f);
+    // A second drag is a second step, even of the same end.
+    const QPoint end = toPoint(*v2 + QPointF(0, -15));
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*viewport()->project(after.muscle.insertion)));
+    QTest::mouseMove(viewport(), end + QPoint(6, 0));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, end + QPoint(6, 0));
+    QCOMPARE(document()->undoStack()->count(), commands + 2);
+    // A drag that ends where it began leaves no step.
+    const glm::vec3 there = document()->findLinear(muscle)->muscle.insertion;
+    const QPoint from = end + QPoint(6, 0);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*viewport()->project(there)));
+    QTest::mouseMove(viewport(), from + QPoint(0, 12));
+    QTest::mouseMove(viewport(), from);
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, from);
+    QCOMPARE(document()->findLinear(muscle)->muscle.insertion, there);
+    QCOMPARE(document()->undoStack()->count(), commands + 2);
+  }
+
+  void theContractionSliderMovesTheMouthCornerAsTheRuntimeDoes() {
+    auto* list = window_->findChild<QListView*>(QStringLiteral("muscleList"));
+    QVERIFY(list);
+    const QModelIndex row = window_->musclePanel()->model()->indexOf(QStringLiteral("zygomatic_major_left"));
+    QVERIFY(row.isValid());
+    clickRow(list, row);
+    QCOMPARE(window_->state()->selectedMuscle(), std::string("zygomatic_major_left"));
+    const bool modified = document()->isModified();
+    const int commands = document()->undoStack()->count();
+    QSlider* slider = window_->musclePanel()->contractionSlider();
+    const QPoint handle = sliderHandle(slider);
+    QTest::mousePress(slider, Qt::LeftButton, {}, handle);
+    for (int i = 1; i <= 10; ++i) QTest::mouseMove(slider, handle + QPoint(i * slider->width() / 14, 0));
+    QTest::mouseRelease(slider, Qt::LeftButton, {}, handle + QPoint(10 * slider->width() / 14, 0));
+    const int value = slider->value();
+    QVERIFY2(value > 40, qPrintable(QString::number(value)));
+    QCOMPARE(window_->state()->contraction("zygomatic_major_left"), float(value) / 100.0f);
+
+    // The runtime's own answer for that contraction, with its mirrored partner.
+    const face::FaceModel& face = document()->face();
+    face::FaceBlend blend(face.rig, face.bound);
+    blend.addChannel(*face.rig.channel("zygomatic_major_left"), float(value) / 100.0f);
+    blend.addChannel(*face.rig.channel("zygomatic_major_right"), float(value) / 100.0f);
+    model::AvatarFrame expected = model::restFrame(document()->avatar());
+    face::evaluate(document()->avatar(), face.rig, blend.pose(), expected);
+    const model::Landmark* corner = document()->avatar().findLandmark("mouth_corner_left");
+    QVERIFY(corner && corner->vertex);
+    const std::size_t skin = document()->faceMesh();
+    const glm::vec3 shown = viewport()->frame().meshes[skin].positions[*corner->vertex];
+    const glm::vec3 computed = expected.meshes[skin].positions[*corner->vertex];
+    QVERIFY(glm::distance(shown, computed) < 1e-6f);
+    QVERIFY2(shown.y - corner->position.y > 2e-3f, qPrintable(QString::number(shown.y - corner->position.y)));  // it rose
+    QVERIFY(shown.x - corner->position.x > 1e-3f);  // and widened
+    QCOMPARE(document()->isModified(), modified);  // a preview is not an edit
+    QCOMPARE(document()->undoStack()->count(), commands);
+  }
+
+  void valuesTheRuntimeRefusesAreShownAndNotApplied() {
+    auto* omega = window_->findChild<QDoubleSpinBox*>(QStringLiteral("zoneAngle"));
+    QVERIFY(omega);
+    const face::LinearMuscleSpec before = *document()->findLinear("zygomatic_major_left");
+    omega->setFocus();
+    omega->selectAll();
+    QTest::keyClicks(omega, QStringLiteral("200"));
+    QTest::keyClick(omega, Qt::Key_Return);
+    QCOMPARE(*document()->findLinear("zygomatic_major_left"), before);
+    auto* problem = window_->findChild<QLabel*>(QStringLiteral("muscleProblem"));
+    QVERIFY(problem && problem->text().contains(QStringLiteral("180")));
+    QVERIFY(omega->styleSheet().contains(QStringLiteral("background")));
+    // A value it accepts is applied, as one step however many keys it took.
+    const int commands = document()->undoStack()->count();
+    omega->selectAll();
+    QTest::keyClicks(omega, QStringLiteral("31"));
+    QVERIFY2(problem->text().isEmpty(), qPrintable(problem->text() + " / " + omega->text()));  // right as soon as it is typed
+    QTest::keyClick(omega, Qt::Key_Return);
+    QVERIFY(std::abs(document()->findLinear("zygomatic_major_left")->muscle.zoneAngle - 31.0f * 3.14159265f / 180.0f) < 1e-4f);
+    QCOMPARE(document()->undoStack()->count(), commands + 1);
+    QVERIFY(problem->text().isEmpty());
+  }
+
+  void aPaintedRegionKeepsItsWeights() {
+    QTest::keyClick(window_.get(), Qt::Key_B);
+    QCOMPARE(window_->tools()->current()->id(), QStringLiteral("brush"));
+    auto* create = window_->findChild<QPushButton*>(QStringLiteral("newRegion"));
+    QVERIFY(create);
+    QTest::mouseClick(create, Qt::LeftButton);
+    const std::string region = window_->state()->selectedRegion();
+    QVERIFY(!region.empty());
+    const glm::vec3 cheek = 0.5f * (landmark("lower_lid_left") + landmark("mouth_corner_left"));
+    const auto at = viewport()->pick(*viewport()->project(cheek));
+    QVERIFY(at);
+    const auto p = viewport()->project(at->point);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*p));
+    QTest::mouseMove(viewport(), toPoint(*p + QPointF(4, 0)));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*p + QPointF(4, 0)));
+    const face::NamedRegion* painted = document()->layout().findRegion(region);
+    QVERIFY(painted && painted->definition.painted());
+    const model::RegionShape& shape = *painted->definition.painted();
+    auto weightAt = [&](std::uint32_t v) {
+      for (std::size_t i = 0; i < shape.vertices.size(); ++i)
+        if (shape.vertices[i] == v) return shape.weights[i];
+      return 0.0f;
+    };
+    QVERIFY(weightAt(at->vertex) > 0.4f);
+    // X-mirror painted the other cheek too.
+    const geometry::Mesh& mesh = document()->avatar().meshAt(document()->faceMesh())->mesh;
+    const glm::vec3 mirrored = face::mirrorPoint(mesh.positions[at->vertex], document()->layout().symmetryX);
+    std::uint32_t other = 0;
+    for (std::uint32_t v = 1; v < mesh.positions.size(); ++v)
+      if (glm::distance(mesh.positions[v], mirrored) < glm::distance(mesh.positions[other], mirrored)) other = v;
+    QVERIFY(weightAt(other) > 0.4f);
+    // Far away, nothing.
+    QCOMPARE(weightAt(*document()->avatar().findLandmark("chin")->vertex), 0.0f);
+    // Saved and read back, with the mesh's signature.
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    auto saved = face::loadMuscleLayout(layoutOf(avatar_));
+    QVERIFY(saved.ok());
+    QVERIFY(saved->findRegion(region) && *saved->findRegion(region) == *painted);
+    QCOMPARE(shape.signature, geometry::meshSignature(mesh));
+    QTest::keyClick(window_.get(), Qt::Key_S);  // back to the select tool
+  }
+
+  void undoingEverythingSavesTheOriginalBytes() {
+    QUndoStack* undo = document()->undoStack();
+    QVERIFY(undo->count() >= 4);
+    while (undo->canUndo()) QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(undo->index(), 0);
+    QVERIFY(document()->isModified());  // the last save had the muscle and the region
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    QVERIFY(!document()->isModified());
+    if (readAll(layoutOf(avatar_)) != original_) {
+      std::ofstream("/tmp/undo-all.xml", std::ios::binary) << readAll(layoutOf(avatar_));
+      std::ofstream("/tmp/undo-orig.xml", std::ios::binary) << original_;
+    }
+    QVERIFY(readAll(layoutOf(avatar_)) == original_);
+  }
+
+  void theShortcutsDialogListsEveryShortcut() {
+    QTest::keyClick(window_.get(), Qt::Key_Slash, Qt::ControlModifier);
+    QDialog* dialog = nullptr;
+    QVERIFY(QTest::qWaitFor([&] { return (dialog = window_->findChild<QDialog*>(QStringLiteral("shortcuts"))) != nullptr; }));
+    auto* table = dialog->findChild<QTableWidget*>();
+    QVERIFY(table);
+    QStringList keys;
+    for (int r = 0; r < table->rowCount(); ++r) keys << table->item(r, 1)->text();
+    QVERIFY(keys.size() >= 15);
+    for (const char* key : {"Ctrl+Z", "Ctrl+S", "M", "B", "W", "F"}) QVERIFY2(keys.contains(QString::fromLatin1(key)), key);
+    dialog->close();
+  }
+
+  void aMalformedLayoutIsAnIssueNotACrash() {
+    const fs::path avatar = copySamples(dir_, "broken");
+    std::string text = readAll(layoutOf(avatar));
+    const std::size_t at = text.find("outer-radius=\"0.082\"");
+    QVERIFY(at != std::string::npos);
+    text.replace(at, std::strlen("outer-radius=\"0.082\""), "outer-radius=\"0.010\"");
+    const int line = int(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n')) + 1;
+    std::ofstream(layoutOf(avatar), std::ios::binary) << text;
+
+    QVERIFY(!window_->openFile(QString::fromStdString(avatar.string())));
+    QVERIFY(window_->document() == nullptr);
+    QCOMPARE(window_->issuesPanel()->count(), 1);
+    const QString message = window_->issuesPanel()->list()->item(0)->text();
+    // The element's start line or the attribute's: the reader names the element.
+    QVERIFY2(message.contains(QStringLiteral("muscles.xml:")) && message.contains(QStringLiteral("Rf > Rs")), qPrintable(message));
+    const auto place = editor::sourcePlaceOf(message.toStdString());
+    QVERIFY(place && std::abs(place->line - line) <= 2);
+    // Activating it shows the file at that line.
+    QListWidget* issues = window_->issuesPanel()->list();
+    issues->setCurrentRow(0);
+    emit issues->itemActivated(issues->item(0));
+    auto* source = window_->findChild<QPlainTextEdit*>(QStringLiteral("source"));
+    QVERIFY(source);
+    QCOMPARE(source->textCursor().blockNumber() + 1, place->line);
+    source->window()->close();
+    // The editor still works: the good copy opens again.
+    QVERIFY(window_->openFile(QString::fromStdString(avatar_.string())));
+  }
+
+  void aKilledEditorsChangesAreRecovered() {
+    const fs::path avatar = copySamples(dir_, "killed");
+    QProcess child;
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.insert(QStringLiteral("AVATARA_EDITOR_TEST_CHILD"), QString::fromStdString(avatar.string()));
+    child.setProcessEnvironment(environment);
+    child.setProcessChannelMode(QProcess::ForwardedChannels);
+    child.start(QCoreApplication::applicationFilePath(), {});
+    QVERIFY(child.waitForFinished(120000));
+    QCOMPARE(child.exitStatus(), QProcess::CrashExit);  // SIGKILL, with changes unsaved
+    const fs::path recovery = layoutOf(avatar).string() + ".recovery";
+    QVERIFY(fs::exists(recovery));
+    QCOMPARE(readAll(layoutOf(avatar)), original_);  // the original is never written over
+
+    answerNextMessageBox(QStringLiteral("Recover"));
+    QVERIFY(window_->openFile(QString::fromStdString(avatar.string())));
+    QVERIFY(document()->isModified());
+    const face::LinearMuscleSpec* muscle = document()->findLinear("zygomatic_major_left");
+    QVERIFY(muscle);
+    QVERIFY2(std::abs(muscle->muscle.elasticity - 0.0042f) < 1e-6f, qPrintable(QString::number(muscle->muscle.elasticity)));
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    QVERIFY(!fs::exists(recovery));  // saved: nothing left to recover
+    auto saved = face::loadMuscleLayout(layoutOf(avatar));
+    QVERIFY(saved.ok());
+    for (const auto& spec : saved->linear)
+      if (spec.muscle.name == "zygomatic_major_left") QVERIFY(std::abs(spec.muscle.elasticity - 0.0042f) < 1e-6f);
+  }
+
+  void cleanupTestCase() {
+    if (window_ && window_->document() && window_->document()->isModified()) {
+      answerNextMessageBox(QStringLiteral("Discard"));
+    }
+    window_.reset();
+  }
+};
+
+// The child of aKilledEditorsChangesAreRecovered: edits as a user, waits for the autosave, and
+// dies without saving.
+static int editThenDie(const QString& avatar) {
+  MainWindow window(editor::EditorOptions{1});
+  window.show();
+  window.activateWindow();
+  if (!QTest::qWaitForWindowActive(&window) || !window.openFile(avatar)) return 3;
+  window.state()->selectMuscle("zygomatic_major_left");
+  auto* k = window.findChild<QDoubleSpinBox*>(QStringLiteral("elasticity"));
+  if (!k) return 4;
+  k->setFocus();
+  k->selectAll();
+  QTest::keyClicks(k, QStringLiteral("0.0042"));
+  QTest::keyClick(k, Qt::Key_Return);
+  if (!window.document()->isModified()) return 5;
+  const std::string recovery = window.document()->recoveryPath().string();
+  if (!QTest::qWaitFor([&] { return fs::exists(recovery); }, 30000)) return 6;
+  std::raise(SIGKILL);
+  return 7;
+}
+
+int main(int argc, char** argv) {
+  editor::prepareApplication();
+  QApplication app(argc, argv);
+  const QString child = qEnvironmentVariable("AVATARA_EDITOR_TEST_CHILD");
+  if (!child.isEmpty()) return editThenDie(child);
+  TestEditor test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_editor.moc"
