@@ -5,3 +5,11 @@ add_executable(avatara_bench bench_bvh.cpp bench_face.cpp bench_frame.cpp bench_
 target_link_libraries(avatara_bench PRIVATE avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_ffmpeg assimp::assimp benchmark::benchmark_main)
 target_compile_definitions(avatara_bench PRIVATE AVATARA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 avatara_configure_target(avatara_bench)
+
+# The editor's viewport and picking, on its own: it needs a QApplication before any widget,
+# and the render benchmarks above make a QGuiApplication.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(avatara_editor_bench bench_editor.cpp)
+target_link_libraries(avatara_editor_bench PRIVATE avatara_editor Qt6::Test benchmark::benchmark)
+target_compile_definitions(avatara_editor_bench PRIVATE AVATARA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+avatara_configure_target(avatara_editor_bench)

@@ -270,6 +270,11 @@ void Viewport::upload() {
 void Viewport::resizeGL(int, int) {}
 
 void Viewport::paintGL() {
+  drawFrame();
+  overlay_->update();
+}
+
+void Viewport::drawFrame() {
   gl_->glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
   gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (needsUpload_) upload();

@@ -62,6 +62,9 @@ class Viewport : public QOpenGLWidget {
   float pixelsPerUnit(const glm::vec3& at) const;
 
   double framesDrawn() const { return framesDrawn_; }
+  // Draws a frame into the widget's framebuffer (the context must be current): paintGL
+  // without presenting it, for measuring the renderer apart from the window system.
+  void drawFrame();
 
  signals:
   void hovered(const QString& description);
