@@ -199,6 +199,32 @@ class TestAuthoring : public QObject {
     QVERIFY2(layout.error().message.find("vertex 2") != std::string::npos, layout.error().message.c_str());
   }
 
+  void rebindingOneMuscleEqualsBindingTheLayout() {
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY(avatar.ok());
+    face::MuscleLayout layout = loadOrFail(sampleLayoutPath());
+    face::mirrorPartners(layout);
+    auto rig = face::FaceRig::bind(layout, *avatar);
+    QVERIFY(rig.ok());
+    for (auto& spec : layout.linear)
+      if (spec.muscle.name == "zygomatic_major_left") {
+        spec.muscle.elasticity *= 1.5f;
+        spec.muscle.insertion.y += 0.004f;
+      }
+    QVERIFY(rig->rebindLinear(layout, *avatar, "zygomatic_major_left").ok());
+    auto whole = face::FaceRig::bind(layout, *avatar);
+    QVERIFY(whole.ok());
+    for (std::size_t c = 0; c < whole->channelCount(); ++c) {
+      const face::BoundField* a = rig->field(c);
+      const face::BoundField* b = whole->field(c);
+      QCOMPARE(a == nullptr, b == nullptr);
+      if (!a) continue;
+      QCOMPARE(a->vertices, b->vertices);
+      QVERIFY(a->full == b->full);
+    }
+    QVERIFY(!rig->rebindLinear(layout, *avatar, "no_such_muscle").ok());
+  }
+
   void theTreeFindsWhatEveryTriangleFinds() {
     auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
     QVERIFY(avatar.ok());

@@ -118,13 +118,32 @@ void AvatarDocument::rebind() {
   emit problemsChanged();
 }
 
+bool AvatarDocument::rebindInPlace(const face::LinearMuscleSpec& before, const face::LinearMuscleSpec& after) {
+  // Only the muscle's own values changed (not its name, side, mirror or region): its field and
+  // its partner's are bound again, the rest of the face stays bound.
+  if (before.muscle.name != after.muscle.name || before.mirror != after.mirror || before.side != after.side ||
+      before.region != after.region || !bindProblem_.empty())
+    return false;
+  face::MuscleLayout mirrored = layout_;
+  face::mirrorPartners(mirrored);
+  std::vector<std::string> names{after.muscle.name};
+  if (!after.mirror.empty() && face_.rig.channel(after.mirror)) names.push_back(after.mirror);
+  for (const std::string& name : names)
+    if (!face_.rig.rebindLinear(mirrored, *avatar_, name)) return false;
+  face_.layout = std::move(mirrored);
+  emit faceRebound();
+  emit problemsChanged();
+  return true;
+}
+
 void AvatarDocument::replaceLinear(const std::string& name, const std::optional<face::LinearMuscleSpec>& spec,
                                    std::optional<std::size_t> index) {
   const auto at = linearIndex(name);
+  const std::optional<face::LinearMuscleSpec> before = at ? std::optional(layout_.linear[*at]) : std::nullopt;
   if (at && spec) layout_.linear[*at] = *spec;
   else if (at) layout_.linear.erase(layout_.linear.begin() + std::ptrdiff_t(*at));
   else if (spec) layout_.linear.insert(layout_.linear.begin() + std::ptrdiff_t(std::min(index.value_or(layout_.linear.size()), layout_.linear.size())), *spec);
-  rebind();
+  if (!(before && spec && rebindInPlace(*before, *spec))) rebind();
   emit muscleChanged(QString::fromStdString(name));
   if (spec && spec->muscle.name != name) emit muscleChanged(QString::fromStdString(spec->muscle.name));
 }

@@ -97,6 +97,7 @@ class AvatarDocument : public QObject {
  private:
   AvatarDocument();
   void rebind();
+  bool rebindInPlace(const face::LinearMuscleSpec& before, const face::LinearMuscleSpec& after);
 
   std::filesystem::path description_, layoutPath_;
   std::unique_ptr<model::Avatar> avatar_;

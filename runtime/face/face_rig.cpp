@@ -114,6 +114,23 @@ std::optional<std::size_t> FaceRig::channel(const std::string& name) const {
   return std::nullopt;
 }
 
+Status FaceRig::rebindLinear(const MuscleLayout& layout, const model::Avatar& avatar, const std::string& name) {
+  const auto channel = this->channel(name);
+  const LinearMuscleSpec* spec = nullptr;
+  for (const LinearMuscleSpec& s : layout.linear)
+    if (s.muscle.name == name) spec = &s;
+  if (!channel || !spec || channels_[*channel].kind != ChannelKind::LinearMuscle)
+    return errorAt(layout.file.string(), "no bound linear muscle '" + name + "' to rebind");
+  const model::MeshInstance& mesh = *avatar.meshAt(faceMesh_);
+  std::vector<float> weights;
+  if (!spec->region.empty()) {
+    AVATARA_TRY(selected, selectOn(layout, spec->region, "muscle '" + name + "'", mesh));
+    weights = denseWeights(selected, mesh.mesh.vertexCount());
+  }
+  fields_[channels_[*channel].index] = face::bind(spec->muscle, mesh.mesh.positions, weights);
+  return success();
+}
+
 const BoundField* FaceRig::field(std::size_t channel) const {
   const Channel& c = channels_[channel];
   if (c.kind != ChannelKind::LinearMuscle && c.kind != ChannelKind::Sphincter) return nullptr;

@@ -26,6 +26,9 @@ struct FacePose {
 class FaceRig {
  public:
   static Result<FaceRig> bind(const MuscleLayout& layout, const model::Avatar& avatar);
+  // Binds one linear muscle of `layout` again after its values changed, leaving the rest: an
+  // editor's drag step, without binding the whole layout each time.
+  Status rebindLinear(const MuscleLayout& layout, const model::Avatar& avatar, const std::string& name);
 
   std::size_t channelCount() const { return channels_.size(); }
   std::optional<std::size_t> channel(const std::string& name) const;
