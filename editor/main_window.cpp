@@ -33,6 +33,7 @@
 #include "editor/tools/muscle_tool.h"
 #include "editor/tools/region_brush_tool.h"
 #include "editor/tools/select_tool.h"
+#include "editor/tools/tool.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
 
@@ -98,6 +99,13 @@ void MainWindow::createDocks() {
   history->setEmptyLabel(tr("<opened>"));
   auto* historyDock = dock(tr("History"), QStringLiteral("historyDock"), history, Qt::BottomDockWidgetArea);
   tabifyDockWidget(issuesDock_, historyDock);
+  // The view gets the height; the issues and the history need a few lines.
+  resizeDocks({issuesDock_}, {150}, Qt::Vertical);
+  resizeDocks({muscles, findChild<QDockWidget*>(QStringLiteral("faceDock"))}, {340, 300}, Qt::Horizontal);
+  // Painting works on the regions dock's selection: show it with the brush.
+  connect(tools_, &ToolManager::currentChanged, this, [regions](Tool*, Tool* current) {
+    if (current && current->id() == QLatin1String("brush")) regions->raise();
+  });
   connect(issuesPanel_, &IssuesPanel::issuesChanged, this, [this](int count) {
     issuesDock_->setWindowTitle(count ? tr("Issues (%1)").arg(count) : tr("Issues"));
     if (count) issuesDock_->raise();

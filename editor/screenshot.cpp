@@ -8,6 +8,7 @@
 
 #include "editor/document/avatar_document.h"
 #include "editor/main_window.h"
+#include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
 #include "runtime/core/atomic_file.h"
 #include "editor/editor_state.h"
@@ -30,6 +31,15 @@ Status takeScreenshot(const ScreenshotRequest& request) {
     OrbitCamera camera = window.viewport()->camera();
     camera.orbit(18.0f, 4.0f);
     window.viewport()->setCamera(camera);
+  }
+  if (!request.tool.isEmpty()) {
+    if (!window.tools()->find(request.tool)) return Error{"there is no tool '" + request.tool.toStdString() + "' (select, muscle or brush)"};
+    window.tools()->select(request.tool);
+  }
+  if (!request.region.isEmpty()) {
+    const std::string name = request.region.toStdString();
+    if (!window.document()->layout().findRegion(name)) return errorAt(window.document()->layoutPath().string(), "has no region named '" + name + "'");
+    window.state()->selectRegion(name);
   }
   // Let the window map, the GL widget initialise and draw.
   QElapsedTimer clock;

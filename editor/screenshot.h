@@ -14,6 +14,8 @@ struct ScreenshotRequest {
   QString png;
   QString muscle;           // empty: none selected
   float contraction = 0.0f;
+  QString tool;             // a tool's id (select, muscle, brush); empty: select
+  QString region;           // the region to select (shown as the brush paints it)
   int width = 1400, height = 900;
 };
 

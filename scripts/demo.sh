@@ -41,10 +41,14 @@ rm -f out/gestures.db out/gestures.db-wal out/gestures.db-shm
 "$avatara" db check out/gestures.db
 "${run[@]}" "$avatara" say --avatar "$avatar" --motion-db out/gestures.db --view body --size 480x640 --out out/gestures.mp4 \
   --text "Hello, and welcome! Here is the form you need." >/dev/null
+# The editor as an animator opens it: zygomatic major selected, its gizmo, its influence on
+# the face, contracted to a smile.
+"${run[@]}" "$build/editor/avatara-editor" "$avatar" --screenshot out/editor.png \
+  --select zygomatic_major_left --contraction 0.7
 
 echo
 echo "pictures:"
-for f in face bust body joy visemes expressions; do echo "  $(pwd)/out/$f.png"; done
+for f in face bust body joy visemes expressions editor; do echo "  $(pwd)/out/$f.png"; done
 echo "videos:"
 for f in walk boxing hello-en hello-zh welcome gestures; do echo "  $(pwd)/out/$f.mp4"; done
 echo "schedule:"

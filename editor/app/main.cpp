@@ -31,7 +31,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("With --screenshot: the muscle to select."), QStringLiteral("muscle"));
   const QCommandLineOption contraction(QStringLiteral("contraction"), QStringLiteral("With --screenshot: its contraction, 0 to 1."),
                                        QStringLiteral("value"), QStringLiteral("0"));
-  parser.addOptions({autosave, screenshot, select, contraction});
+  const QCommandLineOption tool(QStringLiteral("tool"), QStringLiteral("With --screenshot: the tool in use (select, muscle, brush)."),
+                                QStringLiteral("id"));
+  const QCommandLineOption region(QStringLiteral("region"), QStringLiteral("With --screenshot: the region to select."), QStringLiteral("name"));
+  parser.addOptions({autosave, screenshot, select, contraction, tool, region});
   parser.process(app);
 
   bool ok = false;
@@ -57,7 +60,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "avatara-editor: --contraction must be a number from 0 to 1, got '%s'\n", qPrintable(parser.value(contraction)));
       return 2;
     }
-    avatara::editor::ScreenshotRequest request{files.front(), parser.value(screenshot), parser.value(select), value};
+    avatara::editor::ScreenshotRequest request{files.front(), parser.value(screenshot), parser.value(select), value,
+                                               parser.value(tool), parser.value(region)};
     const auto result = avatara::editor::takeScreenshot(request);
     if (!result.ok()) {
       std::fprintf(stderr, "avatara-editor: %s\n", result.error().message.c_str());

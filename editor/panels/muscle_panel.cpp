@@ -49,6 +49,7 @@ MusclePanel::MusclePanel(EditorState* state, QWidget* parent) : QWidget(parent),
   list_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   title_ = new QLabel;
   title_->setObjectName(QStringLiteral("muscleTitle"));
+  title_->setWordWrap(true);
   ends_ = new QLabel;
   ends_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   problem_ = new QLabel;

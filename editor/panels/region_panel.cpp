@@ -64,6 +64,7 @@ RegionPanel::RegionPanel(EditorState* state, QWidget* parent) : QWidget(parent),
   connect(falloff, &QDoubleSpinBox::valueChanged, this, [this](double v) { state_->brush().falloff = float(v); });
   connect(mirror, &QCheckBox::toggled, this, [this](bool on) { state_->brush().mirrorX = on; });
   connect(add, &QPushButton::clicked, this, &RegionPanel::newRegion);
+  connect(state_, &EditorState::selectionChanged, this, &RegionPanel::reload);
   connect(normalise, &QPushButton::clicked, this, &RegionPanel::normalise);
 }
 
