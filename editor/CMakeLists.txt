@@ -9,6 +9,8 @@ avatara_add_library(avatara_editor
   screenshot.cpp
   commands/add_muscle_command.cpp
   commands/change_muscle_value_command.cpp
+  commands/edit_rotator_command.cpp
+  commands/edit_sphincter_command.cpp
   commands/move_muscle_end_command.cpp
   commands/muscle_command.cpp
   commands/paint_region_command.cpp
@@ -21,8 +23,11 @@ avatara_add_library(avatara_editor
   panels/muscle_list_model.cpp
   panels/muscle_panel.cpp
   panels/region_panel.cpp
+  panels/rotator_panel.cpp
   tools/muscle_drag.cpp
   tools/muscle_tool.cpp
+  tools/pivot_tool.cpp
+  tools/sphincter_tool.cpp
   tools/region_brush_tool.cpp
   tools/select_tool.cpp
   tools/tool.cpp
@@ -39,6 +44,7 @@ avatara_add_library(avatara_editor
   panels/muscle_list_model.h
   panels/muscle_panel.h
   panels/region_panel.h
+  panels/rotator_panel.h
   tools/tool_manager.h
   viewport/viewport.h
 )

@@ -18,6 +18,12 @@ void EditorState::selectRegion(const std::string& name) {
   emit selectionChanged();
 }
 
+void EditorState::selectRotator(const std::string& name) {
+  if (name == selectedRotator_) return;
+  selectedRotator_ = name;
+  emit selectionChanged();
+}
+
 void EditorState::setContraction(const std::string& muscle, float contraction) {
   if (contraction == 0.0f) contractions_.erase(muscle);
   else contractions_[muscle] = contraction;

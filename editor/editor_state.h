@@ -33,8 +33,11 @@ class EditorState : public QObject {
   void selectMuscle(const std::string& name);
   const std::string& selectedRegion() const { return selectedRegion_; }
   void selectRegion(const std::string& name);
+  // A jaw, an eyelid or the sphincter: what the pivot and sphincter tools edit.
+  const std::string& selectedRotator() const { return selectedRotator_; }
+  void selectRotator(const std::string& name);
 
-  // The preview: contraction of each previewed muscle, action-unit intensities, one
+  // The preview: contraction of each previewed muscle (or a rotator's angle, radians), action-unit intensities, one
   // expression or viseme at an intensity.
   void setContraction(const std::string& muscle, float contraction);
   float contraction(const std::string& muscle) const;
@@ -63,7 +66,7 @@ class EditorState : public QObject {
   void overlayChanged();
 
  private:
-  std::string selectedMuscle_, selectedRegion_;
+  std::string selectedMuscle_, selectedRegion_, selectedRotator_;
   std::map<std::string, float> contractions_;
   std::map<int, float> actionUnits_;
   std::string expression_;

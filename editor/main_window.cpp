@@ -30,12 +30,16 @@
 #include "editor/panels/issues_panel.h"
 #include "editor/panels/muscle_panel.h"
 #include "editor/panels/region_panel.h"
+#include "editor/panels/rotator_panel.h"
 #include "editor/tools/muscle_tool.h"
+#include "editor/tools/pivot_tool.h"
+#include "editor/tools/sphincter_tool.h"
 #include "editor/tools/region_brush_tool.h"
 #include "editor/tools/select_tool.h"
 #include "editor/tools/tool.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
+#include "runtime/face/symmetry_report.h"
 
 namespace avatara::editor {
 
@@ -50,6 +54,8 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
   tools_->add(std::make_unique<SelectTool>());
   tools_->add(std::make_unique<MuscleTool>());
   tools_->add(std::make_unique<RegionBrushTool>());
+  tools_->add(std::make_unique<SphincterTool>());
+  tools_->add(std::make_unique<PivotTool>());
   viewport_ = new Viewport(ToolContext{nullptr, &state_, nullptr}, tools_);
   viewport_->setObjectName(QStringLiteral("viewport"));
   setCentralWidget(viewport_);
@@ -86,11 +92,14 @@ void MainWindow::createDocks() {
   };
   musclePanel_ = new MusclePanel(&state_);
   regionPanel_ = new RegionPanel(&state_);
+  rotatorPanel_ = new RotatorPanel(&state_);
   expressionPanel_ = new ExpressionPanel(&state_);
   issuesPanel_ = new IssuesPanel;
   auto* muscles = dock(tr("Muscles"), QStringLiteral("musclesDock"), musclePanel_, Qt::RightDockWidgetArea);
   auto* regions = dock(tr("Regions"), QStringLiteral("regionsDock"), regionPanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(muscles, regions);
+  auto* rotators = dock(tr("Rotators"), QStringLiteral("rotatorsDock"), rotatorPanel_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(regions, rotators);
   muscles->raise();
   dock(tr("Face"), QStringLiteral("faceDock"), expressionPanel_, Qt::LeftDockWidgetArea);
   issuesDock_ = dock(tr("Issues"), QStringLiteral("issuesDock"), issuesPanel_, Qt::BottomDockWidgetArea);
@@ -103,8 +112,9 @@ void MainWindow::createDocks() {
   resizeDocks({issuesDock_}, {150}, Qt::Vertical);
   resizeDocks({muscles, findChild<QDockWidget*>(QStringLiteral("faceDock"))}, {340, 300}, Qt::Horizontal);
   // Painting works on the regions dock's selection: show it with the brush.
-  connect(tools_, &ToolManager::currentChanged, this, [regions](Tool*, Tool* current) {
+  connect(tools_, &ToolManager::currentChanged, this, [regions, rotators](Tool*, Tool* current) {
     if (current && current->id() == QLatin1String("brush")) regions->raise();
+    if (current && (current->id() == QLatin1String("pivot") || current->id() == QLatin1String("sphincter"))) rotators->raise();
   });
   connect(issuesPanel_, &IssuesPanel::issuesChanged, this, [this](int count) {
     issuesDock_->setWindowTitle(count ? tr("Issues (%1)").arg(count) : tr("Issues"));
@@ -176,6 +186,10 @@ void MainWindow::createActions() {
   influence->setShortcut(Qt::Key_I);
   connect(influence, &QAction::toggled, &state_, &EditorState::setInfluenceOverlay);
 
+  view->addSeparator();
+  QAction* symmetry = view->addAction(tr("S&ymmetry Report"), this, &MainWindow::showSymmetryReport);
+  symmetry->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+
   QMenu* toolsMenu = menuBar()->addMenu(tr("&Tools"));
   for (QAction* a : tools_->actions()) {
     toolsMenu->addAction(a);
@@ -190,6 +204,33 @@ void MainWindow::createActions() {
   keys->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Slash));
   // Every action is the window's, so its shortcut works wherever the focus is.
   for (QMenu* menu : {file, edit, view, toolsMenu, help}) addActions(menu->actions());
+}
+
+void MainWindow::showSymmetryReport() {
+  if (!document_) return;
+  const auto report = face::symmetryReport(document_->layout());
+  auto* dialog = new QDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setObjectName(QStringLiteral("symmetryReport"));
+  dialog->setWindowTitle(tr("Symmetry Report"));
+  auto* table = new QTableWidget(0, 3);
+  table->setHorizontalHeaderLabels({tr("Element"), tr("Partner"), tr("Difference")});
+  table->horizontalHeader()->setStretchLastSection(true);
+  table->verticalHeader()->hide();
+  for (const face::SymmetryDifference& d : report) {
+    const int row = table->rowCount();
+    table->insertRow(row);
+    table->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(d.element)));
+    table->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(d.partner)));
+    table->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(d.what)));
+  }
+  table->resizeColumnsToContents();
+  auto* layout = new QVBoxLayout(dialog);
+  layout->addWidget(new QLabel(report.empty() ? tr("Every muscle, rotator and region mirrors its partner.")
+                                              : tr("%n difference(s) between the sides of the face:", nullptr, int(report.size()))));
+  layout->addWidget(table);
+  dialog->resize(720, 400);
+  dialog->show();
 }
 
 void MainWindow::showShortcuts() {
@@ -237,6 +278,7 @@ void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
   viewport_->setDocument(nullptr);
   musclePanel_->setDocument(nullptr);
   regionPanel_->setDocument(nullptr);
+  rotatorPanel_->setDocument(nullptr);
   expressionPanel_->setDocument(nullptr);
   issuesPanel_->setDocument(nullptr);
   state_.selectMuscle({});
@@ -255,6 +297,7 @@ void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
   viewport_->setDocument(d);
   musclePanel_->setDocument(d);
   regionPanel_->setDocument(d);
+  rotatorPanel_->setDocument(d);
   expressionPanel_->setDocument(d);
   issuesPanel_->setDocument(d);
   updateTitle();

@@ -25,6 +25,7 @@ class ExpressionPanel;
 class IssuesPanel;
 class MusclePanel;
 class RegionPanel;
+class RotatorPanel;
 class ToolManager;
 class Viewport;
 
@@ -69,6 +70,7 @@ class MainWindow final : public QMainWindow {
   void rememberRecent(const QString& file);
   void fillRecentMenu();
   void showShortcuts();
+  void showSymmetryReport();
 
   EditorOptions options_;
   EditorState state_;
@@ -78,6 +80,7 @@ class MainWindow final : public QMainWindow {
   Viewport* viewport_;
   MusclePanel* musclePanel_;
   RegionPanel* regionPanel_;
+  RotatorPanel* rotatorPanel_;
   ExpressionPanel* expressionPanel_;
   IssuesPanel* issuesPanel_;
   QDockWidget* issuesDock_ = nullptr;

@@ -36,6 +36,7 @@ avatara_add_library(avatara_runtime
   face/muscle_layout_writer.cpp
   face/rotator.cpp
   face/sphincter_muscle.cpp
+  face/symmetry_report.cpp
   io/clip_importer.cpp
   io/exporters.cpp
   io/registry.cpp

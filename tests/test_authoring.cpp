@@ -15,6 +15,7 @@
 #include "runtime/core/xml_text.h"
 #include "runtime/face/face_model.h"
 #include "runtime/face/muscle_layout_writer.h"
+#include "runtime/face/symmetry_report.h"
 #include "runtime/geometry/triangle_bvh.h"
 #include "runtime/model/avatar_frame.h"
 #include "test_support.h"
@@ -158,6 +159,33 @@ class TestAuthoring : public QObject {
     QVERIFY(std::abs(left.muscle.attachment.x - 0.05f) < 1e-6f);
     QCOMPARE(face::mirroredName("zygomatic_left"), std::string("zygomatic_right"));
     QCOMPARE(face::mirroredName("orbicularis"), std::string("orbicularis"));
+  }
+
+  void theSymmetryReportFindsALopsidedFace() {
+    face::MuscleLayout layout = loadOrFail(sampleLayoutPath());
+    QVERIFY(face::symmetryReport(layout).empty());  // the sample writes one side; the other follows
+    // Written out both sides, then one side nudged: a smile that pulls further on the right.
+    face::MuscleLayout both = layout;
+    face::mirrorPartners(both);
+    for (auto& spec : both.linear) {
+      spec.mirror.clear();
+      if (spec.muscle.name == "zygomatic_major_right") {
+        spec.muscle.insertion.y += 0.002f;
+        spec.muscle.elasticity *= 1.2f;
+      }
+    }
+    const auto report = face::symmetryReport(both);
+    QCOMPARE(report.size(), std::size_t(2));
+    QCOMPARE(report[0].element, std::string("zygomatic_major_left"));
+    QCOMPARE(report[0].partner, std::string("zygomatic_major_right"));
+    QVERIFY2(report[0].what.find("insertion 2.0 mm") != std::string::npos, report[0].what.c_str());
+    QVERIFY(report[1].what.find("elasticity") != std::string::npos);
+    // A left muscle whose right partner is missing altogether.
+    face::MuscleLayout lonely = layout;
+    lonely.linear[0].mirror.clear();
+    const auto alone = face::symmetryReport(lonely);
+    QCOMPARE(alone.size(), std::size_t(1));
+    QVERIFY(alone[0].what.find("no partner on the right") != std::string::npos);
   }
 
   void paintedWeightsAreRefusedOnAnotherMesh() {

@@ -338,6 +338,55 @@ class TestEditor : public QObject {
     QTest::keyClick(window_.get(), Qt::Key_S);  // back to the select tool
   }
 
+  void thePivotToolMovesTheJawAndThePreviewOpensIt() {
+    QTest::keyClick(window_.get(), Qt::Key_P);
+    QCOMPARE(window_->tools()->current()->id(), QStringLiteral("pivot"));
+    const face::RotatorSpec* jaw = document()->findRotator("jaw");
+    QVERIFY(jaw);
+    const glm::vec3 before = jaw->rotator.pivot;
+    const auto p = viewport()->project(before);
+    QVERIFY(p);
+    const int commands = document()->undoStack()->count();
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*p));
+    QTest::mouseMove(viewport(), toPoint(*p + QPointF(0, 4)));
+    QTest::mouseMove(viewport(), toPoint(*p + QPointF(0, 8)));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*p + QPointF(0, 8)));
+    QCOMPARE(window_->state()->selectedRotator(), std::string("jaw"));
+    QCOMPARE(document()->undoStack()->count(), commands + 1);
+    QVERIFY(document()->findRotator("jaw")->rotator.pivot.y < before.y - 1e-4f);  // dragged down
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(document()->findRotator("jaw")->rotator.pivot, before);
+
+    // The rotators panel's preview turns the jaw: the lower lip drops, the upper stays.
+    auto* preview = window_->findChild<QSlider*>(QStringLiteral("rotatorPreview"));
+    QVERIFY(preview && preview->isEnabled());
+    const QPoint handle = sliderHandle(preview);
+    QTest::mousePress(preview, Qt::LeftButton, {}, handle);
+    QTest::mouseMove(preview, handle + QPoint(preview->width() / 2, 0));
+    QTest::mouseRelease(preview, Qt::LeftButton, {}, handle + QPoint(preview->width() / 2, 0));
+    QVERIFY(preview->value() > 30);
+    const std::size_t skin = document()->faceMesh();
+    const model::Landmark* lower = document()->avatar().findLandmark("lower_lip_center");
+    const model::Landmark* upper = document()->avatar().findLandmark("upper_lip_center");
+    const auto& shown = viewport()->frame().meshes[skin].positions;
+    const float lowerDrop = lower->position.y - shown[*lower->vertex].y, upperDrop = upper->position.y - shown[*upper->vertex].y;
+    QVERIFY2(lowerDrop > 3e-3f, qPrintable(QString::number(lowerDrop)));
+    QVERIFY2(std::abs(upperDrop) < lowerDrop / 3.0f, qPrintable(QString::number(upperDrop)));
+    window_->state()->clearPreview();
+    QTest::keyClick(window_.get(), Qt::Key_S);
+  }
+
+  void theSymmetryReportShowsASymmetricSample() {
+    QTest::keyClick(window_.get(), Qt::Key_R, Qt::ControlModifier);
+    QDialog* dialog = nullptr;
+    QVERIFY(QTest::qWaitFor([&] { return (dialog = window_->findChild<QDialog*>(QStringLiteral("symmetryReport"))) != nullptr; }));
+    auto* table = dialog->findChild<QTableWidget*>();
+    QVERIFY(table);
+    // The placed muscle is mirrored and every sample muscle follows its left side.
+    QCOMPARE(table->rowCount(), 0);
+    dialog->close();
+  }
+
   void undoingEverythingSavesTheOriginalBytes() {
     QUndoStack* undo = document()->undoStack();
     QVERIFY(undo->count() >= 4);

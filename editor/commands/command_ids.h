@@ -8,6 +8,8 @@ enum CommandId {
   kMoveMuscleEnd = 1,
   kChangeMuscleValue,
   kPaintRegion,
+  kEditRotator,
+  kEditSphincter,
 };
 
 }  // namespace avatara::editor

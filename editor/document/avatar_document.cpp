@@ -55,6 +55,13 @@ std::optional<AvatarDocument::Owner> AvatarDocument::ownerOf(const std::string& 
   return std::nullopt;
 }
 
+std::optional<AvatarDocument::Owner> AvatarDocument::rotatorOwner(const std::string& rotator) const {
+  if (findRotator(rotator)) return Owner{rotator, false};
+  for (const face::RotatorSpec& spec : layout_.rotators)
+    if (spec.mirror == rotator && spec.side != face::Side::Centre) return Owner{spec.rotator.name, true};
+  return std::nullopt;
+}
+
 const face::LinearMuscleSpec* AvatarDocument::findLinear(const std::string& name) const {
   const auto index = linearIndex(name);
   return index ? &layout_.linear[*index] : nullptr;
@@ -155,6 +162,32 @@ void AvatarDocument::replaceRegion(const std::string& name, const std::optional<
   else if (region) layout_.regions.push_back(*region);
   rebind();
   emit regionChanged(QString::fromStdString(name));
+}
+
+const face::RotatorSpec* AvatarDocument::findRotator(const std::string& name) const {
+  for (const face::RotatorSpec& spec : layout_.rotators)
+    if (spec.rotator.name == name) return &spec;
+  return nullptr;
+}
+
+const face::SphincterSpec* AvatarDocument::findSphincter(const std::string& name) const {
+  for (const face::SphincterSpec& spec : layout_.sphincters)
+    if (spec.muscle.name == name) return &spec;
+  return nullptr;
+}
+
+void AvatarDocument::replaceRotator(const std::string& name, const face::RotatorSpec& spec) {
+  for (face::RotatorSpec& r : layout_.rotators)
+    if (r.rotator.name == name) r = spec;
+  rebind();
+  emit muscleChanged(QString::fromStdString(name));
+}
+
+void AvatarDocument::replaceSphincter(const std::string& name, const face::SphincterSpec& spec) {
+  for (face::SphincterSpec& s : layout_.sphincters)
+    if (s.muscle.name == name) s = spec;
+  rebind();
+  emit muscleChanged(QString::fromStdString(name));
 }
 
 void AvatarDocument::replaceLayout(const face::MuscleLayout& layout) {

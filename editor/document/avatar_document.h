@@ -57,6 +57,8 @@ class AvatarDocument : public QObject {
   };
   std::optional<Owner> ownerOf(const std::string& muscle) const;
   const face::LinearMuscleSpec* findLinear(const std::string& name) const;
+  // The same for rotators (the right eyelid follows the left).
+  std::optional<Owner> rotatorOwner(const std::string& rotator) const;
   // Linear muscles of the bound face (both sides), with the name of the file's muscle each
   // follows: what a view lists and draws.
   const std::vector<face::LinearMuscleSpec>& boundLinear() const { return face_.layout.linear; }
@@ -72,6 +74,10 @@ class AvatarDocument : public QObject {
                      std::optional<std::size_t> index = std::nullopt);
   void replaceRegion(const std::string& name, const std::optional<face::NamedRegion>& region);
   void replaceLayout(const face::MuscleLayout& layout);
+  void replaceRotator(const std::string& name, const face::RotatorSpec& spec);
+  void replaceSphincter(const std::string& name, const face::SphincterSpec& spec);
+  const face::RotatorSpec* findRotator(const std::string& name) const;
+  const face::SphincterSpec* findSphincter(const std::string& name) const;
   std::optional<std::size_t> linearIndex(const std::string& name) const;
 
   // Writes the layout into its file, atomically, keeping the file's text where nothing changed.

@@ -205,9 +205,7 @@ std::string mirrorRegion(MuscleLayout& layout, const std::string& name) {
   if (mirrored == name || layout.findRegion(mirrored)) return mirrored;
   NamedRegion copy = *layout.findRegion(name);
   copy.name = mirrored;
-  for (auto* groups : {&copy.definition.include, &copy.definition.exclude})
-    for (auto& group : *groups)
-      for (auto& shape : group.shapes) shape = reflect(shape, layout.symmetryX);
+  copy.definition = mirrorRegionDefinition(std::move(copy.definition), layout.symmetryX);
   layout.regions.push_back(std::move(copy));
   return mirrored;
 }
@@ -233,6 +231,13 @@ Result<MuscleLayout> loadMuscleLayout(const std::filesystem::path& file) {
   auto xml = XmlFile::load(file);
   if (!xml) return xml.error();
   return LayoutReader(*xml).read();
+}
+
+model::RegionDefinition mirrorRegionDefinition(model::RegionDefinition definition, float symmetryX) {
+  for (auto* groups : {&definition.include, &definition.exclude})
+    for (auto& group : *groups)
+      for (auto& shape : group.shapes) shape = reflect(shape, symmetryX);
+  return definition;
 }
 
 std::string mirroredName(const std::string& name) {

@@ -89,5 +89,7 @@ void mirrorPartners(MuscleLayout& layout);
 // "x_left" ↔ "x_right"; other names are their own mirror.
 std::string mirroredName(const std::string& name);
 glm::vec3 mirrorPoint(const glm::vec3& p, float symmetryX);
+// A region's shapes reflected across x = symmetryX (vertex lists and painted weights stay).
+model::RegionDefinition mirrorRegionDefinition(model::RegionDefinition definition, float symmetryX);
 
 }  // namespace avatara::face
