@@ -9,11 +9,13 @@ avatara_add_library(avatara_editor
   screenshot.cpp
   commands/add_muscle_command.cpp
   commands/change_muscle_value_command.cpp
+  commands/edit_expression_command.cpp
   commands/edit_rotator_command.cpp
   commands/edit_sphincter_command.cpp
   commands/move_muscle_end_command.cpp
   commands/muscle_command.cpp
   commands/paint_region_command.cpp
+  commands/recover_command.cpp
   commands/remove_muscle_command.cpp
   commands/replace_layout_command.cpp
   commands/set_mirroring_command.cpp

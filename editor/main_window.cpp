@@ -24,7 +24,7 @@
 #include <QVBoxLayout>
 
 #include "editor/commands/remove_muscle_command.h"
-#include "editor/commands/replace_layout_command.h"
+#include "editor/commands/recover_command.h"
 #include "editor/document/avatar_document.h"
 #include "editor/panels/expression_panel.h"
 #include "editor/panels/issues_panel.h"
@@ -305,7 +305,7 @@ void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
 
 void MainWindow::offerRecovery() {
   auto recovered = document_->pendingRecovery();
-  if (!recovered) return;
+  if (recovered.empty()) return;
   QMessageBox ask(QMessageBox::Question, tr("Recover unsaved changes?"),
                   tr("The editor stopped with unsaved changes to %1. Recover them?\n\nThey were kept in %2.")
                       .arg(QString::fromStdString(document_->layoutPath().filename().string()),
@@ -316,7 +316,7 @@ void MainWindow::offerRecovery() {
   ask.addButton(tr("Discard"), QMessageBox::DestructiveRole);
   ask.exec();
   if (ask.clickedButton() == static_cast<QAbstractButton*>(recover)) {
-    document_->undoStack()->push(new ReplaceLayoutCommand(document_.get(), *recovered, tr("Recover unsaved changes")));
+    document_->undoStack()->push(new RecoverCommand(document_.get(), std::move(recovered)));
   } else {
     document_->discardRecovery();
   }

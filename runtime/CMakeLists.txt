@@ -28,6 +28,7 @@ avatara_add_library(avatara_runtime
   face/bound_knowledge.cpp
   face/face_blend.cpp
   face/face_knowledge.cpp
+  face/knowledge_writer.cpp
   face/face_metrics.cpp
   face/face_model.cpp
   face/face_rig.cpp

@@ -14,6 +14,7 @@
 #include "runtime/core/angles.h"
 #include "runtime/core/xml_text.h"
 #include "runtime/face/face_model.h"
+#include "runtime/face/knowledge_writer.h"
 #include "runtime/face/muscle_layout_writer.h"
 #include "runtime/face/symmetry_report.h"
 #include "runtime/geometry/triangle_bvh.h"
@@ -61,6 +62,7 @@ class TestAuthoring : public QObject {
 
   QTemporaryDir dir_;
   fs::path folder() const { return dir_.path().toStdString(); }
+  static fs::path folder_(const QTemporaryDir& dir) { return dir.path().toStdString(); }
 
  private slots:
   void numbersReadBackExactly() {
@@ -140,6 +142,40 @@ class TestAuthoring : public QObject {
     QVERIFY(after.find("risorius_test_left") != std::string::npos);
     QCOMPARE(after.substr(0, 400), before.substr(0, 400));
     QVERIFY(std::abs(double(after.size()) - double(before.size())) < 1200);
+  }
+
+  void expressionsRoundTripAndKeepTheirText() {
+    const fs::path folder = test::sourcePath("samples/avatars/makehuman/face");
+    auto knowledge = face::loadFaceKnowledge(folder / "action_units.xml", folder / "expressions.xml", folder / "visemes.xml");
+    QVERIFY2(knowledge.ok(), knowledge.ok() ? "" : knowledge.error().message.c_str());
+    const std::string original = readAll(folder / "expressions.xml");
+    // Unchanged: every byte.
+    QCOMPARE(face::mergeExpressions(original, knowledge->expressions, knowledge->expressions), original);
+    // Changed, removed, added: read back as written, the rest of the text kept.
+    std::vector<face::Expression> after = knowledge->expressions;
+    after[0].actionUnits[12] = 0.85f;  // joy
+    after.erase(after.begin() + 3);    // anger
+    face::Expression wink{"wink_test", "one eye closed", {{46, 1.0f}, {12, 0.3f}}, "", 1.0f, 0};
+    after.push_back(wink);
+    const fs::path file = folder_(dir_) / "expressions.xml";
+    std::ofstream(file, std::ios::binary) << face::mergeExpressions(original, knowledge->expressions, after);
+    fs::copy_file(folder / "action_units.xml", folder_(dir_) / "action_units.xml", fs::copy_options::overwrite_existing);
+    fs::copy_file(folder / "visemes.xml", folder_(dir_) / "visemes.xml", fs::copy_options::overwrite_existing);
+    const std::string text = readAll(file);
+    QVERIFY(text.find("<!-- About 60 named expressions") != std::string::npos);
+    QVERIFY(text.find("name=\"joy_mild\" base=\"joy\" intensity=\"0.4\"") != std::string::npos);  // still based
+    auto again = face::loadFaceKnowledge(folder_(dir_) / "action_units.xml", file, folder_(dir_) / "visemes.xml");
+    // AU 46 is not in the sample's table: the file reads, the knowledge base refuses to bind it.
+    QVERIFY2(again.ok(), again.ok() ? "" : again.error().message.c_str());
+    QCOMPARE(again->expressions.size(), after.size());
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      const face::Expression* e = again->findExpression(after[i].name);
+      QVERIFY2(e, after[i].name.c_str());
+      // Expressions based on joy follow the new joy, as written.
+      if (e->base == "joy") continue;
+      QVERIFY2(e->actionUnits == after[i].actionUnits, after[i].name.c_str());
+    }
+    QVERIFY(std::abs(again->findExpression("joy_mild")->actionUnits.at(12) - 0.85f * 0.4f) < 1e-6f);
   }
 
   void mirroringWorksFromEitherSide() {

@@ -12,6 +12,8 @@
 
 #include <QAbstractItemModelTester>
 #include <QApplication>
+#include <QComboBox>
+#include <QInputDialog>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListView>
@@ -387,6 +389,52 @@ class TestEditor : public QObject {
     dialog->close();
   }
 
+  void anExpressionIsChangedAndANewOneMadeFromTheSliders() {
+    auto* shown = window_->findChild<QComboBox*>(QStringLiteral("shownExpression"));
+    QVERIFY(shown);
+    shown->setCurrentIndex(shown->findData(QStringLiteral("expression:joy")));
+    QCOMPARE(window_->state()->expression(), std::string("joy"));
+    auto* au12 = window_->findChild<QSlider*>(QStringLiteral("au12"));
+    QVERIFY(au12);
+    QCOMPARE(au12->value(), 100);  // joy's own lip-corner puller
+    const face::Expression joyBefore = *document()->findExpression("joy");
+    const float mildBefore = document()->findExpression("joy_mild")->actionUnits.at(12);
+    const int commands = document()->undoStack()->index();  // the pivot drag undone above is dropped by the next push
+    const QPoint handle = sliderHandle(au12);
+    QTest::mousePress(au12, Qt::LeftButton, {}, handle);
+    for (int i = 1; i <= 4; ++i) QTest::mouseMove(au12, handle - QPoint(i * au12->width() / 10, 0));
+    QTest::mouseRelease(au12, Qt::LeftButton, {}, handle - QPoint(4 * au12->width() / 10, 0));
+    QVERIFY(au12->value() < 90);
+    QCOMPARE(document()->undoStack()->index(), commands + 1);  // one drag, one step
+    const float joy12 = document()->findExpression("joy")->actionUnits.at(12);
+    QVERIFY2(joy12 < 0.8f && joy12 > 0.3f, qPrintable(QString::number(joy12)));
+    // What is based on joy follows it.
+    QVERIFY(std::abs(document()->findExpression("joy_mild")->actionUnits.at(12) - joy12 * 0.4f) < 1e-6f);
+    QVERIFY(document()->findExpression("joy_mild")->actionUnits.at(12) < mildBefore);
+
+    // A new expression from the sliders, named in the dialog.
+    QTimer::singleShot(0, [] {
+      QTest::qWaitFor([] { return qobject_cast<QInputDialog*>(QApplication::activeModalWidget()) != nullptr; }, 20000);
+      if (auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget())) {
+        dialog->setTextValue(QStringLiteral("wry_smile"));
+        dialog->accept();
+      }
+    });
+    QTest::mouseClick(window_->findChild<QPushButton*>(QStringLiteral("newExpression")), Qt::LeftButton);
+    const face::Expression* wry = document()->findExpression("wry_smile");
+    QVERIFY(wry);
+    QCOMPARE(wry->actionUnits.at(12), joy12);
+    QCOMPARE(window_->state()->expression(), std::string("wry_smile"));
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    const fs::path folder = avatar_.parent_path() / "face";
+    auto saved = face::loadFaceKnowledge(folder / "action_units.xml", folder / "expressions.xml", folder / "visemes.xml");
+    QVERIFY2(saved.ok(), saved.ok() ? "" : saved.error().message.c_str());
+    QVERIFY(saved->findExpression("wry_smile") && saved->findExpression("wry_smile")->actionUnits == wry->actionUnits);
+    QCOMPARE(saved->findExpression("joy")->actionUnits.at(12), joy12);
+    QVERIFY(!(saved->findExpression("joy")->actionUnits == joyBefore.actionUnits));
+    shown->setCurrentIndex(0);
+  }
+
   void undoingEverythingSavesTheOriginalBytes() {
     QUndoStack* undo = document()->undoStack();
     QVERIFY(undo->count() >= 4);
@@ -400,6 +448,8 @@ class TestEditor : public QObject {
       std::ofstream("/tmp/undo-orig.xml", std::ios::binary) << original_;
     }
     QVERIFY(readAll(layoutOf(avatar_)) == original_);
+    QVERIFY(readAll(avatar_.parent_path() / "face/expressions.xml") ==
+            readAll(test::sourcePath("samples/avatars/makehuman/face/expressions.xml")));
   }
 
   void theShortcutsDialogListsEveryShortcut() {

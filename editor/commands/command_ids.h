@@ -10,6 +10,7 @@ enum CommandId {
   kPaintRegion,
   kEditRotator,
   kEditSphincter,
+  kEditExpression,
 };
 
 }  // namespace avatara::editor

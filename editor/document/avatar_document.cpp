@@ -11,6 +11,7 @@
 #include "runtime/core/angles.h"
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/data_path.h"
+#include "runtime/face/knowledge_writer.h"
 #include "runtime/face/muscle_layout_writer.h"
 #include "runtime/model/avatar_description.h"
 
@@ -38,6 +39,10 @@ Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& des
   document->openedLayout_ = std::move(layout);
   std::ifstream in(face.layout.file, std::ios::binary);
   document->openedText_.assign(std::istreambuf_iterator<char>(in), {});
+  std::ifstream expressions(face.knowledge.expressionFile, std::ios::binary);
+  document->openedExpressionsText_.assign(std::istreambuf_iterator<char>(expressions), {});
+  document->openedExpressions_ = face.knowledge.expressions;
+  document->savedExpressions_ = face.knowledge.expressions;
   document->face_ = std::move(face);
   return document;
 }
@@ -190,6 +195,52 @@ void AvatarDocument::replaceSphincter(const std::string& name, const face::Sphin
   emit muscleChanged(QString::fromStdString(name));
 }
 
+std::optional<std::size_t> AvatarDocument::expressionIndex(const std::string& name) const {
+  const auto& all = face_.knowledge.expressions;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].name == name) return i;
+  return std::nullopt;
+}
+
+void AvatarDocument::replaceExpression(const std::string& name, const std::optional<face::Expression>& expression,
+                                       std::optional<std::size_t> index) {
+  auto& all = face_.knowledge.expressions;
+  const auto at = expressionIndex(name);
+  if (at && expression) all[*at] = *expression;
+  else if (at) all.erase(all.begin() + std::ptrdiff_t(*at));
+  else if (expression) all.insert(all.begin() + std::ptrdiff_t(std::min(index.value_or(all.size()), all.size())), *expression);
+  // Expressions written as this one at an intensity follow it; with it gone they keep their units.
+  for (face::Expression& e : all) {
+    if (e.base != name) continue;
+    if (!expression) {
+      e.base.clear();
+      continue;
+    }
+    e.actionUnits.clear();
+    for (auto [id, w] : expression->actionUnits) e.actionUnits[id] = w * e.baseIntensity;
+  }
+  rebindKnowledge();
+  emit expressionChanged(QString::fromStdString(name));
+}
+
+void AvatarDocument::replaceExpressions(const std::vector<face::Expression>& expressions) {
+  face_.knowledge.expressions = expressions;
+  rebindKnowledge();
+  emit expressionChanged({});
+}
+
+void AvatarDocument::rebindKnowledge() {
+  auto bound = face::BoundKnowledge::bind(face_.knowledge, face_.rig);
+  if (!bound) {
+    bindProblem_ = bound.error().message;
+  } else {
+    bindProblem_.clear();
+    face_.bound = std::move(bound).value();
+  }
+  emit faceRebound();
+  emit problemsChanged();
+}
+
 void AvatarDocument::replaceLayout(const face::MuscleLayout& layout) {
   layout_ = layout;
   rebind();
@@ -201,6 +252,13 @@ Status AvatarDocument::save() {
     return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
                                             " (fix it before saving)");
   AVATARA_CHECK(writeFileAtomically(layoutPath_, face::mergeMuscleLayout(openedText_, openedLayout_, layout_)));
+  // The expressions file is written when it would change: edits since the last save, even
+  // ones that returned the expressions to how they were opened.
+  if (!sameExpressions(face_.knowledge.expressions, savedExpressions_)) {
+    AVATARA_CHECK(writeFileAtomically(expressionsPath(), face::mergeExpressions(openedExpressionsText_, openedExpressions_,
+                                                                                 face_.knowledge.expressions)));
+    savedExpressions_ = face_.knowledge.expressions;
+  }
   undo_->setClean();
   discardRecovery();
   return success();
@@ -210,26 +268,53 @@ fs::path AvatarDocument::recoveryPath() const {
   return layoutPath_.parent_path() / (layoutPath_.filename().string() + ".recovery");
 }
 
-Status AvatarDocument::writeRecovery() const {
-  return writeFileAtomically(recoveryPath(), face::mergeMuscleLayout(openedText_, openedLayout_, layout_));
+fs::path AvatarDocument::expressionsRecoveryPath() const {
+  return expressionsPath().parent_path() / (expressionsPath().filename().string() + ".recovery");
 }
 
-std::optional<face::MuscleLayout> AvatarDocument::pendingRecovery() const {
+bool AvatarDocument::sameExpressions(const std::vector<face::Expression>& a, const std::vector<face::Expression>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!a[i].sameAs(b[i])) return false;
+  return true;
+}
+
+bool AvatarDocument::expressionsChanged() const { return !sameExpressions(face_.knowledge.expressions, openedExpressions_); }
+
+Status AvatarDocument::writeRecovery() const {
+  AVATARA_CHECK(writeFileAtomically(recoveryPath(), face::mergeMuscleLayout(openedText_, openedLayout_, layout_)));
+  if (expressionsChanged())
+    AVATARA_CHECK(writeFileAtomically(expressionsRecoveryPath(), face::mergeExpressions(openedExpressionsText_, openedExpressions_,
+                                                                                         face_.knowledge.expressions)));
+  return success();
+}
+
+AvatarDocument::Recovered AvatarDocument::pendingRecovery() const {
+  Recovered found;
   std::error_code ec;
-  if (!fs::exists(recoveryPath(), ec)) return std::nullopt;
-  auto recovered = face::loadMuscleLayout(recoveryPath());
-  if (!recovered) return std::nullopt;
-  face::MuscleLayout layout = std::move(recovered).value();
-  layout.file = layout_.file;
-  const bool same = layout.regions == layout_.regions && layout.linear == layout_.linear &&
-                    layout.sphincters == layout_.sphincters && layout.rotators == layout_.rotators;
-  if (same) return std::nullopt;
-  return layout;
+  if (fs::exists(recoveryPath(), ec))
+    if (auto recovered = face::loadMuscleLayout(recoveryPath())) {
+      face::MuscleLayout layout = std::move(recovered).value();
+      layout.file = layout_.file;
+      const bool same = layout.regions == layout_.regions && layout.linear == layout_.linear &&
+                        layout.sphincters == layout_.sphincters && layout.rotators == layout_.rotators;
+      if (!same) found.layout = std::move(layout);
+    }
+  if (fs::exists(expressionsRecoveryPath(), ec)) {
+    const face::FaceKnowledge& k = face_.knowledge;
+    if (auto recovered = face::loadFaceKnowledge(k.actionUnitFile, expressionsRecoveryPath(), k.visemeFile)) {
+      bool same = recovered->expressions.size() == k.expressions.size();
+      for (std::size_t i = 0; same && i < k.expressions.size(); ++i) same = recovered->expressions[i].sameAs(k.expressions[i]);
+      if (!same) found.expressions = std::move(recovered->expressions);
+    }
+  }
+  return found;
 }
 
 void AvatarDocument::discardRecovery() const {
   std::error_code ec;
   fs::remove(recoveryPath(), ec);
+  fs::remove(expressionsRecoveryPath(), ec);
 }
 
 }  // namespace avatara::editor

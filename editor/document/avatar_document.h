@@ -74,25 +74,41 @@ class AvatarDocument : public QObject {
                      std::optional<std::size_t> index = std::nullopt);
   void replaceRegion(const std::string& name, const std::optional<face::NamedRegion>& region);
   void replaceLayout(const face::MuscleLayout& layout);
+  // An expression put to `expression`, added (at `index`) or removed; expressions based on it
+  // follow it.
+  void replaceExpression(const std::string& name, const std::optional<face::Expression>& expression,
+                         std::optional<std::size_t> index = std::nullopt);
+  void replaceExpressions(const std::vector<face::Expression>& expressions);
+  const face::Expression* findExpression(const std::string& name) const { return face_.knowledge.findExpression(name); }
+  std::optional<std::size_t> expressionIndex(const std::string& name) const;
   void replaceRotator(const std::string& name, const face::RotatorSpec& spec);
   void replaceSphincter(const std::string& name, const face::SphincterSpec& spec);
   const face::RotatorSpec* findRotator(const std::string& name) const;
   const face::SphincterSpec* findSphincter(const std::string& name) const;
   std::optional<std::size_t> linearIndex(const std::string& name) const;
 
-  // Writes the layout into its file, atomically, keeping the file's text where nothing changed.
+  // Writes the layout into its file and, if they changed, the expressions into theirs, each
+  // atomically, keeping the files' text where nothing changed.
   Status save();
+  const std::filesystem::path& expressionsPath() const { return face_.knowledge.expressionFile; }
 
   // Autosave: the layout beside its file under another name, never over it; found on the next
   // open after a crash.
   std::filesystem::path recoveryPath() const;
+  std::filesystem::path expressionsRecoveryPath() const;
   Status writeRecovery() const;
-  // A recovery file that differs from what was loaded, read; nullopt when there is none.
-  std::optional<face::MuscleLayout> pendingRecovery() const;
+  // Recovery files that differ from what was loaded, read; none when there are none.
+  struct Recovered {
+    std::optional<face::MuscleLayout> layout;
+    std::optional<std::vector<face::Expression>> expressions;
+    bool empty() const { return !layout && !expressions; }
+  };
+  Recovered pendingRecovery() const;
   void discardRecovery() const;
 
  signals:
   void muscleChanged(const QString& name);
+  void expressionChanged(const QString& name);  // empty: several
   void regionChanged(const QString& name);
   void layoutChanged();  // several things at once (recovery, mirroring)
   // The face was rebound: every evaluated pose is out of date.
@@ -103,6 +119,9 @@ class AvatarDocument : public QObject {
  private:
   AvatarDocument();
   void rebind();
+  void rebindKnowledge();
+  bool expressionsChanged() const;
+  static bool sameExpressions(const std::vector<face::Expression>& a, const std::vector<face::Expression>& b);
   bool rebindInPlace(const face::LinearMuscleSpec& before, const face::LinearMuscleSpec& after);
 
   std::filesystem::path description_, layoutPath_;
@@ -112,6 +131,8 @@ class AvatarDocument : public QObject {
   // and changed back is written as it was, whatever was saved in between.
   std::string openedText_;
   face::MuscleLayout openedLayout_;
+  std::string openedExpressionsText_;
+  std::vector<face::Expression> openedExpressions_, savedExpressions_;
   face::FaceModel face_;
   std::string bindProblem_;
   QUndoStack* undo_ = nullptr;

@@ -1,10 +1,16 @@
 #include "editor/panels/expression_panel.h"
 
+#include <cmath>
+
 #include <QComboBox>
 #include <QDialog>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QImage>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QUndoStack>
 #include <QLabel>
 #include <QMessageBox>
 #include <QProgressDialog>
@@ -13,6 +19,7 @@
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include "editor/commands/edit_expression_command.h"
 #include "editor/document/avatar_document.h"
 #include "editor/editor_state.h"
 #include "render/camera.h"
@@ -22,7 +29,12 @@
 namespace avatara::editor {
 
 ExpressionPanel::ExpressionPanel(EditorState* state, QWidget* parent)
-    : QWidget(parent), state_(state), shown_(new QComboBox), intensity_(new QSlider(Qt::Horizontal)), units_(new QVBoxLayout) {
+    : QWidget(parent),
+      state_(state),
+      shown_(new QComboBox),
+      intensity_(new QSlider(Qt::Horizontal)),
+      units_(new QVBoxLayout),
+      channels_(new QVBoxLayout) {
   shown_->setObjectName(QStringLiteral("shownExpression"));
   intensity_->setObjectName(QStringLiteral("expressionIntensity"));
   intensity_->setRange(0, 100);
@@ -30,6 +42,10 @@ ExpressionPanel::ExpressionPanel(EditorState* state, QWidget* parent)
   auto* sheetExpressions = new QPushButton(tr("Expression sheet…"));
   auto* sheetVisemes = new QPushButton(tr("Viseme sheet…"));
   auto* neutral = new QPushButton(tr("Neutral"));
+  auto* add = new QPushButton(tr("New expression…"));
+  add->setObjectName(QStringLiteral("newExpression"));
+  auto* remove = new QPushButton(tr("Delete expression"));
+  remove->setObjectName(QStringLiteral("deleteExpression"));
   auto* form = new QFormLayout;
   form->addRow(tr("Show"), shown_);
   form->addRow(tr("Intensity"), intensity_);
@@ -37,69 +53,219 @@ ExpressionPanel::ExpressionPanel(EditorState* state, QWidget* parent)
   buttons->addWidget(neutral);
   buttons->addWidget(sheetExpressions);
   buttons->addWidget(sheetVisemes);
+  auto* edits = new QHBoxLayout;
+  edits->addWidget(add);
+  edits->addWidget(remove);
   auto* unitsBox = new QWidget;
-  unitsBox->setLayout(units_);
+  auto* both = new QVBoxLayout(unitsBox);
+  both->addLayout(units_);
+  both->addWidget(new QLabel(tr("<b>Muscles</b> (a pose to look at, not saved)")));
+  both->addLayout(channels_);
+  both->addStretch(1);
   auto* scroll = new QScrollArea;
   scroll->setWidget(unitsBox);
   scroll->setWidgetResizable(true);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addLayout(buttons);
-  layout->addWidget(new QLabel(tr("<b>Action units</b>")));
+  layout->addLayout(edits);
+  layout->addWidget(new QLabel(tr("<b>Action units</b> (with an expression shown: its own)")));
   layout->addWidget(scroll, 1);
   connect(shown_, &QComboBox::currentIndexChanged, this, &ExpressionPanel::applyShown);
   connect(intensity_, &QSlider::valueChanged, this, &ExpressionPanel::applyShown);
   connect(neutral, &QPushButton::clicked, this, [this] {
     shown_->setCurrentIndex(0);
-    for (QSlider* s : unitSliders_) s->setValue(0);
+    updating_ = true;
+    for (auto& [id, s] : unitSliders_) s->setValue(0);
+    for (QSlider* s : channelSliders_) s->setValue(0);
+    updating_ = false;
     state_->clearPreview();
   });
+  connect(add, &QPushButton::clicked, this, &ExpressionPanel::addExpression);
+  connect(remove, &QPushButton::clicked, this, &ExpressionPanel::deleteExpression);
   connect(sheetExpressions, &QPushButton::clicked, this, [this] { contactSheet(false); });
   connect(sheetVisemes, &QPushButton::clicked, this, [this] { contactSheet(true); });
 }
 
 void ExpressionPanel::setDocument(AvatarDocument* document) {
+  if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
-  reload();
+  if (document_) {
+    // An edit of an expression refreshes the list and the sliders' values; the sliders stay
+    // (one of them may be the one being dragged).
+    connect(document_, &AvatarDocument::expressionChanged, this, [this] {
+      reloadList();
+      showUnits();
+    });
+    connect(document_, &AvatarDocument::faceRebound, this, &ExpressionPanel::reloadChannels);
+  }
+  reloadList();
+  reloadUnits();
+  reloadChannels();
 }
 
-void ExpressionPanel::reload() {
+void ExpressionPanel::reloadList() {
+  QStringList keys, labels;
+  if (document_) {
+    const face::FaceKnowledge& knowledge = document_->face().knowledge;
+    for (const face::Expression& e : knowledge.expressions) {
+      keys << QStringLiteral("expression:") + QString::fromStdString(e.name);
+      labels << QString::fromStdString(e.name);
+    }
+    for (const face::Viseme& v : knowledge.visemes) {
+      keys << QStringLiteral("viseme:%1").arg(v.id);
+      labels << tr("viseme %1 (%2 / %3)").arg(v.id).arg(QString::fromStdString(v.english), QString::fromStdString(v.mandarin));
+    }
+  }
+  QStringList shownKeys;
+  for (int i = 1; i < shown_->count(); ++i) shownKeys << shown_->itemData(i).toString();
+  if (shownKeys == keys && shown_->count() > 0) return;
+  const QString current = shown_->currentData().toString();
   const QSignalBlocker block(shown_);
   shown_->clear();
   shown_->addItem(tr("(none)"), QString());
-  for (QSlider* s : unitSliders_) delete s->parentWidget();
+  for (int i = 0; i < keys.size(); ++i) shown_->addItem(labels[i], keys[i]);
+  const int index = shown_->findData(current);
+  shown_->setCurrentIndex(index < 0 ? 0 : index);
+}
+
+namespace {
+
+void addRow(QVBoxLayout* into, const QString& text, QSlider* slider) {
+  auto* widget = new QWidget;
+  auto* line = new QHBoxLayout(widget);
+  line->setContentsMargins(0, 0, 0, 0);
+  auto* label = new QLabel(text);
+  label->setMinimumWidth(150);
+  line->addWidget(label);
+  line->addWidget(slider, 1);
+  into->addWidget(widget);
+}
+
+}  // namespace
+
+void ExpressionPanel::reloadUnits() {
+  for (auto& [id, s] : unitSliders_) delete s->parentWidget();
   unitSliders_.clear();
   if (!document_) return;
-  const face::FaceKnowledge& knowledge = document_->face().knowledge;
-  for (const face::Expression& e : knowledge.expressions)
-    shown_->addItem(QString::fromStdString(e.name), QStringLiteral("expression:") + QString::fromStdString(e.name));
-  for (const face::Viseme& v : knowledge.visemes)
-    shown_->addItem(tr("viseme %1 (%2 / %3)").arg(v.id).arg(QString::fromStdString(v.english), QString::fromStdString(v.mandarin)),
-                    QStringLiteral("viseme:%1").arg(v.id));
-  for (const face::ActionUnit& au : knowledge.actionUnits) {
-    auto* row = new QWidget;
-    auto* line = new QHBoxLayout(row);
-    line->setContentsMargins(0, 0, 0, 0);
-    auto* label = new QLabel(QStringLiteral("AU%1 %2").arg(au.id).arg(QString::fromStdString(au.name)));
-    label->setMinimumWidth(150);
+  for (const face::ActionUnit& au : document_->face().knowledge.actionUnits) {
     auto* slider = new QSlider(Qt::Horizontal);
     slider->setObjectName(QStringLiteral("au%1").arg(au.id));
     slider->setRange(0, 100);
-    line->addWidget(label);
-    line->addWidget(slider, 1);
-    units_->addWidget(row);
-    unitSliders_.push_back(slider);
+    addRow(units_, QStringLiteral("AU%1 %2").arg(au.id).arg(QString::fromStdString(au.name)), slider);
+    unitSliders_.emplace_back(au.id, slider);
     const int id = au.id;
-    connect(slider, &QSlider::valueChanged, this, [this, id](int value) { state_->setActionUnit(id, float(value) / 100.0f); });
+    connect(slider, &QSlider::sliderPressed, this, [this] { ++gesture_; });
+    connect(slider, &QSlider::valueChanged, this, [this, id](int value) { unitMoved(id, value); });
   }
-  units_->addStretch(1);
+}
+
+void ExpressionPanel::reloadChannels() {
+  std::vector<std::string> names;
+  if (document_)
+    for (std::size_t c = 0; c < document_->face().rig.channelCount(); ++c) names.push_back(document_->face().rig.channelName(c));
+  if (names == channelNames_) return;
+  channelNames_ = names;
+  for (QSlider* s : channelSliders_) delete s->parentWidget();
+  channelSliders_.clear();
+  if (!document_) return;
+  const face::FaceRig& rig = document_->face().rig;
+  for (std::size_t c = 0; c < rig.channelCount(); ++c) {
+    auto* slider = new QSlider(Qt::Horizontal);
+    const std::string name = rig.channelName(c);
+    slider->setObjectName(QStringLiteral("channel_") + QString::fromStdString(name));
+    slider->setRange(0, 100);
+    addRow(channels_, QString::fromStdString(name), slider);
+    channelSliders_.push_back(slider);
+    const face::Rotator* rotator = rig.rotator(c);
+    const float lo = rotator ? rotator->minAngle : 0.0f, hi = rotator ? rotator->maxAngle : 1.0f;
+    connect(slider, &QSlider::valueChanged, this, [this, name, lo, hi](int value) {
+      if (!updating_) state_->setContraction(name, lo + (hi - lo) * float(value) / 100.0f);
+    });
+  }
+}
+
+std::string ExpressionPanel::editedExpression() const {
+  const QString key = shown_->currentData().toString();
+  return key.startsWith(QLatin1String("expression:")) ? key.mid(11).toStdString() : std::string();
 }
 
 void ExpressionPanel::applyShown() {
   const QString key = shown_->currentData().toString();
   const float intensity = float(intensity_->value()) / 100.0f;
-  state_->showExpression(key.startsWith(QLatin1String("expression:")) ? key.mid(11).toStdString() : std::string(), intensity);
+  state_->showExpression(editedExpression(), intensity);
   state_->showViseme(key.startsWith(QLatin1String("viseme:")) ? key.mid(7).toInt() : 0, intensity);
+  showUnits();
+}
+
+// With an expression shown, the sliders are its action units; otherwise the free pose's.
+void ExpressionPanel::showUnits() {
+  if (!document_) return;
+  updating_ = true;
+  const face::Expression* e = document_->findExpression(editedExpression());
+  const bool viseme = shown_->currentData().toString().startsWith(QLatin1String("viseme:"));
+  for (auto& [id, slider] : unitSliders_) {
+    float value = state_->actionUnit(id);
+    if (e) {
+      const auto it = e->actionUnits.find(id);
+      value = it == e->actionUnits.end() ? 0.0f : it->second;
+    }
+    slider->setValue(int(std::lround(value * 100.0f)));
+    slider->setEnabled(!viseme);  // visemes are not edited here (yet)
+  }
+  updating_ = false;
+}
+
+void ExpressionPanel::unitMoved(int id, int value) {
+  if (updating_ || !document_) return;
+  const face::Expression* e = document_->findExpression(editedExpression());
+  if (!e) {
+    state_->setActionUnit(id, float(value) / 100.0f);
+    return;
+  }
+  face::Expression after = *e;
+  if (value == 0) after.actionUnits.erase(id);
+  else after.actionUnits[id] = float(value) / 100.0f;
+  after.base.clear();  // edited: its own units now, no longer its base at an intensity
+  if (after.actionUnits.empty()) {
+    showUnits();  // an expression needs an action unit; the runtime would refuse it empty
+    return;
+  }
+  document_->undoStack()->push(new EditExpressionCommand(document_, *e, after, gesture_));
+}
+
+void ExpressionPanel::addExpression() {
+  if (!document_) return;
+  bool ok = false;
+  const QString name = QInputDialog::getText(this, tr("New expression"), tr("Name (letters, digits and _):"), QLineEdit::Normal,
+                                             QString(), &ok).trimmed();
+  if (!ok || name.isEmpty()) return;
+  static const QRegularExpression valid(QStringLiteral("^[A-Za-z][A-Za-z0-9_]*$"));
+  if (!valid.match(name).hasMatch() || document_->findExpression(name.toStdString())) {
+    QMessageBox::warning(this, tr("New expression"),
+                         document_->findExpression(name.toStdString()) ? tr("There is already an expression named %1.").arg(name)
+                                                                       : tr("'%1' is not a name: use letters, digits and _.").arg(name));
+    return;
+  }
+  face::Expression e;
+  e.name = name.toStdString();
+  for (auto& [id, slider] : unitSliders_)
+    if (slider->value() > 0) e.actionUnits[id] = float(slider->value()) / 100.0f;
+  if (e.actionUnits.empty()) {
+    QMessageBox::information(this, tr("New expression"), tr("Move the action-unit sliders first: an expression is made from them."));
+    return;
+  }
+  document_->undoStack()->push(new EditExpressionCommand(document_, std::nullopt, e));
+  shown_->setCurrentIndex(shown_->findData(QStringLiteral("expression:") + name));
+}
+
+void ExpressionPanel::deleteExpression() {
+  if (!document_) return;
+  const face::Expression* e = document_->findExpression(editedExpression());
+  if (!e) return;
+  const face::Expression gone = *e;
+  shown_->setCurrentIndex(0);
+  document_->undoStack()->push(new EditExpressionCommand(document_, gone, std::nullopt));
 }
 
 void ExpressionPanel::contactSheet(bool visemes) {

@@ -1,8 +1,11 @@
 // The face dock: see any expression or any of the paper's 20 visemes on the face at an
-// intensity, or compose a pose from action-unit sliders; and a contact sheet of every
-// expression or viseme, drawn by the same code as `avatara face --sheet`.
+// intensity; with an expression shown, its action-unit sliders edit it (undoably, saved with
+// the layout), and new expressions are made from the sliders; with none, the sliders — one per
+// action unit and one per muscle — compose a pose to look at. Contact sheets of every
+// expression or viseme are drawn by the same code as `avatara face --sheet`.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <QWidget>
@@ -23,9 +26,18 @@ class ExpressionPanel final : public QWidget {
   ExpressionPanel(EditorState* state, QWidget* parent = nullptr);
   void setDocument(AvatarDocument* document);
 
+  // The expression the action-unit sliders edit, or empty when they compose a free pose.
+  std::string editedExpression() const;
+
  private:
-  void reload();
+  void reloadList();
+  void reloadUnits();
+  void reloadChannels();
   void applyShown();
+  void showUnits();
+  void unitMoved(int id, int value);
+  void addExpression();
+  void deleteExpression();
   void contactSheet(bool visemes);
 
   AvatarDocument* document_ = nullptr;
@@ -33,7 +45,12 @@ class ExpressionPanel final : public QWidget {
   QComboBox* shown_;
   QSlider* intensity_;
   QVBoxLayout* units_;
-  std::vector<QSlider*> unitSliders_;
+  std::vector<std::pair<int, QSlider*>> unitSliders_;  // AU id, slider
+  std::vector<QSlider*> channelSliders_;
+  std::vector<std::string> channelNames_;
+  QVBoxLayout* channels_;
+  int gesture_ = 0;
+  bool updating_ = false;
 };
 
 }  // namespace avatara::editor

@@ -104,6 +104,8 @@ Status readExpressions(const std::filesystem::path& file, FaceKnowledge& kb) {
       AVATARA_TRY(intensity, xml.number(node, "intensity"));
       if (intensity < 0.0f || intensity > 1.5f) return xml.error(node, "attribute 'intensity' must be in [0, 1.5]");
       for (auto [id, w] : base->actionUnits) e.actionUnits[id] = w * intensity;
+      e.base = baseName;
+      e.baseIntensity = intensity;
       if (e.description.empty()) e.description = base->description;
     }
     AVATARA_CHECK(readActionUnitRefs(xml, node, e.actionUnits));

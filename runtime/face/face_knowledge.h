@@ -33,8 +33,16 @@ using ActionUnitWeights = std::map<int, float>;  // AU id → intensity
 struct Expression {
   std::string name;
   std::string description;
-  ActionUnitWeights actionUnits;
+  ActionUnitWeights actionUnits;  // resolved: a based expression holds its base's, scaled
+  std::string base;               // written as another expression at an intensity, or empty
+  float baseIntensity = 1.0f;
   int line = 0;
+
+  // The same expression, wherever it was written.
+  bool sameAs(const Expression& other) const {
+    return name == other.name && description == other.description && actionUnits == other.actionUnits &&
+           base == other.base && baseIntensity == other.baseIntensity;
+  }
 };
 
 struct Viseme {

@@ -1,0 +1,22 @@
+#include "editor/commands/recover_command.h"
+
+namespace avatara::editor {
+
+RecoverCommand::RecoverCommand(AvatarDocument* document, AvatarDocument::Recovered recovered)
+    : QUndoCommand(QStringLiteral("Recover unsaved changes")),
+      document_(document),
+      layoutBefore_(document->layout()),
+      expressionsBefore_(document->face().knowledge.expressions),
+      recovered_(std::move(recovered)) {}
+
+void RecoverCommand::redo() {
+  if (recovered_.layout) document_->replaceLayout(*recovered_.layout);
+  if (recovered_.expressions) document_->replaceExpressions(*recovered_.expressions);
+}
+
+void RecoverCommand::undo() {
+  if (recovered_.layout) document_->replaceLayout(layoutBefore_);
+  if (recovered_.expressions) document_->replaceExpressions(expressionsBefore_);
+}
+
+}  // namespace avatara::editor

@@ -1,0 +1,92 @@
+#include "runtime/face/knowledge_writer.h"
+
+#include <algorithm>
+#include <map>
+
+#include <pugixml.hpp>
+
+#include "runtime/core/xml_text.h"
+
+namespace avatara::face {
+
+namespace {
+
+namespace xt = xml_text;
+
+const Expression* find(const std::vector<Expression>& all, const std::string& name) {
+  for (const Expression& e : all)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string attr(const char* name, const std::string& value) { return std::string(" ") + name + "=\"" + xt::escape(value) + "\""; }
+
+}  // namespace
+
+std::string formatExpression(const Expression& e, const std::vector<Expression>& all, const std::string& indent) {
+  std::string out = indent + "<expression" + attr("name", e.name);
+  if (const Expression* base = e.base.empty() ? nullptr : find(all, e.base)) {
+    ActionUnitWeights scaled;
+    for (auto [id, w] : base->actionUnits) scaled[id] = w * e.baseIntensity;
+    if (scaled == e.actionUnits) {
+      if (e.description != base->description) out += attr("description", e.description);
+      return out + attr("base", e.base) + attr("intensity", xt::number(e.baseIntensity)) + "/>\n";
+    }
+  }
+  if (!e.description.empty()) out += attr("description", e.description);
+  out += ">";
+  for (const auto& [id, w] : e.actionUnits) out += "<au id=\"" + std::to_string(id) + "\"" + attr("intensity", xt::number(w)) + "/>";
+  return out + "</expression>\n";
+}
+
+std::string formatExpressions(const std::vector<Expression>& expressions) {
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<expressions version=\"1\">\n";
+  for (const Expression& e : expressions) out += formatExpression(e, expressions, "  ");
+  return out + "</expressions>\n";
+}
+
+std::string mergeExpressions(std::string_view original, const std::vector<Expression>& before,
+                             const std::vector<Expression>& after) {
+  pugi::xml_document doc;
+  if (!doc.load_buffer(original.data(), original.size())) return formatExpressions(after);
+  const pugi::xml_node root = doc.document_element();
+  const xt::Span rootSpan = xt::elementSpan(original, std::size_t(root.offset_debug()) - 1);
+  if (rootSpan.end == rootSpan.begin) return formatExpressions(after);
+
+  struct Edit {
+    xt::Span span;
+    std::string text;
+  };
+  std::vector<Edit> edits;
+  std::vector<std::string> inFile;
+  std::size_t lastEnd = xt::wholeLines(original, {original.rfind("</", rootSpan.end), rootSpan.end}).begin;
+  for (pugi::xml_node node : root.children("expression")) {
+    const std::string name = node.attribute("name").value();
+    inFile.push_back(name);
+    const std::size_t open = std::size_t(node.offset_debug()) - 1;
+    const xt::Span span = xt::elementSpan(original, open);
+    const xt::Span lines = xt::wholeLines(original, span);
+    lastEnd = lines.end;
+    const Expression* was = find(before, name);
+    const Expression* now = find(after, name);
+    if (!now) {
+      edits.push_back({lines, ""});
+    } else if (!was || !was->sameAs(*now) || (!now->base.empty() && !find(after, now->base))) {
+      // Changed, or based on an expression that is gone: written out with its own units.
+      const std::string indent = xt::indentAt(original, open);
+      const std::string text = formatExpression(*now, after, indent);
+      if (lines == span) edits.push_back({span, text.substr(indent.size(), text.size() - indent.size() - 1)});
+      else edits.push_back({lines, text});
+    }
+  }
+  std::string added;
+  for (const Expression& e : after)
+    if (std::find(inFile.begin(), inFile.end(), e.name) == inFile.end()) added += formatExpression(e, after, "  ");
+  if (!added.empty()) edits.push_back({{lastEnd, lastEnd}, added});
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.span.begin > b.span.begin; });
+  std::string text(original);
+  for (const Edit& e : edits) text.replace(e.span.begin, e.span.end - e.span.begin, e.text);
+  return text;
+}
+
+}  // namespace avatara::face
