@@ -24,6 +24,12 @@ void EditorState::selectRotator(const std::string& name) {
   emit selectionChanged();
 }
 
+void EditorState::selectJoint(const std::string& name) {
+  if (name == selectedJoint_) return;
+  selectedJoint_ = name;
+  emit selectionChanged();
+}
+
 void EditorState::setContraction(const std::string& muscle, float contraction) {
   if (contraction == 0.0f) contractions_.erase(muscle);
   else contractions_[muscle] = contraction;

@@ -36,6 +36,9 @@ class EditorState : public QObject {
   // A jaw, an eyelid or the sphincter: what the pivot and sphincter tools edit.
   const std::string& selectedRotator() const { return selectedRotator_; }
   void selectRotator(const std::string& name);
+  // A joint of the body's skeleton, whose skin weights the marker tool shows.
+  const std::string& selectedJoint() const { return selectedJoint_; }
+  void selectJoint(const std::string& name);
 
   // The preview: contraction of each previewed muscle (or a rotator's angle, radians), action-unit intensities, one
   // expression or viseme at an intensity.
@@ -66,7 +69,7 @@ class EditorState : public QObject {
   void overlayChanged();
 
  private:
-  std::string selectedMuscle_, selectedRegion_, selectedRotator_;
+  std::string selectedMuscle_, selectedRegion_, selectedRotator_, selectedJoint_;
   std::map<std::string, float> contractions_;
   std::map<int, float> actionUnits_;
   std::string expression_;

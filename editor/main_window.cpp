@@ -31,6 +31,7 @@
 #include "editor/panels/muscle_panel.h"
 #include "editor/panels/region_panel.h"
 #include "editor/panels/rotator_panel.h"
+#include "editor/tools/marker_tool.h"
 #include "editor/tools/muscle_tool.h"
 #include "editor/tools/pivot_tool.h"
 #include "editor/tools/sphincter_tool.h"
@@ -56,6 +57,7 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
   tools_->add(std::make_unique<RegionBrushTool>());
   tools_->add(std::make_unique<SphincterTool>());
   tools_->add(std::make_unique<PivotTool>());
+  tools_->add(std::make_unique<MarkerTool>());
   viewport_ = new Viewport(ToolContext{nullptr, &state_, nullptr}, tools_);
   viewport_->setObjectName(QStringLiteral("viewport"));
   setCentralWidget(viewport_);
@@ -161,6 +163,16 @@ void MainWindow::createActions() {
     viewport_->update();
   });
   deselect->setShortcut(Qt::Key_Escape);
+  edit->addSeparator();
+  QAction* refit = edit->addAction(tr("Refit Skeleton to Markers"), this, [this] {
+    if (!document_) return;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const Status fitted = document_->refit();
+    QApplication::restoreOverrideCursor();
+    if (!fitted) QMessageBox::warning(this, tr("Refit skeleton"), QString::fromStdString(fitted.error().message));
+    else statusBar()->showMessage(tr("The biped was fitted to the markers and the skin weights recomputed"), 4000);
+  });
+  refit->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   const std::pair<QString, ViewPreset> presets[] = {{tr("&Face"), ViewPreset::Face}, {tr("&Bust"), ViewPreset::Bust},

@@ -10,6 +10,7 @@
 #include "editor/main_window.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
+#include "runtime/body/rig.h"
 #include "runtime/core/atomic_file.h"
 #include "editor/editor_state.h"
 
@@ -40,6 +41,23 @@ Status takeScreenshot(const ScreenshotRequest& request) {
     const std::string name = request.region.toStdString();
     if (!window.document()->layout().findRegion(name)) return errorAt(window.document()->layoutPath().string(), "has no region named '" + name + "'");
     window.state()->selectRegion(name);
+  }
+  if (!request.joint.isEmpty()) {
+    const body::Rig* rig = window.document()->rig();
+    if (!rig || !rig->skeleton.find(request.joint.toStdString()))
+      return errorAt(request.avatar.toStdString(), "has no joint named '" + request.joint.toStdString() + "'");
+    window.state()->selectJoint(request.joint.toStdString());
+  }
+  if (!request.view.isEmpty()) {
+    const std::pair<const char*, ViewPreset> views[] = {{"face", ViewPreset::Face}, {"bust", ViewPreset::Bust}, {"body", ViewPreset::Body},
+                                                        {"left", ViewPreset::Left}, {"right", ViewPreset::Right}};
+    bool known = false;
+    for (const auto& [name, preset] : views)
+      if (request.view == QLatin1String(name)) {
+        window.viewport()->setPreset(preset);
+        known = true;
+      }
+    if (!known) return Error{"--view must be face, bust, body, left or right, got '" + request.view.toStdString() + "'"};
   }
   // Let the window map, the GL widget initialise and draw.
   QElapsedTimer clock;

@@ -16,6 +16,8 @@ struct ScreenshotRequest {
   float contraction = 0.0f;
   QString tool;             // a tool's id (select, muscle, brush); empty: select
   QString region;           // the region to select (shown as the brush paints it)
+  QString joint;            // the joint to select (its skin weights shown by the marker tool)
+  QString view;             // face, bust, body, left or right; empty: the face (or the muscle)
   int width = 1400, height = 900;
 };
 

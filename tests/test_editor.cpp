@@ -35,7 +35,9 @@
 #include "editor/panels/issues_panel.h"
 #include "editor/panels/muscle_list_model.h"
 #include "editor/panels/muscle_panel.h"
+#include "editor/tools/marker_tool.h"
 #include "editor/tools/tool.h"
+#include "runtime/body/rig.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
 #include "runtime/face/face_blend.h"
@@ -378,6 +380,45 @@ class TestEditor : public QObject {
     QTest::keyClick(window_.get(), Qt::Key_S);
   }
 
+  void markersMoveAndTheBipedIsRefittedToThem() {
+    QTest::keyClick(window_.get(), Qt::Key_K);
+    QCOMPARE(window_->tools()->current()->id(), QStringLiteral("marker"));
+    QTest::keyClick(window_.get(), Qt::Key_3);  // the body view
+    const glm::vec3 before = document()->markers().at("wrist_left");
+    const auto p = viewport()->project(before);
+    QVERIFY(p);
+    const int commands = document()->undoStack()->index();
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*p));
+    QTest::mouseMove(viewport(), toPoint(*p + QPointF(0, -3)));
+    QTest::mouseMove(viewport(), toPoint(*p + QPointF(0, -6)));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*p + QPointF(0, -6)));
+    QCOMPARE(document()->undoStack()->index(), commands + 1);
+    const glm::vec3 moved = document()->markers().at("wrist_left");
+    QVERIFY(moved.y > before.y + 0.005f);
+    QVERIFY(document()->rigIsStale());
+    // Refit: the wrist joint follows its marker, and the weights are recomputed.
+    auto wrist = [&] {
+      const body::Rig& rig = *document()->rig();
+      return editor::jointPositions(rig)[*rig.skeleton.find("hand_left")];  // placed at the wrist marker
+    };
+    const float gapBefore = glm::distance(wrist(), moved);
+    QTest::keyClick(window_.get(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(!document()->rigIsStale());
+    QVERIFY2(glm::distance(wrist(), moved) < gapBefore * 0.5f, qPrintable(QString::number(glm::distance(wrist(), moved))));
+    // Clicking a joint selects it (its weights are the overlay).
+    const auto elbow = viewport()->project(editor::jointPositions(*document()->rig())[*document()->rig()->skeleton.find("forearm_left")]);
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, toPoint(*elbow));
+    QCOMPARE(window_->state()->selectedJoint(), std::string("forearm_left"));
+    // Saved into the description's <skeleton>.
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    const std::string text = readAll(avatar_);
+    char line[96];
+    std::snprintf(line, sizeof line, "name=\"wrist_left\" position=\"%.4f %.4f %.4f\"", double(moved.x), double(moved.y), double(moved.z));
+    QVERIFY2(text.find(line) != std::string::npos, line);
+    QTest::keyClick(window_.get(), Qt::Key_1);
+    QTest::keyClick(window_.get(), Qt::Key_S);
+  }
+
   void theSymmetryReportShowsASymmetricSample() {
     QTest::keyClick(window_.get(), Qt::Key_R, Qt::ControlModifier);
     QDialog* dialog = nullptr;
@@ -450,6 +491,7 @@ class TestEditor : public QObject {
     QVERIFY(readAll(layoutOf(avatar_)) == original_);
     QVERIFY(readAll(avatar_.parent_path() / "face/expressions.xml") ==
             readAll(test::sourcePath("samples/avatars/makehuman/face/expressions.xml")));
+    QVERIFY(readAll(avatar_) == readAll(test::sampleAvatarPath()));
   }
 
   void theShortcutsDialogListsEveryShortcut() {

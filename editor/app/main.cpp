@@ -34,7 +34,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption tool(QStringLiteral("tool"), QStringLiteral("With --screenshot: the tool in use (select, muscle, brush)."),
                                 QStringLiteral("id"));
   const QCommandLineOption region(QStringLiteral("region"), QStringLiteral("With --screenshot: the region to select."), QStringLiteral("name"));
-  parser.addOptions({autosave, screenshot, select, contraction, tool, region});
+  const QCommandLineOption joint(QStringLiteral("joint"), QStringLiteral("With --screenshot: the joint to select."), QStringLiteral("name"));
+  const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("With --screenshot: face, bust, body, left or right."),
+                                QStringLiteral("view"));
+  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view});
   parser.process(app);
 
   bool ok = false;
@@ -61,7 +64,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     avatara::editor::ScreenshotRequest request{files.front(), parser.value(screenshot), parser.value(select), value,
-                                               parser.value(tool), parser.value(region)};
+                                               parser.value(tool), parser.value(region), parser.value(joint), parser.value(view)};
     const auto result = avatara::editor::takeScreenshot(request);
     if (!result.ok()) {
       std::fprintf(stderr, "avatara-editor: %s\n", result.error().message.c_str());

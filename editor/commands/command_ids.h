@@ -11,6 +11,7 @@ enum CommandId {
   kEditRotator,
   kEditSphincter,
   kEditExpression,
+  kMoveMarker,
 };
 
 }  // namespace avatara::editor

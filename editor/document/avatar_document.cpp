@@ -13,7 +13,9 @@
 #include "runtime/core/data_path.h"
 #include "runtime/face/knowledge_writer.h"
 #include "runtime/face/muscle_layout_writer.h"
+#include "runtime/body/biped.h"
 #include "runtime/model/avatar_description.h"
+#include "runtime/model/marker_writer.h"
 
 namespace avatara::editor {
 
@@ -43,6 +45,9 @@ Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& des
   document->openedExpressionsText_.assign(std::istreambuf_iterator<char>(expressions), {});
   document->openedExpressions_ = face.knowledge.expressions;
   document->savedExpressions_ = face.knowledge.expressions;
+  for (const model::Part& part : document->avatar_->parts)
+    if (part.motion.rig) document->rig_ = part.motion.rig;
+  if (document->rig_) document->markers_ = document->savedMarkers_ = document->rig_->markers;
   document->face_ = std::move(face);
   return document;
 }
@@ -181,6 +186,27 @@ const face::SphincterSpec* AvatarDocument::findSphincter(const std::string& name
   return nullptr;
 }
 
+void AvatarDocument::replaceMarker(const std::string& name, const glm::vec3& position) {
+  markers_[name] = position;
+  rigStale_ = true;
+  emit markersChanged();
+}
+
+Status AvatarDocument::refit() {
+  if (!rig_) return errorAt(description_.string(), "has no <skeleton> to fit");
+  const model::Part* body = nullptr;
+  for (const model::Part& part : avatar_->parts)
+    if (part.motion.rig) body = &part;
+  AVATARA_TRY(biped, body::loadBipedTemplate(body->motion.bipedTemplate));
+  const model::MeshInstance* mesh = avatar_->findMesh(rig_->mesh);
+  AVATARA_TRY(fitted, body::buildRig(biped, rig_->mesh, mesh->mesh, &markers_));
+  fitted.attachments = rig_->attachments;
+  rig_ = std::make_shared<const body::Rig>(std::move(fitted));
+  rigStale_ = false;
+  emit rigChanged();
+  return success();
+}
+
 void AvatarDocument::replaceRotator(const std::string& name, const face::RotatorSpec& spec) {
   for (face::RotatorSpec& r : layout_.rotators)
     if (r.rotator.name == name) r = spec;
@@ -252,6 +278,10 @@ Status AvatarDocument::save() {
     return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
                                             " (fix it before saving)");
   AVATARA_CHECK(writeFileAtomically(layoutPath_, face::mergeMuscleLayout(openedText_, openedLayout_, layout_)));
+  if (rig_ && markers_ != savedMarkers_) {
+    AVATARA_CHECK(model::writeSkeletonMarkers(description_, markers_));
+    savedMarkers_ = markers_;
+  }
   // The expressions file is written when it would change: edits since the last save, even
   // ones that returned the expressions to how they were opened.
   if (!sameExpressions(face_.knowledge.expressions, savedExpressions_)) {

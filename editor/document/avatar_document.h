@@ -16,6 +16,7 @@
 
 #include "runtime/core/result.h"
 #include "runtime/face/face_model.h"
+#include "runtime/body/rig.h"
 #include "runtime/model/avatar.h"
 
 class QUndoStack;
@@ -84,6 +85,15 @@ class AvatarDocument : public QObject {
   void replaceRotator(const std::string& name, const face::RotatorSpec& spec);
   void replaceSphincter(const std::string& name, const face::SphincterSpec& spec);
   const face::RotatorSpec* findRotator(const std::string& name) const;
+
+  // The body: the markers the biped is fitted to, and the rig fitted to them (null without a
+  // <skeleton>). Moving a marker changes the markers only; refit() fits the biped again and
+  // recomputes the skin weights.
+  const body::Rig* rig() const { return rig_.get(); }
+  const body::Markers& markers() const { return markers_; }
+  void replaceMarker(const std::string& name, const glm::vec3& position);
+  Status refit();
+  bool rigIsStale() const { return rigStale_; }
   const face::SphincterSpec* findSphincter(const std::string& name) const;
   std::optional<std::size_t> linearIndex(const std::string& name) const;
 
@@ -108,6 +118,8 @@ class AvatarDocument : public QObject {
 
  signals:
   void muscleChanged(const QString& name);
+  void markersChanged();
+  void rigChanged();
   void expressionChanged(const QString& name);  // empty: several
   void regionChanged(const QString& name);
   void layoutChanged();  // several things at once (recovery, mirroring)
@@ -133,6 +145,9 @@ class AvatarDocument : public QObject {
   face::MuscleLayout openedLayout_;
   std::string openedExpressionsText_;
   std::vector<face::Expression> openedExpressions_, savedExpressions_;
+  std::shared_ptr<const body::Rig> rig_;
+  body::Markers markers_, savedMarkers_;
+  bool rigStale_ = false;
   face::FaceModel face_;
   std::string bindProblem_;
   QUndoStack* undo_ = nullptr;

@@ -17,6 +17,7 @@
 #include "editor/viewport/muscle_gizmo.h"
 #include "render/avatar_drawable.h"
 #include "render/camera.h"
+#include "runtime/body/rig.h"
 #include "runtime/face/face_rig.h"
 
 namespace avatara::editor {
@@ -106,6 +107,11 @@ void Viewport::setDocument(AvatarDocument* document) {
       overlayDirty_ = true;
       refreshPose();
     });
+    connect(document, &AvatarDocument::markersChanged, this, qOverload<>(&Viewport::update));
+    connect(document, &AvatarDocument::rigChanged, this, [this] {
+      overlayDirty_ = true;
+      update();
+    });
     setPreset(ViewPreset::Face);
     refreshPose();
   }
@@ -172,6 +178,22 @@ void Viewport::updateOverlay() {
   overlayDirty_ = false;
   AvatarDocument* document = context_.document;
   const std::size_t mesh = document->faceMesh();
+  const std::string& joint = context_.state->selectedJoint();
+  const body::Rig* body = document->rig();
+  if (tools_->current() && tools_->current()->id() == QLatin1String("marker") && body && !joint.empty()) {
+    // The joint's skin weights on the mesh it skins, as a heat map.
+    const auto skinned = document->avatar().meshIndex(body->mesh);
+    const auto index = body->skeleton.find(joint);
+    if (skinned && index) {
+      if (*skinned != mesh) drawable_->setOverlay(mesh, {});
+      std::vector<glm::vec4> colours(body->weights.vertexCount, glm::vec4(0.0f));
+      for (std::uint32_t v = 0; v < body->weights.vertexCount; ++v)
+        for (const body::Influence& influence : body->weights.of(v))
+          if (influence.joint == *index && influence.weight > 0.01f) colours[v] = heat(influence.weight);
+      drawable_->setOverlay(*skinned, colours);
+      return;
+    }
+  }
   const std::string& region = context_.state->selectedRegion();
   if (tools_->current() && tools_->current()->id() == QLatin1String("brush") && !region.empty()) {
     // Painting: the region's weights, as the runtime selects them on the rest mesh.

@@ -60,6 +60,7 @@ struct MotionModel {
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → behaviour recommendation rules
   std::map<std::string, std::filesystem::path> readings;        // language → reading dictionary (hanzi → pinyin)
   std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
+  std::filesystem::path bipedTemplate;    // the template the rig was fitted from, for refitting
 };
 
 struct RenderModel {

@@ -188,6 +188,7 @@ class DescriptionReader {
     if (!templateFile) return xml_.error(node, templateFile.error().message);
     auto biped = body::loadBipedTemplate(*templateFile);
     if (!biped) return xml_.error(node, biped.error().message);
+    motion.bipedTemplate = *templateFile;
     if (node.attribute("joint-maps")) {
       auto maps = searchPath_.resolve(node.attribute("joint-maps").value(), xml_.path());
       if (!maps) return xml_.error(node, maps.error().message);
