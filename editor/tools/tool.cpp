@@ -23,7 +23,8 @@ QIcon Tool::icon() const {
   font.setBold(true);
   font.setPixelSize(18);
   painter.setFont(font);
-  painter.drawText(QRectF(0, 0, 32, 32), Qt::AlignCenter, name_.left(1));
+  // The shortcut's key: unique among the tools, and it teaches the shortcut.
+  painter.drawText(QRectF(0, 0, 32, 32), Qt::AlignCenter, shortcut_.isEmpty() ? name_.left(1) : shortcut_.toString());
   return QIcon(pixmap);
 }
 

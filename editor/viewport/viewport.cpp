@@ -320,6 +320,9 @@ void Viewport::resizeEvent(QResizeEvent* event) {
 }
 
 void Viewport::paintGizmos(QPainter& painter) {
+  // Muscles are drawn while muscles are being worked on; the other tools draw their own.
+  const QString tool = tools_->current() ? tools_->current()->id() : QString();
+  if (tool != QLatin1String("select") && tool != QLatin1String("muscle")) return;
   const std::string& selected = context_.state->selectedMuscle();
   const auto owner = context_.document->ownerOf(selected);
   for (const face::LinearMuscleSpec& spec : context_.document->boundLinear()) {
