@@ -12,6 +12,7 @@ avatara_add_library(avatara_editor
   commands/edit_expression_command.cpp
   commands/edit_rotator_command.cpp
   commands/edit_sphincter_command.cpp
+  commands/move_landmark_command.cpp
   commands/move_marker_command.cpp
   commands/move_muscle_end_command.cpp
   commands/muscle_command.cpp
@@ -28,6 +29,7 @@ avatara_add_library(avatara_editor
   panels/region_panel.cpp
   panels/rotator_panel.cpp
   tools/muscle_drag.cpp
+  tools/landmark_tool.cpp
   tools/marker_tool.cpp
   tools/muscle_tool.cpp
   tools/pivot_tool.cpp

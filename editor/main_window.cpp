@@ -31,6 +31,7 @@
 #include "editor/panels/muscle_panel.h"
 #include "editor/panels/region_panel.h"
 #include "editor/panels/rotator_panel.h"
+#include "editor/tools/landmark_tool.h"
 #include "editor/tools/marker_tool.h"
 #include "editor/tools/muscle_tool.h"
 #include "editor/tools/pivot_tool.h"
@@ -58,6 +59,7 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
   tools_->add(std::make_unique<SphincterTool>());
   tools_->add(std::make_unique<PivotTool>());
   tools_->add(std::make_unique<MarkerTool>());
+  tools_->add(std::make_unique<LandmarkTool>());
   viewport_ = new Viewport(ToolContext{nullptr, &state_, nullptr}, tools_);
   viewport_->setObjectName(QStringLiteral("viewport"));
   setCentralWidget(viewport_);

@@ -45,6 +45,7 @@ avatara_add_library(avatara_runtime
   model/avatar_description.cpp
   model/avatar_frame.cpp
   model/avatar_report.cpp
+  model/landmark_writer.cpp
   model/marker_writer.cpp
   model/region.cpp
   model/region_reader.cpp

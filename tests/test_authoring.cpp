@@ -86,6 +86,14 @@ class TestAuthoring : public QObject {
     QCOMPARE(xml_text::elementSpan("<a><b></a>", 0).end, std::size_t(0));  // not well formed
   }
 
+  void anAttributeIsSetWhereItStands() {
+    using xml_text::withAttribute;
+    QCOMPARE(withAttribute("<landmark name=\"a\" near=\"1 2 3\"/>", "near", "4 5 6"), std::string("<landmark name=\"a\" near=\"4 5 6\"/>"));
+    QCOMPARE(withAttribute("<landmark near='1' name=\"a\">", "name", "b<"), std::string("<landmark near='1' name=\"b&lt;\">"));
+    QCOMPARE(withAttribute("<x title=\"near=1\"/>", "near", "2"), std::string("<x title=\"near=1\" near=\"2\"/>"));
+    QCOMPARE(withAttribute("<x\n   near=\"1\"/>", "near", "2"), std::string("<x\n   near=\"2\"/>"));
+  }
+
   void aLayoutRoundTrips() {
     const face::MuscleLayout sample = loadOrFail(sampleLayoutPath());
     const fs::path fresh = folder() / "fresh.xml";

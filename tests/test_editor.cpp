@@ -419,6 +419,28 @@ class TestEditor : public QObject {
     QTest::keyClick(window_.get(), Qt::Key_S);
   }
 
+  void aLandmarkSlidesAlongTheSkinAndIsSaved() {
+    QTest::keyClick(window_.get(), Qt::Key_L);
+    QCOMPARE(window_->tools()->current()->id(), QStringLiteral("landmark"));
+    const model::Landmark before = *document()->findLandmark("nose_tip");
+    const auto p = viewport()->project(before.position);
+    QVERIFY(p);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*p));
+    QTest::mouseMove(viewport(), toPoint(*p + QPointF(0, 5)));
+    QTest::mouseMove(viewport(), toPoint(*p + QPointF(0, 10)));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*p + QPointF(0, 10)));
+    const model::Landmark after = *document()->findLandmark("nose_tip");
+    QVERIFY(after.position.y < before.position.y - 1e-3f);  // down the nose
+    QVERIFY(after.vertex && *after.vertex != *before.vertex);
+    QCOMPARE(after.position, document()->avatar().meshAt(document()->faceMesh())->mesh.positions[*after.vertex]);  // on the skin
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    // The description loads with the landmark where it was put.
+    auto reloaded = test::loadAvatarFile(avatar_.string());
+    QVERIFY2(reloaded.ok(), reloaded.ok() ? "" : reloaded.error().message.c_str());
+    QCOMPARE(reloaded->findLandmark("nose_tip")->vertex, after.vertex);
+    QTest::keyClick(window_.get(), Qt::Key_S);
+  }
+
   void theSymmetryReportShowsASymmetricSample() {
     QTest::keyClick(window_.get(), Qt::Key_R, Qt::ControlModifier);
     QDialog* dialog = nullptr;

@@ -12,6 +12,7 @@ enum CommandId {
   kEditSphincter,
   kEditExpression,
   kMoveMarker,
+  kMoveLandmark,
 };
 
 }  // namespace avatara::editor

@@ -10,11 +10,13 @@
 #include "plugins/assimp/assimp_importer.h"
 #include "runtime/core/angles.h"
 #include "runtime/core/atomic_file.h"
+#include "runtime/core/xml_text.h"
 #include "runtime/core/data_path.h"
 #include "runtime/face/knowledge_writer.h"
 #include "runtime/face/muscle_layout_writer.h"
 #include "runtime/body/biped.h"
 #include "runtime/model/avatar_description.h"
+#include "runtime/model/landmark_writer.h"
 #include "runtime/model/marker_writer.h"
 
 namespace avatara::editor {
@@ -48,6 +50,10 @@ Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& des
   for (const model::Part& part : document->avatar_->parts)
     if (part.motion.rig) document->rig_ = part.motion.rig;
   if (document->rig_) document->markers_ = document->savedMarkers_ = document->rig_->markers;
+  for (const model::Part& part : document->avatar_->parts)
+    document->landmarks_.insert(document->landmarks_.end(), part.geometry.landmarks.begin(), part.geometry.landmarks.end());
+  document->savedLandmarks_ = document->openedLandmarks_ = document->landmarks_;
+  document->openedLandmarkPoints_ = model::readLandmarkPoints(description);
   document->face_ = std::move(face);
   return document;
 }
@@ -192,6 +198,18 @@ void AvatarDocument::replaceMarker(const std::string& name, const glm::vec3& pos
   emit markersChanged();
 }
 
+const model::Landmark* AvatarDocument::findLandmark(const std::string& name) const {
+  for (const model::Landmark& l : landmarks_)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+void AvatarDocument::replaceLandmark(const model::Landmark& landmark) {
+  for (model::Landmark& l : landmarks_)
+    if (l.name == landmark.name) l = landmark;
+  emit landmarksChanged();
+}
+
 Status AvatarDocument::refit() {
   if (!rig_) return errorAt(description_.string(), "has no <skeleton> to fit");
   const model::Part* body = nullptr;
@@ -278,6 +296,20 @@ Status AvatarDocument::save() {
     return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
                                             " (fix it before saving)");
   AVATARA_CHECK(writeFileAtomically(layoutPath_, face::mergeMuscleLayout(openedText_, openedLayout_, layout_)));
+  // Landmarks moved since the last save; one moved back to where it was opened gets the
+  // description's own text again.
+  std::vector<model::LandmarkPoint> moved;
+  for (std::size_t i = 0; i < landmarks_.size(); ++i) {
+    if (landmarks_[i].position == savedLandmarks_[i].position) continue;
+    std::string text = xml_text::vec3(landmarks_[i].position);
+    for (const model::LandmarkPoint& opened : openedLandmarkPoints_)
+      if (opened.name == landmarks_[i].name && landmarks_[i].position == openedLandmarks_[i].position) text = opened.text;
+    moved.push_back({landmarks_[i].name, text});
+  }
+  if (!moved.empty()) {
+    AVATARA_CHECK(model::writeLandmarkPoints(description_, moved));
+    savedLandmarks_ = landmarks_;
+  }
   if (rig_ && markers_ != savedMarkers_) {
     AVATARA_CHECK(model::writeSkeletonMarkers(description_, markers_));
     savedMarkers_ = markers_;

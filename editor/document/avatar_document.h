@@ -18,6 +18,7 @@
 #include "runtime/face/face_model.h"
 #include "runtime/body/rig.h"
 #include "runtime/model/avatar.h"
+#include "runtime/model/landmark_writer.h"
 
 class QUndoStack;
 
@@ -92,6 +93,10 @@ class AvatarDocument : public QObject {
   const body::Rig* rig() const { return rig_.get(); }
   const body::Markers& markers() const { return markers_; }
   void replaceMarker(const std::string& name, const glm::vec3& position);
+  // The description's landmarks (the nose tip, the mouth corners...), as edited.
+  const std::vector<model::Landmark>& landmarks() const { return landmarks_; }
+  const model::Landmark* findLandmark(const std::string& name) const;
+  void replaceLandmark(const model::Landmark& landmark);
   Status refit();
   bool rigIsStale() const { return rigStale_; }
   const face::SphincterSpec* findSphincter(const std::string& name) const;
@@ -119,6 +124,7 @@ class AvatarDocument : public QObject {
  signals:
   void muscleChanged(const QString& name);
   void markersChanged();
+  void landmarksChanged();
   void rigChanged();
   void expressionChanged(const QString& name);  // empty: several
   void regionChanged(const QString& name);
@@ -147,6 +153,8 @@ class AvatarDocument : public QObject {
   std::vector<face::Expression> openedExpressions_, savedExpressions_;
   std::shared_ptr<const body::Rig> rig_;
   body::Markers markers_, savedMarkers_;
+  std::vector<model::Landmark> landmarks_, savedLandmarks_, openedLandmarks_;
+  std::vector<model::LandmarkPoint> openedLandmarkPoints_;
   bool rigStale_ = false;
   face::FaceModel face_;
   std::string bindProblem_;

@@ -108,6 +108,7 @@ void Viewport::setDocument(AvatarDocument* document) {
       refreshPose();
     });
     connect(document, &AvatarDocument::markersChanged, this, qOverload<>(&Viewport::update));
+    connect(document, &AvatarDocument::landmarksChanged, this, qOverload<>(&Viewport::update));
     connect(document, &AvatarDocument::rigChanged, this, [this] {
       overlayDirty_ = true;
       update();

@@ -134,4 +134,36 @@ std::string indentAt(std::string_view text, std::size_t open) {
   return std::string(text.substr(begin, open - begin));
 }
 
+std::string withAttribute(std::string_view tag, std::string_view name, std::string_view value) {
+  const std::string escaped = escape(value);
+  // Find ` name=` outside quoted values.
+  char quote = 0;
+  for (std::size_t i = 1; i + name.size() + 1 < tag.size(); ++i) {
+    const char c = tag[i];
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      quote = c;
+      continue;
+    }
+    const bool boundary = tag[i - 1] == ' ' || tag[i - 1] == '\t' || tag[i - 1] == '\n' || tag[i - 1] == '\r';
+    if (!boundary || tag.compare(i, name.size(), name) != 0) continue;
+    std::size_t j = i + name.size();
+    while (j < tag.size() && (tag[j] == ' ' || tag[j] == '\t')) ++j;
+    if (j >= tag.size() || tag[j] != '=') continue;
+    ++j;
+    while (j < tag.size() && (tag[j] == ' ' || tag[j] == '\t')) ++j;
+    if (j >= tag.size() || (tag[j] != '"' && tag[j] != '\'')) return {};
+    const char q = tag[j];
+    const std::size_t close = tag.find(q, j + 1);
+    if (close == std::string_view::npos) return {};
+    return std::string(tag.substr(0, j + 1)) + escaped + std::string(tag.substr(close));
+  }
+  const std::size_t end = tag.size() >= 2 && tag.compare(tag.size() - 2, 2, "/>") == 0 ? tag.size() - 2 : tag.size() - 1;
+  if (tag.empty() || tag.back() != '>') return {};
+  return std::string(tag.substr(0, end)) + " " + std::string(name) + "=\"" + escaped + "\"" + std::string(tag.substr(end));
+}
+
 }  // namespace avatara::xml_text

@@ -37,4 +37,9 @@ Span wholeLines(std::string_view text, Span span);
 // The blanks before `open` on its line: the indentation of an element written there.
 std::string indentAt(std::string_view text, std::size_t open);
 
+// The start tag `tag` (its text) with attribute `name` set to `value` (escaped): the old value
+// replaced where it stands, or the attribute added before the tag's end. Empty when the tag
+// cannot be read.
+std::string withAttribute(std::string_view tag, std::string_view name, std::string_view value);
+
 }  // namespace avatara::xml_text
