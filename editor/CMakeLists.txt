@@ -35,6 +35,7 @@ avatara_add_library(avatara_editor
   tools/pivot_tool.cpp
   tools/sphincter_tool.cpp
   tools/region_brush_tool.cpp
+  tools/region_shape_tool.cpp
   tools/select_tool.cpp
   tools/tool.cpp
   tools/tool_manager.cpp

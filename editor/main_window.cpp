@@ -37,6 +37,7 @@
 #include "editor/tools/pivot_tool.h"
 #include "editor/tools/sphincter_tool.h"
 #include "editor/tools/region_brush_tool.h"
+#include "editor/tools/region_shape_tool.h"
 #include "editor/tools/select_tool.h"
 #include "editor/tools/tool.h"
 #include "editor/tools/tool_manager.h"
@@ -56,6 +57,7 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
   tools_->add(std::make_unique<SelectTool>());
   tools_->add(std::make_unique<MuscleTool>());
   tools_->add(std::make_unique<RegionBrushTool>());
+  tools_->add(std::make_unique<RegionShapeTool>());
   tools_->add(std::make_unique<SphincterTool>());
   tools_->add(std::make_unique<PivotTool>());
   tools_->add(std::make_unique<MarkerTool>());
@@ -117,7 +119,7 @@ void MainWindow::createDocks() {
   resizeDocks({muscles, findChild<QDockWidget*>(QStringLiteral("faceDock"))}, {340, 300}, Qt::Horizontal);
   // Painting works on the regions dock's selection: show it with the brush.
   connect(tools_, &ToolManager::currentChanged, this, [regions, rotators](Tool*, Tool* current) {
-    if (current && current->id() == QLatin1String("brush")) regions->raise();
+    if (current && (current->id() == QLatin1String("brush") || current->id() == QLatin1String("shape"))) regions->raise();
     if (current && (current->id() == QLatin1String("pivot") || current->id() == QLatin1String("sphincter"))) rotators->raise();
   });
   connect(issuesPanel_, &IssuesPanel::issuesChanged, this, [this](int count) {

@@ -498,6 +498,34 @@ class TestEditor : public QObject {
     shown->setCurrentIndex(0);
   }
 
+  void aRegionShapeIsDraggedByItsHandle() {
+    QTest::keyClick(window_.get(), Qt::Key_G);
+    QCOMPARE(window_->tools()->current()->id(), QStringLiteral("shape"));
+    auto* regions = window_->findChild<QListWidget*>(QStringLiteral("regionList"));
+    const auto found = regions->findItems(QStringLiteral("lips"), Qt::MatchExactly);
+    QVERIFY(!found.isEmpty());
+    QTest::mouseClick(regions->viewport(), Qt::LeftButton, {}, regions->visualItemRect(found.front()).center());
+    QCOMPARE(window_->state()->selectedRegion(), std::string("lips"));
+    const face::NamedRegion before = *document()->layout().findRegion("lips");
+    const model::RegionShape& ellipsoid = before.definition.include[0].shapes[0];
+    QCOMPARE(ellipsoid.kind, model::RegionShape::Kind::Ellipsoid);
+    // The x radius handle, dragged outward: a wider region, as one step.
+    const auto handle = viewport()->project(ellipsoid.a + glm::vec3(ellipsoid.b.x, 0, 0));
+    QVERIFY(handle);
+    const int steps = document()->undoStack()->index();
+    const std::size_t selectedBefore = document()->face().rig.boundVertexCount();
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*handle));
+    QTest::mouseMove(viewport(), toPoint(*handle + QPointF(8, 0)));
+    QTest::mouseMove(viewport(), toPoint(*handle + QPointF(16, 0)));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*handle + QPointF(16, 0)));
+    QCOMPARE(document()->undoStack()->index(), steps + 1);
+    const model::RegionShape& wider = document()->layout().findRegion("lips")->definition.include[0].shapes[0];
+    QVERIFY2(wider.b.x > ellipsoid.b.x + 2e-3f, qPrintable(QString::number(wider.b.x - ellipsoid.b.x)));
+    QCOMPARE(wider.b.y, ellipsoid.b.y);  // only that radius
+    QVERIFY(document()->face().rig.boundVertexCount() >= selectedBefore);  // the lips' muscles reach as far or further
+    QTest::keyClick(window_.get(), Qt::Key_S);
+  }
+
   void undoingEverythingSavesTheOriginalBytes() {
     QUndoStack* undo = document()->undoStack();
     QVERIFY(undo->count() >= 4);

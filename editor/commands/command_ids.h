@@ -7,7 +7,7 @@ namespace avatara::editor {
 enum CommandId {
   kMoveMuscleEnd = 1,
   kChangeMuscleValue,
-  kPaintRegion,
+  kEditRegion,
   kEditRotator,
   kEditSphincter,
   kEditExpression,

@@ -1,5 +1,6 @@
-// One brush stroke on a region's painted weights (the region is created by the first stroke).
-// The dabs of a stroke merge into one step; a stroke that changes nothing is dropped.
+// A change of one region of the layout, as the region before and after (absent before: the
+// region is new). One brush stroke, or one drag of a shape's handle, is one step: the changes
+// of one gesture merge, and a gesture that changes nothing is dropped.
 #pragma once
 
 #include <optional>
@@ -13,9 +14,10 @@ namespace avatara::editor {
 
 class AvatarDocument;
 
-class PaintRegionCommand final : public QUndoCommand {
+class EditRegionCommand : public QUndoCommand {
  public:
-  PaintRegionCommand(AvatarDocument* document, int stroke, std::optional<face::NamedRegion> before, face::NamedRegion after);
+  EditRegionCommand(AvatarDocument* document, int gesture, std::optional<face::NamedRegion> before, face::NamedRegion after,
+                    const QString& text);
   void undo() override;
   void redo() override;
   int id() const override;
@@ -23,10 +25,22 @@ class PaintRegionCommand final : public QUndoCommand {
 
  private:
   AvatarDocument* document_;
-  int stroke_;
+  int gesture_;
   std::string name_;
   std::optional<face::NamedRegion> before_;
   face::NamedRegion after_;
+};
+
+// A stroke of the region brush on a region's painted weights.
+class PaintRegionCommand final : public EditRegionCommand {
+ public:
+  PaintRegionCommand(AvatarDocument* document, int stroke, std::optional<face::NamedRegion> before, face::NamedRegion after);
+};
+
+// A drag of a handle of one of a region's shapes (a sphere's centre, a box's corner...).
+class MoveRegionShapeCommand final : public EditRegionCommand {
+ public:
+  MoveRegionShapeCommand(AvatarDocument* document, int drag, face::NamedRegion before, face::NamedRegion after);
 };
 
 }  // namespace avatara::editor

@@ -196,7 +196,9 @@ void Viewport::updateOverlay() {
     }
   }
   const std::string& region = context_.state->selectedRegion();
-  if (tools_->current() && tools_->current()->id() == QLatin1String("brush") && !region.empty()) {
+  const bool regionTool = tools_->current() && (tools_->current()->id() == QLatin1String("brush") ||
+                                                tools_->current()->id() == QLatin1String("shape"));
+  if (regionTool && !region.empty()) {
     // Painting: the region's weights, as the runtime selects them on the rest mesh.
     const geometry::Mesh& rest = document->avatar().meshAt(mesh)->mesh;
     std::vector<glm::vec4> colours(rest.positions.size(), glm::vec4(0.0f));
