@@ -498,6 +498,27 @@ class TestEditor : public QObject {
     shown->setCurrentIndex(0);
   }
 
+  void aMuscleDraggedOutOfItsRegionIsAWarning() {
+    QTest::keyClick(window_.get(), Qt::Key_S);
+    auto* list = window_->findChild<QListView*>(QStringLiteral("muscleList"));
+    clickRow(list, window_->musclePanel()->model()->indexOf(QStringLiteral("frontalis_inner_left")));
+    const face::LinearMuscleSpec spec = *document()->findLinear("frontalis_inner_left");
+    QCOMPARE(spec.region, std::string("brow_left"));
+    const auto v2 = viewport()->project(spec.muscle.insertion);
+    const auto target = viewport()->project(landmark("nose_tip"));
+    QVERIFY(v2 && target);
+    QCOMPARE(window_->issuesPanel()->count(), 0);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*v2));
+    QTest::mouseMove(viewport(), toPoint((*v2 + *target) / 2));
+    QTest::mouseMove(viewport(), toPoint(*target));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*target));
+    QVERIFY(window_->issuesPanel()->count() >= 1);
+    const QString warning = window_->issuesPanel()->list()->item(0)->text();
+    QVERIFY2(warning.contains(QStringLiteral("frontalis_inner_left")) && warning.contains(QStringLiteral("brow_left")), qPrintable(warning));
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(window_->issuesPanel()->count(), 0);
+  }
+
   void aRegionShapeIsDraggedByItsHandle() {
     QTest::keyClick(window_.get(), Qt::Key_G);
     QCOMPARE(window_->tools()->current()->id(), QStringLiteral("shape"));

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include <QFileInfo>
+#include <glm/geometric.hpp>
 #include <QUndoStack>
 
 #include "plugins/assimp/assimp_importer.h"
@@ -114,6 +115,26 @@ std::vector<Problem> AvatarDocument::problems() const {
     if (!spec.region.empty() && !layout_.findRegion(spec.region)) add("names region '" + spec.region + "', which is not in the layout");
   }
   if (!bindProblem_.empty()) found.push_back({"", bindProblem_});
+  // A muscle placed outside the region it is restricted to moves nothing where it is.
+  const geometry::Mesh& skin = avatar_->meshAt(faceMesh())->mesh;
+  for (const face::LinearMuscleSpec& spec : face_.layout.linear) {
+    const auto channel = face_.rig.channel(spec.muscle.name);
+    const face::BoundField* field = channel ? face_.rig.field(*channel) : nullptr;
+    if (!field) continue;
+    if (field->vertices.empty()) {
+      found.push_back({spec.muscle.name, "moves no vertex: its zone of influence misses the skin" +
+                                             (spec.region.empty() ? std::string() : " or its region '" + spec.region + "'"),
+                       false});
+      continue;
+    }
+    if (spec.region.empty()) continue;
+    std::uint32_t nearest = 0;
+    for (std::uint32_t v = 1; v < skin.positions.size(); ++v)
+      if (glm::distance(skin.positions[v], spec.muscle.insertion) < glm::distance(skin.positions[nearest], spec.muscle.insertion))
+        nearest = v;
+    if (!std::binary_search(field->vertices.begin(), field->vertices.end(), nearest))
+      found.push_back({spec.muscle.name, "its insertion lies outside its region '" + spec.region + "', which it cannot move", false});
+  }
   return found;
 }
 
@@ -293,7 +314,7 @@ void AvatarDocument::replaceLayout(const face::MuscleLayout& layout) {
 
 Status AvatarDocument::save() {
   for (const Problem& problem : problems())
-    return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
+    if (problem.blocksSaving) return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
                                             " (fix it before saving)");
   AVATARA_CHECK(writeFileAtomically(layoutPath_, face::mergeMuscleLayout(openedText_, openedLayout_, layout_)));
   // Landmarks moved since the last save; one moved back to where it was opened gets the

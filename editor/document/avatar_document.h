@@ -28,6 +28,7 @@ namespace avatara::editor {
 struct Problem {
   std::string element;  // the muscle or region it is about
   std::string message;
+  bool blocksSaving = true;  // false: a warning (the runtime accepts it, an author may not mean it)
 };
 
 class AvatarDocument : public QObject {

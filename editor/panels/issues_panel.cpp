@@ -54,8 +54,12 @@ void IssuesPanel::reload() {
     item->setForeground(QColor(230, 90, 90));
   }
   if (document_)
-    for (const Problem& problem : document_->problems())
-      new QListWidgetItem(QString::fromStdString((problem.element.empty() ? "" : problem.element + ": ") + problem.message), list_);
+    for (const Problem& problem : document_->problems()) {
+      auto* item = new QListWidgetItem(QString::fromStdString((problem.element.empty() ? "" : problem.element + ": ") + problem.message +
+                                                              (problem.blocksSaving ? " (fix it before saving)" : "")),
+                                       list_);
+      item->setForeground(problem.blocksSaving ? QColor(230, 90, 90) : QColor(220, 170, 60));
+    }
   emit issuesChanged(list_->count());
 }
 
