@@ -555,10 +555,6 @@ class TestEditor : public QObject {
     QVERIFY(document()->isModified());  // the last save had the muscle and the region
     QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
     QVERIFY(!document()->isModified());
-    if (readAll(layoutOf(avatar_)) != original_) {
-      std::ofstream("/tmp/undo-all.xml", std::ios::binary) << readAll(layoutOf(avatar_));
-      std::ofstream("/tmp/undo-orig.xml", std::ios::binary) << original_;
-    }
     QVERIFY(readAll(layoutOf(avatar_)) == original_);
     QVERIFY(readAll(avatar_.parent_path() / "face/expressions.xml") ==
             readAll(test::sourcePath("samples/avatars/makehuman/face/expressions.xml")));
