@@ -2,26 +2,18 @@
 // The steps of one drag, or of one value typed, merge.
 #pragma once
 
-#include <QUndoCommand>
-
+#include "editor/commands/gesture_command.h"
 #include "runtime/face/muscle_layout.h"
 
 namespace avatara::editor {
 
-class AvatarDocument;
-
-class EditRotatorCommand final : public QUndoCommand {
+class EditRotatorCommand final : public GestureCommand<face::RotatorSpec> {
  public:
   EditRotatorCommand(AvatarDocument* document, const face::RotatorSpec& before, const face::RotatorSpec& after, int gesture = 0);
-  void undo() override;
-  void redo() override;
   int id() const override;
-  bool mergeWith(const QUndoCommand* other) override;
 
- private:
-  AvatarDocument* document_;
-  int gesture_;
-  face::RotatorSpec before_, after_;
+ protected:
+  void apply(AvatarDocument& document, const face::RotatorSpec& value) override;
 };
 
 }  // namespace avatara::editor

@@ -7,22 +7,13 @@ namespace avatara::editor {
 
 EditSphincterCommand::EditSphincterCommand(AvatarDocument* document, const face::SphincterSpec& before,
                                            const face::SphincterSpec& after, int gesture)
-    : QUndoCommand(QStringLiteral("Edit %1").arg(QString::fromStdString(before.muscle.name))),
-      document_(document),
-      gesture_(gesture),
-      before_(before),
-      after_(after) {}
+    : GestureCommand(document, before.muscle.name, before, after, gesture,
+                     QStringLiteral("Edit %1").arg(QString::fromStdString(before.muscle.name))) {}
 
-void EditSphincterCommand::redo() { document_->replaceSphincter(before_.muscle.name, after_); }
-void EditSphincterCommand::undo() { document_->replaceSphincter(before_.muscle.name, before_); }
 int EditSphincterCommand::id() const { return kEditSphincter; }
 
-bool EditSphincterCommand::mergeWith(const QUndoCommand* other) {
-  const auto* edit = static_cast<const EditSphincterCommand*>(other);
-  if (edit->gesture_ != gesture_ || edit->before_.muscle.name != before_.muscle.name) return false;
-  after_ = edit->after_;
-  setObsolete(before_ == after_);
-  return true;
+void EditSphincterCommand::apply(AvatarDocument& document, const face::SphincterSpec& value) {
+  document.replaceSphincter(value.muscle.name, value);
 }
 
 }  // namespace avatara::editor

@@ -1,27 +1,19 @@
 // Changing the sphincter (orbicularis oris): its centre, semi-axes, elasticity or push.
 #pragma once
 
-#include <QUndoCommand>
-
+#include "editor/commands/gesture_command.h"
 #include "runtime/face/muscle_layout.h"
 
 namespace avatara::editor {
 
-class AvatarDocument;
-
-class EditSphincterCommand final : public QUndoCommand {
+class EditSphincterCommand final : public GestureCommand<face::SphincterSpec> {
  public:
   EditSphincterCommand(AvatarDocument* document, const face::SphincterSpec& before, const face::SphincterSpec& after,
                        int gesture = 0);
-  void undo() override;
-  void redo() override;
   int id() const override;
-  bool mergeWith(const QUndoCommand* other) override;
 
- private:
-  AvatarDocument* document_;
-  int gesture_;
-  face::SphincterSpec before_, after_;
+ protected:
+  void apply(AvatarDocument& document, const face::SphincterSpec& value) override;
 };
 
 }  // namespace avatara::editor

@@ -3,26 +3,22 @@
 
 #include <string>
 
-#include <QUndoCommand>
 #include <glm/vec3.hpp>
+
+#include "editor/commands/gesture_command.h"
 
 namespace avatara::editor {
 
-class AvatarDocument;
-
-class MoveMarkerCommand final : public QUndoCommand {
+class MoveMarkerCommand final : public GestureCommand<glm::vec3> {
  public:
   MoveMarkerCommand(AvatarDocument* document, std::string marker, const glm::vec3& from, const glm::vec3& to, int gesture);
-  void undo() override;
-  void redo() override;
   int id() const override;
-  bool mergeWith(const QUndoCommand* other) override;
+
+ protected:
+  void apply(AvatarDocument& document, const glm::vec3& value) override;
 
  private:
-  AvatarDocument* document_;
   std::string marker_;
-  glm::vec3 from_, to_;
-  int gesture_;
 };
 
 }  // namespace avatara::editor

@@ -1,5 +1,6 @@
 #include "runtime/core/xml_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -133,6 +134,26 @@ std::string indentAt(std::string_view text, std::size_t open) {
   if (begin > 0 && text[begin - 1] != '\n') return "  ";
   return std::string(text.substr(begin, open - begin));
 }
+
+std::string applyEdits(std::string_view text, std::vector<Edit> edits) {
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) {
+    return a.span.begin != b.span.begin ? a.span.begin > b.span.begin : a.span.end > b.span.end;
+  });
+  std::string out(text);
+  for (const Edit& e : edits) out.replace(e.span.begin, e.span.end - e.span.begin, e.text);
+  return out;
+}
+
+Edit rewriteElement(std::string_view text, std::size_t open, const std::function<std::string(const std::string&)>& format) {
+  const Span span = elementSpan(text, open);
+  const Span lines = wholeLines(text, span);
+  const std::string indent = indentAt(text, open);
+  std::string formatted = format(indent);
+  if (!(lines == span)) return {lines, std::move(formatted)};
+  return {span, formatted.substr(indent.size(), formatted.size() - indent.size() - 1)};
+}
+
+Edit removeElement(std::string_view text, std::size_t open) { return {wholeLines(text, elementSpan(text, open)), ""}; }
 
 std::string withAttribute(std::string_view tag, std::string_view name, std::string_view value) {
   const std::string escaped = escape(value);

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -36,6 +38,22 @@ Span startTagSpan(std::string_view text, std::size_t open);
 Span wholeLines(std::string_view text, Span span);
 // The blanks before `open` on its line: the indentation of an element written there.
 std::string indentAt(std::string_view text, std::size_t open);
+
+// A replacement of a span of the text: what every writer that splices into a file's own text
+// collects and applies at once.
+struct Edit {
+  Span span;
+  std::string text;
+};
+// Applies non-overlapping edits; an insertion (an empty span) at the start of a replaced span
+// goes before the replacement.
+std::string applyEdits(std::string_view text, std::vector<Edit> edits);
+// Rewriting the element whose '<' is at `open` as `format(indent)` (its text at that indent,
+// ending with a newline): whole lines when it has its lines to itself, the element alone when
+// it shares them.
+Edit rewriteElement(std::string_view text, std::size_t open, const std::function<std::string(const std::string& indent)>& format);
+// Cutting that element, with its lines when it has them to itself.
+Edit removeElement(std::string_view text, std::size_t open);
 
 // The start tag `tag` (its text) with attribute `name` set to `value` (escaped): the old value
 // replaced where it stands, or the attribute added before the tag's end. Empty when the tag

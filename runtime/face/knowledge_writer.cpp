@@ -1,7 +1,6 @@
 #include "runtime/face/knowledge_writer.h"
 
 #include <algorithm>
-#include <map>
 
 #include <pugixml.hpp>
 
@@ -53,40 +52,28 @@ std::string mergeExpressions(std::string_view original, const std::vector<Expres
   const xt::Span rootSpan = xt::elementSpan(original, std::size_t(root.offset_debug()) - 1);
   if (rootSpan.end == rootSpan.begin) return formatExpressions(after);
 
-  struct Edit {
-    xt::Span span;
-    std::string text;
-  };
-  std::vector<Edit> edits;
+  std::vector<xt::Edit> edits;
   std::vector<std::string> inFile;
   std::size_t lastEnd = xt::wholeLines(original, {original.rfind("</", rootSpan.end), rootSpan.end}).begin;
   for (pugi::xml_node node : root.children("expression")) {
     const std::string name = node.attribute("name").value();
     inFile.push_back(name);
     const std::size_t open = std::size_t(node.offset_debug()) - 1;
-    const xt::Span span = xt::elementSpan(original, open);
-    const xt::Span lines = xt::wholeLines(original, span);
-    lastEnd = lines.end;
+    lastEnd = xt::wholeLines(original, xt::elementSpan(original, open)).end;
     const Expression* was = find(before, name);
     const Expression* now = find(after, name);
     if (!now) {
-      edits.push_back({lines, ""});
+      edits.push_back(xt::removeElement(original, open));
     } else if (!was || !was->sameAs(*now) || (!now->base.empty() && !find(after, now->base))) {
       // Changed, or based on an expression that is gone: written out with its own units.
-      const std::string indent = xt::indentAt(original, open);
-      const std::string text = formatExpression(*now, after, indent);
-      if (lines == span) edits.push_back({span, text.substr(indent.size(), text.size() - indent.size() - 1)});
-      else edits.push_back({lines, text});
+      edits.push_back(xt::rewriteElement(original, open, [&](const std::string& indent) { return formatExpression(*now, after, indent); }));
     }
   }
   std::string added;
   for (const Expression& e : after)
     if (std::find(inFile.begin(), inFile.end(), e.name) == inFile.end()) added += formatExpression(e, after, "  ");
   if (!added.empty()) edits.push_back({{lastEnd, lastEnd}, added});
-  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.span.begin > b.span.begin; });
-  std::string text(original);
-  for (const Edit& e : edits) text.replace(e.span.begin, e.span.end - e.span.begin, e.text);
-  return text;
+  return xt::applyEdits(original, std::move(edits));
 }
 
 }  // namespace avatara::face

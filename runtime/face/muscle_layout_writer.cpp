@@ -167,6 +167,9 @@ bool existsIn(const MuscleLayout& l, const Item& item) {
   return rotator(l, item.name, item.kind);
 }
 
+// Jaws and eyelids are written together, after the muscles.
+std::string groupOf(const std::string& kind) { return kind == "jaw" || kind == "eyelid" ? "rotator" : kind; }
+
 std::vector<Item> itemsOf(const MuscleLayout& l) {
   std::vector<Item> items;
   for (const auto& r : l.regions) items.push_back({"region", r.name});
@@ -175,11 +178,6 @@ std::vector<Item> itemsOf(const MuscleLayout& l) {
   for (const auto& r : l.rotators) items.push_back({r.rotator.kind == RotatorKind::Jaw ? "jaw" : "eyelid", r.rotator.name});
   return items;
 }
-
-struct Edit {
-  xt::Span span;
-  std::string replacement;
-};
 
 }  // namespace
 
@@ -198,7 +196,7 @@ std::string mergeMuscleLayout(std::string_view original, const MuscleLayout& bef
   const xt::Span rootSpan = xt::elementSpan(original, openOf(root));
   if (rootSpan.end == rootSpan.begin) return formatMuscleLayout(after);
 
-  std::vector<Edit> edits;
+  std::vector<xt::Edit> edits;
   if (before.mesh != after.mesh || before.symmetryX != after.symmetryX)
     edits.push_back({xt::startTagSpan(original, openOf(root)), formatRoot(after)});
 
@@ -209,18 +207,11 @@ std::string mergeMuscleLayout(std::string_view original, const MuscleLayout& bef
     const Item item{node.name(), node.attribute("name").value()};
     inFile.push_back(item);
     const std::size_t open = openOf(node);
-    const xt::Span span = xt::elementSpan(original, open);
-    const xt::Span lines = xt::wholeLines(original, span);
-    lastEndOfKind[item.kind == "jaw" || item.kind == "eyelid" ? "rotator" : item.kind] = lines.end;
+    lastEndOfKind[groupOf(item.kind)] = xt::wholeLines(original, xt::elementSpan(original, open)).end;
     if (!existsIn(after, item)) {
-      edits.push_back({lines, ""});
+      edits.push_back(xt::removeElement(original, open));
     } else if (!item.sameIn(before, after)) {
-      // The new text brings its indentation and newline: whole lines are replaced by it, an
-      // element sharing its line with other text by the element alone.
-      const std::string indent = xt::indentAt(original, open);
-      const std::string text = item.text(after, indent);
-      if (lines == span) edits.push_back({span, text.substr(indent.size(), text.size() - indent.size() - 1)});
-      else edits.push_back({lines, text});
+      edits.push_back(xt::rewriteElement(original, open, [&](const std::string& indent) { return item.text(after, indent); }));
     }
   }
 
@@ -231,18 +222,12 @@ std::string mergeMuscleLayout(std::string_view original, const MuscleLayout& bef
     bool known = false;
     for (const Item& f : inFile) known = known || (f.kind == item.kind && f.name == item.name);
     if (known) continue;
-    const std::string group = item.kind == "jaw" || item.kind == "eyelid" ? "rotator" : item.kind;
-    const auto last = lastEndOfKind.find(group);
+    const auto last = lastEndOfKind.find(groupOf(item.kind));
     inserts[last != lastEndOfKind.end() ? last->second : closeLine] += item.text(after, "  ");
   }
   for (auto& [at, text] : inserts) edits.push_back({{at, at}, std::move(text)});
 
-  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) {
-    return a.span.begin != b.span.begin ? a.span.begin > b.span.begin : a.span.end > b.span.end;
-  });
-  std::string text(original);
-  for (const Edit& e : edits) text.replace(e.span.begin, e.span.end - e.span.begin, e.replacement);
-  return text;
+  return xt::applyEdits(original, std::move(edits));
 }
 
 Status saveMuscleLayout(const MuscleLayout& layout, const std::filesystem::path& file) {

@@ -1,6 +1,5 @@
 #include "runtime/model/landmark_writer.h"
 
-#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -35,11 +34,7 @@ Status writeLandmarkPoints(const std::filesystem::path& description, const std::
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   pugi::xml_document doc;
   if (!doc.load_buffer(text.data(), text.size())) return errorAt(description.string(), "cannot be re-read");
-  struct Edit {
-    xml_text::Span span;
-    std::string tag;
-  };
-  std::vector<Edit> edits;
+  std::vector<xml_text::Edit> edits;
   for (const LandmarkPoint& landmark : landmarks) {
     pugi::xml_node node;
     for (const pugi::xpath_node& found : doc.select_nodes("//landmark"))
@@ -52,10 +47,7 @@ Status writeLandmarkPoints(const std::filesystem::path& description, const std::
     if (changed.empty()) return errorAt(description.string(), "the <landmark name=\"" + landmark.name + "\"> cannot be rewritten");
     edits.push_back({tag, std::move(changed)});
   }
-  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.span.begin > b.span.begin; });
-  std::string out = text;
-  for (const Edit& e : edits) out.replace(e.span.begin, e.span.end - e.span.begin, e.tag);
-  return writeFileAtomically(description, out);
+  return writeFileAtomically(description, xml_text::applyEdits(text, std::move(edits)));
 }
 
 }  // namespace avatara::model

@@ -23,22 +23,6 @@ inline std::string bareWord(const std::string& token) {
   return token.substr(a, b - a);
 }
 
-// Text made safe for XML content and attribute values (SSML for the TTS, scripts from text).
-inline std::string escapeXml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 class NamedStage : public PipelineStage {
  public:
   explicit NamedStage(std::string name) : name_(std::move(name)) {}

@@ -1,5 +1,6 @@
 #include "runtime/pipeline/stages.h"
 
+#include "runtime/core/xml_text.h"
 #include "runtime/pipeline/stage_support.h"
 
 namespace avatara::pipeline {
@@ -12,7 +13,7 @@ Job scriptJob(std::string scriptText, std::string source) {
 }
 
 Job textJob(const std::string& text, const std::string& language) {
-  return scriptJob("<script version=\"1\" lang=\"" + language + "\"><sentence>" + escapeXml(text) + "</sentence></script>", "<text>");
+  return scriptJob("<script version=\"1\" lang=\"" + language + "\"><sentence>" + xml_text::escape(text) + "</sentence></script>", "<text>");
 }
 
 StageRegistry StageRegistry::withBuiltins() {

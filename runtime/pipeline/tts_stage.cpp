@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "runtime/core/xml_text.h"
 #include "runtime/pipeline/control_protocol.h"
 #include "runtime/speech/event_lip_sync.h"
 #include "runtime/pipeline/stage_support.h"
@@ -28,7 +29,7 @@ class TtsStage final : public NamedStage {
         words.push_back(w);
         const std::string id = w.attribute("id").value();
         ssml += "<mark name=\"" + id + "\"/>";
-        const std::string spoken = escapeXml(w.attribute("spoken").value());
+        const std::string spoken = xml_text::escape(w.attribute("spoken").value());
         ssml += w.attribute("emphasis") ? "<emphasis>" + spoken + "</emphasis> " : spoken + " ";
         if (auto p = pauses.find(id); p != pauses.end()) ssml += "<break time=\"" + std::to_string(p->second) + "ms\"/>";
       }
