@@ -1,15 +1,15 @@
 // The editor's budgets (issue: ≥ 30 FPS at 1280×720 under Mesa's software renderer while a
 // muscle deforms the face live; a pick ≤ 2 ms on the sample), measured on the real viewport
 // widget: each frame of the first re-evaluates the face with a new contraction, refits the
-// picking tree, uploads and draws, and waits for the GPU (llvmpipe) to finish. A drag step
-// also rebinds the face rig to the edited layout: measured too.
+// picking tree, uploads, draws (without multisampling, as the viewport does while the scene
+// changes), reads the picture back and paints it with the gizmos into the window. The
+// antialiased frame the viewport draws once the scene is still is measured on its own, and so
+// is a drag step's rebinding of the face rig to the edited layout.
 #include <benchmark/benchmark.h>
 
 #include <random>
 
 #include <QApplication>
-#include <QOpenGLContext>
-#include <QOpenGLFunctions>
 #include <QTest>
 #include <QUndoStack>
 
@@ -57,34 +57,37 @@ void BM_EditorViewportLiveDeformation(benchmark::State& run) {
   int frame = 0;
   for (auto _ : run) {
     s.state.setContraction("zygomatic_major_left", float(frame++ % 20) / 20.0f);  // evaluates the face
-    s.viewport->repaint();
-    s.viewport->makeCurrent();
-    QOpenGLContext::currentContext()->functions()->glFinish();
+    s.viewport->repaint();  // draws, reads back (waiting for llvmpipe) and paints
   }
   run.counters["fps"] = benchmark::Counter(double(run.iterations()), benchmark::Counter::kIsRate);
-  run.SetLabel(reinterpret_cast<const char*>(QOpenGLContext::currentContext()->functions()->glGetString(GL_RENDERER)));
+  run.SetLabel(s.viewport->rendererName());
   run.counters["width"] = s.viewport->width();
   run.counters["height"] = s.viewport->height();
 }
 BENCHMARK(BM_EditorViewportLiveDeformation)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
-// The same frames drawn into the viewport's framebuffer without presenting them: the renderer's
-// share, apart from the window system (under Xvfb, presenting a window larger than about
-// 800×450 costs more than drawing it).
+// The same frames drawn without being read back and painted: the renderer's share, apart
+// from the window system.
 void BM_EditorViewportDrawOnly(benchmark::State& run) {
   Scene& s = scene();
   int frame = 0;
   for (auto _ : run) {
     s.state.setContraction("zygomatic_major_left", float(frame++ % 20) / 20.0f);
-    s.viewport->makeCurrent();
-    s.viewport->drawFrame();
-    QOpenGLContext::currentContext()->functions()->glFinish();
+    s.viewport->drawFrame(false);
   }
   run.counters["fps"] = benchmark::Counter(double(run.iterations()), benchmark::Counter::kIsRate);
   run.counters["width"] = s.viewport->width();
   run.counters["height"] = s.viewport->height();
 }
 BENCHMARK(BM_EditorViewportDrawOnly)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+
+// The picture drawn once the scene is still: 4× multisampled and resolved.
+void BM_EditorViewportSettledFrame(benchmark::State& run) {
+  Scene& s = scene();
+  for (auto _ : run) s.viewport->drawFrame(true);
+  run.counters["fps"] = benchmark::Counter(double(run.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EditorViewportSettledFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 void BM_EditorPick(benchmark::State& run) {
   Scene& s = scene();

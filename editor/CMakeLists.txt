@@ -1,6 +1,6 @@
 # The editor (Tiled's layout: libtiled + tiledapp). avatara_editor holds everything, so tests
 # and benchmarks drive the same widgets; avatara-editor only parses its command line.
-find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
 
 avatara_add_library(avatara_editor
   application.cpp
@@ -57,7 +57,7 @@ avatara_add_library(avatara_editor
 )
 set_target_properties(avatara_editor PROPERTIES AUTOMOC ON)
 target_link_libraries(avatara_editor
-  PUBLIC avatara_runtime Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC avatara_runtime Qt6::Widgets
   PRIVATE avatara_render avatara_plugin_assimp Qt6::OpenGL)
 
 add_executable(avatara-editor app/main.cpp)

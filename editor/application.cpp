@@ -6,15 +6,11 @@
 namespace avatara::editor {
 
 void prepareApplication() {
+  // OpenGL 3.3 core for any GL surface Qt makes; the viewport renders offscreen with its own
+  // depth buffer and multisampling, so windows need neither.
   QSurfaceFormat format;
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  // 4× multisampling looks like the command line's pictures; AVATARA_EDITOR_SAMPLES=0 trades
-  // it for about twice the frame rate under a software renderer.
-  bool given = false;
-  const int samples = qEnvironmentVariableIntValue("AVATARA_EDITOR_SAMPLES", &given);
-  format.setSamples(given && samples >= 0 && samples <= 16 ? samples : 4);
   QSurfaceFormat::setDefaultFormat(format);
   QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QCoreApplication::setOrganizationName(QStringLiteral("Avatara"));

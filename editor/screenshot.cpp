@@ -59,10 +59,10 @@ Status takeScreenshot(const ScreenshotRequest& request) {
       }
     if (!known) return Error{"--view must be face, bust, body, left or right, got '" + request.view.toStdString() + "'"};
   }
-  // Let the window map, the GL widget initialise and draw.
+  // Let the window map and the viewport draw its still, antialiased picture.
   QElapsedTimer clock;
   clock.start();
-  while (clock.elapsed() < 1500 || window.viewport()->framesDrawn() < 2) {
+  while (clock.elapsed() < 1500 || !window.viewport()->settled()) {
     QApplication::processEvents(QEventLoop::AllEvents, 50);
     if (clock.elapsed() > 20000) return Error{"the viewport did not draw within 20 s"};
   }

@@ -6,6 +6,8 @@
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLTexture>
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/camera.h"
@@ -45,11 +47,14 @@ AvatarDrawable::~AvatarDrawable() = default;
 Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar& avatar) {
   release();
   gl_ = &gl;
-  program_ = std::make_unique<QOpenGLShaderProgram>();
-  if (!program_->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
-      !program_->addShaderFromSourceCode(QOpenGLShader::Fragment, shaders::kAvatarFragment) ||
-      !program_->link())
-    return Error{"cannot build the avatar shader: " + program_->log().toStdString()};
+  for (const bool cutout : {false, true}) {
+    auto program = std::make_unique<QOpenGLShaderProgram>();
+    if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
+        !program->addShaderFromSourceCode(QOpenGLShader::Fragment, QString::fromStdString(shaders::avatarFragment(cutout))) ||
+        !program->link())
+      return Error{"cannot build the avatar shader: " + program->log().toStdString()};
+    (cutout ? cutout_ : opaque_) = std::move(program);
+  }
 
   // One GPU mesh per avatar mesh, in the order frames list them.
   for (std::size_t i = 0; const model::MeshInstance* mesh = avatar.meshAt(i); ++i) {
@@ -90,9 +95,11 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
     group.indexCount = static_cast<std::uint32_t>(indices.size());
     if (m && !m->diffuseMap.empty()) {
       std::string problem;
-      group.texture = textureFor(*m, problem);
-      if (!group.texture)
+      const Texture* texture = textureFor(*m, problem);
+      if (!texture)
         return errorAt(instance.source.string(), "texture '" + m->diffuseMap.name + "' of material '" + m->id + "': " + problem);
+      group.texture = texture->texture.get();
+      group.cutout = texture->cutout;
     }
     gpu.groups.push_back(group);
   }
@@ -160,9 +167,9 @@ void AvatarDrawable::bakeOcclusion(const model::Avatar& avatar) {
   gl_->glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-QOpenGLTexture* AvatarDrawable::textureFor(const model::Material& material, std::string& problem) {
-  for (auto& [m, texture] : textures_)
-    if (m == &material) return texture.get();
+const AvatarDrawable::Texture* AvatarDrawable::textureFor(const model::Material& material, std::string& problem) {
+  for (const Texture& texture : textures_)
+    if (texture.material == &material) return &texture;
   QImage image;
   const model::TextureImage& source = material.diffuseMap;
   if (!source.encoded.empty()) {
@@ -174,12 +181,24 @@ QOpenGLTexture* AvatarDrawable::textureFor(const model::Material& material, std:
     problem = "cannot decode the image";
     return nullptr;
   }
-  auto texture = std::make_unique<QOpenGLTexture>(image.convertToFormat(QImage::Format_RGBA8888).mirrored());
-  texture->setMinificationFilter(QOpenGLTexture::LinearMipMapLinear);
-  texture->setMagnificationFilter(QOpenGLTexture::Linear);
-  texture->setWrapMode(QOpenGLTexture::Repeat);
-  textures_.emplace_back(&material, std::move(texture));
-  return textures_.back().second.get();
+  const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888).mirrored();
+  // Stored as sRGB, so that the shader samples linear light without converting each texel.
+  Texture texture{&material, std::make_unique<QOpenGLTexture>(QOpenGLTexture::Target2D), false};
+  texture.texture->setFormat(QOpenGLTexture::SRGB8_Alpha8);
+  texture.texture->setSize(rgba.width(), rgba.height());
+  texture.texture->setMipLevels(texture.texture->maximumMipLevels());
+  texture.texture->allocateStorage(QOpenGLTexture::RGBA, QOpenGLTexture::UInt8);
+  texture.texture->setData(QOpenGLTexture::RGBA, QOpenGLTexture::UInt8, rgba.constBits());
+  texture.texture->generateMipMaps();
+  texture.texture->setMinificationFilter(QOpenGLTexture::LinearMipMapLinear);
+  texture.texture->setMagnificationFilter(QOpenGLTexture::Linear);
+  texture.texture->setWrapMode(QOpenGLTexture::Repeat);
+  for (int y = 0; y < rgba.height() && !texture.cutout; ++y) {
+    const uchar* row = rgba.constScanLine(y);
+    for (int x = 0; x < rgba.width() && !texture.cutout; ++x) texture.cutout = row[4 * x + 3] < 128;
+  }
+  textures_.push_back(std::move(texture));
+  return &textures_.back();
 }
 
 void AvatarDrawable::update(const model::AvatarFrame& frame) {
@@ -226,43 +245,62 @@ void AvatarDrawable::drawWireframe(const Camera& camera, float aspect, const glm
   gl.glEnable(GL_POLYGON_OFFSET_LINE);
   gl.glPolygonOffset(-1.0f, -1.0f);
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  // Blended by the colour's alpha over the surface; the picture itself stays opaque.
+  gl.glEnable(GL_BLEND);
+  gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   drawWith(camera, aspect, colour);
+  gl.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.glDisable(GL_BLEND);
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   gl.glDisable(GL_POLYGON_OFFSET_LINE);
 }
 
 void AvatarDrawable::draw(const Camera& camera, float aspect) { drawWith(camera, aspect, glm::vec4(0.0f)); }
 
+void AvatarDrawable::setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat) {
+  auto& gl = *gl_;
+  program.bind();
+  gl.glUniform4fv(program.uniformLocation("uFlat"), 1, glm::value_ptr(flat));
+  const glm::mat4 view = camera.view();
+  const glm::mat4 projection = camera.projection(aspect);
+  gl.glUniformMatrix4fv(program.uniformLocation("uView"), 1, GL_FALSE, glm::value_ptr(view));
+  gl.glUniformMatrix4fv(program.uniformLocation("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
+  program.setUniformValue("uTexture", 0);
+}
+
 void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec4& flat) {
   auto& gl = *gl_;
   gl.glEnable(GL_DEPTH_TEST);
   gl.glDisable(GL_CULL_FACE);  // MakeHuman-style meshes are seen from inside at the lips
-  program_->bind();
-  gl.glUniform4fv(program_->uniformLocation("uFlat"), 1, glm::value_ptr(flat));
-  const glm::mat4 view = camera.view();
-  const glm::mat4 projection = camera.projection(aspect);
-  gl.glUniformMatrix4fv(program_->uniformLocation("uView"), 1, GL_FALSE, glm::value_ptr(view));
-  gl.glUniformMatrix4fv(program_->uniformLocation("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
-  program_->setUniformValue("uTexture", 0);
-  for (GpuMesh& gpu : meshes_) {
-    gl.glBindVertexArray(gpu.vao);
-    for (const MaterialGroup& group : gpu.groups) {
-      const model::Material fallback;
-      const model::Material& m = group.material ? *group.material : fallback;
-      gl.glUniform3fv(program_->uniformLocation("uDiffuse"), 1, glm::value_ptr(m.diffuse));
-      gl.glUniform3fv(program_->uniformLocation("uSpecular"), 1, glm::value_ptr(m.specular));
-      program_->setUniformValue("uShininess", m.shininess);
-      program_->setUniformValue("uWrap", m.wrap);
-      program_->setUniformValue("uOcclusion", m.occlusion);
-      program_->setUniformValue("uHasTexture", group.texture != nullptr);
-      if (group.texture) group.texture->bind(0);
-      gl.glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group.indexCount), GL_UNSIGNED_INT,
-                        reinterpret_cast<const void*>(static_cast<std::uintptr_t>(group.firstIndex) * sizeof(std::uint32_t)));
-      if (group.texture) group.texture->release(0);
+  // Opaque materials first, so that the cutouts behind them fail the depth test.
+  for (const bool cutout : {false, true}) {
+    QOpenGLShaderProgram& program = cutout ? *cutout_ : *opaque_;
+    bool bound = false;
+    for (GpuMesh& gpu : meshes_) {
+      for (const MaterialGroup& group : gpu.groups) {
+        if (group.cutout != cutout) continue;
+        if (!bound) setCamera(program, camera, aspect, flat);
+        bound = true;
+        gl.glBindVertexArray(gpu.vao);
+        const model::Material fallback;
+        const model::Material& m = group.material ? *group.material : fallback;
+        const glm::vec3 albedo = glm::pow(glm::clamp(m.diffuse, 0.0f, 1.0f), glm::vec3(2.2f));
+        gl.glUniform3fv(program.uniformLocation("uAlbedo"), 1, glm::value_ptr(albedo));
+        gl.glUniform3fv(program.uniformLocation("uSpecular"), 1, glm::value_ptr(m.specular));
+        program.setUniformValue("uShininess", m.shininess);
+        program.setUniformValue("uWrap", m.wrap);
+        program.setUniformValue("uOcclusion", m.occlusion);
+        program.setUniformValue("uHasTexture", group.texture != nullptr);
+        if (group.texture) group.texture->bind(0);
+        gl.glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group.indexCount), GL_UNSIGNED_INT,
+                          reinterpret_cast<const void*>(static_cast<std::uintptr_t>(group.firstIndex) * sizeof(std::uint32_t)));
+        if (group.texture) group.texture->release(0);
+      }
     }
+    if (bound) program.release();
   }
   gl.glBindVertexArray(0);
-  program_->release();
 }
 
 void AvatarDrawable::release() {
@@ -275,7 +313,8 @@ void AvatarDrawable::release() {
   }
   meshes_.clear();
   textures_.clear();
-  program_.reset();
+  opaque_.reset();
+  cutout_.reset();
 }
 
 }  // namespace avatara::render

@@ -53,6 +53,7 @@ class AvatarDrawable {
     std::uint32_t firstIndex = 0;
     std::uint32_t indexCount = 0;
     QOpenGLTexture* texture = nullptr;
+    bool cutout = false;  // the texture has transparent texels: drawn with the discarding shader
   };
   struct GpuMesh {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
@@ -65,12 +66,18 @@ class AvatarDrawable {
   void drawWith(const Camera& camera, float aspect, const glm::vec4& flat);
   Status createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu);
   void bakeOcclusion(const model::Avatar& avatar);
-  QOpenGLTexture* textureFor(const model::Material& material, std::string& problem);
+  struct Texture {
+    const model::Material* material = nullptr;
+    std::unique_ptr<QOpenGLTexture> texture;
+    bool cutout = false;
+  };
+  const Texture* textureFor(const model::Material& material, std::string& problem);
+  void setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat);
 
   QOpenGLFunctions_3_3_Core* gl_ = nullptr;
-  std::unique_ptr<QOpenGLShaderProgram> program_;
+  std::unique_ptr<QOpenGLShaderProgram> opaque_, cutout_;
   std::vector<GpuMesh> meshes_;
-  std::vector<std::pair<const model::Material*, std::unique_ptr<QOpenGLTexture>>> textures_;
+  std::vector<Texture> textures_;
 };
 
 }  // namespace avatara::render

@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <bit>
+
 #include <QDir>
 #include <QFile>
 #include <QGuiApplication>
@@ -22,9 +25,39 @@ struct OffscreenRenderer::Impl {
   QOffscreenSurface surface;
   QOpenGLContext context;
   QOpenGLFunctions_3_3_Core* gl = nullptr;
-  std::unique_ptr<QOpenGLFramebufferObject> multisampled;
-  std::unique_ptr<QOpenGLFramebufferObject> resolved;
+  std::unique_ptr<QOpenGLFramebufferObject> multisampled;  // only with options.samples > 0
+  std::unique_ptr<QOpenGLFramebufferObject> resolved;      // what is read back
+  std::vector<std::uint8_t> readback;                      // rows bottom to top, as OpenGL gives them
   AvatarDrawable drawable;
+
+  Status makeFramebuffers() {
+    const QSize size(options.width, options.height);
+    multisampled.reset();
+    if (options.samples > 0) {
+      QOpenGLFramebufferObjectFormat msFormat;
+      msFormat.setAttachment(QOpenGLFramebufferObject::Depth);
+      msFormat.setSamples(options.samples);
+      msFormat.setInternalTextureFormat(GL_RGBA8);
+      multisampled = std::make_unique<QOpenGLFramebufferObject>(size, msFormat);
+    }
+    QOpenGLFramebufferObjectFormat plain;
+    plain.setAttachment(QOpenGLFramebufferObject::Depth);
+    plain.setInternalTextureFormat(GL_RGBA8);
+    resolved = std::make_unique<QOpenGLFramebufferObject>(size, plain);
+    if ((multisampled && !multisampled->isValid()) || !resolved->isValid())
+      return Error{"cannot create a " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                   " framebuffer"};
+    return success();
+  }
+
+  // glReadPixels into `readback`: the picture with its rows bottom to top.
+  void read(GLenum order) {
+    readback.resize(static_cast<std::size_t>(options.width) * options.height * 4);
+    resolved->bind();
+    gl->glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl->glReadPixels(0, 0, options.width, options.height, order, GL_UNSIGNED_BYTE, readback.data());
+    resolved->release();
+  }
 
   ~Impl() {
     if (context.makeCurrent(&surface)) {
@@ -63,18 +96,8 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(const Rende
   impl->gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(&impl->context);
   if (!impl->gl) return Error{"cannot resolve the OpenGL 3.3 core functions"};
 
-  const QSize size(options.width, options.height);
-  QOpenGLFramebufferObjectFormat msFormat;
-  msFormat.setAttachment(QOpenGLFramebufferObject::Depth);
-  msFormat.setSamples(std::max(options.samples, 0));
-  msFormat.setInternalTextureFormat(GL_RGBA8);
-  impl->multisampled = std::make_unique<QOpenGLFramebufferObject>(size, msFormat);
-  QOpenGLFramebufferObjectFormat plain;
-  plain.setInternalTextureFormat(GL_RGBA8);
-  impl->resolved = std::make_unique<QOpenGLFramebufferObject>(size, plain);
-  if (!impl->multisampled->isValid() || !impl->resolved->isValid())
-    return Error{"cannot create a " + std::to_string(options.width) + "x" + std::to_string(options.height) +
-                 " framebuffer"};
+  impl->options.samples = std::clamp(options.samples, 0, 16);
+  AVATARA_CHECK(impl->makeFramebuffers());
   return std::unique_ptr<OffscreenRenderer>(new OffscreenRenderer(std::move(impl)));
 }
 
@@ -84,37 +107,71 @@ Status OffscreenRenderer::load(const model::Avatar& avatar) {
 }
 
 Status OffscreenRenderer::draw(const model::AvatarFrame& frame, const Camera& camera) {
+  upload(frame);
+  return drawUploaded(camera);
+}
+
+void OffscreenRenderer::upload(const model::AvatarFrame& frame) {
+  impl_->context.makeCurrent(&impl_->surface);
+  impl_->drawable.update(frame);
+}
+
+void OffscreenRenderer::setOverlay(std::size_t mesh, std::span<const glm::vec4> colours) {
+  impl_->context.makeCurrent(&impl_->surface);
+  impl_->drawable.setOverlay(mesh, colours);
+}
+
+Status OffscreenRenderer::drawUploaded(const Camera& camera, const DrawOptions& draw) {
   auto& gl = *impl_->gl;
   if (!impl_->context.makeCurrent(&impl_->surface)) return Error{"lost the OpenGL context"};
-  impl_->multisampled->bind();
+  QOpenGLFramebufferObject* target =
+      draw.antialias && impl_->multisampled ? impl_->multisampled.get() : impl_->resolved.get();
+  target->bind();
   gl.glViewport(0, 0, impl_->options.width, impl_->options.height);
-  // A soft studio grey: light enough to read the dark hair and inner mouth against it.
-  gl.glClearColor(0.23f, 0.25f, 0.28f, 1.0f);
+  gl.glClearColor(draw.background.r, draw.background.g, draw.background.b, 1.0f);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  impl_->drawable.update(frame);
-  impl_->drawable.draw(camera, float(impl_->options.width) / float(impl_->options.height));
-  impl_->multisampled->release();
-  QOpenGLFramebufferObject::blitFramebuffer(impl_->resolved.get(), impl_->multisampled.get());
+  const float aspect = float(impl_->options.width) / float(impl_->options.height);
+  impl_->drawable.draw(camera, aspect);
+  if (draw.wireframe) impl_->drawable.drawWireframe(camera, aspect, *draw.wireframe);
+  target->release();
+  if (target != impl_->resolved.get())
+    QOpenGLFramebufferObject::blitFramebuffer(impl_->resolved.get(), target);
   return success();
 }
 
 Image OffscreenRenderer::readImage() {
   impl_->context.makeCurrent(&impl_->surface);
-  auto& gl = *impl_->gl;
   Image image;
   image.width = impl_->options.width;
   image.height = impl_->options.height;
-  image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
-  impl_->resolved->bind();
-  gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-  impl_->resolved->release();
+  impl_->read(GL_RGBA);
   // OpenGL's rows run bottom to top.
   const std::size_t row = static_cast<std::size_t>(image.width) * 4;
-  for (int y = 0; y < image.height / 2; ++y)
-    std::swap_ranges(image.rgba.begin() + y * row, image.rgba.begin() + (y + 1) * row,
-                     image.rgba.begin() + (image.height - 1 - y) * row);
+  image.rgba.resize(row * image.height);
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(impl_->readback.begin() + (image.height - 1 - y) * row, row, image.rgba.begin() + y * row);
   return image;
+}
+
+void OffscreenRenderer::readArgb32(std::uint8_t* pixels, std::size_t stride) {
+  impl_->context.makeCurrent(&impl_->surface);
+  // BGRA bytes are 0xAARRGGBB words on a little-endian machine, ARGB bytes on a big-endian one.
+  impl_->read(std::endian::native == std::endian::little ? GL_BGRA : GL_RGBA);
+  const std::size_t row = static_cast<std::size_t>(impl_->options.width) * 4;
+  if constexpr (std::endian::native == std::endian::big)
+    for (std::size_t i = 0; i < impl_->readback.size(); i += 4) std::rotate(&impl_->readback[i], &impl_->readback[i + 3], &impl_->readback[i + 4]);
+  for (int y = 0; y < impl_->options.height; ++y)
+    std::copy_n(impl_->readback.begin() + (impl_->options.height - 1 - y) * row, row, pixels + y * stride);
+}
+
+Status OffscreenRenderer::resize(int width, int height) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    return Error{"image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range (1..16384 each way)"};
+  if (width == impl_->options.width && height == impl_->options.height) return success();
+  if (!impl_->context.makeCurrent(&impl_->surface)) return Error{"lost the OpenGL context"};
+  impl_->options.width = width;
+  impl_->options.height = height;
+  return impl_->makeFramebuffers();
 }
 
 Result<Image> OffscreenRenderer::render(const model::AvatarFrame& frame, const Camera& camera) {

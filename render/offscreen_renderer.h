@@ -1,9 +1,19 @@
 // Renders evaluated avatar frames without a window: an OpenGL 3.3 core context on an offscreen
-// surface, drawing into a multisampled framebuffer that is resolved and read back. Under Xvfb
-// this is Mesa's llvmpipe. The Qt types stay behind a pointer to the implementation.
+// surface, drawing into a multisampled framebuffer that is resolved and read back (or, for a
+// draw without antialiasing, straight into the plain one). Under Xvfb this is Mesa's llvmpipe.
+// The command line renders through it, and so does the editor's viewport: reading a frame back
+// and painting it costs a few milliseconds there, where composing a QOpenGLWidget into its
+// window costs tens. The Qt types stay behind a pointer to the implementation.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <optional>
+#include <span>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "render/camera.h"
 #include "render/image.h"
@@ -16,6 +26,14 @@ struct RenderOptions {
   int width = 1280;
   int height = 720;
   int samples = 4;  // multisampling; 0 turns it off
+};
+
+struct DrawOptions {
+  // Through the multisampled framebuffer; false draws without it (when speed matters more).
+  bool antialias = true;
+  // A soft studio grey: light enough to read the dark hair and inner mouth against it.
+  glm::vec3 background{0.23f, 0.25f, 0.28f};
+  std::optional<glm::vec4> wireframe;  // the meshes' edges over the surface, in this colour
 };
 
 class OffscreenRenderer {
@@ -31,6 +49,19 @@ class OffscreenRenderer {
   Status draw(const model::AvatarFrame& frame, const Camera& camera);
   Image readImage();
   Result<Image> render(const model::AvatarFrame& frame, const Camera& camera);
+
+  // The same in steps, for a view that draws one pose many times (orbiting, overlays):
+  // upload a pose once, then draw it as often as needed.
+  void upload(const model::AvatarFrame& frame);
+  // Colours over one mesh's vertices, alpha 0 leaving a vertex alone; empty takes them off.
+  void setOverlay(std::size_t mesh, std::span<const glm::vec4> colours);
+  Status drawUploaded(const Camera& camera, const DrawOptions& draw = {});
+  // The last drawn picture as 32-bit 0xAARRGGBB words in native byte order (Qt's
+  // QImage::Format_RGB32), rows top to bottom, `stride` bytes apart: what a widget paints
+  // without converting a pixel.
+  void readArgb32(std::uint8_t* pixels, std::size_t stride);
+  // A new picture size; the loaded avatar stays.
+  Status resize(int width, int height);
 
   // Blocks until the GPU (or llvmpipe) has finished, so benchmarks time real work.
   void finish();

@@ -20,7 +20,8 @@ centroid out vec4 vPaint;
 
 void main() {
   vExposure = aExposure;
-  vPaint = aPaint;
+  // Paint is given in sRGB and blended in linear light; converted here, once per vertex.
+  vPaint = vec4(pow(clamp(aPaint.rgb, 0.0, 1.0), vec3(2.2)), aPaint.a);
   vec4 viewPosition = uView * vec4(aPosition, 1.0);
   vViewPosition = viewPosition.xyz;
   vViewNormal = mat3(uView) * aNormal;   // the view has no scale: its rotation is its normal matrix
@@ -31,14 +32,15 @@ void main() {
 
 // Lights are given in view space, so the face is always lit the same way whichever preset
 // frames it: key from the upper left in front, fill from the right, rim from behind above.
-const char* const kAvatarFragment = R"(#version 330 core
+namespace {
+const char* const kAvatarFragment = R"(
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec2 vUv;
 centroid in float vExposure;
 centroid in vec4 vPaint;
 
-uniform vec3 uDiffuse;
+uniform vec3 uAlbedo;  // the material's diffuse colour in linear light
 uniform vec3 uSpecular;
 uniform float uShininess;
 uniform float uWrap;
@@ -48,8 +50,6 @@ uniform sampler2D uTexture;
 uniform vec4 uFlat;  // alpha > 0: one flat colour (wireframes), no lighting
 
 out vec4 fragColor;
-
-vec3 toLinear(vec3 c) { return pow(c, vec3(2.2)); }
 
 float wrapped(vec3 n, vec3 l) { return max((dot(n, l) + uWrap) / (1.0 + uWrap), 0.0); }
 
@@ -70,9 +70,10 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   vec3 v = normalize(-vViewPosition);
 
-  vec3 albedo = toLinear(uDiffuse);
+  vec3 albedo = uAlbedo;
   if (uHasTexture) {
     vec4 texel = texture(uTexture, vUv);
+#ifdef CUTOUT
     // Transparent texels (the cornea over the iris) show only the key light's glint.
     if (texel.a < 0.5) {
       vec3 h = normalize(normalize(vec3(-0.45, 0.55, 0.70)) + v);
@@ -81,17 +82,19 @@ void main() {
       fragColor = vec4(vec3(1.0), 1.0);
       return;
     }
-    albedo = toLinear(texel.rgb);
+#endif
+    albedo = texel.rgb;  // an sRGB texture: sampled in linear light
   }
   // Regions painted on the skin (eyebrows, the inside of the mouth), blended by weight.
   // Clamped: at the silhouette of a triangle, multisampling evaluates attributes a little
   // outside it, where a steep paint gradient would overshoot.
-  albedo = mix(albedo, toLinear(clamp(vPaint.rgb, 0.0, 1.0)), clamp(vPaint.a, 0.0, 1.0));
+  albedo = mix(albedo, clamp(vPaint.rgb, 0.0, 1.0), clamp(vPaint.a, 0.0, 1.0));
 
   vec3 color = vec3(0.0);
   color += light(n, v, normalize(vec3(-0.45, 0.55, 0.70)), vec3(1.00, 0.95, 0.88) * 1.05, albedo);
   color += light(n, v, normalize(vec3(0.70, 0.10, 0.55)), vec3(0.70, 0.78, 0.95) * 0.40, albedo);
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * max(dot(n, normalize(vec3(0.0, 0.6, -0.8))) + 0.6, 0.0);
+  float grazing = 1.0 - max(dot(n, v), 0.0);
+  float rim = grazing * grazing * grazing * max(dot(n, normalize(vec3(0.0, 0.6, -0.8))) + 0.6, 0.0);
   color += vec3(0.9, 0.9, 1.0) * 0.25 * rim * albedo;
   // Hemisphere ambient: sky above, warm ground bounce below.
   float up = 0.5 + 0.5 * n.y;
@@ -103,5 +106,14 @@ void main() {
   fragColor = vec4(pow(color, vec3(1.0 / 2.2)), 1.0);
 }
 )";
+}  // namespace
+
+// The fragment shader has two variants. A shader that may discard cannot have its depth tested
+// before it runs, and under Mesa's llvmpipe that early test is most of what keeps hidden
+// surfaces cheap; so only materials whose texture has transparent texels get the CUTOUT
+// variant, and they are drawn after everything opaque.
+std::string avatarFragment(bool cutout) {
+  return std::string("#version 330 core\n") + (cutout ? "#define CUTOUT\n" : "") + kAvatarFragment;
+}
 
 }  // namespace avatara::render::shaders

@@ -2,9 +2,13 @@
 // key light, a cool fill, a rim light from behind, hemispheric ambient, sRGB output.
 #pragma once
 
+#include <string>
+
 namespace avatara::render::shaders {
 
 extern const char* const kAvatarVertex;
-extern const char* const kAvatarFragment;
+// With `cutout`, texels of alpha < 0.5 are discarded but for the key light's glint (the
+// cornea); without, the shader never discards.
+std::string avatarFragment(bool cutout);
 
 }  // namespace avatara::render::shaders

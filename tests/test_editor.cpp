@@ -137,7 +137,7 @@ class TestEditor : public QObject {
   }
 
   void theViewportShowsTheFace() {
-    const QImage image = viewport()->grabFramebuffer();
+    const QImage image = viewport()->grab().toImage();
     QVERIFY(!image.isNull());
     // The nose tip's pixel and its surroundings are the avatar, not the background.
     const auto nose = viewport()->project(landmark("nose_tip"));
@@ -156,6 +156,33 @@ class TestEditor : public QObject {
     // And far off to the side, the background.
     const QColor corner = image.pixelColor(3, 3);
     QVERIFY(std::abs(corner.red() - background.red()) < 12);
+  }
+
+  // While the view changes, frames are drawn fast without multisampling; once it is still, the
+  // same view is drawn again antialiased: the same picture, with soft edges.
+  void theViewportSettlesToAnAntialiasedPicture() {
+    QVERIFY(QTest::qWaitFor([&] { return viewport()->settled(); }, 20000));
+    editor::OrbitCamera same = viewport()->camera();
+    same.orbit(0.0f, 0.0f);  // the same view, drawn again as after any change
+    const double before = viewport()->framesDrawn();
+    viewport()->setCamera(same);
+    QVERIFY(QTest::qWaitFor([&] { return viewport()->framesDrawn() > before; }, 20000));
+    QVERIFY(!viewport()->settled());
+    const QImage moving = viewport()->grab().toImage();
+    QVERIFY(QTest::qWaitFor([&] { return viewport()->settled(); }, 20000));
+    QCOMPARE(viewport()->framesDrawn(), before + 2);
+    const QImage still = viewport()->grab().toImage();
+    QCOMPARE(still.size(), moving.size());
+    // Edges gain in-between colours: more distinct colours along the face's silhouette, and
+    // everywhere else next to no change.
+    long changed = 0, pixels = 0;
+    for (int y = 0; y < still.height(); y += 2)
+      for (int x = 0; x < still.width(); x += 2, ++pixels) {
+        const QRgb a = moving.pixel(x, y), b = still.pixel(x, y);
+        changed += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 24;
+      }
+    QVERIFY2(changed > 0, "the still picture is not antialiased");
+    QVERIFY2(changed < pixels / 20, qPrintable(QStringLiteral("%1 of %2 pixels changed").arg(changed).arg(pixels)));
   }
 
   void theMuscleListPassesTheModelTester() {

@@ -4,9 +4,8 @@
 #include <cmath>
 
 #include <QMouseEvent>
-#include <QOpenGLFunctions_3_3_Core>
-#include <QOpenGLVersionFunctionsFactory>
 #include <QPainter>
+#include <QTimer>
 #include <QWheelEvent>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,8 +14,8 @@
 #include "editor/editor_state.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/muscle_gizmo.h"
-#include "render/avatar_drawable.h"
 #include "render/camera.h"
+#include "render/offscreen_renderer.h"
 #include "runtime/body/rig.h"
 #include "runtime/face/face_rig.h"
 
@@ -37,43 +36,36 @@ glm::vec4 heat(float t) {
 
 }  // namespace
 
-// Gizmos are drawn by a transparent child widget with the raster painter: QPainter into the
-// GL widget's framebuffer drew nothing in a core-profile context under Mesa.
-class Viewport::Overlay final : public QWidget {
- public:
-  explicit Overlay(Viewport* viewport) : QWidget(viewport), viewport_(viewport) {
-    setAttribute(Qt::WA_TransparentForMouseEvents);
-    setAttribute(Qt::WA_NoSystemBackground);
-    setAttribute(Qt::WA_TranslucentBackground);
-  }
+// How long the scene must be still before its antialiased frame is drawn: longer than the
+// gap between two steps of a drag or a slider, short enough not to be waited for.
+constexpr int kSettleMilliseconds = 180;
 
- protected:
-  void paintEvent(QPaintEvent*) override {
-    if (!viewport_->context_.document) return;
-    QPainter painter(this);
-    viewport_->paintGizmos(painter);
-    if (Tool* tool = viewport_->tools_->current()) tool->paint(viewport_->context_, painter);
-  }
-
- private:
-  Viewport* viewport_;
-};
+// The view's background: darker than the command line's studio grey, so panels and the
+// picture do not blur into one.
+constexpr glm::vec3 kBackground{0.16f, 0.17f, 0.19f};
 
 Viewport::Viewport(ToolContext context, ToolManager* tools, QWidget* parent)
-    : QOpenGLWidget(parent), context_(context), tools_(tools), drawable_(std::make_unique<render::AvatarDrawable>()) {
+    : QWidget(parent), context_(context), tools_(tools), settle_(new QTimer(this)) {
   context_.viewport = this;
-  overlay_ = new Overlay(this);
+  setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel is painted: no background first
+  settle_->setSingleShot(true);
+  settle_->setInterval(kSettleMilliseconds);
+  connect(settle_, &QTimer::timeout, this, [this] {
+    if (settled_) return;
+    sceneDirty_ = true;
+    update();
+  });
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   connect(context_.state, &EditorState::previewChanged, this, &Viewport::refreshPose);
   connect(context_.state, &EditorState::overlayChanged, this, [this] {
     overlayDirty_ = true;
-    update();
+    sceneChanged();
   });
   connect(context_.state, &EditorState::selectionChanged, this, [this] {
     overlayDirty_ = true;
-    update();
+    sceneChanged();
   });
   connect(tools_, &ToolManager::currentChanged, this, [this](Tool* previous, Tool* current) {
     if (previous) previous->deactivate(context_);
@@ -82,17 +74,16 @@ Viewport::Viewport(ToolContext context, ToolManager* tools, QWidget* parent)
       setCursor(current->cursor());
     }
     overlayDirty_ = true;
-    update();
+    sceneChanged();
   });
   if (tools_->current()) setCursor(tools_->current()->cursor());
 }
 
-Viewport::~Viewport() {
-  if (gl_) {
-    makeCurrent();
-    drawable_->release();
-    doneCurrent();
-  }
+Viewport::~Viewport() = default;
+
+void Viewport::sceneChanged() {
+  sceneDirty_ = true;
+  update();
 }
 
 void Viewport::setDocument(AvatarDocument* document) {
@@ -111,17 +102,17 @@ void Viewport::setDocument(AvatarDocument* document) {
     connect(document, &AvatarDocument::landmarksChanged, this, qOverload<>(&Viewport::update));
     connect(document, &AvatarDocument::rigChanged, this, [this] {
       overlayDirty_ = true;
-      update();
+      sceneChanged();
     });
     setPreset(ViewPreset::Face);
     refreshPose();
   }
-  update();
+  sceneChanged();
 }
 
 void Viewport::setCamera(const OrbitCamera& camera) {
   camera_ = camera;
-  update();
+  sceneChanged();
 }
 
 float Viewport::aspect() const { return height() > 0 ? float(width()) / float(height()) : 1.0f; }
@@ -142,7 +133,7 @@ void Viewport::setPreset(ViewPreset preset) {
       camera_.orbit(-90.0f, 0.0f);
       break;
   }
-  update();
+  sceneChanged();
 }
 
 void Viewport::frameSelected() {
@@ -157,12 +148,12 @@ void Viewport::frameSelected() {
   camera_.target = 0.5f * (muscle->muscle.attachment + muscle->muscle.insertion);
   const float reach = std::max(muscle->muscle.outerRadius, 0.01f) * 1.1f;
   camera_.distance = reach / std::tan(0.5f * camera_.verticalFovDegrees * 3.14159265f / 180.0f);
-  update();
+  sceneChanged();
 }
 
 void Viewport::setWireframe(bool on) {
   wireframe_ = on;
-  update();
+  sceneChanged();
 }
 
 void Viewport::refreshPose() {
@@ -172,7 +163,7 @@ void Viewport::refreshPose() {
   face::evaluate(document->avatar(), document->face().rig, pose, frame_);
   bvh_.refit(frame_.meshes[document->faceMesh()].positions);
   frameDirty_ = true;
-  update();
+  sceneChanged();
 }
 
 void Viewport::updateOverlay() {
@@ -186,12 +177,12 @@ void Viewport::updateOverlay() {
     const auto skinned = document->avatar().meshIndex(body->mesh);
     const auto index = body->skeleton.find(joint);
     if (skinned && index) {
-      if (*skinned != mesh) drawable_->setOverlay(mesh, {});
+      if (*skinned != mesh) renderer_->setOverlay(mesh, {});
       std::vector<glm::vec4> colours(body->weights.vertexCount, glm::vec4(0.0f));
       for (std::uint32_t v = 0; v < body->weights.vertexCount; ++v)
         for (const body::Influence& influence : body->weights.of(v))
           if (influence.joint == *index && influence.weight > 0.01f) colours[v] = heat(influence.weight);
-      drawable_->setOverlay(*skinned, colours);
+      renderer_->setOverlay(*skinned, colours);
       return;
     }
   }
@@ -207,12 +198,12 @@ void Viewport::updateOverlay() {
       for (std::size_t i = 0; i < selected.vertices.size(); ++i)
         colours[selected.vertices[i]] = glm::vec4(0.75f, 0.2f, 0.9f, 0.25f + 0.65f * selected.weights[i]);
     }
-    drawable_->setOverlay(mesh, colours);
+    renderer_->setOverlay(mesh, colours);
     return;
   }
   const std::string& selected = context_.state->selectedMuscle();
   if (!context_.state->influenceOverlay() || selected.empty()) {
-    drawable_->setOverlay(mesh, {});
+    renderer_->setOverlay(mesh, {});
     return;
   }
   // How far each vertex moves at full contraction of the muscle and its mirrored partner.
@@ -235,7 +226,7 @@ void Viewport::updateOverlay() {
   if (most > 0.0f)
     for (std::size_t v = 0; v < reach.size(); ++v)
       if (reach[v] > most * 0.01f) colours[v] = heat(reach[v] / most);
-  drawable_->setOverlay(mesh, colours);
+  renderer_->setOverlay(mesh, colours);
 }
 
 std::optional<geometry::SurfaceHit> Viewport::pick(const QPointF& point) const {
@@ -276,50 +267,98 @@ float Viewport::pixelsPerUnit(const glm::vec3& at) const {
   return float(std::hypot(b->x() - a->x(), b->y() - a->y()) / 0.01);
 }
 
-void Viewport::initializeGL() {
-  gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(context());
-  if (!gl_) qFatal("avatara-editor: the viewport needs OpenGL 3.3 core (Mesa's llvmpipe provides it)");
-  gl_->initializeOpenGLFunctions();
-  needsUpload_ = true;
+bool Viewport::prepareRenderer() {
+  const qreal ratio = devicePixelRatioF();
+  const int width = std::max(1, int(std::lround(this->width() * ratio)));
+  const int height = std::max(1, int(std::lround(this->height() * ratio)));
+  if (!renderer_) {
+    if (!renderError_.empty()) return false;
+    // 4× multisampling for the still picture, as the command line draws; AVATARA_EDITOR_SAMPLES
+    // sets another count (0: never antialiased).
+    bool given = false;
+    const int samples = qEnvironmentVariableIntValue("AVATARA_EDITOR_SAMPLES", &given);
+    auto made = render::OffscreenRenderer::create({width, height, given ? std::clamp(samples, 0, 16) : 4});
+    if (!made) {
+      renderError_ = made.error().message;
+      qWarning("avatara-editor: %s", renderError_.c_str());
+      return false;
+    }
+    renderer_ = std::move(made).value();
+  } else if (Status resized = renderer_->resize(width, height); !resized) {
+    renderError_ = resized.error().message;
+    renderer_.reset();
+    return false;
+  }
+  if (needsUpload_) {
+    needsUpload_ = false;
+    if (context_.document) {
+      if (Status status = renderer_->load(context_.document->avatar()); !status) {
+        renderError_ = status.error().message;
+        renderer_.reset();
+        return false;
+      }
+      frameDirty_ = overlayDirty_ = true;
+    }
+  }
+  return true;
 }
 
-void Viewport::upload() {
-  needsUpload_ = false;
-  drawable_->release();
-  if (!context_.document) return;
-  if (Status status = drawable_->create(*gl_, context_.document->avatar()); !status)
-    qWarning("avatara-editor: %s", status.error().message.c_str());
-  frameDirty_ = overlayDirty_ = true;
-}
-
-void Viewport::resizeGL(int, int) {}
-
-void Viewport::paintGL() {
-  drawFrame();
-  overlay_->update();
-}
-
-void Viewport::drawFrame() {
-  gl_->glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (needsUpload_) upload();
-  if (!context_.document) return;
+bool Viewport::renderScene(bool antialias) {
+  if (!context_.document || !prepareRenderer()) return false;
   if (frameDirty_) {
-    drawable_->update(frame_);
+    renderer_->upload(frame_);
     frameDirty_ = false;
   }
   if (overlayDirty_) updateOverlay();
-  const render::Camera camera = camera_.camera();
-  drawable_->draw(camera, aspect());
-  if (wireframe_) drawable_->drawWireframe(camera, aspect(), glm::vec4(0.05f, 0.05f, 0.08f, 0.35f));
+  render::DrawOptions draw;
+  draw.antialias = antialias;
+  draw.background = kBackground;
+  if (wireframe_) draw.wireframe = glm::vec4(0.05f, 0.05f, 0.08f, 0.35f);
+  if (Status drawn = renderer_->drawUploaded(camera_.camera(), draw); !drawn) {
+    renderError_ = drawn.error().message;
+    return false;
+  }
   framesDrawn_ += 1;
-
-  overlay_->update();
+  return true;
 }
 
-void Viewport::resizeEvent(QResizeEvent* event) {
-  QOpenGLWidget::resizeEvent(event);
-  overlay_->setGeometry(rect());
+void Viewport::drawFrame(bool antialias) {
+  if (renderScene(antialias)) renderer_->finish();
+}
+
+std::string Viewport::rendererName() const { return renderer_ ? renderer_->glRenderer() : renderError_; }
+
+void Viewport::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  const qreal ratio = devicePixelRatioF();
+  const QSize pixels(std::max(1, int(std::lround(width() * ratio))), std::max(1, int(std::lround(height() * ratio))));
+  if (!context_.document) {
+    painter.fillRect(rect(), QColor::fromRgbF(kBackground.r, kBackground.g, kBackground.b));
+    return;
+  }
+  if (sceneDirty_ || picture_.size() != pixels) {
+    // A change is drawn at once without multisampling; the antialiased picture follows when
+    // the scene has been still (the settle timer), unless there is nothing to gain.
+    const bool antialias = !settle_->isActive() && sceneDirty_ && !settled_ && picture_.size() == pixels;
+    sceneDirty_ = false;
+    if (renderScene(antialias)) {
+      if (picture_.size() != pixels) picture_ = QImage(pixels, QImage::Format_RGB32);
+      picture_.setDevicePixelRatio(ratio);
+      renderer_->readArgb32(picture_.bits(), std::size_t(picture_.bytesPerLine()));
+      settled_ = antialias || renderer_->options().samples == 0;
+      if (!settled_) settle_->start();
+    }
+  }
+  if (!renderError_.empty() && !renderer_) {
+    painter.fillRect(rect(), QColor::fromRgbF(kBackground.r, kBackground.g, kBackground.b));
+    painter.setPen(Qt::white);
+    painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
+                     tr("The view cannot be drawn: %1").arg(QString::fromStdString(renderError_)));
+    return;
+  }
+  painter.drawImage(QPointF(0, 0), picture_);
+  paintGizmos(painter);
+  if (Tool* tool = tools_->current()) tool->paint(context_, painter);
 }
 
 void Viewport::paintGizmos(QPainter& painter) {
@@ -363,12 +402,12 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   switch (drag_) {
     case Drag::Orbit:
       camera_.orbit(float(-delta.x()) * 0.4f, float(delta.y()) * 0.4f);
-      update();
+      sceneChanged();
       return;
     case Drag::Pan: {
       const float perPixel = 1.0f / std::max(pixelsPerUnit(camera_.target), 1e-3f);
       camera_.pan(float(-delta.x()) * perPixel, float(delta.y()) * perPixel);
-      update();
+      sceneChanged();
       return;
     }
     case Drag::Tool:
@@ -395,7 +434,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
 
 void Viewport::wheelEvent(QWheelEvent* event) {
   camera_.zoom(std::pow(1.0015f, float(event->angleDelta().y())));
-  update();
+  sceneChanged();
 }
 
 }  // namespace avatara::editor

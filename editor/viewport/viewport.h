@@ -1,16 +1,24 @@
-// The 3D view of the avatar: a QOpenGLWidget drawing through render::AvatarDrawable, the same
-// renderer as the command line's pictures. It shows the document's face in the preview pose,
-// deformed live, with an optional wireframe and a per-vertex overlay (a muscle's influence);
-// it picks the surface under the cursor through a refitted BVH of the face mesh; it draws the
-// selection's gizmos and the current tool's handles with QPainter over the image. Navigation:
-// Alt+drag or the select tool's empty drag orbits, middle drag pans, the wheel zooms.
+// The 3D view of the avatar, drawn by render::OffscreenRenderer, the same renderer as the
+// command line's pictures. It shows the document's face in the preview pose, deformed live,
+// with an optional wireframe and a per-vertex overlay (a muscle's influence); it picks the
+// surface under the cursor through a refitted BVH of the face mesh; it draws the selection's
+// gizmos and the current tool's handles with QPainter over the image. Navigation: Alt+drag or
+// the select tool's empty drag orbits, middle drag pans, the wheel zooms.
+//
+// A plain widget, not a QOpenGLWidget: the frame is read back and painted, which under a
+// software renderer costs a few milliseconds where composing a GL widget into its window
+// costs tens. While the scene changes (a slider, a drag, an orbit) frames are drawn without
+// multisampling; once it has been still for a moment the same frame is drawn antialiased.
+// Repaints that change only gizmos reuse the last picture.
 #pragma once
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -19,17 +27,17 @@
 #include "runtime/geometry/triangle_bvh.h"
 #include "runtime/model/avatar_frame.h"
 
-class QOpenGLFunctions_3_3_Core;
+class QTimer;
 
 namespace avatara::render {
-class AvatarDrawable;
+class OffscreenRenderer;
 }
 
 namespace avatara::editor {
 
 class ToolManager;
 
-class Viewport : public QOpenGLWidget {
+class Viewport : public QWidget {
   Q_OBJECT
 
  public:
@@ -61,37 +69,45 @@ class Viewport : public QOpenGLWidget {
   // Widget pixels per mesh unit at a point's depth.
   float pixelsPerUnit(const glm::vec3& at) const;
 
+  // Scene renders so far (repaints of gizmos over the last picture do not count).
   double framesDrawn() const { return framesDrawn_; }
-  // Draws a frame into the widget's framebuffer (the context must be current): paintGL
-  // without presenting it, for measuring the renderer apart from the window system.
-  void drawFrame();
+  // Whether the picture on screen is the antialiased one (the scene has been still).
+  bool settled() const { return settled_; }
+  // Renders the scene as the next repaint would, without painting it: the renderer's share
+  // of a frame, apart from the window system. Waits for the renderer to finish.
+  void drawFrame(bool antialias = false);
+  // The OpenGL renderer's name, or why there is none.
+  std::string rendererName() const;
 
  signals:
   void hovered(const QString& description);
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int width, int height) override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
-  void resizeEvent(QResizeEvent* event) override;
 
  private:
-  void upload();
+  // The picture must be drawn again (the pose, the camera, an overlay changed).
+  void sceneChanged();
+  // Makes the renderer at the widget's size and loads the document: false (with renderError_
+  // set) when no OpenGL 3.3 context can be had.
+  bool prepareRenderer();
+  bool renderScene(bool antialias);
   void updateOverlay();
   void paintGizmos(QPainter& painter);
   float aspect() const;
 
-  class Overlay;
-  Overlay* overlay_ = nullptr;
   ToolContext context_;
   ToolManager* tools_;
-  QOpenGLFunctions_3_3_Core* gl_ = nullptr;
-  std::unique_ptr<render::AvatarDrawable> drawable_;
-  bool needsUpload_ = false, frameDirty_ = true, overlayDirty_ = true;
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  std::string renderError_;
+  QImage picture_;  // the last render, at device pixels
+  QTimer* settle_ = nullptr;
+  bool needsUpload_ = false, frameDirty_ = true, overlayDirty_ = true, sceneDirty_ = true;
+  bool settled_ = false;
   OrbitCamera camera_;
   bool wireframe_ = false;
   model::AvatarFrame frame_;
