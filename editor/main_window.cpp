@@ -139,6 +139,14 @@ void MainWindow::createActions() {
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
   QAction* saveAction = file->addAction(tr("&Save"), this, [this] { save(); });
   saveAction->setShortcut(QKeySequence::Save);
+  QAction* saveAsAction = file->addAction(tr("Save &As…"), this, [this] {
+    if (!document_) return;
+    const QString name = QFileDialog::getSaveFileName(
+        this, tr("Save avatar as"), QString::fromStdString(document_->descriptionPath().parent_path().string()),
+        tr("Avatar descriptions (*.xml)"));
+    if (!name.isEmpty()) saveAs(name.endsWith(QLatin1String(".xml")) ? name : name + QStringLiteral(".xml"));
+  });
+  saveAsAction->setShortcut(QKeySequence::SaveAs);
   QAction* close = file->addAction(tr("&Close"), this, [this] { closeDocument(); });
   close->setShortcut(QKeySequence::Close);
   file->addSeparator();
@@ -346,6 +354,20 @@ bool MainWindow::save() {
   }
   autosaveTimer_->stop();
   statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(document_->layoutPath().string())), 4000);
+  return true;
+}
+
+bool MainWindow::saveAs(const QString& description) {
+  if (!document_) return false;
+  if (Status saved = document_->saveAs(description.toStdString()); !saved) {
+    QMessageBox::warning(this, tr("Save As"), QString::fromStdString(saved.error().message));
+    return false;
+  }
+  autosaveTimer_->stop();
+  const QString path = QString::fromStdString(document_->descriptionPath().string());
+  rememberRecent(path);
+  updateTitle();
+  statusBar()->showMessage(tr("Saved as %1").arg(path), 4000);
   return true;
 }
 

@@ -44,6 +44,8 @@ class MainWindow final : public QMainWindow {
   // open document has unsaved changes.
   bool openFile(const QString& file);
   bool save();
+  // Save As to a chosen description file (the dialog's answer, or a test's).
+  bool saveAs(const QString& description);
   // False when the user cancelled.
   bool closeDocument();
 

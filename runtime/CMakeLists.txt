@@ -46,6 +46,7 @@ avatara_add_library(avatara_runtime
   model/avatar_frame.cpp
   model/avatar_report.cpp
   model/landmark_writer.cpp
+  model/description_copy.cpp
   model/marker_writer.cpp
   model/region.cpp
   model/region_reader.cpp

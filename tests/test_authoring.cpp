@@ -2,7 +2,8 @@
 // too: a muscle layout saves and loads back number for number; saving over the sample keeps
 // its text wherever nothing changed (byte for byte when nothing did) and its comments where
 // something did; painted weights are refused on another mesh; a ray finds the same surface
-// point as testing every triangle, on the real face, deformed.
+// point as testing every triangle, on the real face, deformed; an avatar saved under another
+// name elsewhere takes its own files along and still finds the ones it shares.
 #include <QtTest>
 
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "runtime/face/symmetry_report.h"
 #include "runtime/geometry/triangle_bvh.h"
 #include "runtime/model/avatar_frame.h"
+#include "runtime/model/description_copy.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -327,6 +329,61 @@ class TestAuthoring : public QObject {
       }
     QVERIFY(hits > 20);  // the rays were on the face
     QVERIFY(!tree.intersect({{0.0f, 1.5f, 1.0f}, {0.0f, 0.0f, 1.0f}}, positions));  // looking away
+  }
+
+  // Save As: the copy names the same avatar from another folder; the original is untouched.
+  void anAvatarSavedElsewhereTakesItsFilesAndFindsTheShared() {
+    const fs::path samples = folder() / "copy-source/samples";
+    fs::create_directories(samples.parent_path());
+    fs::copy(test::sourcePath("samples"), samples, fs::copy_options::recursive);
+    const fs::path original = samples / "avatars/makehuman/avatar.xml";
+    const std::string before = readAll(original);
+    const fs::path target = folder() / "elsewhere/deep/mine.xml";
+    const DataSearchPath search = DataSearchPath::fromEnvironment();
+
+    auto plan = model::planDescriptionCopy(original, target, search);
+    QVERIFY2(plan, plan ? "" : plan.error().message.c_str());
+    std::vector<std::string> copied;
+    for (const auto& file : plan->files) copied.push_back(file.to.lexically_relative(fs::weakly_canonical(target.parent_path())).generic_string());
+    std::sort(copied.begin(), copied.end());
+    const std::vector<std::string> expected{"accessories/teeth.obj", "accessories/tongue.obj", "face/action_units.xml",
+                                            "face/expressions.xml",  "face/muscles.xml",       "face/visemes.xml"};
+    QCOMPARE(copied, expected);
+
+    QVERIFY(model::copyDescription(original, target, search));
+    QCOMPARE(readAll(original), before);
+    for (const std::string& file : expected) QCOMPARE(readAll(target.parent_path() / file), readAll(original.parent_path() / file));
+    // Only references changed: same lines, same comments.
+    const std::string text = readAll(target);
+    QCOMPARE(std::count(text.begin(), text.end(), '\n'), std::count(before.begin(), before.end(), '\n'));
+    QVERIFY(text.find("<!-- The MakeHuman sample avatar") != std::string::npos);
+    QVERIFY(text.find("src=\"Collada/human.zae\"") != std::string::npos);  // found on the search path from anywhere
+
+    auto a = test::loadAvatarFile(original.string());
+    auto b = test::loadAvatarFile(target.string());
+    QVERIFY2(b, b ? "" : b.error().message.c_str());
+    QVERIFY(a);
+    QCOMPARE(b->vertexCount(), a->vertexCount());
+    QCOMPARE(b->triangleCount(), a->triangleCount());
+    const model::Part* head = b->findPart("head");
+    QVERIFY(head);
+    QCOMPARE(fs::weakly_canonical(head->motion.face.muscles), fs::weakly_canonical(target.parent_path() / "face/muscles.xml"));
+    QCOMPARE(fs::weakly_canonical(head->motion.phonemeMaps.at("en")), fs::weakly_canonical(samples / "speech/phonemes_en.xml"));
+    QCOMPARE(fs::weakly_canonical(b->findPart("body")->motion.bipedTemplate), fs::weakly_canonical(samples / "skeletons/biped.xml"));
+    QCOMPARE(b->findLandmark("nose_tip")->position, a->findLandmark("nose_tip")->position);
+
+    // Onto itself it is refused; a reference that leads nowhere names its line.
+    auto itself = model::copyDescription(original, original, search);
+    QVERIFY(!itself);
+    QVERIFY(itself.error().message.find("save it instead") != std::string::npos);
+    const fs::path broken = folder() / "broken/avatar.xml";
+    fs::create_directories(broken.parent_path());
+    std::ofstream(broken) << "<avatar name=\"x\" version=\"1\">\n  <part name=\"body\" kind=\"body\">\n"
+                             "    <mesh id=\"m\" src=\"missing.obj\"/>\n  </part>\n</avatar>\n";
+    auto missing = model::copyDescription(broken, folder() / "broken-copy/avatar.xml", search);
+    QVERIFY(!missing);
+    QVERIFY2(missing.error().message.find("avatar.xml:3") != std::string::npos, missing.error().message.c_str());
+    QVERIFY(!fs::exists(folder() / "broken-copy/avatar.xml"));
   }
 };
 

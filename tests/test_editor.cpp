@@ -658,6 +658,48 @@ class TestEditor : public QObject {
       if (spec.muscle.name == "zygomatic_major_left") QVERIFY(std::abs(spec.muscle.elasticity - 0.0042f) < 1e-6f);
   }
 
+  void saveAsPutsTheEditsInACopyAndLeavesTheOriginal() {
+    const fs::path avatar = copySamples(dir_, "save-as");
+    QVERIFY(window_->openFile(QString::fromStdString(avatar.string())));
+    const std::string layoutBefore = readAll(layoutOf(avatar)), descriptionBefore = readAll(avatar);
+    auto setElasticity = [&](const QString& value) {
+      window_->state()->selectMuscle("zygomatic_major_left");
+      auto* k = window_->findChild<QDoubleSpinBox*>(QStringLiteral("elasticity"));
+      QVERIFY(k);
+      k->setFocus();
+      k->selectAll();
+      QTest::keyClicks(k, value);
+      QTest::keyClick(k, Qt::Key_Return);
+    };
+    setElasticity(QStringLiteral("0.0051"));
+    QVERIFY(document()->isModified());
+
+    const fs::path copy = fs::path(dir_.path().toStdString()) / "elsewhere/avatars/mine.xml";
+    QVERIFY(window_->saveAs(QString::fromStdString(copy.string())));
+    QVERIFY(!document()->isModified());
+    QCOMPARE(document()->descriptionPath(), copy);
+    QCOMPARE(document()->layoutPath(), layoutOf(copy));
+    QCOMPARE(readAll(layoutOf(avatar)), layoutBefore);
+    QCOMPARE(readAll(avatar), descriptionBefore);
+    auto saved = face::loadMuscleLayout(layoutOf(copy));
+    QVERIFY(saved.ok());
+    auto elasticityIn = [](const face::MuscleLayout& layout) {
+      for (const auto& spec : layout.linear)
+        if (spec.muscle.name == "zygomatic_major_left") return spec.muscle.elasticity;
+      return -1.0f;
+    };
+    QVERIFY(std::abs(elasticityIn(*saved) - 0.0051f) < 1e-6f);
+
+    // Later saves go to the copy too; the copy opens on its own.
+    setElasticity(QStringLiteral("0.0047"));
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    QVERIFY(!document()->isModified());
+    QCOMPARE(readAll(layoutOf(avatar)), layoutBefore);
+    QVERIFY(window_->openFile(QString::fromStdString(copy.string())));
+    QCOMPARE(window_->issuesPanel()->count(), 0);
+    QVERIFY(std::abs(document()->findLinear("zygomatic_major_left")->muscle.elasticity - 0.0047f) < 1e-6f);
+  }
+
   void cleanupTestCase() {
     if (window_ && window_->document() && window_->document()->isModified()) {
       answerNextMessageBox(QStringLiteral("Discard"));

@@ -17,6 +17,7 @@
 #include "runtime/face/muscle_layout_writer.h"
 #include "runtime/body/biped.h"
 #include "runtime/model/avatar_description.h"
+#include "runtime/model/description_copy.h"
 #include "runtime/model/landmark_writer.h"
 #include "runtime/model/marker_writer.h"
 
@@ -344,6 +345,38 @@ Status AvatarDocument::save() {
   }
   undo_->setClean();
   discardRecovery();
+  return success();
+}
+
+Status AvatarDocument::saveAs(const fs::path& description) {
+  for (const Problem& problem : problems())
+    if (problem.blocksSaving) return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
+                                            " (fix it before saving)");
+  AVATARA_TRY(copy, model::copyDescription(description_, description, DataSearchPath::fromEnvironment()));
+  // The files the copy owns now are the ones edits go to; shared ones stay shared.
+  const auto moved = [&](const fs::path& file) {
+    std::error_code error;
+    const fs::path canonical = fs::weakly_canonical(file, error);
+    for (const model::DescriptionCopy::File& f : copy.files)
+      if (f.from == canonical) return f.to;
+    return file;
+  };
+  discardRecovery();  // the edits are about to be saved, in the copy
+  description_ = fs::absolute(description).lexically_normal();
+  layoutPath_ = moved(layoutPath_);
+  face_.knowledge.expressionFile = moved(face_.knowledge.expressionFile);
+  face_.layout.file = layout_.file = layoutPath_;
+  avatar_->description = description_;
+  for (model::Part& part : avatar_->parts) {
+    model::FaceFiles& files = part.motion.face;
+    if (files.empty()) continue;
+    files.muscles = moved(files.muscles);
+    files.actionUnits = moved(files.actionUnits);
+    files.expressions = moved(files.expressions);
+    files.visemes = moved(files.visemes);
+  }
+  AVATARA_CHECK(save());
+  emit pathsChanged();
   return success();
 }
 

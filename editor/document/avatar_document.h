@@ -106,6 +106,10 @@ class AvatarDocument : public QObject {
   // Writes the layout into its file and, if they changed, the expressions into theirs, each
   // atomically, keeping the files' text where nothing changed.
   Status save();
+  // Save As: the avatar copied to `description` (another name, any folder; see
+  // model::copyDescription: its own files go along, shared ones stay), the edits saved into
+  // the copy, and the document from then on the copy's. The original keeps its last save.
+  Status saveAs(const std::filesystem::path& description);
   const std::filesystem::path& expressionsPath() const { return face_.knowledge.expressionFile; }
 
   // Autosave: the layout beside its file under another name, never over it; found on the next
@@ -134,6 +138,7 @@ class AvatarDocument : public QObject {
   void faceRebound();
   void modifiedChanged(bool modified);
   void problemsChanged();
+  void pathsChanged();  // saved as another file: the description and the files it owns moved
 
  private:
   AvatarDocument();

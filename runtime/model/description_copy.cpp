@@ -1,0 +1,131 @@
+#include "runtime/model/description_copy.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include <pugixml.hpp>
+
+#include "runtime/core/atomic_file.h"
+#include "runtime/core/xml_text.h"
+
+namespace avatara::model {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Every attribute of the description format that names a file (docs/avatar-description.md).
+struct FileAttribute {
+  const char* element;
+  const char* attribute;
+};
+constexpr FileAttribute kFileAttributes[] = {
+    {"mesh", "src"},          {"material", "texture"},      {"face", "muscles"},         {"face", "action-units"},
+    {"face", "expressions"},  {"face", "visemes"},          {"skeleton", "template"},    {"skeleton", "joint-maps"},
+    {"phonemes", "src"},      {"behaviour-rules", "src"},   {"reading", "src"},
+};
+
+std::size_t lineAt(std::string_view text, std::size_t offset) {
+  return 1 + std::size_t(std::count(text.begin(), text.begin() + std::min(offset, text.size()), '\n'));
+}
+
+// `path` inside `folder` (both canonical): its path relative to the folder, else empty.
+fs::path inside(const fs::path& path, const fs::path& folder) {
+  const fs::path relative = path.lexically_relative(folder);
+  if (relative.empty() || *relative.begin() == "..") return {};
+  return relative;
+}
+
+// How the new description names a shared file it cannot find by the old name: relative when
+// the two share a folder below the root (the pair can move together), else absolute.
+std::string nameFrom(const fs::path& folder, const fs::path& file) {
+  auto f = folder.begin(), g = file.begin();
+  int common = 0;
+  while (f != folder.end() && g != file.end() && *f == *g) ++f, ++g, ++common;
+  if (common <= 1) return file.generic_string();
+  return file.lexically_relative(folder).generic_string();
+}
+
+}  // namespace
+
+Result<DescriptionCopy> planDescriptionCopy(const fs::path& description, const fs::path& target,
+                                            const DataSearchPath& searchPath) {
+  std::ifstream in(description, std::ios::binary);
+  if (!in) return errorAt(description.string(), "cannot be read");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  pugi::xml_document doc;
+  if (const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size()); !parsed)
+    return errorAt(description.string() + ":" + std::to_string(lineAt(text, std::size_t(parsed.offset))), parsed.description());
+
+  std::error_code error;
+  const fs::path from = fs::weakly_canonical(description, error);
+  const fs::path to = fs::weakly_canonical(fs::absolute(target), error);
+  if (from == to) return errorAt(target.string(), "is the description itself: save it instead");
+  const fs::path ownedFolder = from.parent_path(), newFolder = to.parent_path();
+
+  DescriptionCopy copy;
+  std::vector<xml_text::Edit> edits;
+  for (const FileAttribute& entry : kFileAttributes) {
+    for (const pugi::xpath_node& found : doc.select_nodes((std::string("//") + entry.element).c_str())) {
+      const pugi::xml_node node = found.node();
+      const pugi::xml_attribute attribute = node.attribute(entry.attribute);
+      if (!attribute) continue;
+      const std::string name = attribute.value();
+      const std::size_t open = std::size_t(node.offset_debug()) - 1;
+      const std::string where = description.string() + ":" + std::to_string(lineAt(text, open));
+      auto resolved = searchPath.resolve(name, description);
+      if (!resolved) return errorAt(where, "<" + std::string(entry.element) + " " + entry.attribute + ">: " + resolved.error().message);
+      if (fs::path(name).is_absolute()) continue;
+      const fs::path file = fs::weakly_canonical(*resolved, error);
+
+      std::string newName = name;
+      if (const fs::path owned = inside(file, ownedFolder); !owned.empty()) {
+        // The avatar's own file: copied to the same place beside the new description.
+        const fs::path destination = newFolder / owned;
+        const bool listed = std::any_of(copy.files.begin(), copy.files.end(),
+                                        [&](const DescriptionCopy::File& f) { return f.from == file; });
+        if (!listed && destination != file) copy.files.push_back({file, destination});
+        newName = owned.generic_string();
+      } else {
+        // Shared: kept as written when the new place finds the same file by it.
+        auto again = searchPath.resolve(name, to);
+        if (!again || fs::weakly_canonical(*again, error) != file) newName = nameFrom(newFolder, file);
+      }
+      if (newName == name) continue;
+      const xml_text::Span tag = xml_text::startTagSpan(text, open);
+      std::string changed = xml_text::withAttribute(std::string_view(text).substr(tag.begin, tag.end - tag.begin),
+                                                    entry.attribute, newName);
+      if (changed.empty()) return errorAt(where, "the <" + std::string(entry.element) + "> tag cannot be rewritten");
+      // One element may name several files: its edits are folded into one.
+      auto same = std::find_if(edits.begin(), edits.end(), [&](const xml_text::Edit& e) { return e.span == tag; });
+      if (same != edits.end()) {
+        same->text = xml_text::withAttribute(same->text, entry.attribute, newName);
+      } else {
+        edits.push_back({tag, std::move(changed)});
+      }
+    }
+  }
+  copy.text = xml_text::applyEdits(text, std::move(edits));
+  return copy;
+}
+
+Result<DescriptionCopy> copyDescription(const fs::path& description, const fs::path& target, const DataSearchPath& searchPath) {
+  AVATARA_TRY(plan, planDescriptionCopy(description, target, searchPath));
+  for (const DescriptionCopy::File& file : plan.files) {
+    std::ifstream in(file.from, std::ios::binary);
+    if (!in) return errorAt(file.from.string(), "cannot be read");
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::error_code error;
+    fs::create_directories(file.to.parent_path(), error);
+    if (error) return errorAt(file.to.parent_path().string(), "cannot be made: " + error.message());
+    AVATARA_CHECK(writeFileAtomically(file.to, bytes));
+  }
+  std::error_code error;
+  fs::create_directories(fs::absolute(target).parent_path(), error);
+  if (error) return errorAt(fs::absolute(target).parent_path().string(), "cannot be made: " + error.message());
+  AVATARA_CHECK(writeFileAtomically(target, plan.text));
+  return plan;
+}
+
+}  // namespace avatara::model
