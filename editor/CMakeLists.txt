@@ -11,6 +11,7 @@ avatara_add_library(avatara_editor
   commands/change_muscle_value_command.cpp
   commands/edit_expression_command.cpp
   commands/edit_rotator_command.cpp
+  commands/edit_viseme_command.cpp
   commands/edit_sphincter_command.cpp
   commands/move_landmark_command.cpp
   commands/move_marker_command.cpp

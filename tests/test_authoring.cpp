@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 
@@ -186,6 +187,45 @@ class TestAuthoring : public QObject {
       QVERIFY2(e->actionUnits == after[i].actionUnits, after[i].name.c_str());
     }
     QVERIFY(std::abs(again->findExpression("joy_mild")->actionUnits.at(12) - 0.85f * 0.4f) < 1e-6f);
+  }
+
+  void visemesRoundTripAndKeepTheirText() {
+    const fs::path folder = test::sourcePath("samples/avatars/makehuman/face");
+    auto knowledge = face::loadFaceKnowledge(folder / "action_units.xml", folder / "expressions.xml", folder / "visemes.xml");
+    QVERIFY(knowledge.ok());
+    const std::string original = readAll(folder / "visemes.xml");
+    QCOMPARE(face::mergeVisemes(original, knowledge->visemes, knowledge->visemes), original);
+
+    // Viseme 9 ("a") opens less and gains a pair; viseme 2 loses its jaw channel.
+    std::vector<face::Viseme> after = knowledge->visemes;
+    face::Viseme& a = *std::find_if(after.begin(), after.end(), [](const face::Viseme& v) { return v.id == 9; });
+    a.actionUnits[26] = 0.8f;
+    a.channels.push_back({"risorius_left", 0.25f, 0});
+    a.channels.push_back({"risorius_right", 0.25f, 0});
+    face::Viseme& f = *std::find_if(after.begin(), after.end(), [](const face::Viseme& v) { return v.id == 2; });
+    f.channels.clear();
+    const std::string merged = face::mergeVisemes(original, knowledge->visemes, after);
+    QVERIFY(merged.find("<pair name=\"risorius\" value=\"0.25\"/>") != std::string::npos);
+    QVERIFY(merged.find("<!-- The 20 visemes of the paper's Table 1") != std::string::npos);
+    // Only the two changed elements' lines differ.
+    auto lines = [](const std::string& text) {
+      std::vector<std::string> out;
+      std::istringstream in(text);
+      for (std::string line; std::getline(in, line);) out.push_back(line);
+      return out;
+    };
+    const auto was = lines(original), now = lines(merged);
+    QCOMPARE(now.size(), was.size());
+    int differing = 0;
+    for (std::size_t i = 0; i < was.size(); ++i) differing += was[i] != now[i];
+    QCOMPARE(differing, 2);  // the children's line of each
+
+    const fs::path dir = folder_(dir_) / "visemes";
+    fs::create_directories(dir);
+    std::ofstream(dir / "visemes.xml", std::ios::binary) << merged;
+    auto again = face::loadFaceKnowledge(folder / "action_units.xml", folder / "expressions.xml", dir / "visemes.xml");
+    QVERIFY2(again.ok(), again.ok() ? "" : again.error().message.c_str());
+    for (const face::Viseme& v : after) QVERIFY2(again->findViseme(v.id)->sameAs(v), v.name.c_str());
   }
 
   void mirroringWorksFromEitherSide() {

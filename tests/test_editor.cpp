@@ -525,6 +525,56 @@ class TestEditor : public QObject {
     shown->setCurrentIndex(0);
   }
 
+  // Viseme 9 ("a") shown: its jaw-drop slider closes the mouth when dragged down, its jaw
+  // channel opens it when raised, and both are saved into visemes.xml, nothing else changed.
+  void aVisemeIsEditedFromItsSlidersAndSaved() {
+    auto* shown = window_->findChild<QComboBox*>(QStringLiteral("shownExpression"));
+    shown->setCurrentIndex(shown->findData(QStringLiteral("viseme:9")));
+    auto* au26 = window_->findChild<QSlider*>(QStringLiteral("au26"));
+    auto* jaw = window_->findChild<QSlider*>(QStringLiteral("channel_jaw"));
+    QVERIFY(au26 && jaw);
+    QCOMPARE(au26->value(), 100);
+    QVERIFY(au26->isEnabled());
+    const face::Viseme before = *document()->findViseme(9);
+    const std::vector<face::Viseme> allBefore = document()->face().knowledge.visemes;
+    const std::size_t face = document()->faceMesh();
+    auto opening = [&] {
+      const auto& positions = viewport()->frame().meshes[face].positions;
+      return glm::distance(positions[*document()->avatar().findLandmark("upper_lip_center")->vertex],
+                           positions[*document()->avatar().findLandmark("lower_lip_center")->vertex]);
+    };
+    const float wide = opening();
+    const int commands = document()->undoStack()->index();
+    const QPoint handle = sliderHandle(au26);
+    QTest::mousePress(au26, Qt::LeftButton, {}, handle);
+    for (int i = 1; i <= 4; ++i) QTest::mouseMove(au26, handle - QPoint(i * au26->width() / 10, 0));
+    QTest::mouseRelease(au26, Qt::LeftButton, {}, handle - QPoint(4 * au26->width() / 10, 0));
+    QCOMPARE(document()->undoStack()->index(), commands + 1);  // one drag, one step
+    const float drop = document()->findViseme(9)->actionUnits.at(26);
+    QVERIFY2(drop < 0.8f && drop > 0.3f, qPrintable(QString::number(drop)));
+    const float narrower = opening();
+    QVERIFY2(narrower < wide - 0.001f, qPrintable(QStringLiteral("%1 → %2 m").arg(wide).arg(narrower)));
+
+    jaw->setFocus();
+    QTest::keyClick(jaw, Qt::Key_PageUp);  // a tenth of the jaw's range more
+    const face::Viseme* after = document()->findViseme(9);
+    const auto channel = std::find_if(after->channels.begin(), after->channels.end(),
+                                      [](const face::ChannelValue& c) { return c.channel == "jaw"; });
+    QVERIFY(channel != after->channels.end());
+    QVERIFY2(channel->value > 1.0f && channel->value < 5.0f, qPrintable(QString::number(channel->value)));  // degrees
+    QVERIFY(opening() > narrower);
+
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+    const fs::path folder = avatar_.parent_path() / "face";
+    auto saved = face::loadFaceKnowledge(folder / "action_units.xml", folder / "expressions.xml", folder / "visemes.xml");
+    QVERIFY2(saved.ok(), saved.ok() ? "" : saved.error().message.c_str());
+    QVERIFY(saved->findViseme(9)->sameAs(*after));
+    QVERIFY(!saved->findViseme(9)->sameAs(before));
+    for (const face::Viseme& v : allBefore)
+      if (v.id != 9) QVERIFY2(saved->findViseme(v.id)->sameAs(v), v.name.c_str());
+    shown->setCurrentIndex(0);
+  }
+
   void aMuscleDraggedOutOfItsRegionIsAWarning() {
     QTest::keyClick(window_.get(), Qt::Key_S);
     auto* list = window_->findChild<QListView*>(QStringLiteral("muscleList"));
@@ -585,6 +635,8 @@ class TestEditor : public QObject {
     QVERIFY(readAll(layoutOf(avatar_)) == original_);
     QVERIFY(readAll(avatar_.parent_path() / "face/expressions.xml") ==
             readAll(test::sourcePath("samples/avatars/makehuman/face/expressions.xml")));
+    QVERIFY(readAll(avatar_.parent_path() / "face/visemes.xml") ==
+            readAll(test::sourcePath("samples/avatars/makehuman/face/visemes.xml")));
     QVERIFY(readAll(avatar_) == readAll(test::sampleAvatarPath()));
   }
 

@@ -13,6 +13,7 @@ enum CommandId {
   kEditExpression,
   kMoveMarker,
   kMoveLandmark,
+  kEditViseme,
 };
 
 }  // namespace avatara::editor

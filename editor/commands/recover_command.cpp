@@ -7,16 +7,19 @@ RecoverCommand::RecoverCommand(AvatarDocument* document, AvatarDocument::Recover
       document_(document),
       layoutBefore_(document->layout()),
       expressionsBefore_(document->face().knowledge.expressions),
+      visemesBefore_(document->face().knowledge.visemes),
       recovered_(std::move(recovered)) {}
 
 void RecoverCommand::redo() {
   if (recovered_.layout) document_->replaceLayout(*recovered_.layout);
   if (recovered_.expressions) document_->replaceExpressions(*recovered_.expressions);
+  if (recovered_.visemes) document_->replaceVisemes(*recovered_.visemes);
 }
 
 void RecoverCommand::undo() {
   if (recovered_.layout) document_->replaceLayout(layoutBefore_);
   if (recovered_.expressions) document_->replaceExpressions(expressionsBefore_);
+  if (recovered_.visemes) document_->replaceVisemes(visemesBefore_);
 }
 
 }  // namespace avatara::editor

@@ -18,6 +18,7 @@ class RecoverCommand final : public QUndoCommand {
   AvatarDocument* document_;
   face::MuscleLayout layoutBefore_;
   std::vector<face::Expression> expressionsBefore_;
+  std::vector<face::Viseme> visemesBefore_;
   AvatarDocument::Recovered recovered_;
 };
 

@@ -49,6 +49,9 @@ Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& des
   document->openedExpressionsText_.assign(std::istreambuf_iterator<char>(expressions), {});
   document->openedExpressions_ = face.knowledge.expressions;
   document->savedExpressions_ = face.knowledge.expressions;
+  std::ifstream visemes(face.knowledge.visemeFile, std::ios::binary);
+  document->openedVisemesText_.assign(std::istreambuf_iterator<char>(visemes), {});
+  document->openedVisemes_ = document->savedVisemes_ = face.knowledge.visemes;
   for (const model::Part& part : document->avatar_->parts)
     if (part.motion.rig) document->rig_ = part.motion.rig;
   if (document->rig_) document->markers_ = document->savedMarkers_ = document->rig_->markers;
@@ -295,6 +298,19 @@ void AvatarDocument::replaceExpressions(const std::vector<face::Expression>& exp
   emit expressionChanged({});
 }
 
+void AvatarDocument::replaceViseme(const face::Viseme& viseme) {
+  for (face::Viseme& v : face_.knowledge.visemes)
+    if (v.id == viseme.id) v = viseme;
+  rebindKnowledge();
+  emit visemeChanged(viseme.id);
+}
+
+void AvatarDocument::replaceVisemes(const std::vector<face::Viseme>& visemes) {
+  face_.knowledge.visemes = visemes;
+  rebindKnowledge();
+  emit visemeChanged(0);
+}
+
 void AvatarDocument::rebindKnowledge() {
   auto bound = face::BoundKnowledge::bind(face_.knowledge, face_.rig);
   if (!bound) {
@@ -343,6 +359,10 @@ Status AvatarDocument::save() {
                                                                                  face_.knowledge.expressions)));
     savedExpressions_ = face_.knowledge.expressions;
   }
+  if (!sameVisemes(face_.knowledge.visemes, savedVisemes_)) {
+    AVATARA_CHECK(writeFileAtomically(visemesPath(), face::mergeVisemes(openedVisemesText_, openedVisemes_, face_.knowledge.visemes)));
+    savedVisemes_ = face_.knowledge.visemes;
+  }
   undo_->setClean();
   discardRecovery();
   return success();
@@ -365,6 +385,8 @@ Status AvatarDocument::saveAs(const fs::path& description) {
   description_ = fs::absolute(description).lexically_normal();
   layoutPath_ = moved(layoutPath_);
   face_.knowledge.expressionFile = moved(face_.knowledge.expressionFile);
+  face_.knowledge.visemeFile = moved(face_.knowledge.visemeFile);
+  face_.knowledge.actionUnitFile = moved(face_.knowledge.actionUnitFile);
   face_.layout.file = layout_.file = layoutPath_;
   avatar_->description = description_;
   for (model::Part& part : avatar_->parts) {
@@ -395,6 +417,14 @@ bool AvatarDocument::sameExpressions(const std::vector<face::Expression>& a, con
   return true;
 }
 
+fs::path AvatarDocument::visemesRecoveryPath() const {
+  return visemesPath().parent_path() / (visemesPath().filename().string() + ".recovery");
+}
+
+bool AvatarDocument::sameVisemes(const std::vector<face::Viseme>& a, const std::vector<face::Viseme>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const face::Viseme& x, const face::Viseme& y) { return x.sameAs(y); });
+}
+
 bool AvatarDocument::expressionsChanged() const { return !sameExpressions(face_.knowledge.expressions, openedExpressions_); }
 
 Status AvatarDocument::writeRecovery() const {
@@ -402,6 +432,8 @@ Status AvatarDocument::writeRecovery() const {
   if (expressionsChanged())
     AVATARA_CHECK(writeFileAtomically(expressionsRecoveryPath(), face::mergeExpressions(openedExpressionsText_, openedExpressions_,
                                                                                          face_.knowledge.expressions)));
+  if (!sameVisemes(face_.knowledge.visemes, openedVisemes_))
+    AVATARA_CHECK(writeFileAtomically(visemesRecoveryPath(), face::mergeVisemes(openedVisemesText_, openedVisemes_, face_.knowledge.visemes)));
   return success();
 }
 
@@ -424,6 +456,11 @@ AvatarDocument::Recovered AvatarDocument::pendingRecovery() const {
       if (!same) found.expressions = std::move(recovered->expressions);
     }
   }
+  if (fs::exists(visemesRecoveryPath(), ec)) {
+    const face::FaceKnowledge& k = face_.knowledge;
+    if (auto recovered = face::loadFaceKnowledge(k.actionUnitFile, k.expressionFile, visemesRecoveryPath()))
+      if (!sameVisemes(recovered->visemes, k.visemes)) found.visemes = std::move(recovered->visemes);
+  }
   return found;
 }
 
@@ -431,6 +468,7 @@ void AvatarDocument::discardRecovery() const {
   std::error_code ec;
   fs::remove(recoveryPath(), ec);
   fs::remove(expressionsRecoveryPath(), ec);
+  fs::remove(visemesRecoveryPath(), ec);
 }
 
 }  // namespace avatara::editor

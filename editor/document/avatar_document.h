@@ -84,6 +84,12 @@ class AvatarDocument : public QObject {
   void replaceExpressions(const std::vector<face::Expression>& expressions);
   const face::Expression* findExpression(const std::string& name) const { return face_.knowledge.findExpression(name); }
   std::optional<std::size_t> expressionIndex(const std::string& name) const;
+  // One of the 20 visemes put to `viseme` (its action units and channels); the table keeps
+  // its visemes, so there is no adding or removing.
+  void replaceViseme(const face::Viseme& viseme);
+  void replaceVisemes(const std::vector<face::Viseme>& visemes);
+  const face::Viseme* findViseme(int id) const { return face_.knowledge.findViseme(id); }
+  const std::filesystem::path& visemesPath() const { return face_.knowledge.visemeFile; }
   void replaceRotator(const std::string& name, const face::RotatorSpec& spec);
   void replaceSphincter(const std::string& name, const face::SphincterSpec& spec);
   const face::RotatorSpec* findRotator(const std::string& name) const;
@@ -103,8 +109,8 @@ class AvatarDocument : public QObject {
   const face::SphincterSpec* findSphincter(const std::string& name) const;
   std::optional<std::size_t> linearIndex(const std::string& name) const;
 
-  // Writes the layout into its file and, if they changed, the expressions into theirs, each
-  // atomically, keeping the files' text where nothing changed.
+  // Writes the layout into its file and, if they changed, the expressions and visemes into
+  // theirs, each atomically, keeping the files' text where nothing changed.
   Status save();
   // Save As: the avatar copied to `description` (another name, any folder; see
   // model::copyDescription: its own files go along, shared ones stay), the edits saved into
@@ -116,12 +122,14 @@ class AvatarDocument : public QObject {
   // open after a crash.
   std::filesystem::path recoveryPath() const;
   std::filesystem::path expressionsRecoveryPath() const;
+  std::filesystem::path visemesRecoveryPath() const;
   Status writeRecovery() const;
   // Recovery files that differ from what was loaded, read; none when there are none.
   struct Recovered {
     std::optional<face::MuscleLayout> layout;
     std::optional<std::vector<face::Expression>> expressions;
-    bool empty() const { return !layout && !expressions; }
+    std::optional<std::vector<face::Viseme>> visemes;
+    bool empty() const { return !layout && !expressions && !visemes; }
   };
   Recovered pendingRecovery() const;
   void discardRecovery() const;
@@ -132,6 +140,7 @@ class AvatarDocument : public QObject {
   void landmarksChanged();
   void rigChanged();
   void expressionChanged(const QString& name);  // empty: several
+  void visemeChanged(int id);                   // 0: several
   void regionChanged(const QString& name);
   void layoutChanged();  // several things at once (recovery, mirroring)
   // The face was rebound: every evaluated pose is out of date.
@@ -146,6 +155,7 @@ class AvatarDocument : public QObject {
   void rebindKnowledge();
   bool expressionsChanged() const;
   static bool sameExpressions(const std::vector<face::Expression>& a, const std::vector<face::Expression>& b);
+  static bool sameVisemes(const std::vector<face::Viseme>& a, const std::vector<face::Viseme>& b);
   bool rebindInPlace(const face::LinearMuscleSpec& before, const face::LinearMuscleSpec& after);
 
   std::filesystem::path description_, layoutPath_;
@@ -157,6 +167,8 @@ class AvatarDocument : public QObject {
   face::MuscleLayout openedLayout_;
   std::string openedExpressionsText_;
   std::vector<face::Expression> openedExpressions_, savedExpressions_;
+  std::string openedVisemesText_;
+  std::vector<face::Viseme> openedVisemes_, savedVisemes_;
   std::shared_ptr<const body::Rig> rig_;
   body::Markers markers_, savedMarkers_;
   std::vector<model::Landmark> landmarks_, savedLandmarks_, openedLandmarks_;

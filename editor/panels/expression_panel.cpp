@@ -1,5 +1,6 @@
 #include "editor/panels/expression_panel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QComboBox>
@@ -20,11 +21,14 @@
 #include <QVBoxLayout>
 
 #include "editor/commands/edit_expression_command.h"
+#include "editor/commands/edit_viseme_command.h"
 #include "editor/document/avatar_document.h"
 #include "editor/editor_state.h"
 #include "render/camera.h"
 #include "render/face_sheet.h"
 #include "render/offscreen_renderer.h"
+#include "runtime/core/angles.h"
+#include "runtime/face/face_rig.h"
 
 namespace avatara::editor {
 
@@ -34,6 +38,7 @@ ExpressionPanel::ExpressionPanel(EditorState* state, QWidget* parent)
       shown_(new QComboBox),
       intensity_(new QSlider(Qt::Horizontal)),
       units_(new QVBoxLayout),
+      channelsTitle_(new QLabel),
       channels_(new QVBoxLayout) {
   shown_->setObjectName(QStringLiteral("shownExpression"));
   intensity_->setObjectName(QStringLiteral("expressionIntensity"));
@@ -59,7 +64,7 @@ ExpressionPanel::ExpressionPanel(EditorState* state, QWidget* parent)
   auto* unitsBox = new QWidget;
   auto* both = new QVBoxLayout(unitsBox);
   both->addLayout(units_);
-  both->addWidget(new QLabel(tr("<b>Muscles</b> (a pose to look at, not saved)")));
+  both->addWidget(channelsTitle_);
   both->addLayout(channels_);
   both->addStretch(1);
   auto* scroll = new QScrollArea;
@@ -97,7 +102,11 @@ void ExpressionPanel::setDocument(AvatarDocument* document) {
       reloadList();
       showUnits();
     });
-    connect(document_, &AvatarDocument::faceRebound, this, &ExpressionPanel::reloadChannels);
+    connect(document_, &AvatarDocument::visemeChanged, this, &ExpressionPanel::showUnits);
+    connect(document_, &AvatarDocument::faceRebound, this, [this] {
+      reloadChannels();
+      showUnits();
+    });
   }
   reloadList();
   reloadUnits();
@@ -179,10 +188,19 @@ void ExpressionPanel::reloadChannels() {
     channelSliders_.push_back(slider);
     const face::Rotator* rotator = rig.rotator(c);
     const float lo = rotator ? rotator->minAngle : 0.0f, hi = rotator ? rotator->maxAngle : 1.0f;
+    connect(slider, &QSlider::sliderPressed, this, [this] { ++gesture_; });
     connect(slider, &QSlider::valueChanged, this, [this, name, lo, hi](int value) {
-      if (!updating_) state_->setContraction(name, lo + (hi - lo) * float(value) / 100.0f);
+      if (updating_) return;
+      const float v = lo + (hi - lo) * float(value) / 100.0f;
+      if (editedViseme() > 0) channelMoved(name, v);
+      else state_->setContraction(name, v);
     });
   }
+}
+
+int ExpressionPanel::editedViseme() const {
+  const QString key = shown_->currentData().toString();
+  return key.startsWith(QLatin1String("viseme:")) ? key.mid(7).toInt() : 0;
 }
 
 std::string ExpressionPanel::editedExpression() const {
@@ -194,30 +212,84 @@ void ExpressionPanel::applyShown() {
   const QString key = shown_->currentData().toString();
   const float intensity = float(intensity_->value()) / 100.0f;
   state_->showExpression(editedExpression(), intensity);
-  state_->showViseme(key.startsWith(QLatin1String("viseme:")) ? key.mid(7).toInt() : 0, intensity);
+  state_->showViseme(editedViseme(), intensity);
   showUnits();
 }
 
-// With an expression shown, the sliders are its action units; otherwise the free pose's.
+// With an expression shown, the sliders are its action units; with a viseme, its action units
+// and channels; otherwise the free pose's.
 void ExpressionPanel::showUnits() {
   if (!document_) return;
   updating_ = true;
   const face::Expression* e = document_->findExpression(editedExpression());
-  const bool viseme = shown_->currentData().toString().startsWith(QLatin1String("viseme:"));
+  const face::Viseme* v = editedViseme() > 0 ? document_->findViseme(editedViseme()) : nullptr;
+  const face::ActionUnitWeights* own = e ? &e->actionUnits : v ? &v->actionUnits : nullptr;
   for (auto& [id, slider] : unitSliders_) {
     float value = state_->actionUnit(id);
-    if (e) {
-      const auto it = e->actionUnits.find(id);
-      value = it == e->actionUnits.end() ? 0.0f : it->second;
+    if (own) {
+      const auto it = own->find(id);
+      value = it == own->end() ? 0.0f : it->second;
     }
     slider->setValue(int(std::lround(value * 100.0f)));
-    slider->setEnabled(!viseme);  // visemes are not edited here (yet)
   }
+  const face::FaceRig& rig = document_->face().rig;
+  for (std::size_t c = 0; c < channelSliders_.size() && c < rig.channelCount(); ++c) {
+    const std::string name = rig.channelName(c);
+    const face::Rotator* rotator = rig.rotator(c);
+    const float lo = rotator ? rotator->minAngle : 0.0f, hi = rotator ? rotator->maxAngle : 1.0f;
+    float value = state_->contraction(name);
+    if (v) {
+      value = 0.0f;
+      for (const face::ChannelValue& channel : v->channels)
+        if (channel.channel == name) value = rotator ? channel.value * kDegree : channel.value;  // authored in degrees
+    }
+    channelSliders_[c]->setValue(hi > lo ? int(std::lround(100.0f * (value - lo) / (hi - lo))) : 0);
+  }
+  channelsTitle_->setText(v ? tr("<b>Muscles</b> (the viseme's own channels, saved with it)")
+                            : tr("<b>Muscles</b> (a pose to look at, not saved)"));
   updating_ = false;
+}
+
+void ExpressionPanel::channelMoved(const std::string& channel, float value) {
+  const face::Viseme* v = document_ ? document_->findViseme(editedViseme()) : nullptr;
+  if (!v) return;
+  face::Viseme after = *v;
+  const face::FaceRig& rig = document_->face().rig;
+  const auto index = rig.channel(channel);
+  const bool rotator = index && rig.rotator(*index);
+  const float written = rotator ? value / kDegree : value;
+  // A mirrored muscle moves with its partner, as everywhere else in the editor.
+  std::vector<std::string> names{channel};
+  if (const auto* spec = document_->findLinear(channel); spec && !spec->mirror.empty()) names.push_back(spec->mirror);
+  for (const std::string& name : names) {
+    auto it = std::find_if(after.channels.begin(), after.channels.end(), [&](const face::ChannelValue& c) { return c.channel == name; });
+    if (std::abs(written) < 1e-6f) {
+      if (it != after.channels.end()) after.channels.erase(it);
+    } else if (it != after.channels.end()) {
+      it->value = written;
+    } else {
+      // Beside its partner, left first, so the file can say both as one <pair>.
+      const bool left = name.ends_with("_left"), right = name.ends_with("_right");
+      const std::string partner = left ? name.substr(0, name.size() - 5) + "_right"
+                                  : right ? name.substr(0, name.size() - 6) + "_left" : std::string();
+      auto at = std::find_if(after.channels.begin(), after.channels.end(),
+                             [&](const face::ChannelValue& c) { return !partner.empty() && c.channel == partner; });
+      if (at == after.channels.end()) after.channels.push_back({name, written, 0});
+      else after.channels.insert(left ? at : at + 1, {name, written, 0});
+    }
+  }
+  document_->undoStack()->push(new EditVisemeCommand(document_, *v, after, gesture_));
 }
 
 void ExpressionPanel::unitMoved(int id, int value) {
   if (updating_ || !document_) return;
+  if (const face::Viseme* v = editedViseme() > 0 ? document_->findViseme(editedViseme()) : nullptr) {
+    face::Viseme after = *v;
+    if (value == 0) after.actionUnits.erase(id);
+    else after.actionUnits[id] = float(value) / 100.0f;
+    document_->undoStack()->push(new EditVisemeCommand(document_, *v, after, gesture_));
+    return;
+  }
   const face::Expression* e = document_->findExpression(editedExpression());
   if (!e) {
     state_->setActionUnit(id, float(value) / 100.0f);

@@ -3,6 +3,8 @@
 // paper's 20 visemes (Table 1) as poses. Everything a face shows is a blend of these.
 #pragma once
 
+#include <algorithm>
+
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -20,6 +22,9 @@ struct ChannelValue {
   std::string channel;
   float value = 0.0f;
   int line = 0;
+
+  // The same setting, wherever it was written.
+  bool sameAs(const ChannelValue& other) const { return channel == other.channel && value == other.value; }
 };
 
 struct ActionUnit {
@@ -54,6 +59,14 @@ struct Viseme {
   ActionUnitWeights actionUnits;
   std::vector<ChannelValue> channels;
   int line = 0;
+
+  // The same viseme, wherever it was written.
+  bool sameAs(const Viseme& other) const {
+    return id == other.id && name == other.name && mandarin == other.mandarin && english == other.english &&
+           oculus == other.oculus && actionUnits == other.actionUnits &&
+           std::equal(channels.begin(), channels.end(), other.channels.begin(), other.channels.end(),
+                      [](const ChannelValue& a, const ChannelValue& b) { return a.sameAs(b); });
+  }
 };
 
 struct FaceKnowledge {

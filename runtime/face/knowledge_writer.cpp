@@ -76,4 +76,57 @@ std::string mergeExpressions(std::string_view original, const std::vector<Expres
   return xt::applyEdits(original, std::move(edits));
 }
 
+std::string formatViseme(const Viseme& v, const std::string& indent) {
+  std::string out = indent + "<viseme id=\"" + std::to_string(v.id) + "\"" + attr("name", v.name);
+  if (!v.mandarin.empty()) out += attr("mandarin", v.mandarin);
+  if (!v.english.empty()) out += attr("english", v.english);
+  if (!v.oculus.empty()) out += attr("oculus", v.oculus);
+  out += ">\n" + indent + "  ";
+  for (const auto& [id, w] : v.actionUnits) out += "<au id=\"" + std::to_string(id) + "\"" + attr("intensity", xt::number(w)) + "/>";
+  const auto suffixed = [](const std::string& name, std::string_view suffix) {
+    return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  for (std::size_t i = 0; i < v.channels.size(); ++i) {
+    const ChannelValue& c = v.channels[i];
+    // x_left followed by x_right at the same value: the pair the reader expanded.
+    if (i + 1 < v.channels.size() && suffixed(c.channel, "_left")) {
+      const std::string stem = c.channel.substr(0, c.channel.size() - 5);
+      const ChannelValue& next = v.channels[i + 1];
+      if (next.channel == stem + "_right" && next.value == c.value) {
+        out += "<pair" + attr("name", stem) + attr("value", xt::number(c.value)) + "/>";
+        ++i;
+        continue;
+      }
+    }
+    out += "<channel" + attr("name", c.channel) + attr("value", xt::number(c.value)) + "/>";
+  }
+  return out + "\n" + indent + "</viseme>\n";
+}
+
+std::string formatVisemes(const std::vector<Viseme>& visemes) {
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<visemes version=\"1\">\n";
+  for (const Viseme& v : visemes) out += formatViseme(v, "  ");
+  return out + "</visemes>\n";
+}
+
+std::string mergeVisemes(std::string_view original, const std::vector<Viseme>& before, const std::vector<Viseme>& after) {
+  pugi::xml_document doc;
+  if (!doc.load_buffer(original.data(), original.size())) return formatVisemes(after);
+  const auto find = [](const std::vector<Viseme>& all, int id) -> const Viseme* {
+    for (const Viseme& v : all)
+      if (v.id == id) return &v;
+    return nullptr;
+  };
+  std::vector<xt::Edit> edits;
+  for (pugi::xml_node node : doc.document_element().children("viseme")) {
+    const int id = node.attribute("id").as_int();
+    const Viseme* was = find(before, id);
+    const Viseme* now = find(after, id);
+    if (!now || (was && was->sameAs(*now))) continue;
+    edits.push_back(xt::rewriteElement(original, std::size_t(node.offset_debug()) - 1,
+                                       [&](const std::string& indent) { return formatViseme(*now, indent); }));
+  }
+  return xt::applyEdits(original, std::move(edits));
+}
+
 }  // namespace avatara::face

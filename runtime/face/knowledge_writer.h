@@ -1,7 +1,7 @@
-// Writes the expression knowledge base (docs/face-knowledge.md), for the editor and any tool
-// that changes one, the way the muscle layout writer does: exact numbers, and saved into the
-// file's own text element by element, so that unchanged expressions keep their text and
-// comments and an unchanged knowledge base leaves the file byte for byte as it was.
+// Writes the expression and viseme knowledge bases (docs/face-knowledge.md), for the editor and
+// any tool that changes one, the way the muscle layout writer does: exact numbers, and saved
+// into the file's own text element by element, so that unchanged expressions and visemes keep
+// their text and comments and an unchanged knowledge base leaves the file byte for byte as it was.
 #pragma once
 
 #include <string>
@@ -21,5 +21,14 @@ std::string mergeExpressions(std::string_view original, const std::vector<Expres
 // An expression's element: `<expression name=... base=... intensity=.../>` when it is still
 // its base at that intensity, else its action units.
 std::string formatExpression(const Expression& expression, const std::vector<Expression>& all, const std::string& indent);
+
+// A viseme's element, its attributes, action units and channels on one line between its tags;
+// a channel written for both sides (`x_left` and `x_right`, the same value) as one <pair>.
+std::string formatViseme(const Viseme& viseme, const std::string& indent);
+std::string formatVisemes(const std::vector<Viseme>& visemes);
+
+// `original` (the text `before` was read from) with each changed viseme rewritten. The table's
+// visemes are fixed (1..20): none is added or removed.
+std::string mergeVisemes(std::string_view original, const std::vector<Viseme>& before, const std::vector<Viseme>& after);
 
 }  // namespace avatara::face
