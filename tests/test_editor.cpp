@@ -267,6 +267,31 @@ class TestEditor : public QObject {
     QCOMPARE(document()->undoStack()->count(), commands + 2);
   }
 
+  // K's handle sits on the line, K from V2 toward V1: dragged toward V1 it stretches the pull.
+  void theElasticityHandleStretchesThePull() {
+    const std::string muscle = window_->state()->selectedMuscle();
+    const face::LinearMuscleSpec* bound = nullptr;
+    for (const auto& spec : document()->boundLinear())
+      if (spec.muscle.name == muscle) bound = &spec;
+    QVERIFY(bound);
+    const face::LinearMuscle before = bound->muscle;
+    const glm::vec3 axis = glm::normalize(before.insertion - before.attachment);
+    const auto k = viewport()->project(before.insertion - axis * before.elasticity);
+    const auto v1 = viewport()->project(before.attachment), v2 = viewport()->project(before.insertion);
+    QVERIFY(k && v1 && v2);
+    QVERIFY2(std::hypot(k->x() - v2->x(), k->y() - v2->y()) > 10.0, "the K handle is under V2 at this zoom");
+    const QPointF toward = (*v1 - *v2) / std::hypot(v1->x() - v2->x(), v1->y() - v2->y());
+    const int commands = document()->undoStack()->count();
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*k));
+    for (int i = 1; i <= 4; ++i) QTest::mouseMove(viewport(), toPoint(*k + toward * (3.0 * i)));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*k + toward * 12.0));
+    QCOMPARE(document()->undoStack()->count(), commands + 1);
+    const float after = document()->findLinear(document()->ownerOf(muscle)->name)->muscle.elasticity;
+    const float expected = before.elasticity + 12.0f / viewport()->pixelsPerUnit(before.insertion);
+    QVERIFY2(std::abs(after - expected) < 0.25f * (expected - before.elasticity),
+             qPrintable(QStringLiteral("K %1 → %2, expected about %3").arg(before.elasticity).arg(after).arg(expected)));
+  }
+
   void theContractionSliderMovesTheMouthCornerAsTheRuntimeDoes() {
     auto* list = window_->findChild<QListView*>(QStringLiteral("muscleList"));
     QVERIFY(list);

@@ -92,6 +92,14 @@ void MuscleDrag::move(ToolContext& context, const QPointF& point) {
                                               std::clamp(angle, 1.0f * kDegree, 179.0f * kDegree), gesture_));
       break;
     }
+    case MuscleHandle::Elasticity: {
+      // Along the line: how far from V2 toward V1 the pointer is, on the view plane through V2.
+      const glm::vec3 axis = glm::normalize(m.insertion - m.attachment);
+      const float k = glm::dot(m.insertion - context.viewport->onViewPlane(point, m.insertion), axis);
+      const float most = std::max(glm::distance(m.insertion, m.attachment), m.elasticity);
+      undo->push(new ChangeMuscleValueCommand(&document, owned, MuscleValue::Elasticity, std::clamp(k, 1e-4f, most), gesture_));
+      break;
+    }
     case MuscleHandle::None: break;
   }
 }

@@ -40,6 +40,9 @@ GizmoPoints gizmoPoints(const Viewport& viewport, const face::LinearMuscle& m) {
   g.outerRadius = m.attachment + right * m.outerRadius;
   const glm::vec3 side = perpendicular(g.axis, up, right);
   g.zoneAngle = m.attachment + m.outerRadius * (std::cos(m.zoneAngle) * g.axis + std::sin(m.zoneAngle) * side);
+  // K is the most a vertex moves (c = 1, on the axis, at the peak of the radial factor): shown
+  // from V2 toward V1, where the insertion would be pulled at most.
+  g.elasticity = m.insertion - g.axis * m.elasticity;
   return g;
 }
 
@@ -47,6 +50,7 @@ MuscleHandle handleAt(const Viewport& viewport, const face::LinearMuscle& muscle
   const GizmoPoints g = gizmoPoints(viewport, muscle);
   const std::pair<MuscleHandle, glm::vec3> handles[] = {{MuscleHandle::Insertion, g.insertion},
                                                         {MuscleHandle::Attachment, g.attachment},
+                                                        {MuscleHandle::Elasticity, g.elasticity},
                                                         {MuscleHandle::ZoneAngle, g.zoneAngle},
                                                         {MuscleHandle::InnerRadius, g.innerRadius},
                                                         {MuscleHandle::OuterRadius, g.outerRadius}};
@@ -121,6 +125,15 @@ void paintMuscleGizmo(QPainter& painter, const Viewport& viewport, const face::L
       painter.drawRect(QRectF(p->x() - 4, p->y() - 4, 8, 8));
     }
   };
+  // K: the pull's reach along the line, ending in a diamond.
+  if (const auto k = viewport.project(g.elasticity)) {
+    painter.setPen(QPen(QColor(230, 90, 230), 3.0, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(*v2, *k);
+    painter.setPen(QPen(Qt::black, 1.0));
+    painter.setBrush(QColor(230, 90, 230));
+    const QPointF diamond[] = {*k + QPointF(0, -5), *k + QPointF(5, 0), *k + QPointF(0, 5), *k + QPointF(-5, 0)};
+    painter.drawPolygon(diamond, 4);
+  }
   handle(g.innerRadius, QColor(120, 220, 120));
   handle(g.outerRadius, QColor(90, 170, 255));
   handle(g.zoneAngle, QColor(255, 210, 60));
