@@ -81,7 +81,10 @@ void paintMuscleGizmo(QPainter& painter, const Viewport& viewport, const face::L
   const QColor line = style == GizmoStyle::Selected ? QColor(255, 210, 60)
                       : style == GizmoStyle::Mirrored ? QColor(150, 200, 255, 200)
                                                       : QColor(230, 230, 230, 95);
-  painter.setPen(QPen(line, style == GizmoStyle::Selected ? 2.0 : 1.2));
+  // One-pixel pens wherever the look allows: Qt's raster engine draws them with its fast
+  // cosmetic stroker, where a wider one is stroked into a path and filled, which for the large
+  // rings costs milliseconds a frame.
+  painter.setPen(QPen(line, style == GizmoStyle::Selected ? 2.0 : 1.0));
   painter.drawLine(*v1, *v2);
   const double dot = style == GizmoStyle::Selected ? 5.0 : 3.0;
   painter.setBrush(QColor(200, 120, 60));  // bone
@@ -94,9 +97,9 @@ void paintMuscleGizmo(QPainter& painter, const Viewport& viewport, const face::L
   // Rs and Rf: spheres about V1, seen as rings.
   painter.setBrush(Qt::NoBrush);
   const double perUnit = viewport.pixelsPerUnit(m.attachment);
-  painter.setPen(QPen(QColor(120, 220, 120, 200), 1.2, Qt::DashLine));
+  painter.setPen(QPen(QColor(120, 220, 120, 200), 1.0, Qt::DashLine));
   painter.drawEllipse(*v1, m.innerRadius * perUnit, m.innerRadius * perUnit);
-  painter.setPen(QPen(QColor(90, 170, 255, 200), 1.2, Qt::DashLine));
+  painter.setPen(QPen(QColor(90, 170, 255, 200), 1.0, Qt::DashLine));
   painter.drawEllipse(*v1, m.outerRadius * perUnit, m.outerRadius * perUnit);
   // The cone: its rim at Rf and four of its edges.
   const glm::vec3 side = glm::normalize(g.zoneAngle - m.attachment - glm::dot(g.zoneAngle - m.attachment, g.axis) * g.axis);
