@@ -646,6 +646,28 @@ class TestEditor : public QObject {
     QVERIFY2(wider.b.x > ellipsoid.b.x + 2e-3f, qPrintable(QString::number(wider.b.x - ellipsoid.b.x)));
     QCOMPARE(wider.b.y, ellipsoid.b.y);  // only that radius
     QVERIFY(document()->face().rig.boundVertexCount() >= selectedBefore);  // the lips' muscles reach as far or further
+
+    // A facing shape has an arrow at its group's centre; the handle on the cone's rim, dragged
+    // away from the arrow, accepts normals further from its direction (a smaller min-cosine).
+    QTest::mouseClick(regions->viewport(), Qt::LeftButton, {},
+                      regions->visualItemRect(regions->findItems(QStringLiteral("upper_face"), Qt::MatchExactly).front()).center());
+    const model::RegionGroup group = document()->layout().findRegion("upper_face")->definition.include[1];
+    QCOMPARE(group.shapes[1].kind, model::RegionShape::Kind::Facing);
+    const glm::vec3 centre = 0.5f * (group.shapes[0].a + group.shapes[0].b);
+    const glm::vec3 d = glm::normalize(group.shapes[1].b);  // (0, -1, 0): the rim handle lies off it, toward +x or +z
+    const float angle = std::acos(group.shapes[1].radius);
+    const glm::vec3 side = glm::normalize(glm::cross(glm::cross(d, glm::vec3(1, 0, 0)), d));
+    const auto rim = viewport()->project(centre + 0.03f * (std::cos(angle) * d + std::sin(angle) * side));
+    const auto tip = viewport()->project(centre + 0.03f * d);
+    QVERIFY(rim && tip);
+    const QPointF away = (*rim - *tip) / std::hypot(rim->x() - tip->x(), rim->y() - tip->y());
+    const int facingSteps = document()->undoStack()->index();
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, toPoint(*rim));
+    QTest::mouseMove(viewport(), toPoint(*rim + away * 10.0));
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, toPoint(*rim + away * 20.0));
+    QCOMPARE(document()->undoStack()->index(), facingSteps + 1);
+    const float cosine = document()->layout().findRegion("upper_face")->definition.include[1].shapes[1].radius;
+    QVERIFY2(cosine < group.shapes[1].radius - 0.02f, qPrintable(QStringLiteral("%1 → %2").arg(group.shapes[1].radius).arg(cosine)));
     QTest::keyClick(window_.get(), Qt::Key_S);
   }
 
