@@ -43,6 +43,7 @@
 #include "runtime/face/face_blend.h"
 #include "runtime/face/muscle_layout_writer.h"
 #include "runtime/model/avatar_frame.h"
+#include "runtime/model/marker_writer.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -742,6 +743,8 @@ class TestEditor : public QObject {
     const fs::path recovery = layoutOf(avatar).string() + ".recovery";
     QVERIFY(fs::exists(recovery));
     QCOMPARE(readAll(layoutOf(avatar)), original_);  // the original is never written over
+    QCOMPARE(readAll(avatar), readAll(test::sampleAvatarPath()));
+    const glm::vec3 wristBefore = model::readSkeletonMarkers(avatar).at("wrist_left");
 
     answerNextMessageBox(QStringLiteral("Recover"));
     QVERIFY(window_->openFile(QString::fromStdString(avatar.string())));
@@ -749,8 +752,11 @@ class TestEditor : public QObject {
     const face::LinearMuscleSpec* muscle = document()->findLinear("zygomatic_major_left");
     QVERIFY(muscle);
     QVERIFY2(std::abs(muscle->muscle.elasticity - 0.0042f) < 1e-6f, qPrintable(QString::number(muscle->muscle.elasticity)));
+    QVERIFY2(document()->markers().at("wrist_left").y > wristBefore.y + 0.002f, "the dragged marker was not recovered");
     QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
     QVERIFY(!fs::exists(recovery));  // saved: nothing left to recover
+    QVERIFY(!fs::exists(avatar.string() + ".recovery"));
+    QVERIFY(model::readSkeletonMarkers(avatar).at("wrist_left").y > wristBefore.y + 0.002f);
     auto saved = face::loadMuscleLayout(layoutOf(avatar));
     QVERIFY(saved.ok());
     for (const auto& spec : saved->linear)
@@ -822,8 +828,17 @@ static int editThenDie(const QString& avatar) {
   QTest::keyClicks(k, QStringLiteral("0.0042"));
   QTest::keyClick(k, Qt::Key_Return);
   if (!window.document()->isModified()) return 5;
+  // And a marker dragged up in the body view.
+  QTest::keyClick(&window, Qt::Key_K);
+  QTest::keyClick(&window, Qt::Key_3);
+  const auto wrist = window.viewport()->project(window.document()->markers().at("wrist_left"));
+  if (!wrist) return 8;
+  QTest::mousePress(window.viewport(), Qt::LeftButton, {}, wrist->toPoint());
+  QTest::mouseMove(window.viewport(), (*wrist + QPointF(0, -4)).toPoint());
+  QTest::mouseRelease(window.viewport(), Qt::LeftButton, {}, (*wrist + QPointF(0, -8)).toPoint());
   const std::string recovery = window.document()->recoveryPath().string();
-  if (!QTest::qWaitFor([&] { return fs::exists(recovery); }, 30000)) return 6;
+  const std::string descriptionRecovery = window.document()->descriptionRecoveryPath().string();
+  if (!QTest::qWaitFor([&] { return fs::exists(recovery) && fs::exists(descriptionRecovery); }, 30000)) return 6;
   std::raise(SIGKILL);
   return 7;
 }

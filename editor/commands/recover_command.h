@@ -1,5 +1,6 @@
-// Taking back the unsaved changes of a session that stopped (its recovery files): the layout
-// and the expressions as they were, as one step that can be undone.
+// Taking back the unsaved changes of a session that stopped (its recovery files): the layout,
+// the expressions, the visemes, the markers and the landmarks as they were, as one step that
+// can be undone.
 #pragma once
 
 #include <QUndoCommand>
@@ -19,6 +20,8 @@ class RecoverCommand final : public QUndoCommand {
   face::MuscleLayout layoutBefore_;
   std::vector<face::Expression> expressionsBefore_;
   std::vector<face::Viseme> visemesBefore_;
+  body::Markers markersBefore_;
+  std::vector<model::Landmark> landmarksBefore_;
   AvatarDocument::Recovered recovered_;
 };
 

@@ -1,5 +1,8 @@
 #include "editor/document/avatar_document.h"
 
+#include <cstdio>
+#include <limits>
+
 #include <algorithm>
 #include <fstream>
 #include <iterator>
@@ -417,6 +420,16 @@ bool AvatarDocument::sameExpressions(const std::vector<face::Expression>& a, con
   return true;
 }
 
+fs::path AvatarDocument::descriptionRecoveryPath() const {
+  return description_.parent_path() / (description_.filename().string() + ".recovery");
+}
+
+bool AvatarDocument::landmarksMoved(const std::vector<model::Landmark>& since) const {
+  for (std::size_t i = 0; i < landmarks_.size() && i < since.size(); ++i)
+    if (landmarks_[i].position != since[i].position) return true;
+  return false;
+}
+
 fs::path AvatarDocument::visemesRecoveryPath() const {
   return visemesPath().parent_path() / (visemesPath().filename().string() + ".recovery");
 }
@@ -434,6 +447,19 @@ Status AvatarDocument::writeRecovery() const {
                                                                                          face_.knowledge.expressions)));
   if (!sameVisemes(face_.knowledge.visemes, openedVisemes_))
     AVATARA_CHECK(writeFileAtomically(visemesRecoveryPath(), face::mergeVisemes(openedVisemesText_, openedVisemes_, face_.knowledge.visemes)));
+  if ((rig_ && markers_ != savedMarkers_) || landmarksMoved(savedLandmarks_)) {
+    // The description as saved, with the markers and landmarks as they are now, written to a
+    // temporary name first so that a crash never leaves a half-edited recovery file.
+    const fs::path recovery = descriptionRecoveryPath();
+    const fs::path building = recovery.string() + ".part";
+    std::ifstream in(description_, std::ios::binary);
+    AVATARA_CHECK(writeFileAtomically(building, std::string(std::istreambuf_iterator<char>(in), {})));
+    if (rig_) AVATARA_CHECK(model::writeSkeletonMarkers(building, markers_));
+    AVATARA_CHECK(model::writeLandmarks(building, landmarks_));
+    std::error_code error;
+    fs::rename(building, recovery, error);
+    if (error) return errorAt(recovery.string(), "cannot be written: " + error.message());
+  }
   return success();
 }
 
@@ -461,6 +487,26 @@ AvatarDocument::Recovered AvatarDocument::pendingRecovery() const {
     if (auto recovered = face::loadFaceKnowledge(k.actionUnitFile, k.expressionFile, visemesRecoveryPath()))
       if (!sameVisemes(recovered->visemes, k.visemes)) found.visemes = std::move(recovered->visemes);
   }
+  if (fs::exists(descriptionRecoveryPath(), ec)) {
+    const body::Markers markers = model::readSkeletonMarkers(descriptionRecoveryPath());
+    if (rig_ && !markers.empty() && markers != markers_) found.markers = markers;
+    std::vector<model::Landmark> landmarks = landmarks_;
+    for (const model::LandmarkPoint& point : model::readLandmarkPoints(descriptionRecoveryPath())) {
+      glm::vec3 p;
+      if (std::sscanf(point.text.c_str(), "%f %f %f", &p.x, &p.y, &p.z) != 3) continue;
+      for (model::Landmark& l : landmarks) {
+        if (l.name != point.name) continue;
+        l.position = p;
+        // A landmark snapped to a mesh was written at its vertex: find that vertex again.
+        if (const model::MeshInstance* mesh = l.vertex ? avatar_->findMesh(l.mesh) : nullptr) {
+          float best = std::numeric_limits<float>::max();
+          for (std::uint32_t v = 0; v < mesh->mesh.positions.size(); ++v)
+            if (const float d = glm::distance(mesh->mesh.positions[v], p); d < best) best = d, l.vertex = v;
+        }
+      }
+    }
+    if (landmarksMoved(landmarks)) found.landmarks = std::move(landmarks);
+  }
   return found;
 }
 
@@ -469,6 +515,7 @@ void AvatarDocument::discardRecovery() const {
   fs::remove(recoveryPath(), ec);
   fs::remove(expressionsRecoveryPath(), ec);
   fs::remove(visemesRecoveryPath(), ec);
+  fs::remove(descriptionRecoveryPath(), ec);
 }
 
 }  // namespace avatara::editor

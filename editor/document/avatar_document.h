@@ -123,13 +123,17 @@ class AvatarDocument : public QObject {
   std::filesystem::path recoveryPath() const;
   std::filesystem::path expressionsRecoveryPath() const;
   std::filesystem::path visemesRecoveryPath() const;
+  // Moved markers and landmarks: a copy of the description beside it with them written in.
+  std::filesystem::path descriptionRecoveryPath() const;
   Status writeRecovery() const;
   // Recovery files that differ from what was loaded, read; none when there are none.
   struct Recovered {
     std::optional<face::MuscleLayout> layout;
     std::optional<std::vector<face::Expression>> expressions;
     std::optional<std::vector<face::Viseme>> visemes;
-    bool empty() const { return !layout && !expressions && !visemes; }
+    std::optional<body::Markers> markers;
+    std::optional<std::vector<model::Landmark>> landmarks;
+    bool empty() const { return !layout && !expressions && !visemes && !markers && !landmarks; }
   };
   Recovered pendingRecovery() const;
   void discardRecovery() const;
@@ -155,6 +159,7 @@ class AvatarDocument : public QObject {
   void rebindKnowledge();
   bool expressionsChanged() const;
   static bool sameExpressions(const std::vector<face::Expression>& a, const std::vector<face::Expression>& b);
+  bool landmarksMoved(const std::vector<model::Landmark>& since) const;
   static bool sameVisemes(const std::vector<face::Viseme>& a, const std::vector<face::Viseme>& b);
   bool rebindInPlace(const face::LinearMuscleSpec& before, const face::LinearMuscleSpec& after);
 

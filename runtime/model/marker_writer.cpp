@@ -44,4 +44,16 @@ Status writeSkeletonMarkers(const fs::path& description, const body::Markers& ma
   return writeFileAtomically(description, spliced);
 }
 
+body::Markers readSkeletonMarkers(const fs::path& description) {
+  body::Markers markers;
+  pugi::xml_document doc;
+  if (!doc.load_file(description.c_str())) return markers;
+  for (const pugi::xpath_node& found : doc.select_nodes("//skeleton/marker")) {
+    glm::vec3 p;
+    if (std::sscanf(found.node().attribute("position").value(), "%f %f %f", &p.x, &p.y, &p.z) == 3)
+      markers[found.node().attribute("name").value()] = p;
+  }
+  return markers;
+}
+
 }  // namespace avatara::model

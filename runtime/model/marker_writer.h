@@ -12,4 +12,7 @@ namespace avatara::model {
 
 Status writeSkeletonMarkers(const std::filesystem::path& description, const body::Markers& markers);
 
+// The markers of a description's <skeleton>, as written; empty when it has none or cannot be read.
+body::Markers readSkeletonMarkers(const std::filesystem::path& description);
+
 }  // namespace avatara::model
