@@ -27,8 +27,11 @@ avatara_add_library(avatara_editor
   panels/issues_panel.cpp
   panels/muscle_list_model.cpp
   panels/muscle_panel.cpp
+  panels/preview_panel.cpp
   panels/region_panel.cpp
   panels/rotator_panel.cpp
+  preview/performance_preview.cpp
+  preview/timeline_view.cpp
   tools/muscle_drag.cpp
   tools/landmark_tool.cpp
   tools/marker_tool.cpp
@@ -51,15 +54,18 @@ avatara_add_library(avatara_editor
   panels/issues_panel.h
   panels/muscle_list_model.h
   panels/muscle_panel.h
+  panels/preview_panel.h
   panels/region_panel.h
   panels/rotator_panel.h
+  preview/performance_preview.h
+  preview/timeline_view.h
   tools/tool_manager.h
   viewport/viewport.h
 )
 set_target_properties(avatara_editor PROPERTIES AUTOMOC ON)
 target_link_libraries(avatara_editor
   PUBLIC avatara_runtime Qt6::Widgets
-  PRIVATE avatara_render avatara_plugin_assimp Qt6::OpenGL)
+  PRIVATE avatara_render avatara_plugin_assimp avatara_plugin_espeak Qt6::OpenGL)
 
 add_executable(avatara-editor app/main.cpp)
 target_link_libraries(avatara-editor PRIVATE avatara_editor)

@@ -28,6 +28,7 @@
 #include "editor/document/avatar_document.h"
 #include "editor/panels/expression_panel.h"
 #include "editor/panels/issues_panel.h"
+#include "editor/panels/preview_panel.h"
 #include "editor/panels/muscle_panel.h"
 #include "editor/panels/region_panel.h"
 #include "editor/panels/rotator_panel.h"
@@ -101,6 +102,7 @@ void MainWindow::createDocks() {
   rotatorPanel_ = new RotatorPanel(&state_);
   expressionPanel_ = new ExpressionPanel(&state_);
   issuesPanel_ = new IssuesPanel;
+  previewPanel_ = new PreviewPanel(viewport_);
   auto* muscles = dock(tr("Muscles"), QStringLiteral("musclesDock"), musclePanel_, Qt::RightDockWidgetArea);
   auto* regions = dock(tr("Regions"), QStringLiteral("regionsDock"), regionPanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(muscles, regions);
@@ -114,6 +116,8 @@ void MainWindow::createDocks() {
   history->setEmptyLabel(tr("<opened>"));
   auto* historyDock = dock(tr("History"), QStringLiteral("historyDock"), history, Qt::BottomDockWidgetArea);
   tabifyDockWidget(issuesDock_, historyDock);
+  auto* previewDock = dock(tr("Preview"), QStringLiteral("previewDock"), previewPanel_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(historyDock, previewDock);
   // The view gets the height; the issues and the history need a few lines.
   resizeDocks({issuesDock_}, {150}, Qt::Vertical);
   resizeDocks({muscles, findChild<QDockWidget*>(QStringLiteral("faceDock"))}, {340, 300}, Qt::Horizontal);
@@ -305,6 +309,7 @@ void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
   rotatorPanel_->setDocument(nullptr);
   expressionPanel_->setDocument(nullptr);
   issuesPanel_->setDocument(nullptr);
+  previewPanel_->setDocument(nullptr);
   state_.selectMuscle({});
   state_.selectRegion({});
   state_.clearPreview();
@@ -324,6 +329,7 @@ void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
   rotatorPanel_->setDocument(d);
   expressionPanel_->setDocument(d);
   issuesPanel_->setDocument(d);
+  previewPanel_->setDocument(d);
   updateTitle();
 }
 

@@ -23,6 +23,7 @@ namespace avatara::editor {
 class AvatarDocument;
 class ExpressionPanel;
 class IssuesPanel;
+class PreviewPanel;
 class MusclePanel;
 class RegionPanel;
 class RotatorPanel;
@@ -55,6 +56,7 @@ class MainWindow final : public QMainWindow {
   ToolManager* tools() const { return tools_; }
   MusclePanel* musclePanel() const { return musclePanel_; }
   IssuesPanel* issuesPanel() const { return issuesPanel_; }
+  PreviewPanel* previewPanel() const { return previewPanel_; }
   QUndoGroup* undoGroup() const { return undoGroup_; }
 
  protected:
@@ -85,6 +87,7 @@ class MainWindow final : public QMainWindow {
   RotatorPanel* rotatorPanel_;
   ExpressionPanel* expressionPanel_;
   IssuesPanel* issuesPanel_;
+  PreviewPanel* previewPanel_;
   QDockWidget* issuesDock_ = nullptr;
   QTimer* autosaveTimer_;
   QMenu* recentMenu_ = nullptr;

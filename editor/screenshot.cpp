@@ -2,12 +2,17 @@
 
 #include <QApplication>
 #include <QBuffer>
+#include <QDockWidget>
+#include <QLineEdit>
 #include <QElapsedTimer>
 #include <QImage>
 #include <QPixmap>
 
 #include "editor/document/avatar_document.h"
 #include "editor/main_window.h"
+#include "editor/panels/preview_panel.h"
+#include "editor/preview/performance_preview.h"
+#include "runtime/player/performance_player.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
 #include "runtime/body/rig.h"
@@ -58,6 +63,20 @@ Status takeScreenshot(const ScreenshotRequest& request) {
         known = true;
       }
     if (!known) return Error{"--view must be face, bust, body, left or right, got '" + request.view.toStdString() + "'"};
+  }
+  if (!request.say.isEmpty()) {
+    PreviewPanel* panel = window.previewPanel();
+    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("previewDock"))) dock->raise();
+    panel->findChild<QLineEdit*>(QStringLiteral("previewText"))->setText(request.say);
+    panel->speak();
+    QElapsedTimer waited;
+    waited.start();
+    while (!panel->preview()->player()) {
+      QApplication::processEvents(QEventLoop::AllEvents, 50);
+      if (waited.elapsed() > 60000) return Error{"the sentence was not scheduled within 60 s"};
+    }
+    const player::PerformancePlayer& player = *panel->preview()->player();
+    panel->seek(request.at >= 0.0 ? request.at : 0.5 * (player.begin() + player.end()));
   }
   // Let the window map and the viewport draw its still, antialiased picture.
   QElapsedTimer clock;

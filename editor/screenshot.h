@@ -18,6 +18,8 @@ struct ScreenshotRequest {
   QString region;           // the region to select (shown as the brush paints it)
   QString joint;            // the joint to select (its skin weights shown by the marker tool)
   QString view;             // face, bust, body, left or right; empty: the face (or the muscle)
+  QString say;              // a sentence performed in the preview dock (English), shown at `at`
+  double at = -1.0;         // seconds into it; negative: the middle
   int width = 1400, height = 900;
 };
 

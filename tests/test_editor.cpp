@@ -43,7 +43,11 @@
 #include "runtime/face/face_blend.h"
 #include "runtime/face/muscle_layout_writer.h"
 #include "runtime/model/avatar_frame.h"
+#include "editor/panels/preview_panel.h"
+#include "editor/preview/performance_preview.h"
+#include "editor/preview/timeline_view.h"
 #include "runtime/model/marker_writer.h"
+#include "runtime/pipeline/schedule.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -763,7 +767,56 @@ class TestEditor : public QObject {
       if (spec.muscle.name == "zygomatic_major_left") QVERIFY(std::abs(spec.muscle.elasticity - 0.0042f) < 1e-6f);
   }
 
+  // A sentence typed in the preview dock is performed: its words and visemes on the timeline,
+  // the lips closed where the timeline's playhead is on the m of "form", open on a vowel.
+  void aTypedSentenceIsPerformedWithItsTracks() {
+    editor::PreviewPanel* panel = window_->previewPanel();
+    auto* text = panel->findChild<QLineEdit*>(QStringLiteral("previewText"));
+    QVERIFY(text);
+    text->setFocus();
+    QTest::keyClicks(text, QStringLiteral("Hello, and welcome! Here is the form you need."));
+    QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("previewSpeak")), Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return panel->preview()->player() != nullptr; }, 60000));
+    const pipeline::Schedule& schedule = *panel->preview()->schedule();
+    QCOMPARE(schedule.words.size(), std::size_t(9));
+    QVERIFY(panel->playing());  // it plays as soon as it is ready
+    QVERIFY(QTest::qWaitFor([&] { return panel->timeline()->time() > 0.2; }, 20000));
+
+    const auto form = std::find_if(schedule.words.begin(), schedule.words.end(), [](const auto& w) { return w.text == "form"; });
+    QVERIFY(form != schedule.words.end());
+    const speech::VisemeSegment* m = nullptr;
+    const speech::VisemeSegment* vowel = nullptr;
+    for (const auto& v : schedule.visemes) {
+      if (v.viseme == 1 && v.start >= form->start - 0.05 && v.end <= form->end + 0.05) m = &v;
+      // The longest of the finals (the vowels, 9–19 in Table 1).
+      if (v.viseme >= 9 && v.viseme <= 19 && (!vowel || v.end - v.start > vowel->end - vowel->start)) vowel = &v;
+    }
+    QVERIFY2(m, "no b-p-m viseme in 'form'");
+    QVERIFY2(vowel, "no vowel in the sentence");
+    const std::size_t face = document()->faceMesh();
+    auto lipGap = [&] {
+      const auto& positions = viewport()->frame().meshes[face].positions;
+      return glm::distance(positions[*document()->avatar().findLandmark("upper_lip_center")->vertex],
+                           positions[*document()->avatar().findLandmark("lower_lip_center")->vertex]);
+    };
+    editor::TimelineView* timeline = panel->timeline();
+    const int y = timeline->height() / 2;
+    QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(int(timeline->xOf(0.5 * (m->start + m->end))), y));
+    QVERIFY(!panel->playing());  // scrubbing stops playback
+    const float closed = lipGap();
+    QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(int(timeline->xOf(0.5 * (vowel->start + vowel->end))), y));
+    const float open = lipGap();
+    QVERIFY2(open > closed + 0.004f, qPrintable(QStringLiteral("lips %1 m apart on the m, %2 m on the vowel").arg(closed).arg(open)));
+    QVERIFY2(closed < 0.004f, qPrintable(QString::number(closed)));
+    // Leaving the preview gives the editing pose back.
+    panel->stop();
+    QVERIFY(lipGap() < open);
+  }
+
   void saveAsPutsTheEditsInACopyAndLeavesTheOriginal() {
+    // The killed child's window took the activation under bare Xvfb: shortcuts need it back.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     const fs::path avatar = copySamples(dir_, "save-as");
     QVERIFY(window_->openFile(QString::fromStdString(avatar.string())));
     const std::string layoutBefore = readAll(layoutOf(avatar)), descriptionBefore = readAll(avatar);

@@ -1,5 +1,6 @@
 // avatara-editor: the authoring application. All of it lives in the avatara_editor library;
 // this only reads the command line and opens the window.
+#include <cmath>
 #include <cstdio>
 
 #include <QApplication>
@@ -37,7 +38,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption joint(QStringLiteral("joint"), QStringLiteral("With --screenshot: the joint to select."), QStringLiteral("name"));
   const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("With --screenshot: face, bust, body, left or right."),
                                 QStringLiteral("view"));
-  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view});
+  const QCommandLineOption say(QStringLiteral("say"), QStringLiteral("With --screenshot: a sentence to perform in the preview."),
+                               QStringLiteral("text"));
+  const QCommandLineOption at(QStringLiteral("at"), QStringLiteral("With --say: the moment shown, in seconds (default: the middle)."),
+                              QStringLiteral("seconds"));
+  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at});
   parser.process(app);
 
   bool ok = false;
@@ -64,7 +69,15 @@ int main(int argc, char** argv) {
       return 2;
     }
     avatara::editor::ScreenshotRequest request{files.front(), parser.value(screenshot), parser.value(select), value,
-                                               parser.value(tool), parser.value(region), parser.value(joint), parser.value(view)};
+                                               parser.value(tool), parser.value(region), parser.value(joint), parser.value(view),
+                                               parser.value(say)};
+    if (parser.isSet(at)) {
+      request.at = parser.value(at).toDouble(&ok);
+      if (!ok || !std::isfinite(request.at) || request.at < 0.0) {
+        std::fprintf(stderr, "avatara-editor: --at must be a number of seconds, 0 or more, got '%s'\n", qPrintable(parser.value(at)));
+        return 2;
+      }
+    }
     const auto result = avatara::editor::takeScreenshot(request);
     if (!result.ok()) {
       std::fprintf(stderr, "avatara-editor: %s\n", result.error().message.c_str());

@@ -166,6 +166,15 @@ void Viewport::refreshPose() {
   sceneChanged();
 }
 
+void Viewport::showFrame(const model::AvatarFrame& frame) {
+  AvatarDocument* document = context_.document;
+  if (!document || frame.meshes.size() != frame_.meshes.size()) return;
+  frame_ = frame;
+  bvh_.refit(frame_.meshes[document->faceMesh()].positions);
+  frameDirty_ = true;
+  sceneChanged();
+}
+
 void Viewport::updateOverlay() {
   overlayDirty_ = false;
   AvatarDocument* document = context_.document;

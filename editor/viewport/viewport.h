@@ -57,6 +57,9 @@ class Viewport : public QWidget {
 
   // Evaluates the preview pose again (after an edit or a slider move) and repaints.
   void refreshPose();
+  // Shows a frame evaluated elsewhere (a performance at some time) until the pose is next
+  // refreshed. It must come from model::restFrame of the document's avatar.
+  void showFrame(const model::AvatarFrame& frame);
   const model::AvatarFrame& frame() const { return frame_; }
 
   // The face mesh's surface under a widget point, on the mesh as it is drawn now.

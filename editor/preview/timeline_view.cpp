@@ -1,0 +1,116 @@
+#include "editor/preview/timeline_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QMouseEvent>
+#include <QPainter>
+
+#include "runtime/pipeline/schedule.h"
+
+namespace avatara::editor {
+
+namespace {
+
+constexpr int kLabelWidth = 90;  // the tracks' names on the left
+constexpr int kRuler = 16;       // seconds along the top
+constexpr int kTrackCount = 5;
+
+const char* const kTracks[] = {"Words", "Visemes", "Expressions", "Head", "Gestures"};
+
+}  // namespace
+
+TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
+  setMinimumHeight(kRuler + kTrackCount * 12 + 4);
+  setMouseTracking(false);
+}
+
+void TimelineView::setSchedule(const pipeline::Schedule* schedule, double begin, double end) {
+  schedule_ = schedule;
+  begin_ = begin;
+  end_ = std::max(end, begin + 1e-3);
+  time_ = std::clamp(time_, begin_, end_);
+  update();
+}
+
+void TimelineView::setTime(double t) {
+  time_ = std::clamp(t, begin_, end_);
+  update();
+}
+
+double TimelineView::xOf(double t) const {
+  return kLabelWidth + (t - begin_) / (end_ - begin_) * std::max(1, width() - kLabelWidth - 4);
+}
+
+double TimelineView::timeAt(double x) const {
+  return std::clamp(begin_ + (x - kLabelWidth) / std::max(1, width() - kLabelWidth - 4) * (end_ - begin_), begin_, end_);
+}
+
+void TimelineView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || !schedule_) return;
+  setTime(timeAt(event->position().x()));
+  emit scrubbed(time_);
+}
+
+void TimelineView::mouseMoveEvent(QMouseEvent* event) {
+  if (!(event->buttons() & Qt::LeftButton) || !schedule_) return;
+  setTime(timeAt(event->position().x()));
+  emit scrubbed(time_);
+}
+
+void TimelineView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  const int kRow = std::max(12, (height() - kRuler - 4) / kTrackCount);
+  painter.fillRect(rect(), palette().base());
+  painter.setPen(palette().text().color());
+  for (int i = 0; i < kTrackCount; ++i)
+    painter.drawText(QRect(4, kRuler + i * kRow, kLabelWidth - 8, kRow), Qt::AlignVCenter | Qt::AlignLeft, tr(kTracks[i]));
+  if (!schedule_) {
+    painter.drawText(rect().adjusted(kLabelWidth, 0, 0, 0), Qt::AlignCenter, tr("Type a sentence and press Speak"));
+    return;
+  }
+  // The ruler: a tick every second (every tenth when zoomed in far enough to read them).
+  painter.setPen(palette().mid().color());
+  const double step = (end_ - begin_) > 12.0 ? 1.0 : 0.5;
+  for (double t = std::ceil(begin_ / step) * step; t <= end_; t += step) {
+    const double x = xOf(t);
+    painter.drawLine(QPointF(x, kRuler - 5), QPointF(x, kRuler));
+    if (std::fmod(std::abs(t), 1.0) < 1e-6) painter.drawText(QPointF(x + 2, kRuler - 6), QString::number(t, 'f', 0) + QStringLiteral(" s"));
+  }
+  auto span = [&](int row, double a, double b, const QColor& fill, const QString& text) {
+    const QRectF box(xOf(a), kRuler + row * kRow + 2, std::max(1.0, xOf(b) - xOf(a)), kRow - 4);
+    painter.fillRect(box, fill);
+    painter.setPen(QColor(20, 20, 20));
+    if (box.width() > 12) painter.drawText(box.adjusted(2, 0, -1, 0), Qt::AlignVCenter | Qt::AlignLeft, text);
+  };
+  for (const pipeline::ScheduledWord& w : schedule_->words)
+    span(0, w.start, w.end, QColor(170, 200, 255), QString::fromStdString(w.text));
+  for (const speech::VisemeSegment& v : schedule_->visemes)
+    span(1, v.start, v.end, v.viseme == 1 ? QColor(255, 170, 150) : QColor(200, 230, 190), QString::number(v.viseme));
+  for (const pipeline::ScheduledExpression& e : schedule_->expressions) {
+    // The envelope: rising to its peak, holding, falling away.
+    const double top = kRuler + 2 * kRow + 3, bottom = kRuler + 3 * kRow - 3;
+    const double peak = bottom - (bottom - top) * std::clamp(double(e.intensity), 0.0, 1.0);
+    QPolygonF envelope{{xOf(e.approach), bottom}, {xOf(e.peak), peak}, {xOf(e.relax), peak}, {xOf(e.end), bottom}};
+    painter.setBrush(QColor(255, 220, 120, 160));
+    painter.setPen(QColor(160, 120, 20));
+    painter.drawPolygon(envelope);
+    painter.drawText(QPointF(xOf(e.peak) + 2, top + 10), QString::fromStdString(e.name));
+  }
+  auto movements = [&](int row, const std::vector<pipeline::ScheduledMovement>& list, const QColor& fill) {
+    for (const pipeline::ScheduledMovement& m : list) {
+      span(row, m.start, m.end, fill, QString::fromStdString(m.kind));
+      painter.setPen(QPen(QColor(200, 40, 40), 2.0));
+      const double x = xOf(m.stroke);
+      painter.drawLine(QPointF(x, kRuler + row * kRow + 1), QPointF(x, kRuler + (row + 1) * kRow - 1));  // the stroke
+    }
+  };
+  movements(3, schedule_->head, QColor(210, 190, 240));
+  movements(4, schedule_->gestures, QColor(240, 200, 170));
+  // The playhead.
+  painter.setPen(QPen(QColor(230, 60, 60), 1.5));
+  const double x = xOf(time_);
+  painter.drawLine(QPointF(x, 0), QPointF(x, height()));
+}
+
+}  // namespace avatara::editor
