@@ -88,7 +88,7 @@ void PreviewPanel::setDocument(AvatarDocument* document) {
 }
 
 void PreviewPanel::speak() {
-  if (!document_ || text_->text().trimmed().isEmpty()) return;
+  if (!document_ || text_->text().trimmed().isEmpty() || preview_->busy()) return;
   pause();
   pipeline::ScheduleRequest request;
   request.text = text_->text().trimmed().toStdString();
