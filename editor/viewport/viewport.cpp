@@ -161,6 +161,7 @@ void Viewport::refreshPose() {
   if (!document) return;
   const face::FacePose pose = context_.state->pose(*document);
   face::evaluate(document->avatar(), document->face().rig, pose, frame_);
+  performing_ = false;
   bvh_.refit(frame_.meshes[document->faceMesh()].positions);
   frameDirty_ = true;
   sceneChanged();
@@ -170,6 +171,7 @@ void Viewport::showFrame(const model::AvatarFrame& frame) {
   AvatarDocument* document = context_.document;
   if (!document || frame.meshes.size() != frame_.meshes.size()) return;
   frame_ = frame;
+  performing_ = true;
   bvh_.refit(frame_.meshes[document->faceMesh()].positions);
   frameDirty_ = true;
   sceneChanged();
@@ -366,6 +368,7 @@ void Viewport::paintEvent(QPaintEvent*) {
     return;
   }
   painter.drawImage(QPointF(0, 0), picture_);
+  if (performing_) return;  // a performance is watched, not edited
   paintGizmos(painter);
   if (Tool* tool = tools_->current()) tool->paint(context_, painter);
 }

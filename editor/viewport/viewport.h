@@ -111,6 +111,7 @@ class Viewport : public QWidget {
   QTimer* settle_ = nullptr;
   bool needsUpload_ = false, frameDirty_ = true, overlayDirty_ = true, sceneDirty_ = true;
   bool settled_ = false;
+  bool performing_ = false;  // showing a frame from showFrame(): no editing gizmos over it
   OrbitCamera camera_;
   bool wireframe_ = false;
   model::AvatarFrame frame_;
