@@ -44,6 +44,9 @@
 #include "runtime/face/muscle_layout_writer.h"
 #include "runtime/model/avatar_frame.h"
 #include "editor/panels/preview_panel.h"
+#include "motiondb/clip_import.h"
+#include "motiondb/database.h"
+#include "runtime/player/performance_player.h"
 #include "editor/preview/performance_preview.h"
 #include "editor/preview/timeline_view.h"
 #include "runtime/model/marker_writer.h"
@@ -811,6 +814,49 @@ class TestEditor : public QObject {
     // Leaving the preview gives the editing pose back.
     panel->stop();
     QVERIFY(lipGap() < open);
+  }
+
+  // With a unit database of the sample gestures, the greeting is spliced onto the body: at its
+  // stroke a hand is up, far above where it hangs at rest.
+  void thePreviewSplicesGesturesFromAUnitDatabase() {
+    const body::Rig& rig = *document()->rig();
+    const fs::path file = fs::path(dir_.path().toStdString()) / "preview-gestures.db";
+    {
+      auto db = motiondb::Database::create(file, "makehuman", rig.skeleton, document()->avatar().jointMaps());
+      QVERIFY2(db, db ? "" : db.error().message.c_str());
+      for (const auto& entry : fs::directory_iterator(test::sourcePath("samples/motions"))) {
+        if (entry.path().extension() != ".xml") continue;
+        auto clip = motiondb::authoredClip(*db, entry.path());
+        QVERIFY2(clip, clip ? "" : clip.error().message.c_str());
+        QVERIFY(db->importClip(*clip));
+      }
+      QVERIFY(db->buildGraph({}));
+    }
+    editor::PreviewPanel* panel = window_->previewPanel();
+    panel->setMotionDatabase(QString::fromStdString(file.string()));
+    QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("previewSpeak")), Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return !panel->preview()->busy(); }, 60000));
+    QVERIFY(panel->preview()->player() && panel->preview()->player()->bodyLanguage());
+    const pipeline::Schedule& schedule = *panel->preview()->schedule();
+    const auto greeting = std::find_if(schedule.gestures.begin(), schedule.gestures.end(),
+                                       [](const auto& g) { return g.kind == "greeting"; });
+    QVERIFY2(greeting != schedule.gestures.end(), "no greeting on 'Hello'");
+
+    const std::size_t skin = *document()->avatar().meshIndex(rig.mesh);
+    const auto& rest = document()->avatar().meshAt(skin)->mesh.positions;
+    auto nearest = [&](const glm::vec3& p) {
+      std::size_t best = 0;
+      for (std::size_t v = 0; v < rest.size(); ++v)
+        if (glm::distance(rest[v], p) < glm::distance(rest[best], p)) best = v;
+      return best;
+    };
+    const std::size_t left = nearest(document()->markers().at("wrist_left")), right = nearest(document()->markers().at("wrist_right"));
+    panel->seek(greeting->stroke);
+    const auto& posed = viewport()->frame().meshes[skin].positions;
+    const float raised = std::max(posed[left].y - rest[left].y, posed[right].y - rest[right].y);
+    QVERIFY2(raised > 0.15f, qPrintable(QStringLiteral("the higher wrist rose %1 m at the greeting's stroke").arg(raised)));
+    panel->setMotionDatabase({});
+    panel->stop();
   }
 
   void saveAsPutsTheEditsInACopyAndLeavesTheOriginal() {

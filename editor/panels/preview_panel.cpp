@@ -1,6 +1,8 @@
 #include "editor/panels/preview_panel.h"
 
 #include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -26,6 +28,7 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
       language_(new QComboBox),
       speak_(new QPushButton(tr("Speak"))),
       playPause_(new QPushButton(tr("Play"))),
+      gestures_(new QPushButton(tr("Gestures: none"))),
       status_(new QLabel),
       clock_(new QTimer(this)) {
   text_->setObjectName(QStringLiteral("previewText"));
@@ -42,6 +45,7 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
   row->addWidget(language_);
   row->addWidget(speak_);
   row->addWidget(playPause_);
+  row->addWidget(gestures_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(row);
   layout->addWidget(status_);
@@ -52,6 +56,13 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
   connect(text_, &QLineEdit::returnPressed, this, &PreviewPanel::speak);
   connect(speak_, &QPushButton::clicked, this, &PreviewPanel::speak);
   connect(playPause_, &QPushButton::clicked, this, [this] { playing() ? pause() : play(); });
+  gestures_->setObjectName(QStringLiteral("previewGestures"));
+  gestures_->setToolTip(tr("The motion database the gestures are spliced from"));
+  connect(gestures_, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Gestures from a motion database"), QString(),
+                                                      tr("Motion databases (*.db);;All files (*)"));
+    if (!file.isEmpty()) setMotionDatabase(file);
+  });
   connect(timeline_, &TimelineView::scrubbed, this, [this](double t) {
     pause();
     showAt(t);
@@ -85,6 +96,11 @@ void PreviewPanel::setDocument(AvatarDocument* document) {
   playPause_->setEnabled(false);
   status_->clear();
   if (document_) frame_ = model::restFrame(document_->avatar());
+}
+
+void PreviewPanel::setMotionDatabase(const QString& file) {
+  preview_->setMotionDatabase(file.toStdString());
+  gestures_->setText(file.isEmpty() ? tr("Gestures: none") : tr("Gestures: %1").arg(QFileInfo(file).fileName()));
 }
 
 void PreviewPanel::speak() {

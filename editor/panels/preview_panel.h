@@ -35,6 +35,8 @@ class PreviewPanel final : public QWidget {
 
   // Schedules the typed sentence; `finished` or `failed` of the preview follow.
   void speak();
+  // The unit database gestures are spliced from (empty: none).
+  void setMotionDatabase(const QString& file);
   void play();
   void pause();
   bool playing() const;
@@ -58,6 +60,7 @@ class PreviewPanel final : public QWidget {
   QComboBox* language_;
   QPushButton* speak_;
   QPushButton* playPause_;
+  QPushButton* gestures_;
   QLabel* status_;
   QTimer* clock_;
   QElapsedTimer elapsed_;

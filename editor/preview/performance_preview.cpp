@@ -2,6 +2,8 @@
 
 #include <QMetaObject>
 
+#include "motiondb/database.h"
+#include "motiondb/database_unit_library.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/player/performance_player.h"
@@ -13,6 +15,7 @@ PerformancePreview::PerformancePreview(QObject* parent) : QObject(parent) {}
 
 PerformancePreview::~PerformancePreview() {
   if (worker_.joinable()) worker_.join();
+  player_.reset();  // before the library it spliced from
 }
 
 void PerformancePreview::reset() {
@@ -20,6 +23,8 @@ void PerformancePreview::reset() {
   ++generation_;  // a result still queued is dropped
   busy_ = false;
   player_.reset();
+  library_.reset();
+  database_.reset();
   face_.reset();
   pendingFace_.reset();
   avatar_ = nullptr;
@@ -56,8 +61,32 @@ void PerformancePreview::deliver(int generation, Result<pipeline::Job> job) {
   }
   warnings_ = job->warnings;
   face_ = std::move(pendingFace_);
+  player_.reset();
   player_ = std::make_unique<player::PerformancePlayer>(*avatar_, face_.get(), *job->schedule,
                                                         player::PerformanceOptions{job->audio ? job->audio->duration() : 0.0});
+  if (!motionDb_.empty()) {
+    // Spliced as `avatara say --motion-db` splices: the database opened afresh each time, so
+    // units annotated since the last sentence are used.
+    library_.reset();
+    database_.reset();
+    auto opened = motiondb::Database::open(motionDb_);
+    if (!opened) {
+      warnings_.insert(warnings_.begin(), opened.error().message);
+    } else {
+      database_ = std::make_unique<motiondb::Database>(std::move(opened).value());
+      auto library = motiondb::DatabaseUnitLibrary::load(*database_);
+      if (!library) {
+        warnings_.insert(warnings_.begin(), library.error().message);
+      } else {
+        library_ = std::move(library).value();
+        auto realised = player_->realiseGestures(*library_);
+        if (!realised) warnings_.insert(warnings_.begin(), realised.error().message);
+        else
+          for (const std::string& function : (*realised)->skipped)
+            warnings_.push_back(motionDb_.filename().string() + " has no unit for '" + function + "'; that gesture is left out");
+      }
+    }
+  }
   emit finished();
 }
 

@@ -5,6 +5,7 @@
 // sentence was spoken: edits made while it plays do not pull the rig from under it.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -17,6 +18,10 @@
 
 namespace avatara::player {
 class PerformancePlayer;
+}
+namespace avatara::motiondb {
+class Database;
+class DatabaseUnitLibrary;
 }
 
 namespace avatara::editor {
@@ -31,6 +36,10 @@ class PerformancePreview final : public QObject {
   // Starts scheduling `request` for `avatar` (which must outlive the preview); a preview
   // already running is let finish and its result dropped.
   void start(const model::Avatar& avatar, const face::FaceModel& face, const pipeline::ScheduleRequest& request);
+  // The unit database the performances' gestures are spliced from (as `avatara say
+  // --motion-db` does); empty: none, the gestures stay on the timeline only.
+  void setMotionDatabase(const std::filesystem::path& file) { motionDb_ = file; }
+  const std::filesystem::path& motionDatabase() const { return motionDb_; }
   bool busy() const { return busy_; }
   // Forgets the performance, waiting for a job under way to end: before its avatar goes.
   void reset();
@@ -50,6 +59,9 @@ class PerformancePreview final : public QObject {
   const model::Avatar* avatar_ = nullptr;
   std::unique_ptr<face::FaceModel> face_;         // the face the player plays
   std::unique_ptr<face::FaceModel> pendingFace_;  // the face of the job under way
+  std::filesystem::path motionDb_;
+  std::unique_ptr<motiondb::Database> database_;  // the library reads its clips through it
+  std::unique_ptr<motiondb::DatabaseUnitLibrary> library_;
   std::unique_ptr<player::PerformancePlayer> player_;
   std::vector<std::string> warnings_;
   std::thread worker_;
