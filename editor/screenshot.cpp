@@ -68,6 +68,7 @@ Status takeScreenshot(const ScreenshotRequest& request) {
     PreviewPanel* panel = window.previewPanel();
     if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("previewDock"))) dock->raise();
     panel->findChild<QLineEdit*>(QStringLiteral("previewText"))->setText(request.say);
+    panel->setMotionDatabase(request.motionDb);
     panel->speak();
     QElapsedTimer waited;
     waited.start();

@@ -20,6 +20,7 @@ struct ScreenshotRequest {
   QString view;             // face, bust, body, left or right; empty: the face (or the muscle)
   QString say;              // a sentence performed in the preview dock (English), shown at `at`
   double at = -1.0;         // seconds into it; negative: the middle
+  QString motionDb;         // with `say`: the unit database its gestures are spliced from
   int width = 1400, height = 900;
 };
 

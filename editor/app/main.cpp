@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
                                QStringLiteral("text"));
   const QCommandLineOption at(QStringLiteral("at"), QStringLiteral("With --say: the moment shown, in seconds (default: the middle)."),
                               QStringLiteral("seconds"));
-  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at});
+  const QCommandLineOption motionDb(QStringLiteral("motion-db"),
+                                    QStringLiteral("With --say: the unit database the gestures are spliced from."), QStringLiteral("file"));
+  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at, motionDb});
   parser.process(app);
 
   bool ok = false;
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
     avatara::editor::ScreenshotRequest request{files.front(), parser.value(screenshot), parser.value(select), value,
                                                parser.value(tool), parser.value(region), parser.value(joint), parser.value(view),
                                                parser.value(say)};
+    request.motionDb = parser.value(motionDb);
     if (parser.isSet(at)) {
       request.at = parser.value(at).toDouble(&ok);
       if (!ok || !std::isfinite(request.at) || request.at < 0.0) {
