@@ -332,10 +332,15 @@ void AvatarDocument::replaceLayout(const face::MuscleLayout& layout) {
   emit layoutChanged();
 }
 
-Status AvatarDocument::save() {
+Status AvatarDocument::savable() const {
   for (const Problem& problem : problems())
     if (problem.blocksSaving) return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
                                             " (fix it before saving)");
+  return success();
+}
+
+Status AvatarDocument::save() {
+  AVATARA_CHECK(savable());
   AVATARA_CHECK(writeFileAtomically(layoutPath_, face::mergeMuscleLayout(openedText_, openedLayout_, layout_)));
   // Landmarks moved since the last save; one moved back to where it was opened gets the
   // description's own text again.
@@ -372,9 +377,7 @@ Status AvatarDocument::save() {
 }
 
 Status AvatarDocument::saveAs(const fs::path& description) {
-  for (const Problem& problem : problems())
-    if (problem.blocksSaving) return errorAt(layoutPath_.string(), (problem.element.empty() ? "" : problem.element + ": ") + problem.message +
-                                            " (fix it before saving)");
+  AVATARA_CHECK(savable());  // refused before anything is copied
   AVATARA_TRY(copy, model::copyDescription(description_, description, DataSearchPath::fromEnvironment()));
   // The files the copy owns now are the ones edits go to; shared ones stay shared.
   const auto moved = [&](const fs::path& file) {
@@ -414,10 +417,7 @@ fs::path AvatarDocument::expressionsRecoveryPath() const {
 }
 
 bool AvatarDocument::sameExpressions(const std::vector<face::Expression>& a, const std::vector<face::Expression>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!a[i].sameAs(b[i])) return false;
-  return true;
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const face::Expression& x, const face::Expression& y) { return x.sameAs(y); });
 }
 
 fs::path AvatarDocument::descriptionRecoveryPath() const {
@@ -476,11 +476,8 @@ AvatarDocument::Recovered AvatarDocument::pendingRecovery() const {
     }
   if (fs::exists(expressionsRecoveryPath(), ec)) {
     const face::FaceKnowledge& k = face_.knowledge;
-    if (auto recovered = face::loadFaceKnowledge(k.actionUnitFile, expressionsRecoveryPath(), k.visemeFile)) {
-      bool same = recovered->expressions.size() == k.expressions.size();
-      for (std::size_t i = 0; same && i < k.expressions.size(); ++i) same = recovered->expressions[i].sameAs(k.expressions[i]);
-      if (!same) found.expressions = std::move(recovered->expressions);
-    }
+    if (auto recovered = face::loadFaceKnowledge(k.actionUnitFile, expressionsRecoveryPath(), k.visemeFile))
+      if (!sameExpressions(recovered->expressions, k.expressions)) found.expressions = std::move(recovered->expressions);
   }
   if (fs::exists(visemesRecoveryPath(), ec)) {
     const face::FaceKnowledge& k = face_.knowledge;

@@ -160,6 +160,8 @@ class AvatarDocument : public QObject {
   bool expressionsChanged() const;
   static bool sameExpressions(const std::vector<face::Expression>& a, const std::vector<face::Expression>& b);
   bool landmarksMoved(const std::vector<model::Landmark>& since) const;
+  // An error naming the first problem that blocks saving, if any.
+  Status savable() const;
   static bool sameVisemes(const std::vector<face::Viseme>& a, const std::vector<face::Viseme>& b);
   bool rebindInPlace(const face::LinearMuscleSpec& before, const face::LinearMuscleSpec& after);
 

@@ -140,6 +140,12 @@ void ExpressionPanel::reloadList() {
 
 namespace {
 
+// What a channel slider spans: a rotator's angle limits (radians), a muscle's contraction 0..1.
+std::pair<float, float> channelRange(const face::FaceRig& rig, std::size_t channel) {
+  const face::Rotator* rotator = rig.rotator(channel);
+  return rotator ? std::pair{rotator->minAngle, rotator->maxAngle} : std::pair{0.0f, 1.0f};
+}
+
 void addRow(QVBoxLayout* into, const QString& text, QSlider* slider) {
   auto* widget = new QWidget;
   auto* line = new QHBoxLayout(widget);
@@ -186,8 +192,7 @@ void ExpressionPanel::reloadChannels() {
     slider->setRange(0, 100);
     addRow(channels_, QString::fromStdString(name), slider);
     channelSliders_.push_back(slider);
-    const face::Rotator* rotator = rig.rotator(c);
-    const float lo = rotator ? rotator->minAngle : 0.0f, hi = rotator ? rotator->maxAngle : 1.0f;
+    const auto [lo, hi] = channelRange(rig, c);
     connect(slider, &QSlider::sliderPressed, this, [this] { ++gesture_; });
     connect(slider, &QSlider::valueChanged, this, [this, name, lo, hi](int value) {
       if (updating_) return;
@@ -236,7 +241,7 @@ void ExpressionPanel::showUnits() {
   for (std::size_t c = 0; c < channelSliders_.size() && c < rig.channelCount(); ++c) {
     const std::string name = rig.channelName(c);
     const face::Rotator* rotator = rig.rotator(c);
-    const float lo = rotator ? rotator->minAngle : 0.0f, hi = rotator ? rotator->maxAngle : 1.0f;
+    const auto [lo, hi] = channelRange(rig, c);
     float value = state_->contraction(name);
     if (v) {
       value = 0.0f;

@@ -7,6 +7,7 @@
 #include <pugixml.hpp>
 
 #include "runtime/core/atomic_file.h"
+#include "runtime/core/xml_file.h"
 #include "runtime/core/xml_text.h"
 
 namespace avatara::model {
@@ -25,10 +26,6 @@ constexpr FileAttribute kFileAttributes[] = {
     {"face", "expressions"},  {"face", "visemes"},          {"skeleton", "template"},    {"skeleton", "joint-maps"},
     {"phonemes", "src"},      {"behaviour-rules", "src"},   {"reading", "src"},
 };
-
-std::size_t lineAt(std::string_view text, std::size_t offset) {
-  return 1 + std::size_t(std::count(text.begin(), text.begin() + std::min(offset, text.size()), '\n'));
-}
 
 // `path` inside `folder` (both canonical): its path relative to the folder, else empty.
 fs::path inside(const fs::path& path, const fs::path& folder) {
@@ -54,9 +51,8 @@ Result<DescriptionCopy> planDescriptionCopy(const fs::path& description, const f
   std::ifstream in(description, std::ios::binary);
   if (!in) return errorAt(description.string(), "cannot be read");
   const std::string text((std::istreambuf_iterator<char>(in)), {});
-  pugi::xml_document doc;
-  if (const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size()); !parsed)
-    return errorAt(description.string() + ":" + std::to_string(lineAt(text, std::size_t(parsed.offset))), parsed.description());
+  // Parsed from the same text the edits are spliced into, so node offsets index it.
+  AVATARA_TRY(xml, XmlFile::parse(text, description));
 
   std::error_code error;
   const fs::path from = fs::weakly_canonical(description, error);
@@ -67,15 +63,14 @@ Result<DescriptionCopy> planDescriptionCopy(const fs::path& description, const f
   DescriptionCopy copy;
   std::vector<xml_text::Edit> edits;
   for (const FileAttribute& entry : kFileAttributes) {
-    for (const pugi::xpath_node& found : doc.select_nodes((std::string("//") + entry.element).c_str())) {
+    for (const pugi::xpath_node& found : xml.root().select_nodes((std::string("//") + entry.element).c_str())) {
       const pugi::xml_node node = found.node();
       const pugi::xml_attribute attribute = node.attribute(entry.attribute);
       if (!attribute) continue;
       const std::string name = attribute.value();
       const std::size_t open = std::size_t(node.offset_debug()) - 1;
-      const std::string where = description.string() + ":" + std::to_string(lineAt(text, open));
       auto resolved = searchPath.resolve(name, description);
-      if (!resolved) return errorAt(where, "<" + std::string(entry.element) + " " + entry.attribute + ">: " + resolved.error().message);
+      if (!resolved) return xml.error(node, std::string("attribute '") + entry.attribute + "': " + resolved.error().message);
       if (fs::path(name).is_absolute()) continue;
       const fs::path file = fs::weakly_canonical(*resolved, error);
 
@@ -96,7 +91,7 @@ Result<DescriptionCopy> planDescriptionCopy(const fs::path& description, const f
       const xml_text::Span tag = xml_text::startTagSpan(text, open);
       std::string changed = xml_text::withAttribute(std::string_view(text).substr(tag.begin, tag.end - tag.begin),
                                                     entry.attribute, newName);
-      if (changed.empty()) return errorAt(where, "the <" + std::string(entry.element) + "> tag cannot be rewritten");
+      if (changed.empty()) return xml.error(node, "the tag cannot be rewritten");
       // One element may name several files: its edits are folded into one.
       auto same = std::find_if(edits.begin(), edits.end(), [&](const xml_text::Edit& e) { return e.span == tag; });
       if (same != edits.end()) {
