@@ -13,6 +13,7 @@ avatara_add_library(avatara_motiondb
   database_graph.cpp
   database_import.cpp
   database_unit_library.cpp
+  elan.cpp
   pose_features.cpp
   schema.cpp
   segmentation.cpp

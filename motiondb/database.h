@@ -36,6 +36,7 @@ struct AnnotationRow {
   long long id = 0;
   std::string function, annotator, note, createdAt;
   float intensity = 1.0f;
+  friend bool operator==(const AnnotationRow&, const AnnotationRow&) = default;
 };
 
 struct UnitRow {
@@ -44,6 +45,19 @@ struct UnitRow {
   std::size_t first = 0, last = 0;     // clip frames, inclusive
   std::vector<AnnotationRow> annotations;
   std::map<std::string, float> phases; // sync point → clip frame
+  friend bool operator==(const UnitRow&, const UnitRow&) = default;
+};
+
+// All the annotation work on one clip: its units in order, each with its annotations and sync
+// points. What an editor's undo puts back, and how it knows nobody else changed the clip.
+struct ClipUnits {
+  long long clip = 0;
+  std::vector<UnitRow> units;
+  friend bool operator==(const ClipUnits&, const ClipUnits&) = default;
+};
+
+struct ClipEdit {
+  ClipUnits before, after;
 };
 
 struct FunctionRow {
@@ -129,6 +143,18 @@ class Database {
   Status merge(long long unit, long long next);
   // New first and last clip frames; sync points outside are dropped.
   Status trim(long long unit, std::size_t first, std::size_t last);
+
+  // A clip's units as they are now.
+  Result<ClipUnits> clipUnits(long long clip) const;
+  // Runs `edit` (one or more of the edits above, on `clip`) in one transaction and returns the
+  // clip's units before and after it. With `expected`, nothing is written unless the clip's
+  // units are still exactly that: a program acting on a stale view (another program wrote to
+  // the clip since it last read it) gets an error instead of merging blindly.
+  Result<ClipEdit> editClip(long long clip, const std::function<Status()>& edit, const ClipUnits* expected = nullptr);
+  // Puts `next` in place of a clip's units in one transaction, provided they are still
+  // `expected` (else an error and nothing written): units, annotations (with their times) and
+  // sync points keep the ids they had. An id of 0 is a new row.
+  Status replaceClipUnits(const ClipUnits& expected, const ClipUnits& next);
 
   Result<GraphSummary> buildGraph(const GraphOptions& options, const Progress& progress = {});
   Result<CheckReport> check() const;

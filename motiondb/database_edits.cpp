@@ -184,4 +184,98 @@ Status Database::trim(long long unitId, std::size_t first, std::size_t last) {
   return wrap(db_, tx->commit());
 }
 
+Result<ClipUnits> Database::clipUnits(long long clip) const {
+  AVATARA_TRY(frames, clipFrames(clip));
+  (void)frames;  // only that the clip exists
+  AVATARA_TRY(units, selectUnits(clip, std::nullopt, std::nullopt));
+  return ClipUnits{clip, std::move(units)};
+}
+
+namespace {
+
+std::string staleMessage(long long clip) {
+  return "clip " + std::to_string(clip) +
+         "'s units were changed by another program since they were read; nothing was written (look again, then redo the edit)";
+}
+
+}  // namespace
+
+Result<ClipEdit> Database::editClip(long long clip, const std::function<Status()>& edit, const ClipUnits* expected) {
+  auto tx = Transaction::begin(db_);
+  if (!tx) return at(db_, tx.error().message);
+  ClipEdit out;
+  AVATARA_TRY(before, clipUnits(clip));
+  if (expected && !(before == *expected)) return at(db_, staleMessage(clip));
+  out.before = std::move(before);
+  AVATARA_CHECK(edit());
+  AVATARA_TRY(after, clipUnits(clip));
+  out.after = std::move(after);
+  AVATARA_CHECK(wrap(db_, tx->commit()));
+  return out;
+}
+
+Status Database::replaceClipUnits(const ClipUnits& expected, const ClipUnits& next) {
+  if (expected.clip != next.clip) return at(db_, "replaceClipUnits: two different clips");
+  auto tx = Transaction::begin(db_);
+  if (!tx) return at(db_, tx.error().message);
+  AVATARA_TRY(current, clipUnits(next.clip));
+  if (!(current == expected)) return at(db_, staleMessage(next.clip));
+  AVATARA_TRY(frames, clipFrames(next.clip));
+  DB_PREPARE(drop, "DELETE FROM units WHERE clip_id = ?1");  // annotations and phases cascade
+  drop.bind(1, next.clip);
+  AVATARA_CHECK(wrap(db_, drop.run()));
+  DB_PREPARE(unitInsert, "INSERT INTO units (id, clip_id, first_frame, last_frame, kind) VALUES (?1, ?2, ?3, ?4, ?5)");
+  DB_PREPARE(annotationInsert,
+             "INSERT INTO annotations (id, unit_id, function_id, intensity, annotator, note, created_at) "
+             "VALUES (?1, ?2, (SELECT id FROM functions WHERE name = ?3), ?4, ?5, ?6, "
+             "coalesce(?7, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')))");
+  DB_PREPARE(phaseInsert, "INSERT INTO phases (unit_id, sync_point, frame) VALUES (?1, ?2, ?3)");
+  DB_PREPARE(taken, "SELECT clip_id FROM units WHERE id = ?1");
+  for (const UnitRow& u : next.units) {
+    if (u.first >= u.last || u.last >= frames)
+      return at(db_, "unit frames " + std::to_string(u.first) + ".." + std::to_string(u.last) + " do not lie in clip " +
+                         std::to_string(next.clip) + " (frames 0.." + std::to_string(frames - 1) + ")");
+    if (u.id != 0) {
+      // Another program may have given the id to a unit of another clip meanwhile.
+      taken.bind(1, u.id);
+      AVATARA_TRY(clash, taken.step());
+      taken.reset();
+      if (clash) return at(db_, "unit id " + std::to_string(u.id) + " now belongs to another clip; nothing was written");
+      unitInsert.bind(1, u.id);
+    } else {
+      unitInsert.bindNull(1);
+    }
+    unitInsert.bind(2, next.clip).bind(3, (long long)u.first).bind(4, (long long)u.last).bind(5, u.kind.empty() ? "segment" : u.kind);
+    AVATARA_CHECK(wrap(db_, unitInsert.run()));
+    const long long unitId = db_.lastInsertId();
+    for (const AnnotationRow& a : u.annotations) {
+      if (!(a.intensity >= 0.0f && a.intensity <= 1.0f)) return at(db_, "intensity must be within 0..1");
+      if (a.id != 0) annotationInsert.bind(1, a.id);
+      else annotationInsert.bindNull(1);
+      annotationInsert.bind(2, unitId).bind(3, a.function).bind(4, double(a.intensity)).bind(5, a.annotator).bind(6, a.note);
+      if (a.createdAt.empty()) annotationInsert.bindNull(7);
+      else annotationInsert.bind(7, a.createdAt);
+      if (auto done = annotationInsert.run(); !done) {
+        return at(db_, "annotation '" + a.function + "' of unit " + std::to_string(unitId) + ": " + done.error().message +
+                           " (is the function in the taxonomy, is the id free?)");
+      }
+    }
+    float previous = -1.0f;
+    for (const char* name : body::kSyncPoints) {
+      auto it = u.phases.find(name);
+      if (it == u.phases.end()) continue;
+      if (it->second < float(u.first) - 1e-3f || it->second > float(u.last) + 1e-3f)
+        return at(db_, std::string("sync point ") + name + " lies outside its unit's frames");
+      if (it->second < previous - 1e-3f) return at(db_, std::string("sync point ") + name + " comes before an earlier one");
+      previous = it->second;
+    }
+    for (const auto& [name, frame] : u.phases) {
+      if (!isSyncPoint(name)) return at(db_, "'" + name + "' is not a BML sync point");
+      phaseInsert.bind(1, unitId).bind(2, name).bind(3, double(frame));
+      AVATARA_CHECK(wrap(db_, phaseInsert.run()));
+    }
+  }
+  return wrap(db_, tx->commit());
+}
+
 }  // namespace avatara::motiondb

@@ -138,17 +138,30 @@ long long Connection::lastInsertId() const { return sqlite3_last_insert_rowid(db
 int Connection::changes() const { return sqlite3_changes(db_); }
 std::string Connection::lastError() const { return sqlite3_errmsg(db_); }
 
+bool Connection::inTransaction() const { return sqlite3_get_autocommit(db_) == 0; }
+
+Result<long long> Connection::dataVersion() const { return scalar("PRAGMA data_version"); }
+
+// Savepoints nest by name like a stack; one name serves every level.
 Result<Transaction> Transaction::begin(const Connection& connection) {
-  AVATARA_CHECK(connection.execute("BEGIN IMMEDIATE"));
-  return Transaction(&connection);
+  const bool nested = connection.inTransaction();
+  AVATARA_CHECK(connection.execute(nested ? "SAVEPOINT avatara_nested" : "BEGIN IMMEDIATE"));
+  return Transaction(&connection, nested);
 }
 
 Transaction::~Transaction() {
-  if (connection_) (void)connection_->execute("ROLLBACK");
+  if (!connection_) return;
+  if (nested_) (void)connection_->execute("ROLLBACK TO avatara_nested; RELEASE avatara_nested");
+  else (void)connection_->execute("ROLLBACK");
 }
 
 Status Transaction::commit() {
   const Connection* c = std::exchange(connection_, nullptr);
+  if (nested_) {
+    Status done = c->execute("RELEASE avatara_nested");
+    if (!done) (void)c->execute("ROLLBACK TO avatara_nested; RELEASE avatara_nested");
+    return done;
+  }
   Status done = c->execute("COMMIT");
   if (!done) (void)c->execute("ROLLBACK");
   return done;

@@ -70,6 +70,12 @@ class Connection {
   Result<long long> scalar(std::string_view sql) const;
   long long lastInsertId() const;
   int changes() const;
+  // Inside BEGIN ... COMMIT (a Transaction, or SQL of its own)?
+  bool inTransaction() const;
+  // Changes whenever another connection commits to the file (PRAGMA data_version): how a
+  // program holding the database open notices writes from elsewhere. Its own commits do not
+  // change it.
+  Result<long long> dataVersion() const;
   std::string lastError() const;
   const std::filesystem::path& file() const { return file_; }
 
@@ -81,17 +87,23 @@ class Connection {
 
 // BEGIN IMMEDIATE (the write lock up front, so two writers queue on the busy timeout rather
 // than deadlock on an upgrade), rolled back by the destructor unless commit() was called.
+// Begun inside another transaction it is a SAVEPOINT: its rollback undoes only its own work,
+// and its commit becomes durable with the outer one. That lets an edit be composed of edits
+// (an import of many clips, an undo command that checks the state before and after).
 class Transaction {
  public:
   static Result<Transaction> begin(const Connection& connection);
-  Transaction(Transaction&& other) noexcept : connection_(other.connection_) { other.connection_ = nullptr; }
+  Transaction(Transaction&& other) noexcept : connection_(other.connection_), nested_(other.nested_) {
+    other.connection_ = nullptr;
+  }
   Transaction(const Transaction&) = delete;
   ~Transaction();
   Status commit();
 
  private:
-  explicit Transaction(const Connection* c) : connection_(c) {}
+  Transaction(const Connection* c, bool nested) : connection_(c), nested_(nested) {}
   const Connection* connection_;
+  bool nested_;
 };
 
 }  // namespace avatara::motiondb

@@ -49,8 +49,11 @@ avatara_add_test(test_body QUICK SOURCES test_body.cpp LIBS avatara_plugin_assim
 avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)
 avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)
 find_package(SQLite3 REQUIRED)
-avatara_add_test(test_motiondb SOURCES test_motiondb.cpp cli_support.h LIBS avatara_motiondb avatara_plugin_assimp SQLite::SQLite3)
+avatara_add_test(test_motiondb SOURCES test_motiondb.cpp cli_support.h fixtures/motion_database.h LIBS avatara_motiondb avatara_plugin_assimp SQLite::SQLite3)
 add_dependencies(test_motiondb avatara)
+avatara_add_test(test_annotation_exchange SOURCES test_annotation_exchange.cpp cli_support.h fixtures/motion_database.h
+                 LIBS avatara_motiondb avatara_plugin_assimp)
+add_dependencies(test_annotation_exchange avatara)
 avatara_add_test(test_authoring QUICK SOURCES test_authoring.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_core QUICK SOURCES test_core.cpp LIBS avatara_runtime)
 avatara_add_test(test_schedule QUICK SOURCES test_schedule.cpp LIBS avatara_runtime)

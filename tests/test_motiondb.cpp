@@ -22,7 +22,7 @@
 #include "runtime/body/rig.h"
 #include "runtime/motion/blend.h"
 #include "runtime/motion/splicer.h"
-#include "fixtures/sample_files.h"
+#include "fixtures/motion_database.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -37,49 +37,10 @@ std::string readText(const std::filesystem::path& file) {
   return text.str();
 }
 
-// The sample avatar's biped and joint maps, loaded once.
-struct Biped {
-  body::Skeleton skeleton;
-  std::filesystem::path jointMaps;
-};
-
-// The sample avatar's biped from its description's markers; the meshes are not needed here.
-const Biped& biped() {
-  static const Biped b{test::sampleBiped(), test::sampleJointMaps()};
-  return b;
-}
-
-Database makeDatabase(const QString& file) {
-  auto db = Database::create(file.toStdString(), "makehuman", biped().skeleton, biped().jointMaps);
-  if (!db) qFatal("%s", db.error().message.c_str());
-  return std::move(*db);
-}
-
-void importCapture(Database& db, const std::string& name) {
-  const auto path = test::dataFile(name);
-  auto motion = body::readBvh(path);
-  QVERIFY2(motion.ok(), motion.ok() ? "" : motion.error().message.c_str());
-  auto clip = motiondb::capturedClip(db, path, motion->skeleton, motion->toClip(name));
-  QVERIFY2(clip.ok(), clip.ok() ? "" : clip.error().message.c_str());
-  auto imported = db.importClip(*clip);
-  QVERIFY2(imported.ok(), imported.ok() ? "" : imported.error().message.c_str());
-}
-
-void importGestures(Database& db) {
-  const std::filesystem::path folder = test::sourcePath("samples/motions");
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (entry.path().extension() != ".xml") continue;
-    auto clip = motiondb::authoredClip(db, entry.path());
-    QVERIFY2(clip.ok(), clip.ok() ? "" : clip.error().message.c_str());
-    auto imported = db.importClip(*clip);
-    QVERIFY2(imported.ok(), imported.ok() ? "" : imported.error().message.c_str());
-  }
-}
-
-long long count(const Database& db, const char* table) {
-  auto n = db.connection().scalar(std::string("SELECT count(*) FROM ") + table);
-  return n ? *n : -1;
-}
+using test::count;
+using test::importCapture;
+using test::importGestures;
+using test::makeDatabase;
 
 std::vector<glm::vec3> worldPositions(const body::Skeleton& skeleton, std::span<const body::JointPose> pose) {
   std::vector<glm::mat4> model(skeleton.size());

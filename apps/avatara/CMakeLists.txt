@@ -5,6 +5,7 @@ add_executable(avatara
   command_line.cpp
   db_clips_command.cpp
   db_command.cpp
+  db_elan_command.cpp
   db_graph_command.cpp
   db_support.cpp
   db_units_command.cpp

@@ -1,5 +1,5 @@
 // avatara db: build and inspect a motion database — init, import, segment, annotate, list,
-// query, build-graph, splice, check. Every command takes the database file first and --json
+// query, build-graph, splice, check, export-eaf, import-eaf. Every command takes the database file first and --json
 // for programs; imports and graph builds report progress on stderr.
 #include <iostream>
 
@@ -28,6 +28,8 @@ commands:
   build-graph  find the transitions between units (Kovar motion graph)
   splice       splice units for gesture requests into one motion (BVH)
   check        SQLite's integrity check and the database's own consistency checks
+  export-eaf   a clip's annotations as an ELAN file (.eaf)
+  import-eaf   a clip's units and annotations from an ELAN file
 
 Run 'avatara db <command> --help' for a command's options.
 )";
@@ -108,6 +110,8 @@ int runDb(const std::vector<std::string>& args) {
   if (command == "build-graph") return db::runBuildGraph(rest);
   if (command == "splice") return db::runSplice(rest);
   if (command == "check") return db::runCheck(rest);
+  if (command == "export-eaf") return db::runExportEaf(rest);
+  if (command == "import-eaf") return db::runImportEaf(rest);
   std::cerr << "avatara db: unknown command '" << command << "' (see avatara db --help)\n";
   return kExitUsage;
 }

@@ -44,5 +44,7 @@ int runQuery(const std::vector<std::string>& args);
 int runBuildGraph(const std::vector<std::string>& args);
 int runSplice(const std::vector<std::string>& args);
 int runCheck(const std::vector<std::string>& args);
+int runExportEaf(const std::vector<std::string>& args);
+int runImportEaf(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli::db
