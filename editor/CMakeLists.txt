@@ -7,7 +7,11 @@ avatara_add_library(avatara_editor
   editor_state.cpp
   main_window.cpp
   screenshot.cpp
+  annotation/annotation_timeline.cpp
+  annotation/clip_table_model.cpp
+  annotation/unit_table_model.cpp
   commands/add_muscle_command.cpp
+  commands/clip_edit_command.cpp
   commands/change_muscle_value_command.cpp
   commands/edit_expression_command.cpp
   commands/edit_rotator_command.cpp
@@ -23,6 +27,9 @@ avatara_add_library(avatara_editor
   commands/replace_layout_command.cpp
   commands/set_mirroring_command.cpp
   document/avatar_document.cpp
+  document/motion_document.cpp
+  panels/annotation_panel.cpp
+  panels/clips_panel.cpp
   panels/expression_panel.cpp
   panels/issues_panel.cpp
   panels/muscle_list_model.cpp
@@ -47,7 +54,13 @@ avatara_add_library(avatara_editor
   viewport/orbit_camera.cpp
   viewport/viewport.cpp
   # headers with Q_OBJECT, for moc
+  annotation/annotation_timeline.h
+  annotation/clip_table_model.h
+  annotation/unit_table_model.h
   document/avatar_document.h
+  document/motion_document.h
+  panels/annotation_panel.h
+  panels/clips_panel.h
   editor_state.h
   main_window.h
   panels/expression_panel.h
@@ -64,8 +77,8 @@ avatara_add_library(avatara_editor
 )
 set_target_properties(avatara_editor PROPERTIES AUTOMOC ON)
 target_link_libraries(avatara_editor
-  PUBLIC avatara_runtime Qt6::Widgets
-  PRIVATE avatara_render avatara_motiondb avatara_plugin_assimp avatara_plugin_espeak Qt6::OpenGL)
+  PUBLIC avatara_runtime avatara_motiondb Qt6::Widgets
+  PRIVATE avatara_render avatara_plugin_assimp avatara_plugin_espeak Qt6::OpenGL)
 
 add_executable(avatara-editor app/main.cpp)
 target_link_libraries(avatara-editor PRIVATE avatara_editor)

@@ -26,6 +26,9 @@
 #include "editor/commands/remove_muscle_command.h"
 #include "editor/commands/recover_command.h"
 #include "editor/document/avatar_document.h"
+#include "editor/document/motion_document.h"
+#include "editor/panels/annotation_panel.h"
+#include "editor/panels/clips_panel.h"
 #include "editor/panels/expression_panel.h"
 #include "editor/panels/issues_panel.h"
 #include "editor/panels/preview_panel.h"
@@ -43,6 +46,7 @@
 #include "editor/tools/tool.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
+#include "runtime/body/rig.h"
 #include "runtime/face/symmetry_report.h"
 
 namespace avatara::editor {
@@ -87,6 +91,7 @@ MainWindow::~MainWindow() {
   // The views hold pointers into the document and the state: detach them before those go.
   if (document_) undoGroup_->removeStack(document_->undoStack());
   setDocument(nullptr);
+  setMotionDocument(nullptr);
 }
 
 void MainWindow::createDocks() {
@@ -103,6 +108,8 @@ void MainWindow::createDocks() {
   expressionPanel_ = new ExpressionPanel(&state_);
   issuesPanel_ = new IssuesPanel;
   previewPanel_ = new PreviewPanel(viewport_);
+  clipsPanel_ = new ClipsPanel;
+  annotationPanel_ = new AnnotationPanel(viewport_);
   auto* muscles = dock(tr("Muscles"), QStringLiteral("musclesDock"), musclePanel_, Qt::RightDockWidgetArea);
   auto* regions = dock(tr("Regions"), QStringLiteral("regionsDock"), regionPanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(muscles, regions);
@@ -118,6 +125,36 @@ void MainWindow::createDocks() {
   tabifyDockWidget(issuesDock_, historyDock);
   auto* previewDock = dock(tr("Preview"), QStringLiteral("previewDock"), previewPanel_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(historyDock, previewDock);
+  auto* annotationDock = dock(tr("Annotation"), QStringLiteral("annotationDock"), annotationPanel_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(previewDock, annotationDock);
+  previewDock->raise();
+  auto* clipsDock = dock(tr("Clips"), QStringLiteral("clipsDock"), clipsPanel_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(rotators, clipsDock);
+  connect(clipsPanel_, &ClipsPanel::clipChosen, this, [this, annotationDock](long long clip) {
+    annotationPanel_->setClip(clip);
+    if (clip) annotationDock->raise();
+  });
+  connect(clipsPanel_, &ClipsPanel::unitChosen, annotationPanel_, &AnnotationPanel::selectUnit);
+  connect(annotationPanel_, &AnnotationPanel::unitSelected, clipsPanel_, &ClipsPanel::selectUnit);
+  connect(clipsPanel_, &ClipsPanel::openRequested, this, [this] {
+    const QString name = QFileDialog::getOpenFileName(this, tr("Open unit database"), QString(), tr("Unit databases (*.db)"));
+    if (!name.isEmpty()) openMotionDatabase(name);
+  });
+  connect(clipsPanel_, &ClipsPanel::createRequested, this, [this] {
+    const QString name = QFileDialog::getSaveFileName(this, tr("New unit database"), QString(), tr("Unit databases (*.db)"));
+    if (!name.isEmpty()) newMotionDatabase(name.endsWith(QLatin1String(".db")) ? name : name + QStringLiteral(".db"));
+  });
+  connect(clipsPanel_, &ClipsPanel::problem, this, [this](const QString& message) {
+    if (!message.isEmpty()) statusBar()->showMessage(message, 8000);
+  });
+  // Undo acts on what the user works on: the unit database while the focus is in its docks,
+  // the avatar elsewhere.
+  connect(qApp, &QApplication::focusChanged, this, [this, clipsDock, annotationDock](QWidget*, QWidget* now) {
+    if (!now) return;
+    const bool inMotion = clipsDock->isAncestorOf(now) || annotationDock->isAncestorOf(now);
+    if (inMotion && motion_) undoGroup_->setActiveStack(motion_->undoStack());
+    else if (!inMotion && document_ && (viewport_ == now || isAncestorOf(now))) undoGroup_->setActiveStack(document_->undoStack());
+  });
   // The view gets the height; the issues and the history need a few lines.
   resizeDocks({issuesDock_}, {150}, Qt::Vertical);
   resizeDocks({muscles, findChild<QDockWidget*>(QStringLiteral("faceDock"))}, {340, 300}, Qt::Horizontal);
@@ -151,6 +188,10 @@ void MainWindow::createActions() {
     if (!name.isEmpty()) saveAs(name.endsWith(QLatin1String(".xml")) ? name : name + QStringLiteral(".xml"));
   });
   saveAsAction->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  file->addAction(tr("Open &Unit Database…"), this, [this] { emit clipsPanel_->openRequested(); });
+  file->addAction(tr("&New Unit Database…"), this, [this] { emit clipsPanel_->createRequested(); });
+  file->addSeparator();
   QAction* close = file->addAction(tr("&Close"), this, [this] { closeDocument(); });
   close->setShortcut(QKeySequence::Close);
   file->addSeparator();
@@ -330,7 +371,55 @@ void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
   expressionPanel_->setDocument(d);
   issuesPanel_->setDocument(d);
   previewPanel_->setDocument(d);
+  clipsPanel_->setAvatarDocument(d);
+  annotationPanel_->setAvatarDocument(d);
   updateTitle();
+}
+
+void MainWindow::setMotionDocument(std::unique_ptr<MotionDocument> document) {
+  annotationPanel_->setDocument(nullptr);
+  clipsPanel_->setDocument(nullptr);
+  if (motion_) undoGroup_->removeStack(motion_->undoStack());
+  motion_ = std::move(document);
+  if (motion_) {
+    undoGroup_->addStack(motion_->undoStack());
+    undoGroup_->setActiveStack(motion_->undoStack());
+    // The preview splices its gestures from the database being annotated.
+    previewPanel_->setMotionDatabase(motion_->fileName());
+  }
+  annotationPanel_->setDocument(motion_.get());
+  clipsPanel_->setDocument(motion_.get());
+  if (motion_) annotationPanel_->setClip(clipsPanel_->currentClip());
+}
+
+bool MainWindow::openMotionDatabase(const QString& file) {
+  QString error;
+  auto opened = MotionDocument::open(file, &error);
+  if (!opened) {
+    statusBar()->showMessage(error, 8000);
+    issuesPanel_->showLoadError(error.toStdString());
+    return false;
+  }
+  setMotionDocument(std::move(opened));
+  if (!motion_->readOnlyReason().isEmpty()) statusBar()->showMessage(motion_->readOnlyReason(), 8000);
+  return true;
+}
+
+bool MainWindow::newMotionDatabase(const QString& file) {
+  const body::Rig* rig = document_ ? document_->avatar().rig() : nullptr;
+  if (!rig) {
+    statusBar()->showMessage(tr("Open an avatar with a skeleton first: a unit database stores clips on its biped"), 8000);
+    return false;
+  }
+  const std::filesystem::path description = document_->descriptionPath();
+  auto made = motiondb::Database::create(file.toStdString(), description.parent_path().filename().string(), rig->skeleton,
+                                         document_->avatar().jointMaps());
+  if (!made) {
+    statusBar()->showMessage(QString::fromStdString(made.error().message), 8000);
+    issuesPanel_->showLoadError(made.error().message);
+    return false;
+  }
+  return openMotionDatabase(file);
 }
 
 void MainWindow::offerRecovery() {

@@ -20,8 +20,11 @@ class QUndoGroup;
 
 namespace avatara::editor {
 
+class AnnotationPanel;
 class AvatarDocument;
+class ClipsPanel;
 class ExpressionPanel;
+class MotionDocument;
 class IssuesPanel;
 class PreviewPanel;
 class MusclePanel;
@@ -49,6 +52,11 @@ class MainWindow final : public QMainWindow {
   bool saveAs(const QString& description);
   // False when the user cancelled.
   bool closeDocument();
+  // The unit database beside the avatar, for annotation and the preview's gestures. False
+  // (the Clips dock saying why) when it cannot be opened or made.
+  bool openMotionDatabase(const QString& file);
+  // A new database on the open avatar's biped, as `avatara db init --avatar` makes one.
+  bool newMotionDatabase(const QString& file);
 
   AvatarDocument* document() const { return document_.get(); }
   EditorState* state() { return &state_; }
@@ -57,6 +65,9 @@ class MainWindow final : public QMainWindow {
   MusclePanel* musclePanel() const { return musclePanel_; }
   IssuesPanel* issuesPanel() const { return issuesPanel_; }
   PreviewPanel* previewPanel() const { return previewPanel_; }
+  MotionDocument* motionDocument() const { return motion_.get(); }
+  ClipsPanel* clipsPanel() const { return clipsPanel_; }
+  AnnotationPanel* annotationPanel() const { return annotationPanel_; }
   QUndoGroup* undoGroup() const { return undoGroup_; }
 
  protected:
@@ -68,6 +79,7 @@ class MainWindow final : public QMainWindow {
   void createActions();
   void createDocks();
   void setDocument(std::unique_ptr<AvatarDocument> document);
+  void setMotionDocument(std::unique_ptr<MotionDocument> document);
   void offerRecovery();
   void autosave();
   void updateTitle();
@@ -79,6 +91,7 @@ class MainWindow final : public QMainWindow {
   EditorOptions options_;
   EditorState state_;
   std::unique_ptr<AvatarDocument> document_;
+  std::unique_ptr<MotionDocument> motion_;
   ToolManager* tools_;
   QUndoGroup* undoGroup_;
   Viewport* viewport_;
@@ -88,6 +101,8 @@ class MainWindow final : public QMainWindow {
   ExpressionPanel* expressionPanel_;
   IssuesPanel* issuesPanel_;
   PreviewPanel* previewPanel_;
+  ClipsPanel* clipsPanel_;
+  AnnotationPanel* annotationPanel_;
   QDockWidget* issuesDock_ = nullptr;
   QTimer* autosaveTimer_;
   QMenu* recentMenu_ = nullptr;

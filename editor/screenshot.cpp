@@ -10,6 +10,9 @@
 
 #include "editor/document/avatar_document.h"
 #include "editor/main_window.h"
+#include "editor/document/motion_document.h"
+#include "editor/panels/annotation_panel.h"
+#include "editor/panels/clips_panel.h"
 #include "editor/panels/preview_panel.h"
 #include "editor/preview/performance_preview.h"
 #include "runtime/player/performance_player.h"
@@ -64,11 +67,32 @@ Status takeScreenshot(const ScreenshotRequest& request) {
       }
     if (!known) return Error{"--view must be face, bust, body, left or right, got '" + request.view.toStdString() + "'"};
   }
+  if (!request.motionDb.isEmpty() && !window.openMotionDatabase(request.motionDb))
+    return errorAt(request.motionDb.toStdString(), "cannot be opened as a unit database");
+  if (request.annotateClip) {
+    MotionDocument* motion = window.motionDocument();
+    if (!motion->clip(request.annotateClip))
+      return errorAt(request.motionDb.toStdString(), "has no clip " + std::to_string(request.annotateClip));
+    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("clipsDock"))) dock->raise();
+    window.clipsPanel()->chooseClip(request.annotateClip);
+    AnnotationPanel* panel = window.annotationPanel();
+    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("annotationDock"))) dock->raise();
+    double frame = request.at >= 0.0 ? request.at * motion->database().framesPerSecond() : 0.0;
+    if (request.at < 0.0) {
+      for (const auto& u : motion->units(request.annotateClip)->units)
+        if (auto stroke = u.phases.find("stroke"); stroke != u.phases.end() && !u.annotations.empty()) {
+          frame = stroke->second;
+          panel->selectUnit(u.id);
+          window.clipsPanel()->selectUnit(u.id);
+          break;
+        }
+    }
+    panel->seek(frame);
+  }
   if (!request.say.isEmpty()) {
     PreviewPanel* panel = window.previewPanel();
     if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("previewDock"))) dock->raise();
     panel->findChild<QLineEdit*>(QStringLiteral("previewText"))->setText(request.say);
-    panel->setMotionDatabase(request.motionDb);
     panel->speak();
     QElapsedTimer waited;
     waited.start();

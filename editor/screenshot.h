@@ -20,7 +20,8 @@ struct ScreenshotRequest {
   QString view;             // face, bust, body, left or right; empty: the face (or the muscle)
   QString say;              // a sentence performed in the preview dock (English), shown at `at`
   double at = -1.0;         // seconds into it; negative: the middle
-  QString motionDb;         // with `say`: the unit database its gestures are spliced from
+  QString motionDb;         // the unit database opened beside the avatar (the preview's gestures)
+  long long annotateClip = 0;  // a clip of it shown on the annotation timeline, at `at` (default: its first stroke)
   int width = 1400, height = 900;
 };
 

@@ -43,8 +43,13 @@ int main(int argc, char** argv) {
   const QCommandLineOption at(QStringLiteral("at"), QStringLiteral("With --say: the moment shown, in seconds (default: the middle)."),
                               QStringLiteral("seconds"));
   const QCommandLineOption motionDb(QStringLiteral("motion-db"),
-                                    QStringLiteral("With --say: the unit database the gestures are spliced from."), QStringLiteral("file"));
-  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at, motionDb});
+                                    QStringLiteral("A unit database to open beside the avatar (clips to annotate, the preview's gestures)."),
+                                    QStringLiteral("file"));
+  const QCommandLineOption annotate(QStringLiteral("annotate"),
+                                    QStringLiteral("With --screenshot and --motion-db: the clip shown on the annotation timeline, at --at "
+                                                   "seconds (default: its first stroke)."),
+                                    QStringLiteral("clip"));
+  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at, motionDb, annotate});
   parser.process(app);
 
   bool ok = false;
@@ -74,6 +79,14 @@ int main(int argc, char** argv) {
                                                parser.value(tool), parser.value(region), parser.value(joint), parser.value(view),
                                                parser.value(say)};
     request.motionDb = parser.value(motionDb);
+    if (parser.isSet(annotate)) {
+      request.annotateClip = parser.value(annotate).toLongLong(&ok);
+      if (!ok || request.annotateClip < 1 || request.motionDb.isEmpty()) {
+        std::fprintf(stderr, "avatara-editor: --annotate takes a clip id and needs --motion-db, got '%s'\n",
+                     qPrintable(parser.value(annotate)));
+        return 2;
+      }
+    }
     if (parser.isSet(at)) {
       request.at = parser.value(at).toDouble(&ok);
       if (!ok || !std::isfinite(request.at) || request.at < 0.0) {
@@ -91,6 +104,9 @@ int main(int argc, char** argv) {
 
   avatara::editor::MainWindow window(avatara::editor::EditorOptions{seconds});
   window.show();
-  if (!files.isEmpty()) QTimer::singleShot(0, &window, [&] { window.openFile(files.front()); });
+  QTimer::singleShot(0, &window, [&] {
+    if (!files.isEmpty()) window.openFile(files.front());
+    if (parser.isSet(motionDb)) window.openMotionDatabase(parser.value(motionDb));
+  });
   return app.exec();
 }
