@@ -66,3 +66,6 @@ avatara_add_test(test_io QUICK SOURCES test_io.cpp LIBS avatara_plugin_assimp)
 # The editor, driven through its widgets with QTest events, on xcb under Xvfb: real windows,
 # as a user sees them.
 avatara_add_test(test_editor GL SOURCES test_editor.cpp LIBS avatara_editor avatara_motiondb avatara_plugin_assimp)
+avatara_add_test(test_editor_annotation GL SOURCES test_editor_annotation.cpp cli_support.h
+                 LIBS avatara_editor avatara_motiondb avatara_plugin_assimp)
+add_dependencies(test_editor_annotation avatara)

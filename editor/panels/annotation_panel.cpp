@@ -76,7 +76,9 @@ AnnotationPanel::AnnotationPanel(Viewport* viewport, QWidget* parent)
   connect(clock_, &QTimer::timeout, this, &AnnotationPanel::tick);
   connect(playPause_, &QPushButton::clicked, this, [this] { playing() ? pause() : play(); });
   connect(annotate, &QPushButton::clicked, this, [this] { annotateSelected(function_->currentText()); });
-  connect(function_->lineEdit(), &QLineEdit::returnPressed, this, [this] { annotateSelected(function_->currentText()); });
+  // Enter annotates (taken before the line edit and the combo box each act on it; with the
+  // completion list open, the first Enter picks the completion and the next annotates).
+  function_->lineEdit()->installEventFilter(this);
   connect(split, &QPushButton::clicked, this, &AnnotationPanel::splitAtPlayhead);
   connect(merge, &QPushButton::clicked, this, &AnnotationPanel::mergeWithNext);
   connect(remove, &QPushButton::clicked, this, &AnnotationPanel::removeAnnotation);
@@ -118,6 +120,13 @@ bool AnnotationPanel::handleKey(int key) {
 }
 
 bool AnnotationPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == function_->lineEdit() && event->type() == QEvent::KeyPress) {
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+      annotateSelected(function_->currentText());
+      return true;
+    }
+  }
   if (watched == timeline_ && (event->type() == QEvent::ShortcutOverride || event->type() == QEvent::KeyPress)) {
     auto* key = static_cast<QKeyEvent*>(event);
     static const int kKeys[] = {Qt::Key_Space, Qt::Key_K, Qt::Key_L, Qt::Key_J, Qt::Key_Right, Qt::Key_Left,
