@@ -152,8 +152,10 @@ void MainWindow::createDocks() {
   connect(qApp, &QApplication::focusChanged, this, [this, clipsDock, annotationDock](QWidget*, QWidget* now) {
     if (!now) return;
     const bool inMotion = clipsDock->isAncestorOf(now) || annotationDock->isAncestorOf(now);
-    if (inMotion && motion_) undoGroup_->setActiveStack(motion_->undoStack());
-    else if (!inMotion && document_ && (viewport_ == now || isAncestorOf(now))) undoGroup_->setActiveStack(document_->undoStack());
+    QUndoStack* stack = inMotion ? (motion_ ? motion_->undoStack() : nullptr)
+                                 : (document_ && isAncestorOf(now) ? document_->undoStack() : nullptr);
+    // Focus moves while documents come and go: only a stack the group holds may become active.
+    if (stack && undoGroup_->stacks().contains(stack)) undoGroup_->setActiveStack(stack);
   });
   // The view gets the height; the issues and the history need a few lines.
   resizeDocks({issuesDock_}, {150}, Qt::Vertical);
