@@ -1,6 +1,6 @@
 # The editor (Tiled's layout: libtiled + tiledapp). avatara_editor holds everything, so tests
 # and benchmarks drive the same widgets; avatara-editor only parses its command line.
-find_package(Qt6 REQUIRED COMPONENTS Widgets)
+find_package(Qt6 REQUIRED COMPONENTS Widgets Multimedia)
 
 avatara_add_library(avatara_editor
   application.cpp
@@ -38,6 +38,7 @@ avatara_add_library(avatara_editor
   panels/region_panel.cpp
   panels/rotator_panel.cpp
   preview/performance_preview.cpp
+  preview/speech_sound.cpp
   preview/timeline_view.cpp
   tools/muscle_drag.cpp
   tools/landmark_tool.cpp
@@ -71,6 +72,7 @@ avatara_add_library(avatara_editor
   panels/region_panel.h
   panels/rotator_panel.h
   preview/performance_preview.h
+  preview/speech_sound.h
   preview/timeline_view.h
   tools/tool_manager.h
   viewport/viewport.h
@@ -78,7 +80,7 @@ avatara_add_library(avatara_editor
 set_target_properties(avatara_editor PROPERTIES AUTOMOC ON)
 target_link_libraries(avatara_editor
   PUBLIC avatara_runtime avatara_motiondb Qt6::Widgets
-  PRIVATE avatara_render avatara_plugin_assimp avatara_plugin_espeak Qt6::OpenGL)
+  PRIVATE avatara_render Qt6::Multimedia avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_ffmpeg Qt6::OpenGL)
 
 add_executable(avatara-editor app/main.cpp)
 target_link_libraries(avatara-editor PRIVATE avatara_editor)

@@ -202,6 +202,7 @@ const AvatarDrawable::Texture* AvatarDrawable::textureFor(const model::Material&
 }
 
 void AvatarDrawable::update(const model::AvatarFrame& frame) {
+  if (!gl_) return;
   auto& gl = *gl_;
   for (std::size_t i = 0; i < meshes_.size() && i < frame.meshes.size(); ++i) {
     GpuMesh& gpu = meshes_[i];

@@ -38,6 +38,8 @@ class AvatarDrawable {
 
   // The context must be current; resources belong to it until release().
   Status create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar& avatar);
+  bool created() const { return gl_ != nullptr; }
+  // Nothing happens before create().
   void update(const model::AvatarFrame& frame);
   void draw(const Camera& camera, float aspect);
   // The mesh's edges in one flat colour, over what draw() left (the editor's wireframe).

@@ -6,8 +6,10 @@
 namespace avatara::render {
 
 Status recordFrames(OffscreenRenderer& renderer, const Camera& camera, const Timeline& timeline, const FrameSource& source,
-                    model::AvatarFrame& frame, FrameSink& sink, const RecordingProgress& progress) {
+                    model::AvatarFrame& frame, FrameSink& sink, const RecordingProgress& progress,
+                    const RecordingCancelled& cancelled) {
   for (std::size_t f = 0; f < timeline.frames; ++f) {
+    if (cancelled && cancelled()) return Error{"the recording was cancelled"};
     source(timeline.timeOf(f), frame);
     AVATARA_TRY(image, renderer.render(frame, camera));
     AVATARA_CHECK(sink.write(image));

@@ -26,10 +26,14 @@ struct Timeline {
 using FrameSource = std::function<void(double t, model::AvatarFrame& frame)>;
 // Called after each frame with (done, total).
 using RecordingProgress = std::function<void(std::size_t done, std::size_t total)>;
+// Asked before each frame: true stops the recording (a user's Cancel).
+using RecordingCancelled = std::function<bool()>;
 
 // `frame` is the storage the source fills (model::restFrame of the loaded avatar). The sink is
-// finished after the last frame; an error at any frame stops the recording and is returned.
+// finished after the last frame; an error at any frame stops the recording and is returned, as
+// does a cancel — the sink then is not finished, so a file sink leaves no output.
 Status recordFrames(OffscreenRenderer& renderer, const Camera& camera, const Timeline& timeline, const FrameSource& source,
-                    model::AvatarFrame& frame, FrameSink& sink, const RecordingProgress& progress = {});
+                    model::AvatarFrame& frame, FrameSink& sink, const RecordingProgress& progress = {},
+                    const RecordingCancelled& cancelled = {});
 
 }  // namespace avatara::render

@@ -107,6 +107,7 @@ Status OffscreenRenderer::load(const model::Avatar& avatar) {
 }
 
 Status OffscreenRenderer::draw(const model::AvatarFrame& frame, const Camera& camera) {
+  if (!impl_->drawable.created()) return Error{"no avatar was loaded into the renderer to draw"};
   upload(frame);
   return drawUploaded(camera);
 }

@@ -8,6 +8,9 @@ packages=(
   g++ cmake ninja-build make pkg-config
   # Qt6: base, OpenGL, widgets, the xcb platform for Xvfb
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins libgl-dev
+  # the editor's preview sound: Qt Multimedia with its media backends (without one, Qt's
+  # multimedia classes fail); libqt6multimedia6 brings the ffmpeg and GStreamer plugins
+  qt6-multimedia-dev gstreamer1.0-plugins-base
   # geometry, math, storage, formats
   libglm-dev libtinygltf-dev libopenmesh-dev libeigen3-dev libsqlite3-dev libxxhash-dev
   libassimp-dev libpugixml-dev libzip-dev

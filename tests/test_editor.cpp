@@ -51,6 +51,7 @@
 #include "editor/preview/timeline_view.h"
 #include "runtime/model/marker_writer.h"
 #include "runtime/pipeline/schedule.h"
+#include "media_support.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -855,6 +856,16 @@ class TestEditor : public QObject {
     const auto& posed = viewport()->frame().meshes[skin].positions;
     const float raised = std::max(posed[left].y - rest[left].y, posed[right].y - rest[right].y);
     QVERIFY2(raised > 0.15f, qPrintable(QStringLiteral("the higher wrist rose %1 m at the greeting's stroke").arg(raised)));
+    // Every spliced stroke landed on its word (within a frame), as the timeline marks it.
+    QVERIFY(panel->preview()->player()->bodyLanguage());
+    QCOMPARE(panel->timeline()->missedStrokes(), 0);
+    // Rendered to an mp4 with its sound, through the recorder `avatara say` uses.
+    const QString video = QDir(dir_.path()).filePath(QStringLiteral("preview.mp4"));
+    const Status rendered = panel->renderVideo(video, 240, 240);
+    QVERIFY2(rendered.ok(), rendered.ok() ? "" : rendered.error().message.c_str());
+    const test::Media media = test::probeMedia(video);
+    QCOMPARE(media.videoFrames, int(panel->preview()->player()->frameCount(30.0)));
+    QVERIFY2(media.audioDuration > 2.0, qPrintable(QString::number(media.audioDuration)));
     panel->setMotionDatabase({});
     panel->stop();
   }

@@ -6,15 +6,23 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "editor/document/avatar_document.h"
 #include "editor/preview/performance_preview.h"
+#include "editor/preview/speech_sound.h"
 #include "editor/preview/timeline_view.h"
 #include "editor/viewport/viewport.h"
+#include "plugins/ffmpeg/ffmpeg_video.h"
+#include "render/camera.h"
+#include "render/frame_recorder.h"
+#include "render/frame_sink.h"
+#include "render/offscreen_renderer.h"
 #include "runtime/pipeline/schedule.h"
+#include "runtime/pipeline/scheduler.h"
 #include "runtime/player/performance_player.h"
 
 namespace avatara::editor {
@@ -23,12 +31,15 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
     : QWidget(parent),
       viewport_(viewport),
       preview_(new PerformancePreview(this)),
+      sound_(new SpeechSound(this)),
       timeline_(new TimelineView),
       text_(new QLineEdit),
       language_(new QComboBox),
       speak_(new QPushButton(tr("Speak"))),
+      script_(new QPushButton(tr("Script…"))),
       playPause_(new QPushButton(tr("Play"))),
       gestures_(new QPushButton(tr("Gestures: none"))),
+      render_(new QPushButton(tr("Render…"))),
       status_(new QLabel),
       clock_(new QTimer(this)) {
   text_->setObjectName(QStringLiteral("previewText"));
@@ -44,8 +55,10 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
   row->addWidget(text_, 1);
   row->addWidget(language_);
   row->addWidget(speak_);
+  row->addWidget(script_);
   row->addWidget(playPause_);
   row->addWidget(gestures_);
+  row->addWidget(render_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(row);
   layout->addWidget(status_);
@@ -55,6 +68,22 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
   connect(clock_, &QTimer::timeout, this, &PreviewPanel::tick);
   connect(text_, &QLineEdit::returnPressed, this, &PreviewPanel::speak);
   connect(speak_, &QPushButton::clicked, this, &PreviewPanel::speak);
+  render_->setObjectName(QStringLiteral("previewRender"));
+  render_->setEnabled(false);
+  render_->setToolTip(tr("Render the performance to an mp4 with its sound, as avatara say does"));
+  connect(render_, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Render the performance"), QString(), tr("Video (*.mp4)"));
+    if (file.isEmpty()) return;
+    if (Status done = renderVideo(file.endsWith(QLatin1String(".mp4")) ? file : file + QStringLiteral(".mp4")); !done)
+      status_->setText(QString::fromStdString(done.error().message));
+  });
+  script_->setObjectName(QStringLiteral("previewScript"));
+  script_->setToolTip(tr("Perform a script: XML-tagged text or BML, English or Mandarin"));
+  connect(script_, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Perform a script"), QString(),
+                                                      tr("Scripts (*.xml *.bml);;All files (*)"));
+    if (!file.isEmpty()) speakScript(file);
+  });
   connect(playPause_, &QPushButton::clicked, this, [this] { playing() ? pause() : play(); });
   gestures_->setObjectName(QStringLiteral("previewGestures"));
   gestures_->setToolTip(tr("The motion database the gestures are spliced from"));
@@ -71,12 +100,19 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
     speak_->setEnabled(true);
     player::PerformancePlayer& player = *preview_->player();
     timeline_->setSchedule(preview_->schedule(), player.begin(), player.end());
+    timeline_->setSound(preview_->audio(), preview_->schedule()->audioOffset);
+    const player::BodyLanguage* body = player.bodyLanguage();
+    timeline_->setLandedStrokes(body ? &body->splice.units : nullptr, body ? body->lead : 0.0);
+    sound_->setSpeech(preview_->audio());
     const auto& warnings = preview_->warnings();
-    status_->setText(tr("%1 words, %2 s%3")
-                         .arg(preview_->schedule()->words.size())
-                         .arg(player.duration(), 0, 'f', 2)
-                         .arg(warnings.empty() ? QString() : QStringLiteral(" — ") + QString::fromStdString(warnings.front())));
+    QString text = tr("%1 words, %2 s").arg(preview_->schedule()->words.size()).arg(player.duration(), 0, 'f', 2);
+    if (body) text += tr(", %n gesture(s) spliced", nullptr, int(body->splice.units.size()));
+    if (const int missed = timeline_->missedStrokes()) text += tr(", %n stroke(s) off their word", nullptr, missed);
+    if (!sound_->silence().isEmpty()) text += QStringLiteral(" (") + sound_->silence() + QStringLiteral(")");
+    if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
+    status_->setText(text);
     playPause_->setEnabled(true);
+    render_->setEnabled(true);
     play();
   });
   connect(preview_, &PerformancePreview::failed, this, [this](const QString& message) {
@@ -89,11 +125,15 @@ PreviewPanel::~PreviewPanel() = default;
 
 void PreviewPanel::setDocument(AvatarDocument* document) {
   stop();
+  sound_->setSpeech(nullptr);
+  timeline_->setSound(nullptr, 0.0);
+  timeline_->setLandedStrokes(nullptr, 0.0);
   preview_->reset();
   speak_->setEnabled(true);
   document_ = document;
   timeline_->setSchedule(nullptr, 0.0, 1.0);
   playPause_->setEnabled(false);
+  render_->setEnabled(false);
   status_->clear();
   if (document_) frame_ = model::restFrame(document_->avatar());
 }
@@ -104,13 +144,27 @@ void PreviewPanel::setMotionDatabase(const QString& file) {
 }
 
 void PreviewPanel::speak() {
-  if (!document_ || text_->text().trimmed().isEmpty() || preview_->busy()) return;
-  pause();
+  if (!document_ || text_->text().trimmed().isEmpty()) return;
   pipeline::ScheduleRequest request;
   request.text = text_->text().trimmed().toStdString();
   request.language = language_->currentData().toString().toStdString();
+  schedule(request);
+}
+
+void PreviewPanel::speakScript(const QString& file) {
+  if (!document_) return;
+  pipeline::ScheduleRequest request;
+  request.script = file.toStdString();
+  request.language = language_->currentData().toString().toStdString();
+  schedule(request);
+}
+
+void PreviewPanel::schedule(const pipeline::ScheduleRequest& request) {
+  if (preview_->busy()) return;
+  pause();
   speak_->setEnabled(false);
-  status_->setText(tr("Scheduling…"));
+  status_->setText(request.script ? tr("Scheduling %1…").arg(QFileInfo(QString::fromStdString(request.script->string())).fileName())
+                                  : tr("Scheduling…"));
   preview_->start(document_->avatar(), document_->face(), request);
 }
 
@@ -122,12 +176,14 @@ void PreviewPanel::play() {
   playFrom_ = timeline_->time() >= player->end() - 1e-3 || timeline_->time() < player->begin() ? player->begin() : timeline_->time();
   elapsed_.start();
   clock_->start();
+  sound_->play(playFrom_ - preview_->schedule()->audioOffset);
   playPause_->setText(tr("Pause"));
   showAt(playFrom_);
 }
 
 void PreviewPanel::pause() {
   clock_->stop();
+  sound_->stop();
   playPause_->setText(tr("Play"));
 }
 
@@ -157,6 +213,33 @@ void PreviewPanel::showAt(double t) {
   player->evaluate(t, frame_);
   timeline_->setTime(t);
   viewport_->showFrame(frame_);
+}
+
+Status PreviewPanel::renderVideo(const QString& file, int width, int height) {
+  player::PerformancePlayer* player = preview_->player();
+  if (!player || !document_) return Error{"nothing to render: speak a sentence first"};
+  pause();
+  const double fps = 30.0;
+  const render::Timeline timeline{player->begin(), fps, player->frameCount(fps)};
+  AVATARA_TRY(renderer, render::OffscreenRenderer::create({width, height, 4}));
+  AVATARA_CHECK(renderer->load(document_->avatar()));
+  const speech::Speech* audio = preview_->audio();
+  // As `avatara say`: the video starts `lead` seconds before the speech.
+  AVATARA_TRY(video, plugins::openVideo(file.toStdString(), {fps, audio, player->lead(), double(timeline.frames) / fps}));
+  const render::CameraPreset preset = player->bodyLanguage() ? render::CameraPreset::Body : render::CameraPreset::Bust;
+  const render::Camera camera = render::frameAvatar(document_->avatar(), preset, float(width) / float(height));
+  QProgressDialog progress(tr("Rendering %1…").arg(QFileInfo(file).fileName()), tr("Cancel"), 0, int(timeline.frames), this);
+  progress.setObjectName(QStringLiteral("renderProgress"));
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(500);
+  model::AvatarFrame frame = model::restFrame(document_->avatar());
+  const Status recorded = render::recordFrames(
+      *renderer, camera, timeline, [&](double t, model::AvatarFrame& f) { player->evaluate(t, f); }, frame, *video,
+      [&](std::size_t done, std::size_t) { progress.setValue(int(done)); }, [&] { return progress.wasCanceled(); });
+  progress.reset();
+  if (!recorded) return errorAt(file.toStdString(), recorded.error().message);
+  status_->setText(tr("Rendered %1 (%2 frames)").arg(QFileInfo(file).fileName()).arg(timeline.frames));
+  return success();
 }
 
 }  // namespace avatara::editor

@@ -1,8 +1,9 @@
 // The preview dock: type a sentence (English, or Mandarin in characters or tone-numbered
-// pinyin), press Speak, and the avatar performs it as the runtime will — visemes, expressions,
-// head moves, gaze — with its tracks on a timeline under the words. The pipeline runs in the
-// background; playback keeps its own clock (no sound device is needed; the sound itself is not
-// played yet), and the playhead scrubs.
+// pinyin) or open a script (tagged XML or BML), and the avatar performs it as the runtime will
+// — visemes, expressions, head moves, gaze, gestures spliced from the unit database — with its
+// sound and its tracks on a timeline under the words. The pipeline runs in the background;
+// playback keeps its own clock (with no sound device it plays silently at the right speed), and
+// the playhead scrubs.
 #pragma once
 
 #include <memory>
@@ -10,7 +11,12 @@
 #include <QElapsedTimer>
 #include <QWidget>
 
+#include "runtime/core/result.h"
 #include "runtime/model/avatar_frame.h"
+
+namespace avatara::pipeline {
+struct ScheduleRequest;
+}
 
 class QComboBox;
 class QLabel;
@@ -22,6 +28,7 @@ namespace avatara::editor {
 
 class AvatarDocument;
 class PerformancePreview;
+class SpeechSound;
 class TimelineView;
 class Viewport;
 
@@ -35,6 +42,8 @@ class PreviewPanel final : public QWidget {
 
   // Schedules the typed sentence; `finished` or `failed` of the preview follow.
   void speak();
+  // Schedules a script file (its language from the file; the typed text is left alone).
+  void speakScript(const QString& file);
   // The unit database gestures are spliced from (empty: none).
   void setMotionDatabase(const QString& file);
   void play();
@@ -44,23 +53,32 @@ class PreviewPanel final : public QWidget {
   void seek(double t);
   // Back to the editing pose in the viewport.
   void stop();
+  // Renders the performance to an mp4 with its sound, through the recorder `avatara say`
+  // uses, showing progress (Cancel leaves no file): the body view when gestures are spliced,
+  // the bust otherwise.
+  Status renderVideo(const QString& file, int width = 720, int height = 720);
 
   PerformancePreview* preview() const { return preview_; }
+  SpeechSound* sound() const { return sound_; }
   TimelineView* timeline() const { return timeline_; }
 
  private:
   void tick();
   void showAt(double t);
+  void schedule(const pipeline::ScheduleRequest& request);
 
   Viewport* viewport_;
   AvatarDocument* document_ = nullptr;
   PerformancePreview* preview_;
+  SpeechSound* sound_;
   TimelineView* timeline_;
   QLineEdit* text_;
   QComboBox* language_;
   QPushButton* speak_;
+  QPushButton* script_;
   QPushButton* playPause_;
   QPushButton* gestures_;
+  QPushButton* render_;
   QLabel* status_;
   QTimer* clock_;
   QElapsedTimer elapsed_;

@@ -25,6 +25,7 @@ void PerformancePreview::reset() {
   player_.reset();
   library_.reset();
   database_.reset();
+  audio_.reset();
   face_.reset();
   pendingFace_.reset();
   avatar_ = nullptr;
@@ -60,6 +61,7 @@ void PerformancePreview::deliver(int generation, Result<pipeline::Job> job) {
     return;
   }
   warnings_ = job->warnings;
+  audio_ = job->audio;
   face_ = std::move(pendingFace_);
   player_.reset();
   player_ = std::make_unique<player::PerformancePlayer>(*avatar_, face_.get(), *job->schedule,

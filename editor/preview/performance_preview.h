@@ -19,6 +19,9 @@
 namespace avatara::player {
 class PerformancePlayer;
 }
+namespace avatara::speech {
+struct Speech;
+}
 namespace avatara::motiondb {
 class Database;
 class DatabaseUnitLibrary;
@@ -48,6 +51,8 @@ class PerformancePreview final : public QObject {
   player::PerformancePlayer* player() const { return player_.get(); }
   const pipeline::Schedule* schedule() const;
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // The last finished performance's speech, or null.
+  const speech::Speech* audio() const { return audio_.get(); }
 
  signals:
   void finished();
@@ -64,6 +69,7 @@ class PerformancePreview final : public QObject {
   std::unique_ptr<motiondb::DatabaseUnitLibrary> library_;
   std::unique_ptr<player::PerformancePlayer> player_;
   std::vector<std::string> warnings_;
+  std::shared_ptr<speech::Speech> audio_;
   std::thread worker_;
   int generation_ = 0;
   bool busy_ = false;

@@ -6,7 +6,9 @@
 #include <QMouseEvent>
 #include <QPainter>
 
+#include "runtime/motion/splicer.h"
 #include "runtime/pipeline/schedule.h"
+#include "runtime/speech/tts_engine.h"
 
 namespace avatara::editor {
 
@@ -14,9 +16,11 @@ namespace {
 
 constexpr int kLabelWidth = 90;  // the tracks' names on the left
 constexpr int kRuler = 16;       // seconds along the top
-constexpr int kTrackCount = 5;
+constexpr int kTrackCount = 6;
+constexpr double kPeakSeconds = 0.005;
+constexpr double kFrame = 1.0 / 30.0;  // a stroke further off its word than this is a miss
 
-const char* const kTracks[] = {"Words", "Visemes", "Expressions", "Head", "Gestures"};
+const char* const kTracks[] = {"Words", "Sound", "Visemes", "Expressions", "Head", "Gestures"};
 
 }  // namespace
 
@@ -31,6 +35,31 @@ void TimelineView::setSchedule(const pipeline::Schedule* schedule, double begin,
   end_ = std::max(end, begin + 1e-3);
   time_ = std::clamp(time_, begin_, end_);
   update();
+}
+
+void TimelineView::setSound(const speech::Speech* speech, double offset) {
+  peaks_.clear();
+  soundOffset_ = offset;
+  if (speech && speech->sampleRate > 0) {
+    const std::size_t bin = std::max<std::size_t>(1, std::size_t(kPeakSeconds * speech->sampleRate));
+    for (std::size_t i = 0; i < speech->samples.size(); i += bin) {
+      int peak = 0;
+      for (std::size_t j = i; j < std::min(speech->samples.size(), i + bin); ++j) peak = std::max(peak, std::abs(int(speech->samples[j])));
+      peaks_.push_back(float(peak) / 32768.0f);
+    }
+  }
+  update();
+}
+
+void TimelineView::setLandedStrokes(const std::vector<motion::SplicedUnit>* units, double lead) {
+  landed_.clear();
+  if (units)
+    for (const motion::SplicedUnit& u : *units) landed_.push_back({u.requested - lead, u.stroke - lead});
+  update();
+}
+
+int TimelineView::missedStrokes() const {
+  return int(std::count_if(landed_.begin(), landed_.end(), [](const Landed& l) { return std::abs(l.landed - l.requested) > kFrame; }));
 }
 
 void TimelineView::setTime(double t) {
@@ -85,11 +114,26 @@ void TimelineView::paintEvent(QPaintEvent*) {
   };
   for (const pipeline::ScheduledWord& w : schedule_->words)
     span(0, w.start, w.end, QColor(170, 200, 255), QString::fromStdString(w.text));
+  if (!peaks_.empty()) {
+    // The waveform, mirrored about the track's middle.
+    const double middle = kRuler + 1.5 * kRow, half = kRow / 2.0 - 2.0;
+    painter.setPen(QColor(70, 110, 170));
+    const int left = int(std::max<double>(kLabelWidth, xOf(soundOffset_)));
+    for (int x = left; x < width() - 4; ++x) {
+      const double a = timeAt(x) - soundOffset_, b = timeAt(x + 1) - soundOffset_;
+      const std::size_t i0 = std::size_t(std::max(0.0, a / kPeakSeconds)), i1 = std::size_t(std::max(0.0, b / kPeakSeconds));
+      if (i0 >= peaks_.size()) break;
+      float peak = 0.0f;
+      for (std::size_t i = i0; i <= std::min(i1, peaks_.size() - 1); ++i) peak = std::max(peak, peaks_[i]);
+      const double h = std::max(0.5, double(peak) * half);
+      painter.drawLine(QPointF(x, middle - h), QPointF(x, middle + h));
+    }
+  }
   for (const speech::VisemeSegment& v : schedule_->visemes)
-    span(1, v.start, v.end, v.viseme == 1 ? QColor(255, 170, 150) : QColor(200, 230, 190), QString::number(v.viseme));
+    span(2, v.start, v.end, v.viseme == 1 ? QColor(255, 170, 150) : QColor(200, 230, 190), QString::number(v.viseme));
   for (const pipeline::ScheduledExpression& e : schedule_->expressions) {
     // The envelope: rising to its peak, holding, falling away.
-    const double top = kRuler + 2 * kRow + 3, bottom = kRuler + 3 * kRow - 3;
+    const double top = kRuler + 3 * kRow + 3, bottom = kRuler + 4 * kRow - 3;
     const double peak = bottom - (bottom - top) * std::clamp(double(e.intensity), 0.0, 1.0);
     QPolygonF envelope{{xOf(e.approach), bottom}, {xOf(e.peak), peak}, {xOf(e.relax), peak}, {xOf(e.end), bottom}};
     painter.setBrush(QColor(255, 220, 120, 160));
@@ -105,8 +149,23 @@ void TimelineView::paintEvent(QPaintEvent*) {
       painter.drawLine(QPointF(x, kRuler + row * kRow + 1), QPointF(x, kRuler + (row + 1) * kRow - 1));  // the stroke
     }
   };
-  movements(3, schedule_->head, QColor(210, 190, 240));
-  movements(4, schedule_->gestures, QColor(240, 200, 170));
+  movements(4, schedule_->head, QColor(210, 190, 240));
+  movements(5, schedule_->gestures, QColor(240, 200, 170));
+  // Where the spliced strokes landed: a black diamond on the requested red mark when on time;
+  // off by more than a frame, the diamond is red and the miss is written beside it.
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  for (const Landed& l : landed_) {
+    const double x = xOf(l.landed), y = kRuler + 5.5 * kRow, r = std::min(5.0, kRow / 2.0 - 1.0);
+    const bool missed = std::abs(l.landed - l.requested) > kFrame;
+    painter.setPen(QPen(Qt::black, 1.0));
+    painter.setBrush(missed ? QColor(230, 30, 30) : QColor(30, 30, 30));
+    painter.drawPolygon(QPolygonF({QPointF(x, y - r), QPointF(x + r, y), QPointF(x, y + r), QPointF(x - r, y)}));
+    if (missed) {
+      painter.setPen(QColor(200, 20, 20));
+      painter.drawText(QPointF(x + r + 2, y + 4), tr("%1 ms off").arg(std::lround((l.landed - l.requested) * 1000.0)));
+    }
+  }
+  painter.setRenderHint(QPainter::Antialiasing, false);
   // The playhead.
   painter.setPen(QPen(QColor(230, 60, 60), 1.5));
   const double x = xOf(time_);

@@ -1,13 +1,22 @@
 // The tracks of a performance under the preview, after SmartBody's BML viewer: words, the
-// visemes of Table 1 by number, expressions with their envelopes, head moves and gestures with
-// their strokes, over the performance's time; a playhead that follows playback, and that the
-// user drags (or clicks) to scrub.
+// speech's waveform, the visemes of Table 1 by number, expressions with their envelopes, head
+// moves, and gestures with their requested strokes and — once spliced from a unit database —
+// where the stroke landed (a stroke more than a frame off its word is marked in red), over the
+// performance's time; a playhead that follows playback, and that the user drags to scrub.
 #pragma once
+
+#include <vector>
 
 #include <QWidget>
 
 namespace avatara::pipeline {
 struct Schedule;
+}
+namespace avatara::speech {
+struct Speech;
+}
+namespace avatara::motion {
+struct SplicedUnit;
 }
 
 namespace avatara::editor {
@@ -20,6 +29,12 @@ class TimelineView final : public QWidget {
 
   // The schedule shown over [begin, end] seconds (null: nothing); it must outlive the view's use.
   void setSchedule(const pipeline::Schedule* schedule, double begin, double end);
+  // The speech under the words (starting at `offset` seconds of the schedule); null: none.
+  void setSound(const speech::Speech* speech, double offset);
+  // Where the spliced gestures' strokes landed (`lead`: the splice's clock minus the schedule's).
+  void setLandedStrokes(const std::vector<motion::SplicedUnit>* units, double lead);
+  // Gestures whose stroke landed more than a frame (1/30 s) from where it was asked for.
+  int missedStrokes() const;
   void setTime(double t);
   double time() const { return time_; }
   // Where a time is drawn, and the time under an x: for tests and the mouse alike.
@@ -38,6 +53,13 @@ class TimelineView final : public QWidget {
 
  private:
   const pipeline::Schedule* schedule_ = nullptr;
+  // The waveform as each 5 ms's peak, 0..1.
+  std::vector<float> peaks_;
+  double soundOffset_ = 0.0;
+  struct Landed {
+    double requested, landed;
+  };
+  std::vector<Landed> landed_;
   double begin_ = 0.0, end_ = 1.0, time_ = 0.0;
 };
 
