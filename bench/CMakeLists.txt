@@ -10,6 +10,6 @@ avatara_configure_target(avatara_bench)
 # and the render benchmarks above make a QGuiApplication.
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(avatara_editor_bench bench_editor.cpp)
-target_link_libraries(avatara_editor_bench PRIVATE avatara_editor Qt6::Test benchmark::benchmark)
+target_link_libraries(avatara_editor_bench PRIVATE avatara_editor avatara_motiondb Qt6::Test benchmark::benchmark)
 target_compile_definitions(avatara_editor_bench PRIVATE AVATARA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 avatara_configure_target(avatara_editor_bench)

@@ -7,7 +7,10 @@
 // is a drag step's rebinding of the face rig to the edited layout.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <random>
+
+#include <unistd.h>
 
 #include <QApplication>
 #include <QTest>
@@ -15,6 +18,13 @@
 
 #include "editor/application.h"
 #include "editor/document/avatar_document.h"
+#include "editor/preview/performance_preview.h"
+#include "motiondb/clip_import.h"
+#include "motiondb/database.h"
+#include "runtime/body/rig.h"
+#include "runtime/pipeline/schedule.h"
+#include "runtime/pipeline/scheduler.h"
+#include "runtime/player/performance_player.h"
 #include "editor/editor_state.h"
 #include "editor/tools/select_tool.h"
 #include "editor/tools/tool_manager.h"
@@ -117,6 +127,84 @@ void BM_EditorRebindAfterEdit(benchmark::State& run) {
 }
 BENCHMARK(BM_EditorRebindAfterEdit)->Unit(benchmark::kMillisecond);
 
+// The preview's budgets (issue 12): a frame of a spliced performance ≤ 33 ms including its
+// drawing, and ≤ 100 ms from a typed sentence of 20 words to its first frame (and sound). A
+// unit database of the sample's authored gestures is made for it in a temporary folder.
+const char* kTwentyWords = "Hello, and welcome! Here is the form you need: fill it in, sign it, and give it back to me.";
+
+std::filesystem::path gestureDatabase() {
+  static const std::filesystem::path file = [] {
+    const auto dir = std::filesystem::temp_directory_path() / ("avatara-bench-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto path = dir / "gestures.db";
+    Scene& s = scene();
+    auto db = motiondb::Database::create(path, "makehuman", s.document->avatar().rig()->skeleton, s.document->avatar().jointMaps());
+    if (!db) qFatal("%s", db.error().message.c_str());
+    for (const auto& entry : std::filesystem::directory_iterator(AVATARA_SOURCE_DIR "/samples/motions")) {
+      if (entry.path().extension() != ".xml") continue;
+      auto clip = motiondb::authoredClip(*db, entry.path());
+      if (!clip || !db->importClip(*clip)) qFatal("cannot import %s", entry.path().c_str());
+    }
+    return path;
+  }();
+  return file;
+}
+
+// Speaks and waits for the finished performance, as the preview dock does.
+bool perform(editor::PerformancePreview& preview, const char* text) {
+  Scene& s = scene();
+  pipeline::ScheduleRequest request;
+  request.text = text;
+  preview.reset();
+  preview.start(s.document->avatar(), s.document->face(), request);
+  return QTest::qWaitFor([&] { return preview.player() != nullptr; }, 60000);
+}
+
+void BM_EditorPreviewFrame(benchmark::State& run) {
+  Scene& s = scene();
+  s.viewport->resize(960, 540);
+  editor::PerformancePreview preview;
+  preview.setMotionDatabase(gestureDatabase());
+  if (!perform(preview, kTwentyWords) || !preview.player()->bodyLanguage()) return run.SkipWithError("no spliced performance");
+  player::PerformancePlayer& player = *preview.player();
+  model::AvatarFrame frame = model::restFrame(s.document->avatar());
+  double t = player.begin();
+  for (auto _ : run) {
+    player.evaluate(t, frame);  // face, gestures, skinning
+    s.viewport->showFrame(frame);
+    s.viewport->repaint();  // drawn, read back, painted
+    t += 1.0 / 30.0;
+    if (t > player.end()) t = player.begin();
+  }
+  run.counters["fps"] = benchmark::Counter(double(run.iterations()), benchmark::Counter::kIsRate);
+  run.counters["gestures"] = double(player.bodyLanguage()->splice.units.size());
+  run.counters["width"] = s.viewport->width();
+  run.counters["height"] = s.viewport->height();
+  s.viewport->resize(1280, 720);
+  s.viewport->refreshPose();
+}
+BENCHMARK(BM_EditorPreviewFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+
+// From Speak to the first frame on screen: the whole pipeline (espeak-ng synthesises the
+// sentence before the schedule is compiled), the splice, then one frame drawn.
+void BM_EditorPreviewFirstFrame(benchmark::State& run) {
+  Scene& s = scene();
+  editor::PerformancePreview preview;
+  preview.setMotionDatabase(gestureDatabase());
+  model::AvatarFrame frame = model::restFrame(s.document->avatar());
+  std::size_t words = 0;
+  for (auto _ : run) {
+    if (!perform(preview, kTwentyWords)) return run.SkipWithError("the sentence was not scheduled");
+    preview.player()->evaluate(preview.player()->begin(), frame);
+    s.viewport->showFrame(frame);
+    s.viewport->repaint();
+    words = preview.schedule()->words.size();
+  }
+  run.counters["words"] = double(words);
+  s.viewport->refreshPose();
+}
+BENCHMARK(BM_EditorPreviewFirstFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,5 +214,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   scene().viewport.reset();
+  std::error_code ignored;
+  std::filesystem::remove_all(std::filesystem::temp_directory_path() / ("avatara-bench-" + std::to_string(::getpid())), ignored);
   return 0;
 }
