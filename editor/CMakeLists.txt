@@ -37,6 +37,7 @@ avatara_add_library(avatara_editor
   panels/preview_panel.cpp
   panels/region_panel.cpp
   panels/rotator_panel.cpp
+  panels/transitions_panel.cpp
   preview/performance_preview.cpp
   preview/speech_sound.cpp
   preview/timeline_view.cpp
@@ -71,6 +72,7 @@ avatara_add_library(avatara_editor
   panels/preview_panel.h
   panels/region_panel.h
   panels/rotator_panel.h
+  panels/transitions_panel.h
   preview/performance_preview.h
   preview/speech_sound.h
   preview/timeline_view.h

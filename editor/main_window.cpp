@@ -29,6 +29,7 @@
 #include "editor/document/motion_document.h"
 #include "editor/panels/annotation_panel.h"
 #include "editor/panels/clips_panel.h"
+#include "editor/panels/transitions_panel.h"
 #include "editor/panels/expression_panel.h"
 #include "editor/panels/issues_panel.h"
 #include "editor/panels/preview_panel.h"
@@ -110,6 +111,7 @@ void MainWindow::createDocks() {
   previewPanel_ = new PreviewPanel(viewport_);
   clipsPanel_ = new ClipsPanel;
   annotationPanel_ = new AnnotationPanel(viewport_);
+  transitionsPanel_ = new TransitionsPanel(viewport_);
   auto* muscles = dock(tr("Muscles"), QStringLiteral("musclesDock"), musclePanel_, Qt::RightDockWidgetArea);
   auto* regions = dock(tr("Regions"), QStringLiteral("regionsDock"), regionPanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(muscles, regions);
@@ -127,13 +129,19 @@ void MainWindow::createDocks() {
   tabifyDockWidget(historyDock, previewDock);
   auto* annotationDock = dock(tr("Annotation"), QStringLiteral("annotationDock"), annotationPanel_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(previewDock, annotationDock);
+  auto* transitionsDock = dock(tr("Transitions"), QStringLiteral("transitionsDock"), transitionsPanel_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(annotationDock, transitionsDock);
   previewDock->raise();
   auto* clipsDock = dock(tr("Clips"), QStringLiteral("clipsDock"), clipsPanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(rotators, clipsDock);
   connect(clipsPanel_, &ClipsPanel::clipChosen, this, [this, annotationDock](long long clip) {
     annotationPanel_->setClip(clip);
+    transitionsPanel_->setUnit(clip, annotationPanel_->selectedUnit());
     if (clip) annotationDock->raise();
   });
+  const auto unitChosen = [this](long long unit) { transitionsPanel_->setUnit(annotationPanel_->clip(), unit); };
+  connect(clipsPanel_, &ClipsPanel::unitChosen, this, unitChosen);
+  connect(annotationPanel_, &AnnotationPanel::unitSelected, this, unitChosen);
   connect(clipsPanel_, &ClipsPanel::unitChosen, annotationPanel_, &AnnotationPanel::selectUnit);
   connect(annotationPanel_, &AnnotationPanel::unitSelected, clipsPanel_, &ClipsPanel::selectUnit);
   connect(clipsPanel_, &ClipsPanel::openRequested, this, [this] {
@@ -151,7 +159,7 @@ void MainWindow::createDocks() {
   // the avatar elsewhere.
   connect(qApp, &QApplication::focusChanged, this, [this, clipsDock, annotationDock](QWidget*, QWidget* now) {
     if (!now) return;
-    const bool inMotion = clipsDock->isAncestorOf(now) || annotationDock->isAncestorOf(now);
+    const bool inMotion = clipsDock->isAncestorOf(now) || annotationDock->isAncestorOf(now) || transitionsPanel_->isAncestorOf(now);
     QUndoStack* stack = inMotion ? (motion_ ? motion_->undoStack() : nullptr)
                                  : (document_ && isAncestorOf(now) ? document_->undoStack() : nullptr);
     // Focus moves while documents come and go: only a stack the group holds may become active.
@@ -375,11 +383,13 @@ void MainWindow::setDocument(std::unique_ptr<AvatarDocument> document) {
   previewPanel_->setDocument(d);
   clipsPanel_->setAvatarDocument(d);
   annotationPanel_->setAvatarDocument(d);
+  transitionsPanel_->setAvatarDocument(d);
   updateTitle();
 }
 
 void MainWindow::setMotionDocument(std::unique_ptr<MotionDocument> document) {
   annotationPanel_->setDocument(nullptr);
+  transitionsPanel_->setDocument(nullptr);
   clipsPanel_->setDocument(nullptr);
   if (motion_) undoGroup_->removeStack(motion_->undoStack());
   motion_ = std::move(document);
@@ -390,6 +400,7 @@ void MainWindow::setMotionDocument(std::unique_ptr<MotionDocument> document) {
     previewPanel_->setMotionDatabase(motion_->fileName());
   }
   annotationPanel_->setDocument(motion_.get());
+  transitionsPanel_->setDocument(motion_.get());
   clipsPanel_->setDocument(motion_.get());
   if (motion_) annotationPanel_->setClip(clipsPanel_->currentClip());
 }

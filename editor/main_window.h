@@ -31,6 +31,7 @@ class MusclePanel;
 class RegionPanel;
 class RotatorPanel;
 class ToolManager;
+class TransitionsPanel;
 class Viewport;
 
 struct EditorOptions {
@@ -68,6 +69,7 @@ class MainWindow final : public QMainWindow {
   MotionDocument* motionDocument() const { return motion_.get(); }
   ClipsPanel* clipsPanel() const { return clipsPanel_; }
   AnnotationPanel* annotationPanel() const { return annotationPanel_; }
+  TransitionsPanel* transitionsPanel() const { return transitionsPanel_; }
   QUndoGroup* undoGroup() const { return undoGroup_; }
 
  protected:
@@ -103,6 +105,7 @@ class MainWindow final : public QMainWindow {
   PreviewPanel* previewPanel_;
   ClipsPanel* clipsPanel_;
   AnnotationPanel* annotationPanel_;
+  TransitionsPanel* transitionsPanel_;
   QDockWidget* issuesDock_ = nullptr;
   QTimer* autosaveTimer_;
   QMenu* recentMenu_ = nullptr;

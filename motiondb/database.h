@@ -92,6 +92,16 @@ struct CheckReport {
   std::size_t clips = 0, units = 0, annotations = 0, transitions = 0;
 };
 
+// A stored transition of the motion graph: from a frame of one clip to a frame of another (or
+// the same), blended over `blend` frames with the target carried by `align` onto the source.
+struct TransitionRow {
+  long long id = 0, fromClip = 0, toClip = 0;
+  std::string fromName, toName;
+  std::size_t fromFrame = 0, toFrame = 0, blend = 0;
+  float cost = 0.0f;
+  motion::FloorTransform align;
+};
+
 struct GraphSummary {
   std::size_t frames = 0, candidates = 0, distances = 0, localMinima = 0, pruned = 0, transitions = 0;
 };
@@ -157,6 +167,12 @@ class Database {
   Status replaceClipUnits(const ClipUnits& expected, const ClipUnits& next);
 
   Result<GraphSummary> buildGraph(const GraphOptions& options, const Progress& progress = {});
+  // The transitions leaving frames first..last of a clip and those arriving in them, cheapest
+  // first: a unit's edges in the graph.
+  Result<std::vector<TransitionRow>> transitionsTouching(long long clip, std::size_t first, std::size_t last) const;
+  // A transition as it plays: `before` frames of its source up to the jump, the blend, then
+  // `after` frames of its target, carried onto the source's floor position.
+  Result<body::Clip> transitionMotion(const TransitionRow& transition, std::size_t before, std::size_t after) const;
   Result<CheckReport> check() const;
 
  private:

@@ -1,9 +1,12 @@
 #include "motiondb/database.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "motiondb/pose_features.h"
 #include "motiondb/database_support.h"
+#include "runtime/core/easing.h"
+#include "runtime/motion/blend.h"
 
 namespace avatara::motiondb {
 
@@ -57,6 +60,60 @@ Result<GraphSummary> Database::buildGraph(const GraphOptions& options, const Pro
   GraphSummary out;
   out.frames = report.frames, out.candidates = report.candidates, out.distances = report.distances;
   out.localMinima = report.localMinima, out.pruned = report.pruned, out.transitions = report.transitions.size();
+  return out;
+}
+
+Result<std::vector<TransitionRow>> Database::transitionsTouching(long long clip, std::size_t first, std::size_t last) const {
+  DB_PREPARE(s, "SELECT t.id, t.from_clip, a.name, t.from_frame, t.to_clip, b.name, t.to_frame, t.blend, t.cost, "
+                "t.align_theta, t.align_x, t.align_z FROM transitions t JOIN clips a ON a.id = t.from_clip JOIN clips b ON b.id = t.to_clip "
+                "WHERE (t.from_clip = ?1 AND t.from_frame BETWEEN ?2 AND ?3) OR (t.to_clip = ?1 AND t.to_frame BETWEEN ?2 AND ?3) "
+                "ORDER BY t.cost, t.id");
+  s.bind(1, clip).bind(2, (long long)first).bind(3, (long long)last);
+  std::vector<TransitionRow> out;
+  for (;;) {
+    AVATARA_TRY(row, s.step());
+    if (!row) break;
+    TransitionRow t;
+    t.id = s.integer(0), t.fromClip = s.integer(1), t.fromName = s.text(2), t.fromFrame = std::size_t(s.integer(3));
+    t.toClip = s.integer(4), t.toName = s.text(5), t.toFrame = std::size_t(s.integer(6)), t.blend = std::size_t(s.integer(7));
+    t.cost = float(s.real(8));
+    t.align = {float(s.real(9)), float(s.real(10)), float(s.real(11))};
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+Result<body::Clip> Database::transitionMotion(const TransitionRow& t, std::size_t before, std::size_t after) const {
+  AVATARA_TRY(source, clipMotion(t.fromClip));
+  AVATARA_TRY(target, t.toClip == t.fromClip ? Result<body::Clip>(source) : clipMotion(t.toClip));
+  const std::size_t joints = skeleton_.size();
+  const std::size_t blend = std::max<std::size_t>(1, t.blend);
+  if (t.fromFrame + blend > source.frameCount() || t.toFrame + blend > target.frameCount())
+    return at(db_, "transition " + std::to_string(t.id) + " runs past its clips");
+  body::Clip out;
+  out.name = t.fromName + " → " + t.toName;
+  out.frameTime = source.frameTime;
+  out.jointCount = joints;
+  std::vector<body::JointPose> carried(joints), mixed(joints);
+  const auto aligned = [&](std::size_t frame) {
+    const auto pose = target.frame(frame);
+    carried.assign(pose.begin(), pose.end());
+    motion::alignPose(carried, skeleton_, t.align);
+    return std::span<const body::JointPose>(carried);
+  };
+  for (std::size_t f = t.fromFrame - std::min(before, t.fromFrame); f < t.fromFrame; ++f) {
+    const auto pose = source.frame(f);
+    out.poses.insert(out.poses.end(), pose.begin(), pose.end());
+  }
+  for (std::size_t k = 0; k < blend; ++k) {
+    const float w = blend > 1 ? smoothstep(float(k) / float(blend - 1)) : 1.0f;
+    motion::blendPoses(source.frame(t.fromFrame + k), aligned(t.toFrame + k), w, mixed);
+    out.poses.insert(out.poses.end(), mixed.begin(), mixed.end());
+  }
+  for (std::size_t f = t.toFrame + blend; f < std::min(target.frameCount(), t.toFrame + blend + after); ++f) {
+    const auto pose = aligned(f);
+    out.poses.insert(out.poses.end(), pose.begin(), pose.end());
+  }
   return out;
 }
 

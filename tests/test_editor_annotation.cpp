@@ -21,6 +21,7 @@
 #include <QLineEdit>
 #include <QSortFilterProxyModel>
 #include <QTableView>
+#include <QTableWidget>
 #include <QUndoStack>
 
 #include <glm/geometric.hpp>
@@ -34,6 +35,7 @@
 #include "editor/main_window.h"
 #include "editor/panels/annotation_panel.h"
 #include "editor/panels/clips_panel.h"
+#include "editor/panels/transitions_panel.h"
 #include "editor/viewport/viewport.h"
 #include "motiondb/elan.h"
 #include "test_support.h"
@@ -305,6 +307,40 @@ class TestEditorAnnotation : public QObject {
     QTest::qWait(400);
     panel()->pause();
     QVERIFY2(panel()->playhead() > 4.0, qPrintable(QString::number(panel()->playhead())));
+  }
+
+  void aUnitsTransitionsAreListedAndPreviewed() {
+    editor::TransitionsPanel* transitions = window_->transitionsPanel();
+    QVERIFY(transitions->rebuildGraph());
+    const auto report = QJsonDocument::fromJson(test::runAvatara({"db", "check", db_, "--json"}).out).object();
+    QVERIFY2(report["transitions"].toInt() > 0, "the graph was not stored");
+    // The unit with the most edges, chosen on the timeline.
+    long long bestClip = 0, bestUnit = 0;
+    std::size_t most = 0;
+    for (const auto& c : motion()->clips())
+      for (const auto& u : motion()->units(c.id)->units) {
+        const std::size_t n = motion()->database().transitionsTouching(c.id, u.first, u.last)->size();
+        if (n > most) most = n, bestClip = c.id, bestUnit = u.id;
+      }
+    QVERIFY(most > 0);
+    window_->clipsPanel()->chooseClip(bestClip);
+    const auto& units = motion()->units(bestClip)->units;
+    const auto unit = std::find_if(units.begin(), units.end(), [&](const auto& u) { return u.id == bestUnit; });
+    QTest::mouseClick(timeline(), Qt::LeftButton, {}, at(timeline(), double(unit->first + unit->last) / 2.0, AnnotationTimeline::Tier::Units));
+    QCOMPARE(panel()->selectedUnit(), bestUnit);
+    QCOMPARE(transitions->transitions().size(), most);
+    QCOMPARE(transitions->table()->rowCount(), int(most));
+    for (const auto& t : transitions->transitions())
+      QVERIFY((t.fromClip == bestClip && t.fromFrame >= unit->first && t.fromFrame <= unit->last) ||
+              (t.toClip == bestClip && t.toFrame >= unit->first && t.toFrame <= unit->last));
+    // Previewed on the avatar: the body moves while it plays.
+    QVERIFY(transitions->preview(0));
+    QVERIFY(transitions->previewing());
+    const auto first = window_->viewport()->frame().meshes.front().positions;
+    QTest::qWait(500);
+    QVERIFY(window_->viewport()->frame().meshes.front().positions != first);
+    transitions->stop();
+    QVERIFY(!transitions->previewing());
   }
 
   void annotationsGoToElanAndBack() {

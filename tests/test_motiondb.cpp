@@ -350,6 +350,38 @@ class TestMotionDb : public QObject {
       ++checked;
     }
     QCOMPARE(checked, summary->transitions);
+
+    // The editor's view of one unit's edges: every transition leaving or entering its frames,
+    // and each played as the editor previews it, without a jump.
+    const auto steadiest = [&](const body::Clip& c) {
+      float most = 0;
+      for (std::size_t f = 1; f < c.frameCount(); ++f)
+        most = std::max(most, largestStep(worldPositions(skeleton, c.frame(f)), worldPositions(skeleton, c.frame(f - 1))));
+      return most;
+    };
+    std::size_t previewed = 0;
+    const std::vector<motiondb::ClipRow> rows = *db.clips();
+    for (const auto& row : rows) {
+      auto edges = db.transitionsTouching(row.id, 0, row.frames - 1);
+      QVERIFY(edges.ok());
+      auto expected = db.connection().prepare("SELECT count(*) FROM transitions WHERE from_clip = ?1 OR to_clip = ?1");
+      expected->bind(1, row.id);
+      QVERIFY(*expected->step());
+      QCOMPARE(qint64(edges->size()), qint64(expected->integer(0)));
+      for (std::size_t e = 1; e < edges->size(); ++e) QVERIFY((*edges)[e - 1].cost <= (*edges)[e].cost);
+      for (std::size_t e = 0; e < std::min<std::size_t>(edges->size(), 3); ++e) {
+        const motiondb::TransitionRow& t = (*edges)[e];
+        auto played = db.transitionMotion(t, 15, 15);
+        QVERIFY2(played.ok(), played.ok() ? "" : played.error().message.c_str());
+        const std::size_t tail = std::min<std::size_t>(15, clips.at(t.toClip).frameCount() - t.toFrame - t.blend);
+        QCOMPARE(played->frameCount(), std::min<std::size_t>(15, t.fromFrame) + t.blend + tail);
+        const float natural = std::max(steadiest(clips.at(t.fromClip)), steadiest(clips.at(t.toClip)));
+        QVERIFY2(steadiest(*played) <= natural + 2 * options.threshold + 0.01f,
+                 qPrintable(QString("transition %1 steps %2 m, its clips %3 m").arg(t.id).arg(steadiest(*played)).arg(natural)));
+        ++previewed;
+      }
+    }
+    QVERIFY(previewed > 3);
   }
 
   void splicedStrokesLandOnTheirTimes() {
