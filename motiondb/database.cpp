@@ -188,12 +188,14 @@ Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip
     if (!row) break;
     out[index.at(a.integer(0))].annotations.push_back({a.integer(1), a.text(2), a.text(4), a.text(5), a.text(6), float(a.real(3))});
   }
-  DB_PREPARE(p, "SELECT p.unit_id, p.sync_point, p.frame FROM phases p WHERE p.unit_id IN (SELECT u.id FROM units u WHERE " + filter + ")");
+  DB_PREPARE(p, "SELECT p.unit_id, p.sync_point, p.frame, p.estimated FROM phases p WHERE p.unit_id IN (SELECT u.id FROM units u WHERE " + filter + ")");
   bind(p);
   for (;;) {
     AVATARA_TRY(row, p.step());
     if (!row) break;
-    out[index.at(p.integer(0))].phases[p.text(1)] = float(p.real(2));
+    UnitRow& u = out[index.at(p.integer(0))];
+    u.phases[p.text(1)] = float(p.real(2));
+    if (p.integer(3)) u.estimated.insert(p.text(1));
   }
   return out;
 }

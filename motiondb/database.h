@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,7 @@ struct UnitRow {
   std::size_t first = 0, last = 0;     // clip frames, inclusive
   std::vector<AnnotationRow> annotations;
   std::map<std::string, float> phases; // sync point → clip frame
+  std::set<std::string> estimated;      // sync points guessed from the motion, not yet accepted
   friend bool operator==(const UnitRow&, const UnitRow&) = default;
 };
 

@@ -42,7 +42,7 @@ Result<long long> Database::annotateIn(long long unitId, const std::string& func
     existing.reset();
     if (none) {
       AVATARA_TRY(motion, clipMotion(clip));
-      DB_PREPARE(put, "INSERT INTO phases (unit_id, sync_point, frame) VALUES (?1, ?2, ?3)");
+      DB_PREPARE(put, "INSERT INTO phases (unit_id, sync_point, frame, estimated) VALUES (?1, ?2, ?3, 1)");
       for (const auto& [name, frame] : estimatePhases(skeleton_, motion, std::size_t(first), std::size_t(last))) {
         put.bind(1, unitId).bind(2, name).bind(3, double(frame));
         AVATARA_CHECK(wrap(db_, put.run()));
@@ -75,9 +75,11 @@ Result<long long> Database::annotateIn(long long unitId, const std::string& func
       if (it->second < previous - 1e-3f) return at(db_, std::string("sync point ") + name + " comes before an earlier one");
       previous = it->second;
     }
-    DB_PREPARE(put, "INSERT OR REPLACE INTO phases (unit_id, sync_point, frame) VALUES (?1, ?2, ?3)");
-    for (const auto& [name, frame] : merged) {
-      put.bind(1, unitId).bind(2, name).bind(3, double(frame));
+    // The points given are the annotator's; the others keep whether they were estimated.
+    DB_PREPARE(put, "INSERT INTO phases (unit_id, sync_point, frame, estimated) VALUES (?1, ?2, ?3, 0) "
+                    "ON CONFLICT (unit_id, sync_point) DO UPDATE SET frame = excluded.frame, estimated = 0");
+    for (const auto& [name, seconds] : phases) {
+      put.bind(1, unitId).bind(2, name).bind(3, double(merged.at(name)));
       AVATARA_CHECK(wrap(db_, put.run()));
     }
   }
@@ -159,7 +161,8 @@ Status Database::merge(long long unitId, long long nextId) {
   DB_PREPARE(move, "UPDATE annotations SET unit_id = ?1 WHERE unit_id = ?2");
   move.bind(1, unitId).bind(2, nextId);
   AVATARA_CHECK(wrap(db_, move.run()));
-  DB_PREPARE(phases, "INSERT OR IGNORE INTO phases (unit_id, sync_point, frame) SELECT ?1, sync_point, frame FROM phases WHERE unit_id = ?2");
+  DB_PREPARE(phases, "INSERT OR IGNORE INTO phases (unit_id, sync_point, frame, estimated) "
+                     "SELECT ?1, sync_point, frame, estimated FROM phases WHERE unit_id = ?2");
   phases.bind(1, unitId).bind(2, nextId);
   AVATARA_CHECK(wrap(db_, phases.run()));
   DB_PREPARE(drop, "DELETE FROM units WHERE id = ?1");
@@ -229,7 +232,7 @@ Status Database::replaceClipUnits(const ClipUnits& expected, const ClipUnits& ne
              "INSERT INTO annotations (id, unit_id, function_id, intensity, annotator, note, created_at) "
              "VALUES (?1, ?2, (SELECT id FROM functions WHERE name = ?3), ?4, ?5, ?6, "
              "coalesce(?7, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')))");
-  DB_PREPARE(phaseInsert, "INSERT INTO phases (unit_id, sync_point, frame) VALUES (?1, ?2, ?3)");
+  DB_PREPARE(phaseInsert, "INSERT INTO phases (unit_id, sync_point, frame, estimated) VALUES (?1, ?2, ?3, ?4)");
   DB_PREPARE(taken, "SELECT clip_id FROM units WHERE id = ?1");
   for (const UnitRow& u : next.units) {
     if (u.first >= u.last || u.last >= frames)
@@ -271,7 +274,7 @@ Status Database::replaceClipUnits(const ClipUnits& expected, const ClipUnits& ne
     }
     for (const auto& [name, frame] : u.phases) {
       if (!isSyncPoint(name)) return at(db_, "'" + name + "' is not a BML sync point");
-      phaseInsert.bind(1, unitId).bind(2, name).bind(3, double(frame));
+      phaseInsert.bind(1, unitId).bind(2, name).bind(3, double(frame)).bind(4, (long long)u.estimated.count(name));
       AVATARA_CHECK(wrap(db_, phaseInsert.run()));
     }
   }

@@ -87,6 +87,12 @@ CREATE TABLE transitions (
 CREATE INDEX transitions_by_source ON transitions(from_clip, from_frame);
 )SQL";
 
+// Version 3: a sync point the database estimated from the motion is marked so, until an
+// annotator accepts or moves it (the editor shows it as a ghost).
+const char* const kMigrationTo3 = R"SQL(
+ALTER TABLE phases ADD COLUMN estimated INTEGER NOT NULL DEFAULT 0 CHECK (estimated IN (0, 1));
+)SQL";
+
 struct Seed {
   const char* name;
   const char* type;  // null: not a gesture type
@@ -142,6 +148,10 @@ Status migrate(const Connection& db, int fromVersion) {
   if (fromVersion < 2) {
     AVATARA_CHECK(db.execute(kMigrationTo2));
     AVATARA_CHECK(setVersion(db, 2));
+  }
+  if (fromVersion < 3) {
+    AVATARA_CHECK(db.execute(kMigrationTo3));
+    AVATARA_CHECK(setVersion(db, 3));
   }
   return success();
 }

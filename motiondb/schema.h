@@ -9,7 +9,7 @@ namespace avatara::motiondb {
 
 // 'AVDB'
 inline constexpr long long kApplicationId = 0x41564442;
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 // Creates the current schema in an empty file and seeds the function taxonomy.
 Status createSchema(const Connection& db);

@@ -174,6 +174,7 @@ class TestEditorAnnotation : public QObject {
     const motiondb::UnitRow* annotated = &motion()->units(clip)->units[1];
     QCOMPARE(annotated->annotations.size(), std::size_t(1));
     QVERIFY2(annotated->phases.count("stroke"), "the database estimates the sync points of a first annotation");
+    QVERIFY2(annotated->estimated.count("stroke"), "estimates are ghosts until accepted");
     // Drag the stroke half a second later (or as far as its neighbours allow).
     const double stroke = annotated->phases.at("stroke");
     const double target = std::min(stroke + 6.0, annotated->phases.count("strokeEnd") ? double(annotated->phases.at("strokeEnd")) : double(second.last));
@@ -185,6 +186,8 @@ class TestEditorAnnotation : public QObject {
     annotated = &motion()->units(clip)->units[1];
     const double moved = annotated->phases.at("stroke");
     QVERIFY2(std::abs(moved - target) < 0.6 && moved > stroke, qPrintable(QStringLiteral("%1 → %2 (wanted %3)").arg(stroke).arg(moved).arg(target)));
+    QVERIFY(!annotated->estimated.count("stroke"));  // moved by hand: accepted
+    QVERIFY(!annotated->estimated.empty());
 
     // Another process sees exactly that: one greeting, on the new unit, with the dragged stroke.
     const float fps = motion()->database().framesPerSecond();
@@ -194,6 +197,7 @@ class TestEditorAnnotation : public QObject {
     QCOMPARE(units[0].toObject()["first"].toInteger(), qint64(second.first));
     QVERIFY(std::abs(units[0].toObject()["phases"].toObject()["stroke"].toDouble() - (moved - double(second.first)) / fps) < 1e-4);
     QCOMPARE(units[0].toObject()["annotations"].toArray().size(), 1);
+    QVERIFY(!units[0].toObject()["estimated"].toArray().contains(QStringLiteral("stroke")));
 
     // Undone, step by step, to the clip as it was.
     QUndoStack* undo = motion()->undoStack();
@@ -210,6 +214,13 @@ class TestEditorAnnotation : public QObject {
     undo->redo();
     undo->redo();
     QCOMPARE(queryUnits(db_, QStringLiteral("greeting"), clip)[0].toObject()["id"].toInteger(), second.id);
+    // A accepts the remaining ghosts.
+    panel()->selectUnit(second.id);
+    timeline()->setFocus();
+    QTest::keyClick(timeline(), Qt::Key_A);
+    QVERIFY(motion()->units(clip)->units[1].estimated.empty());
+    QVERIFY(queryUnits(db_, QStringLiteral("greeting"), clip)[0].toObject()["estimated"].toArray().isEmpty());
+    QCOMPARE(undo->count(), 4);
   }
 
   void aShellsAnnotationAppearsAndNoEditIsLost() {

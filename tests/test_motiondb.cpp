@@ -219,6 +219,8 @@ class TestMotionDb : public QObject {
       }
       return v;
     };
+    // Marked as estimates, until an annotator gives them.
+    QCOMPARE(db.unit(u.id)->estimated.size(), phases.size());
     const std::size_t stroke = std::size_t(phases.at("stroke"));
     const std::size_t margin = (u.last - u.first + 1) / 10;
     for (std::size_t f = u.first + margin + 1; f + margin <= u.last; ++f) QVERIFY(handSpeed(stroke) >= handSpeed(f) - 1e-6f);
@@ -227,6 +229,7 @@ class TestMotionDb : public QObject {
     QVERIFY(db.annotate(u.id, "emphasis-beat", 0.8f, "test", "",
                         {{"ready", 0.05f}, {"strokeStart", 0.08f}, {"stroke", 0.1f}, {"strokeEnd", 0.2f}, {"relax", 0.25f}}).ok());
     QCOMPARE(db.unit(u.id)->phases.at("stroke"), float(u.first) + 3.0f);
+    QCOMPARE(db.unit(u.id)->estimated, (std::set<std::string>{"start", "end"}));  // the two not given
   }
 
   void olderSchemaMigrates() {

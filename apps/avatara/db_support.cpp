@@ -36,9 +36,11 @@ QJsonObject unitJson(const motiondb::UnitRow& u, float fps) {
                                    {"annotator", q(a.annotator)}, {"note", q(a.note)}, {"created", q(a.createdAt)}});
   QJsonObject phases;
   for (const auto& [name, frame] : u.phases) phases[q(name)] = double(frame - float(u.first)) / fps;
+  QJsonArray estimated;  // sync points the database guessed and nobody has accepted yet
+  for (const auto& name : u.estimated) estimated.append(q(name));
   return {{"id", u.id}, {"clip", u.clip}, {"clipName", q(u.clipName)}, {"kind", q(u.kind)}, {"first", qint64(u.first)},
           {"last", qint64(u.last)}, {"seconds", double(u.last - u.first) / fps}, {"annotations", annotations},
-          {"phases", phases}};
+          {"phases", phases}, {"estimated", estimated}};
 }
 
 void printUnits(const std::vector<motiondb::UnitRow>& units, float fps) {

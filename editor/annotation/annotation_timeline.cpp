@@ -181,8 +181,15 @@ void AnnotationTimeline::paintEvent(QPaintEvent*) {
       const bool stroke = name == "stroke";
       const double r = stroke ? 6.0 : 4.5;
       QPolygonF diamond({QPointF(x, y - r), QPointF(x + r, y), QPointF(x, y + r), QPointF(x - r, y)});
-      p.setPen(QPen(Qt::black, 1));
-      p.setBrush(stroke ? QColor(240, 110, 20) : QColor(250, 250, 250));
+      // A point the database estimated is a ghost — dashed, unfilled — until accepted or moved.
+      const bool ghost = u.estimated.count(name) && !(drag_.kind == Drag::Kind::SyncPoint && drag_.unit == u.id && drag_.name == name);
+      if (ghost) {
+        p.setPen(QPen(QColor(110, 110, 110), 1, Qt::DashLine));
+        p.setBrush(Qt::NoBrush);
+      } else {
+        p.setPen(QPen(Qt::black, 1));
+        p.setBrush(stroke ? QColor(240, 110, 20) : QColor(250, 250, 250));
+      }
       p.drawPolygon(diamond);
     }
     p.setRenderHint(QPainter::Antialiasing, false);
@@ -288,6 +295,18 @@ void AnnotationTimeline::mouseReleaseEvent(QMouseEvent* event) {
     const motiondb::UnitRow* u = unitRow(done.unit);
     if (u && std::size_t(done.frame) != (done.atEnd ? u->last : u->first)) emit edgeMoved(done.unit, done.atEnd, std::size_t(done.frame));
   }
+}
+
+void AnnotationTimeline::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || !units_ || tierAt(int(event->position().y())) != Tier::Sync) return;
+  drag_ = {};
+  // A double-click on a ghost accepts the estimate where it is.
+  for (const auto& u : units_->units)
+    for (const auto& name : u.estimated)
+      if (auto it = u.phases.find(name); it != u.phases.end() && std::abs(xOf(it->second) - event->position().x()) <= kGrab) {
+        emit syncPointAccepted(u.id, QString::fromStdString(name));
+        return;
+      }
 }
 
 void AnnotationTimeline::wheelEvent(QWheelEvent* event) {

@@ -1,6 +1,7 @@
 // The annotation timeline under the viewport, ELAN-style: tiers over the frames of one clip —
 // its units, the function each is annotated with, the gesture phases between its sync points,
-// and the sync points themselves as marks to drag — with a playhead to scrub. Dragging a
+// and the sync points themselves as marks to drag (those the database estimated from the motion
+// as dashed ghosts, until double-clicked to accept or dragged) — with a playhead to scrub. Dragging a
 // unit's edge trims it (a boundary two units share moves for both); dragging a sync point
 // moves it between its neighbours. The timeline only shows and proposes: what the user drags
 // arrives as a signal, and the panel turns it into an edit of the database.
@@ -46,6 +47,8 @@ class AnnotationTimeline final : public QWidget {
   void scrubbed(double frame);
   void unitClicked(long long unit);
   void syncPointMoved(long long unit, const QString& name, double frame);
+  // A ghost (a sync point the database estimated) double-clicked: accepted where it is.
+  void syncPointAccepted(long long unit, const QString& name);
   // A unit's first (atEnd false) or last frame dragged to `frame`.
   void edgeMoved(long long unit, bool atEnd, std::size_t frame);
 
@@ -54,6 +57,7 @@ class AnnotationTimeline final : public QWidget {
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
 
  private:

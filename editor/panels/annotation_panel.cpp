@@ -91,6 +91,7 @@ AnnotationPanel::AnnotationPanel(Viewport* viewport, QWidget* parent)
     updateLabel();
   });
   connect(timeline_, &AnnotationTimeline::syncPointMoved, this, &AnnotationPanel::moveSyncPoint);
+  connect(timeline_, &AnnotationTimeline::syncPointAccepted, this, &AnnotationPanel::acceptSyncPoint);
   connect(timeline_, &AnnotationTimeline::edgeMoved, this, &AnnotationPanel::moveEdge);
 
   // The annotator's keys work while the timeline has the focus, ahead of the window's
@@ -115,6 +116,7 @@ bool AnnotationPanel::handleKey(int key) {
     case Qt::Key_B: markBoundary(); return true;
     case Qt::Key_M: mergeWithNext(); return true;
     case Qt::Key_Delete: removeAnnotation(); return true;
+    case Qt::Key_A: acceptSyncPoint(selectedUnit(), {}); return true;
     default: return false;
   }
 }
@@ -130,7 +132,7 @@ bool AnnotationPanel::eventFilter(QObject* watched, QEvent* event) {
   if (watched == timeline_ && (event->type() == QEvent::ShortcutOverride || event->type() == QEvent::KeyPress)) {
     auto* key = static_cast<QKeyEvent*>(event);
     static const int kKeys[] = {Qt::Key_Space, Qt::Key_K, Qt::Key_L, Qt::Key_J, Qt::Key_Right, Qt::Key_Left,
-                                Qt::Key_Home, Qt::Key_End, Qt::Key_S, Qt::Key_B, Qt::Key_M, Qt::Key_Delete};
+                                Qt::Key_Home, Qt::Key_End, Qt::Key_S, Qt::Key_B, Qt::Key_M, Qt::Key_Delete, Qt::Key_A};
     const bool ours = (key->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier &&
                       std::find(std::begin(kKeys), std::end(kKeys), key->key()) != std::end(kKeys);
     if (ours) {
@@ -379,8 +381,26 @@ bool AnnotationPanel::moveSyncPoint(long long unit, const QString& name, double 
   if (!units) return false;
   motiondb::ClipUnits next = *units;
   for (auto& u : next.units)
-    if (u.id == unit) u.phases[name.toStdString()] = float(frame);
+    if (u.id == unit) {
+      u.phases[name.toStdString()] = float(frame);
+      u.estimated.erase(name.toStdString());  // moved by hand: the annotator's now
+    }
   return document_->replace(tr("Move %1 of unit %2").arg(name).arg(unit), clip_, next);
+}
+
+bool AnnotationPanel::acceptSyncPoint(long long unit, const QString& name) {
+  const motiondb::ClipUnits* units = document_ ? document_->units(clip_) : nullptr;
+  if (!units) return false;
+  motiondb::ClipUnits next = *units;
+  for (auto& u : next.units) {
+    if (u.id != unit || u.estimated.empty()) continue;
+    if (name.isEmpty()) u.estimated.clear();
+    else if (!u.estimated.erase(name.toStdString())) return false;
+    return document_->replace(name.isEmpty() ? tr("Accept the estimated sync points of unit %1").arg(unit)
+                                             : tr("Accept %1 of unit %2").arg(name).arg(unit),
+                              clip_, next);
+  }
+  return false;
 }
 
 bool AnnotationPanel::moveEdge(long long unit, bool atEnd, std::size_t frame) {

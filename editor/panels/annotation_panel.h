@@ -2,8 +2,9 @@
 // viewport (retargeted onto its biped as `avatara play` does), with the keys annotators know:
 // Space plays and pauses, J/K/L shuttle (back, stop, forward; again for faster), ←/→ step a
 // frame, S splits the unit at the playhead, M merges it with the next, B marks a boundary while
-// playing (moved back by a reaction delay), Enter annotates the selected unit with the chosen
-// function. Every edit goes through the MotionDocument: one transaction, one undo step.
+// playing (moved back by a reaction delay), A accepts the selected unit's estimated sync points
+// (the timeline's ghosts), Enter annotates it with the chosen function. Every edit goes through
+// the MotionDocument: one transaction, one undo step.
 #pragma once
 
 #include <memory>
@@ -66,6 +67,8 @@ class AnnotationPanel final : public QWidget {
   bool annotateSelected(const QString& function);
   bool removeAnnotation();
   bool moveSyncPoint(long long unit, const QString& name, double frame);
+  // Accepts an estimated sync point (all of the selected unit's with an empty name: key A).
+  bool acceptSyncPoint(long long unit, const QString& name);
   bool moveEdge(long long unit, bool atEnd, std::size_t frame);
 
   AnnotationTimeline* timeline() const { return timeline_; }
