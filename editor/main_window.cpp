@@ -166,7 +166,7 @@ void MainWindow::createDocks() {
     if (stack && undoGroup_->stacks().contains(stack)) undoGroup_->setActiveStack(stack);
   });
   // The view gets the height; the issues and the history need a few lines.
-  resizeDocks({issuesDock_}, {150}, Qt::Vertical);
+  resizeDocks({issuesDock_}, {200}, Qt::Vertical);
   resizeDocks({muscles, findChild<QDockWidget*>(QStringLiteral("faceDock"))}, {340, 300}, Qt::Horizontal);
   // Painting works on the regions dock's selection: show it with the brush.
   connect(tools_, &ToolManager::currentChanged, this, [regions, rotators](Tool*, Tool* current) {

@@ -69,17 +69,24 @@ Status takeScreenshot(const ScreenshotRequest& request) {
   }
   if (!request.motionDb.isEmpty() && !window.openMotionDatabase(request.motionDb))
     return errorAt(request.motionDb.toStdString(), "cannot be opened as a unit database");
-  if (request.annotateClip) {
+  if (!request.annotateClip.isEmpty()) {
     MotionDocument* motion = window.motionDocument();
-    if (!motion->clip(request.annotateClip))
-      return errorAt(request.motionDb.toStdString(), "has no clip " + std::to_string(request.annotateClip));
+    bool isId = false;
+    long long clip = request.annotateClip.toLongLong(&isId);
+    if (!isId)
+      for (const auto& c : motion->clips())
+        if (QString::fromStdString(c.name) == request.annotateClip) clip = c.id;
+    if (!motion->clip(clip)) return errorAt(request.motionDb.toStdString(), "has no clip '" + request.annotateClip.toStdString() + "'");
     if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("clipsDock"))) dock->raise();
-    window.clipsPanel()->chooseClip(request.annotateClip);
+    window.clipsPanel()->chooseClip(clip);
     AnnotationPanel* panel = window.annotationPanel();
-    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("annotationDock"))) dock->raise();
+    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("annotationDock"))) {
+      dock->raise();
+      window.resizeDocks({dock}, {260}, Qt::Vertical);
+    }
     double frame = request.at >= 0.0 ? request.at * motion->database().framesPerSecond() : 0.0;
     if (request.at < 0.0) {
-      for (const auto& u : motion->units(request.annotateClip)->units)
+      for (const auto& u : motion->units(clip)->units)
         if (auto stroke = u.phases.find("stroke"); stroke != u.phases.end() && !u.annotations.empty()) {
           frame = stroke->second;
           panel->selectUnit(u.id);
@@ -91,7 +98,10 @@ Status takeScreenshot(const ScreenshotRequest& request) {
   }
   if (!request.say.isEmpty()) {
     PreviewPanel* panel = window.previewPanel();
-    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("previewDock"))) dock->raise();
+    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("previewDock"))) {
+      dock->raise();
+      window.resizeDocks({dock}, {260}, Qt::Vertical);
+    }
     panel->findChild<QLineEdit*>(QStringLiteral("previewText"))->setText(request.say);
     panel->speak();
     QElapsedTimer waited;

@@ -21,7 +21,7 @@ struct ScreenshotRequest {
   QString say;              // a sentence performed in the preview dock (English), shown at `at`
   double at = -1.0;         // seconds into it; negative: the middle
   QString motionDb;         // the unit database opened beside the avatar (the preview's gestures)
-  long long annotateClip = 0;  // a clip of it shown on the annotation timeline, at `at` (default: its first stroke)
+  QString annotateClip;     // a clip of it (id or name) on the annotation timeline, at `at` (default: its first stroke)
   int width = 1400, height = 900;
 };
 

@@ -45,10 +45,16 @@ rm -f out/gestures.db out/gestures.db-wal out/gestures.db-shm
 # the face, contracted to a smile.
 "${run[@]}" "$build/editor/avatara-editor" "$avatar" --screenshot out/editor.png \
   --select zygomatic_major_left --contraction 0.7
+# The unit database in the editor: the wave on the annotation timeline at its stroke, and the
+# sentence above previewed with its tracks and the gestures spliced from the database.
+"${run[@]}" "$build/editor/avatara-editor" "$avatar" --screenshot out/editor-timeline.png \
+  --motion-db out/gestures.db --annotate wave --view body
+"${run[@]}" "$build/editor/avatara-editor" "$avatar" --screenshot out/editor-preview.png \
+  --motion-db out/gestures.db --view body --at 0.3 --say "Hello, and welcome! Here is the form you need."
 
 echo
 echo "pictures:"
-for f in face bust body joy visemes expressions editor; do echo "  $(pwd)/out/$f.png"; done
+for f in face bust body joy visemes expressions editor editor-timeline editor-preview; do echo "  $(pwd)/out/$f.png"; done
 echo "videos:"
 for f in walk boxing hello-en hello-zh welcome gestures; do echo "  $(pwd)/out/$f.mp4"; done
 echo "schedule:"

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption annotate(QStringLiteral("annotate"),
                                     QStringLiteral("With --screenshot and --motion-db: the clip shown on the annotation timeline, at --at "
                                                    "seconds (default: its first stroke)."),
-                                    QStringLiteral("clip"));
+                                    QStringLiteral("clip id or name"));
   parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at, motionDb, annotate});
   parser.process(app);
 
@@ -80,10 +80,9 @@ int main(int argc, char** argv) {
                                                parser.value(say)};
     request.motionDb = parser.value(motionDb);
     if (parser.isSet(annotate)) {
-      request.annotateClip = parser.value(annotate).toLongLong(&ok);
-      if (!ok || request.annotateClip < 1 || request.motionDb.isEmpty()) {
-        std::fprintf(stderr, "avatara-editor: --annotate takes a clip id and needs --motion-db, got '%s'\n",
-                     qPrintable(parser.value(annotate)));
+      request.annotateClip = parser.value(annotate).trimmed();
+      if (request.annotateClip.isEmpty() || request.motionDb.isEmpty()) {
+        std::fprintf(stderr, "avatara-editor: --annotate takes a clip (id or name) and needs --motion-db\n");
         return 2;
       }
     }

@@ -25,7 +25,7 @@ const char* const kTracks[] = {"Words", "Sound", "Visemes", "Expressions", "Head
 }  // namespace
 
 TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
-  setMinimumHeight(kRuler + kTrackCount * 12 + 4);
+  setMinimumHeight(kRuler + kTrackCount * 17 + 4);
   setMouseTracking(false);
 }
 
