@@ -135,7 +135,13 @@ void PreviewPanel::setDocument(AvatarDocument* document) {
   playPause_->setEnabled(false);
   render_->setEnabled(false);
   status_->clear();
-  if (document_) frame_ = model::restFrame(document_->avatar());
+  if (document_) {
+    frame_ = model::restFrame(document_->avatar());
+    std::vector<std::string> names(21);
+    for (int id = 1; id <= 20; ++id)
+      if (const face::Viseme* v = document_->findViseme(id)) names[std::size_t(id)] = v->name;
+    timeline_->setVisemeNames(std::move(names));
+  }
 }
 
 void PreviewPanel::setMotionDatabase(const QString& file) {

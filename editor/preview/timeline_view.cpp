@@ -16,16 +16,16 @@ namespace {
 
 constexpr int kLabelWidth = 90;  // the tracks' names on the left
 constexpr int kRuler = 16;       // seconds along the top
-constexpr int kTrackCount = 6;
+constexpr int kTrackCount = 7;
 constexpr double kPeakSeconds = 0.005;
 constexpr double kFrame = 1.0 / 30.0;  // a stroke further off its word than this is a miss
 
-const char* const kTracks[] = {"Words", "Sound", "Visemes", "Expressions", "Head", "Gestures"};
+const char* const kTracks[] = {"Words", "Phonemes", "Sound", "Visemes", "Expressions", "Head, gaze", "Gestures"};
 
 }  // namespace
 
 TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
-  setMinimumHeight(kRuler + kTrackCount * 17 + 4);
+  setMinimumHeight(kRuler + kTrackCount * 15 + 4);
   setMouseTracking(false);
 }
 
@@ -39,7 +39,11 @@ void TimelineView::setSchedule(const pipeline::Schedule* schedule, double begin,
 
 void TimelineView::setSound(const speech::Speech* speech, double offset) {
   peaks_.clear();
+  phonemes_.clear();
   soundOffset_ = offset;
+  if (speech && speech->sampleRate > 0)
+    for (const speech::SpeechEvent& e : speech->events)
+      if (e.kind == speech::SpeechEventKind::Phoneme) phonemes_.emplace_back(double(e.sample) / speech->sampleRate, e.name);
   if (speech && speech->sampleRate > 0) {
     const std::size_t bin = std::max<std::size_t>(1, std::size_t(kPeakSeconds * speech->sampleRate));
     for (std::size_t i = 0; i < speech->samples.size(); i += bin) {
@@ -114,9 +118,13 @@ void TimelineView::paintEvent(QPaintEvent*) {
   };
   for (const pipeline::ScheduledWord& w : schedule_->words)
     span(0, w.start, w.end, QColor(170, 200, 255), QString::fromStdString(w.text));
+  for (std::size_t i = 0; i < phonemes_.size(); ++i) {
+    const double end = i + 1 < phonemes_.size() ? std::min(phonemes_[i + 1].first, phonemes_[i].first + 0.4) : phonemes_[i].first + 0.1;
+    span(1, phonemes_[i].first + soundOffset_, end + soundOffset_, QColor(225, 225, 235), QString::fromStdString(phonemes_[i].second));
+  }
   if (!peaks_.empty()) {
     // The waveform, mirrored about the track's middle.
-    const double middle = kRuler + 1.5 * kRow, half = kRow / 2.0 - 2.0;
+    const double middle = kRuler + 2.5 * kRow, half = kRow / 2.0 - 2.0;
     painter.setPen(QColor(70, 110, 170));
     const int left = int(std::max<double>(kLabelWidth, xOf(soundOffset_)));
     for (int x = left; x < width() - 4; ++x) {
@@ -129,11 +137,17 @@ void TimelineView::paintEvent(QPaintEvent*) {
       painter.drawLine(QPointF(x, middle - h), QPointF(x, middle + h));
     }
   }
-  for (const speech::VisemeSegment& v : schedule_->visemes)
-    span(2, v.start, v.end, v.viseme == 1 ? QColor(255, 170, 150) : QColor(200, 230, 190), QString::number(v.viseme));
+  for (const speech::VisemeSegment& v : schedule_->visemes) {
+    QString label = QString::number(v.viseme);
+    if (v.viseme > 0 && std::size_t(v.viseme) < visemeNames_.size() && !visemeNames_[std::size_t(v.viseme)].empty()) {
+      const QString name = QString::fromStdString(visemeNames_[std::size_t(v.viseme)]);
+      if (painter.fontMetrics().horizontalAdvance(name) + 4 < xOf(v.end) - xOf(v.start)) label = name;
+    }
+    span(3, v.start, v.end, v.viseme == 1 ? QColor(255, 170, 150) : QColor(200, 230, 190), label);
+  }
   for (const pipeline::ScheduledExpression& e : schedule_->expressions) {
     // The envelope: rising to its peak, holding, falling away.
-    const double top = kRuler + 3 * kRow + 3, bottom = kRuler + 4 * kRow - 3;
+    const double top = kRuler + 4 * kRow + 3, bottom = kRuler + 5 * kRow - 3;
     const double peak = bottom - (bottom - top) * std::clamp(double(e.intensity), 0.0, 1.0);
     QPolygonF envelope{{xOf(e.approach), bottom}, {xOf(e.peak), peak}, {xOf(e.relax), peak}, {xOf(e.end), bottom}};
     painter.setBrush(QColor(255, 220, 120, 160));
@@ -149,13 +163,14 @@ void TimelineView::paintEvent(QPaintEvent*) {
       painter.drawLine(QPointF(x, kRuler + row * kRow + 1), QPointF(x, kRuler + (row + 1) * kRow - 1));  // the stroke
     }
   };
-  movements(4, schedule_->head, QColor(210, 190, 240));
-  movements(5, schedule_->gestures, QColor(240, 200, 170));
+  movements(5, schedule_->head, QColor(210, 190, 240));
+  movements(5, schedule_->gaze, QColor(190, 225, 240));
+  movements(6, schedule_->gestures, QColor(240, 200, 170));
   // Where the spliced strokes landed: a black diamond on the requested red mark when on time;
   // off by more than a frame, the diamond is red and the miss is written beside it.
   painter.setRenderHint(QPainter::Antialiasing, true);
   for (const Landed& l : landed_) {
-    const double x = xOf(l.landed), y = kRuler + 5.5 * kRow, r = std::min(5.0, kRow / 2.0 - 1.0);
+    const double x = xOf(l.landed), y = kRuler + 6.5 * kRow, r = std::min(5.0, kRow / 2.0 - 1.0);
     const bool missed = std::abs(l.landed - l.requested) > kFrame;
     painter.setPen(QPen(Qt::black, 1.0));
     painter.setBrush(missed ? QColor(230, 30, 30) : QColor(30, 30, 30));

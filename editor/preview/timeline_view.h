@@ -1,10 +1,12 @@
 // The tracks of a performance under the preview, after SmartBody's BML viewer: words, the
-// speech's waveform, the visemes of Table 1 by number, expressions with their envelopes, head
-// moves, and gestures with their requested strokes and — once spliced from a unit database —
-// where the stroke landed (a stroke more than a frame off its word is marked in red), over the
-// performance's time; a playhead that follows playback, and that the user drags to scrub.
+// phonemes the TTS spoke, the speech's waveform, the visemes of Table 1 by name (or number where
+// there is no room), expressions with their envelopes, head moves and gaze shifts, and gestures
+// with their requested strokes and — once spliced from a unit database — where each stroke
+// landed (more than a frame off its word is marked in red), over the performance's time; a
+// playhead that follows playback, and that the user drags to scrub.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <QWidget>
@@ -35,6 +37,9 @@ class TimelineView final : public QWidget {
   void setLandedStrokes(const std::vector<motion::SplicedUnit>* units, double lead);
   // Gestures whose stroke landed more than a frame (1/30 s) from where it was asked for.
   int missedStrokes() const;
+  // The visemes' names from the face's knowledge base ("b p m" for 1), written where a
+  // viseme's box is wide enough, its number otherwise.
+  void setVisemeNames(std::vector<std::string> names) { visemeNames_ = std::move(names); update(); }
   void setTime(double t);
   double time() const { return time_; }
   // Where a time is drawn, and the time under an x: for tests and the mouse alike.
@@ -55,6 +60,8 @@ class TimelineView final : public QWidget {
   const pipeline::Schedule* schedule_ = nullptr;
   // The waveform as each 5 ms's peak, 0..1.
   std::vector<float> peaks_;
+  std::vector<std::string> visemeNames_;  // by id, [0] unused
+  std::vector<std::pair<double, std::string>> phonemes_;  // the TTS's phoneme events: start, mnemonic
   double soundOffset_ = 0.0;
   struct Landed {
     double requested, landed;
