@@ -20,6 +20,7 @@ avatara_add_library(avatara_runtime
   body/retarget.cpp
   body/rig.cpp
   body/skeleton.cpp
+  body/rigid_regions.cpp
   body/skin_weights.cpp
   body/skinning.cpp
   body/skinning_avx2.cpp

@@ -6,6 +6,8 @@
 
 
 #include "fixtures/keyed_unit_library.h"
+#include <glm/geometric.hpp>
+
 #include "runtime/body/rig.h"
 #include "runtime/face/face_metrics.h"
 #include "runtime/face/face_model.h"
@@ -59,6 +61,48 @@ class TestPlayer : public QObject {
     QVERIFY2(face.ok(), face.ok() ? "" : face.error().message.c_str());
     face_ = std::move(*face);
     rest_ = model::restFrame(*avatar_);
+  }
+
+  // The eyes ride on the head joint; the skin around them — the lids and the socket — must ride
+  // with it exactly, or a nod shows the eyeball in front of the lids (issue 18). Each eye's ring
+  // of skin, out to twice the eyeball's radius, stays where the head carries it within 0.5 mm
+  // through a nod and a shake, at their extremes.
+  void theEyeSocketsRideWithTheHead() {
+    const body::Rig& rig = *avatar_->rig();
+    const auto head = rig.skeleton.find("head");
+    QVERIFY(head);
+    const std::size_t skin = *avatar_->meshIndex(rig.mesh);
+    const auto eyes = std::find_if(rig.attachments.begin(), rig.attachments.end(), [](const auto& a) { return a.eyes; });
+    QVERIFY(eyes != rig.attachments.end());
+    const auto& eyeball = avatar_->meshAt(*avatar_->meshIndex(eyes->mesh))->mesh.positions;
+    const auto& restSkin = avatar_->meshAt(skin)->mesh.positions;
+    struct Eye {
+      glm::vec3 centre;
+      float radius;
+    };
+    std::vector<Eye> sides;
+    for (int side = 0; side < 2; ++side) {
+      glm::vec3 lo(1e9f), hi(-1e9f);
+      for (const auto& p : eyeball)
+        if ((p.x >= 0.0f) == bool(side)) lo = glm::min(lo, p), hi = glm::max(hi, p);
+      sides.push_back({0.5f * (lo + hi), 0.5f * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z})});
+    }
+    pipeline::Schedule s;
+    s.duration = 3.0;
+    s.head = {pipeline::headMovementAt("nod", 0.5), pipeline::headMovementAt("shake", 1.8)};
+    player::PerformancePlayer player(*avatar_, nullptr, s);
+    float worst = 0.0f;
+    for (double t = 0.3; t < 2.8; t += 0.1) {
+      model::AvatarFrame frame = model::restFrame(*avatar_);
+      player.evaluate(t, frame);
+      const glm::mat4 carried = player.joints()[*head] * rig.inverseBind[*head];
+      for (const Eye& eye : sides)
+        for (std::size_t v = 0; v < restSkin.size(); ++v) {
+          if (glm::distance(restSkin[v], eye.centre) > 2.0f * eye.radius) continue;
+          worst = std::max(worst, glm::distance(frame.meshes[skin].positions[v], glm::vec3(carried * glm::vec4(restSkin[v], 1.0f))));
+        }
+    }
+    QVERIFY2(worst < 0.0005f, qPrintable(QStringLiteral("the skin around an eye strays %1 mm from the head").arg(worst * 1000)));
   }
 
   void theSmileRisesAndGoes() {

@@ -247,6 +247,9 @@ Status AvatarDocument::refit() {
   const model::MeshInstance* mesh = avatar_->findMesh(rig_->mesh);
   AVATARA_TRY(fitted, body::buildRig(biped, rig_->mesh, mesh->mesh, &markers_));
   fitted.attachments = rig_->attachments;
+  body::lockEyeSockets(fitted, mesh->mesh.positions, [&](const std::string& id) {
+    return std::span<const glm::vec3>(avatar_->findMesh(id)->mesh.positions);
+  });
   rig_ = std::make_shared<const body::Rig>(std::move(fitted));
   rigStale_ = false;
   emit rigChanged();

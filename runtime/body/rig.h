@@ -3,6 +3,9 @@
 // the teeth on the head). Evaluating a body pose skins the skin mesh and moves those meshes.
 #pragma once
 
+#include <functional>
+#include <span>
+
 #include <string>
 #include <vector>
 
@@ -40,5 +43,12 @@ struct BipedTemplate;
 // geometry), then computes envelopes, weights and inverse bind matrices for `mesh`.
 Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, const geometry::Mesh& mesh,
                      const Markers* markers = nullptr);
+
+// Once the rig's attachments are known: the skin around each eyeball of an `eyes` attachment
+// (its lids and socket, out to 2.2 eyeball radii, blending back by 3.5) moves with the joint the
+// eyes ride on, exactly (rigid_regions.h). `meshPositions` gives an attached mesh's rest
+// positions by id. Call after buildRig and after adding attachments.
+void lockEyeSockets(Rig& rig, std::span<const glm::vec3> skin,
+                    const std::function<std::span<const glm::vec3>(const std::string& mesh)>& meshPositions);
 
 }  // namespace avatara::body

@@ -218,6 +218,9 @@ class DescriptionReader {
       if (eyes != "true" && eyes != "false") return xml_.error(a, "attribute 'eyes' must be true or false");
       rig->attachments.push_back({attached, *joint, eyes == "true"});
     }
+    body::lockEyeSockets(*rig, mesh->mesh.positions, [&](const std::string& id) {
+      return std::span<const glm::vec3>(avatar_.findMesh(id)->mesh.positions);
+    });
     motion.rig = std::make_shared<const body::Rig>(std::move(rig).value());
     return success();
   }
