@@ -68,6 +68,7 @@ avatara_add_library(avatara_runtime
   motion/splice_timeline.cpp
   motion/splicer.cpp
   player/avatar_evaluator.cpp
+  player/blinks.cpp
   player/body_language.cpp
   player/clip_player.cpp
   player/performance_player.cpp

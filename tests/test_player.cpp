@@ -105,6 +105,44 @@ class TestPlayer : public QObject {
     QVERIFY2(worst < 0.0005f, qPrintable(QStringLiteral("the skin around an eye strays %1 mm from the head").arg(worst * 1000)));
   }
 
+  // Blinks at a human rate, each a few hundred milliseconds with the lids closing on the eye,
+  // the same for the same seed, and none when switched off.
+  void blinksComeAtAHumanRate() {
+    pipeline::Schedule s;
+    s.duration = 20.0;
+    // Forty words in phrases of six with a pause between, and two glances away.
+    double t = 0.3;
+    for (int i = 0; i < 40; ++i) {
+      s.words.push_back({"word", t, t + 0.35});
+      t += (i % 6 == 5) ? 0.9 : 0.4;
+    }
+    s.gaze = {{"away", 6.0, 6.0, 7.0, 1.0f}, {"down", 13.0, 13.0, 14.0, 1.0f}};
+    player::PerformancePlayer player(*avatar_, &*face_, s, {.audioDuration = 20.0, .tail = 0.0});
+    std::vector<player::Blink> blinks;
+    for (const auto& b : player.blinks())
+      if (b.start >= 0.0 && b.end() <= 20.0) blinks.push_back(b);
+    QVERIFY2(blinks.size() >= 4 && blinks.size() <= 8, qPrintable(QString("%1 blinks in 20 s").arg(blinks.size())));
+    for (std::size_t i = 0; i < blinks.size(); ++i) {
+      const double length = blinks[i].end() - blinks[i].start;
+      QVERIFY2(length >= 0.1 && length <= 0.4, qPrintable(QString("a blink of %1 ms").arg(length * 1000)));
+      // The lids come down over the eye at its middle, and are open again after it.
+      const auto closed = measuredAt(player, blinks[i].start + blinks[i].closing + 0.5 * blinks[i].closed);
+      QVERIFY(closed.eyelidGapLeft && closed.restEyelidGapLeft);
+      QVERIFY2(*closed.eyelidGapLeft < 0.35f * *closed.restEyelidGapLeft,
+               qPrintable(QString("the lid gap is %1 of rest mid-blink").arg(*closed.eyelidGapLeft / *closed.restEyelidGapLeft)));
+      const auto open = measuredAt(player, blinks[i].end() + 0.05);
+      QVERIFY(*open.eyelidGapLeft > 0.9f * *open.restEyelidGapLeft);
+    }
+    player::PerformancePlayer same(*avatar_, &*face_, s, {.audioDuration = 20.0, .tail = 0.0});
+    QCOMPARE(same.blinks().size(), player.blinks().size());
+    for (std::size_t i = 0; i < same.blinks().size(); ++i) QCOMPARE(same.blinks()[i].start, player.blinks()[i].start);
+    player::PerformancePlayer other(*avatar_, &*face_, s, {.audioDuration = 20.0, .tail = 0.0, .blinkSeed = 7});
+    QVERIFY(other.blinks().size() != player.blinks().size() || other.blinks().front().start != player.blinks().front().start);
+    player::PerformancePlayer still(*avatar_, &*face_, s, {.audioDuration = 20.0, .tail = 0.0, .blinks = false});
+    QVERIFY(still.blinks().empty());
+    for (double at = 0.5; at < 20.0; at += 0.25) QCOMPARE(*measuredAt(still, at).eyelidGapLeft, *measuredAt(still, 0.4).eyelidGapLeft);
+  }
+
   void theSmileRisesAndGoes() {
     pipeline::Schedule s;
     s.duration = 3.0;

@@ -1,6 +1,7 @@
 // avatara say: the avatar performs a sentence or a script — scheduled through the pipeline,
 // played by the runtime's PerformancePlayer (with gestures spliced from a motion database when
 // one is given), recorded offscreen and streamed into ffmpeg with the speech.
+#include <cstdlib>
 #include <iostream>
 
 #include "apps/avatara/command_line.h"
@@ -29,6 +30,8 @@ std::vector<FlagSpec> sayFlags() {
   flags.push_back({"view", "face|bust|body", "camera preset (default face; body shows the gestures)"});
   flags.push_back({"motion-db", "FILE", "a motion database (avatara db) to gesture from: the schedule's gestures are spliced onto the body"});
   flags.push_back({"size", "WxH", "frame size (default 640x640)"});
+  flags.push_back({"no-blinks", "", "do not blink (the avatar blinks about 17 times a minute otherwise)"});
+  flags.push_back({"blink-seed", "N", "another seed for where the blinks fall (default 1; the same seed, the same video)"});
   flags.push_back({"json", "", "print the schedule's visemes and words as JSON"});
   return flags;
 }
@@ -53,6 +56,13 @@ int runSay(const std::vector<std::string>& args) {
   if (!request) return usageError("say", request.error().message);
   if (!out && !flags.has("wav") && !flags.has("json") && !flags.has("schedule"))
     return usageError("say", "give --out, --wav, --schedule or --json");
+  std::uint32_t blinkSeed = 1;
+  if (auto seed = flags.get("blink-seed")) {
+    char* end = nullptr;
+    const unsigned long value = std::strtoul(seed->c_str(), &end, 10);
+    if (seed->empty() || *end || value > 0xffffffffUL) return usageError("say", "--blink-seed takes a whole number, got '" + *seed + "'");
+    blinkSeed = std::uint32_t(value);
+  }
   const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("say", "--view must be face, bust or body");
   const auto size = parseSize(flags.get("size").value_or("640x640"));
@@ -83,7 +93,8 @@ int runSay(const std::vector<std::string>& args) {
   printWarnings("say", job->warnings);
   const speech::Speech& spoken = *job->audio;
 
-  player::PerformancePlayer performance(*avatar, &*face, *job->schedule, {spoken.duration()});
+  player::PerformanceOptions options{.audioDuration = spoken.duration(), .blinks = !flags.has("no-blinks"), .blinkSeed = blinkSeed};
+  player::PerformancePlayer performance(*avatar, &*face, *job->schedule, options);
   if (auto db = flags.get("motion-db")) {
     auto database = motiondb::Database::open(*db);
     if (!database) return fail("say", database.error().message);

@@ -18,6 +18,8 @@ class FaceBlend {
   void clear();
   // By FACS number, for authored lists (`avatara face --au 12:0.8`); unknown numbers are skipped.
   void addActionUnits(const ActionUnitWeights& weights, float scale = 1.0f);
+  // By index into the bound knowledge (BoundKnowledge::actionUnit), for a frame's hot path.
+  void addActionUnit(std::size_t index, float intensity) { actionUnits_[index] += intensity; }
   void addExpression(std::size_t index, float intensity = 1.0f);
   void addViseme(std::size_t index, float weight = 1.0f);
   // A channel's value in the rig's units (a contraction, or radians for a rotator).

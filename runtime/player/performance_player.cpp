@@ -18,6 +18,9 @@ PerformancePlayer::PerformancePlayer(const model::Avatar& avatar, const face::Fa
       length_(std::max(channels_.schedule().duration, options.audioDuration) + options.tail) {
   if (face_) pose_ = face_->rig.neutral();
   if (const body::Rig* rig = avatar.rig()) joints_.reserve(rig->skeleton.size());
+  // From well before the speech (a gesture's preparation may lead it) to the end.
+  if (options.blinks)
+    channels_.setBlinks(planBlinks(channels_.schedule(), -3.0, length_, BlinkOptions{.seed = options.blinkSeed}));
 }
 
 Result<const BodyLanguage*> PerformancePlayer::realiseGestures(const motion::UnitLibrary& library) {

@@ -4,6 +4,7 @@
 // exporters all play through this. Evaluating a frame allocates nothing.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -20,6 +21,8 @@ namespace avatara::player {
 struct PerformanceOptions {
   double audioDuration = 0.0;  // the speech may run past the schedule's last command
   double tail = 0.4;           // silence after the last word, so the mouth is seen to close
+  bool blinks = true;          // blink at a human rate (blinks.h), seeded
+  std::uint32_t blinkSeed = 1;
 };
 
 class PerformancePlayer {
@@ -50,6 +53,7 @@ class PerformancePlayer {
   Gaze gaze() const { return gaze_; }
 
   const pipeline::Schedule& schedule() const { return channels_.schedule(); }
+  const std::vector<Blink>& blinks() const { return channels_.blinks(); }
 
  private:
   const face::FaceModel* face_;

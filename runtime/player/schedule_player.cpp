@@ -21,6 +21,7 @@ SchedulePlayer::SchedulePlayer(pipeline::Schedule schedule, const face::FaceMode
     visemeIndex_.resize(speech::kNeutralViseme + 1);
     for (int v = 1; v <= speech::kNeutralViseme; ++v) visemeIndex_[std::size_t(v)] = face_->bound.viseme(v);
     for (const auto& e : schedule_.expressions) expressionIndex_.push_back(face_->bound.expression(e.name));
+    blinkUnit_ = face_->bound.actionUnit(45);
   }
   for (const auto& h : schedule_.head) headAction_.push_back(h.kind == "shake" ? HeadAction::Shake : HeadAction::Nod);
   for (const auto& g : schedule_.gaze) gazeDirection_.push_back(gazeTarget(g.kind));
@@ -49,8 +50,16 @@ void SchedulePlayer::facePose(double t, face::FacePose& pose) const {
     const float w = schedule_.expressions[i].weightAt(t);
     if (w > 0.0f) blend.addExpression(*expressionIndex_[i], w);
   }
+  if (blinkUnit_ && !blinks_.empty()) {
+    // The last blink starting before t is the only one that can be under way (they never overlap).
+    auto it = std::upper_bound(blinks_.begin(), blinks_.end(), t, [](double time, const Blink& b) { return time < b.start; });
+    if (it != blinks_.begin())
+      if (const float w = std::prev(it)->weightAt(t); w > 0.0f) blend.addActionUnit(*blinkUnit_, w);
+  }
   blend.pose(pose);
 }
+
+void SchedulePlayer::setBlinks(std::vector<Blink> blinks) { blinks_ = std::move(blinks); }
 
 face::FacePose SchedulePlayer::facePose(double t) const {
   face::FacePose pose;

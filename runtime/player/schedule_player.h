@@ -15,6 +15,7 @@
 #include "runtime/body/clip.h"
 #include "runtime/body/skeleton.h"
 #include "runtime/face/face_blend.h"
+#include "runtime/player/blinks.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/speech/viseme_track.h"
 #include "runtime/fwd.h"
@@ -49,6 +50,10 @@ class SchedulePlayer {
   // schedule's plus `lead`: a motion that starts preparing its first gesture before the
   // speech does.
   void setBodyMotion(body::Clip motion, const body::Skeleton& skeleton, double lead = 0.0);
+  // Blinks layered under the schedule's behaviours (AU 45 of the face's knowledge; none when
+  // the face has no such action unit). In start order.
+  void setBlinks(std::vector<Blink> blinks);
+  const std::vector<Blink>& blinks() const { return blinks_; }
 
  private:
   enum class HeadAction { Nod, Shake };
@@ -66,6 +71,8 @@ class SchedulePlayer {
   body::Clip body_;
   double lead_ = 0.0;
   std::vector<int> bodyJoint_;  // per rig joint, its joint in body_, or −1
+  std::vector<Blink> blinks_;
+  std::optional<std::size_t> blinkUnit_;  // AU 45 in the bound knowledge
   std::vector<glm::vec3> bodyOffset_;
   std::vector<body::JointPose> rest_;
   // Scratch, so a frame allocates nothing. A player is used from one thread at a time.
