@@ -167,7 +167,7 @@ void ClipsPanel::chooseClip(long long clip) {
   emit clipChosen(clip);
 }
 
-QString ClipsPanel::message() const { return message_->isVisible() || !message_->text().isEmpty() ? message_->text() : QString(); }
+QString ClipsPanel::message() const { return message_->text(); }
 
 void ClipsPanel::selectUnit(long long unit) {
   const int row = units_->rowOf(unit);
