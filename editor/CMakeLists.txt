@@ -27,6 +27,7 @@ avatara_add_library(avatara_editor
   commands/replace_layout_command.cpp
   commands/set_mirroring_command.cpp
   document/avatar_document.cpp
+  document/background_write.cpp
   document/motion_document.cpp
   panels/annotation_panel.cpp
   panels/clips_panel.cpp

@@ -11,6 +11,8 @@
 
 #include "runtime/body/keyframe_clip.h"
 #include "runtime/core/atomic_file.h"
+#include "runtime/core/number.h"
+#include "runtime/core/text.h"
 #include "runtime/core/xml_file.h"
 
 namespace avatara::motiondb {
@@ -36,11 +38,6 @@ constexpr Phase kPhases[] = {
 
 long long toMilliseconds(double frame, float fps) { return std::llround(frame * 1000.0 / double(fps)); }
 double toFrame(long long ms, float fps) { return double(ms) * double(fps) / 1000.0; }
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
 
 // ---- writing -------------------------------------------------------------------------------
 
@@ -260,7 +257,7 @@ struct TierRole {
 };
 
 TierRole roleOf(const std::string& tierId) {
-  std::string name = lower(tierId);
+  std::string name = toLower(tierId);
   if (auto at = name.find('@'); at != std::string::npos) name.resize(at);
   std::size_t level = 0;
   if (auto dash = name.rfind('-'); dash != std::string::npos && dash + 1 < name.size() &&
@@ -268,7 +265,7 @@ TierRole roleOf(const std::string& tierId) {
     level = std::size_t(std::max(1, std::stoi(name.substr(dash + 1)))) - 1;
     name.resize(dash);
   }
-  while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
+  name = std::string(trimmed(name));
   if (name == "units" || name == "segment" || name == "segments") name = "unit";
   if (name == "functions" || name == "communicative function") name = "function";
   if (name == "phases" || name == "gesture phase" || name == "gesture phases") name = "phase";
@@ -279,7 +276,7 @@ TierRole roleOf(const std::string& tierId) {
 
 // A phase as gesture coders write it, or null.
 const Phase* phaseNamed(const std::string& value, bool afterStroke) {
-  std::string v = lower(value);
+  std::string v = toLower(value);
   std::replace(v.begin(), v.end(), ' ', '-');
   std::replace(v.begin(), v.end(), '_', '-');
   if (v == "prep" || v == "preparation") return &kPhases[0];
@@ -375,9 +372,8 @@ class EafReader {
       if (slot.id.empty()) return xml_.error(s, "a TIME_SLOT without a TIME_SLOT_ID");
       if (auto value = s.attribute("TIME_VALUE")) {
         const std::string text = value.as_string();
-        char* end = nullptr;
-        const long long ms = std::strtoll(text.c_str(), &end, 10);
-        if (text.empty() || *end || ms < 0) return xml_.error(s, "TIME_VALUE '" + text + "' is not a whole number of milliseconds");
+        long long ms = 0;
+        if (!parseNumber(text, ms, 0.0, 1e15)) return xml_.error(s, "TIME_VALUE '" + text + "' is not a whole number of milliseconds");
         slot.ms = ms;
       }
       slots.push_back(std::move(slot));
@@ -419,13 +415,6 @@ class EafReader {
   std::map<std::string, std::pair<long long, long long>> times_;  // annotation id → its interval
   std::vector<Tier> tiers_;
 };
-
-std::string trimmed(std::string s) {
-  const auto space = [](unsigned char c) { return std::isspace(c); };
-  s.erase(s.begin(), std::find_if_not(s.begin(), s.end(), space));
-  s.erase(std::find_if_not(s.rbegin(), s.rend(), space).base(), s.end());
-  return s;
-}
 
 }  // namespace
 
@@ -477,7 +466,7 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
     u.clipName = row->name;
     u.first = std::size_t(frameOf(i.from));
     u.last = std::size_t(frameOf(i.to));
-    const std::string kind = unitTier ? trimmed(i.value) : "segment";
+    const std::string kind = unitTier ? std::string(trimmed(i.value)) : "segment";
     u.kind = kind == "gesture" || kind == "rest" ? kind : "segment";
     if (u.last <= u.first) return eaf.error(i.line, "the unit is shorter than one frame");
     if (!next.units.empty() && u.first < next.units.back().last)
@@ -499,7 +488,7 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
   const auto valueAt = [](const std::vector<const Tier*>& tiers, std::size_t level, const Interval& i) -> std::optional<std::string> {
     if (level >= tiers.size() || !tiers[level]) return std::nullopt;
     for (const Interval& j : tiers[level]->intervals)
-      if (j.from < i.to && i.from < j.to) return trimmed(j.value);
+      if (j.from < i.to && i.from < j.to) return std::string(trimmed(j.value));
     return std::nullopt;
   };
   for (std::size_t level = 0; level < byRole["function"].size(); ++level) {
@@ -507,7 +496,7 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
     if (!tier) continue;
     for (const Interval& i : tier->intervals) {
       AnnotationRow a;
-      a.function = trimmed(i.value);
+      a.function = std::string(trimmed(i.value));
       if (std::none_of(taxonomy.begin(), taxonomy.end(), [&](const FunctionRow& f) { return f.name == a.function; })) {
         std::string names;
         for (const auto& f : taxonomy) names += (names.empty() ? "" : ", ") + f.name;
@@ -518,9 +507,7 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
       a.annotator = valueAt(byRole["annotator"], level, i).value_or(tier->annotator.empty() ? "elan" : tier->annotator);
       a.note = valueAt(byRole["note"], level, i).value_or("");
       if (auto intensity = valueAt(byRole["intensity"], level, i)) {
-        char* end = nullptr;
-        a.intensity = std::strtof(intensity->c_str(), &end);
-        if (intensity->empty() || *end || !(a.intensity >= 0.0f && a.intensity <= 1.0f))
+        if (!parseNumber(*intensity, a.intensity, 0.0, 1.0))
           return eaf.error(i.line, "intensity '" + *intensity + "' is not a number within 0..1");
       }
       if (u->kind == "segment") u->kind = a.function == "rest" ? "rest" : "gesture";
@@ -544,7 +531,7 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
     bool afterStroke = false;
     UnitRow* strokeUnit = nullptr;
     for (const Interval& i : byRole["phase"].front()->intervals) {
-      const Phase* p = phaseNamed(trimmed(i.value), afterStroke);
+      const Phase* p = phaseNamed(std::string(trimmed(i.value)), afterStroke);
       if (!p) return eaf.error(i.line, "phase '" + i.value + "' is not one of preparation, pre-stroke-hold, stroke, post-stroke-hold, retraction");
       UnitRow* u = unitAtFrame(toFrame((i.from + i.to) / 2, fps), false);
       if (!u) return eaf.error(i.line, "the " + std::string(p->name) + " phase lies on no unit");
@@ -558,7 +545,7 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
   }
   if (byRole.count("sync") && byRole["sync"].front()) {
     for (const Interval& i : byRole["sync"].front()->intervals) {
-      const std::string name = trimmed(i.value);
+      const std::string name(trimmed(i.value));
       if (std::none_of(std::begin(body::kSyncPoints), std::end(body::kSyncPoints), [&](const char* s) { return name == s; }))
         return eaf.error(i.line, "'" + name + "' is not a BML sync point (start, ready, strokeStart, stroke, strokeEnd, relax, end)");
       const double frame = toFrame(i.from, fps);

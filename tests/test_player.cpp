@@ -74,19 +74,8 @@ class TestPlayer : public QObject {
     const std::size_t skin = *avatar_->meshIndex(rig.mesh);
     const auto eyes = std::find_if(rig.attachments.begin(), rig.attachments.end(), [](const auto& a) { return a.eyes; });
     QVERIFY(eyes != rig.attachments.end());
-    const auto& eyeball = avatar_->meshAt(*avatar_->meshIndex(eyes->mesh))->mesh.positions;
+    const auto sides = body::eyeballs(avatar_->meshAt(*avatar_->meshIndex(eyes->mesh))->mesh.positions);
     const auto& restSkin = avatar_->meshAt(skin)->mesh.positions;
-    struct Eye {
-      glm::vec3 centre;
-      float radius;
-    };
-    std::vector<Eye> sides;
-    for (int side = 0; side < 2; ++side) {
-      glm::vec3 lo(1e9f), hi(-1e9f);
-      for (const auto& p : eyeball)
-        if ((p.x >= 0.0f) == bool(side)) lo = glm::min(lo, p), hi = glm::max(hi, p);
-      sides.push_back({0.5f * (lo + hi), 0.5f * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z})});
-    }
     pipeline::Schedule s;
     s.duration = 3.0;
     s.head = {pipeline::headMovementAt("nod", 0.5), pipeline::headMovementAt("shake", 1.8)};
@@ -96,7 +85,7 @@ class TestPlayer : public QObject {
       model::AvatarFrame frame = model::restFrame(*avatar_);
       player.evaluate(t, frame);
       const glm::mat4 carried = player.joints()[*head] * rig.inverseBind[*head];
-      for (const Eye& eye : sides)
+      for (const body::Eyeball& eye : sides)
         for (std::size_t v = 0; v < restSkin.size(); ++v) {
           if (glm::distance(restSkin[v], eye.centre) > 2.0f * eye.radius) continue;
           worst = std::max(worst, glm::distance(frame.meshes[skin].positions[v], glm::vec3(carried * glm::vec4(restSkin[v], 1.0f))));

@@ -1,11 +1,11 @@
 // avatara say: the avatar performs a sentence or a script — scheduled through the pipeline,
 // played by the runtime's PerformancePlayer (with gestures spliced from a motion database when
 // one is given), recorded offscreen and streamed into ffmpeg with the speech.
-#include <cstdlib>
 #include <iostream>
 
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/performance.h"
+#include "runtime/core/number.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
 #include "plugins/espeak/espeak_engine.h"
@@ -58,10 +58,7 @@ int runSay(const std::vector<std::string>& args) {
     return usageError("say", "give --out, --wav, --schedule or --json");
   std::uint32_t blinkSeed = 1;
   if (auto seed = flags.get("blink-seed")) {
-    char* end = nullptr;
-    const unsigned long value = std::strtoul(seed->c_str(), &end, 10);
-    if (seed->empty() || *end || value > 0xffffffffUL) return usageError("say", "--blink-seed takes a whole number, got '" + *seed + "'");
-    blinkSeed = std::uint32_t(value);
+    if (!parseNumber(*seed, blinkSeed)) return usageError("say", "--blink-seed takes a whole number, got '" + *seed + "'");
   }
   const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("say", "--view must be face, bust or body");

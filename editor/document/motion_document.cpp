@@ -63,7 +63,7 @@ bool MotionDocument::isFunction(const QString& name) const {
 
 void MotionDocument::reload() {
   if (auto clips = db_->clips()) clips_ = std::move(*clips);
-  if (auto functions = db_->functions()) functions_ = std::move(*functions);
+  readFunctions();
   std::map<long long, motiondb::ClipUnits> units;
   for (const auto& c : clips_)
     if (auto u = db_->clipUnits(c.id)) units.emplace(c.id, std::move(*u));
@@ -76,10 +76,14 @@ void MotionDocument::reload() {
   for (long long id : changed) emit unitsChanged(id);
 }
 
+// The taxonomy counts the units of each function, so it is read again after an edit.
+void MotionDocument::readFunctions() {
+  if (auto functions = db_->functions()) functions_ = std::move(*functions);
+}
+
 void MotionDocument::readUnits(long long clip) {
   if (auto u = db_->clipUnits(clip)) units_[clip] = std::move(*u);
-  // Functions count their units.
-  if (auto functions = db_->functions()) functions_ = std::move(*functions);
+  readFunctions();
   emit unitsChanged(clip);
 }
 
@@ -106,7 +110,7 @@ bool MotionDocument::edit(const QString& text, long long clip, const std::functi
     return fail(q(done.error().message));
   }
   units_[clip] = done->after;
-  if (auto functions = db_->functions()) functions_ = std::move(*functions);
+  readFunctions();
   undo_->push(new ClipEditCommand(this, text, std::move(*done)));
   emit unitsChanged(clip);
   return true;

@@ -76,6 +76,7 @@ class MotionDocument final : public QObject {
  private:
   explicit MotionDocument(std::unique_ptr<motiondb::Database> db);
   void readUnits(long long clip);
+  void readFunctions();
 
   std::unique_ptr<motiondb::Database> db_;
   QUndoStack* undo_;

@@ -406,24 +406,21 @@ bool AnnotationPanel::acceptSyncPoint(long long unit, const QString& name) {
 bool AnnotationPanel::moveEdge(long long unit, bool atEnd, std::size_t frame) {
   const motiondb::ClipUnits* units = document_ ? document_->units(clip_) : nullptr;
   if (!units) return false;
-  motiondb::ClipUnits next = *units;
-  auto& all = next.units;
-  const auto keepPhasesInside = [](motiondb::UnitRow& u) {
-    std::erase_if(u.phases, [&](const auto& p) { return p.second < float(u.first) || p.second > float(u.last); });
-  };
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (all[i].id != unit) continue;
-    // A boundary two units share moves for both.
-    if (atEnd) {
-      if (i + 1 < all.size() && all[i + 1].first == all[i].last) all[i + 1].first = frame, keepPhasesInside(all[i + 1]);
-      all[i].last = frame;
-    } else {
-      if (i > 0 && all[i - 1].last == all[i].first) all[i - 1].last = frame, keepPhasesInside(all[i - 1]);
-      all[i].first = frame;
-    }
-    keepPhasesInside(all[i]);
-  }
-  return document_->replace(tr("Trim unit %1").arg(unit), clip_, next);
+  const auto& all = units->units;
+  const auto it = std::find_if(all.begin(), all.end(), [&](const motiondb::UnitRow& u) { return u.id == unit; });
+  if (it == all.end()) return false;
+  // A boundary two units share moves for both: two trims in one edit (each drops the sync
+  // points left outside its unit).
+  const motiondb::UnitRow* neighbour = nullptr;
+  if (atEnd && it + 1 != all.end() && (it + 1)->first == it->last) neighbour = &*(it + 1);
+  if (!atEnd && it != all.begin() && (it - 1)->last == it->first) neighbour = &*(it - 1);
+  const motiondb::UnitRow moved = *it;
+  motiondb::Database& db = document_->database();
+  return document_->edit(tr("Trim unit %1").arg(unit), clip_, [&]() -> Status {
+    if (neighbour)
+      AVATARA_CHECK(atEnd ? db.trim(neighbour->id, frame, neighbour->last) : db.trim(neighbour->id, neighbour->first, frame));
+    return atEnd ? db.trim(moved.id, moved.first, frame) : db.trim(moved.id, frame, moved.last);
+  });
 }
 
 }  // namespace avatara::editor

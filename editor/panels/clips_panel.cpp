@@ -1,17 +1,11 @@
 #include "editor/panels/clips_panel.h"
 
-#include <atomic>
-#include <thread>
-
-#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
-#include <QPointer>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -20,6 +14,7 @@
 
 #include "editor/annotation/clip_table_model.h"
 #include "editor/annotation/unit_table_model.h"
+#include "editor/document/background_write.h"
 #include "editor/document/motion_document.h"
 #include "motiondb/clip_import.h"
 #include "motiondb/elan.h"
@@ -131,10 +126,7 @@ void ClipsPanel::setDocument(MotionDocument* document) {
     connect(document_, &MotionDocument::changedOutside, this, [this] { file_->setText(file_->text() + tr(" — updated from outside")); });
     connect(document_, &MotionDocument::clipsChanged, this, [this] {
       if (clip_ && !document_->clip(clip_)) chooseClip(0);
-      else if (const int row = clips_->rowOf(clip_); row >= 0) {
-        const QSignalBlocker quiet(clipView_->selectionModel());
-        clipView_->selectRow(proxy_->mapFromSource(clips_->index(row, 0)).row());
-      }
+      else showChosenClip();
     });
     if (!document_->clips().empty()) chooseClip(document_->clips().front().id);
   }
@@ -159,12 +151,17 @@ void ClipsPanel::updateState() {
 void ClipsPanel::chooseClip(long long clip) {
   clip_ = clip;
   units_->setClip(clip);
-  if (const int row = clips_->rowOf(clip); row >= 0) {
-    const QSignalBlocker quiet(clipView_->selectionModel());
-    clipView_->selectRow(proxy_->mapFromSource(clips_->index(row, 0)).row());
-  }
+  showChosenClip();
   updateState();
   emit clipChosen(clip);
+}
+
+// Selects the chosen clip's row (through the filter's sorting) without choosing it again.
+void ClipsPanel::showChosenClip() {
+  const int row = clips_->rowOf(clip_);
+  if (row < 0) return;
+  const QSignalBlocker quiet(clipView_->selectionModel());
+  clipView_->selectRow(proxy_->mapFromSource(clips_->index(row, 0)).row());
 }
 
 QString ClipsPanel::message() const { return message_->text(); }
@@ -190,73 +187,26 @@ bool ClipsPanel::importFiles(const QStringList& files) {
     report(document_->readOnlyReason());
     return false;
   }
-  // The worker has its own connection and holds one transaction over all the files: Cancel,
-  // or any file it cannot read, rolls back to the database as it was.
-  struct Shared {
-    std::atomic<bool> cancel{false};
-    std::atomic<int> file{0};
-    std::string error;
-    bool done = false;
-  };
-  auto shared = std::make_shared<Shared>();
-  QProgressDialog progress(tr("Importing clips…"), tr("Cancel"), 0, int(files.size()) * 3, this);
-  progress.setObjectName(QStringLiteral("importProgress"));
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(300);
-  QPointer<QProgressDialog> dialog(&progress);
-  QEventLoop loop;
-  connect(&progress, &QProgressDialog::canceled, this, [shared] { shared->cancel = true; });
-  const std::string file = document_->fileName().toStdString();
-  std::vector<std::string> paths;
-  for (const QString& f : files) paths.push_back(f.toStdString());
-  std::thread worker([shared, file, paths, &loop, dialog] {
-    auto post = [&](auto f) { QMetaObject::invokeMethod(&loop, f, Qt::QueuedConnection); };
-    auto db = motiondb::Database::open(file);
-    if (!db) {
-      shared->error = db.error().message;
-    } else {
-      auto tx = motiondb::Transaction::begin(db->connection());
-      const io::ClipImporters importers = plugins::clipImporters();
-      for (std::size_t i = 0; tx && i < paths.size() && !shared->cancel; ++i) {
-        shared->file = int(i);
-        post([dialog, i, name = QFileInfo(QString::fromStdString(paths[i])).fileName()] {
-          if (dialog) dialog->setLabelText(QObject::tr("Importing %1…").arg(name)), dialog->setValue(int(i) * 3);
-        });
-        auto clip = motiondb::clipFromFile(*db, paths[i], importers);
-        if (!clip) {
-          shared->error = clip.error().message;
-          break;
+  const io::ClipImporters importers = plugins::clipImporters();
+  const BackgroundOutcome outcome = writeInBackground(
+      this, document_->fileName(), tr("Importing clips…"), QStringLiteral("importProgress"), int(files.size()) * 3,
+      [&](motiondb::Database& db, const BackgroundSteps& steps) -> Status {
+        for (int i = 0; i < int(files.size()) && !steps.cancelled(); ++i) {
+          steps.report(tr("Importing %1…").arg(QFileInfo(files[i]).fileName()), i * 3);
+          AVATARA_TRY(clip, motiondb::clipFromFile(db, files[i].toStdString(), importers));
+          AVATARA_CHECK(db.importClip(clip, [&](const std::string&, std::size_t done, std::size_t) {
+            steps.report({}, i * 3 + int(done));
+          }));
         }
-        auto imported = db->importClip(*clip, [&](const std::string&, std::size_t done, std::size_t) {
-          post([dialog, value = int(i * 3 + done)] {
-            if (dialog) dialog->setValue(value);
-          });
-        });
-        if (!imported) {
-          shared->error = imported.error().message;
-          break;
-        }
-      }
-      if (!tx) shared->error = tx.error().message;
-      else if (shared->error.empty() && !shared->cancel) {
-        if (auto committed = tx->commit(); !committed) shared->error = committed.error().message;
-      }
-    }
-    post([shared, &loop] {
-      shared->done = true;
-      loop.quit();
-    });
-  });
-  loop.exec();
-  worker.join();
-  progress.reset();
+        return success();
+      });
   document_->reload();
   updateState();
-  if (!shared->error.empty()) {
-    report(tr("Nothing was imported: %1").arg(QString::fromStdString(shared->error)));
+  if (!outcome.error.empty()) {
+    report(tr("Nothing was imported: %1").arg(QString::fromStdString(outcome.error)));
     return false;
   }
-  if (shared->cancel) return false;
+  if (outcome.cancelled) return false;
   if (!document_->clips().empty()) chooseClip(document_->clips().back().id);
   return true;
 }

@@ -55,6 +55,7 @@ class ClipsPanel final : public QWidget {
 
  private:
   void updateState();
+  void showChosenClip();
   void report(const QString& message);
 
   MotionDocument* document_ = nullptr;

@@ -1,21 +1,17 @@
 #include "editor/panels/transitions_panel.h"
 
-#include <atomic>
 #include <cmath>
-#include <thread>
 
-#include <QEventLoop>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QPointer>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "editor/document/avatar_document.h"
+#include "editor/document/background_write.h"
 #include "editor/document/motion_document.h"
 #include "editor/viewport/viewport.h"
 #include "runtime/io/clip_importer.h"
@@ -169,49 +165,19 @@ void TransitionsPanel::tick() {
 bool TransitionsPanel::rebuildGraph() {
   if (!document_ || !document_->readOnlyReason().isEmpty()) return false;
   stop();
-  // As an import: a worker with its own connection, the whole build one transaction (the old
-  // graph stays until it commits), progress posted back, Cancel checked between stages.
-  struct Shared {
-    std::atomic<bool> cancel{false};
-    std::string error;
-  };
-  auto shared = std::make_shared<Shared>();
-  QProgressDialog progress(tr("Building the transition graph…"), tr("Cancel"), 0, 100, this);
-  progress.setObjectName(QStringLiteral("graphProgress"));
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(300);
-  QPointer<QProgressDialog> dialog(&progress);
-  QEventLoop loop;
-  connect(&progress, &QProgressDialog::canceled, this, [shared] { shared->cancel = true; });
-  const std::string file = document_->fileName().toStdString();
-  std::thread worker([shared, file, &loop, dialog] {
-    auto post = [&](auto f) { QMetaObject::invokeMethod(&loop, f, Qt::QueuedConnection); };
-    auto db = motiondb::Database::open(file);
-    if (!db) {
-      shared->error = db.error().message;
-    } else {
-      auto tx = motiondb::Transaction::begin(db->connection());
-      if (!tx) shared->error = tx.error().message;
-      else {
-        auto built = db->buildGraph({}, [&](const std::string& stage, std::size_t done, std::size_t total) {
-          post([dialog, stage = QString::fromStdString(stage), value = total ? int(100 * done / total) : 0] {
-            if (dialog) dialog->setLabelText(stage), dialog->setValue(value);
-          });
-        });
-        if (!built) shared->error = built.error().message;
-        else if (!shared->cancel)
-          if (auto committed = tx->commit(); !committed) shared->error = committed.error().message;
-      }
-    }
-    post([&loop] { loop.quit(); });
-  });
-  loop.exec();
-  worker.join();
-  progress.reset();
+  // The old graph stays until the new one commits.
+  const BackgroundOutcome outcome = writeInBackground(
+      this, document_->fileName(), tr("Building the transition graph…"), QStringLiteral("graphProgress"), 100,
+      [](motiondb::Database& db, const BackgroundSteps& steps) -> Status {
+        AVATARA_CHECK(db.buildGraph({}, [&](const std::string& stage, std::size_t done, std::size_t total) {
+          steps.report(QString::fromStdString(stage), total ? int(100 * done / total) : 0);
+        }));
+        return success();
+      });
   document_->checkForOutsideChanges();
   refresh();
-  if (!shared->error.empty()) summary_->setText(QString::fromStdString(shared->error));
-  return shared->error.empty() && !shared->cancel;
+  if (!outcome.error.empty()) summary_->setText(QString::fromStdString(outcome.error));
+  return outcome.committed();
 }
 
 }  // namespace avatara::editor

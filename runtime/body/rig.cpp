@@ -35,23 +35,28 @@ Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, cons
   return rig;
 }
 
+std::array<Eyeball, 2> eyeballs(std::span<const glm::vec3> positions) {
+  glm::vec3 lo[2] = {glm::vec3(1e9f), glm::vec3(1e9f)}, hi[2] = {glm::vec3(-1e9f), glm::vec3(-1e9f)};
+  for (const glm::vec3& p : positions) {
+    const int side = p.x >= 0.0f;
+    lo[side] = glm::min(lo[side], p), hi[side] = glm::max(hi[side], p);
+  }
+  std::array<Eyeball, 2> out;
+  for (int side = 0; side < 2; ++side) {
+    if (lo[side].x > hi[side].x) continue;  // no vertex on this side
+    const glm::vec3 extent = hi[side] - lo[side];
+    out[side] = {0.5f * (lo[side] + hi[side]), 0.5f * std::max({extent.x, extent.y, extent.z})};
+  }
+  return out;
+}
+
 void lockEyeSockets(Rig& rig, std::span<const glm::vec3> skin,
                     const std::function<std::span<const glm::vec3>(const std::string& mesh)>& meshPositions) {
   std::vector<RigidRegion> regions;
   for (const RigidAttachment& a : rig.attachments) {
     if (!a.eyes) continue;
-    // Each eyeball: a half of the mesh either side of the midplane (as the evaluator turns them).
-    glm::vec3 lo[2] = {glm::vec3(1e9f), glm::vec3(1e9f)}, hi[2] = {glm::vec3(-1e9f), glm::vec3(-1e9f)};
-    for (const glm::vec3& p : meshPositions(a.mesh)) {
-      const int side = p.x >= 0.0f;
-      lo[side] = glm::min(lo[side], p), hi[side] = glm::max(hi[side], p);
-    }
-    for (int side = 0; side < 2; ++side) {
-      if (lo[side].x > hi[side].x) continue;  // no vertex on this side
-      const glm::vec3 extent = hi[side] - lo[side];
-      const float radius = 0.5f * std::max({extent.x, extent.y, extent.z});
-      regions.push_back({0.5f * (lo[side] + hi[side]), 2.2f * radius, 3.5f * radius, std::uint16_t(a.joint)});
-    }
+    for (const Eyeball& eye : eyeballs(meshPositions(a.mesh)))
+      if (eye.radius > 0.0f) regions.push_back({eye.centre, 2.2f * eye.radius, 3.5f * eye.radius, std::uint16_t(a.joint)});
   }
   if (!regions.empty()) rig.weights = lockRegions(rig.weights, skin, regions);
 }

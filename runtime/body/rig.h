@@ -3,6 +3,7 @@
 // the teeth on the head). Evaluating a body pose skins the skin mesh and moves those meshes.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <span>
 
@@ -43,6 +44,15 @@ struct BipedTemplate;
 // geometry), then computes envelopes, weights and inverse bind matrices for `mesh`.
 Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, const geometry::Mesh& mesh,
                      const Markers* markers = nullptr);
+
+// An eyeball of an `eyes` attachment: each half of the mesh, either side of the midplane, is
+// one (as the evaluator turns them for gaze). [0] is the right eye (x < 0), [1] the left; a
+// side without vertices has radius 0.
+struct Eyeball {
+  glm::vec3 centre{0.0f};
+  float radius = 0.0f;
+};
+std::array<Eyeball, 2> eyeballs(std::span<const glm::vec3> positions);
 
 // Once the rig's attachments are known: the skin around each eyeball of an `eyes` attachment
 // (its lids and socket, out to 2.2 eyeball radii, blending back by 3.5) moves with the joint the

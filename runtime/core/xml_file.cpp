@@ -1,6 +1,7 @@
 #include "runtime/core/xml_file.h"
 
 #include "runtime/core/number.h"
+#include "runtime/core/text.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,9 +18,7 @@ namespace {
 
 // A whole finite float, spaces around it allowed.
 std::optional<float> parseFloat(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return toNumber<float>(s);
+  return toNumber<float>(trimmed(s));
 }
 
 std::vector<std::string_view> splitWords(std::string_view s) {

@@ -6,14 +6,10 @@
 #include <cctype>
 #include <string>
 
+#include "runtime/core/text.h"
 #include "runtime/pipeline/pipeline.h"
 
 namespace avatara::pipeline {
-
-inline std::string toLower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
 
 // A word's text without the punctuation around it (kept for speaking, not for matching).
 inline std::string bareWord(const std::string& token) {

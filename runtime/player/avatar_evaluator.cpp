@@ -21,15 +21,9 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
     const std::size_t mesh = avatar.meshIndex(a.mesh).value();
     attached_.emplace_back(mesh, a.joint);
     if (!a.eyes) continue;
-    // Each eyeball's centre: the middle of its half's bounding box.
-    Eyes e{mesh, {}};
-    glm::vec3 lo[2] = {glm::vec3(1e9f), glm::vec3(1e9f)}, hi[2] = {glm::vec3(-1e9f), glm::vec3(-1e9f)};
-    for (const glm::vec3& p : avatar.meshAt(mesh)->mesh.positions) {
-      const int side = p.x >= 0.0f;
-      lo[side] = glm::min(lo[side], p), hi[side] = glm::max(hi[side], p);
-    }
-    for (int side = 0; side < 2; ++side) e.centre[side] = 0.5f * (lo[side] + hi[side]);
-    eyes_.push_back(e);
+    // Each eyeball turns about its centre: the middle of its half's bounding box.
+    const auto halves = body::eyeballs(avatar.meshAt(mesh)->mesh.positions);
+    eyes_.push_back(Eyes{mesh, {halves[0].centre, halves[1].centre}});
   }
   skinMatrices_.resize(rig_->skeleton.size());
 }
