@@ -8,7 +8,7 @@ avatara_add_library(avatara_runtime
   core/result.cpp
   core/xml_file.cpp
   core/xml_text.cpp
-  geometry/cross_section.cpp
+  geometry/cone_volume.cpp
   geometry/mesh.cpp
   geometry/shell.cpp
   geometry/triangle_bvh.cpp
@@ -21,6 +21,7 @@ avatara_add_library(avatara_runtime
   body/marker_fit.cpp
   body/retarget.cpp
   body/rig.cpp
+  body/shoulder_rhythm.cpp
   body/skeleton.cpp
   body/rigid_regions.cpp
   body/skin_weights.cpp

@@ -6,6 +6,7 @@
 namespace avatara::model {
 struct Avatar;
 struct AvatarFrame;
+struct MeshFrame;
 struct Material;
 }  // namespace avatara::model
 

@@ -1,6 +1,7 @@
 #include "runtime/body/marker_fit.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -66,6 +67,7 @@ Result<Markers> fitMarkers(const geometry::Mesh& body) {
   if (crotch >= box.max.y) return Error{"no gap between the legs: the mesh does not look like a standing figure"};
 
   Markers m;
+  float girdle = 0.0f;
   for (const float side : {1.0f, -1.0f}) {
     const std::string s = side > 0 ? "_left" : "_right";  // the figure faces +z: its left is +x
     auto onSide = [&](const glm::vec3& p) { return side * (p.x - midX) > 0.01f * height; };
@@ -96,9 +98,21 @@ Result<Markers> fitMarkers(const geometry::Mesh& body) {
     const Points upper = select(arm, [&](const glm::vec3& p) { return side * (p.x - midX) < side * (fingertip.x - midX) - 0.08f * height; });
     const glm::vec3 axis = principalAxis(upper, glm::vec3(side, 0.0f, 0.0f));
     const glm::vec3 through = centroid(upper);
-    // The shoulder joint: where the arm's axis comes within a tenth of the height of the midline.
-    const float toShoulder = (through.x - (midX + side * 0.105f * height)) / axis.x;
-    const glm::vec3 shoulder = through - axis * toShoulder;
+    // The shoulder joint, the centre of the humeral head: where the arm's axis comes within
+    // 0.115 of the height of the midline, and no higher than 0.022 of the height (3.7 cm on
+    // an adult) under the top of the shoulder above it — the arm's axis, followed in from an
+    // A-pose, runs out near the skin, and an arm turned about a point at the skin thins the
+    // deltoid to nothing when it rises.
+    const float toShoulder = (through.x - (midX + side * 0.115f * height)) / axis.x;
+    glm::vec3 shoulder = through - axis * toShoulder;
+    float top = -std::numeric_limits<float>::max();
+    for (const auto& p : all)
+      if (std::abs(p.x - shoulder.x) < 0.006f * height && std::abs(p.z - shoulder.z) < 0.04f * height &&
+          p.y > shoulder.y - 0.05f * height && p.y < shoulder.y + 0.05f * height)
+        top = std::max(top, p.y);
+    if (top > shoulder.y) shoulder.y = std::min(shoulder.y, top - 0.022f * height);
+    // The girdle's height, where the neck starts: the arm's axis at 0.105 of the height in.
+    girdle += 0.5f * (through.y - axis.y * (through.x - (midX + side * 0.105f * height)) / axis.x);
     const float handLength = 0.108f * height;
     glm::vec3 wrist = fingertip - axis * handLength;
     wrist = recentre(arm, wrist, 0.03f * height);
@@ -118,7 +132,7 @@ Result<Markers> fitMarkers(const geometry::Mesh& body) {
   };
   const glm::vec3 hips = 0.5f * (m["hip_left"] + m["hip_right"]);
   m["pelvis"] = glm::vec3(midX, hips.y + 0.01f * height, ring(hips.y, 0.12f * height).z);
-  const float shoulderY = 0.5f * (m["shoulder_left"].y + m["shoulder_right"].y);
+  const float shoulderY = girdle;
   m["neck"] = glm::vec3(midX, shoulderY + 0.03f * height, ring(shoulderY + 0.03f * height, 0.05f * height).z);
   m["chest"] = glm::vec3(midX, glm::mix(m["pelvis"].y, m["neck"].y, 0.62f), ring(glm::mix(m["pelvis"].y, m["neck"].y, 0.62f), 0.1f * height).z);
   // The chin: the front-most point of the midline a little above the neck's base.

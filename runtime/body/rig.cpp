@@ -28,6 +28,7 @@ Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, cons
   }
   AVATARA_TRY(skeleton, fitSkeleton(biped, rig.markers));
   rig.skeleton = std::move(skeleton);
+  rig.shoulders = ShoulderRhythm(rig.skeleton);
   rig.inverseBind = inverseBindMatrices(rig.skeleton);
   rig.envelopes = fitEnvelopes(rig.skeleton, mesh.positions);
   // Envelopes, then a short diffusion over the skin to soften the seams between them.

@@ -12,6 +12,7 @@
 
 #include "runtime/body/envelope_weights.h"
 #include "runtime/body/marker_fit.h"
+#include "runtime/body/shoulder_rhythm.h"
 #include "runtime/body/skeleton.h"
 #include "runtime/body/skin_weights.h"
 #include "runtime/core/result.h"
@@ -37,6 +38,7 @@ struct Rig {
   std::string mesh;                       // the skinned mesh's id
   Markers markers;
   Skeleton skeleton;                      // rest pose = the mesh's pose; rest rotations identity
+  ShoulderRhythm shoulders;               // the girdle's share of a raised arm, for every pose
   std::vector<glm::mat4> inverseBind;     // L_j⁻¹
   std::vector<Envelope> envelopes;
   SkinWeights weights;

@@ -46,4 +46,22 @@ std::vector<Influence> SkinWeights::of(std::uint32_t vertex) const {
   return {};
 }
 
+std::pair<SkinWeights, SkinWeights> SkinWeights::split(const Pick& pick) const {
+  std::pair<SkinWeights, SkinWeights> out;
+  for (SkinWeights* part : {&out.first, &out.second}) part->vertexCount = vertexCount, part->maxJoint = maxJoint;
+  for (std::size_t k = 0; k < batches.size(); ++k) {
+    const Batch& batch = batches[k];
+    const std::size_t n = k + 1;
+    for (std::size_t i = 0; i < batch.vertices.size(); ++i) {
+      const std::span<const std::uint16_t> joints(batch.joints.data() + i * n, n);
+      const std::span<const float> weights(batch.weights.data() + i * n, n);
+      Batch& to = (pick(joints, weights) ? out.first : out.second).batches[k];
+      to.vertices.push_back(batch.vertices[i]);
+      to.joints.insert(to.joints.end(), joints.begin(), joints.end());
+      to.weights.insert(to.weights.end(), weights.begin(), weights.end());
+    }
+  }
+  return out;
+}
+
 }  // namespace avatara::body

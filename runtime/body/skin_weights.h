@@ -5,6 +5,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <span>
+#include <utility>
 #include <vector>
 
 namespace avatara::body {
@@ -36,6 +39,12 @@ struct SkinWeights {
   static SkinWeights fromInfluences(const std::vector<VertexInfluences>& influences, std::uint16_t fallbackJoint = 0);
   // The normalised influences of one vertex (for tests and tools; not a hot path).
   std::vector<Influence> of(std::uint32_t vertex) const;
+
+  // The vertices `pick` chooses (given a vertex's joints and weights) and the others, as two
+  // sets of weights over the same vertices: skinning each, with its own method, into the same
+  // output writes every vertex once.
+  using Pick = std::function<bool(std::span<const std::uint16_t> joints, std::span<const float> weights)>;
+  std::pair<SkinWeights, SkinWeights> split(const Pick& pick) const;
 };
 
 }  // namespace avatara::body

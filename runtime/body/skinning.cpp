@@ -35,7 +35,9 @@ DualQuaternion toDualQuaternion(const glm::mat4& m) {
 }
 
 void skinDualQuaternion(const SkinningJob& job) {
-  std::vector<DualQuaternion> joints(job.matrices.size());
+  // Kept per thread between calls: a player skinning every frame allocates nothing.
+  thread_local std::vector<DualQuaternion> joints;
+  joints.resize(job.matrices.size());
   for (std::size_t j = 0; j < joints.size(); ++j) joints[j] = toDualQuaternion(job.matrices[j]);
   for (int k = 1; k <= kMaxInfluences; ++k) {
     const SkinWeights::Batch& batch = job.weights->batches[std::size_t(k - 1)];

@@ -28,6 +28,33 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
   }
   for (const body::SkinnedShell& shell : rig_->shells) shellMeshes_.push_back(avatar.meshIndex(shell.mesh).value());
   skinMatrices_.resize(rig_->skeleton.size());
+  // The shoulders: vertices with a clavicle or an upper arm among two or more joints.
+  std::vector<bool> shoulder(rig_->skeleton.size(), false);
+  for (std::size_t j = 0; j < shoulder.size(); ++j) {
+    const std::string& name = rig_->skeleton.joints[j].name;
+    shoulder[j] = name.starts_with("clavicle_") || name.starts_with("upperarm_");
+  }
+  const auto pick = [&](std::span<const std::uint16_t> joints, std::span<const float> weights) {
+    if (joints.size() < 2) return false;
+    for (std::size_t n = 0; n < joints.size(); ++n)
+      if (shoulder[joints[n]] && weights[n] > 0.02f) return true;
+    return false;
+  };
+  auto split = [&](const body::SkinWeights& weights) {
+    auto [dual, linear] = weights.split(pick);
+    split_.push_back({std::move(dual), std::move(linear)});
+  };
+  split(rig_->weights);
+  for (const body::SkinnedShell& shell : rig_->shells) split(shell.weights);
+}
+
+void AvatarEvaluator::skin(const SplitWeights& weights, model::MeshFrame& mesh) {
+  scratchPositions_.assign(mesh.positions.begin(), mesh.positions.end());
+  scratchNormals_.assign(mesh.normals.begin(), mesh.normals.end());
+  body::SkinningJob job{skinMatrices_, &weights.linear, scratchPositions_, scratchNormals_, mesh.positions, mesh.normals};
+  job.run(body::SkinningMethod::LinearBlend);
+  job.weights = &weights.dual;
+  job.run(body::SkinningMethod::DualQuaternion);
 }
 
 void AvatarEvaluator::convergeAt(float distance) {
@@ -62,20 +89,9 @@ void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const g
     }
   }
   for (std::size_t j = 0; j < joints.size(); ++j) skinMatrices_[j] = joints[j] * rig_->inverseBind[j];
-  model::MeshFrame& skin = frame.meshes[skinMesh_];
-  scratchPositions_.assign(skin.positions.begin(), skin.positions.end());
-  scratchNormals_.assign(skin.normals.begin(), skin.normals.end());
-  const body::SkinningJob job{skinMatrices_, &rig_->weights, scratchPositions_, scratchNormals_, skin.positions, skin.normals};
-  job.run();
+  skin(split_[0], frame.meshes[skinMesh_]);
   // Garments: their own rest positions, the skin's weights vertex by vertex.
-  for (std::size_t i = 0; i < shellMeshes_.size(); ++i) {
-    model::MeshFrame& shell = frame.meshes[shellMeshes_[i]];
-    scratchPositions_.assign(shell.positions.begin(), shell.positions.end());
-    scratchNormals_.assign(shell.normals.begin(), shell.normals.end());
-    const body::SkinningJob garment{skinMatrices_, &rig_->shells[i].weights, scratchPositions_, scratchNormals_,
-                                    shell.positions, shell.normals};
-    garment.run();
-  }
+  for (std::size_t i = 0; i < shellMeshes_.size(); ++i) skin(split_[i + 1], frame.meshes[shellMeshes_[i]]);
   for (const auto& [mesh, joint] : attached_) {
     const glm::mat4& m = skinMatrices_[joint];
     const glm::mat3 r(m);

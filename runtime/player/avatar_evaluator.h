@@ -10,6 +10,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "runtime/body/skin_weights.h"
 #include "runtime/fwd.h"
 
 namespace avatara::player {
@@ -47,6 +48,14 @@ class AvatarEvaluator {
   std::vector<Eyes> eyes_;
   float gazeYaw_ = 0.0f, gazePitch_ = 0.0f, vergence_ = 0.0f;
   std::vector<glm::mat4> skinMatrices_;
+  // Per skinned mesh (the skin, then each shell): the vertices the shoulder girdle and the
+  // upper arm share, skinned with dual quaternions (linear blending folds them into the joint
+  // when the arm rises), and the rest, skinned by linear blending.
+  struct SplitWeights {
+    body::SkinWeights dual, linear;
+  };
+  std::vector<SplitWeights> split_;
+  void skin(const SplitWeights& weights, model::MeshFrame& mesh);
   std::vector<glm::vec3> scratchPositions_, scratchNormals_;
 };
 

@@ -41,7 +41,7 @@ geometry::Aabb ClipPlayer::extent(double from, std::size_t frames, double fps) c
 
 void ClipPlayer::evaluate(double t, model::AvatarFrame& frame) {
   clip_.sample(float(t), pose_);
-  body::localToModel(avatar_->rig()->skeleton, pose_, joints_);
+  body::poseBody(avatar_->rig()->skeleton, avatar_->rig()->shoulders, pose_, joints_);
   evaluator_.evaluate(nullptr, joints_, frame);
 }
 

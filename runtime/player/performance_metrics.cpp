@@ -10,7 +10,7 @@
 
 #include "runtime/body/rig.h"
 #include "runtime/core/json_writer.h"
-#include "runtime/geometry/cross_section.h"
+#include "runtime/geometry/cone_volume.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
 #include "runtime/player/performance_player.h"
@@ -43,7 +43,7 @@ glm::vec3 carriedCentre(const std::vector<std::size_t>& vertices, const std::vec
   return {float(c.x()), float(c.y()), float(c.z())};
 }
 
-constexpr float kSectionAt[2] = {0.03f, 0.06f};  // metres from the shoulder joint along the upper arm
+constexpr float kShoulderReach = 0.10f;  // metres round the shoulder joint: deltoid, armpit, the top of the chest
 
 void optionalNumber(JsonWriter& json, const char* name, const std::optional<float>& v) {
   json.key(name);
@@ -61,8 +61,8 @@ PerformanceMetrics::PerformanceMetrics(const model::Avatar& avatar) : avatar_(av
   const body::Rig* rig = avatar.rig();
   if (!rig) return;
   if (auto head = rig->skeleton.find("head")) head_ = int(*head);
-  // The shoulders, measured on the rest mesh with the rest joints (the inverse bind matrices'
-  // inverses) once.
+  // The shoulders: the skin round each upper arm joint at rest, in two halves — above the bone
+  // (the deltoid's cap) and below it (the armpit) — and the volume each encloses.
   skin_ = avatar.meshIndex(rig->mesh);
   const char* sides[2] = {"right", "left"};
   for (int side = 0; side < 2; ++side) {
@@ -70,16 +70,50 @@ PerformanceMetrics::PerformanceMetrics(const model::Avatar& avatar) : avatar_(av
     if (upper && fore) upperArm_[side] = int(*upper), forearm_[side] = int(*fore);
   }
   if (skin_) {
-    std::vector<glm::mat4> restJoints;
-    for (const glm::mat4& inverse : rig->inverseBind) restJoints.push_back(glm::inverse(inverse));
     const auto& positions = avatar.meshAt(*skin_)->mesh.positions;
     const auto& triangles = avatar.meshAt(*skin_)->mesh.triangles;
+    auto restJoint = [&](int j) { return glm::vec3(glm::inverse(rig->inverseBind[std::size_t(j)])[3]); };
     for (int side = 0; side < 2; ++side) {
       if (upperArm_[side] < 0) continue;
-      const glm::vec3 shoulder(restJoints[std::size_t(upperArm_[side])][3]), elbow(restJoints[std::size_t(forearm_[side])][3]);
-      const glm::vec3 along = glm::normalize(elbow - shoulder);
-      for (int k = 0; k < 2; ++k)
-        restSection_[side][k] = geometry::crossSectionArea(positions, triangles, shoulder + kSectionAt[k] * along, along).value_or(0.0f);
+      const glm::vec3 joint = restJoint(upperArm_[side]), along = glm::normalize(restJoint(forearm_[side]) - joint);
+      const glm::vec3 above = glm::normalize(glm::vec3(0, 1, 0) - along.y * along);
+      // The arm's side of the joint only (the torso beside it keeps its volume whatever the arm
+      // does, and would hide the shoulder's loss): outward of the joint, away from the midline.
+      const float outward = joint.x < 0.0f ? -1.0f : 1.0f;
+      for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+        const auto& tri = triangles[t];
+        if (!std::all_of(tri.begin(), tri.end(), [&](std::uint32_t v) {
+              return glm::distance(positions[v], joint) < kShoulderReach && outward * (positions[v].x - joint.x) > -0.01f;
+            }))
+          continue;
+        const glm::vec3 centroid = (positions[tri[0]] + positions[tri[1]] + positions[tri[2]]) / 3.0f;
+        shoulderPatch_[side][glm::dot(centroid - joint, above) > 0.0f ? 0 : 1].push_back(t);
+      }
+      for (int half = 0; half < 2; ++half)
+        restShoulderVolume_[side][half] = geometry::coneVolume(positions, triangles, shoulderPatch_[side][half], joint);
+    }
+  }
+  if (skin_) {
+    // Which bones carry each triangle: its three vertices' weights, averaged, the four largest.
+    const geometry::Mesh& mesh = avatar.meshAt(*skin_)->mesh;
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      const glm::vec3 n = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]], mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+      if (glm::length(n) < 2e-7f) continue;  // under 0.1 mm²: no normal to speak of
+      std::vector<body::Influence> sum;
+      for (int i = 0; i < 3; ++i)
+        for (const body::Influence& in : rig->weights.of(tri[i])) {
+          auto it = std::find_if(sum.begin(), sum.end(), [&](const body::Influence& s) { return s.joint == in.joint; });
+          if (it == sum.end()) sum.push_back(in);
+          else it->weight += in.weight;
+        }
+      std::sort(sum.begin(), sum.end(), [](const body::Influence& a, const body::Influence& b) { return a.weight > b.weight; });
+      CarriedTriangle c;
+      c.triangle = t, c.restNormal = glm::normalize(n);
+      float total = 0.0f;
+      for (std::size_t k = 0; k < sum.size() && k < 4; ++k) c.joints[k] = sum[k].joint, c.weights[k] = sum[k].weight, total += sum[k].weight;
+      for (float& w : c.weights) w /= total > 0.0f ? total : 1.0f;
+      carried_.push_back(c);
     }
   }
   for (const body::RigidAttachment& a : rig->attachments) {
@@ -94,24 +128,41 @@ PerformanceMetrics::PerformanceMetrics(const model::Avatar& avatar) : avatar_(av
   }
 }
 
-std::array<std::optional<float>, 2> PerformanceMetrics::shoulderSections(const model::AvatarFrame& frame,
-                                                                          std::span<const glm::mat4> joints) const {
+std::array<std::optional<float>, 2> PerformanceMetrics::shoulderVolumes(const model::AvatarFrame& frame,
+                                                                         std::span<const glm::mat4> joints) const {
   std::array<std::optional<float>, 2> out;
   if (!skin_) return out;
   const auto& positions = frame.meshes[*skin_].positions;
   const auto& triangles = avatar_.meshAt(*skin_)->mesh.triangles;
   for (int side = 0; side < 2; ++side) {
-    if (upperArm_[side] < 0 || std::size_t(std::max(upperArm_[side], forearm_[side])) >= joints.size()) continue;
-    const glm::vec3 shoulder(joints[std::size_t(upperArm_[side])][3]), elbow(joints[std::size_t(forearm_[side])][3]);
-    const glm::vec3 along = glm::normalize(elbow - shoulder);
-    for (int k = 0; k < 2; ++k) {
-      if (restSection_[side][k] <= 0.0f) continue;
-      const auto area = geometry::crossSectionArea(positions, triangles, shoulder + kSectionAt[k] * along, along);
-      const float ratio = area ? *area / restSection_[side][k] : 0.0f;  // no loop round the bone: collapsed
+    if (upperArm_[side] < 0 || std::size_t(upperArm_[side]) >= joints.size()) continue;
+    const glm::vec3 joint(joints[std::size_t(upperArm_[side])][3]);
+    for (int half = 0; half < 2; ++half) {
+      if (restShoulderVolume_[side][half] <= 0.0) continue;
+      const float ratio = float(geometry::coneVolume(positions, triangles, shoulderPatch_[side][half], joint) / restShoulderVolume_[side][half]);
       out[side] = out[side] ? std::min(*out[side], ratio) : ratio;
     }
   }
   return out;
+}
+
+std::optional<std::size_t> PerformanceMetrics::invertedTriangles(const model::AvatarFrame& frame,
+                                                                  std::span<const glm::mat4> joints) const {
+  const body::Rig* rig = avatar_.rig();
+  if (!skin_ || !rig || joints.size() != rig->inverseBind.size()) return std::nullopt;
+  const auto& positions = frame.meshes[*skin_].positions;
+  const auto& triangles = avatar_.meshAt(*skin_)->mesh.triangles;
+  std::size_t inverted = 0;
+  for (const CarriedTriangle& c : carried_) {
+    glm::vec3 expected(0.0f);
+    for (int k = 0; k < 4; ++k)
+      if (c.weights[k] > 0.0f)
+        expected += c.weights[k] * glm::mat3(joints[c.joints[k]] * rig->inverseBind[c.joints[k]]) * c.restNormal;
+    const auto& t = triangles[c.triangle];
+    const glm::vec3 posed = glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
+    if (glm::dot(posed, expected) < 0.0f) ++inverted;
+  }
+  return inverted;
 }
 
 std::optional<PerformanceMetrics::Landmark> PerformanceMetrics::find(const std::string& name) const {
@@ -154,7 +205,8 @@ void PerformanceMetrics::record(double t, const model::AvatarFrame& frame, std::
       m.eyeballOffset[side] = glm::distance(carriedCentre(eyeVertices_[side], rest, posed, eyeCentre_[side]), expected);
     }
   }
-  m.shoulderSection = shoulderSections(frame, joints);
+  m.shoulderVolume = shoulderVolumes(frame, joints);
+  m.invertedTriangles = invertedTriangles(frame, joints);
   m.gazeYaw = gaze.yaw, m.gazePitch = gaze.pitch;
   for (const Blink& b : blinks)
     if (t >= b.start && t <= b.end()) m.blink = std::max(m.blink, b.weightAt(t));
@@ -165,6 +217,7 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   JsonWriter json;
   json.beginObject().key("units").value("metre, radian, second").key("fps").value(fps).key("frames").beginArray();
   float lipMax = 0.0f, eyeMax = 0.0f, shoulderMin = 1e9f;
+  std::optional<std::size_t> invertedMax;
   for (const FrameMetrics& m : frames_) {
     json.beginObject().key("time").value(m.time);
     optionalNumber(json, "lipGap", m.lipGap);
@@ -173,15 +226,19 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
     optionalNumber(json, "eyelidGapRight", m.eyelidGapRight);
     optionalNumber(json, "eyeballOffsetRight", m.eyeballOffset[0]);
     optionalNumber(json, "eyeballOffsetLeft", m.eyeballOffset[1]);
-    optionalNumber(json, "shoulderSectionRight", m.shoulderSection[0]);
-    optionalNumber(json, "shoulderSectionLeft", m.shoulderSection[1]);
+    optionalNumber(json, "shoulderVolumeRight", m.shoulderVolume[0]);
+    optionalNumber(json, "shoulderVolumeLeft", m.shoulderVolume[1]);
+    json.key("invertedTriangles");
+    if (m.invertedTriangles) json.value(*m.invertedTriangles);
+    else json.null();
     json.key("gazeYaw").value(double(m.gazeYaw)).key("gazePitch").value(double(m.gazePitch));
     json.key("blink").value(double(m.blink)).endObject();
     if (m.lipGap) lipMax = std::max(lipMax, *m.lipGap);
     for (const auto& offset : m.eyeballOffset)
       if (offset) eyeMax = std::max(eyeMax, *offset);
-    for (const auto& section : m.shoulderSection)
-      if (section) shoulderMin = std::min(shoulderMin, *section);
+    for (const auto& volume : m.shoulderVolume)
+      if (volume) shoulderMin = std::min(shoulderMin, *volume);
+    if (m.invertedTriangles) invertedMax = std::max(invertedMax.value_or(0), *m.invertedTriangles);
   }
   json.endArray().key("blinks").beginArray();
   std::size_t blinks = 0;
@@ -194,8 +251,11 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   json.endArray().key("summary").beginObject().key("frames").value(frames_.size()).key("blinks").value(blinks);
   json.key("blinksPerMinute").value(last > first ? 60.0 * double(blinks) / (last - first) : 0.0);
   json.key("widestLipGap").value(double(lipMax)).key("worstEyeballOffset").value(double(eyeMax));
-  json.key("smallestShoulderSection");
+  json.key("smallestShoulderVolume");
   if (shoulderMin < 1e9f) json.value(double(shoulderMin));
+  else json.null();
+  json.key("mostInvertedTriangles");
+  if (invertedMax) json.value(*invertedMax);
   else json.null();
   json.endObject().endObject();
   return json.text();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -30,9 +31,13 @@ struct FrameMetrics {
   std::array<std::optional<float>, 2> eyeballOffset;
   float gazeYaw = 0.0f, gazePitch = 0.0f;  // radians
   float blink = 0.0f;                      // how far a planned blink has the lids down, 0..1
-  // Each shoulder's cross-section relative to rest ([0] right, [1] left): the smaller of the
-  // upper arm's sections 3 and 6 cm from the shoulder joint, across the bone.
-  std::array<std::optional<float>, 2> shoulderSection;
+  // Each shoulder's volume relative to rest ([0] right, [1] left): the skin within 10 cm of the
+  // shoulder joint at rest on the arm's side, as the volume it encloses seen from the joint
+  // (geometry/cone_volume.h), the smaller of the halves above the bone (the deltoid) and below.
+  std::array<std::optional<float>, 2> shoulderVolume;
+  // Triangles of the skin turned inside out: the posed normal against the rest normal carried
+  // by the triangle's bones (its vertices' skin weights, averaged). 0 when the rig is sound.
+  std::optional<std::size_t> invertedTriangles;
 };
 
 class PerformanceMetrics {
@@ -66,11 +71,22 @@ class PerformanceMetrics {
   std::optional<std::size_t> eyesMesh_;
   std::array<std::vector<std::size_t>, 2> eyeVertices_;  // each eyeball's vertices, [0] right
   std::array<glm::vec3, 2> eyeCentre_{};                 // at rest
-  // The shoulders: the upper arm and forearm joints per side, the skin, the rest sections.
+  // The shoulders: the upper arm joint per side, the skin round it and its volume at rest.
   std::optional<std::size_t> skin_;
   std::array<int, 2> upperArm_{-1, -1}, forearm_{-1, -1};
-  std::array<std::array<float, 2>, 2> restSection_{};
-  std::array<std::optional<float>, 2> shoulderSections(const model::AvatarFrame& frame, std::span<const glm::mat4> joints) const;
+  std::array<std::array<std::vector<std::uint32_t>, 2>, 2> shoulderPatch_;  // [side][above, below]
+  std::array<std::array<double, 2>, 2> restShoulderVolume_{};
+  std::array<std::optional<float>, 2> shoulderVolumes(const model::AvatarFrame& frame, std::span<const glm::mat4> joints) const;
+  // Per skin triangle: its rest normal and the bones that carry it (at most four, weights
+  // summing to one); triangles too small to have a normal are left out.
+  struct CarriedTriangle {
+    std::uint32_t triangle = 0;
+    glm::vec3 restNormal{0.0f};
+    std::array<std::uint16_t, 4> joints{};
+    std::array<float, 4> weights{};
+  };
+  std::vector<CarriedTriangle> carried_;
+  std::optional<std::size_t> invertedTriangles(const model::AvatarFrame& frame, std::span<const glm::mat4> joints) const;
   std::vector<FrameMetrics> frames_;
 };
 

@@ -162,7 +162,7 @@ void SchedulePlayer::jointsAt(double t, std::vector<glm::mat4>& joints) const {
   }
   if (!life_.empty()) addLife(t);
   joints.resize(rig_->skeleton.size());
-  body::localToModel(rig_->skeleton, pose_, joints);
+  body::poseBody(rig_->skeleton, rig_->shoulders, pose_, joints);
 }
 
 void SchedulePlayer::addLife(double t) const {

@@ -60,8 +60,8 @@
       <marker name="knee_right" position="-0.1473 0.4747 0.0283"/>
       <marker name="neck" position="0.0000 1.4064 0.0208"/>
       <marker name="pelvis" position="0.0000 0.8634 0.0169"/>
-      <marker name="shoulder_left" position="0.1742 1.3566 0.0208"/>
-      <marker name="shoulder_right" position="-0.1742 1.3566 0.0208"/>
+      <marker name="shoulder_left" position="0.1908 1.3258 0.0208"/>
+      <marker name="shoulder_right" position="-0.1908 1.3258 0.0208"/>
       <marker name="toe_left" position="0.1665 0.0178 0.1574"/>
       <marker name="toe_right" position="-0.1665 0.0178 0.1574"/>
       <marker name="toe_tip_left" position="0.1581 0.0148 0.2054"/>
