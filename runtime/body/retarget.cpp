@@ -115,6 +115,10 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
     const int parent = target.joints[t].parent;
     if (parent >= 0) align[t] = align[std::size_t(parent)];
     if (!from[t]) continue;
+    // A clavicle rests where the mesh's shoulders are, a capture's where its skeleton's
+    // convention put it (CMU's lie level): the difference is anatomy, not a pose to copy —
+    // copied, it lifts the avatar's shoulders to its ears. Only its motion from rest carries.
+    if (target.joints[t].name.starts_with("clavicle_")) continue;
     for (std::size_t c : targetChildren[t]) {
       if (!from[c]) continue;
       const glm::vec3 dt = targetRest[c] - targetRest[t], ds = sourceRest[*from[c]] - sourceRest[*from[t]];
