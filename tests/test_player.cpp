@@ -14,6 +14,7 @@
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar_frame.h"
 #include "runtime/player/avatar_evaluator.h"
+#include "runtime/player/performance_metrics.h"
 #include "runtime/player/performance_player.h"
 #include "test_support.h"
 
@@ -141,6 +142,37 @@ class TestPlayer : public QObject {
     // Without blinks the lids hold still, but for following the eyes on the two glances.
     for (double at = 0.5; at < 20.0; at += 0.25)
       if ((at < 5.9 || at > 7.3) && (at < 12.9 || at > 14.3)) QCOMPARE(*measuredAt(still, at).eyelidGapLeft, *measuredAt(still, 0.4).eyelidGapLeft);
+  }
+
+  // When a blink has the lids down, they cover the eyes: no eyeball vertex is left without skin
+  // in front of it — through twenty seconds of speech with the head moving and the eyes
+  // looking about (the life layer), and two glances away.
+  void closedLidsCoverTheEyes() {
+    pipeline::Schedule s = twentySecondsOfSpeech();
+    s.gaze = {{"away", 6.0, 6.0, 7.0, 1.0f}, {"down", 13.0, 13.0, 14.0, 1.0f}};
+    player::PerformancePlayer player(*avatar_, &*face_, s, {.audioDuration = 20.0, .tail = 0.0});
+    player::PerformanceMetrics metrics(*avatar_);
+    model::AvatarFrame frame = model::restFrame(*avatar_);
+    std::size_t closedFrames = 0, worst = 0;
+    for (const player::Blink& b : player.blinks())
+      for (double t = b.start + b.closing; t <= b.start + b.closing + b.closed; t += 0.01) {
+        player.evaluate(t, frame);
+        metrics.record(t, player, frame);
+        const auto exposed = metrics.frames().back().exposedEyeball;
+        QVERIFY2(exposed, qPrintable(QString("no closed-lid measure at %1 s").arg(t)));
+        ++closedFrames, worst = std::max(worst, *exposed);
+      }
+    // The measure sees an open eye: the same moments without the blinks, measured as if closed.
+    player::PerformancePlayer open(*avatar_, &*face_, s, {.audioDuration = 20.0, .tail = 0.0, .blinks = false});
+    const player::Blink& first = player.blinks().front();
+    const double mid = first.start + first.closing + 0.5 * first.closed;
+    open.evaluate(mid, frame);
+    metrics.record(mid, frame, open.joints(), open.gaze(), std::span(&first, 1));
+    const std::size_t staring = metrics.frames().back().exposedEyeball.value_or(0);
+    qInfo("%zu closed-lid frames, at most %zu eyeball vertices uncovered (%zu with the lids open)", closedFrames, worst, staring);
+    QVERIFY(closedFrames >= 4);
+    QVERIFY(staring > 100);
+    QCOMPARE(worst, std::size_t(0));
   }
 
   // Between and during words the face lives (issue 18): the eyes scan the listener's face in

@@ -124,6 +124,18 @@ PerformanceMetrics::PerformanceMetrics(const model::Avatar& avatar) : avatar_(av
     const auto balls = body::eyeballs(positions);
     for (std::size_t v = 0; v < positions.size(); ++v) eyeVertices_[positions[v].x >= 0.0f].push_back(v);
     for (int side = 0; side < 2; ++side) eyeCentre_[side] = balls[side].centre;
+    // The skin in front of either eye, out to twice its radius: the lids and what frames them.
+    if (skin_) {
+      const geometry::Mesh& skin = avatar.meshAt(*skin_)->mesh;
+      for (std::uint32_t t = 0; t < skin.triangles.size(); ++t)
+        for (int side = 0; side < 2; ++side) {
+          const glm::vec3 c = (skin.positions[skin.triangles[t][0]] + skin.positions[skin.triangles[t][1]] + skin.positions[skin.triangles[t][2]]) / 3.0f;
+          if (balls[side].radius > 0.0f && glm::distance(c, balls[side].centre) < 2.0f * balls[side].radius && c.z > balls[side].centre.z) {
+            lidPatch_.push_back(t);
+            break;
+          }
+        }
+    }
     break;
   }
 }
@@ -144,6 +156,41 @@ std::array<std::optional<float>, 2> PerformanceMetrics::shoulderVolumes(const mo
     }
   }
   return out;
+}
+
+std::size_t PerformanceMetrics::exposedEyeball(const model::AvatarFrame& frame, const glm::mat4& headMotion) const {
+  // In the head's rest frame, where forward is +z: an eyeball vertex is covered when some lid
+  // triangle lies over it — its (x, y) inside the triangle's, the triangle in front.
+  const glm::mat4 toRest = glm::inverse(headMotion);
+  const auto& skinPositions = frame.meshes[*skin_].positions;
+  const auto& triangles = avatar_.meshAt(*skin_)->mesh.triangles;
+  std::vector<std::array<glm::vec3, 3>> lids;
+  lids.reserve(lidPatch_.size());
+  for (std::uint32_t t : lidPatch_) {
+    std::array<glm::vec3, 3> corners;
+    for (int i = 0; i < 3; ++i) corners[std::size_t(i)] = glm::vec3(toRest * glm::vec4(skinPositions[triangles[t][std::size_t(i)]], 1.0f));
+    lids.push_back(corners);
+  }
+  std::size_t exposed = 0;
+  const auto& eyes = frame.meshes[*eyesMesh_].positions;
+  for (const auto& side : eyeVertices_)
+    for (std::size_t v : side) {
+      const glm::vec3 p(toRest * glm::vec4(eyes[v], 1.0f));
+      bool covered = false;
+      for (const auto& [a, b, c] : lids) {
+        const float d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        if (std::abs(d) < 1e-12f) continue;
+        const float u = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / d;
+        const float w = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / d;
+        if (u < 0.0f || w < 0.0f || u + w > 1.0f) continue;
+        if (a.z + u * (b.z - a.z) + w * (c.z - a.z) > p.z) {
+          covered = true;
+          break;
+        }
+      }
+      if (!covered) ++exposed;
+    }
+  return exposed;
 }
 
 std::optional<std::size_t> PerformanceMetrics::invertedTriangles(const model::AvatarFrame& frame,
@@ -207,9 +254,10 @@ void PerformanceMetrics::record(double t, const model::AvatarFrame& frame, std::
   }
   m.shoulderVolume = shoulderVolumes(frame, joints);
   m.invertedTriangles = invertedTriangles(frame, joints);
-  m.gazeYaw = gaze.yaw, m.gazePitch = gaze.pitch;
   for (const Blink& b : blinks)
     if (t >= b.start && t <= b.end()) m.blink = std::max(m.blink, b.weightAt(t));
+  if (m.blink >= 1.0f && eyesMesh_ && skin_ && !lidPatch_.empty()) m.exposedEyeball = exposedEyeball(frame, carried);
+  m.gazeYaw = gaze.yaw, m.gazePitch = gaze.pitch;
   frames_.push_back(m);
 }
 
@@ -217,7 +265,7 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   JsonWriter json;
   json.beginObject().key("units").value("metre, radian, second").key("fps").value(fps).key("frames").beginArray();
   float lipMax = 0.0f, eyeMax = 0.0f, shoulderMin = 1e9f;
-  std::optional<std::size_t> invertedMax;
+  std::optional<std::size_t> invertedMax, exposedMax;
   for (const FrameMetrics& m : frames_) {
     json.beginObject().key("time").value(m.time);
     optionalNumber(json, "lipGap", m.lipGap);
@@ -228,6 +276,9 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
     optionalNumber(json, "eyeballOffsetLeft", m.eyeballOffset[1]);
     optionalNumber(json, "shoulderVolumeRight", m.shoulderVolume[0]);
     optionalNumber(json, "shoulderVolumeLeft", m.shoulderVolume[1]);
+    json.key("exposedEyeball");
+    if (m.exposedEyeball) json.value(*m.exposedEyeball);
+    else json.null();
     json.key("invertedTriangles");
     if (m.invertedTriangles) json.value(*m.invertedTriangles);
     else json.null();
@@ -239,6 +290,7 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
     for (const auto& volume : m.shoulderVolume)
       if (volume) shoulderMin = std::min(shoulderMin, *volume);
     if (m.invertedTriangles) invertedMax = std::max(invertedMax.value_or(0), *m.invertedTriangles);
+    if (m.exposedEyeball) exposedMax = std::max(exposedMax.value_or(0), *m.exposedEyeball);
   }
   json.endArray().key("blinks").beginArray();
   std::size_t blinks = 0;
@@ -253,6 +305,9 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   json.key("widestLipGap").value(double(lipMax)).key("worstEyeballOffset").value(double(eyeMax));
   json.key("smallestShoulderVolume");
   if (shoulderMin < 1e9f) json.value(double(shoulderMin));
+  else json.null();
+  json.key("mostExposedEyeball");
+  if (exposedMax) json.value(*exposedMax);
   else json.null();
   json.key("mostInvertedTriangles");
   if (invertedMax) json.value(*invertedMax);

@@ -35,6 +35,9 @@ struct FrameMetrics {
   // shoulder joint at rest on the arm's side, as the volume it encloses seen from the joint
   // (geometry/cone_volume.h), the smaller of the halves above the bone (the deltoid) and below.
   std::array<std::optional<float>, 2> shoulderVolume;
+  // While a blink has the lids fully down: the eyeball vertices no closed lid covers — with no
+  // skin in front of them along the head's forward axis. Nothing on other frames.
+  std::optional<std::size_t> exposedEyeball;
   // Triangles of the skin turned inside out: the posed normal against the rest normal carried
   // by the triangle's bones (its vertices' skin weights, averaged). 0 when the rig is sound.
   std::optional<std::size_t> invertedTriangles;
@@ -71,6 +74,8 @@ class PerformanceMetrics {
   std::optional<std::size_t> eyesMesh_;
   std::array<std::vector<std::size_t>, 2> eyeVertices_;  // each eyeball's vertices, [0] right
   std::array<glm::vec3, 2> eyeCentre_{};                 // at rest
+  std::vector<std::uint32_t> lidPatch_;                  // skin triangles over the eyes at rest
+  std::size_t exposedEyeball(const model::AvatarFrame& frame, const glm::mat4& headMotion) const;
   // The shoulders: the upper arm joint per side, the skin round it and its volume at rest.
   std::optional<std::size_t> skin_;
   std::array<int, 2> upperArm_{-1, -1}, forearm_{-1, -1};
