@@ -47,6 +47,7 @@ uniform float uWrap;
 uniform float uOcclusion;
 uniform bool uHasTexture;
 uniform sampler2D uTexture;
+uniform mat3 uGrade;  // the material's colour grade of its texture, in sRGB (identity: none)
 uniform vec4 uFlat;  // alpha > 0: one flat colour (wireframes), no lighting
 
 out vec4 fragColor;
@@ -84,6 +85,7 @@ void main() {
     }
 #endif
     albedo = texel.rgb;  // an sRGB texture: sampled in linear light
+    albedo = pow(clamp(uGrade * pow(albedo, vec3(1.0 / 2.2)), 0.0, 1.0), vec3(2.2));
   }
   // Regions painted on the skin (eyebrows, the inside of the mouth), blended by weight.
   // Clamped: at the silhouette of a triangle, multisampling evaluates attributes a little

@@ -111,6 +111,12 @@ class TestAvatarDescription : public QObject {
     QTest::newRow("unknown material")
         << QString::fromStdString(replaced("material=\"skin\"/>", "material=\"chrome\"/>")) << 7
         << "no material with id 'chrome'";
+    QTest::newRow("hue out of range")
+        << QString::fromStdString(replaced("shininess=\"24\"", "shininess=\"24\" hue=\"200\"")) << 4
+        << "attribute 'hue' must be in [-180, 180] (degrees)";
+    QTest::newRow("grading a mesh that names its material")
+        << QString::fromStdString(replaced("material=\"skin\"/>", "material=\"skin\" saturation=\"0.5\"/>")) << 7
+        << "give them on that <material>";
     QTest::newRow("region on unknown mesh")
         << QString::fromStdString(replaced("<region id=\"head\" mesh=\"skin\"", "<region id=\"head\" mesh=\"hair\"")) << 10
         << "no mesh with id 'hair'";

@@ -89,12 +89,16 @@ class TestRender : public QObject {
       const glm::vec3 centre = avatar_.findLandmark(side > 0 ? "eye_center_left" : "eye_center_right")->position;
       const glm::ivec2 at = project(camera, centre + glm::vec3(0.0f, 0.0f, 0.017f), kSize, kSize);
       // Look in a small window (the pupil is black, the glint white): most pixels there are
-      // brown — red over blue, and darker than the skin.
+      // brown — darker than the skin, with a hue between 15° and 50° (an orange-brown, as human
+      // brown eyes are; the file's texture is a maroon near 5° until the sample grades it).
       int brown = 0, total = 0;
       for (int dy = -2; dy <= 2; ++dy)
         for (int dx = -2; dx <= 2; ++dx, ++total) {
           const std::uint8_t* p = image.pixel(at.x + dx, at.y + dy);
-          if (p[0] > p[2] + 8 && luminance(p) < 110.0f) ++brown;
+          const float r = p[0], g = p[1], b = p[2], high = std::max({r, g, b}), low = std::min({r, g, b});
+          if (high != r || high - low < 8.0f || luminance(p) >= 110.0f) continue;
+          const float hue = 60.0f * (g - b) / (high - low);
+          if (hue > 15.0f && hue < 50.0f) ++brown;
         }
       QVERIFY2(brown * 2 > total, qPrintable(QString("eye side %1: %2 of %3 brown").arg(side).arg(brown).arg(total)));
     }

@@ -137,7 +137,7 @@ class DescriptionReader {
     AVATARA_CHECK(xml_.allowAttributes(node, {}));
     AVATARA_CHECK(xml_.allowChildren(node, {"material"}));
     for (xml_node m : node.children("material")) {
-      AVATARA_CHECK(xml_.allowAttributes(m, {"id", "diffuse", "specular", "shininess", "wrap", "occlusion", "texture"}));
+      AVATARA_CHECK(xml_.allowAttributes(m, {"id", "diffuse", "specular", "shininess", "wrap", "occlusion", "texture", "hue", "saturation"}));
       AVATARA_CHECK(xml_.allowChildren(m, {}));
       Material material;
       AVATARA_TRY(id, xml_.text(m, "id"));
@@ -152,6 +152,7 @@ class DescriptionReader {
       AVATARA_TRY(occlusion, xml_.number(m, "occlusion", material.occlusion));
       if (occlusion < 0.0f || occlusion > 1.0f) return xml_.error(m, "attribute 'occlusion' must be in [0, 1]");
       material.occlusion = occlusion;
+      AVATARA_CHECK(readGrade(m, material));
       material.diffuse = diffuse;
       material.specular = specular;
       material.shininess = shininess;
@@ -247,8 +248,18 @@ class DescriptionReader {
     return &it->second;
   }
 
+  // hue="degrees" saturation="scale": a colour grade of a material's texture.
+  Status readGrade(xml_node node, Material& material) {
+    AVATARA_TRY(hue, xml_.number(node, "hue", material.hue));
+    AVATARA_TRY(saturation, xml_.number(node, "saturation", material.saturation));
+    if (hue < -180.0f || hue > 180.0f) return xml_.error(node, "attribute 'hue' must be in [-180, 180] (degrees)");
+    if (saturation < 0.0f || saturation > 4.0f) return xml_.error(node, "attribute 'saturation' must be in [0, 4]");
+    material.hue = hue, material.saturation = saturation;
+    return success();
+  }
+
   Result<MeshInstance> readMesh(xml_node node) {
-    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "src", "object", "material"}));
+    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "src", "object", "material", "hue", "saturation"}));
     AVATARA_CHECK(xml_.allowChildren(node, {}));
     AVATARA_TRY(id, xml_.text(node, "id"));
     if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
@@ -276,8 +287,20 @@ class DescriptionReader {
       instance.material = node.attribute("material").value();
       if (!avatar_.findMaterial(instance.material))
         return xml_.error(node, "no material with id '" + instance.material + "' in <materials>");
+      if (node.attribute("hue") || node.attribute("saturation"))
+        return xml_.error(node, "hue and saturation grade the material a mesh keeps from its file; with material=\"...\" give them on that <material>");
     } else {
       instance.material = adoptFileMaterial(*scene, chosen->material);
+      if (node.attribute("hue") || node.attribute("saturation")) {
+        // A graded copy for this mesh alone: another mesh may keep the file's material as it is.
+        const Material* adopted = avatar_.findMaterial(instance.material);
+        if (!adopted) return xml_.error(node, "hue and saturation need a material, and '" + src + "' gives this object none");
+        Material graded = *adopted;
+        graded.id = instance.material + "-" + id;
+        AVATARA_CHECK(readGrade(node, graded));
+        instance.material = graded.id;
+        avatar_.materials.push_back(std::move(graded));
+      }
     }
     return instance;
   }

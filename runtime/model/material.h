@@ -30,6 +30,10 @@ struct Material {
   float wrap = 0.0f;        // 0 = Lambert; skin looks right around 0.3–0.5
   float occlusion = 1.0f;   // how far baked ambient occlusion darkens it (teeth inside a mouth: less)
   TextureImage diffuseMap;
+  // A colour grade of the texture: its hue turned by this many degrees, its saturation scaled
+  // (a file's red-brown iris to a human brown: hue 20, saturation 0.75). The identity by default.
+  float hue = 0.0f;
+  float saturation = 1.0f;
 };
 
 }  // namespace avatara::model

@@ -72,8 +72,9 @@
   </part>
 
   <part name="head" kind="head">
-    <!-- No material: the eyes keep the file's Eye_brown with its brown_eye.png texture. -->
-    <mesh id="eyes" src="Collada/human.zae" object="human-highpolyeyes"/>
+    <!-- No material: the eyes keep the file's Eye_brown with its brown_eye.png texture, graded from
+         its red-brown to a human brown (hue toward yellow by 20°, a quarter less saturated). -->
+    <mesh id="eyes" src="Collada/human.zae" object="human-highpolyeyes" hue="20" saturation="0.75"/>
 
     <!-- The motion model of the head: muscles, jaw and eyelids, and what they mean. -->
     <face muscles="face/muscles.xml" action-units="face/action_units.xml"
