@@ -517,10 +517,13 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
   }
 
   // Sync points: the ends of the phases, then the sync tier's points over them.
+  // Times are whole milliseconds: a point written at a unit's last frame may read back up to
+  // half a millisecond past it, and still belongs to that unit.
+  const double slack = 0.0005 * fps;
   const auto unitAtFrame = [&](double frame, bool closing) -> UnitRow* {
     UnitRow* found = nullptr;
     for (UnitRow& u : next.units) {
-      if (frame < double(u.first) || frame > double(u.last)) continue;
+      if (frame < double(u.first) - slack || frame > double(u.last) + slack) continue;
       if (!found || !closing) found = &u;  // at a shared boundary: an end belongs to the earlier unit
       if (closing) break;
     }
@@ -554,6 +557,11 @@ Result<ClipUnits> readEaf(const Database& db, const fs::path& file, std::optiona
       points[u][name] = float(frame);
     }
   }
+  // A file that carries phases or sync points is the annotator's word on every unit's: a unit
+  // it gives none has none (the database's own estimates do not survive under it).
+  const bool givesTiming = (byRole.count("phase") && byRole["phase"].front()) || (byRole.count("sync") && byRole["sync"].front());
+  if (givesTiming)
+    for (UnitRow& u : next.units) u.phases.clear(), u.estimated.clear();
   for (auto& [u, mine] : points) {
     for (auto& [name, frame] : mine) {
       frame = std::clamp(frame, float(u->first), float(u->last));
