@@ -1,6 +1,7 @@
 # libavatara_render: OpenGL 3.3 core drawing of evaluated avatar frames, through Qt6::OpenGL.
 avatara_add_library(avatara_render
   avatar_drawable.cpp
+  region_paint.cpp
   camera.cpp
   contact_sheet.cpp
   face_sheet.cpp

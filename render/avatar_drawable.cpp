@@ -1,5 +1,6 @@
 #include "render/avatar_drawable.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -36,13 +37,15 @@ glm::mat3 colourGrade(float hueDegrees, float saturation) {
 
 // Painted regions tint their vertices with the paint's colour, blended by the region weight,
 // so edges are as soft as the region's falloff and independent of the mesh's resolution.
-std::vector<glm::vec4> vertexPaint(const model::Avatar& avatar, const model::MeshInstance& mesh) {
+std::vector<glm::vec4> vertexPaint(const model::Avatar& avatar, const model::MeshInstance& mesh,
+                                   const std::vector<std::string>& perPixel) {
   std::vector<glm::vec4> paint(mesh.mesh.vertexCount(), glm::vec4(0.0f));
   for (const model::Part& part : avatar.parts) {
     for (const std::string& regionId : part.render.paintedRegions) {
       const model::Region* region = avatar.findRegion(regionId);
       const model::Material* material = region ? avatar.findMaterial(region->material) : nullptr;
       if (!material || region->mesh != mesh.id) continue;
+      if (std::find(perPixel.begin(), perPixel.end(), region->id) != perPixel.end()) continue;
       for (std::size_t i = 0; i < region->vertices.size(); ++i) {
         glm::vec4& p = paint[region->vertices[i]];
         const float w = region->weights[i];
@@ -140,7 +143,10 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   makeBuffer(gpu.uvBuffer, 2, 2, static_cast<GLsizeiptr>(wedgeUv.size() * sizeof(glm::vec2)), wedgeUv.data(), GL_STATIC_DRAW);
   const std::vector<float> open(gpu.wedgeVertex.size(), 1.0f);
   makeBuffer(gpu.exposureBuffer, 3, 1, static_cast<GLsizeiptr>(open.size() * sizeof(float)), open.data(), GL_STATIC_DRAW);
-  gpu.regionPaint = vertexPaint(avatar, instance);
+  makeBuffer(gpu.restBuffer, 5, 3, wedgeBytes, wedgePositions.data(), GL_STATIC_DRAW);
+  makeBuffer(gpu.restNormalBuffer, 6, 3, wedgeBytes, wedgeNormals.data(), GL_STATIC_DRAW);
+  gpu.pixelPaint = fragmentPaint(avatar, instance);
+  gpu.regionPaint = vertexPaint(avatar, instance, gpu.pixelPaint.regionIds);
   std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
   for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgePaint[w] = gpu.regionPaint[gpu.wedgeVertex[w]];
   makeBuffer(gpu.paintBuffer, 4, 4, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data(), GL_STATIC_DRAW);
@@ -273,6 +279,18 @@ void AvatarDrawable::drawWireframe(const Camera& camera, float aspect, const glm
 
 void AvatarDrawable::draw(const Camera& camera, float aspect) { drawWith(camera, aspect, glm::vec4(0.0f)); }
 
+void AvatarDrawable::setPixelPaint(QOpenGLShaderProgram& program, const FragmentPaint& paint) {
+  auto& gl = *gl_;
+  gl.glUniform1i(program.uniformLocation("uPaintRegions"), GLint(paint.regions.size()));
+  if (paint.regions.empty()) return;
+  gl.glUniform4iv(program.uniformLocation("uPaintRegion"), GLsizei(paint.regions.size()), glm::value_ptr(paint.regions[0]));
+  gl.glUniform3fv(program.uniformLocation("uPaintColour"), GLsizei(paint.colours.size()), glm::value_ptr(paint.colours[0]));
+  gl.glUniform4iv(program.uniformLocation("uPaintGroup"), GLsizei(paint.groups.size()), glm::value_ptr(paint.groups[0]));
+  gl.glUniform4iv(program.uniformLocation("uPaintKind"), GLsizei(paint.kinds.size()), glm::value_ptr(paint.kinds[0]));
+  gl.glUniform4fv(program.uniformLocation("uPaintA"), GLsizei(paint.a.size()), glm::value_ptr(paint.a[0]));
+  gl.glUniform4fv(program.uniformLocation("uPaintB"), GLsizei(paint.b.size()), glm::value_ptr(paint.b[0]));
+}
+
 void AvatarDrawable::setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat) {
   auto& gl = *gl_;
   program.bind();
@@ -298,6 +316,7 @@ void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec
         if (!bound) setCamera(program, camera, aspect, flat);
         bound = true;
         gl.glBindVertexArray(gpu.vao);
+        setPixelPaint(program, gpu.pixelPaint);
         const model::Material fallback;
         const model::Material& m = group.material ? *group.material : fallback;
         const glm::vec3 albedo = glm::pow(glm::clamp(m.diffuse, 0.0f, 1.0f), glm::vec3(2.2f));
@@ -324,8 +343,9 @@ void AvatarDrawable::release() {
   if (gl_) {
     for (GpuMesh& gpu : meshes_) {
       gl_->glDeleteVertexArrays(1, &gpu.vao);
-      unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.exposureBuffer, gpu.paintBuffer, gpu.indexBuffer};
-      gl_->glDeleteBuffers(6, buffers);
+      unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.exposureBuffer,
+                            gpu.paintBuffer, gpu.restBuffer, gpu.restNormalBuffer, gpu.indexBuffer};
+      gl_->glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     }
   }
   meshes_.clear();

@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "render/region_paint.h"
 #include "runtime/core/result.h"
 
 class QOpenGLFunctions_3_3_Core;
@@ -61,7 +62,9 @@ class AvatarDrawable {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
     std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
     std::vector<glm::vec4> regionPaint;      // per vertex: the painted regions, under any overlay
+    FragmentPaint pixelPaint;                // the painted regions weighed per pixel instead
     unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, paintBuffer = 0, indexBuffer = 0;
+    unsigned restBuffer = 0, restNormalBuffer = 0;
     std::vector<MaterialGroup> groups;
   };
 
@@ -75,6 +78,7 @@ class AvatarDrawable {
   };
   const Texture* textureFor(const model::Material& material, std::string& problem);
   void setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat);
+  void setPixelPaint(QOpenGLShaderProgram& program, const FragmentPaint& paint);
 
   QOpenGLFunctions_3_3_Core* gl_ = nullptr;
   std::unique_ptr<QOpenGLShaderProgram> opaque_, cutout_;

@@ -8,6 +8,8 @@ layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
 layout(location = 3) in float aExposure;
 layout(location = 4) in vec4 aPaint;
+layout(location = 5) in vec3 aRest;        // the rest position and normal: painted regions
+layout(location = 6) in vec3 aRestNormal;  // are weighed on them, per pixel
 
 uniform mat4 uView;
 uniform mat4 uProjection;
@@ -17,8 +19,12 @@ out vec3 vViewNormal;
 out vec2 vUv;
 centroid out float vExposure;
 centroid out vec4 vPaint;
+out vec3 vRest;
+out vec3 vRestNormal;
 
 void main() {
+  vRest = aRest;
+  vRestNormal = aRestNormal;
   vExposure = aExposure;
   // Paint is given in sRGB and blended in linear light; converted here, once per vertex.
   vPaint = vec4(pow(clamp(aPaint.rgb, 0.0, 1.0), vec3(2.2)), aPaint.a);
@@ -38,6 +44,8 @@ in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec2 vUv;
 centroid in float vExposure;
+in vec3 vRest;
+in vec3 vRestNormal;
 centroid in vec4 vPaint;
 
 uniform vec3 uAlbedo;  // the material's diffuse colour in linear light
@@ -49,6 +57,53 @@ uniform bool uHasTexture;
 uniform sampler2D uTexture;
 uniform mat3 uGrade;  // the material's colour grade of its texture, in sRGB (identity: none)
 uniform vec4 uFlat;  // alpha > 0: one flat colour (wireframes), no lighting
+// Painted regions weighed per pixel (render/region_paint.h): regions → groups → shapes.
+uniform int uPaintRegions;
+uniform ivec4 uPaintRegion[8];   // first group, group count
+uniform vec3 uPaintColour[8];    // linear light
+uniform ivec4 uPaintGroup[24];   // first shape, shape count, excludes
+uniform ivec4 uPaintKind[48];    // 0 box, 1 sphere, 2 ellipsoid, 3 half-space, 4 facing
+uniform vec4 uPaintA[48];        // a, radius (the facing's least cosine)
+uniform vec4 uPaintB[48];        // b, falloff
+
+// model::RegionShape::weight, for one pixel's rest position p and rest normal n.
+float shapeWeight(int i, vec3 p, vec3 n) {
+  int kind = uPaintKind[i].x;
+  vec3 a = uPaintA[i].xyz, b = uPaintB[i].xyz;
+  float d;
+  if (kind == 0) {
+    vec3 outside = max(max(a - p, p - b), vec3(0.0));
+    vec3 lo = a - p, hi = p - b;
+    d = length(outside) + min(0.0, max(max(max(lo.x, hi.x), max(lo.y, hi.y)), max(lo.z, hi.z)));
+  } else if (kind == 1) {
+    d = length(p - a) - uPaintA[i].w;
+  } else if (kind == 2) {
+    d = (length((p - a) / b) - 1.0) * min(b.x, min(b.y, b.z));
+  } else if (kind == 3) {
+    d = dot(p - a, normalize(b));
+  } else {
+    d = uPaintA[i].w - dot(n, normalize(b));
+  }
+  float falloff = uPaintB[i].w;
+  if (d <= 0.0) return 1.0;
+  if (falloff <= 0.0 || d >= falloff) return 0.0;
+  return 1.0 - smoothstep(0.0, falloff, d);
+}
+
+vec3 paintRegions(vec3 albedo) {
+  vec3 n = normalize(vRestNormal);
+  for (int r = 0; r < uPaintRegions; ++r) {
+    float included = 0.0, excluded = 0.0;
+    for (int g = uPaintRegion[r].x; g < uPaintRegion[r].x + uPaintRegion[r].y; ++g) {
+      float w = uPaintGroup[g].y > 0 ? 1.0 : 0.0;
+      for (int s = uPaintGroup[g].x; s < uPaintGroup[g].x + uPaintGroup[g].y; ++s) w = min(w, shapeWeight(s, vRest, n));
+      if (uPaintGroup[g].z != 0) excluded = max(excluded, w);
+      else included = max(included, w);
+    }
+    albedo = mix(albedo, uPaintColour[r], included * (1.0 - excluded));
+  }
+  return albedo;
+}
 
 out vec4 fragColor;
 
@@ -87,7 +142,8 @@ void main() {
     albedo = texel.rgb;  // an sRGB texture: sampled in linear light
     albedo = pow(clamp(uGrade * pow(albedo, vec3(1.0 / 2.2)), 0.0, 1.0), vec3(2.2));
   }
-  // Regions painted on the skin (eyebrows, the inside of the mouth), blended by weight.
+  albedo = paintRegions(albedo);
+  // Regions painted per vertex (vertex lists, painted weights) and the editor's overlays.
   // Clamped: at the silhouette of a triangle, multisampling evaluates attributes a little
   // outside it, where a steep paint gradient would overshoot.
   albedo = mix(albedo, clamp(vPaint.rgb, 0.0, 1.0), clamp(vPaint.a, 0.0, 1.0));

@@ -60,6 +60,9 @@ struct Region {
   std::vector<std::uint32_t> vertices;    // ascending
   std::vector<float> weights;             // parallel to vertices, in (0, 1]
   std::string material;                   // optional: paint the region with this material
+  // The shapes it was selected by, as written (the renderer evaluates a painted region's
+  // shapes per pixel, so its edge does not step from vertex to vertex).
+  RegionDefinition definition;
 
   bool contains(std::uint32_t vertex) const;
   float weightOf(std::uint32_t vertex) const;

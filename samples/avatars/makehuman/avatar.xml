@@ -106,13 +106,27 @@
       <halfspace point="0 0 0.1432" normal="0 0 1"/>
     </region>
 
+    <!-- Eyebrows, painted per pixel from their shapes (render/region_paint.h): the band
+         between two ellipses — the upper edge arching to its height two thirds out, the lower
+         one rising to meet it at the tail — 7.5 mm deep by the nose, 6 at the arch, thinning
+         to nothing at the temple; cut blunt at the nose and fading as the brow ridge turns. -->
     <region id="eyebrow_left" mesh="skin" material="eyebrow">
-      <ellipsoid center="0.034 1.5755 0.122" radii="0.022 0.0035 0.035" falloff="0.003"/>
-      <halfspace point="0 0 0.115" normal="0 0 -1"/>
+      <include>
+        <ellipsoid center="0.034 1.5575 0.12" radii="0.038 0.020 0.05" falloff="0.0015"/>
+        <halfspace point="0.012 0 0" normal="-1 0 0" falloff="0.003"/>
+        <halfspace point="0 1.565 0" normal="0 -1 0"/>
+        <halfspace point="0 0 0.110" normal="0 0 -1" falloff="0.008"/>
+      </include>
+      <exclude><ellipsoid center="0.048 1.5560 0.12" radii="0.048 0.016 0.05" falloff="0.0012"/></exclude>
     </region>
     <region id="eyebrow_right" mesh="skin" material="eyebrow">
-      <ellipsoid center="-0.034 1.5755 0.122" radii="0.022 0.0035 0.035" falloff="0.003"/>
-      <halfspace point="0 0 0.115" normal="0 0 -1"/>
+      <include>
+        <ellipsoid center="-0.034 1.5575 0.12" radii="0.038 0.020 0.05" falloff="0.0015"/>
+        <halfspace point="-0.012 0 0" normal="1 0 0" falloff="0.003"/>
+        <halfspace point="0 1.565 0" normal="0 -1 0"/>
+        <halfspace point="0 0 0.110" normal="0 0 -1" falloff="0.008"/>
+      </include>
+      <exclude><ellipsoid center="-0.048 1.5560 0.12" radii="0.048 0.016 0.05" falloff="0.0012"/></exclude>
     </region>
 
     <landmark name="mouth_corner_left" mesh="skin" near="0.0215 1.486 0.137"/>
