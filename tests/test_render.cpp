@@ -104,6 +104,33 @@ class TestRender : public QObject {
     }
   }
 
+  // A painted eyebrow is drawn from its shape, pixel by pixel: across the brow its upper edge
+  // runs smoothly (no column more than a pixel off the line through its neighbours), where
+  // painted per vertex it stepped by several pixels from vertex to vertex of the skin.
+  void eyebrowsAreDrawnSmoothly() {
+    render::Camera camera;
+    const render::Image image = renderView(render::CameraPreset::Face, model::restFrame(avatar_), &camera);
+    const glm::vec3 eye = avatar_.findLandmark("eye_center_left")->position;
+    // From the middle of the brow's run, one column a pixel, scanning down from the forehead to
+    // the first pixel much darker than the forehead above it.
+    const glm::ivec2 from = project(camera, eye + glm::vec3(-0.008f, 0.035f, 0.01f), kSize, kSize);
+    const glm::ivec2 to = project(camera, eye + glm::vec3(0.014f, 0.035f, 0.01f), kSize, kSize);
+    std::vector<int> edge;
+    for (int x = from.x; x <= to.x; ++x) {
+      const float forehead = luminance(image.pixel(x, from.y));
+      for (int y = from.y; y < from.y + kSize / 10; ++y)
+        if (luminance(image.pixel(x, y)) < 0.6f * forehead) {
+          edge.push_back(y);
+          break;
+        }
+    }
+    QVERIFY2(edge.size() >= std::size_t(to.x - from.x), qPrintable(QString("the brow covers %1 of %2 columns").arg(edge.size()).arg(to.x - from.x + 1)));
+    int worst = 0;
+    for (std::size_t i = 1; i + 1 < edge.size(); ++i) worst = std::max(worst, std::abs(edge[i - 1] - 2 * edge[i] + edge[i + 1]));
+    qInfo("the brow's upper edge over %zu columns: at most %d px off its neighbours' line", edge.size(), worst);
+    QVERIFY(worst <= 1);
+  }
+
   void silhouetteIsSymmetric() {
     const render::Image image = renderView(render::CameraPreset::Face, model::restFrame(avatar_));
     int both = 0, either = 0;
