@@ -49,6 +49,7 @@
 #include "runtime/player/performance_player.h"
 #include "editor/preview/performance_preview.h"
 #include "editor/preview/timeline_view.h"
+#include "runtime/player/life.h"
 #include "runtime/model/marker_writer.h"
 #include "runtime/pipeline/schedule.h"
 #include "media_support.h"
@@ -785,6 +786,16 @@ class TestEditor : public QObject {
     QCOMPARE(schedule.words.size(), std::size_t(9));
     QVERIFY(panel->playing());  // it plays as soon as it is ready
     QVERIFY(QTest::qWaitFor([&] { return panel->timeline()->time() > 0.2; }, 20000));
+    // The life layer's own saccades and accents are drawn on the head-and-gaze track, and a
+    // look-away's tick is there to see.
+    const player::Life& life = panel->preview()->player()->life();
+    QVERIFY(!life.saccades().empty() && !life.accents().empty());
+    QCOMPARE(panel->timeline()->lifeMarks(), life.saccades().size() + life.accents().size());
+    const auto away = std::find_if(life.saccades().begin(), life.saccades().end(), [](const auto& s) { return s.lookAway; });
+    QVERIFY(away != life.saccades().end());
+    const QImage track = panel->timeline()->grab().toImage();
+    const QColor tick = track.pixelColor(int(std::lround(panel->timeline()->xOf(away->start))), int(panel->timeline()->lifeTickY()));
+    QVERIFY2(tick.blue() > tick.red() + 60, qPrintable(QString("the look-away's tick is %1").arg(tick.name())));
 
     const auto form = std::find_if(schedule.words.begin(), schedule.words.end(), [](const auto& w) { return w.text == "form"; });
     QVERIFY(form != schedule.words.end());

@@ -101,6 +101,7 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
     player::PerformancePlayer& player = *preview_->player();
     timeline_->setSchedule(preview_->schedule(), player.begin(), player.end());
     timeline_->setSound(preview_->audio(), preview_->schedule()->audioOffset);
+    timeline_->setLife(&player.life());
     const player::BodyLanguage* body = player.bodyLanguage();
     timeline_->setLandedStrokes(body ? &body->splice.units : nullptr, body ? body->lead : 0.0);
     sound_->setSpeech(preview_->audio());
@@ -132,6 +133,7 @@ void PreviewPanel::setDocument(AvatarDocument* document) {
   speak_->setEnabled(true);
   document_ = document;
   timeline_->setSchedule(nullptr, 0.0, 1.0);
+  timeline_->setLife(nullptr);
   playPause_->setEnabled(false);
   render_->setEnabled(false);
   status_->clear();

@@ -7,6 +7,7 @@
 #include <QPainter>
 
 #include "runtime/motion/splicer.h"
+#include "runtime/player/life.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/speech/tts_engine.h"
 
@@ -53,6 +54,21 @@ void TimelineView::setSound(const speech::Speech* speech, double offset) {
     }
   }
   update();
+}
+
+void TimelineView::setLife(const player::Life* life) {
+  saccades_.clear();
+  accents_.clear();
+  if (life) {
+    for (const player::Saccade& s : life->saccades()) saccades_.emplace_back(s.start, s.lookAway);
+    for (const player::Accent& a : life->accents()) accents_.push_back(a.time);
+  }
+  update();
+}
+
+double TimelineView::lifeTickY() const {
+  const int row = std::max(12, (height() - kRuler - 4) / kTrackCount);  // as paintEvent lays the rows out
+  return kRuler + 6 * row - 1 - 0.2 * row;
 }
 
 void TimelineView::setLandedStrokes(const std::vector<motion::SplicedUnit>* units, double lead) {
@@ -166,6 +182,21 @@ void TimelineView::paintEvent(QPaintEvent*) {
   movements(5, schedule_->head, QColor(210, 190, 240));
   movements(5, schedule_->gaze, QColor(190, 225, 240));
   movements(6, schedule_->gestures, QColor(240, 200, 170));
+  // The life layer under the script's own moves: saccades as ticks rising from the bottom of
+  // the head-and-gaze row (look-aways taller and darker), accents as triangles at its top.
+  for (const auto& [start, lookAway] : saccades_) {
+    const double x = xOf(start), bottom = kRuler + 6 * kRow - 1;
+    painter.setPen(QPen(lookAway ? QColor(20, 60, 140) : QColor(90, 130, 190), 1.0));
+    painter.drawLine(QPointF(x, bottom), QPointF(x, bottom - (lookAway ? 0.6 : 0.35) * kRow));
+  }
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  for (double t : accents_) {
+    const double x = xOf(t), top = kRuler + 5 * kRow + 1, r = std::min(4.0, kRow / 3.0);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(140, 70, 170));
+    painter.drawPolygon(QPolygonF({QPointF(x - r, top), QPointF(x + r, top), QPointF(x, top + 1.5 * r)}));
+  }
+  painter.setRenderHint(QPainter::Antialiasing, false);
   // Where the spliced strokes landed: a black diamond on the requested red mark when on time;
   // off by more than a frame, the diamond is red and the miss is written beside it.
   painter.setRenderHint(QPainter::Antialiasing, true);

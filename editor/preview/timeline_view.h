@@ -17,6 +17,9 @@ struct Schedule;
 namespace avatara::speech {
 struct Speech;
 }
+namespace avatara::player {
+class Life;
+}
 namespace avatara::motion {
 struct SplicedUnit;
 }
@@ -35,6 +38,12 @@ class TimelineView final : public QWidget {
   void setSound(const speech::Speech* speech, double offset);
   // Where the spliced gestures' strokes landed (`lead`: the splice's clock minus the schedule's).
   void setLandedStrokes(const std::vector<motion::SplicedUnit>* units, double lead);
+  // The life layer's own movements on the "Head, gaze" track (null: none): each saccade a tick,
+  // a look-away a taller dark one, each accent's nod and brow raise a small triangle. Copied.
+  void setLife(const player::Life* life);
+  std::size_t lifeMarks() const { return saccades_.size() + accents_.size(); }
+  // Where the ticks of that track are drawn, for tests: the row's bottom third.
+  double lifeTickY() const;
   // Gestures whose stroke landed more than a frame (1/30 s) from where it was asked for.
   int missedStrokes() const;
   // The visemes' names from the face's knowledge base ("b p m" for 1), written where a
@@ -67,6 +76,8 @@ class TimelineView final : public QWidget {
     double requested, landed;
   };
   std::vector<Landed> landed_;
+  std::vector<std::pair<double, bool>> saccades_;  // start, a look-away
+  std::vector<double> accents_;
   double begin_ = 0.0, end_ = 1.0, time_ = 0.0;
 };
 
