@@ -37,6 +37,11 @@ float ShoulderRhythm::clavicleElevation(float elevation) {
   return std::min(kMostElevation, kShare * std::max(0.0f, elevation - kOnset));
 }
 
+bool ShoulderRhythm::moves(std::size_t joint) const {
+  return std::any_of(sides_.begin(), sides_.end(),
+                     [&](const Side& s) { return s.clavicle == int(joint) || s.upperArm == int(joint); });
+}
+
 void ShoulderRhythm::apply(std::span<JointPose> pose) const {
   const glm::vec3 up(0.0f, 1.0f, 0.0f);
   for (const Side& side : sides_) {

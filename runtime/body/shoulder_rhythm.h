@@ -28,6 +28,9 @@ class ShoulderRhythm {
   // none below 40°, then a fifth of the rest, up to 30°.
   static float clavicleElevation(float elevation);
 
+  // Whether `joint` is one of the girdles' clavicles or upper arms this rhythm moves.
+  bool moves(std::size_t joint) const;
+
   // Raises each clavicle by its share of the arm's elevation less what the pose already gives
   // it, and turns the upper arm back by the same, in place.
   void apply(std::span<JointPose> pose) const;

@@ -363,7 +363,7 @@ class DescriptionReader {
     Region region = selectRegion(definition, mesh->mesh.positions, mesh->mesh.normals);
     region.id = id;
     region.mesh = meshId;
-    region.definition = definition;
+    region.definition = std::move(definition);
     if (region.vertices.empty()) return xml_.error(node, "selects no vertex of mesh '" + meshId + "'");
     if (node.attribute("material")) {
       region.material = node.attribute("material").value();

@@ -28,16 +28,12 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
   }
   for (const body::SkinnedShell& shell : rig_->shells) shellMeshes_.push_back(avatar.meshIndex(shell.mesh).value());
   skinMatrices_.resize(rig_->skeleton.size());
-  // The shoulders: vertices with a clavicle or an upper arm among two or more joints.
-  std::vector<bool> shoulder(rig_->skeleton.size(), false);
-  for (std::size_t j = 0; j < shoulder.size(); ++j) {
-    const std::string& name = rig_->skeleton.joints[j].name;
-    shoulder[j] = name.starts_with("clavicle_") || name.starts_with("upperarm_");
-  }
+  // The shoulders: vertices with a clavicle or an upper arm (the joints the rig's shoulder
+  // rhythm moves) among two or more joints.
   const auto pick = [&](std::span<const std::uint16_t> joints, std::span<const float> weights) {
     if (joints.size() < 2) return false;
     for (std::size_t n = 0; n < joints.size(); ++n)
-      if (shoulder[joints[n]] && weights[n] > 0.02f) return true;
+      if (weights[n] > 0.02f && rig_->shoulders.moves(joints[n])) return true;
     return false;
   };
   auto split = [&](const body::SkinWeights& weights) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Dense>
 #include <glm/geometric.hpp>
@@ -45,10 +46,13 @@ glm::vec3 carriedCentre(const std::vector<std::size_t>& vertices, const std::vec
 
 constexpr float kShoulderReach = 0.10f;  // metres round the shoulder joint: deltoid, armpit, the top of the chest
 
-void optionalNumber(JsonWriter& json, const char* name, const std::optional<float>& v) {
+// A measure the frame may lack: its value, or null.
+template <typename T>
+void optionalNumber(JsonWriter& json, const char* name, const std::optional<T>& v) {
   json.key(name);
-  if (v) json.value(double(*v));
-  else json.null();
+  if (!v) json.null();
+  else if constexpr (std::is_floating_point_v<T>) json.value(double(*v));
+  else json.value(*v);
 }
 
 }  // namespace
@@ -264,7 +268,8 @@ void PerformanceMetrics::record(double t, const model::AvatarFrame& frame, std::
 std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned) const {
   JsonWriter json;
   json.beginObject().key("units").value("metre, radian, second").key("fps").value(fps).key("frames").beginArray();
-  float lipMax = 0.0f, eyeMax = 0.0f, shoulderMin = 1e9f;
+  float lipMax = 0.0f, eyeMax = 0.0f;
+  std::optional<float> shoulderMin;
   std::optional<std::size_t> invertedMax, exposedMax;
   for (const FrameMetrics& m : frames_) {
     json.beginObject().key("time").value(m.time);
@@ -276,19 +281,15 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
     optionalNumber(json, "eyeballOffsetLeft", m.eyeballOffset[1]);
     optionalNumber(json, "shoulderVolumeRight", m.shoulderVolume[0]);
     optionalNumber(json, "shoulderVolumeLeft", m.shoulderVolume[1]);
-    json.key("exposedEyeball");
-    if (m.exposedEyeball) json.value(*m.exposedEyeball);
-    else json.null();
-    json.key("invertedTriangles");
-    if (m.invertedTriangles) json.value(*m.invertedTriangles);
-    else json.null();
+    optionalNumber(json, "exposedEyeball", m.exposedEyeball);
+    optionalNumber(json, "invertedTriangles", m.invertedTriangles);
     json.key("gazeYaw").value(double(m.gazeYaw)).key("gazePitch").value(double(m.gazePitch));
     json.key("blink").value(double(m.blink)).endObject();
     if (m.lipGap) lipMax = std::max(lipMax, *m.lipGap);
     for (const auto& offset : m.eyeballOffset)
       if (offset) eyeMax = std::max(eyeMax, *offset);
     for (const auto& volume : m.shoulderVolume)
-      if (volume) shoulderMin = std::min(shoulderMin, *volume);
+      if (volume) shoulderMin = std::min(shoulderMin.value_or(*volume), *volume);
     if (m.invertedTriangles) invertedMax = std::max(invertedMax.value_or(0), *m.invertedTriangles);
     if (m.exposedEyeball) exposedMax = std::max(exposedMax.value_or(0), *m.exposedEyeball);
   }
@@ -303,15 +304,9 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   json.endArray().key("summary").beginObject().key("frames").value(frames_.size()).key("blinks").value(blinks);
   json.key("blinksPerMinute").value(last > first ? 60.0 * double(blinks) / (last - first) : 0.0);
   json.key("widestLipGap").value(double(lipMax)).key("worstEyeballOffset").value(double(eyeMax));
-  json.key("smallestShoulderVolume");
-  if (shoulderMin < 1e9f) json.value(double(shoulderMin));
-  else json.null();
-  json.key("mostExposedEyeball");
-  if (exposedMax) json.value(*exposedMax);
-  else json.null();
-  json.key("mostInvertedTriangles");
-  if (invertedMax) json.value(*invertedMax);
-  else json.null();
+  optionalNumber(json, "smallestShoulderVolume", shoulderMin);
+  optionalNumber(json, "mostExposedEyeball", exposedMax);
+  optionalNumber(json, "mostInvertedTriangles", invertedMax);
   json.endObject().endObject();
   return json.text();
 }
