@@ -80,7 +80,9 @@ avatara_add_library(avatara_runtime
   player/schedule_player.cpp
   speech/event_lip_sync.cpp
   speech/phoneme_map.cpp
-  speech/pinyin_dictionary.cpp
+  speech/mandarin_numbers.cpp
+  speech/mandarin_reader.cpp
+  speech/mandarin_tones.cpp
   speech/tts_engine.cpp
   speech/viseme_track.cpp
 )

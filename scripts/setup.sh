@@ -16,8 +16,10 @@ packages=(
   libassimp-dev libpugixml-dev libzip-dev
   # speech
   libespeak-ng-dev espeak-ng-data
-  # hanzi → pinyin readings for Mandarin (the Rime Terra Pinyin dictionary)
-  rime-data-terra-pinyin
+  # Mandarin from Chinese characters: tone-numbered readings (Rime Terra Pinyin, traditional
+  # characters), a simplified word list with frequencies (Rime Pinyin Simp), and OpenCC to go
+  # between the two scripts
+  rime-data-terra-pinyin rime-data-pinyin-simp libopencc-dev libopencc-data
   # benchmarks
   libbenchmark-dev
   # headless OpenGL: Xvfb with Mesa's llvmpipe

@@ -46,8 +46,9 @@ avatara_add_test(test_face QUICK SOURCES test_face.cpp LIBS avatara_plugin_assim
 # assimp's own BVH importer is the independent reference the parser is checked against.
 avatara_add_test(test_bvh QUICK SOURCES test_bvh.cpp LIBS avatara_plugin_assimp assimp::assimp)
 avatara_add_test(test_body QUICK SOURCES test_body.cpp LIBS avatara_plugin_assimp)
-avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)
-avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak)
+avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc)
+avatara_add_test(test_mandarin QUICK SOURCES test_mandarin.cpp LIBS avatara_plugin_assimp avatara_plugin_opencc)
+avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc)
 find_package(SQLite3 REQUIRED)
 avatara_add_test(test_motiondb SOURCES test_motiondb.cpp cli_support.h fixtures/motion_database.h LIBS avatara_motiondb avatara_plugin_assimp SQLite::SQLite3)
 add_dependencies(test_motiondb avatara)
@@ -61,7 +62,7 @@ avatara_add_test(test_motion QUICK SOURCES test_motion.cpp fixtures/keyed_unit_l
 avatara_add_test(test_player QUICK SOURCES test_player.cpp fixtures/keyed_unit_library.h LIBS avatara_plugin_assimp)
 # The central path with only the libraries linked: no `avatara` command involved.
 avatara_add_test(test_performance GL SOURCES test_performance.cpp media_support.h
-                 LIBS Qt6::Gui avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_ffmpeg)
+                 LIBS Qt6::Gui avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_ffmpeg)
 avatara_add_test(test_io QUICK SOURCES test_io.cpp LIBS avatara_plugin_assimp)
 # The editor, driven through its widgets with QTest events, on xcb under Xvfb: real windows,
 # as a user sees them.

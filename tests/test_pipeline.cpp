@@ -137,16 +137,17 @@ class TestPipeline : public QObject {
   }
 
   void chineseCharactersAreReadAsPinyin() {
-    // 爸爸 is read as a phrase (ba4 ba5: the second syllable in the neutral tone), and the
-    // schedule has the same words and lip closures as the pinyin written out.
+    // 爸爸 and 妈妈 are read as words (the second syllable in the neutral tone), each word
+    // keeping its characters, and the schedule has the lip closures and length of the pinyin
+    // written out.
     auto hanzi = run(pipeline::textJob("爸爸妈妈，你好！", "zh"));
-    auto pinyin = run(pipeline::textJob("ba4 ba5 ma1 ma1, ni3 hao3!", "zh"));
+    auto pinyin = run(pipeline::textJob("ba4 ba5 ma1 ma5, ni3 hao3!", "zh"));
     QVERIFY2(hanzi.ok(), hanzi.ok() ? "" : hanzi.error().message.c_str());
     QVERIFY(hanzi->warnings.empty());
     const auto a = scheduleOf(*hanzi), b = scheduleOf(*pinyin);
     std::vector<std::string> words;
     for (const auto& w : a.words) words.push_back(w.text);
-    QCOMPARE(words, (std::vector<std::string>{"ba4", "ba5", "ma1", "ma1", "ni3", "hao3"}));
+    QCOMPARE(words, (std::vector<std::string>{"爸爸妈妈", "你好"}));  // one word in the word list
     const auto closures = [](const pipeline::Schedule& s) {
       return std::count_if(s.visemes.begin(), s.visemes.end(), [](const auto& v) { return v.viseme == 1; });
     };
@@ -158,7 +159,39 @@ class TestPipeline : public QObject {
     QVERIFY(unknown.ok());
     QCOMPARE(unknown->warnings.size(), std::size_t(1));
     QVERIFY2(unknown->warnings[0].find("no reading") != std::string::npos, unknown->warnings[0].c_str());
-    QCOMPARE(scheduleOf(*unknown).words.size(), std::size_t(2));
+    // ...by itself and where it is: the third character of the text.
+    QVERIFY2(unknown->warnings[0].rfind("<text>:1:3: the Chinese character '\xF0\xAA\x9C\x80'", 0) == 0, unknown->warnings[0].c_str());
+    QCOMPARE(scheduleOf(*unknown).words.size(), std::size_t(1));
+    // In a script, the line and column of the character in the file.
+    auto scripted = run(pipeline::scriptJob("<script version=\"1\" lang=\"zh\">\n  <sentence>你好，\xF0\xAA\x9C\x80。</sentence>\n</script>", "odd.xml"));
+    QVERIFY(scripted.ok());
+    QCOMPARE(scripted->warnings.size(), std::size_t(1));
+    QVERIFY2(scripted->warnings[0].rfind("odd.xml:2:16:", 0) == 0, scripted->warnings[0].c_str());
+  }
+
+  // "Hello 你好": the English word with the English voice and phoneme map, the Mandarin with
+  // the Mandarin ones; the mouth moves on both, and nothing is left without a viseme.
+  void aSentenceMayChangeLanguage() {
+    auto mixed = run(pipeline::textJob("Hello 你好, how are you?", "zh"));
+    QVERIFY2(mixed.ok(), mixed.ok() ? "" : mixed.error().message.c_str());
+    for (const auto& w : mixed->warnings) QFAIL(w.c_str());
+    const auto s = scheduleOf(*mixed);
+    std::vector<std::string> words;
+    for (const auto& w : s.words) words.push_back(w.text);
+    QCOMPARE(words, (std::vector<std::string>{"Hello", "你好", "how", "are", "you"}));
+    const auto spokenVisemes = [&](double from, double to) {
+      return std::count_if(s.visemes.begin(), s.visemes.end(),
+                           [&](const auto& v) { return v.viseme != speech::kNeutralViseme && v.start >= from - 1e-6 && v.start < to; });
+    };
+    QVERIFY(spokenVisemes(s.words[0].start, s.words[0].end) >= 2);  // h-e-l-o
+    QVERIFY(spokenVisemes(s.words[1].start, s.words[1].end) >= 2);  // n-i h-ao
+    QVERIFY(s.words[1].start >= s.words[0].end - 1e-6);
+    // Chinese given as English is read as Mandarin, not spelt as one long English "word".
+    auto forgot = run(pipeline::textJob("你好，我们走吧。", "en"));
+    auto told = run(pipeline::textJob("你好，我们走吧。", "zh"));
+    QVERIFY(forgot.ok() && told.ok());
+    QCOMPARE(scheduleOf(*forgot).words.size(), scheduleOf(*told).words.size());
+    QVERIFY(std::abs(scheduleOf(*forgot).duration - scheduleOf(*told).duration) < 0.05);
   }
 
   void gazeIsScheduledOnItsWord() {

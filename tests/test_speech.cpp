@@ -3,7 +3,8 @@
 // shorter than a frame flickers, and the engine answers from its own thread in order.
 #include <QtTest>
 
-#include "runtime/speech/pinyin_dictionary.h"
+#include "plugins/opencc/opencc_scripts.h"
+#include "runtime/speech/mandarin_reader.h"
 
 #include <set>
 #include <thread>
@@ -142,12 +143,12 @@ class TestSpeech : public QObject {
     QFETCH(QString, language);
     QFETCH(int, bilabials);
     std::string read = text.toStdString();
-    if (speech::PinyinDictionary::hasHan(read)) {
-      // Chinese characters are read as pinyin with the avatar's reading dictionary, as the
+    if (speech::MandarinReader::hasHan(read)) {
+      // Chinese characters are read as pinyin with the avatar's reading dictionaries, as the
       // pipeline's parse stage does.
-      auto dictionary = speech::PinyinDictionary::load(avatar_.readings().at("zh"));
-      QVERIFY2(dictionary.ok(), dictionary.ok() ? "" : dictionary.error().message.c_str());
-      read = dictionary->toPinyin(read);
+      auto reader = speech::MandarinReader::load(avatar_.readings().at("zh"), *plugins::OpenccScripts::create());
+      QVERIFY2(reader.ok(), reader.ok() ? "" : reader.error().message.c_str());
+      read = reader->read(read).pinyin();
       QCOMPARE(QString::fromStdString(read).left(7), QString("ba4 ba5"));
     }
     const auto spoken = say(read, language.toStdString());

@@ -13,11 +13,12 @@ add_executable(avatara
   info_command.cpp
   performance.cpp
   play_command.cpp
+  read_command.cpp
   render_command.cpp
   rig_command.cpp
   say_command.cpp
   schedule_command.cpp
 )
-target_link_libraries(avatara PRIVATE avatara_runtime avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak
+target_link_libraries(avatara PRIVATE avatara_runtime avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc
                                       avatara_plugin_ffmpeg Qt6::Core)
 avatara_configure_target(avatara)

@@ -96,6 +96,7 @@ int runRig(const std::vector<std::string>& args);
 int runPlay(const std::vector<std::string>& args);
 int runSay(const std::vector<std::string>& args);
 int runSchedule(const std::vector<std::string>& args);
+int runRead(const std::vector<std::string>& args);
 int runDb(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli

@@ -21,6 +21,7 @@ commands:
   play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
   say       make the avatar perform a sentence or script (espeak-ng, English or Mandarin) to an mp4
   schedule  run a sentence or script through the pipeline and write the XML control protocol
+  read      show how Chinese text is read aloud: its words and their pinyin
   db        the motion database: init, import, segment, annotate, list, query, build-graph,
             splice, check
 
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   if (command == "play") return avatara::cli::runPlay(args);
   if (command == "say") return avatara::cli::runSay(args);
   if (command == "schedule") return avatara::cli::runSchedule(args);
+  if (command == "read") return avatara::cli::runRead(args);
   if (command == "db") return avatara::cli::runDb(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;

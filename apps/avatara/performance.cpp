@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include "plugins/opencc/opencc_scripts.h"
+
 namespace avatara::cli {
 
 const std::vector<FlagSpec> kPerformanceFlags = {
@@ -26,6 +28,11 @@ Result<pipeline::ScheduleRequest> performanceRequest(const Flags& flags) {
   if (mode != "time" && mode != "event") return Error{"--mode must be time or event"};
   r.eventBased = mode == "event";
   if (!numberFlag(flags, "fps", 5.0, 120.0, r.framesPerSecond)) return Error{"--fps must be 5..120"};
+  // Without OpenCC simplified characters the reading dictionary lacks go unread; the parse
+  // stage names each, so this is a warning, not a failure.
+  auto scripts = plugins::OpenccScripts::create();
+  if (scripts) r.chineseScripts = *scripts;
+  else std::cerr << "avatara: warning: " << scripts.error().message << "\n";
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
 #include "plugins/espeak/espeak_engine.h"
+#include "plugins/opencc/opencc_scripts.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/player/performance_player.h"
 #include "runtime/speech/tts_engine.h"
@@ -43,7 +44,10 @@ void PerformancePreview::start(const model::Avatar& avatar, const face::FaceMode
     // The TTS engine lives and dies on this thread: espeak-ng is not to be shared.
     Result<pipeline::Job> job = [&]() -> Result<pipeline::Job> {
       AVATARA_TRY(engine, plugins::EspeakEngine::create());
-      AVATARA_TRY(scheduler, pipeline::Scheduler::create(avatar, *engine, request));
+      pipeline::ScheduleRequest withScripts = request;
+      if (!withScripts.chineseScripts)
+        if (auto scripts = plugins::OpenccScripts::create()) withScripts.chineseScripts = *scripts;
+      AVATARA_TRY(scheduler, pipeline::Scheduler::create(avatar, *engine, withScripts));
       AVATARA_CHECK(scheduler->submit());
       return scheduler->wait();
     }();

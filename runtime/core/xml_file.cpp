@@ -2,6 +2,7 @@
 
 #include "runtime/core/number.h"
 #include "runtime/core/text.h"
+#include "runtime/core/utf8.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -59,6 +60,7 @@ Result<XmlFile> XmlFile::parse(std::string text, const std::filesystem::path& na
   for (std::size_t i = 0; i < text.size(); ++i)
     if (text[i] == '\n') file.lineStarts_.push_back(i + 1);
 
+  file.source_ = std::make_shared<const std::string>(text);
   file.document_ = std::make_shared<pugi::xml_document>();
   const pugi::xml_parse_result parsed =
       file.document_->load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_ws_pcdata_single);
@@ -89,6 +91,16 @@ int XmlFile::columnOf(const pugi::xml_node& node) const {
   if (offset < 0 || line < 1) return 0;
   // The offset points at the element's name; its '<' is one column before.
   return static_cast<int>(std::size_t(offset) - lineStarts_[std::size_t(line - 1)]);
+}
+
+std::string XmlFile::positionIn(const pugi::xml_node& text, std::size_t offset) const {
+  const std::ptrdiff_t start = text.offset_debug();
+  if (start < 0 || !source_) return std::to_string(lineOf(text)) + ":" + std::to_string(columnOf(text));
+  const std::size_t at = std::min(std::size_t(start) + offset, source_->size());
+  const auto line = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), at) - lineStarts_.begin();
+  const std::size_t lineStart = lineStarts_[std::size_t(line - 1)];
+  const std::size_t column = utf8::length(std::string_view(*source_).substr(lineStart, at - lineStart)) + 1;
+  return std::to_string(line) + ":" + std::to_string(column);
 }
 
 Error XmlFile::error(const pugi::xml_node& node, const std::string& what) const {

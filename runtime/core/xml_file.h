@@ -29,6 +29,10 @@ class XmlFile {
 
   int lineOf(const pugi::xml_node& node) const;
   int columnOf(const pugi::xml_node& node) const;
+  // "line:column" of the byte `offset` into a text node's value, the column counted in
+  // characters as editors count them (a text with entity references or CR LF line ends is
+  // shifted by the bytes they saved).
+  std::string positionIn(const pugi::xml_node& text, std::size_t offset) const;
   Error error(const pugi::xml_node& node, const std::string& what) const;
 
   // Unknown attributes or child elements are errors: a misspelt name silently ignored is the
@@ -49,6 +53,7 @@ class XmlFile {
   std::filesystem::path path_;
   std::shared_ptr<pugi::xml_document> document_;
   std::vector<std::size_t> lineStarts_;
+  std::shared_ptr<const std::string> source_;
 };
 
 // "<name>" or "<name id="x">" for messages.

@@ -95,8 +95,8 @@ std::map<std::string, std::filesystem::path> Avatar::phonemeMaps() const {
   return all;
 }
 
-std::map<std::string, std::filesystem::path> Avatar::readings() const {
-  std::map<std::string, std::filesystem::path> all;
+std::map<std::string, speech::ReadingFiles> Avatar::readings() const {
+  std::map<std::string, speech::ReadingFiles> all;
   for (const Part& part : parts) all.insert(part.motion.readings.begin(), part.motion.readings.end());
   return all;
 }

@@ -16,6 +16,7 @@
 #include "runtime/geometry/mesh.h"
 #include "runtime/model/material.h"
 #include "runtime/model/region.h"
+#include "runtime/speech/reading_files.h"
 #include "runtime/fwd.h"
 
 namespace avatara::model {
@@ -58,7 +59,7 @@ struct MotionModel {
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
   std::map<std::string, std::filesystem::path> phonemeMaps;     // language → phoneme-to-viseme map
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → behaviour recommendation rules
-  std::map<std::string, std::filesystem::path> readings;        // language → reading dictionary (hanzi → pinyin)
+  std::map<std::string, speech::ReadingFiles> readings;         // language → how its script is read (hanzi → pinyin)
   std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
   std::filesystem::path bipedTemplate;    // the template the rig was fitted from, for refitting
 };
@@ -100,7 +101,7 @@ struct Avatar {
   std::filesystem::path phonemeMap(const std::string& language) const;
   std::map<std::string, std::filesystem::path> phonemeMaps() const;
   std::map<std::string, std::filesystem::path> behaviourRules() const;
-  std::map<std::string, std::filesystem::path> readings() const;
+  std::map<std::string, speech::ReadingFiles> readings() const;
 
   geometry::Aabb bounds() const;
   std::size_t vertexCount() const;

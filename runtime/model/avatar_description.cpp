@@ -87,17 +87,28 @@ class DescriptionReader {
       for (xml_node node : partNode.children()) {
         const std::string_view element = node.name();
         if (element != "phonemes" && element != "behaviour-rules" && element != "reading") continue;
-        AVATARA_CHECK(xml_.allowAttributes(node, {"language", "src"}));
+        const bool reading = element == "reading";
+        AVATARA_CHECK(reading ? xml_.allowAttributes(node, {"language", "src", "words"}) : xml_.allowAttributes(node, {"language", "src"}));
         AVATARA_CHECK(xml_.allowChildren(node, {}));
         AVATARA_TRY(language, xml_.text(node, "language"));
         AVATARA_TRY(src, xml_.text(node, "src"));
         auto file = searchPath_.resolve(src, xml_.path());
         if (!file) return xml_.error(node, file.error().message);
-        auto& table = element == "phonemes" ? part.motion.phonemeMaps
-                      : element == "reading" ? part.motion.readings
-                                             : part.motion.behaviourRules;
-        if (!table.emplace(language, *file).second)
-          return xml_.error(node, "a file for language '" + language + "' is already given");
+        bool added = false;
+        if (reading) {
+          speech::ReadingFiles files{*file, {}};
+          if (node.attribute("words")) {
+            AVATARA_TRY(words, xml_.text(node, "words"));
+            auto wordFile = searchPath_.resolve(words, xml_.path());
+            if (!wordFile) return xml_.error(node, wordFile.error().message);
+            files.words = *wordFile;
+          }
+          added = part.motion.readings.emplace(language, std::move(files)).second;
+        } else {
+          auto& table = element == "phonemes" ? part.motion.phonemeMaps : part.motion.behaviourRules;
+          added = table.emplace(language, *file).second;
+        }
+        if (!added) return xml_.error(node, "a file for language '" + language + "' is already given");
       }
       for (xml_node meshNode : partNode.children("mesh")) {
         AVATARA_TRY(mesh, readMesh(meshNode));

@@ -24,7 +24,7 @@ struct FileAttribute {
 constexpr FileAttribute kFileAttributes[] = {
     {"mesh", "src"},          {"material", "texture"},      {"face", "muscles"},         {"face", "action-units"},
     {"face", "expressions"},  {"face", "visemes"},          {"skeleton", "template"},    {"skeleton", "joint-maps"},
-    {"phonemes", "src"},      {"behaviour-rules", "src"},   {"reading", "src"},
+    {"phonemes", "src"},      {"behaviour-rules", "src"},   {"reading", "src"},       {"reading", "words"},
 };
 
 // `path` inside `folder` (both canonical): its path relative to the folder, else empty.

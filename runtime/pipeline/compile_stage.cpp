@@ -24,13 +24,16 @@ class CompileStage final : public NamedStage {
     const xml_node performance = job.tree->child("performance");
     schedule->blinks = std::string_view(performance.attribute("blinks").value()) != "off";
     schedule->life = std::string_view(performance.attribute("life").value()) != "off";
+    // Word times first, from every utterance: a sentence that changes language is several
+    // utterances, and a behaviour in one may end on a word of the next.
+    std::map<std::string, std::pair<double, double>, std::less<>> times;
+    for (xml_node u : job.tree->child("performance").children("utterance"))
+      for (xml_node w : u.children("word")) times[w.attribute("id").value()] = {w.attribute("start").as_double(), w.attribute("end").as_double()};
     for (xml_node u : job.tree->child("performance").children("utterance")) {
       const double utteranceEnd = u.attribute("end").as_double();
       schedule->duration = std::max(schedule->duration, utteranceEnd);
-      std::map<std::string, std::pair<double, double>, std::less<>> times;
       for (xml_node w : u.children("word")) {
         const double start = w.attribute("start").as_double(), end = w.attribute("end").as_double();
-        times[w.attribute("id").value()] = {start, end};
         schedule->words.push_back({w.attribute("text").value(), start, end});
       }
       for (xml_node v : u.children("viseme"))

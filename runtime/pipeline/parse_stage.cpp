@@ -3,8 +3,9 @@
 #include <map>
 #include <sstream>
 
+#include "runtime/core/utf8.h"
 #include "runtime/core/xml_file.h"
-#include "runtime/speech/pinyin_dictionary.h"
+#include "runtime/speech/mandarin_reader.h"
 #include "runtime/pipeline/stage_support.h"
 
 namespace avatara::pipeline {
@@ -15,8 +16,8 @@ using pugi::xml_node;
 
 class ParseStage final : public NamedStage {
  public:
-  explicit ParseStage(std::map<std::string, std::filesystem::path> readings)
-      : NamedStage("parse"), readings_(std::move(readings)) {}
+  ParseStage(std::map<std::string, speech::ReadingFiles> readings, std::shared_ptr<const speech::ScriptConverter> scripts)
+      : NamedStage("parse"), readings_(std::move(readings)), scripts_(std::move(scripts)) {}
 
   Status process(Job& job) override {
     AVATARA_TRY(xml, XmlFile::parse(job.script, job.source));
@@ -42,19 +43,23 @@ class ParseStage final : public NamedStage {
     xml_node behaviour;
     const char* attribute;
   };
-  std::map<std::string, std::filesystem::path> readings_;  // language → reading dictionary
-  std::shared_ptr<speech::PinyinDictionary> pinyin_;       // loaded when first needed
+  std::map<std::string, speech::ReadingFiles> readings_;  // language → reading dictionaries
+  std::shared_ptr<const speech::ScriptConverter> scripts_;
+  std::shared_ptr<speech::MandarinReader> mandarin_;       // loaded when first needed
+  bool mandarinFailed_ = false;
 
   void warn(const xml_node& node, const std::string& what) {
     job_->warnings.push_back(job_->source + ":" + std::to_string(xml_->lineOf(node)) + ":" +
                              std::to_string(xml_->columnOf(node)) + ": " + what);
   }
 
-  xml_node addWord(const std::string& token, bool emphasis) {
+  // `token` is what the voice is given ("hao3?"), `text` the word as written when it differs
+  // (好).
+  xml_node addWord(const std::string& token, bool emphasis, const std::string& text = {}) {
     xml_node word = utterance_.append_child("word");
     const std::string id = "w" + std::to_string(words_++);
     word.append_attribute("id") = id.c_str();
-    word.append_attribute("text") = bareWord(token).c_str();
+    word.append_attribute("text") = (text.empty() ? bareWord(token) : text).c_str();
     word.append_attribute("spoken") = token.c_str();
     if (emphasis) word.append_attribute("emphasis") = 1;
     if (!token.empty() && token.back() == '?') word.append_attribute("question") = 1;
@@ -64,35 +69,117 @@ class ParseStage final : public NamedStage {
     return word;
   }
 
-  // Text of a Mandarin utterance written in Chinese characters is read as pinyin first: that
-  // is what the Mandarin voice pronounces, and what words and visemes are made from.
-  std::string readable(const xml_node& node, const std::string& text) {
-    if (std::string_view(utterance_.attribute("lang").value()) != "zh" || !speech::PinyinDictionary::hasHan(text)) return text;
-    if (!pinyin_) {
-      auto file = readings_.find("zh");
-      if (file == readings_.end()) {
-        warn(node, "Chinese characters need a <reading language=\"zh\"> dictionary in the avatar description; skipped");
-        return {};
-      }
-      auto loaded = speech::PinyinDictionary::load(file->second);
-      if (!loaded) {
-        warn(node, loaded.error().message);
-        return {};
-      }
-      pinyin_ = std::make_shared<speech::PinyinDictionary>(std::move(*loaded));
-    }
-    std::size_t unknown = 0;
-    std::string out = pinyin_->toPinyin(text, &unknown);
-    if (unknown) warn(node, std::to_string(unknown) + " Chinese character(s) have no reading in the dictionary; skipped");
-    return out;
+  // "line:column" of byte `offset` of a text node's value: in the script, or in the plain text
+  // a textJob wraps (its one text node is that text, unescaped).
+  std::string positionIn(const xml_node& node, const std::string& value, std::size_t offset) const {
+    if (!job_->plainText) return xml_->positionIn(node, offset);
+    const std::string_view before = std::string_view(value).substr(0, offset);
+    const std::size_t newline = before.rfind('\n');
+    const auto line = 1 + std::count(before.begin(), before.end(), '\n');
+    const std::size_t column = 1 + utf8::length(newline == std::string_view::npos ? before : before.substr(newline + 1));
+    return std::to_string(line) + ":" + std::to_string(column);
   }
 
-  void addText(const xml_node& node, const std::string& raw, bool emphasis) {
-    const std::string text = readable(node, raw);
+  const speech::MandarinReader* mandarin(const xml_node& node) {
+    if (mandarin_ || mandarinFailed_) return mandarin_.get();
+    auto files = readings_.find("zh");
+    if (files == readings_.end()) {
+      warn(node, "Chinese characters need a <reading language=\"zh\"> dictionary in the avatar description; skipped");
+      mandarinFailed_ = true;
+      return nullptr;
+    }
+    auto loaded = speech::MandarinReader::load(files->second, scripts_);
+    if (!loaded) {
+      warn(node, loaded.error().message);
+      mandarinFailed_ = true;
+      return nullptr;
+    }
+    mandarin_ = std::make_shared<speech::MandarinReader>(std::move(*loaded));
+    return mandarin_.get();
+  }
+
+  // Words go to an utterance of their language: a sentence that changes language goes on in a
+  // new utterance, spoken with that language's voice and lip-synced with its phoneme map.
+  void speakIn(const std::string& language) {
+    if (utterance_.attribute("lang").value() == language) return;
+    if (!utterance_.child("word")) {
+      utterance_.attribute("lang") = language.c_str();
+      return;
+    }
+    const std::string last = lastWord_;
+    newUtterance(language);
+    lastWord_ = last;  // behaviours still open run on across the change
+  }
+
+  // Tone-numbered pinyin ("hao3", "ma5?"), which the Mandarin voice reads as Mandarin.
+  static bool isPinyin(const std::string& token) {
+    const std::string w = bareWord(token);
+    if (w.size() < 2 || w.back() < '1' || w.back() > '5') return false;
+    return std::all_of(w.begin(), w.end() - 1, [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == ':'; });
+  }
+
+  static bool hasLetters(const std::string& text) {
+    return std::any_of(text.begin(), text.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); });
+  }
+
+  // Latin text: in a Mandarin sentence, words other than pinyin are English ("Hello 你好").
+  void addTokens(const std::string& text, bool emphasis) {
     std::istringstream tokens(text);
     std::string token;
-    while (tokens >> token)
-      if (!bareWord(token).empty()) addWord(token, emphasis);
+    while (tokens >> token) {
+      if (bareWord(token).empty()) continue;
+      if (std::string_view(utterance_.attribute("lang").value()) == "zh" && hasLetters(token) && !isPinyin(token))
+        speakIn("en");
+      else if (sentenceLanguage_ == "zh" && isPinyin(token))
+        speakIn("zh");
+      addWord(token, emphasis);
+    }
+  }
+
+  // Text of a Mandarin utterance written in Chinese characters is read as pinyin first: that
+  // is what the Mandarin voice pronounces and what visemes are made from. Each word keeps its
+  // characters as its text (今天, spoken "jin1 tian1"), which is what behaviour rules match.
+  // Chinese characters in an English sentence are Mandarin too (a user who forgot --lang zh).
+  void addText(const xml_node& node, const std::string& raw, bool emphasis) {
+    if (!speech::MandarinReader::hasHan(raw)) {
+      addTokens(raw, emphasis);
+      return;
+    }
+    const speech::MandarinReader* reader = mandarin(node);
+    if (!reader) return;
+    const speech::MandarinReading reading = reader->read(raw);
+    for (const speech::UnreadCharacter& c : reading.unread)
+      job_->warnings.push_back(job_->source + ":" + positionIn(node, raw, c.offset) + ": the Chinese character '" + c.character +
+                               "' has no reading in the dictionary; skipped");
+    xml_node previous;
+    for (const speech::ReadToken& t : reading.tokens) {
+      switch (t.kind) {
+        case speech::ReadToken::Kind::Word:
+          speakIn("zh");
+          if (!t.pinyin.empty()) previous = addWord(t.pinyin, emphasis, t.text);
+          break;
+        case speech::ReadToken::Kind::Number:  // said in the language around it
+          if (std::string_view(utterance_.attribute("lang").value()) == "zh") {
+            previous = addWord(t.pinyin, emphasis, t.text);
+          } else {
+            addTokens(t.text, emphasis);
+            previous = {};
+          }
+          break;
+        case speech::ReadToken::Kind::Punctuation:
+          // "hao3?" as one would type it: the voice pauses and questions rise.
+          if (previous) {
+            previous.attribute("spoken") = (std::string(previous.attribute("spoken").value()) + t.pinyin).c_str();
+            if (t.pinyin == "?" && !previous.attribute("question")) previous.append_attribute("question") = 1;
+          }
+          break;
+        case speech::ReadToken::Kind::Other:
+          addTokens(t.text, emphasis);
+          previous = utterance_.last_child();
+          if (std::string_view(previous.name()) != "word") previous = {};
+          break;
+      }
+    }
   }
 
   xml_node behaviour(const char* type) {
@@ -182,6 +269,7 @@ class ParseStage final : public NamedStage {
       const std::string lang = xml_->text(child, "lang", language);
       if (lang != "en" && lang != "zh") return xml_->error(child, "attribute 'lang' must be en or zh, got '" + lang + "'");
       newUtterance(lang);
+      sentenceLanguage_ = lang;
       walk(child, false);
       closeUtterance();
     }
@@ -191,6 +279,7 @@ class ParseStage final : public NamedStage {
   Status readBml(const xml_node& root) {
     const std::string language = xml_->text(root, "lang", xml_->text(root, "xml:lang", "en"));
     newUtterance(language == "zh" ? "zh" : "en");
+    sentenceLanguage_ = language == "zh" ? "zh" : "en";
     std::map<std::string, std::string> syncs;  // "speech:sync" → word id
     // Speech first: the other behaviours refer to its sync points.
     for (xml_node speech : root.children("speech")) {
@@ -263,6 +352,7 @@ class ParseStage final : public NamedStage {
   std::shared_ptr<pugi::xml_document> out_;
   xml_node performance_, utterance_;
   std::size_t words_ = 0, utterances_ = 0;
+  std::string sentenceLanguage_;  // the language the sentence was given in
   std::string lastWord_;
   std::vector<Pending> pending_;
 };
@@ -270,7 +360,7 @@ class ParseStage final : public NamedStage {
 }  // namespace
 
 Result<std::unique_ptr<PipelineStage>> makeParseStage(const StageContext& context, const pugi::xml_node&) {
-  return std::unique_ptr<PipelineStage>(new ParseStage(context.readings));
+  return std::unique_ptr<PipelineStage>(new ParseStage(context.readings, context.chineseScripts));
 }
 
 }  // namespace avatara::pipeline

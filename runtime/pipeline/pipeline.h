@@ -20,6 +20,8 @@
 #include <pugixml.hpp>
 
 #include "runtime/core/result.h"
+#include "runtime/speech/reading_files.h"
+#include "runtime/speech/script_converter.h"
 #include "runtime/speech/tts_engine.h"
 
 namespace avatara::pipeline {
@@ -36,6 +38,9 @@ struct Job {
   std::vector<std::string> warnings;
   std::string source;  // file name or "<text>", for messages
   std::string script;  // the script's text, which the parse stage reads (with line numbers)
+  // The script wraps a plain text the user gave (textJob): positions in messages are in that
+  // text, not in the wrapper.
+  bool plainText = false;
 };
 
 class PipelineStage {
@@ -51,7 +56,10 @@ struct StageContext {
   speech::TtsEngine* tts = nullptr;  // used by the TTS stage from its own thread only
   std::map<std::string, std::filesystem::path> phonemeMaps;  // language → map file
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → rules file
-  std::map<std::string, std::filesystem::path> readings;  // language → dictionary its script is read with (zh: hanzi → pinyin)
+  std::map<std::string, speech::ReadingFiles> readings;  // language → dictionaries its script is read with (zh: hanzi → pinyin)
+  // Simplified ↔ traditional Chinese for the Mandarin reader (plugins::OpenccScripts); without
+  // it, simplified characters the reading dictionary lacks are not read.
+  std::shared_ptr<const speech::ScriptConverter> chineseScripts;
   double framesPerSecond = 30.0;
   // Event-based scheduling: the TTS stage decides visemes from the engine's events as it speaks
   // (the lipsync stage then has nothing left to do); time-based otherwise.

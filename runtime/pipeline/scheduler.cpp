@@ -26,7 +26,8 @@ Result<std::unique_ptr<Scheduler>> Scheduler::create(const model::Avatar& avatar
   if (bool(request.text) == bool(request.script)) return Error{"give exactly one of a text or a script"};
   std::unique_ptr<Scheduler> s(new Scheduler());
   s->request_ = request;
-  const StageContext context = stageContextFor(avatar, &tts, request.framesPerSecond, request.eventBased);
+  StageContext context = stageContextFor(avatar, &tts, request.framesPerSecond, request.eventBased);
+  context.chineseScripts = request.chineseScripts;
   if (request.config) {
     AVATARA_TRY(p, Pipeline::fromConfig(*request.config, registry, context));
     s->pipeline_ = std::move(p);

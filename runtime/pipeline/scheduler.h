@@ -23,6 +23,8 @@ struct ScheduleRequest {
   std::optional<std::filesystem::path> config;  // a pipeline configuration; the standard one otherwise
   double framesPerSecond = 30.0;
   bool eventBased = false;  // visemes from the TTS's events as it speaks
+  // Simplified ↔ traditional Chinese for reading Chinese characters (plugins::OpenccScripts).
+  std::shared_ptr<const speech::ScriptConverter> chineseScripts;
 };
 
 // The stages' surroundings taken from the avatar description.

@@ -13,7 +13,9 @@ Job scriptJob(std::string scriptText, std::string source) {
 }
 
 Job textJob(const std::string& text, const std::string& language) {
-  return scriptJob("<script version=\"1\" lang=\"" + language + "\"><sentence>" + xml_text::escape(text) + "</sentence></script>", "<text>");
+  Job job = scriptJob("<script version=\"1\" lang=\"" + language + "\"><sentence>" + xml_text::escape(text) + "</sentence></script>", "<text>");
+  job.plainText = true;
+  return job;
 }
 
 StageRegistry StageRegistry::withBuiltins() {

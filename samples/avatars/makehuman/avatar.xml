@@ -85,9 +85,10 @@
     <!-- Gestures, nods and brow raises for words a script leaves untagged. -->
     <behaviour-rules language="en" src="../../speech/behaviour_rules_en.xml"/>
     <behaviour-rules language="zh" src="../../speech/behaviour_rules_zh.xml"/>
-    <!-- Chinese characters are read as tone-numbered pinyin for the Mandarin voice, with the
-         Rime Terra Pinyin dictionary (Debian: rime-data-terra-pinyin, /usr/share/rime-data). -->
-    <reading language="zh" src="terra_pinyin.dict.yaml"/>
+    <!-- Chinese characters are read as tone-numbered pinyin for the Mandarin voice: readings
+         from Rime Terra Pinyin, words and their frequencies from Rime Pinyin Simp (Debian:
+         rime-data-terra-pinyin, rime-data-pinyin-simp; /usr/share/rime-data). -->
+    <reading language="zh" src="terra_pinyin.dict.yaml" words="pinyin_simp.dict.yaml"/>
 
     <!-- The head down to the upper neck. -->
     <region id="head" mesh="skin">
