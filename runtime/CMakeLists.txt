@@ -65,6 +65,7 @@ avatara_add_library(avatara_runtime
   pipeline/stages.cpp
   pipeline/streaming.cpp
   pipeline/tts_stage.cpp
+  pipeline/word_timing.cpp
   motion/blend.cpp
   motion/point_cloud.cpp
   motion/splice_placement.cpp

@@ -194,6 +194,28 @@ class TestPipeline : public QObject {
     QVERIFY(std::abs(scheduleOf(*forgot).duration - scheduleOf(*told).duration) < 0.05);
   }
 
+  // espeak-ng speaks "I am", "that the" and "on the" as one unit and fires the second word's
+  // mark at the end of it; every word still gets its own stretch of sound, in order.
+  void everyWordIsHeardForItsOwnTime() {
+    const char* english =
+        "I am sure that the library will not close before the evening, so you can return the book on the way home and still have "
+        "time to look at the new magazines that arrived this morning from the printer in the city, which is not far from the "
+        "station where the trains stop.";
+    for (const auto& [text, language] : {std::pair{english, "en"}, std::pair{"我们明天下午三点在图书馆门口见面，好不好？", "zh"}}) {
+      auto job = run(pipeline::textJob(text, language));
+      QVERIFY(job.ok());
+      const auto s = scheduleOf(*job);
+      QVERIFY(s.words.size() > 8);
+      for (std::size_t i = 0; i < s.words.size(); ++i) {
+        const auto& w = s.words[i];
+        QVERIFY2(w.end - w.start >= 0.04, qPrintable(QString("%1: %2–%3 s").arg(QString::fromStdString(w.text)).arg(w.start).arg(w.end)));
+        if (i) QVERIFY(w.start >= s.words[i - 1].end - 1e-9);
+      }
+      // A word ends with its sound: the comma's pause lies between "evening" and "so".
+      if (std::string(language) == "en") QVERIFY(s.words[12].start - s.words[11].end > 0.05);
+    }
+  }
+
   void gazeIsScheduledOnItsWord() {
     auto job = run(pipeline::scriptJob("<script version=\"1\"><sentence>Look <gaze target=\"left\"/>over there, by the window.</sentence></script>", "gaze.xml"));
     QVERIFY2(job.ok(), job.ok() ? "" : job.error().message.c_str());

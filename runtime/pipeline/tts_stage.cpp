@@ -2,10 +2,12 @@
 
 #include <map>
 
+#include "runtime/core/utf8.h"
 #include "runtime/core/xml_text.h"
 #include "runtime/pipeline/control_protocol.h"
 #include "runtime/speech/event_lip_sync.h"
 #include "runtime/pipeline/stage_support.h"
+#include "runtime/pipeline/word_timing.h"
 
 namespace avatara::pipeline {
 
@@ -25,12 +27,15 @@ class TtsStage final : public NamedStage {
       for (xml_node p : u.children("pause")) pauses[p.attribute("after").value()] += p.attribute("ms").as_int();
       std::string ssml = "<speak>";
       std::vector<xml_node> words;
+      std::vector<WordInText> inText;  // where each word is in the SSML, in characters
       for (xml_node w : u.children("word")) {
         words.push_back(w);
         const std::string id = w.attribute("id").value();
         ssml += "<mark name=\"" + id + "\"/>";
         const std::string spoken = xml_text::escape(w.attribute("spoken").value());
-        ssml += w.attribute("emphasis") ? "<emphasis>" + spoken + "</emphasis> " : spoken + " ";
+        if (w.attribute("emphasis")) ssml += "<emphasis>";
+        inText.push_back({utf8::length(ssml), utf8::length(spoken)});
+        ssml += w.attribute("emphasis") ? spoken + "</emphasis> " : spoken + " ";
         if (auto p = pauses.find(id); p != pauses.end()) ssml += "<break time=\"" + std::to_string(p->second) + "ms\"/>";
       }
       ssml += "</speak>";
@@ -55,11 +60,9 @@ class TtsStage final : public NamedStage {
         const std::size_t base = job.audio->samples.size();
         job.audio->samples.insert(job.audio->samples.end(), spoken->samples.begin(), spoken->samples.end());
         std::map<std::string, double> starts;
-        std::vector<double> wordEvents;  // espeak-ng drops a mark that follows a sentence's end
         for (const auto& e : spoken->events) {
           const double t = offset + spoken->seconds(e.sample);
           if (e.kind == speech::SpeechEventKind::Mark) starts[e.name] = t;
-          if (e.kind == speech::SpeechEventKind::Word) wordEvents.push_back(t);
           if (e.kind == speech::SpeechEventKind::Phoneme) {
             xml_node p = u.append_child("phoneme");
             p.append_attribute("name") = e.name.c_str();
@@ -70,23 +73,18 @@ class TtsStage final : public NamedStage {
           job.audio->events.push_back(shifted);
         }
         end = job.audio->duration();
+        std::vector<WordSpan> spans = wordSpans(inText, *spoken, offset, end);
+        // An engine without word events: the marks say where words start.
+        const bool heard = std::any_of(spans.begin(), spans.end(), [](const WordSpan& s) { return s.heard; });
+        for (std::size_t i = 0; i < words.size() && !heard; ++i) {
+          const auto mark = starts.find(words[i].attribute("id").value());
+          spans[i].start = mark != starts.end() ? mark->second : i ? spans[i - 1].start : offset;
+          spans[i].end = end;
+          if (i) spans[i - 1].end = std::max(spans[i].start, spans[i - 1].start);
+        }
         for (std::size_t i = 0; i < words.size(); ++i) {
-          const std::string id = words[i].attribute("id").value();
-          const double previous = i ? words[i - 1].attribute("start").as_double() : offset - 1.0;
-          double start = i ? previous : offset;
-          if (starts.count(id)) {
-            start = starts[id];
-          } else {
-            // No mark: the first word event after the previous word's start.
-            for (double t : wordEvents)
-              if (t > previous + 1e-6) {
-                start = t;
-                break;
-              }
-          }
-          words[i].append_attribute("start") = start;
-          words[i].append_attribute("end") = end;  // until the next word starts, below
-          if (i > 0) words[i - 1].attribute("end") = std::max(start, words[i - 1].attribute("start").as_double());
+          words[i].append_attribute("start") = spans[i].start;
+          words[i].append_attribute("end") = spans[i].end;
         }
       }
       u.append_attribute("start") = offset;
