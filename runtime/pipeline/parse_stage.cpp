@@ -108,6 +108,7 @@ class ParseStage final : public NamedStage {
     }
     const std::string last = lastWord_;
     newUtterance(language);
+    utterance_.append_attribute("continues") = 1;  // the same sentence, in another language
     lastWord_ = last;  // behaviours still open run on across the change
   }
 
