@@ -10,6 +10,7 @@ avatara_add_library(avatara_render
   image.cpp
   occlusion_bake.cpp
   offscreen_renderer.cpp
+  virtual_display.cpp
   shaders.cpp
 )
 target_link_libraries(avatara_render PUBLIC avatara_runtime PRIVATE Qt6::Gui Qt6::OpenGL)

@@ -16,6 +16,7 @@
 #include <QSurfaceFormat>
 
 #include "render/avatar_drawable.h"
+#include "render/virtual_display.h"
 #include "runtime/model/avatar_frame.h"
 
 namespace avatara::render {
@@ -210,6 +211,17 @@ GuiSession::GuiSession() : impl_(std::make_unique<Impl>()) {
     qputenv("XDG_RUNTIME_DIR", dir.toLocal8Bit());
   }
   impl_->app = std::make_unique<QGuiApplication>(impl_->argc, impl_->argv);
+}
+
+Result<std::unique_ptr<GuiSession>> GuiSession::open() {
+  std::unique_ptr<VirtualDisplay> display;
+  if (!QGuiApplication::instance()) {
+    AVATARA_TRY(started, VirtualDisplay::startIfNeeded());
+    display = std::move(started);
+  }
+  auto session = std::make_unique<GuiSession>();
+  session->display_ = std::move(display);
+  return session;
 }
 
 GuiSession::~GuiSession() = default;

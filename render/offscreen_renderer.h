@@ -75,9 +75,14 @@ class OffscreenRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
+class VirtualDisplay;
+
 // Owns the QGuiApplication that Qt's OpenGL classes need, if the process has none yet.
 class GuiSession {
  public:
+  // For programs that may run without a display: starts a private Xvfb first when there is
+  // none (VirtualDisplay), or fails with a one-line hint.
+  static Result<std::unique_ptr<GuiSession>> open();
   GuiSession();
   ~GuiSession();
   GuiSession(const GuiSession&) = delete;
@@ -85,6 +90,7 @@ class GuiSession {
 
  private:
   struct Impl;
+  std::unique_ptr<VirtualDisplay> display_;  // declared first: it outlives the application
   std::unique_ptr<Impl> impl_;
 };
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QStringList>
 
 namespace avatara::test {
@@ -12,8 +13,10 @@ struct Run {
   QByteArray err;
 };
 
-inline Run runAvatara(const QStringList& args) {
+// `environment` replaces the process's own when given (to run without a display, say).
+inline Run runAvatara(const QStringList& args, const QProcessEnvironment* environment = nullptr) {
   QProcess process;
+  if (environment) process.setProcessEnvironment(*environment);
   process.start(AVATARA_BINARY, args);
   Run run;
   if (!process.waitForFinished(120000)) {

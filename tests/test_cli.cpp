@@ -109,6 +109,27 @@ class TestCli : public QObject {
              qPrintable(QString("middle %1, corner %2").arg(middle.name(), corner.name())));
   }
 
+  // Without a display a command that draws starts its own Xvfb; without Xvfb either it says so
+  // in one line and exits 1 (before, Qt aborted it with exit 134).
+  void drawingNeedsNoDisplay() {
+    QTemporaryDir dir_;
+    const QString png = dir_.filePath("no-display.png");
+    QProcessEnvironment headless = QProcessEnvironment::systemEnvironment();
+    headless.remove("DISPLAY");
+    headless.remove("QT_QPA_PLATFORM");
+    auto run = runAvatara({"render", "--avatar", sample(), "--out", png, "--size", "64x64"}, &headless);
+    QVERIFY2(run.code == 0, run.err.constData());
+    QVERIFY(QFileInfo(png).size() > 0);
+    headless.insert("PATH", "/nonexistent");
+    run = runAvatara({"face", "--avatar", sample(), "--expression", "happiness", "--out", dir_.filePath("no-xvfb.png")}, &headless);
+    QCOMPARE(run.code, 1);
+    QVERIFY2(run.err.contains("no display") && run.err.count('\n') == 1, run.err.constData());
+    // A video container is chosen by the name, or the name is refused.
+    run = runAvatara({"say", "--avatar", sample(), "--text", "hi", "--out", dir_.filePath("x.avi")});
+    QCOMPARE(run.code, 2);
+    QVERIFY2(run.err.contains(".mp4, .mov or .mkv"), run.err.constData());
+  }
+
   void faceJsonMeasuresASmile() {
     const Run run = runAvatara({"face", "--avatar", sample(), "--expression", "joy", "--json"});
     QVERIFY2(run.code == 0, run.err.constData());

@@ -548,6 +548,10 @@ class TestMotionDb : public QObject {
     const QJsonObject query = QJsonDocument::fromJson(run.out).object();
     QCOMPARE(query["units"].toArray().size(), 1);
     QVERIFY(query["units"].toArray()[0].toObject()["phases"].toObject().contains("stroke"));
+    // A function outside the taxonomy is an error that lists it, not "no unit performs it".
+    run = test::runAvatara({"db", "query", db, "--function", "greet"});
+    QCOMPARE(run.code, 1);
+    QVERIFY2(run.err.contains("'greet' is not a communicative function") && run.err.contains("greeting"), run.err.constData());
     const QString bvh = dir.filePath("seq.bvh");
     run = test::runAvatara({"db", "splice", db, "--request", "greeting@1.5", "--out", bvh, "--json"});
     QVERIFY2(run.code == 0, run.err.constData());

@@ -1,4 +1,5 @@
 // avatara db annotate, list, query: the units and what they perform.
+#include <algorithm>
 #include <iostream>
 
 #include <QJsonArray>
@@ -101,6 +102,14 @@ int runQuery(const std::vector<std::string>& args) {
   if (!function) return usageError(c.name, "--function NAME is required");
   auto db = Database::open(c.db);
   if (!db) return fail(c.name, db.error().message);
+  // A function outside the taxonomy is a mistake, not a function nobody performs yet.
+  auto functions = db->functions();
+  if (!functions) return fail(c.name, functions.error().message);
+  if (std::none_of(functions->begin(), functions->end(), [&](const auto& f) { return f.name == *function; })) {
+    std::string known;
+    for (const auto& f : *functions) known += (known.empty() ? "" : ", ") + f.name;
+    return fail(c.name, "'" + *function + "' is not a communicative function of " + c.db + " (known: " + known + ")");
+  }
   auto units = db->units(std::nullopt, *function);
   if (!units) return fail(c.name, units.error().message);
   if (c.flags.has("json")) {

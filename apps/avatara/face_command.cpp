@@ -108,7 +108,8 @@ int runFace(const std::vector<std::string>& args) {
   face::evaluate(*avatar, face->rig, pose, frame);
 
   if (out) {
-    render::GuiSession gui;
+    auto gui = render::GuiSession::open();
+    if (!gui) return fail("face", gui.error().message);
     auto renderer = render::OffscreenRenderer::create({size->first, size->second, 4});
     if (!renderer) return fail("face", renderer.error().message);
     if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("face", loaded.error().message);

@@ -46,6 +46,8 @@ int runPlay(const std::vector<std::string>& args) {
   if (auto exit = parseCommand("play", args, kPlayFlags, kHelp, flags)) return *exit;
   const auto file = flags.get("avatar"), clipFile = flags.get("clip"), out = flags.get("out");
   if (!file || !clipFile || !out) return usageError("play", "--avatar, --clip and --out are required");
+  if (std::filesystem::path(*out).has_extension() && !plugins::isVideoFile(*out))
+    return usageError("play", "--out must be a folder or a video file ending in " + std::string(plugins::kVideoExtensions) + ", got '" + *out + "'");
   double from = 0.0, to = -1.0, fps = 30.0, angle = 0.0;
   if (!numberFlag(flags, "angle", -360, 360, angle)) return usageError("play", "--angle must be degrees");
   if (!numberFlag(flags, "from", 0, 1e6, from)) return usageError("play", "--from must be seconds");
@@ -66,14 +68,18 @@ int runPlay(const std::vector<std::string>& args) {
   if (from > to) return usageError("play", "--from must lie between 0 and --to");
   const render::Timeline timeline{from, fps, std::size_t(std::floor((to - from) * fps)) + 1};
 
-  render::GuiSession gui;
+  auto gui = render::GuiSession::open();
+
+  if (!gui) return fail("play", gui.error().message);
   auto renderer = render::OffscreenRenderer::create({size->first, size->second, 4});
   if (!renderer) return fail("play", renderer.error().message);
   if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("play", loaded.error().message);
   // The camera frames the whole performance, seen from the side when asked.
   const float aspect = float(size->first) / float(size->second);
   const render::Camera camera = render::orbit(render::frameBox(player->extent(from, timeline.frames, fps), aspect), float(angle));
-  const bool video = std::filesystem::path(*out).extension() == ".mp4";
+  // A name with an extension is a video (refused if no container has that extension); a folder
+  // has none.
+  const bool video = std::filesystem::path(*out).has_extension();
   auto sink = video ? plugins::openVideo(*out, {fps}) : render::pngFolder(*out);
   if (!sink) return fail("play", sink.error().message);
   model::AvatarFrame frame = model::restFrame(*avatar);

@@ -48,7 +48,9 @@ int runRender(const std::vector<std::string>& args) {
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("render", avatar.error().message);
 
-  render::GuiSession gui;
+  auto gui = render::GuiSession::open();
+
+  if (!gui) return fail("render", gui.error().message);
   auto renderer = render::OffscreenRenderer::create(options);
   if (!renderer) return fail("render", renderer.error().message);
   if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("render", loaded.error().message);

@@ -60,6 +60,8 @@ int runSay(const std::vector<std::string>& args) {
   if (auto exit = parseCommand("say", args, kFlags, kHelp, flags)) return *exit;
   const auto file = flags.get("avatar"), out = flags.get("out");
   if (!file) return usageError("say", "--avatar FILE is required");
+  if (out && !plugins::isVideoFile(*out))
+    return usageError("say", "--out must be a video file ending in " + std::string(plugins::kVideoExtensions) + ", got '" + *out + "'");
   auto request = performanceRequest(flags);
   if (!request) return usageError("say", request.error().message);
   const auto strokes = flags.get("strokes");
@@ -90,7 +92,9 @@ int runSay(const std::vector<std::string>& args) {
   std::unique_ptr<render::GuiSession> gui;
   std::unique_ptr<render::OffscreenRenderer> renderer;
   if (out || strokes) {
-    gui = std::make_unique<render::GuiSession>();
+    auto session = render::GuiSession::open();
+    if (!session) return fail("say", session.error().message);
+    gui = std::move(session).value();
     auto created = render::OffscreenRenderer::create({size->first, size->second, 4});
     if (!created) return fail("say", created.error().message);
     renderer = std::move(created).value();

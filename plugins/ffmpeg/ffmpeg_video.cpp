@@ -1,5 +1,7 @@
 #include "plugins/ffmpeg/ffmpeg_video.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -24,6 +26,16 @@ namespace avatara::plugins {
 namespace {
 
 namespace fs = std::filesystem;
+
+// ffmpeg's muxer for a file, by its extension; "" for none this writes.
+const char* containerOf(const fs::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (extension == ".mp4") return "mp4";
+  if (extension == ".mov") return "mov";
+  if (extension == ".mkv") return "matroska";
+  return "";
+}
 
 std::string number(double v) {
   char text[32];
@@ -148,7 +160,7 @@ class FfmpegVideo final : public render::FrameSink {
     if (options_.audio) args.insert(args.end(), {"-i", wav_.path});
     args.insert(args.end(), {"-c:v", "libx264", "-preset", options_.preset, "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
     if (options_.audio) args.insert(args.end(), {"-c:a", "aac"});
-    args.insert(args.end(), {"-f", "mp4", target_.temporary().string()});
+    args.insert(args.end(), {"-f", containerOf(out_), target_.temporary().string()});
 
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) return errorAt(out_.string(), std::string("cannot make a pipe: ") + std::strerror(errno));
@@ -203,7 +215,12 @@ class FfmpegVideo final : public render::FrameSink {
 
 }  // namespace
 
+bool isVideoFile(const fs::path& file) { return *containerOf(file) != '\0'; }
+
 Result<std::unique_ptr<render::FrameSink>> openVideo(const fs::path& out, const VideoOptions& options) {
+  if (!isVideoFile(out))
+    return errorAt(out.string(), std::string("cannot write a video as '") + out.extension().string() + "' (give a file ending in " +
+                                     kVideoExtensions + ")");
   if (!(options.framesPerSecond > 0.0) || !std::isfinite(options.framesPerSecond))
     return errorAt(out.string(), "the frame rate must be a positive number");
   AVATARA_TRY(target, AtomicFile::reserve(out));

@@ -1,5 +1,5 @@
 // Video through the ffmpeg program: raw RGBA frames stream into its standard input through a
-// pipe (no picture touches the disk), it encodes H.264 (and the speech as AAC) into an mp4
+// pipe (no picture touches the disk), it encodes H.264 (and the speech as AAC) into a file
 // beside the target, and the file is renamed into place when ffmpeg has finished cleanly.
 #pragma once
 
@@ -23,7 +23,13 @@ struct VideoOptions {
   std::string preset = "medium";
 };
 
-// The first frame written fixes the size. Fails at once when ffmpeg cannot be started.
+// The container by the file's extension: .mp4, .mov or .mkv (H.264 with AAC sound in each);
+// any other is refused rather than written as mp4 data under a wrong name.
+bool isVideoFile(const std::filesystem::path& file);
+inline constexpr const char* kVideoExtensions = ".mp4, .mov or .mkv";
+
+// The first frame written fixes the size. Fails at once when ffmpeg cannot be started or the
+// file's extension names no container this writes.
 Result<std::unique_ptr<render::FrameSink>> openVideo(const std::filesystem::path& out, const VideoOptions& options);
 
 }  // namespace avatara::plugins
