@@ -50,6 +50,8 @@ add_subdirectory(render)
 add_subdirectory(apps)
 add_subdirectory(editor)
 
+include(AvataraInstall)
+
 if(AVATARA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

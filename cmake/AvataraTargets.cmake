@@ -11,8 +11,10 @@ endfunction()
 
 # Static libraries are linked into sanitized executables; their objects need the flags, and so
 # does the final link, which avatara_configure_target gives each executable.
+# Headers are included by their path from the source root ("runtime/core/result.h"), in the
+# source tree and, installed, under include/avatara.
 function(avatara_add_library target)
   add_library(${target} STATIC ${ARGN})
-  target_include_directories(${target} PUBLIC "${PROJECT_SOURCE_DIR}")
+  target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>" "$<INSTALL_INTERFACE:include/avatara>")
   avatara_configure_target(${target})
 endfunction()

@@ -87,7 +87,7 @@ avatara_add_library(avatara_runtime
   speech/tts_engine.cpp
   speech/viseme_track.cpp
 )
-target_include_directories(avatara_runtime PUBLIC "${PROJECT_BINARY_DIR}")
+target_include_directories(avatara_runtime PUBLIC "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}>")
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml Threads::Threads PRIVATE Eigen3::Eigen)

@@ -71,3 +71,9 @@ avatara_add_test(test_editor GL SOURCES test_editor.cpp LIBS avatara_editor avat
 avatara_add_test(test_editor_annotation GL SOURCES test_editor_annotation.cpp cli_support.h
                  LIBS avatara_editor avatara_motiondb avatara_plugin_assimp)
 add_dependencies(test_editor_annotation avatara)
+
+# The installed tree serves integrators: find_package(Avatara) and pkg-config both build and run
+# a program outside the tree (tests/install).
+add_test(NAME test_install
+         COMMAND "${CMAKE_COMMAND}" -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${PROJECT_BINARY_DIR}/install-check -P "${PROJECT_SOURCE_DIR}/tests/install/check_install.cmake")
