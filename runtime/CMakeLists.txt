@@ -5,6 +5,7 @@ avatara_add_library(avatara_runtime
   core/atomic_file.cpp
   core/data_path.cpp
   core/json_writer.cpp
+  core/nearest_names.cpp
   core/result.cpp
   core/xml_file.cpp
   core/xml_text.cpp

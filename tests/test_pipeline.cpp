@@ -216,6 +216,22 @@ class TestPipeline : public QObject {
     }
   }
 
+  // An expression the face does not know is named where it is written, with the names meant.
+  void anUnknownExpressionIsWarnedAbout() {
+    pipeline::StageContext context = context_;
+    context.expressions = {"happiness", "joy", "sadness", "interest"};
+    auto p = pipeline::Pipeline::standard(pipeline::StageRegistry::withBuiltins(), context);
+    QVERIFY(p.ok());
+    auto job = (*p)->submit(pipeline::scriptJob("<script version=\"1\">\n<sentence><expression name=\"happy\">Great</expression> news.</sentence>\n</script>",
+                                                "mood.xml")).get();
+    QVERIFY(job.ok());
+    QCOMPARE(job->warnings.size(), std::size_t(1));
+    QVERIFY2(job->warnings[0].rfind("mood.xml:2:", 0) == 0 && job->warnings[0].find("unknown expression 'happy' (did you mean happiness?)") != std::string::npos,
+             job->warnings[0].c_str());
+    auto known = (*p)->submit(pipeline::scriptJob("<script version=\"1\"><sentence><expression name=\"joy\">Great</expression>.</sentence></script>", "ok.xml")).get();
+    QVERIFY(known.ok() && known->warnings.empty());
+  }
+
   void gazeIsScheduledOnItsWord() {
     auto job = run(pipeline::scriptJob("<script version=\"1\"><sentence>Look <gaze target=\"left\"/>over there, by the window.</sentence></script>", "gaze.xml"));
     QVERIFY2(job.ok(), job.ok() ? "" : job.error().message.c_str());

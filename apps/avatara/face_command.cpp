@@ -6,6 +6,8 @@
 #include "apps/avatara/command_line.h"
 #include "render/face_sheet.h"
 #include "render/offscreen_renderer.h"
+#include "runtime/core/json_writer.h"
+#include "runtime/core/nearest_names.h"
 #include "runtime/face/face_metrics.h"
 #include "runtime/face/face_model.h"
 #include "runtime/io/exporter.h"
@@ -22,6 +24,7 @@ const std::vector<FlagSpec> kFlags = {
     {"au", "LIST", "action units with intensities, e.g. 12:0.8,6:0.5"},
     {"intensity", "X", "scale of the expression, viseme or AUs (default 1)"},
     {"sheet", "expressions|visemes", "draw a labelled contact sheet of all of them"},
+    {"list", "expressions|visemes|aus", "list the knowledge base's expressions, visemes or action units"},
     {"view", "face|bust|body", "camera preset (default face)"},
     {"size", "WxH", "picture size (default 800x800; a sheet cell 240x240)"},
     {"out", "FILE.png", "where to write the picture"},
@@ -47,11 +50,36 @@ Result<face::ActionUnitWeights> parseActionUnits(const std::string& text) {
   return weights;
 }
 
+// The knowledge base's entries, one per line (name and what it is), or as JSON.
+int listKnowledge(const face::FaceKnowledge& k, const std::string& what, bool asJson) {
+  JsonWriter json;
+  json.beginArray();
+  const auto entry = [&](const std::string& key, const std::string& about) {
+    if (asJson) json.beginObject().key("name").value(key).key("about").value(about).endObject();
+    else std::cout << key << (about.empty() ? "" : "\t" + about) << "\n";
+  };
+  if (what == "expressions")
+    for (const face::Expression& e : k.expressions) entry(e.name, e.description);
+  if (what == "visemes")
+    for (const face::Viseme& v : k.visemes)
+      entry(std::to_string(v.id), v.name + (v.english.empty() ? "" : ", English " + v.english) + (v.mandarin.empty() ? "" : ", Mandarin " + v.mandarin));
+  if (what == "aus")
+    for (const face::ActionUnit& a : k.actionUnits) entry(std::to_string(a.id), a.name);
+  json.endArray();
+  if (asJson) std::cout << json.text();
+  return kExitOk;
+}
+
 // The blend the flags ask for, or an exit code.
 std::optional<int> blendFromFlags(const Flags& flags, const face::FaceModel& face, float intensity, face::FaceBlend& blend) {
   if (auto name = flags.get("expression")) {
     const auto e = face.bound.expression(*name);
-    if (!e) return fail("face", "no expression '" + *name + "' in " + face.knowledge.expressionFile.string());
+    if (!e) {
+      std::vector<std::string> known;
+      for (const face::Expression& x : face.knowledge.expressions) known.push_back(x.name);
+      return fail("face", "no expression '" + *name + "' in " + face.knowledge.expressionFile.string() + didYouMean(*name, known) +
+                              " (avatara face --list expressions)");
+    }
     blend.addExpression(*e, intensity);
   } else if (auto number = flags.get("viseme")) {
     int id = 0;
@@ -71,7 +99,8 @@ std::optional<int> blendFromFlags(const Flags& flags, const face::FaceModel& fac
 const CommandHelp kHelp = {
     "avatara face --avatar FILE (--expression NAME | --viseme N | --au LIST) [--intensity X]\n"
     "                    [--out FILE.png] [--obj FILE.obj] [--json]\n"
-    "       avatara face --avatar FILE --sheet expressions|visemes --out FILE.png",
+    "       avatara face --avatar FILE --sheet expressions|visemes --out FILE.png\n"
+    "       avatara face --avatar FILE --list expressions|visemes|aus [--json]",
     "Poses the avatar's muscle face and renders it (under xvfb-run -a without a display),\n"
     "measures how far it moved, and writes the deformed avatar as OBJ."};
 
@@ -82,8 +111,16 @@ int runFace(const std::vector<std::string>& args) {
   if (auto exit = parseCommand("face", args, kFlags, kHelp, flags)) return *exit;
   const auto file = flags.get("avatar"), out = flags.get("out");
   if (!file || file->empty()) return usageError("face", "--avatar FILE is required");
+  if (auto list = flags.get("list")) {
+    if (*list != "expressions" && *list != "visemes" && *list != "aus") return usageError("face", "--list must be expressions, visemes or aus");
+    auto avatar = loadAvatarFile(*file);
+    if (!avatar) return fail("face", avatar.error().message);
+    auto face = face::loadFaceModel(*avatar);
+    if (!face) return fail("face", face.error().message);
+    return listKnowledge(face->knowledge, *list, flags.has("json"));
+  }
   const int chosen = int(flags.has("expression")) + int(flags.has("viseme")) + int(flags.has("au")) + int(flags.has("sheet"));
-  if (chosen != 1) return usageError("face", "give exactly one of --expression, --viseme, --au or --sheet");
+  if (chosen != 1) return usageError("face", "give exactly one of --expression, --viseme, --au, --sheet or --list");
   const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("face", "--view must be face, bust or body");
   const auto size = parseSize(flags.get("size").value_or(flags.has("sheet") ? "240x240" : "800x800"));

@@ -3,6 +3,7 @@
 #include <map>
 #include <sstream>
 
+#include "runtime/core/nearest_names.h"
 #include "runtime/core/utf8.h"
 #include "runtime/core/xml_file.h"
 #include "runtime/speech/mandarin_reader.h"
@@ -16,8 +17,9 @@ using pugi::xml_node;
 
 class ParseStage final : public NamedStage {
  public:
-  ParseStage(std::map<std::string, speech::ReadingFiles> readings, std::shared_ptr<const speech::ScriptConverter> scripts)
-      : NamedStage("parse"), readings_(std::move(readings)), scripts_(std::move(scripts)) {}
+  ParseStage(std::map<std::string, speech::ReadingFiles> readings, std::shared_ptr<const speech::ScriptConverter> scripts,
+             std::vector<std::string> expressions)
+      : NamedStage("parse"), readings_(std::move(readings)), scripts_(std::move(scripts)), expressions_(std::move(expressions)) {}
 
   Status process(Job& job) override {
     AVATARA_TRY(xml, XmlFile::parse(job.script, job.source));
@@ -45,6 +47,7 @@ class ParseStage final : public NamedStage {
   };
   std::map<std::string, speech::ReadingFiles> readings_;  // language → reading dictionaries
   std::shared_ptr<const speech::ScriptConverter> scripts_;
+  std::vector<std::string> expressions_;  // the face's, to check names against (empty: unchecked)
   std::shared_ptr<speech::MandarinReader> mandarin_;       // loaded when first needed
   bool mandarinFailed_ = false;
 
@@ -78,6 +81,12 @@ class ParseStage final : public NamedStage {
     const auto line = 1 + std::count(before.begin(), before.end(), '\n');
     const std::size_t column = 1 + utf8::length(newline == std::string_view::npos ? before : before.substr(newline + 1));
     return std::to_string(line) + ":" + std::to_string(column);
+  }
+
+  // A name the face does not know shows nothing: say so where it is written.
+  void checkExpression(const xml_node& node, const std::string& name) {
+    if (expressions_.empty() || std::find(expressions_.begin(), expressions_.end(), name) != expressions_.end()) return;
+    warn(node, "unknown expression '" + name + "'" + didYouMean(name, expressions_) + "; the face will not show it");
   }
 
   const speech::MandarinReader* mandarin(const xml_node& node) {
@@ -205,6 +214,7 @@ class ParseStage final : public NamedStage {
         pause.append_attribute("after") = lastWord_.c_str();
         pause.append_attribute("ms") = child.attribute("ms").as_int(child.attribute("time").as_int(300));
       } else if (name == "expression") {
+        checkExpression(child, child.attribute("name").value());
         xml_node b = behaviour("expression");
         b.append_attribute("name") = child.attribute("name").value();
         b.append_attribute("intensity") = child.attribute("intensity").as_double(1.0);
@@ -313,6 +323,7 @@ class ParseStage final : public NamedStage {
       const std::string name = node.name();
       if (name == "speech") continue;
       if (name == "faceLexeme" || name == "face") {
+        checkExpression(node, toLower(node.attribute("lexeme").value()));
         xml_node b = behaviour("expression");
         b.append_attribute("name") = toLower(node.attribute("lexeme").value()).c_str();
         b.append_attribute("intensity") = node.attribute("amount").as_double(1.0);
@@ -361,7 +372,7 @@ class ParseStage final : public NamedStage {
 }  // namespace
 
 Result<std::unique_ptr<PipelineStage>> makeParseStage(const StageContext& context, const pugi::xml_node&) {
-  return std::unique_ptr<PipelineStage>(new ParseStage(context.readings, context.chineseScripts));
+  return std::unique_ptr<PipelineStage>(new ParseStage(context.readings, context.chineseScripts, context.expressions));
 }
 
 }  // namespace avatara::pipeline

@@ -60,6 +60,9 @@ struct StageContext {
   // Simplified ↔ traditional Chinese for the Mandarin reader (plugins::OpenccScripts); without
   // it, simplified characters the reading dictionary lacks are not read.
   std::shared_ptr<const speech::ScriptConverter> chineseScripts;
+  // The expressions the avatar's face knows: a script naming another is warned about, with the
+  // nearest known names. Empty: not checked.
+  std::vector<std::string> expressions;
   double framesPerSecond = 30.0;
   // Event-based scheduling: the TTS stage decides visemes from the engine's events as it speaks
   // (the lipsync stage then has nothing left to do); time-based otherwise.

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "runtime/face/face_knowledge.h"
 #include "runtime/model/avatar.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/pipeline/stages.h"
@@ -14,6 +15,12 @@ StageContext stageContextFor(const model::Avatar& avatar, speech::TtsEngine* tts
   context.phonemeMaps = avatar.phonemeMaps();
   context.behaviourRules = avatar.behaviourRules();
   context.readings = avatar.readings();
+  for (const model::Part& part : avatar.parts) {
+    if (part.motion.face.empty()) continue;
+    const model::FaceFiles& f = part.motion.face;
+    if (auto knowledge = face::loadFaceKnowledge(f.actionUnits, f.expressions, f.visemes))
+      for (const face::Expression& e : knowledge->expressions) context.expressions.push_back(e.name);
+  }
   context.framesPerSecond = framesPerSecond;
   context.eventBased = eventBased;
   return context;
