@@ -63,6 +63,15 @@ class TestCli : public QObject {
     QVERIFY(root["landmarks"].toArray().size() >= 4);
     const QJsonArray size = root["bounds"].toObject()["size"].toArray();
     QVERIFY(std::abs(size[1].toDouble() - 1.66) < 0.01);
+    // What deforms each part: the head's muscle face, the body's skin.
+    std::map<QString, QJsonObject> deformers;
+    for (const auto part : root["parts"].toArray())
+      for (const auto d : part.toObject()["deformers"].toArray()) deformers[part.toObject()["name"].toString() + "/" + d.toObject()["kind"].toString()] = d.toObject();
+    QVERIFY(deformers.count("head/muscles") && deformers.count("body/skin"));
+    QVERIFY(deformers["head/muscles"]["channels"].toInt() >= 30);
+    QCOMPARE(deformers["body/skin"]["joints"].toInt(), 65);
+    // Floats as the floats they are: 0.5258, not 0.5257999897.
+    QVERIFY2(!run.out.contains("99999") && !run.out.contains("00000001"), run.out.left(400).constData());
   }
 
   void infoText() {
@@ -70,6 +79,7 @@ class TestCli : public QObject {
     QCOMPARE(run.code, 0);
     QVERIFY(run.out.contains("13380 vertices"));
     QVERIFY(run.out.contains("landmark nose_tip"));
+    QVERIFY(run.out.contains("muscles  ") && run.out.contains("material   skin"));
   }
 
   void badInputs() {
@@ -128,6 +138,18 @@ class TestCli : public QObject {
     run = runAvatara({"say", "--avatar", sample(), "--text", "hi", "--out", dir_.filePath("x.avi")});
     QCOMPARE(run.code, 2);
     QVERIFY2(run.err.contains(".mp4, .mov or .mkv"), run.err.constData());
+  }
+
+  void faceListsItsKnowledgeAndSuggestsNames() {
+    auto run = runAvatara({"face", "--avatar", sample(), "--list", "expressions"});
+    QCOMPARE(run.code, 0);
+    QVERIFY(run.out.count('\n') >= 60 && run.out.contains("happiness"));
+    run = runAvatara({"face", "--avatar", sample(), "--list", "visemes", "--json"});
+    QCOMPARE(run.code, 0);
+    QCOMPARE(QJsonDocument::fromJson(run.out).array().size(), 20);
+    run = runAvatara({"face", "--avatar", sample(), "--expression", "happy", "--json"});
+    QCOMPARE(run.code, 1);
+    QVERIFY2(run.err.contains("did you mean") && run.err.contains("happiness"), run.err.constData());
   }
 
   void faceJsonMeasuresASmile() {

@@ -98,7 +98,7 @@ int runPlay(const std::vector<std::string>& args) {
   if (flags.has("json")) {
     JsonWriter json;
     json.beginObject().key("clip").value(*clipFile).key("jointMap").value(player->jointMap()).key("mappedJoints").value(player->mappedJoints());
-    json.key("scale").value(double(player->scale())).key("frames").value(timeline.frames).key("fps").value(fps).key("out").value(*out);
+    json.key("scale").value(player->scale()).key("frames").value(timeline.frames).key("fps").value(fps).key("out").value(*out);
     std::cout << json.endObject().text();
   } else {
     std::cout << *out << "  (" << timeline.frames << " frames, joint map " << player->jointMap() << ", scale " << player->scale() << ")\n";

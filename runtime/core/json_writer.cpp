@@ -97,6 +97,15 @@ JsonWriter& JsonWriter::value(double number) {
   return *this;
 }
 
+JsonWriter& JsonWriter::value(float number) {
+  if (!std::isfinite(number)) return null();
+  separate();
+  char text[32];
+  const auto [end, ec] = std::to_chars(text, text + sizeof text, number);
+  out_.append(text, ec == std::errc() ? end : text);
+  return *this;
+}
+
 JsonWriter& JsonWriter::value(long long number) {
   separate();
   out_ += std::to_string(number);

@@ -20,6 +20,8 @@ class JsonWriter {
   JsonWriter& value(std::string_view text);
   JsonWriter& value(const char* text) { return value(std::string_view(text)); }
   JsonWriter& value(double number);
+  // A float in the shortest form that reads back as the float (0.5258, not 0.5257999897).
+  JsonWriter& value(float number);
   JsonWriter& value(long long number);
   JsonWriter& value(int number) { return value((long long)number); }
   JsonWriter& value(std::size_t number) { return value((long long)number); }

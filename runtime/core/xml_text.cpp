@@ -7,6 +7,13 @@
 
 namespace avatara::xml_text {
 
+std::string number(double value) {
+  if (value == 0.0) return "0";
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("0");
+}
+
 std::string number(float value, float scale) {
   if (value == 0.0f) return "0";
   const double unscaled = double(value) / double(scale);

@@ -18,6 +18,8 @@ namespace avatara::xml_text {
 // and written in another (radians written as degrees, scale = π/180), and scale 1 for plain
 // numbers. Never "-0".
 std::string number(float value, float scale = 1.0f);
+// The shortest decimal that reads back as `value` (0.7, not 0.69999999999999996).
+std::string number(double value);
 std::string vec3(const glm::vec3& v);
 
 // `text` with &, <, > and " escaped for a double-quoted attribute value.

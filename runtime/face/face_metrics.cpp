@@ -128,13 +128,13 @@ namespace {
 
 void optionalVec3(JsonWriter& json, const char* name, const std::optional<glm::vec3>& v) {
   json.key(name);
-  if (v) json.beginArray().value(double(v->x)).value(double(v->y)).value(double(v->z)).endArray();
+  if (v) json.beginArray().value(v->x).value(v->y).value(v->z).endArray();
   else json.null();
 }
 
 void optionalNumber(JsonWriter& json, const char* name, const std::optional<float>& v) {
   json.key(name);
-  if (v) json.value(double(*v));
+  if (v) json.value(*v);
   else json.null();
 }
 
@@ -144,9 +144,9 @@ std::string toJson(const FaceMeasurements& m, const FaceRig& rig, const FacePose
   JsonWriter json;
   json.beginObject().key("units").value("metre").key("regions").beginArray();
   for (const auto& r : m.regions)
-    json.beginObject().key("region").value(r.region).key("maxDisplacement").value(double(r.maxDisplacement))
-        .key("meanDisplacement").value(double(r.meanDisplacement)).endObject();
-  json.endArray().key("maxDisplacement").value(double(m.maxDisplacement));
+    json.beginObject().key("region").value(r.region).key("maxDisplacement").value(r.maxDisplacement)
+        .key("meanDisplacement").value(r.meanDisplacement).endObject();
+  json.endArray().key("maxDisplacement").value(m.maxDisplacement);
   optionalVec3(json, "mouthCornerLeft", m.mouthCornerLeft);
   optionalVec3(json, "mouthCornerRight", m.mouthCornerRight);
   optionalNumber(json, "lipGap", m.lipGap);

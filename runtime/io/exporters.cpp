@@ -114,7 +114,7 @@ std::string scheduleJson(const ExportSubject& s) {
   json.endArray();
   json.key("expressions").beginArray();
   for (const auto& e : schedule.expressions)
-    json.beginObject().key("name").value(e.name).key("intensity").value(double(e.intensity)).key("approach").value(e.approach)
+    json.beginObject().key("name").value(e.name).key("intensity").value(e.intensity).key("approach").value(e.approach)
         .key("peak").value(e.peak).key("relax").value(e.relax).key("end").value(e.end).endObject();
   json.endArray();
   json.key("head").beginArray();
@@ -134,7 +134,7 @@ std::string scheduleJson(const ExportSubject& s) {
           .key("stroke").value(u.stroke - lead).key("requested").value(u.requested - lead).key("end").value(u.end - lead).endObject();
   else
     for (const auto& g : schedule.gestures)
-      json.beginObject().key("function").value(g.kind).key("stroke").value(g.stroke).key("intensity").value(double(g.intensity)).endObject();
+      json.beginObject().key("function").value(g.kind).key("stroke").value(g.stroke).key("intensity").value(g.intensity).endObject();
   json.endArray();
   json.endObject();
   return json.text();

@@ -2,7 +2,10 @@
 
 #include <cstdio>
 
+#include <optional>
+
 #include "runtime/body/rig.h"
+#include "runtime/face/muscle_layout.h"
 #include "runtime/core/json_writer.h"
 #include "runtime/model/avatar.h"
 
@@ -11,7 +14,7 @@ namespace avatara::model {
 namespace {
 
 void vec3(JsonWriter& json, const glm::vec3& v) {
-  json.beginArray().value(double(v.x)).value(double(v.y)).value(double(v.z)).endArray();
+  json.beginArray().value(v.x).value(v.y).value(v.z).endArray();
 }
 
 std::string text(const glm::vec3& v) {
@@ -20,13 +23,38 @@ std::string text(const glm::vec3& v) {
   return buffer;
 }
 
+// What deforms a part: its muscle face (counted from the layout, partners mirrored as the face
+// model builds them) and the skin its body's rig moves.
+struct Deformers {
+  std::optional<face::MuscleLayout> face;
+  std::string faceError;
+  const body::Rig* skin = nullptr;
+};
+
+Deformers deformersOf(const Avatar& avatar, const Part& part) {
+  Deformers d;
+  if (!part.motion.face.empty()) {
+    auto layout = face::loadMuscleLayout(part.motion.face.muscles);
+    if (layout) {
+      face::mirrorPartners(*layout);
+      d.face = std::move(*layout);
+    } else {
+      d.faceError = layout.error().message;
+    }
+  }
+  if (const body::Rig* rig = avatar.rig())
+    for (const MeshInstance& m : part.geometry.meshes)
+      if (m.id == rig->mesh) d.skin = rig;
+  return d;
+}
+
 }  // namespace
 
 std::string avatarReportJson(const Avatar& avatar) {
   JsonWriter json;
   json.beginObject();
   json.key("name").value(avatar.name).key("description").value(avatar.description.string()).key("units").value(avatar.units);
-  json.key("metresPerUnit").value(double(avatar.metresPerUnit));
+  json.key("metresPerUnit").value(avatar.metresPerUnit);
   const geometry::Aabb box = avatar.bounds();
   json.key("bounds").beginObject();
   json.key("min");
@@ -51,7 +79,36 @@ std::string avatarReportJson(const Avatar& avatar) {
       if (!r.material.empty()) json.key("material").value(r.material);
       json.endObject();
     }
-    json.endArray().endObject();
+    json.endArray().key("deformers").beginArray();
+    const Deformers d = deformersOf(avatar, part);
+    if (d.face) {
+      const std::size_t channels = d.face->linear.size() + d.face->sphincters.size() + d.face->rotators.size();
+      json.beginObject().key("kind").value("muscles").key("mesh").value(d.face->mesh).key("channels").value(channels);
+      json.key("linear").value(d.face->linear.size()).key("sphincters").value(d.face->sphincters.size());
+      json.key("rotators").value(d.face->rotators.size()).key("layout").value(part.motion.face.muscles.string());
+      json.key("actionUnits").value(part.motion.face.actionUnits.string()).key("expressions").value(part.motion.face.expressions.string());
+      json.key("visemes").value(part.motion.face.visemes.string()).endObject();
+    } else if (!d.faceError.empty()) {
+      json.beginObject().key("kind").value("muscles").key("error").value(d.faceError).endObject();
+    }
+    if (d.skin)
+      json.beginObject().key("kind").value("skin").key("mesh").value(d.skin->mesh).key("joints").value(d.skin->skeleton.size()).endObject();
+    json.endArray().key("speech").beginObject();
+    const auto files = [&](const char* name, const std::map<std::string, std::filesystem::path>& byLanguage) {
+      json.key(name).beginObject();
+      for (const auto& [language, file] : byLanguage) json.key(language).value(file.string());
+      json.endObject();
+    };
+    files("phonemeMaps", part.motion.phonemeMaps);
+    files("behaviourRules", part.motion.behaviourRules);
+    json.key("readings").beginObject();
+    for (const auto& [language, r] : part.motion.readings) {
+      json.key(language).beginObject().key("readings").value(r.readings.string());
+      if (!r.words.empty()) json.key("words").value(r.words.string());
+      json.endObject();
+    }
+    json.endObject().endObject();
+    json.endObject();
   }
   json.endArray().key("landmarks").beginArray();
   for (const Part& part : avatar.parts)
@@ -86,11 +143,6 @@ std::string avatarReportJson(const Avatar& avatar) {
 
 std::string avatarReportText(const Avatar& avatar) {
   std::string out;
-  if (const body::Rig* rig = avatar.rig()) {
-    out += "skeleton   " + std::to_string(rig->skeleton.size()) + " joints on mesh " + rig->mesh + ", " +
-           std::to_string(rig->envelopes.size()) + " envelopes, " + std::to_string(rig->markers.size()) + " markers\n";
-    for (const auto& [name, p] : rig->markers) out += "  marker   " + name + " " + text(p) + "\n";
-  }
   const geometry::Aabb box = avatar.bounds();
   out += "avatar     " + avatar.name + "  (" + avatar.description.string() + ")\n";
   out += "units      " + avatar.units + "\n";
@@ -108,7 +160,26 @@ std::string avatarReportText(const Avatar& avatar) {
     for (const Landmark& l : part.geometry.landmarks)
       out += "  landmark " + l.name + " " + text(l.position) +
              (l.vertex ? "  vertex " + std::to_string(*l.vertex) + " of " + l.mesh : "") + "\n";
+    const Deformers d = deformersOf(avatar, part);
+    if (d.face)
+      out += "  muscles  " + std::to_string(d.face->linear.size() + d.face->sphincters.size() + d.face->rotators.size()) +
+             " channels on " + d.face->mesh + ": " + std::to_string(d.face->linear.size()) + " linear, " +
+             std::to_string(d.face->sphincters.size()) + " sphincter, " + std::to_string(d.face->rotators.size()) + " rotators\n";
+    else if (!d.faceError.empty())
+      out += "  muscles  cannot be read: " + d.faceError + "\n";
+    if (d.skin) out += "  skin     " + d.skin->mesh + ", " + std::to_string(d.skin->skeleton.size()) + " joints\n";
+    for (const auto& [language, file] : part.motion.phonemeMaps) out += "  speech   " + language + " phonemes " + file.string() + "\n";
+    for (const auto& [language, file] : part.motion.behaviourRules) out += "  speech   " + language + " rules " + file.string() + "\n";
+    for (const auto& [language, r] : part.motion.readings)
+      out += "  speech   " + language + " reading " + r.readings.string() + (r.words.empty() ? "" : ", words " + r.words.string()) + "\n";
   }
+  if (const body::Rig* rig = avatar.rig()) {
+    out += "skeleton   " + std::to_string(rig->skeleton.size()) + " joints on mesh " + rig->mesh + ", " +
+           std::to_string(rig->envelopes.size()) + " envelopes, " + std::to_string(rig->markers.size()) + " markers\n";
+    for (const auto& [name, p] : rig->markers) out += "  marker   " + name + " " + text(p) + "\n";
+  }
+  for (const Material& m : avatar.materials)
+    out += "material   " + m.id + ": diffuse " + text(m.diffuse) + (m.diffuseMap.empty() ? "" : ", texture " + (m.diffuseMap.file.empty() ? m.diffuseMap.name + " (embedded)" : m.diffuseMap.file.string())) + "\n";
   return out;
 }
 

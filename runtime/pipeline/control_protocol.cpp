@@ -6,6 +6,7 @@
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/number.h"
 #include "runtime/core/xml_file.h"
+#include "runtime/core/xml_text.h"
 
 namespace avatara::pipeline {
 
@@ -17,7 +18,7 @@ using pugi::xml_node;
 constexpr double kLatest = 1e6;
 
 void appendTimes(xml_node node, std::initializer_list<std::pair<const char*, double>> times) {
-  for (const auto& [name, value] : times) node.append_attribute(name) = value;
+  for (const auto& [name, value] : times) node.append_attribute(name) = xml_text::number(value).c_str();
 }
 
 // Reads the attributes of one command, remembering the first problem.
@@ -72,8 +73,8 @@ void writeControlProtocol(const Schedule& s, pugi::xml_document& into) {
   into.reset();
   xml_node protocol = into.append_child("control-protocol");
   protocol.append_attribute("version") = kControlProtocolVersion;
-  protocol.append_attribute("audio-offset") = s.audioOffset;
-  protocol.append_attribute("duration") = s.duration;
+  protocol.append_attribute("audio-offset") = xml_text::number(s.audioOffset).c_str();
+  protocol.append_attribute("duration") = xml_text::number(s.duration).c_str();
   if (!s.blinks) protocol.append_attribute("blinks") = "off";
   if (!s.life) protocol.append_attribute("life") = "off";
   for (const ScheduledWord& w : s.words) {
@@ -85,14 +86,14 @@ void writeControlProtocol(const Schedule& s, pugi::xml_document& into) {
   for (const ScheduledExpression& e : s.expressions) {
     xml_node n = protocol.append_child("expression");
     n.append_attribute("name") = e.name.c_str();
-    n.append_attribute("intensity") = e.intensity;
+    n.append_attribute("intensity") = xml_text::number(e.intensity).c_str();
     appendTimes(n, {{"approach", e.approach}, {"peak", e.peak}, {"relax", e.relax}, {"end", e.end}});
   }
   for (const ScheduledMovement& g : s.gestures) {
     xml_node n = protocol.append_child("gesture");
     n.append_attribute("function") = g.kind.c_str();
     appendTimes(n, {{"start", g.start}, {"stroke", g.stroke}, {"end", g.end}});
-    n.append_attribute("intensity") = g.intensity;
+    n.append_attribute("intensity") = xml_text::number(g.intensity).c_str();
   }
   for (const ScheduledMovement& h : s.head) {
     xml_node n = protocol.append_child("head");

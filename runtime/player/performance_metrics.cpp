@@ -51,7 +51,7 @@ template <typename T>
 void optionalNumber(JsonWriter& json, const char* name, const std::optional<T>& v) {
   json.key(name);
   if (!v) json.null();
-  else if constexpr (std::is_floating_point_v<T>) json.value(double(*v));
+  else if constexpr (std::is_floating_point_v<T>) json.value(*v);
   else json.value(*v);
 }
 
@@ -283,8 +283,8 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
     optionalNumber(json, "shoulderVolumeLeft", m.shoulderVolume[1]);
     optionalNumber(json, "exposedEyeball", m.exposedEyeball);
     optionalNumber(json, "invertedTriangles", m.invertedTriangles);
-    json.key("gazeYaw").value(double(m.gazeYaw)).key("gazePitch").value(double(m.gazePitch));
-    json.key("blink").value(double(m.blink)).endObject();
+    json.key("gazeYaw").value(m.gazeYaw).key("gazePitch").value(m.gazePitch);
+    json.key("blink").value(m.blink).endObject();
     if (m.lipGap) lipMax = std::max(lipMax, *m.lipGap);
     for (const auto& offset : m.eyeballOffset)
       if (offset) eyeMax = std::max(eyeMax, *offset);
@@ -303,7 +303,7 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   }
   json.endArray().key("summary").beginObject().key("frames").value(frames_.size()).key("blinks").value(blinks);
   json.key("blinksPerMinute").value(last > first ? 60.0 * double(blinks) / (last - first) : 0.0);
-  json.key("widestLipGap").value(double(lipMax)).key("worstEyeballOffset").value(double(eyeMax));
+  json.key("widestLipGap").value(lipMax).key("worstEyeballOffset").value(eyeMax);
   optionalNumber(json, "smallestShoulderVolume", shoulderMin);
   optionalNumber(json, "mostExposedEyeball", exposedMax);
   optionalNumber(json, "mostInvertedTriangles", invertedMax);
