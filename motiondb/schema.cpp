@@ -118,6 +118,16 @@ constexpr Seed kFunctions[] = {
     {"rest", nullptr, "idle/rest: standing, breathing; fills the time between gestures"},
 };
 
+}  // namespace
+
+std::vector<std::string> seededFunctionNames() {
+  std::vector<std::string> names;
+  for (const Seed& f : kFunctions) names.push_back(f.name);
+  return names;
+}
+
+namespace {
+
 Status seedFunctions(const Connection& db) {
   AVATARA_TRY(insert, db.prepare("INSERT OR IGNORE INTO functions (name, gesture_type, description) VALUES (?1, ?2, ?3)"));
   for (const Seed& f : kFunctions) {

@@ -3,6 +3,9 @@
 // than written into. Opening a database of an older version migrates it in one transaction.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "motiondb/sqlite.h"
 
 namespace avatara::motiondb {
@@ -10,6 +13,9 @@ namespace avatara::motiondb {
 // 'AVDB'
 inline constexpr long long kApplicationId = 0x41564442;
 inline constexpr int kSchemaVersion = 3;
+
+// The communicative functions every new database starts with (its taxonomy's seed).
+std::vector<std::string> seededFunctionNames();
 
 // Creates the current schema in an empty file and seeds the function taxonomy.
 Status createSchema(const Connection& db);

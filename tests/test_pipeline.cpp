@@ -216,10 +216,12 @@ class TestPipeline : public QObject {
     }
   }
 
-  // An expression the face does not know is named where it is written, with the names meant.
-  void anUnknownExpressionIsWarnedAbout() {
+  // An expression the face does not know, or a gesture function outside the taxonomy, is named
+  // where it is written, with the names meant.
+  void unknownNamesAreWarnedAbout() {
     pipeline::StageContext context = context_;
     context.expressions = {"happiness", "joy", "sadness", "interest"};
+    context.gestureFunctions = {"greeting", "farewell", "offer"};
     auto p = pipeline::Pipeline::standard(pipeline::StageRegistry::withBuiltins(), context);
     QVERIFY(p.ok());
     auto job = (*p)->submit(pipeline::scriptJob("<script version=\"1\">\n<sentence><expression name=\"happy\">Great</expression> news.</sentence>\n</script>",
@@ -230,6 +232,10 @@ class TestPipeline : public QObject {
              job->warnings[0].c_str());
     auto known = (*p)->submit(pipeline::scriptJob("<script version=\"1\"><sentence><expression name=\"joy\">Great</expression>.</sentence></script>", "ok.xml")).get();
     QVERIFY(known.ok() && known->warnings.empty());
+    auto wave = (*p)->submit(pipeline::scriptJob("<script version=\"1\"><sentence><gesture function=\"greet\">Hello</gesture>.</sentence></script>", "wave.xml")).get();
+    QVERIFY(wave.ok());
+    QCOMPARE(wave->warnings.size(), std::size_t(1));
+    QVERIFY2(wave->warnings[0].find("unknown gesture function 'greet' (did you mean greeting?)") != std::string::npos, wave->warnings[0].c_str());
   }
 
   void gazeIsScheduledOnItsWord() {

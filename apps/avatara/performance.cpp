@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "motiondb/schema.h"
 #include "plugins/opencc/opencc_scripts.h"
 
 namespace avatara::cli {
@@ -30,6 +31,7 @@ Result<pipeline::ScheduleRequest> performanceRequest(const Flags& flags) {
   if (!numberFlag(flags, "fps", 5.0, 120.0, r.framesPerSecond)) return Error{"--fps must be 5..120"};
   // Without OpenCC simplified characters the reading dictionary lacks go unread; the parse
   // stage names each, so this is a warning, not a failure.
+  r.gestureFunctions = motiondb::seededFunctionNames();
   auto scripts = plugins::OpenccScripts::create();
   if (scripts) r.chineseScripts = *scripts;
   else std::cerr << "avatara: warning: " << scripts.error().message << "\n";

@@ -18,8 +18,12 @@ using pugi::xml_node;
 class ParseStage final : public NamedStage {
  public:
   ParseStage(std::map<std::string, speech::ReadingFiles> readings, std::shared_ptr<const speech::ScriptConverter> scripts,
-             std::vector<std::string> expressions)
-      : NamedStage("parse"), readings_(std::move(readings)), scripts_(std::move(scripts)), expressions_(std::move(expressions)) {}
+             std::vector<std::string> expressions, std::vector<std::string> functions)
+      : NamedStage("parse"),
+        readings_(std::move(readings)),
+        scripts_(std::move(scripts)),
+        expressions_(std::move(expressions)),
+        functions_(std::move(functions)) {}
 
   Status process(Job& job) override {
     AVATARA_TRY(xml, XmlFile::parse(job.script, job.source));
@@ -48,6 +52,7 @@ class ParseStage final : public NamedStage {
   std::map<std::string, speech::ReadingFiles> readings_;  // language → reading dictionaries
   std::shared_ptr<const speech::ScriptConverter> scripts_;
   std::vector<std::string> expressions_;  // the face's, to check names against (empty: unchecked)
+  std::vector<std::string> functions_;    // gesture functions likewise
   std::shared_ptr<speech::MandarinReader> mandarin_;       // loaded when first needed
   bool mandarinFailed_ = false;
 
@@ -83,10 +88,15 @@ class ParseStage final : public NamedStage {
     return std::to_string(line) + ":" + std::to_string(column);
   }
 
-  // A name the face does not know shows nothing: say so where it is written.
+  // A name the face or the motion database does not know shows nothing: say so where it is
+  // written.
   void checkExpression(const xml_node& node, const std::string& name) {
     if (expressions_.empty() || std::find(expressions_.begin(), expressions_.end(), name) != expressions_.end()) return;
     warn(node, "unknown expression '" + name + "'" + didYouMean(name, expressions_) + "; the face will not show it");
+  }
+  void checkFunction(const xml_node& node, const std::string& name) {
+    if (functions_.empty() || std::find(functions_.begin(), functions_.end(), name) != functions_.end()) return;
+    warn(node, "unknown gesture function '" + name + "'" + didYouMean(name, functions_) + "; no gesture will be made for it");
   }
 
   const speech::MandarinReader* mandarin(const xml_node& node) {
@@ -224,6 +234,7 @@ class ParseStage final : public NamedStage {
         else utterance_.remove_child(b);
         pending_.erase(std::remove_if(pending_.begin(), pending_.end(), [&](auto& p) { return p.behaviour == b; }), pending_.end());
       } else if (name == "gesture") {
+        checkFunction(child, child.attribute("function").value());
         xml_node b = behaviour("gesture");
         b.append_attribute("function") = child.attribute("function").value();
         if (child.attribute("intensity")) b.append_attribute("intensity") = std::clamp(child.attribute("intensity").as_double(1.0), 0.0, 1.0);
@@ -340,7 +351,9 @@ class ParseStage final : public NamedStage {
         b.append_attribute("start") = resolve(node, "start").c_str();
       } else if (name == "gesture") {
         xml_node b = behaviour("gesture");
-        b.append_attribute("function") = toLower(node.attribute("lexeme") ? node.attribute("lexeme").value() : node.attribute("type").value()).c_str();
+        const std::string function = toLower(node.attribute("lexeme") ? node.attribute("lexeme").value() : node.attribute("type").value());
+        checkFunction(node, function);
+        b.append_attribute("function") = function.c_str();
         b.append_attribute("stroke") = resolve(node, node.attribute("stroke") ? "stroke" : "start").c_str();
       } else {
         warn(node, "BML behaviour <" + name + "> is not supported; skipped");
@@ -372,7 +385,8 @@ class ParseStage final : public NamedStage {
 }  // namespace
 
 Result<std::unique_ptr<PipelineStage>> makeParseStage(const StageContext& context, const pugi::xml_node&) {
-  return std::unique_ptr<PipelineStage>(new ParseStage(context.readings, context.chineseScripts, context.expressions));
+  return std::unique_ptr<PipelineStage>(
+      new ParseStage(context.readings, context.chineseScripts, context.expressions, context.gestureFunctions));
 }
 
 }  // namespace avatara::pipeline

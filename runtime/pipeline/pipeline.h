@@ -63,6 +63,9 @@ struct StageContext {
   // The expressions the avatar's face knows: a script naming another is warned about, with the
   // nearest known names. Empty: not checked.
   std::vector<std::string> expressions;
+  // The communicative functions gestures may name (the motion database's taxonomy); a script
+  // naming another is warned about likewise. Empty: not checked.
+  std::vector<std::string> gestureFunctions;
   double framesPerSecond = 30.0;
   // Event-based scheduling: the TTS stage decides visemes from the engine's events as it speaks
   // (the lipsync stage then has nothing left to do); time-based otherwise.

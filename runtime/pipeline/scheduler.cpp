@@ -35,6 +35,7 @@ Result<std::unique_ptr<Scheduler>> Scheduler::create(const model::Avatar& avatar
   s->request_ = request;
   StageContext context = stageContextFor(avatar, &tts, request.framesPerSecond, request.eventBased);
   context.chineseScripts = request.chineseScripts;
+  context.gestureFunctions = request.gestureFunctions;
   if (request.config) {
     AVATARA_TRY(p, Pipeline::fromConfig(*request.config, registry, context));
     s->pipeline_ = std::move(p);

@@ -25,6 +25,8 @@ struct ScheduleRequest {
   bool eventBased = false;  // visemes from the TTS's events as it speaks
   // Simplified ↔ traditional Chinese for reading Chinese characters (plugins::OpenccScripts).
   std::shared_ptr<const speech::ScriptConverter> chineseScripts;
+  // The gesture functions a script may name (motiondb's taxonomy); empty: not checked.
+  std::vector<std::string> gestureFunctions;
 };
 
 // The stages' surroundings taken from the avatar description.
