@@ -317,9 +317,9 @@ void MandarinReader::readHan(std::string_view original, std::size_t offset, Mand
     }
     if (!chosen) return {};
     const std::vector<std::string> syl = split(chosen->pinyin);
-    std::vector<ReadSyllable> out;
-    for (std::size_t m = 0; m < syl.size(); ++m) out.push_back({written[i + m], syl[m], true, false, false});
-    return out;
+    std::vector<ReadSyllable> read;
+    for (std::size_t m = 0; m < syl.size(); ++m) read.push_back({written[i + m], syl[m], true, false, false});
+    return read;
   };
 
   std::vector<ReadSyllable> clause;
