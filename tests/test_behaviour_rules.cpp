@@ -2,13 +2,13 @@
 // the words negate, not on 散步 for its syllable bu4 nor on a tag question; a greeting where a
 // sentence greets, not on 好 in "the weather is good" nor on "this morning"; nods on answers.
 // Runs the pipeline's parse and recommend stages only: the rules need words, not sound.
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <QtTest>
 
 #include "fixtures/sample_files.h"
+#include "fixtures/tsv.h"
 #include "runtime/core/text.h"
 #include "runtime/pipeline/stages.h"
 
@@ -26,15 +26,10 @@ struct Sample {
 };
 
 std::vector<Sample> loadSamples(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) qFatal("cannot read %s", file.c_str());
   std::vector<Sample> samples;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto tab = line.find('\t');
-    if (tab == std::string::npos) qFatal("%s: no tab in '%s'", file.c_str(), line.c_str());
-    Sample s{line.substr(0, tab), {}};
-    std::istringstream items(line.substr(tab + 1));
+  for (const auto& [sentence, expected] : test::readTsv(file)) {
+    Sample s{sentence, {}};
+    std::istringstream items(expected);
     for (std::string item; items >> item;) {
       if (item == "-") continue;
       const auto colon = item.find(':');

@@ -1,7 +1,6 @@
 // Reading Chinese text aloud: measured against hand-checked standard readings of common words
 // and sentences (tests/data/mandarin), with the reading the avatar uses and two simpler ones it
 // is compared with in docs/speech.md; and the rules of tone and number one by one.
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -10,6 +9,7 @@
 #include "plugins/opencc/opencc_scripts.h"
 #include "runtime/speech/mandarin_numbers.h"
 #include "runtime/speech/mandarin_reader.h"
+#include "fixtures/tsv.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -22,21 +22,15 @@ struct Sample {
 };
 
 std::vector<Sample> loadSamples(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) qFatal("cannot read %s", file.c_str());
   std::vector<Sample> samples;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto tab = line.find('\t');
-    if (tab == std::string::npos) qFatal("%s: no tab in '%s'", file.c_str(), line.c_str());
-    Sample s{line.substr(0, tab), {}};
-    std::istringstream syllables(line.substr(tab + 1));
+  for (const auto& [text, reading] : test::readTsv(file)) {
+    Sample s{text, {}};
+    std::istringstream syllables(reading);
     for (std::string syllable; syllables >> syllable;) {
       std::vector<std::string> accepted;
       std::istringstream alternatives(syllable);
       for (std::string a; std::getline(alternatives, a, '|');) accepted.push_back(a);
-      // "dao5|dao4"; a bare tone digit after the bar keeps the syllable: "shang5|4" is not used.
-      s.syllables.push_back(accepted);
+      s.syllables.push_back(accepted);  // "dao5|dao4"
     }
     samples.push_back(std::move(s));
   }

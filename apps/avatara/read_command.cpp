@@ -63,7 +63,7 @@ int runRead(const std::vector<std::string>& args) {
     const speech::MandarinReading reading = reader->read(lines[l]);
     for (const auto& c : reading.unread) {
       ++unread;
-      std::cerr << "avatara read: warning: " << source << ":" << l + 1 << ":" << utf8::length(std::string_view(lines[l]).substr(0, c.offset)) + 1
+      std::cerr << "avatara read: warning: " << source << ":" << l + 1 << ":" << utf8::lineColumn(lines[l], c.offset).column
                 << ": the Chinese character '" << c.character << "' has no reading; skipped\n";
     }
     if (!flags.has("json")) {

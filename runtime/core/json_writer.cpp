@@ -88,7 +88,9 @@ void JsonWriter::writeString(std::string_view text) {
   out_ += '"';
 }
 
-JsonWriter& JsonWriter::value(double number) {
+// The shortest form that reads back as the number in its own type.
+template <typename Real>
+JsonWriter& JsonWriter::real(Real number) {
   if (!std::isfinite(number)) return null();
   separate();
   char text[32];
@@ -97,14 +99,8 @@ JsonWriter& JsonWriter::value(double number) {
   return *this;
 }
 
-JsonWriter& JsonWriter::value(float number) {
-  if (!std::isfinite(number)) return null();
-  separate();
-  char text[32];
-  const auto [end, ec] = std::to_chars(text, text + sizeof text, number);
-  out_.append(text, ec == std::errc() ? end : text);
-  return *this;
-}
+JsonWriter& JsonWriter::value(double number) { return real(number); }
+JsonWriter& JsonWriter::value(float number) { return real(number); }
 
 JsonWriter& JsonWriter::value(long long number) {
   separate();

@@ -34,6 +34,8 @@ class JsonWriter {
  private:
   void separate();
   void close(char bracket);
+  template <typename Real>
+  JsonWriter& real(Real number);
   void writeString(std::string_view text);
   std::string out_;
   struct Level {

@@ -43,6 +43,23 @@ inline std::size_t length(std::string_view s) {
   return n;
 }
 
+// The 1-based line and column, in characters, of byte `offset` of `text`, as editors count.
+struct LineColumn {
+  std::size_t line = 1, column = 1;
+};
+inline LineColumn lineColumn(std::string_view text, std::size_t offset) {
+  const std::string_view before = text.substr(0, offset);
+  LineColumn at;
+  std::size_t lineStart = 0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (before[i] == '\n') {
+      ++at.line;
+      lineStart = i + 1;
+    }
+  at.column = 1 + length(before.substr(lineStart));
+  return at;
+}
+
 // A CJK unified ideograph (with the extensions and compatibility block).
 inline bool isHan(char32_t c) {
   return (c >= 0x4E00 && c <= 0x9FFF) || (c >= 0x3400 && c <= 0x4DBF) || (c >= 0x20000 && c <= 0x2EBEF) ||

@@ -96,11 +96,8 @@ int XmlFile::columnOf(const pugi::xml_node& node) const {
 std::string XmlFile::positionIn(const pugi::xml_node& text, std::size_t offset) const {
   const std::ptrdiff_t start = text.offset_debug();
   if (start < 0 || !source_) return std::to_string(lineOf(text)) + ":" + std::to_string(columnOf(text));
-  const std::size_t at = std::min(std::size_t(start) + offset, source_->size());
-  const auto line = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), at) - lineStarts_.begin();
-  const std::size_t lineStart = lineStarts_[std::size_t(line - 1)];
-  const std::size_t column = utf8::length(std::string_view(*source_).substr(lineStart, at - lineStart)) + 1;
-  return std::to_string(line) + ":" + std::to_string(column);
+  const utf8::LineColumn at = utf8::lineColumn(*source_, std::size_t(start) + offset);
+  return std::to_string(at.line) + ":" + std::to_string(at.column);
 }
 
 Error XmlFile::error(const pugi::xml_node& node, const std::string& what) const {

@@ -81,22 +81,22 @@ class ParseStage final : public NamedStage {
   // a textJob wraps (its one text node is that text, unescaped).
   std::string positionIn(const xml_node& node, const std::string& value, std::size_t offset) const {
     if (!job_->plainText) return xml_->positionIn(node, offset);
-    const std::string_view before = std::string_view(value).substr(0, offset);
-    const std::size_t newline = before.rfind('\n');
-    const auto line = 1 + std::count(before.begin(), before.end(), '\n');
-    const std::size_t column = 1 + utf8::length(newline == std::string_view::npos ? before : before.substr(newline + 1));
-    return std::to_string(line) + ":" + std::to_string(column);
+    const utf8::LineColumn at = utf8::lineColumn(value, offset);
+    return std::to_string(at.line) + ":" + std::to_string(at.column);
   }
 
   // A name the face or the motion database does not know shows nothing: say so where it is
   // written.
+  void checkName(const xml_node& node, const std::string& name, const std::vector<std::string>& known, const char* what,
+                 const char* consequence) {
+    if (known.empty() || std::find(known.begin(), known.end(), name) != known.end()) return;
+    warn(node, std::string("unknown ") + what + " '" + name + "'" + didYouMean(name, known) + "; " + consequence);
+  }
   void checkExpression(const xml_node& node, const std::string& name) {
-    if (expressions_.empty() || std::find(expressions_.begin(), expressions_.end(), name) != expressions_.end()) return;
-    warn(node, "unknown expression '" + name + "'" + didYouMean(name, expressions_) + "; the face will not show it");
+    checkName(node, name, expressions_, "expression", "the face will not show it");
   }
   void checkFunction(const xml_node& node, const std::string& name) {
-    if (functions_.empty() || std::find(functions_.begin(), functions_.end(), name) != functions_.end()) return;
-    warn(node, "unknown gesture function '" + name + "'" + didYouMean(name, functions_) + "; no gesture will be made for it");
+    checkName(node, name, functions_, "gesture function", "no gesture will be made for it");
   }
 
   const speech::MandarinReader* mandarin(const xml_node& node) {

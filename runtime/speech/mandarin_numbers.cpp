@@ -54,6 +54,15 @@ bool countsWith(std::string_view rest) {
   return false;
 }
 
+// The digits from byte `i` on, appended to `digits`; gives the byte after them.
+std::size_t readDigits(std::string_view text, std::size_t i, std::string& digits) {
+  while (auto d = digitAt(text, i)) {
+    digits += char('0' + d->first);
+    i += d->second;
+  }
+  return i;
+}
+
 std::string digitByDigit(std::string_view digits, bool phone) {
   std::string out;
   for (char d : digits) out += phone && d == '1' ? "幺" : kDigit[d - '0'];
@@ -87,40 +96,23 @@ std::string chineseAmount(unsigned long long n) {
 
 std::optional<WrittenNumber> readNumber(std::string_view text, std::size_t at) {
   std::string digits;
-  std::size_t i = at;
-  while (auto d = digitAt(text, i)) {
-    digits += char('0' + d->first);
-    i += d->second;
-  }
+  std::size_t i = readDigits(text, at, digits);
   if (digits.empty()) return std::nullopt;
   WrittenNumber number;
   // Groups joined by hyphens are a telephone or account number: 010-6512-3456.
   if (i + 1 < text.size() && text[i] == '-' && digitAt(text, i + 1)) {
-    while (i + 1 < text.size() && text[i] == '-' && digitAt(text, i + 1)) {
-      ++i;
-      while (auto d = digitAt(text, i)) {
-        digits += char('0' + d->first);
-        i += d->second;
-      }
-    }
+    while (i + 1 < text.size() && text[i] == '-' && digitAt(text, i + 1)) i = readDigits(text, i + 1, digits);
     number.chinese = digitByDigit(digits, true);
     number.length = i - at;
     return number;
   }
   // A decimal part: "3.5" → 三点五.
   std::string fraction;
-  if (i + 1 < text.size() && (text[i] == '.') && digitAt(text, i + 1)) {
-    std::size_t j = i + 1;
-    while (auto d = digitAt(text, j)) {
-      fraction += char('0' + d->first);
-      j += d->second;
-    }
-    i = j;
-  }
+  if (i + 1 < text.size() && text[i] == '.' && digitAt(text, i + 1)) i = readDigits(text, i + 1, fraction);
   const std::string_view rest = text.substr(i);
   const bool percent = !rest.empty() && (rest[0] == '%' || rest.rfind("％", 0) == 0);
   const bool year = fraction.empty() && digits.size() == 4 && rest.rfind("年", 0) == 0;
-  const bool name = fraction.empty() && !percent && (digits.size() > 12 || digits.size() >= 7 || (digits.size() > 1 && digits[0] == '0'));
+  const bool name = fraction.empty() && !percent && (digits.size() >= 7 || (digits.size() > 1 && digits[0] == '0'));
   if (year) {
     number.chinese = digitByDigit(digits, false);
   } else if (name) {

@@ -31,13 +31,6 @@ const char* asciiPunctuation(char32_t c) {
   }
 }
 
-std::string toneless(const std::string& pinyin) {
-  std::string out;
-  for (char c : pinyin)
-    if (c < '0' || c > '9') out += c;
-  return out;
-}
-
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   std::size_t i = 0;

@@ -34,12 +34,6 @@ bool isDigit(const std::string& c) {
 
 bool isNumeral(const std::string& c) { return isDigit(c) || isOneOf(c, {"百", "千", "万", "萬", "亿", "億"}); }
 
-std::string toneless(const std::string& pinyin) {
-  std::string s = pinyin;
-  while (!s.empty() && s.back() >= '0' && s.back() <= '9') s.pop_back();
-  return s;
-}
-
 // The tone a syllable is said with before sandhi: a neutral tone counts as the tone its
 // character has when stressed, which for the measure words and suffixes that follow 一 and 不
 // (个, 下, 是) is nearly always the fourth.
@@ -88,6 +82,13 @@ void sandhiOfBu(std::vector<ReadSyllable>& clause, std::size_t i) {
 
 int toneOf(const std::string& pinyin) {
   return !pinyin.empty() && pinyin.back() >= '1' && pinyin.back() <= '5' ? pinyin.back() - '0' : 0;
+}
+
+std::string toneless(const std::string& pinyin) {
+  std::string out;
+  for (char c : pinyin)
+    if (c < '0' || c > '9') out += c;
+  return out;
 }
 
 std::string withTone(const std::string& pinyin, int tone) { return toneless(pinyin) + std::to_string(tone); }

@@ -21,6 +21,8 @@ struct ReadSyllable {
 // The tone digit of a syllable (5 for the neutral tone, 0 when it has none).
 int toneOf(const std::string& pinyin);
 std::string withTone(const std::string& pinyin, int tone);
+// Without tone digits: "jin1 tian1" → "jin tian".
+std::string toneless(const std::string& pinyin);
 
 // Applies the rules to one clause (a run of Chinese characters between punctuation).
 void applyToneRules(std::vector<ReadSyllable>& clause);
