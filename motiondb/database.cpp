@@ -1,5 +1,8 @@
 #include "motiondb/database.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -18,15 +21,10 @@ using namespace detail;
 namespace fs = std::filesystem;
 
 Result<std::string> hashFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return errorAt(file.string(), "cannot be read");
+  AVATARA_TRY(bytes, readFileBounded(file, limits::kMaxMotionBytes, "a clip"));
   XXH3_state_t* state = XXH3_createState();
   XXH3_128bits_reset(state);
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), std::streamsize(buffer.size()));
-    XXH3_128bits_update(state, buffer.data(), std::size_t(in.gcount()));
-  }
+  XXH3_128bits_update(state, bytes.data(), bytes.size());
   const XXH128_hash_t h = XXH3_128bits_digest(state);
   XXH3_freeState(state);
   char hex[33];
@@ -40,10 +38,8 @@ Result<Database> Database::create(const fs::path& file, const std::string& skele
   if (fs::exists(file, ec)) return errorAt(file.string(), "already exists (avatara db init makes a new database)");
   std::string jointMaps = "<joint-maps version=\"1\"/>";
   if (!jointMapsFile.empty()) {
-    std::ifstream in(jointMapsFile, std::ios::binary);
-    std::ostringstream text;
-    if (!in || !(text << in.rdbuf())) return errorAt(jointMapsFile.string(), "cannot be read (joint maps)");
-    jointMaps = text.str();
+    AVATARA_TRY(text, readFileBounded(jointMapsFile, limits::kMaxDescriptionBytes, "joint maps"));
+    jointMaps = std::move(text);
   }
   // Built under a temporary name and renamed, so a failed init leaves no half-made database.
   AVATARA_TRY(reserved, AtomicFile::reserve(file));

@@ -4,6 +4,7 @@ configure_file(core/build_config.h.in "${PROJECT_BINARY_DIR}/runtime/core/build_
 avatara_add_library(avatara_runtime
   core/atomic_file.cpp
   core/data_path.cpp
+  core/file_reading.cpp
   core/json_writer.cpp
   core/nearest_names.cpp
   core/result.cpp

@@ -93,7 +93,8 @@ std::optional<std::pair<int, int>> parseSize(const std::string& text) {
 
 Result<std::string> resolveDataArgument(const std::string& name) {
   std::error_code ec;
-  if (std::filesystem::is_regular_file(name, ec)) return name;
+  // Anything at that path is what the user meant (a folder is then refused by its reader).
+  if (std::filesystem::exists(name, ec)) return name;
   auto found = DataSearchPath::fromEnvironment().resolve(name, std::filesystem::current_path(ec) / ".");
   if (!found) return errorAt(name, found.error().message);
   return found->string();

@@ -1,5 +1,7 @@
 // avatara — batch work on avatars from the command line, one subcommand per job (like git).
+#include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -32,8 +34,24 @@ $AVATARA_DATA_PATH (colon-separated folders), then in the system data folders.
 
 }  // namespace
 
+int dispatch(std::vector<std::string> args);
+
+// Nothing a user does may end in std::terminate: an exception that escapes a command (memory
+// the machine does not have, a library's error) is reported as the command's failure.
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  const std::string command = args.empty() ? "" : args[0];
+  try {
+    return dispatch(std::move(args));
+  } catch (const std::bad_alloc&) {
+    std::cerr << "avatara " << command << ": out of memory (the input asks for more than this machine has; docs/limits.md)\n";
+  } catch (const std::exception& e) {
+    std::cerr << "avatara " << command << ": " << e.what() << "\n";
+  }
+  return avatara::cli::kExitFailure;
+}
+
+int dispatch(std::vector<std::string> args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kHelp;
     return args.empty() ? avatara::cli::kExitUsage : avatara::cli::kExitOk;

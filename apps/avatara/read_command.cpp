@@ -1,6 +1,9 @@
 // avatara read: how the avatar reads Chinese text aloud — its words and their pinyin — without
 // speaking it; for checking a script's readings before a long render.
 #include <fstream>
+
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
 #include <iostream>
 #include <sstream>
 
@@ -49,8 +52,9 @@ int runRead(const std::vector<std::string>& args) {
     lines.push_back(*text);
   } else {
     source = *flags.get("file");
-    std::ifstream in(source, std::ios::binary);
-    if (!in) return fail("read", source + ": cannot be read");
+    auto read = readFileBounded(source, limits::kMaxTextBytes, "a text");
+    if (!read) return fail("read", read.error().message);
+    std::istringstream in(std::move(*read));
     for (std::string line; std::getline(in, line);) {
       if (!line.empty() && line.back() == '\r') line.pop_back();
       lines.push_back(line);

@@ -1,5 +1,8 @@
 #include "runtime/body/bvh.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include "runtime/core/angles.h"
 #include "runtime/core/number.h"
 
@@ -322,15 +325,7 @@ Result<BvhMotion> parseBvh(std::string_view text, const std::string& nameForErro
 }
 
 Result<BvhMotion> readBvh(const std::filesystem::path& file, const BvhLimits& limits) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return errorAt(file.string(), std::string("cannot open: ") + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) return errorAt(file.string(), "cannot read the file");
-  std::string text(std::size_t(size), '\0');
-  in.seekg(0);
-  in.read(text.data(), size);
-  if (!in) return errorAt(file.string(), "cannot read the file");
+  AVATARA_TRY(text, readFileBounded(file, limits::kMaxMotionBytes, "a BVH file"));
   return parseBvh(text, file.string(), limits);
 }
 

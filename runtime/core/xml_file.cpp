@@ -1,5 +1,7 @@
 #include "runtime/core/xml_file.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
 #include "runtime/core/number.h"
 #include "runtime/core/text.h"
 #include "runtime/core/utf8.h"
@@ -44,14 +46,38 @@ std::string describe(const pugi::xml_node& node) {
   return s + ">";
 }
 
-Result<XmlFile> XmlFile::load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return errorAt(path.string(), std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return errorAt(path.string(), "cannot read the file");
-  return parse(std::move(buffer).str(), path);
+const std::size_t XmlFile::kDefaultMaxBytes = limits::kMaxDescriptionBytes;
+
+Result<XmlFile> XmlFile::load(const std::filesystem::path& path, std::size_t maxBytes) {
+  AVATARA_TRY(text, readFileBounded(path, maxBytes, "an XML file"));
+  return parse(std::move(text), path);
 }
+
+namespace {
+
+// The first element nested deeper than the limit, found without recursion (the readers after
+// this one recurse, and may, because nothing deeper gets to them).
+pugi::xml_node tooDeep(const pugi::xml_node& root) {
+  pugi::xml_node node = root;
+  int depth = 1;
+  while (node) {
+    if (depth > limits::kMaxXmlDepth) return node;
+    if (pugi::xml_node child = node.first_child()) {
+      node = child;
+      ++depth;
+      continue;
+    }
+    while (node && !node.next_sibling() && node != root) {
+      node = node.parent();
+      --depth;
+    }
+    if (!node || node == root) break;
+    node = node.next_sibling();
+  }
+  return {};
+}
+
+}  // namespace
 
 Result<XmlFile> XmlFile::parse(std::string text, const std::filesystem::path& nameForErrors) {
   XmlFile file;
@@ -75,6 +101,10 @@ Result<XmlFile> XmlFile::parse(std::string text, const std::filesystem::path& na
   }
   if (!file.document_->document_element())
     return errorAt(nameForErrors.string(), "no root element");
+  if (const pugi::xml_node deep = tooDeep(file.document_->document_element()))
+    return errorAt(nameForErrors.string(), file.lineOf(deep),
+                   describe(deep) + ": elements nest deeper than " + std::to_string(limits::kMaxXmlDepth) +
+                       " levels (docs/limits.md)");
   return file;
 }
 
@@ -154,6 +184,17 @@ Result<float> XmlFile::number(const pugi::xml_node& node, const char* attribute,
   if (auto value = parseFloat(a.value())) return *value;
   return error(node, std::string("attribute '") + attribute + "' must be a finite number, got '" +
                          a.value() + "'");
+}
+
+Result<float> XmlFile::number(const pugi::xml_node& node, const char* attribute, double lo, double hi,
+                              std::optional<float> fallback) const {
+  const pugi::xml_attribute a = node.attribute(attribute);
+  if (!a) return number(node, attribute, fallback);
+  auto value = number(node, attribute, fallback);
+  if (value && *value >= lo && *value <= hi) return value;
+  std::ostringstream range;
+  range << lo << ".." << hi;
+  return error(node, std::string("attribute '") + attribute + "' must be a number in " + range.str() + ", got '" + a.value() + "'");
 }
 
 Result<glm::vec3> XmlFile::vec3(const pugi::xml_node& node, const char* attribute,

@@ -20,9 +20,11 @@ namespace avatara {
 
 class XmlFile {
  public:
-  // Reads and parses; a missing file or malformed XML is an error naming the file and line.
-  static Result<XmlFile> load(const std::filesystem::path& path);
+  // Reads and parses; a missing file, one larger than `maxBytes`, malformed XML or elements
+  // nested deeper than limits::kMaxXmlDepth are errors naming the file and line.
+  static Result<XmlFile> load(const std::filesystem::path& path, std::size_t maxBytes = kDefaultMaxBytes);
   static Result<XmlFile> parse(std::string text, const std::filesystem::path& nameForErrors);
+  static const std::size_t kDefaultMaxBytes;
 
   const std::filesystem::path& path() const { return path_; }
   pugi::xml_node root() const { return document_->document_element(); }
@@ -43,6 +45,9 @@ class XmlFile {
   Result<std::string> text(const pugi::xml_node& node, const char* attribute) const;  // required
   std::string text(const pugi::xml_node& node, const char* attribute, const std::string& fallback) const;
   Result<float> number(const pugi::xml_node& node, const char* attribute,
+                       std::optional<float> fallback = std::nullopt) const;
+  // Also within [lo, hi]: "attribute 'elasticity' must be a number in 0..10, got '3e38'".
+  Result<float> number(const pugi::xml_node& node, const char* attribute, double lo, double hi,
                        std::optional<float> fallback = std::nullopt) const;
   Result<glm::vec3> vec3(const pugi::xml_node& node, const char* attribute,
                          std::optional<glm::vec3> fallback = std::nullopt) const;

@@ -1,5 +1,8 @@
 #include "runtime/face/muscle_layout_writer.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include <algorithm>
 #include <fstream>
 #include <iterator>
@@ -233,8 +236,7 @@ std::string mergeMuscleLayout(std::string_view original, const MuscleLayout& bef
 Status saveMuscleLayout(const MuscleLayout& layout, const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::exists(file, ec)) {
-    std::ifstream in(file, std::ios::binary);
-    const std::string original((std::istreambuf_iterator<char>(in)), {});
+    AVATARA_TRY(original, readFileBounded(file, limits::kMaxDescriptionBytes, "a muscle layout"));
     if (auto before = loadMuscleLayout(file)) return writeFileAtomically(file, mergeMuscleLayout(original, *before, layout));
   }
   return writeFileAtomically(file, formatMuscleLayout(layout));

@@ -24,6 +24,8 @@ class BvhImporter final : public ClipImporter {
 ClipImporters::ClipImporters() { add(std::make_unique<BvhImporter>()); }
 
 Result<ImportedClip> ClipImporters::read(const std::filesystem::path& file) const {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return errorAt(file.string(), "is a folder, not a clip");
   const ClipImporter* importer = forFile(file);
   if (!importer) return errorAt(file.string(), "no importer reads '" + file.extension().string() + "' files (registered: " + names() + ")");
   return importer->read(file);

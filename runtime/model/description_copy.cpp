@@ -1,5 +1,8 @@
 #include "runtime/model/description_copy.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include <algorithm>
 #include <fstream>
 #include <iterator>
@@ -48,9 +51,7 @@ std::string nameFrom(const fs::path& folder, const fs::path& file) {
 
 Result<DescriptionCopy> planDescriptionCopy(const fs::path& description, const fs::path& target,
                                             const DataSearchPath& searchPath) {
-  std::ifstream in(description, std::ios::binary);
-  if (!in) return errorAt(description.string(), "cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  AVATARA_TRY(text, readFileBounded(description, limits::kMaxDescriptionBytes, "an avatar description"));
   // Parsed from the same text the edits are spliced into, so node offsets index it.
   AVATARA_TRY(xml, XmlFile::parse(text, description));
 
@@ -108,9 +109,7 @@ Result<DescriptionCopy> planDescriptionCopy(const fs::path& description, const f
 Result<DescriptionCopy> copyDescription(const fs::path& description, const fs::path& target, const DataSearchPath& searchPath) {
   AVATARA_TRY(plan, planDescriptionCopy(description, target, searchPath));
   for (const DescriptionCopy::File& file : plan.files) {
-    std::ifstream in(file.from, std::ios::binary);
-    if (!in) return errorAt(file.from.string(), "cannot be read");
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    AVATARA_TRY(bytes, readFileBounded(file.from, limits::kMaxMotionBytes, "a file the avatar names"));
     std::error_code error;
     fs::create_directories(file.to.parent_path(), error);
     if (error) return errorAt(file.to.parent_path().string(), "cannot be made: " + error.message());

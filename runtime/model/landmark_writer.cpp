@@ -1,5 +1,8 @@
 #include "runtime/model/landmark_writer.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include <fstream>
 #include <iterator>
 
@@ -29,9 +32,7 @@ std::vector<LandmarkPoint> readLandmarkPoints(const std::filesystem::path& descr
 }
 
 Status writeLandmarkPoints(const std::filesystem::path& description, const std::vector<LandmarkPoint>& landmarks) {
-  std::ifstream in(description, std::ios::binary);
-  if (!in) return errorAt(description.string(), "cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  AVATARA_TRY(text, readFileBounded(description, limits::kMaxDescriptionBytes, "an avatar description"));
   pugi::xml_document doc;
   if (!doc.load_buffer(text.data(), text.size())) return errorAt(description.string(), "cannot be re-read");
   std::vector<xml_text::Edit> edits;

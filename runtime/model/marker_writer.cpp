@@ -1,5 +1,8 @@
 #include "runtime/model/marker_writer.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include <cstdio>
 #include <fstream>
 
@@ -12,9 +15,7 @@ namespace avatara::model {
 namespace fs = std::filesystem;
 
 Status writeSkeletonMarkers(const fs::path& description, const body::Markers& markers) {
-  std::ifstream in(description, std::ios::binary);
-  if (!in) return errorAt(description.string(), "cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  AVATARA_TRY(text, readFileBounded(description, limits::kMaxDescriptionBytes, "an avatar description"));
   pugi::xml_document doc;
   if (!doc.load_buffer(text.data(), text.size())) return errorAt(description.string(), "cannot re-read");
   const pugi::xml_node skeleton = doc.select_node("//skeleton").node();

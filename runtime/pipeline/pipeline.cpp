@@ -1,5 +1,9 @@
 #include "runtime/pipeline/pipeline.h"
 
+#include <new>
+#include <system_error>
+
+#include "runtime/core/limits.h"
 #include "runtime/core/xml_file.h"
 
 namespace avatara::pipeline {
@@ -13,9 +17,12 @@ const StageFactory* StageRegistry::find(const std::string& name) const {
 
 Result<std::unique_ptr<Pipeline>> Pipeline::fromStages(std::vector<std::unique_ptr<PipelineStage>> stages) {
   if (stages.empty()) return Error{"a pipeline needs at least one stage"};
+  if (stages.size() > limits::kMaxPipelineStages)
+    return Error{"a pipeline of " + std::to_string(stages.size()) + " stages; at most " + std::to_string(limits::kMaxPipelineStages) +
+                 " are allowed (each runs a thread; docs/limits.md)"};
   std::unique_ptr<Pipeline> pipeline(new Pipeline());
   pipeline->stages_ = std::move(stages);
-  pipeline->start();
+  AVATARA_CHECK(pipeline->start());
   return pipeline;
 }
 
@@ -26,6 +33,8 @@ Result<std::unique_ptr<Pipeline>> Pipeline::fromConfig(const std::filesystem::pa
   AVATARA_CHECK(xml.allowChildren(xml.root(), {"stage"}));
   std::vector<std::unique_ptr<PipelineStage>> stages;
   for (pugi::xml_node node : xml.root().children("stage")) {
+    if (stages.size() == limits::kMaxPipelineStages)
+      return xml.error(node, "more than " + std::to_string(limits::kMaxPipelineStages) + " stages (each runs a thread; docs/limits.md)");
     AVATARA_TRY(name, xml.text(node, "name"));
     const StageFactory* factory = registry.find(name);
     if (!factory) return xml.error(node, "no stage named '" + name + "' (built in: parse, recommend, tts, lipsync, compile)");
@@ -45,12 +54,19 @@ Result<std::unique_ptr<Pipeline>> Pipeline::standard(const StageRegistry& regist
   return fromStages(std::move(stages));
 }
 
-void Pipeline::start() {
+Status Pipeline::start() {
   for (std::size_t i = 0; i <= stages_.size(); ++i) queues_.push_back(std::make_unique<Queue>());
-  for (std::size_t i = 0; i < stages_.size(); ++i) threads_.emplace_back([this, i] { runStage(i); });
+  try {
+    for (std::size_t i = 0; i < stages_.size(); ++i) threads_.emplace_back([this, i] { runStage(i); });
+  } catch (const std::system_error& e) {
+    // The system has no thread left for a stage: the ones started are stopped by the destructor.
+    return Error{"cannot start the pipeline's " + std::to_string(stages_.size()) + " threads: " + e.what()};
+  }
+  return success();
 }
 
 Pipeline::~Pipeline() {
+  if (queues_.empty()) return;
   {
     std::lock_guard lock(queues_[0]->mutex);
     queues_[0]->closed = true;
@@ -90,7 +106,15 @@ void Pipeline::runStage(std::size_t index) {
     Item item = std::move(in.items.front());
     in.items.pop_front();
     lock.unlock();
-    Status status = stages_[index]->process(item.job);
+    // A stage that throws (out of memory on a huge job) fails that job, not the process.
+    Status status = success();
+    try {
+      status = stages_[index]->process(item.job);
+    } catch (const std::bad_alloc&) {
+      status = Error{"out of memory"};
+    } catch (const std::exception& e) {
+      status = Error{e.what()};
+    }
     if (!status) {
       item.promise->set_value(Error{item.job.source + ": stage " + stages_[index]->name() + ": " + status.error().message});
       continue;

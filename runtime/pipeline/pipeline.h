@@ -110,7 +110,7 @@ class Pipeline {
     bool closed = false;
   };
   Pipeline() = default;
-  void start();
+  Status start();
   void runStage(std::size_t index);
 
   std::vector<std::unique_ptr<PipelineStage>> stages_;

@@ -1,5 +1,8 @@
 #include "runtime/pipeline/scheduler.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include <fstream>
 
 #include "runtime/face/face_knowledge.h"
@@ -48,9 +51,8 @@ Result<std::unique_ptr<Scheduler>> Scheduler::create(const model::Avatar& avatar
 
 Result<Job> Scheduler::job() const {
   if (!request_.script) return textJob(*request_.text, request_.language);
-  std::ifstream in(*request_.script, std::ios::binary);
-  if (!in) return errorAt(request_.script->string(), "cannot open");
-  return scriptJob(std::string(std::istreambuf_iterator<char>(in), {}), request_.script->string());
+  AVATARA_TRY(text, readFileBounded(*request_.script, limits::kMaxScriptBytes, "a script"));
+  return scriptJob(std::move(text), request_.script->string());
 }
 
 Status Scheduler::submit() {

@@ -1,8 +1,12 @@
 #include "runtime/speech/mandarin_reader.h"
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "runtime/core/utf8.h"
 #include "runtime/speech/mandarin_numbers.h"
@@ -47,8 +51,9 @@ std::vector<std::string> split(const std::string& s) {
 // A Rime dictionary's body: "text<TAB>code[<TAB>weight]" after the YAML header's "...".
 template <class Entry>
 Status readRimeDictionary(const std::filesystem::path& file, const char* package, Entry&& entry) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return errorAt(file.string(), std::string("cannot be read (a Rime .dict.yaml; Debian: ") + package + ")");
+  auto read = readFileBounded(file, limits::kMaxDescriptionBytes, "a Rime dictionary");
+  if (!read) return Error{read.error().message + std::string(" (a Rime .dict.yaml; Debian: ") + package + ")"};
+  std::istringstream in(std::move(*read));
   std::string line;
   bool body = false;
   int number = 0;
