@@ -3,6 +3,7 @@
 #include "runtime/face/bound_knowledge.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "runtime/core/xml_file.h"
@@ -86,6 +87,9 @@ Status readExpressions(const std::filesystem::path& file, FaceKnowledge& kb) {
   AVATARA_TRY(xml, openRoot(file, "expressions"));
   AVATARA_CHECK(xml.allowAttributes(xml.root(), {"version"}));
   AVATARA_CHECK(xml.allowChildren(xml.root(), {"expression"}));
+  // Names seen so far, for duplicates and bases in log time (a knowledge base may be large).
+  std::map<std::string, std::size_t> byName;
+  for (const Expression& e : kb.expressions) byName.emplace(e.name, &e - kb.expressions.data());
   for (xml_node node : xml.root().children("expression")) {
     // An expression is either a list of AUs, or another expression at an intensity
     // (anger_mild = anger at 0.4).
@@ -93,13 +97,14 @@ Status readExpressions(const std::filesystem::path& file, FaceKnowledge& kb) {
     AVATARA_CHECK(xml.allowChildren(node, {"au"}));
     Expression e;
     AVATARA_TRY(name, xml.text(node, "name"));
-    if (kb.findExpression(name)) return xml.error(node, "expression '" + name + "' is defined twice");
+    if (byName.count(name)) return xml.error(node, "expression '" + name + "' is defined twice");
     e.name = name;
     e.description = xml.text(node, "description", "");
     e.line = xml.lineOf(node);
     if (node.attribute("base")) {
       const std::string baseName = node.attribute("base").value();
-      const Expression* base = kb.findExpression(baseName);
+      const auto found = byName.find(baseName);
+      const Expression* base = found == byName.end() ? nullptr : &kb.expressions[found->second];
       if (!base) return xml.error(node, "base expression '" + baseName + "' is not defined above");
       AVATARA_TRY(intensity, xml.number(node, "intensity"));
       if (intensity < 0.0f || intensity > 1.5f) return xml.error(node, "attribute 'intensity' must be in [0, 1.5]");
@@ -110,6 +115,7 @@ Status readExpressions(const std::filesystem::path& file, FaceKnowledge& kb) {
     }
     AVATARA_CHECK(readActionUnitRefs(xml, node, e.actionUnits));
     if (e.actionUnits.empty()) return xml.error(node, "needs at least one <au> or a base");
+    byName.emplace(e.name, kb.expressions.size());
     kb.expressions.push_back(std::move(e));
   }
   return success();

@@ -3,7 +3,9 @@
 #include <map>
 #include <sstream>
 
+#include "runtime/core/limits.h"
 #include "runtime/core/nearest_names.h"
+#include "runtime/core/number.h"
 #include "runtime/core/utf8.h"
 #include "runtime/core/xml_file.h"
 #include "runtime/speech/mandarin_reader.h"
@@ -208,8 +210,35 @@ class ParseStage final : public NamedStage {
     return b;
   }
 
+  // A pause's length: ms="300", or SSML's time="300ms" / time="0.3s" (a bare number is
+  // milliseconds); at most limits::kMaxPauseSeconds.
+  Result<int> pauseMilliseconds(const xml_node& node) {
+    constexpr double kMaxMs = limits::kMaxPauseSeconds * 1000.0;
+    if (node.attribute("ms") || !node.attribute("time")) {
+      AVATARA_TRY(ms, xml_->number(node, "ms", 0.0, kMaxMs, 300.0f));
+      return int(std::lround(ms));
+    }
+    std::string_view text = node.attribute("time").value();
+    double scale = 1.0;
+    if (text.size() > 2 && text.substr(text.size() - 2) == "ms") text.remove_suffix(2);
+    else if (text.size() > 1 && text.back() == 's') text.remove_suffix(1), scale = 1000.0;
+    double value = 0;
+    if (!parseNumber(text, value) || value < 0 || value * scale > kMaxMs)
+      return xml_->error(node, std::string("attribute 'time' must be a duration of 0 to ") + std::to_string(int(limits::kMaxPauseSeconds)) +
+                                   " s (\"300ms\", \"0.3s\"), got '" + node.attribute("time").value() + "'");
+    return int(std::lround(value * scale));
+  }
+
+  // A sentence is one breath group for the voice and the schedule; a longer one is refused
+  // rather than synthesised for minutes.
+  Status checkSentenceLength(const xml_node& node, std::size_t words) const {
+    if (words <= limits::kMaxWordsPerSentence) return success();
+    return xml_->error(node, "has " + std::to_string(words) + " words; a sentence may have at most " +
+                                 std::to_string(limits::kMaxWordsPerSentence) + " (cut it into sentences; docs/limits.md)");
+  }
+
   // Mixed content of a <sentence>: words, and tags around or between them.
-  void walk(const xml_node& node, bool emphasis) {
+  Status walk(const xml_node& node, bool emphasis) {
     for (xml_node child : node.children()) {
       if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
         addText(child, child.value(), emphasis);
@@ -218,18 +247,20 @@ class ParseStage final : public NamedStage {
       if (child.type() != pugi::node_element) continue;
       const std::string name = child.name();
       if (name == "emphasis") {
-        walk(child, true);
+        AVATARA_CHECK(walk(child, true));
       } else if (name == "pause" || name == "break") {
+        AVATARA_TRY(ms, pauseMilliseconds(child));
         xml_node pause = utterance_.append_child("pause");
         pause.append_attribute("after") = lastWord_.c_str();
-        pause.append_attribute("ms") = child.attribute("ms").as_int(child.attribute("time").as_int(300));
+        pause.append_attribute("ms") = ms;
       } else if (name == "expression") {
         checkExpression(child, child.attribute("name").value());
+        AVATARA_TRY(intensity, xml_->number(child, "intensity", 0.0, limits::kMaxIntensity, 1.0f));
         xml_node b = behaviour("expression");
         b.append_attribute("name") = child.attribute("name").value();
-        b.append_attribute("intensity") = child.attribute("intensity").as_double(1.0);
+        b.append_attribute("intensity") = intensity;
         pending_.push_back({b, "start"});
-        walk(child, emphasis);
+        AVATARA_CHECK(walk(child, emphasis));
         if (b.attribute("start")) b.append_attribute("end") = lastWord_.c_str();
         else utterance_.remove_child(b);
         pending_.erase(std::remove_if(pending_.begin(), pending_.end(), [&](auto& p) { return p.behaviour == b; }), pending_.end());
@@ -237,24 +268,28 @@ class ParseStage final : public NamedStage {
         checkFunction(child, child.attribute("function").value());
         xml_node b = behaviour("gesture");
         b.append_attribute("function") = child.attribute("function").value();
-        if (child.attribute("intensity")) b.append_attribute("intensity") = std::clamp(child.attribute("intensity").as_double(1.0), 0.0, 1.0);
+        if (child.attribute("intensity")) {
+          AVATARA_TRY(intensity, xml_->number(child, "intensity", 0.0, 1.0));
+          b.append_attribute("intensity") = intensity;
+        }
         pending_.push_back({b, "stroke"});
-        walk(child, emphasis);
+        AVATARA_CHECK(walk(child, emphasis));
       } else if (name == "head") {
         xml_node b = behaviour("head");
         b.append_attribute("action") = child.attribute("action").value();
         pending_.push_back({b, "start"});
-        walk(child, emphasis);
+        AVATARA_CHECK(walk(child, emphasis));
       } else if (name == "gaze") {
         xml_node b = behaviour("gaze");
         b.append_attribute("target") = child.attribute("target").value();
         pending_.push_back({b, "start"});
-        walk(child, emphasis);
+        AVATARA_CHECK(walk(child, emphasis));
       } else {
         warn(child, "unknown element <" + name + "> skipped (its text is spoken)");
-        walk(child, emphasis);
+        AVATARA_CHECK(walk(child, emphasis));
       }
     }
+    return success();
   }
 
   // Behaviours still waiting for a word take the last one; with no words at all they go.
@@ -282,6 +317,7 @@ class ParseStage final : public NamedStage {
       if (value != "on" && value != "off") return xml_->error(root, std::string("attribute '") + layer + "' must be on or off, got '" + value + "'");
       performance_.append_attribute(layer) = value.c_str();
     }
+    std::size_t sentences = 0;
     for (xml_node child : root.children()) {
       if (child.type() != pugi::node_element) continue;
       if (std::string_view(child.name()) != "sentence") {
@@ -290,9 +326,13 @@ class ParseStage final : public NamedStage {
       }
       const std::string lang = xml_->text(child, "lang", language);
       if (lang != "en" && lang != "zh") return xml_->error(child, "attribute 'lang' must be en or zh, got '" + lang + "'");
+      if (++sentences > limits::kMaxSentences)
+        return xml_->error(child, "more than " + std::to_string(limits::kMaxSentences) + " sentences in one script (docs/limits.md)");
       newUtterance(lang);
       sentenceLanguage_ = lang;
-      walk(child, false);
+      const std::size_t before = words_;
+      AVATARA_CHECK(walk(child, false));
+      AVATARA_CHECK(checkSentenceLength(child, words_ - before));
       closeUtterance();
     }
     return success();
@@ -320,6 +360,7 @@ class ParseStage final : public NamedStage {
       syncs[id + ":start"] = first;
       syncs[id + ":end"] = lastWord_;
     }
+    AVATARA_CHECK(checkSentenceLength(root, words_));
     auto resolve = [&](const xml_node& node, const char* attribute) -> std::string {
       const std::string ref = node.attribute(attribute).value();
       if (ref.empty()) return lastWord_.empty() ? "" : "w0";
@@ -335,9 +376,10 @@ class ParseStage final : public NamedStage {
       if (name == "speech") continue;
       if (name == "faceLexeme" || name == "face") {
         checkExpression(node, toLower(node.attribute("lexeme").value()));
+        AVATARA_TRY(amount, xml_->number(node, "amount", 0.0, limits::kMaxIntensity, 1.0f));
         xml_node b = behaviour("expression");
         b.append_attribute("name") = toLower(node.attribute("lexeme").value()).c_str();
-        b.append_attribute("intensity") = node.attribute("amount").as_double(1.0);
+        b.append_attribute("intensity") = amount;
         b.append_attribute("start") = resolve(node, "start").c_str();
         b.append_attribute("end") = (node.attribute("end") ? resolve(node, "end") : lastWord_).c_str();
       } else if (name == "head") {

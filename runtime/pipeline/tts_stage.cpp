@@ -1,5 +1,7 @@
 #include "runtime/pipeline/stages.h"
 
+#include "runtime/core/limits.h"
+
 #include <map>
 
 #include "runtime/core/utf8.h"
@@ -23,8 +25,12 @@ class TtsStage final : public NamedStage {
   Status process(Job& job) override {
     job.audio = std::make_shared<speech::Speech>();
     for (xml_node u : job.tree->child("performance").children("utterance")) {
-      std::map<std::string, int> pauses;
-      for (xml_node p : u.children("pause")) pauses[p.attribute("after").value()] += p.attribute("ms").as_int();
+      // Pauses after the same word add up, to no more than one pause can be.
+      std::map<std::string, long long> pauses;
+      for (xml_node p : u.children("pause")) {
+        long long& ms = pauses[p.attribute("after").value()];
+        ms = std::min<long long>(ms + p.attribute("ms").as_llong(), static_cast<long long>(limits::kMaxPauseSeconds * 1000));
+      }
       std::string ssml = "<speak>";
       std::vector<xml_node> words;
       std::vector<WordInText> inText;  // where each word is in the SSML, in characters
@@ -73,6 +79,9 @@ class TtsStage final : public NamedStage {
           job.audio->events.push_back(shifted);
         }
         end = job.audio->duration();
+        if (end > limits::kMaxPerformanceSeconds)
+          return Error{"the speech is longer than " + std::to_string(int(limits::kMaxPerformanceSeconds)) +
+                       " s; cut the script, or schedule it sentence by sentence (schedule --stream; docs/limits.md)"};
         std::vector<WordSpan> spans = wordSpans(inText, *spoken, offset, end);
         // An engine without word events: the marks say where words start.
         const bool heard = std::any_of(spans.begin(), spans.end(), [](const WordSpan& s) { return s.heard; });
