@@ -1,6 +1,8 @@
 // avatara db build-graph, splice: transitions between units, and units spliced for requests.
 #include <iostream>
 
+#include "runtime/core/limits.h"
+
 #include <QJsonArray>
 #include <QJsonObject>
 
@@ -71,14 +73,16 @@ int runSplice(const std::vector<std::string>& args) {
     double stroke = 0, intensity = 1;
     const auto colon = r.find(':', at == std::string::npos ? 0 : at);
     if (at == std::string::npos || at == 0 || !parseNumber(r.substr(at + 1, colon == std::string::npos ? std::string::npos : colon - at - 1), stroke) ||
-        stroke < 0 || (colon != std::string::npos && (!parseNumber(r.substr(colon + 1), intensity) || intensity < 0 || intensity > 1)))
-      return usageError(c.name, "--request takes FUNCTION@SECONDS[:INTENSITY], e.g. greeting@0.5, not '" + r + "'");
+        stroke < 0 || stroke > limits::kMaxPerformanceSeconds || (colon != std::string::npos && (!parseNumber(r.substr(colon + 1), intensity) || intensity < 0 || intensity > 1)))
+      return usageError(c.name, "--request takes FUNCTION@SECONDS[:INTENSITY], e.g. greeting@0.5, seconds 0 to " +
+                                    std::to_string(int(limits::kMaxPerformanceSeconds)) + " and intensity 0 to 1, not '" + r + "'");
     g.function = r.substr(0, at), g.stroke = stroke, g.intensity = float(intensity);
     requests.push_back(g);
   }
   motion::SpliceOptions options;
   double duration = 0;
-  if (!numberFlag(c.flags, "duration", 0, 86400, duration)) return usageError(c.name, "--duration must be seconds");
+  if (!numberFlag(c.flags, "duration", 0, limits::kMaxPerformanceSeconds, duration))
+    return usageError(c.name, "--duration must be 0 to " + std::to_string(int(limits::kMaxPerformanceSeconds)) + " seconds");
   options.duration = duration;
   auto db = Database::open(c.db);
   if (!db) return fail(c.name, db.error().message);

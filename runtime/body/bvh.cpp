@@ -8,6 +8,7 @@
 
 #include "runtime/core/atomic_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -22,6 +23,13 @@ namespace avatara::body {
 
 namespace {
 
+constexpr float kMaxChannelValue = 1e6f;
+
+std::string formatNumber(double value) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, end);
+}
 
 // A line-oriented tokenizer: words separated by spaces, tabs and line ends (LF or CRLF),
 // remembering the line of each word for errors.
@@ -215,7 +223,15 @@ class BvhParser {
     AVATARA_CHECK(expect("Time:"));
     const int timeLine = tokens_.line();
     AVATARA_TRY(frameTime, number("the frame time"));
-    if (!(frameTime > 0.0f)) return tokens_.errorOnLine(timeLine, "the frame time must be positive");
+    if (const std::string_view rest = tokens_.restOfLine(); !rest.empty())
+      return tokens_.errorOnLine(timeLine, "unexpected '" + std::string(rest.substr(0, 40)) + "' after the frame time");
+    // 1 to 1000 frames a second: captures run at 24–480; beyond, the number is not a frame time.
+    if (!(frameTime >= 1.0f / float(limits::kMaxFramesPerSecond) && frameTime <= 1.0f / float(limits::kMinFramesPerSecond)))
+      return tokens_.errorOnLine(timeLine, "the frame time must be 0.001 to 1 s (1 to 1000 frames a second), got " +
+                                               formatNumber(frameTime));
+    if (double(frames) * frameTime > limits::kMaxPerformanceSeconds)
+      return tokens_.errorOnLine(timeLine, "the motion lasts " + formatNumber(double(frames) * frameTime) + " s; at most " +
+                                               formatNumber(limits::kMaxPerformanceSeconds) + " s are accepted (docs/limits.md)");
     motion_.frameTime = frameTime;
     motion_.frameCount = std::size_t(frames);
 
@@ -252,6 +268,10 @@ class BvhParser {
         if (!parseNumber(word, value))
           return tokens_.errorOnLine(line, "frame " + std::to_string(f + 1) + ": expected a finite number, got '" +
                                                std::string(word.substr(0, 40)) + "'");
+        // Degrees or length units (centimetres, inches): a million of either is no pose.
+        if (std::fabs(value) > kMaxChannelValue)
+          return tokens_.errorOnLine(line, "frame " + std::to_string(f + 1) + ": the value " + std::string(word.substr(0, 40)) +
+                                               " is out of range (at most 1e6 in size)");
         if (++values > perFrame) break;
         motion_.values.push_back(value);
       }
@@ -321,6 +341,12 @@ Clip BvhMotion::toClip(const std::string& name) const {
 }
 
 Result<BvhMotion> parseBvh(std::string_view text, const std::string& nameForErrors, const BvhLimits& limits) {
+  // Lines ended by CR alone (old Mac tools): read as LF, so lines count and frames are lines.
+  if (text.find('\n') == std::string_view::npos && text.find('\r') != std::string_view::npos) {
+    std::string lf(text);
+    std::replace(lf.begin(), lf.end(), '\r', '\n');
+    return BvhParser(lf, nameForErrors, limits).parse();
+  }
   return BvhParser(text, nameForErrors, limits).parse();
 }
 

@@ -1,5 +1,7 @@
 #include "runtime/motion/splicer.h"
 
+#include "runtime/core/limits.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -135,6 +137,15 @@ double layOut(const SpliceContext& c, const Candidates& candidates, const Soluti
 }  // namespace
 
 Result<Splice> splice(const UnitLibrary& library, std::span<const GestureRequest> requestsIn, const SpliceOptions& options) {
+  // The motion is sampled to its end: times beyond a performance's length would allocate for
+  // them (and NaN would compare false everywhere), so they are refused here for every caller.
+  constexpr double kLatest = limits::kMaxPerformanceSeconds;
+  if (!(options.duration >= 0 && options.duration <= kLatest))
+    return Error{"a spliced motion may last 0 to " + std::to_string(int(kLatest)) + " s (docs/limits.md)"};
+  for (const GestureRequest& r : requestsIn)
+    if (!(r.stroke >= 0 && r.stroke <= kLatest) || !(r.intensity >= 0 && r.intensity <= 1))
+      return Error{"the " + r.function + " gesture's stroke must be at 0 to " + std::to_string(int(kLatest)) +
+                   " s and its intensity 0 to 1 (docs/limits.md)"};
   std::vector<GestureRequest> requests(requestsIn.begin(), requestsIn.end());
   std::stable_sort(requests.begin(), requests.end(), [](const auto& a, const auto& b) { return a.stroke < b.stroke; });
 

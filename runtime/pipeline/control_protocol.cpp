@@ -1,5 +1,7 @@
 #include "runtime/pipeline/control_protocol.h"
 
+#include "runtime/core/limits.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -14,8 +16,9 @@ namespace {
 
 using pugi::xml_node;
 
-// About eleven days: far beyond any performance, well inside a double's exact seconds.
-constexpr double kLatest = 1e6;
+// The longest performance Avatara makes (docs/limits.md); a later time would have the player
+// and the splicer allocate for it.
+constexpr double kLatest = limits::kMaxPerformanceSeconds;
 
 void appendTimes(xml_node node, std::initializer_list<std::pair<const char*, double>> times) {
   for (const auto& [name, value] : times) node.append_attribute(name) = xml_text::number(value).c_str();
