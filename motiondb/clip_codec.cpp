@@ -1,8 +1,11 @@
 #include "motiondb/clip_codec.h"
 
+#include <xxhash.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -101,6 +104,13 @@ Result<body::Skeleton> decodeSkeleton(const std::string& text) {
   }
   if (skeleton.joints.empty()) return Error{"the stored skeleton has no joints"};
   return skeleton;
+}
+
+std::string frameChecksum(std::span<const std::byte> blob) {
+  const XXH64_hash_t h = XXH3_64bits(blob.data(), blob.size());
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 }  // namespace avatara::motiondb

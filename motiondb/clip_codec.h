@@ -22,6 +22,9 @@ std::vector<std::byte> encodeFrames(const body::Skeleton& skeleton, const body::
 Result<body::Clip> decodeFrames(const body::Skeleton& skeleton, std::span<const std::byte> blob, std::size_t frameCount,
                                 float framesPerSecond);
 
+// XXH3-64 of a frame blob, as 16 hex digits: stored beside it, checked by every reader.
+std::string frameChecksum(std::span<const std::byte> blob);
+
 // The skeleton as text, one joint per line, and back.
 std::string encodeSkeleton(const body::Skeleton& skeleton);
 Result<body::Skeleton> decodeSkeleton(const std::string& text);

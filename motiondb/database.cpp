@@ -1,5 +1,7 @@
 #include "motiondb/database.h"
 
+#include <unistd.h>
+
 #include "runtime/core/file_reading.h"
 #include "runtime/core/limits.h"
 
@@ -12,6 +14,7 @@
 
 #include "motiondb/clip_codec.h"
 #include "motiondb/schema.h"
+#include "runtime/core/xml_text.h"
 #include "runtime/core/atomic_file.h"
 #include "motiondb/database_support.h"
 
@@ -65,7 +68,16 @@ Result<Database> Database::open(const fs::path& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) return errorAt(file.string(), "no such database (make one with: avatara db init)");
   if (!fs::is_regular_file(file, ec)) return errorAt(file.string(), "is not a file");
-  AVATARA_TRY(connection, Connection::open(file, Connection::Mode::ReadWrite));
+  // A database others may only read (a read-only file system, a file without write
+  // permission) is opened for reading: every query works, writes fail with SQLite's reason.
+  const fs::path folder = fs::absolute(file, ec).parent_path();
+  const bool folderWritable = ::access(folder.c_str(), W_OK) == 0;
+  const bool fileWritable = ::access(file.c_str(), W_OK) == 0;
+  const Connection::Mode mode = !folderWritable && !fileWritable ? Connection::Mode::Immutable
+                                : !fileWritable                  ? Connection::Mode::ReadOnly
+                                : !folderWritable                ? Connection::Mode::Immutable
+                                                                 : Connection::Mode::ReadWrite;
+  AVATARA_TRY(connection, Connection::open(file, mode));
   Database db(std::move(connection));
   // Reading the header is the first thing that touches the file: a text file or a corrupt
   // one fails here with SQLite's "file is not a database".
@@ -79,12 +91,25 @@ Result<Database> Database::open(const fs::path& file) {
     return errorAt(file.string(), "has schema version " + std::to_string(version) + "; this Avatara reads up to " +
                                       std::to_string(kSchemaVersion));
   AVATARA_CHECK(wrap(db.db_, db.db_.execute("PRAGMA foreign_keys = ON")));
-  // WAL: readers go on while one writer imports; a crash leaves the log to replay or drop.
-  if (auto mode = db.db_.prepare("PRAGMA journal_mode = WAL")) (void)mode->run();
   db.openedAt_ = int(version);
+  db.readOnly_ = mode != Connection::Mode::ReadWrite;
+  if (db.readOnly_) {
+    if (version < kSchemaVersion)
+      return errorAt(file.string(), "has schema version " + std::to_string(version) + " and needs upgrading to " +
+                                        std::to_string(kSchemaVersion) + ", but it can only be read here (" +
+                                        (folderWritable ? "the file is read-only" : "its folder is read-only") + ")");
+    AVATARA_CHECK(db.load());
+    return db;
+  }
+  // WAL: readers go on while one writer imports; a crash leaves the log to replay or drop.
+  if (auto journal = db.db_.prepare("PRAGMA journal_mode = WAL")) (void)journal->run();
   if (version < kSchemaVersion) {
+    // The schema and what older versions did not store (features before 2, checksums before
+    // 4) in one transaction: a kill leaves the old database or the whole new one.
     AVATARA_TRY(tx, Transaction::begin(db.db_));
     AVATARA_CHECK(wrap(db.db_, migrate(db.db_, int(version))));
+    AVATARA_CHECK(db.load());
+    AVATARA_CHECK(db.completeDerivedData());
     AVATARA_CHECK(wrap(db.db_, tx.commit()));
   }
   AVATARA_CHECK(db.load());
@@ -133,11 +158,14 @@ Result<std::size_t> Database::clipFrames(long long clip) const {
 }
 
 Result<body::Clip> Database::clipMotion(long long clip) const {
-  DB_PREPARE(s, "SELECT name, frame_count, frames FROM clips WHERE id = ?1");
+  DB_PREPARE(s, "SELECT name, frame_count, frames, frames_checksum FROM clips WHERE id = ?1");
   s.bind(1, clip);
   AVATARA_TRY(row, s.step());
   if (!row) return at(db_, "no clip " + std::to_string(clip));
   const std::vector<std::byte> blob = s.blob(2);
+  if (frameChecksum(blob) != s.text(3))
+    return at(db_, "clip " + std::to_string(clip) + " (" + s.text(0) +
+                       "): its frame data is damaged (the checksum does not match; import the clip again)");
   auto motion = decodeFrames(skeleton_, blob, std::size_t(s.integer(1)), framesPerSecond_);
   if (!motion) return at(db_, "clip " + std::to_string(clip) + ": " + motion.error().message);
   motion->name = s.text(0);
@@ -162,8 +190,13 @@ Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip
     if (unit) statement.bind(3, *unit);
     else statement.bindNull(3);
   };
-  DB_PREPARE(s, "SELECT u.id, u.clip_id, c.name, u.kind, u.first_frame, u.last_frame FROM units u JOIN clips c ON c.id = u.clip_id "
-                "WHERE " + filter + " ORDER BY u.clip_id, u.first_frame");
+  DB_PREPARE(s, "SELECT u.id, u.clip_id, c.name, u.kind, u.first_frame, u.last_frame, c.frame_count FROM units u "
+                "JOIN clips c ON c.id = u.clip_id WHERE " + filter + " ORDER BY u.clip_id, u.first_frame");
+  // Rows are read as if from a file someone else wrote: a value no edit of ours makes (a
+  // frame past the clip, an intensity of 1e308) is refused here, before anything uses it.
+  const auto damaged = [&](long long unit, const std::string& what) {
+    return at(db_, "unit " + std::to_string(unit) + " " + what + " (the database is damaged; see avatara db check)");
+  };
   bind(s);
   std::vector<UnitRow> out;
   std::map<long long, std::size_t> index;
@@ -172,7 +205,10 @@ Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip
     if (!row) break;
     UnitRow u;
     u.id = s.integer(0), u.clip = s.integer(1), u.clipName = s.text(2), u.kind = s.text(3);
-    u.first = std::size_t(s.integer(4)), u.last = std::size_t(s.integer(5));
+    const long long first = s.integer(4), last = s.integer(5), frames = s.integer(6);
+    if (first < 0 || last <= first || last >= frames)
+      return damaged(u.id, "has frames " + std::to_string(first) + "–" + std::to_string(last) + " in a clip of " + std::to_string(frames));
+    u.first = std::size_t(first), u.last = std::size_t(last);
     index[u.id] = out.size();
     out.push_back(std::move(u));
   }
@@ -182,7 +218,9 @@ Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip
   for (;;) {
     AVATARA_TRY(row, a.step());
     if (!row) break;
-    out[index.at(a.integer(0))].annotations.push_back({a.integer(1), a.text(2), a.text(4), a.text(5), a.text(6), float(a.real(3))});
+    const double intensity = a.real(3);
+    if (!(intensity >= 0.0 && intensity <= 1.0)) return damaged(a.integer(0), "has an annotation of intensity " + xml_text::number(intensity));
+    out[index.at(a.integer(0))].annotations.push_back({a.integer(1), a.text(2), a.text(4), a.text(5), a.text(6), float(intensity)});
   }
   DB_PREPARE(p, "SELECT p.unit_id, p.sync_point, p.frame, p.estimated FROM phases p WHERE p.unit_id IN (SELECT u.id FROM units u WHERE " + filter + ")");
   bind(p);
@@ -190,7 +228,10 @@ Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip
     AVATARA_TRY(row, p.step());
     if (!row) break;
     UnitRow& u = out[index.at(p.integer(0))];
-    u.phases[p.text(1)] = float(p.real(2));
+    const double frame = p.real(2);
+    if (!(frame >= double(u.first) && frame <= double(u.last)))
+      return damaged(u.id, "has its " + p.text(1) + " at frame " + xml_text::number(frame) + ", outside the unit");
+    u.phases[p.text(1)] = float(frame);
     if (p.integer(3)) u.estimated.insert(p.text(1));
   }
   return out;

@@ -123,6 +123,8 @@ class Database {
   const Connection& connection() const { return db_; }
   int schemaVersion() const;
   int openedAtVersion() const { return openedAt_; }
+  // Opened for reading only (a read-only file system or file): writes fail with SQLite's reason.
+  bool readOnly() const { return readOnly_; }
   const body::Skeleton& skeleton() const { return skeleton_; }
   const std::string& skeletonName() const { return skeletonName_; }
   const std::string& jointMaps() const { return jointMaps_; }
@@ -180,6 +182,8 @@ class Database {
  private:
   explicit Database(Connection db) : db_(std::move(db)) {}
   Status load();
+  // What a migrated database lacks: the checksums of its frame data, the features of its clips.
+  Status completeDerivedData();
   Result<std::size_t> clipFrames(long long clip) const;
   Result<std::vector<UnitRow>> selectUnits(std::optional<long long> clip, std::optional<std::string> function,
                                            std::optional<long long> unit) const;
@@ -191,6 +195,7 @@ class Database {
 
   Connection db_;
   int openedAt_ = 0;
+  bool readOnly_ = false;
   long long skeletonId_ = 0;
   std::string skeletonName_, jointMaps_;
   body::Skeleton skeleton_;

@@ -40,6 +40,8 @@ Result<CheckReport> Database::check() const {
   };
   AVATARA_CHECK(problem("SELECT 'unit ' || u.id FROM units u JOIN clips c ON c.id = u.clip_id WHERE u.last_frame >= c.frame_count",
                         "a unit ends beyond its clip"));
+  AVATARA_CHECK(problem("SELECT 'unit ' || id FROM units WHERE first_frame < 0 OR last_frame <= first_frame",
+                        "a unit's frames are out of order"));
   AVATARA_CHECK(problem("SELECT 'clip ' || c.id FROM clips c WHERE NOT EXISTS (SELECT 1 FROM units u WHERE u.clip_id = c.id)",
                         "a clip has no units"));
   AVATARA_CHECK(problem("SELECT 'clip ' || c.id FROM clips c WHERE NOT EXISTS (SELECT 1 FROM features f WHERE f.clip_id = c.id)",
@@ -54,14 +56,19 @@ Result<CheckReport> Database::check() const {
                         "WHERE t.from_frame + t.blend > a.frame_count OR t.to_frame + t.blend > b.frame_count",
                         "a transition's blend runs past its clip"));
   // Frame blobs decode to the frames they claim.
-  DB_PREPARE(c, "SELECT id, frame_count, length(frames) FROM clips");
+  // Frame blobs decode to the frames they claim and are the bytes that were stored.
+  DB_PREPARE(c, "SELECT id, frame_count, length(frames), frames, frames_checksum FROM clips");
   for (;;) {
     AVATARA_TRY(row, c.step());
     if (!row) break;
     ++report.clips;
     if (std::size_t(c.integer(2)) != std::size_t(c.integer(1)) * frameBytes(skeleton_))
       report.problems.push_back("clip " + std::to_string(c.integer(0)) + ": frame data does not match its frame count");
+    else if (frameChecksum(c.blob(3)) != c.text(4))
+      report.problems.push_back("clip " + std::to_string(c.integer(0)) + ": frame data is damaged (its checksum does not match)");
   }
+  AVATARA_CHECK(problem("SELECT 'annotation ' || id FROM annotations WHERE NOT (intensity BETWEEN 0 AND 1)",
+                        "an annotation's intensity is outside 0..1"));
   AVATARA_TRY(units, db_.scalar("SELECT count(*) FROM units"));
   AVATARA_TRY(annotations, db_.scalar("SELECT count(*) FROM annotations"));
   AVATARA_TRY(transitions, db_.scalar("SELECT count(*) FROM transitions"));

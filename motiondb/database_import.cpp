@@ -28,10 +28,10 @@ Result<ImportResult> Database::importClip(const NewClip& in, const Progress& pro
   }
   if (progress) progress("writing " + in.name, 0, 3);
   const std::vector<std::byte> frames = encodeFrames(skeleton_, in.clip);
-  DB_PREPARE(insert, "INSERT INTO clips (skeleton_id, name, source, content_hash, frame_rate, frame_count, frames) "
-                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  DB_PREPARE(insert, "INSERT INTO clips (skeleton_id, name, source, content_hash, frame_rate, frame_count, frames, frames_checksum) "
+                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   insert.bind(1, skeletonId_).bind(2, in.name).bind(3, in.source).bind(4, in.contentHash);
-  insert.bind(5, double(framesPerSecond_)).bind(6, (long long)in.clip.frameCount()).bind(7, frames);
+  insert.bind(5, double(framesPerSecond_)).bind(6, (long long)in.clip.frameCount()).bind(7, frames).bind(8, frameChecksum(frames));
   AVATARA_CHECK(wrap(db_, insert.run()));
   result.clip = db_.lastInsertId();
 
@@ -78,6 +78,34 @@ Result<std::vector<long long>> Database::insertUnits(long long clip, const std::
     ids.push_back(db_.lastInsertId());
   }
   return ids;
+}
+
+Status Database::completeDerivedData() {
+  {
+    DB_PREPARE(missing, "SELECT id, frames FROM clips WHERE frames_checksum = ''");
+    DB_PREPARE(update, "UPDATE clips SET frames_checksum = ?2 WHERE id = ?1");
+    for (;;) {
+      AVATARA_TRY(row, missing.step());
+      if (!row) break;
+      update.bind(1, missing.integer(0)).bind(2, frameChecksum(missing.blob(1)));
+      AVATARA_CHECK(wrap(db_, update.run()));
+    }
+  }
+  DB_PREPARE(featureless, "SELECT c.id FROM clips c WHERE NOT EXISTS (SELECT 1 FROM features f WHERE f.clip_id = c.id)");
+  std::vector<long long> clips;
+  for (;;) {
+    AVATARA_TRY(row, featureless.step());
+    if (!row) break;
+    clips.push_back(featureless.integer(0));
+  }
+  DB_PREPARE(feature, "INSERT INTO features (clip_id, dimensions, data) VALUES (?1, ?2, ?3)");
+  for (long long clip : clips) {
+    AVATARA_TRY(motion, clipMotion(clip));
+    const std::vector<float> features = poseFeatures(skeleton_, motion);
+    feature.bind(1, clip).bind(2, (long long)kFeatureDimensions).bind(3, bytesOf(features));
+    AVATARA_CHECK(wrap(db_, feature.run()));
+  }
+  return success();
 }
 
 }  // namespace avatara::motiondb

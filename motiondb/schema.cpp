@@ -93,6 +93,13 @@ const char* const kMigrationTo3 = R"SQL(
 ALTER TABLE phases ADD COLUMN estimated INTEGER NOT NULL DEFAULT 0 CHECK (estimated IN (0, 1));
 )SQL";
 
+// Version 4: a checksum of each clip's frame data, so damage inside the blob (which SQLite's
+// integrity check cannot see) is found by check and refused by readers. Filled in by
+// Database::open for clips stored before it.
+const char* const kMigrationTo4 = R"SQL(
+ALTER TABLE clips ADD COLUMN frames_checksum TEXT NOT NULL DEFAULT '';
+)SQL";
+
 struct Seed {
   const char* name;
   const char* type;  // null: not a gesture type
@@ -162,6 +169,10 @@ Status migrate(const Connection& db, int fromVersion) {
   if (fromVersion < 3) {
     AVATARA_CHECK(db.execute(kMigrationTo3));
     AVATARA_CHECK(setVersion(db, 3));
+  }
+  if (fromVersion < 4) {
+    AVATARA_CHECK(db.execute(kMigrationTo4));
+    AVATARA_CHECK(setVersion(db, 4));
   }
   return success();
 }

@@ -12,7 +12,7 @@ namespace avatara::motiondb {
 
 // 'AVDB'
 inline constexpr long long kApplicationId = 0x41564442;
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 // The communicative functions every new database starts with (its taxonomy's seed).
 std::vector<std::string> seededFunctionNames();

@@ -82,12 +82,28 @@ std::vector<std::byte> Statement::blob(int column) const {
 bool Statement::isNull(int column) const { return sqlite3_column_type(statement_, column) == SQLITE_NULL; }
 
 Result<Connection> Connection::open(const std::filesystem::path& file, Mode mode) {
-  const int flags = mode == Mode::ReadOnly          ? SQLITE_OPEN_READONLY
-                    : mode == Mode::ReadWriteCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
-                                                    : SQLITE_OPEN_READWRITE;
+  const int flags = mode == Mode::ReadOnly || mode == Mode::Immutable ? SQLITE_OPEN_READONLY
+                    : mode == Mode::ReadWriteCreate                   ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
+                                                                      : SQLITE_OPEN_READWRITE;
   Connection c;
   c.file_ = file;
-  const int rc = sqlite3_open_v2(file.c_str(), &c.db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+  std::string name = file.string();
+  if (mode == Mode::Immutable) {
+    // A URI: the path's '%', '?' and '#' escaped, so any file name means itself.
+    std::string uri = "file:";
+    for (const char ch : std::filesystem::absolute(file).string()) {
+      if (ch == '%' || ch == '?' || ch == '#') {
+        char escaped[4];
+        std::snprintf(escaped, sizeof escaped, "%%%02X", static_cast<unsigned char>(ch));
+        uri += escaped;
+      } else {
+        uri += ch;
+      }
+    }
+    name = uri + "?immutable=1";
+  }
+  const int rc = sqlite3_open_v2(name.c_str(), &c.db_, flags | SQLITE_OPEN_NOMUTEX | (mode == Mode::Immutable ? SQLITE_OPEN_URI : 0),
+                                 nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = c.db_ ? sqlite3_errmsg(c.db_) : sqlite3_errstr(rc);
     return errorAt(file.string(), "cannot open the database (" + message + ")");

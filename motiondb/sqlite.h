@@ -55,7 +55,9 @@ class Statement {
 
 class Connection {
  public:
-  enum class Mode { ReadWrite, ReadWriteCreate, ReadOnly };
+  // Immutable: read-only on a medium nobody writes (a read-only file system): SQLite then
+  // needs no -shm beside a WAL database, which it could not make there.
+  enum class Mode { ReadWrite, ReadWriteCreate, ReadOnly, Immutable };
   static Result<Connection> open(const std::filesystem::path& file, Mode mode);
 
   Connection(Connection&& other) noexcept;

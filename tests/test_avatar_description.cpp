@@ -99,7 +99,7 @@ class TestAvatarDescription : public QObject {
         << QString::fromStdString(replaced("shininess=\"24\"", "shinyness=\"24\"")) << 4 << "unknown attribute 'shinyness'";
     QTest::newRow("attribute not a number")
         << QString::fromStdString(replaced("shininess=\"24\"", "shininess=\"shiny\"")) << 4
-        << "attribute 'shininess' must be a finite number, got 'shiny'";
+        << "attribute 'shininess' must be a finite number up to 1e6 in size, got 'shiny'";
     QTest::newRow("vector with two numbers")
         << QString::fromStdString(replaced("diffuse=\"0.8 0.6 0.5\"", "diffuse=\"0.8 0.6\"")) << 4
         << "attribute 'diffuse' must be three finite numbers";
@@ -170,7 +170,7 @@ class TestAvatarDescription : public QObject {
   void missingDescription() {
     auto avatar = test::loadAvatarFile("/nonexistent/avatar.xml");
     QVERIFY(!avatar.ok());
-    QVERIFY(avatar.error().message.rfind("/nonexistent/avatar.xml: cannot open", 0) == 0);
+    QVERIFY(avatar.error().message.rfind("/nonexistent/avatar.xml: does not exist", 0) == 0);
   }
 };
 

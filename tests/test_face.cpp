@@ -328,7 +328,11 @@ class TestFace : public QObject {
     QTest::newRow("Rf < Rs") << QString(ok).replace(R"(outer-radius="2")", R"(outer-radius="0.5")")
                              << "attribute 'outer-radius' must exceed 'inner-radius'";
     QTest::newRow("NaN") << QString(ok).replace(R"(elasticity="0.1")", R"(elasticity="nan")")
-                         << "attribute 'elasticity' must be a finite number, got 'nan'";
+                         << "attribute 'elasticity' must be a finite number up to 1e6 in size, got 'nan'";
+    QTest::newRow("huge") << QString(ok).replace(R"(elasticity="0.1")", R"(elasticity="3e38")")
+                          << "attribute 'elasticity' must be a finite number up to 1e6 in size, got '3e38'";
+    QTest::newRow("K beyond the muscle") << QString(ok).replace(R"(elasticity="0.1")", R"(elasticity="3")")
+                                         << "attribute 'elasticity' must be 0 to the outer radius";
     QTest::newRow("zone angle") << QString(ok).replace(R"(zone-angle="30")", R"(zone-angle="200")") << "zone-angle";
     QTest::newRow("unknown region") << ok + R"( region="nose")" << "no <region name=\"nose\">";
     QTest::newRow("misspelt attribute") << QString(ok).replace("elasticity", "elastic") << "unknown attribute 'elastic'";

@@ -11,6 +11,7 @@
 #include <sqlite3.h>
 
 #include "cli_support.h"
+#include "motiondb/clip_codec.h"
 #include "motiondb/clip_import.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
@@ -250,6 +251,22 @@ class TestMotionDb : public QObject {
       sqlite3_bind_text(s, 1, joints, -1, SQLITE_STATIC);
       QCOMPARE(sqlite3_step(s), SQLITE_DONE);
       sqlite3_finalize(s);
+      // A clip as version 1 stored it: frames, no features, no checksum; one unit over it.
+      body::Clip clip;
+      clip.jointCount = 1;
+      for (int f = 0; f < 12; ++f) {
+        body::JointPose pose;
+        pose.translation = glm::vec3(0.0f, 1.0f, 0.02f * float(f));
+        clip.poses.push_back(pose);
+      }
+      const auto frames = motiondb::encodeFrames(*motiondb::decodeSkeleton(joints), clip);
+      sqlite3_prepare_v2(raw, "INSERT INTO clips (skeleton_id, name, source, content_hash, frame_rate, frame_count, frames) "
+                              "VALUES (1, 'walk', 'walk.bvh', 'abc', 30, 12, ?1)", -1, &s, nullptr);
+      sqlite3_bind_blob(s, 1, frames.data(), int(frames.size()), SQLITE_STATIC);
+      QCOMPARE(sqlite3_step(s), SQLITE_DONE);
+      sqlite3_finalize(s);
+      QCOMPARE(sqlite3_exec(raw, "INSERT INTO units (clip_id, first_frame, last_frame, kind) VALUES (1, 0, 11, 'segment')", nullptr,
+                            nullptr, nullptr), SQLITE_OK);
       sqlite3_close(raw);
     }
     auto db = Database::open(file);
@@ -258,8 +275,11 @@ class TestMotionDb : public QObject {
     QCOMPARE(db->schemaVersion(), motiondb::kSchemaVersion);
     QCOMPARE(db->skeletonName(), std::string("old"));
     QCOMPARE(count(*db, "transitions"), 0);  // the new tables exist
-    QCOMPARE(count(*db, "features"), 0);
-    QVERIFY(db->check()->problems.empty());
+    QCOMPARE(count(*db, "features"), 1);     // computed for the clip version 1 kept
+    const auto report = db->check();
+    QVERIFY(report.ok());
+    QVERIFY2(report->problems.empty(), report->problems.empty() ? "" : report->problems.front().c_str());
+    QCOMPARE(db->clipMotion(1)->frameCount(), std::size_t(12));
   }
 
   void foreignAndCorruptFilesAreRefused() {

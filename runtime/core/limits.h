@@ -21,6 +21,10 @@ inline constexpr std::size_t kMaxMotionBytes = 512 * kMiB;      // a BVH or an a
 // keeps every reader's recursion far from the stack's end.
 inline constexpr int kMaxXmlDepth = 128;
 
+// Any number in an authored XML file (positions, radii, angles, times, weights): no honest
+// quantity in metres, degrees or seconds comes near; beyond it, squares overflow floats.
+inline constexpr double kMaxAuthoredMagnitude = 1e6;
+
 // Speech: one sentence is one breath group for the TTS and the schedule; longer ones are cut
 // into sentences by their author. A script may have many.
 inline constexpr std::size_t kMaxWordsPerSentence = 2000;

@@ -19,9 +19,13 @@ namespace avatara {
 
 namespace {
 
-// A whole finite float, spaces around it allowed.
+// A whole finite float, spaces around it allowed, and no larger than any quantity in an
+// authored file can honestly be (a million metres, degrees or seconds): beyond, squares and
+// sums of it overflow floats downstream.
 std::optional<float> parseFloat(std::string_view s) {
-  return toNumber<float>(trimmed(s));
+  auto value = toNumber<float>(trimmed(s));
+  if (value && std::fabs(*value) > limits::kMaxAuthoredMagnitude) return std::nullopt;
+  return value;
 }
 
 std::vector<std::string_view> splitWords(std::string_view s) {
@@ -182,7 +186,7 @@ Result<float> XmlFile::number(const pugi::xml_node& node, const char* attribute,
     return error(node, std::string("missing attribute '") + attribute + "' (a number)");
   }
   if (auto value = parseFloat(a.value())) return *value;
-  return error(node, std::string("attribute '") + attribute + "' must be a finite number, got '" +
+  return error(node, std::string("attribute '") + attribute + "' must be a finite number up to 1e6 in size, got '" +
                          a.value() + "'");
 }
 
@@ -213,7 +217,7 @@ Result<glm::vec3> XmlFile::vec3(const pugi::xml_node& node, const char* attribut
     if (good) v[static_cast<int>(i)] = *value;
   }
   if (!good)
-    return error(node, std::string("attribute '") + attribute + "' must be three finite numbers, got '" +
+    return error(node, std::string("attribute '") + attribute + "' must be three finite numbers up to 1e6 in size, got '" +
                            a.value() + "'");
   return v;
 }

@@ -92,7 +92,9 @@ class LayoutReader {
     if (omega <= 0.0f || omega >= 180.0f) return xml_.error(node, "attribute 'zone-angle' must be in (0, 180) degrees");
     if (rs <= 0.0f) return xml_.error(node, "attribute 'inner-radius' must be positive");
     if (rf <= rs) return xml_.error(node, "attribute 'outer-radius' must exceed 'inner-radius' (Rf > Rs)");
-    if (k < 0.0f) return xml_.error(node, "attribute 'elasticity' must not be negative");
+    // K is how far the insertion's skin moves at full contraction: never further than the
+    // muscle reaches (Rf), or the skin would fold over itself.
+    if (k < 0.0f || k > rf) return xml_.error(node, "attribute 'elasticity' must be 0 to the outer radius (" + std::to_string(rf) + ")");
     spec.muscle = {name, v1, v2, omega * kDegree, rs, rf, k};
     spec.side = side;
     spec.mirror = xml_.text(node, "mirror", "");

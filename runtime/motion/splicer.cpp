@@ -26,8 +26,6 @@ using Candidates = std::vector<std::vector<const UnitData*>>;
 Result<Candidates> gatherCandidates(const UnitLibrary& library, UnitCache& cache, std::span<const GestureRequest> requests) {
   Candidates candidates;
   for (const GestureRequest& r : requests) {
-    if (r.stroke < 0 || !std::isfinite(r.stroke))
-      return Error{"gesture '" + r.function + "': the stroke time must be a time ≥ 0 s"};
     std::vector<UnitInfo> units = library.unitsFor(r.function);
     if (units.empty())
       return Error{"no unit in the motion database performs '" + r.function + "' (it has: " + joined(library.functions()) + ")"};
@@ -142,10 +140,11 @@ Result<Splice> splice(const UnitLibrary& library, std::span<const GestureRequest
   constexpr double kLatest = limits::kMaxPerformanceSeconds;
   if (!(options.duration >= 0 && options.duration <= kLatest))
     return Error{"a spliced motion may last 0 to " + std::to_string(int(kLatest)) + " s (docs/limits.md)"};
-  for (const GestureRequest& r : requestsIn)
-    if (!(r.stroke >= 0 && r.stroke <= kLatest) || !(r.intensity >= 0 && r.intensity <= 1))
-      return Error{"the " + r.function + " gesture's stroke must be at 0 to " + std::to_string(int(kLatest)) +
-                   " s and its intensity 0 to 1 (docs/limits.md)"};
+  for (const GestureRequest& r : requestsIn) {
+    if (!(r.stroke >= 0 && r.stroke <= kLatest))
+      return Error{"gesture '" + r.function + "': the stroke time must be 0 to " + std::to_string(int(kLatest)) + " s (docs/limits.md)"};
+    if (!(r.intensity >= 0 && r.intensity <= 1)) return Error{"gesture '" + r.function + "': the intensity must be 0 to 1"};
+  }
   std::vector<GestureRequest> requests(requestsIn.begin(), requestsIn.end());
   std::stable_sort(requests.begin(), requests.end(), [](const auto& a, const auto& b) { return a.stroke < b.stroke; });
 
