@@ -47,18 +47,32 @@ Result<Database> Database::create(const fs::path& file, const std::string& skele
   // Built under a temporary name and renamed, so a failed init leaves no half-made database.
   AVATARA_TRY(reserved, AtomicFile::reserve(file));
   const fs::path partial = reserved.temporary();
-  {
+  // SQLite's own files beside the temporary go with it, whatever happens.
+  struct Sidecars {
+    fs::path base;
+    ~Sidecars() {
+      std::error_code ignored;
+      for (const char* suffix : {"-journal", "-wal", "-shm"}) fs::remove(base.string() + suffix, ignored);
+    }
+  } sidecars{partial};
+  const auto build = [&]() -> Status {
     AVATARA_TRY(db, Connection::open(partial, Connection::Mode::ReadWriteCreate));
-    AVATARA_CHECK(wrap(db, db.execute("PRAGMA foreign_keys = ON")));
+    AVATARA_CHECK(db.execute("PRAGMA foreign_keys = ON"));
     AVATARA_TRY(tx, Transaction::begin(db));
-    AVATARA_CHECK(wrap(db, createSchema(db)));
+    AVATARA_CHECK(createSchema(db));
     AVATARA_TRY(insert, db.prepare("INSERT INTO skeletons (name, joint_count, joints, joint_maps) VALUES (?1, ?2, ?3, ?4)"));
     insert.bind(1, skeletonName).bind(2, (long long)skeleton.size()).bind(3, encodeSkeleton(skeleton)).bind(4, jointMaps);
-    AVATARA_CHECK(wrap(db, insert.run()));
+    AVATARA_CHECK(insert.run());
     AVATARA_TRY(rate, db.prepare("INSERT INTO settings (key, value) VALUES ('frame_rate', ?1)"));
     rate.bind(1, std::to_string(framesPerSecond));
-    AVATARA_CHECK(wrap(db, rate.run()));
-    AVATARA_CHECK(wrap(db, tx.commit()));
+    AVATARA_CHECK(rate.run());
+    return tx.commit();
+  };
+  // Errors name the database asked for, not the temporary it is built under.
+  if (Status built = build(); !built) {
+    std::string message = built.error().message;
+    if (const std::string prefix = partial.string() + ": "; message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());
+    return errorAt(file.string(), message);
   }
   AVATARA_CHECK(reserved.commit());
   return open(file);

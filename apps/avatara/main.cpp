@@ -1,4 +1,7 @@
 // avatara — batch work on avatars from the command line, one subcommand per job (like git).
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -42,7 +45,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   const std::string command = args.empty() ? "" : args[0];
   try {
-    return dispatch(std::move(args));
+    const int code = dispatch(std::move(args));
+    // What went to standard output must have arrived: a full disk or /dev/full behind it is a
+    // failure, not a success with the output lost.
+    std::cout.flush();
+    errno = 0;
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      std::cerr << "avatara " << command << ": cannot write to standard output" << (errno ? std::string(": ") + std::strerror(errno) : "")
+                << "\n";
+      return avatara::cli::kExitFailure;
+    }
+    return code;
   } catch (const std::bad_alloc&) {
     std::cerr << "avatara " << command << ": out of memory (the input asks for more than this machine has; docs/limits.md)\n";
   } catch (const std::exception& e) {
