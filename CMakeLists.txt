@@ -12,6 +12,7 @@ endif()
 option(AVATARA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AVATARA_BUILD_TESTS "Build the QtTest suites" ON)
 option(AVATARA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(AVATARA_FUZZ "Build the libFuzzer targets (clang; make fuzz)" OFF)
 
 # Where the toolkit looks for data files (meshes, textures, dictionaries) named by relative
 # paths in avatar descriptions, after the description's own folder and $AVATARA_DATA_PATH.
@@ -58,4 +59,7 @@ if(AVATARA_BUILD_TESTS)
 endif()
 if(AVATARA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(AVATARA_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -4,13 +4,17 @@
 #   make bench   build optimised and print the benchmark table
 #   make sanitize  build with ASan+UBSan and run every test (a small quarantine, so the
 #                  bounded-memory test measures our memory, not ASan's freed-block cache)
+#   make fuzz    build the libFuzzer targets (clang, ASan+UBSan) and run each for FUZZ_SECONDS
+#                (default 60); crashes land in tests/corpus/, which make test replays
 
 BUILD     ?= build
 BUILD_REL ?= build-release
 BUILD_SAN ?= build-sanitize
+BUILD_FUZZ ?= build-fuzz
+FUZZ_SECONDS ?= 60
 JOBS      ?= $(shell nproc)
 
-.PHONY: all setup build demo test bench sanitize clean
+.PHONY: all setup build demo test bench sanitize fuzz clean
 
 all: build
 
@@ -42,5 +46,15 @@ sanitize: setup
 	ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=8 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(BUILD_SAN) --output-on-failure -j $(JOBS)
 
+# Every code path instrumented (CMAKE_CXX_FLAGS), so coverage reaches into the libraries; the
+# normal build makes the seeds (a schedule, a motion database) with the avatara command.
+fuzz: build
+	CC=clang CXX=clang++ cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAVATARA_FUZZ=ON \
+	  -DAVATARA_BUILD_TESTS=OFF -DAVATARA_BUILD_BENCH=OFF \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target avatara_fuzzers
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=0 \
+	  scripts/fuzz.sh $(BUILD_FUZZ) $(BUILD)/apps/avatara/avatara $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 clean:
-	rm -rf $(BUILD) $(BUILD_REL) $(BUILD_SAN) out
+	rm -rf $(BUILD) $(BUILD_REL) $(BUILD_SAN) $(BUILD_FUZZ) out

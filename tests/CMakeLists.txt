@@ -77,3 +77,15 @@ add_dependencies(test_editor_annotation avatara)
 add_test(NAME test_install
          COMMAND "${CMAKE_COMMAND}" -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${PROJECT_BINARY_DIR}/install-check -P "${PROJECT_SOURCE_DIR}/tests/install/check_install.cmake")
+
+# The fuzz targets (fuzz/), replayed over their seeds and over every input that once crashed a
+# reader (tests/corpus/<target>/), in the normal build and in seconds: a crash the fuzzer found
+# stays found. Each target's function gets its own name here (AVATARA_FUZZ_ENTRY).
+set(avatara_replay_sources)
+foreach(target bvh face script control_protocol description motion_database eaf)
+  set(wrapper "${CMAKE_CURRENT_BINARY_DIR}/fuzz_replay/${target}.cpp")
+  file(CONFIGURE OUTPUT "${wrapper}" CONTENT "#define AVATARA_FUZZ_ENTRY avatara_replay_${target}\n#include \"fuzz/${target}_fuzzer.cpp\"\n")
+  list(APPEND avatara_replay_sources "${wrapper}")
+endforeach()
+avatara_add_test(test_fuzz_corpus QUICK SOURCES test_fuzz_corpus.cpp ${avatara_replay_sources} LIBS avatara_motiondb avatara_runtime)
+add_dependencies(test_fuzz_corpus avatara)
