@@ -232,16 +232,20 @@ Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip
   for (;;) {
     AVATARA_TRY(row, a.step());
     if (!row) break;
+    const auto found = index.find(a.integer(0));
+    if (found == index.end()) return damaged(a.integer(0), "is annotated but has no clip");
     const double intensity = a.real(3);
     if (!(intensity >= 0.0 && intensity <= 1.0)) return damaged(a.integer(0), "has an annotation of intensity " + xml_text::number(intensity));
-    out[index.at(a.integer(0))].annotations.push_back({a.integer(1), a.text(2), a.text(4), a.text(5), a.text(6), float(intensity)});
+    out[found->second].annotations.push_back({a.integer(1), a.text(2), a.text(4), a.text(5), a.text(6), float(intensity)});
   }
   DB_PREPARE(p, "SELECT p.unit_id, p.sync_point, p.frame, p.estimated FROM phases p WHERE p.unit_id IN (SELECT u.id FROM units u WHERE " + filter + ")");
   bind(p);
   for (;;) {
     AVATARA_TRY(row, p.step());
     if (!row) break;
-    UnitRow& u = out[index.at(p.integer(0))];
+    const auto found = index.find(p.integer(0));
+    if (found == index.end()) return damaged(p.integer(0), "has sync points but no clip");
+    UnitRow& u = out[found->second];
     const double frame = p.real(2);
     if (!(frame >= double(u.first) && frame <= double(u.last)))
       return damaged(u.id, "has its " + p.text(1) + " at frame " + xml_text::number(frame) + ", outside the unit");

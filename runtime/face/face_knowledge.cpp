@@ -43,14 +43,23 @@ Status readChannels(const XmlFile& xml, xml_node node, std::vector<ChannelValue>
   return success();
 }
 
+// The strongest an action unit may be in an expression: full (1), or exaggerated up to half
+// again, as a base expression scaled by 1.5 makes it.
+constexpr float kMaxActionUnitIntensity = 1.5f;
+
+// An element's own <au>s, added to what a base gave. Each AU once per element: two would add
+// up silently to what neither says.
 Status readActionUnitRefs(const XmlFile& xml, xml_node node, ActionUnitWeights& out) {
+  std::set<int> given;
   for (xml_node au : node.children("au")) {
     AVATARA_CHECK(xml.allowAttributes(au, {"id", "intensity"}));
     AVATARA_CHECK(xml.allowChildren(au, {}));
     AVATARA_TRY(id, readId(xml, au, "id", 1, 99));
-    AVATARA_TRY(intensity, xml.number(au, "intensity", 1.0f));
-    if (intensity < 0.0f || intensity > 1.0f) return xml.error(au, "attribute 'intensity' must be in [0, 1]");
+    if (!given.insert(id).second) return xml.error(au, "AU" + std::to_string(id) + " is given twice; give it once");
+    AVATARA_TRY(intensity, xml.number(au, "intensity", 0.0, kMaxActionUnitIntensity, 1.0f));
     out[id] += intensity;
+    if (out[id] > kMaxActionUnitIntensity)
+      return xml.error(au, "AU" + std::to_string(id) + " comes to " + std::to_string(out[id]) + " with its base's; at most 1.5");
   }
   return success();
 }
