@@ -2,7 +2,7 @@
 # Runs every fuzz target for a set time (make fuzz):
 #   scripts/fuzz.sh BUILD_FUZZ AVATARA_BINARY SECONDS [TARGET...]
 # Each target starts from its seeds (fuzz/seeds.sh) and the corpus it grew before (kept in
-# BUILD_FUZZ/corpus); two run at a time. A crash is copied to tests/corpus/<target>/, which
+# BUILD_FUZZ/corpus); FUZZ_JOBS run at a time (default 2). A crash is copied to tests/corpus/<target>/, which
 # `make test` replays; the run then fails. Per target it prints executions and coverage.
 set -euo pipefail
 build=$1
@@ -25,7 +25,7 @@ run() {
 
 export -f run
 export build work seconds
-printf '%s\n' "${targets[@]}" | xargs -P 2 -I{} bash -c 'run {}'
+printf "%s\n" "${targets[@]}" | xargs -P "${FUZZ_JOBS:-2}" -I{} bash -c "run {}"
 
 failed=0
 printf '%-18s %12s %10s %8s %8s\n' target executions exec/s coverage crashes

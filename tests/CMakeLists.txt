@@ -89,3 +89,7 @@ foreach(target bvh face script control_protocol description motion_database eaf)
 endforeach()
 avatara_add_test(test_fuzz_corpus QUICK SOURCES test_fuzz_corpus.cpp ${avatara_replay_sources} LIBS avatara_motiondb avatara_runtime)
 add_dependencies(test_fuzz_corpus avatara)
+
+# Hostile inputs through the real command line (issue 17), each run bounded in time and memory.
+avatara_add_test(test_hostile SOURCES test_hostile.cpp LIBS avatara_plugin_assimp SQLite::SQLite3)
+add_dependencies(test_hostile avatara)

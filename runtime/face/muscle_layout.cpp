@@ -59,6 +59,13 @@ class LayoutReader {
     return success();
   }
 
+  // A partner is on the other side: naming oneself would leave the other side without the
+  // muscle, and the knowledge base's references to it unresolved far from the cause.
+  Status checkMirror(xml_node node, const std::string& name, const std::string& mirror) {
+    if (mirror != name) return success();
+    return xml_.error(node, "'mirror' names the muscle itself; it names the partner on the other side (" + mirroredName(name) + ")");
+  }
+
   Status checkRegion(xml_node node, const std::string& name) {
     if (!name.empty() && !layout_.findRegion(name)) return xml_.error(node, "no <region name=\"" + name + "\"> in the layout");
     return success();
@@ -98,6 +105,7 @@ class LayoutReader {
     spec.muscle = {name, v1, v2, omega * kDegree, rs, rf, k};
     spec.side = side;
     spec.mirror = xml_.text(node, "mirror", "");
+    AVATARA_CHECK(checkMirror(node, name, spec.mirror));
     spec.region = xml_.text(node, "region", "");
     AVATARA_CHECK(checkRegion(node, spec.region));
     layout_.linear.push_back(std::move(spec));
@@ -143,6 +151,7 @@ class LayoutReader {
                     lo * kDegree, hi * kDegree};
     spec.side = side;
     spec.mirror = xml_.text(node, "mirror", "");
+    AVATARA_CHECK(checkMirror(node, name, spec.mirror));
     for (xml_node turn : node.children("turn")) {
       AVATARA_CHECK(xml_.allowAttributes(turn, {"mesh", "region"}));
       AVATARA_TRY(mesh, xml_.text(turn, "mesh"));

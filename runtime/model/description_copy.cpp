@@ -108,17 +108,46 @@ Result<DescriptionCopy> planDescriptionCopy(const fs::path& description, const f
 
 Result<DescriptionCopy> copyDescription(const fs::path& description, const fs::path& target, const DataSearchPath& searchPath) {
   AVATARA_TRY(plan, planDescriptionCopy(description, target, searchPath));
+  // Everything is checked before anything is written: a target that is a device or a folder
+  // (--out /dev/full) must not leave the avatar's files scattered beside it.
+  std::error_code error;
+  const auto notOurs = [&](const fs::path& file) { return fs::exists(file, error) && !fs::is_regular_file(file, error); };
+  if (notOurs(target)) return errorAt(target.string(), "exists and is not a regular file; not replaced");
+  for (const DescriptionCopy::File& file : plan.files)
+    if (notOurs(file.to)) return errorAt(file.to.string(), "exists and is not a regular file; not replaced");
+  // What this copy makes, removed again if it fails half way.
+  struct Made {
+    std::vector<fs::path> folders, files;
+    bool kept = false;
+    ~Made() {
+      if (kept) return;
+      std::error_code ignored;
+      for (auto f = files.rbegin(); f != files.rend(); ++f) fs::remove(*f, ignored);
+      for (auto d = folders.rbegin(); d != folders.rend(); ++d) fs::remove(*d, ignored);  // only if empty
+    }
+  } made;
+  const auto makeFolder = [&](const fs::path& folder) -> Status {
+    std::vector<fs::path> missing;
+    for (fs::path f = folder; !f.empty() && !fs::exists(f, error); f = f.parent_path()) missing.push_back(f);
+    fs::create_directories(folder, error);
+    if (error) return errorAt(folder.string(), "cannot be made: " + error.message());
+    made.folders.insert(made.folders.end(), missing.rbegin(), missing.rend());
+    return success();
+  };
+  const auto write = [&](const fs::path& file, std::string_view bytes) -> Status {
+    const bool existed = fs::exists(file, error);
+    AVATARA_CHECK(writeFileAtomically(file, bytes));
+    if (!existed) made.files.push_back(file);
+    return success();
+  };
   for (const DescriptionCopy::File& file : plan.files) {
     AVATARA_TRY(bytes, readFileBounded(file.from, limits::kMaxMotionBytes, "a file the avatar names"));
-    std::error_code error;
-    fs::create_directories(file.to.parent_path(), error);
-    if (error) return errorAt(file.to.parent_path().string(), "cannot be made: " + error.message());
-    AVATARA_CHECK(writeFileAtomically(file.to, bytes));
+    AVATARA_CHECK(makeFolder(file.to.parent_path()));
+    AVATARA_CHECK(write(file.to, bytes));
   }
-  std::error_code error;
-  fs::create_directories(fs::absolute(target).parent_path(), error);
-  if (error) return errorAt(fs::absolute(target).parent_path().string(), "cannot be made: " + error.message());
-  AVATARA_CHECK(writeFileAtomically(target, plan.text));
+  AVATARA_CHECK(makeFolder(fs::absolute(target).parent_path()));
+  AVATARA_CHECK(write(target, plan.text));
+  made.kept = true;
   return plan;
 }
 
