@@ -387,7 +387,14 @@ class TestEditorAnnotation : public QObject {
     {
       auto db = motiondb::Database::open(broken.toStdString());
       QVERIFY(db.ok());
-      QVERIFY(db->connection().execute("UPDATE units SET last_frame = 100000 WHERE id = (SELECT min(id) FROM units)").ok());
+      // Two units of a clip made to overlap: check fails, and every row still reads (a row out
+      // of range, such as a unit past its clip's end, is refused where it is read).
+      QVERIFY(db->connection()
+                  .execute("UPDATE units SET last_frame = (SELECT b.first_frame + 1 FROM units b WHERE b.clip_id = units.clip_id AND "
+                           "b.first_frame > units.first_frame ORDER BY b.first_frame LIMIT 1) WHERE id = (SELECT a.id FROM units a "
+                           "WHERE EXISTS (SELECT 1 FROM units b WHERE b.clip_id = a.clip_id AND b.first_frame > a.first_frame) "
+                           "ORDER BY a.id LIMIT 1)")
+                  .ok());
     }
     const QByteArray before = [&] {
       QFile f(broken);

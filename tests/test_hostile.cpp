@@ -416,6 +416,8 @@ class TestHostile : public QObject {
     const Run schedule = runAvatara({"schedule", "--avatar", av, "--text", "hi", "--out", q(full / "s.xml")});
     const Run render = runAvatara({"render", "--avatar", av, "--size", "64x64", "--out", q(full / "r.png")});
     const Run init = runAvatara({"db", "init", q(full / "x.db"), "--avatar", av});
+    const Run frames = runAvatara({"play", "--avatar", av, "--clip", "BVH/01_01.bvh", "--to", "0.2", "--size", "64x64", "--out", q(full / "frames")});
+    const Run rig = runAvatara({"rig", "--avatar", av, "--out", q(full / "copy/avatar.xml")});
     std::vector<std::string> left;
     for (const auto& e : fs::directory_iterator(full))
       if (e.path().filename() != "fill") left.push_back(e.path().filename().string());
@@ -423,6 +425,8 @@ class TestHostile : public QObject {
     QVERIFY_REFUSED(schedule, 1, (QStringList{"s.xml", "No space left"}));
     QVERIFY_REFUSED(render, 1, (QStringList{"r.png", "No space left"}));
     QVERIFY_REFUSED(init, 1, (QStringList{"x.db"}));
+    QVERIFY_REFUSED(frames, 1, (QStringList{"No space left"}));
+    QVERIFY_REFUSED(rig, 1, (QStringList{"No space left"}));
     QVERIFY2(left.empty(), left.empty() ? "" : ("left behind: " + left.front()).c_str());
   }
 

@@ -1,5 +1,7 @@
 #include "runtime/body/keyframe_clip.h"
 
+#include "runtime/core/limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -94,9 +96,9 @@ Result<KeyframedClip> loadKeyframedClip(const std::filesystem::path& file, const
   for (pugi::xml_node k : root.children("key")) {
     AVATARA_CHECK(xml.allowAttributes(k, {"time"}));
     AVATARA_CHECK(xml.allowChildren(k, {"joint"}));
-    AVATARA_TRY(time, xml.number(k, "time"));
+    // Within an hour: the clip is sampled to its last key, frame by frame.
+    AVATARA_TRY(time, xml.number(k, "time", 0.0, limits::kMaxPerformanceSeconds));
     if (!keys.empty() && time <= keys.back().time) return xml.error(k, "key times must increase");
-    if (time < 0) return xml.error(k, "key times must be ≥ 0");
     Key key{time, baseAngles, baseShift};
     AVATARA_CHECK(readJoints(xml, k, skeleton, key.angles, key.shift));
     keys.push_back(std::move(key));
