@@ -230,6 +230,8 @@ class TestHostile : public QObject {
     QTest::newRow("a billion frames claimed") << QString::fromStdString(smallBvh("0.0333", "1.5", "1000000000")) << "frames";
     QTest::newRow("+-1") << QString::fromStdString(smallBvh("0.0333", "+-1")) << "+-1";
     QTest::newRow("a rotation of 1e30 degrees") << QString::fromStdString(smallBvh("0.0333", "1e30")) << "out of range";
+    QTest::newRow("an offset of 1e30") << QString::fromStdString(smallBvh()).replace("OFFSET 0 10 0\n    CHANNELS", "OFFSET 0 1e30 0\n    CHANNELS")
+                                       << "out of range";
     QTest::newRow("a NaN channel") << QString::fromStdString(smallBvh("0.0333", "nan")) << "nan";
   }
   void motionNumbersOutOfReasonAreRefused() {

@@ -189,6 +189,11 @@ class MandarinTest : public QObject {
     QCOMPARE(r.read("电话010-6512").pinyin(), std::string("dian4 hua4 ling2 yao1 ling2 liu4 wu3 yao1 er4"));
     QCOMPARE(r.read("他有2个").pinyin(), std::string("ta1 you3 liang3 ge4"));
     QCOMPARE(r.read("2号").pinyin(), std::string("er4 hao4"));
+    // Longer than any amount (9999万亿): digit by digit, with a fraction or a percent too (it
+    // threw out of the reader, found by fuzzing).
+    QCOMPARE(r.read("12345678901234567890.5").pinyin(),
+             std::string("yao1 er4 san1 si4 wu3 liu4 qi1 ba1 jiu3 ling2 yao1 er4 san1 si4 wu3 liu4 qi1 ba1 jiu3 ling2 dian3 wu3"));
+    QVERIFY(!r.read("99999999999999999999%").pinyin().empty());
   }
 };
 

@@ -14,6 +14,8 @@
 #include "plugins/assimp/assimp_importer.h"
 #include "runtime/core/angles.h"
 #include "runtime/core/atomic_file.h"
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
 #include "runtime/core/xml_text.h"
 #include "runtime/core/data_path.h"
 #include "runtime/face/knowledge_writer.h"
@@ -46,14 +48,15 @@ Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& des
   AVATARA_TRY(layout, face::loadMuscleLayout(face.layout.file));
   document->layout_ = layout;
   document->openedLayout_ = std::move(layout);
-  std::ifstream in(face.layout.file, std::ios::binary);
-  document->openedText_.assign(std::istreambuf_iterator<char>(in), {});
-  std::ifstream expressions(face.knowledge.expressionFile, std::ios::binary);
-  document->openedExpressionsText_.assign(std::istreambuf_iterator<char>(expressions), {});
+  // The texts the saves merge into, read as the loaders read them (bounded, never throwing).
+  AVATARA_TRY(layoutText, readFileBounded(face.layout.file, limits::kMaxDescriptionBytes, "a muscle layout"));
+  document->openedText_ = std::move(layoutText);
+  AVATARA_TRY(expressionsText, readFileBounded(face.knowledge.expressionFile, limits::kMaxDescriptionBytes, "expressions"));
+  document->openedExpressionsText_ = std::move(expressionsText);
   document->openedExpressions_ = face.knowledge.expressions;
   document->savedExpressions_ = face.knowledge.expressions;
-  std::ifstream visemes(face.knowledge.visemeFile, std::ios::binary);
-  document->openedVisemesText_.assign(std::istreambuf_iterator<char>(visemes), {});
+  AVATARA_TRY(visemesText, readFileBounded(face.knowledge.visemeFile, limits::kMaxDescriptionBytes, "visemes"));
+  document->openedVisemesText_ = std::move(visemesText);
   document->openedVisemes_ = document->savedVisemes_ = face.knowledge.visemes;
   for (const model::Part& part : document->avatar_->parts)
     if (part.motion.rig) document->rig_ = part.motion.rig;
@@ -457,8 +460,8 @@ Status AvatarDocument::writeRecovery() const {
     // temporary name first so that a crash never leaves a half-edited recovery file.
     const fs::path recovery = descriptionRecoveryPath();
     const fs::path building = recovery.string() + ".part";
-    std::ifstream in(description_, std::ios::binary);
-    AVATARA_CHECK(writeFileAtomically(building, std::string(std::istreambuf_iterator<char>(in), {})));
+    AVATARA_TRY(saved, readFileBounded(description_, limits::kMaxDescriptionBytes, "an avatar description"));
+    AVATARA_CHECK(writeFileAtomically(building, saved));
     if (rig_) AVATARA_CHECK(model::writeSkeletonMarkers(building, markers_));
     AVATARA_CHECK(model::writeLandmarks(building, landmarks_));
     std::error_code error;

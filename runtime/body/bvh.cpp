@@ -165,7 +165,10 @@ class BvhParser {
     AVATARA_CHECK(expect("{"));
     AVATARA_CHECK(expect("OFFSET"));
     for (int axis = 0; axis < 3; ++axis) {
+      const int line = tokens_.line();
       AVATARA_TRY(v, number("an OFFSET value"));
+      if (std::fabs(v) > kMaxChannelValue)
+        return tokens_.errorOnLine(line, "an OFFSET value of " + formatNumber(v) + " is out of range (at most 1e6 in size)");
       joint.offset[axis] = v;
     }
     std::vector<BvhChannel> channels;

@@ -35,7 +35,7 @@ class ParseStage final : public NamedStage {
     performance_ = out_->append_child("performance");
     performance_.append_attribute("version") = 1;
     performance_.append_attribute("source") = job.source.c_str();
-    words_ = 0;
+    words_ = sentenceStart_ = 0;
     const xml_node root = xml.root();
     const std::string kind = root.name();
     if (kind == "script") AVATARA_CHECK(readScript(root));
@@ -66,6 +66,12 @@ class ParseStage final : public NamedStage {
   // `token` is what the voice is given ("hao3?"), `text` the word as written when it differs
   // (好).
   xml_node addWord(const std::string& token, bool emphasis, const std::string& text = {}) {
+    // Past the sentence limit words are only counted (the sentence is refused when it ends),
+    // so a 16 MB text node costs a pass over it, not a tree of millions of words.
+    if (words_ - sentenceStart_ >= limits::kMaxWordsPerSentence) {
+      ++words_;
+      return {};
+    }
     xml_node word = utterance_.append_child("word");
     const std::string id = "w" + std::to_string(words_++);
     word.append_attribute("id") = id.c_str();
@@ -330,9 +336,9 @@ class ParseStage final : public NamedStage {
         return xml_->error(child, "more than " + std::to_string(limits::kMaxSentences) + " sentences in one script (docs/limits.md)");
       newUtterance(lang);
       sentenceLanguage_ = lang;
-      const std::size_t before = words_;
+      sentenceStart_ = words_;
       AVATARA_CHECK(walk(child, false));
-      AVATARA_CHECK(checkSentenceLength(child, words_ - before));
+      AVATARA_CHECK(checkSentenceLength(child, words_ - sentenceStart_));
       closeUtterance();
     }
     return success();
@@ -419,6 +425,7 @@ class ParseStage final : public NamedStage {
   std::shared_ptr<pugi::xml_document> out_;
   xml_node performance_, utterance_;
   std::size_t words_ = 0, utterances_ = 0;
+  std::size_t sentenceStart_ = 0;  // words_ when the current sentence began
   std::string sentenceLanguage_;  // the language the sentence was given in
   std::string lastWord_;
   std::vector<Pending> pending_;

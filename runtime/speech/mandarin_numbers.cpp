@@ -112,11 +112,15 @@ std::optional<WrittenNumber> readNumber(std::string_view text, std::size_t at) {
   const std::string_view rest = text.substr(i);
   const bool percent = !rest.empty() && (rest[0] == '%' || rest.rfind("％", 0) == 0);
   const bool year = fraction.empty() && digits.size() == 4 && rest.rfind("年", 0) == 0;
-  const bool name = fraction.empty() && !percent && (digits.size() >= 7 || (digits.size() > 1 && digits[0] == '0'));
+  // Beyond 16 digits (9999万亿) there is no amount to say, with a fraction or not: digit by digit.
+  const bool name = (fraction.empty() && !percent && (digits.size() >= 7 || (digits.size() > 1 && digits[0] == '0'))) ||
+                    digits.size() > 16;
   if (year) {
     number.chinese = digitByDigit(digits, false);
   } else if (name) {
     number.chinese = digitByDigit(digits, true);
+    if (!fraction.empty()) number.chinese += "点" + digitByDigit(fraction, false);
+    if (percent) number.chinese = "百分之" + number.chinese;
   } else {
     number.chinese = fraction.empty() && !percent && digits == "2" && countsWith(rest) ? "两" : chineseAmount(std::stoull(digits));
     if (!fraction.empty()) number.chinese += "点" + digitByDigit(fraction, false);
