@@ -13,6 +13,9 @@ function(avatara_add_test name)
     AVATARA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AVATARA_BINARY="$<TARGET_FILE:avatara>")
   avatara_configure_target(${name})
+  if(AVATARA_SANITIZE)
+    target_compile_definitions(${name} PRIVATE AVATARA_SANITIZED=1)
+  endif()
   if(ARG_GL)
     if(NOT XVFB_RUN)
       message(FATAL_ERROR "xvfb-run is needed for the OpenGL tests (scripts/setup.sh installs xvfb)")
@@ -76,7 +79,8 @@ add_dependencies(test_editor_annotation avatara)
 # a program outside the tree (tests/install).
 add_test(NAME test_install
          COMMAND "${CMAKE_COMMAND}" -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
-                 -DWORK=${PROJECT_BINARY_DIR}/install-check -P "${PROJECT_SOURCE_DIR}/tests/install/check_install.cmake")
+                 -DWORK=${PROJECT_BINARY_DIR}/install-check -DSANITIZE=${AVATARA_SANITIZE}
+                 -P "${PROJECT_SOURCE_DIR}/tests/install/check_install.cmake")
 
 # The fuzz targets (fuzz/), replayed over their seeds and over every input that once crashed a
 # reader (tests/corpus/<target>/), in the normal build and in seconds: a crash the fuzzer found

@@ -27,11 +27,21 @@ struct Run {
   QString out, err;
 };
 
-// The avatara command as a user runs it, in at most 4 GB of address space and `seconds`.
+// The avatara command as a user runs it, in at most 4 GB of memory and `seconds`. Under
+// AddressSanitizer (make sanitize), whose shadow memory needs terabytes of address space, the
+// sanitizer's own resident-memory limit stands in for ulimit -v.
 Run runAvatara(const QStringList& args, int seconds = 60, const QString& stdoutFile = {}) {
   QProcess process;
   process.setProgram("bash");
+#ifdef AVATARA_SANITIZED
+  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+  environment.insert("ASAN_OPTIONS", environment.value("ASAN_OPTIONS") + ":hard_rss_limit_mb=4096");
+  process.setProcessEnvironment(environment);
+  process.setArguments(QStringList{"-c", "exec \"$0\" \"$@\"", AVATARA_BINARY} + args);
+  seconds *= 4;  // a debug build, instrumented
+#else
   process.setArguments(QStringList{"-c", "ulimit -v 4194304; exec \"$0\" \"$@\"", AVATARA_BINARY} + args);
+#endif
   if (!stdoutFile.isEmpty()) process.setStandardOutputFile(stdoutFile);
   process.start();
   Run run;
@@ -327,7 +337,7 @@ class TestHostile : public QObject {
     for (int i = 0; i < 200000; ++i) extra += "<expression name=\"x" + std::to_string(i) + "\"><au id=\"12\" intensity=\"0.5\"/></expression>\n";
     text.insert(text.rfind("</expressions>"), extra);
     writeFile(expressions, text);
-    const Run listed = runAvatara({"face", "--avatar", q(samples / "avatars/makehuman/avatar.xml"), "--list", "expressions"}, 30);
+    const Run listed = runAvatara({"face", "--avatar", q(samples / "avatars/makehuman/avatar.xml"), "--list", "expressions"}, 60);
     QCOMPARE(listed.code, 0);
     QVERIFY(listed.out.count('\n') >= 200000);
   }

@@ -14,8 +14,14 @@ foreach(file bin/avatara bin/avatara-editor include/avatara/runtime/core/result.
   endif()
 endforeach()
 
+# A sanitized build installs sanitized libraries: their consumers link the sanitizers' runtime.
+set(sanitizers)
+if(SANITIZE)
+  set(sanitizers -fsanitize=address,undefined)
+endif()
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE}/tests/install/consumer" -B "${WORK}/consumer" -G Ninja
-                        "-DCMAKE_PREFIX_PATH=${prefix}" RESULT_VARIABLE failed OUTPUT_VARIABLE log ERROR_VARIABLE log)
+                        "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_EXE_LINKER_FLAGS=${sanitizers}"
+                        RESULT_VARIABLE failed OUTPUT_VARIABLE log ERROR_VARIABLE log)
 if(failed)
   message(FATAL_ERROR "configuring against find_package(Avatara) failed:\n${log}")
 endif()
@@ -31,7 +37,7 @@ if(failed)
   message(FATAL_ERROR "pkg-config does not know avatara")
 endif()
 separate_arguments(flags UNIX_COMMAND "${flags}")
-execute_process(COMMAND "${CXX}" "${SOURCE}/tests/install/consumer/main.cpp" -o "${WORK}/consumer-pc" ${flags}
+execute_process(COMMAND "${CXX}" "${SOURCE}/tests/install/consumer/main.cpp" -o "${WORK}/consumer-pc" ${flags} ${sanitizers}
                 RESULT_VARIABLE failed ERROR_VARIABLE log)
 if(failed)
   message(FATAL_ERROR "building with pkg-config's flags failed:\n${log}")
