@@ -13,6 +13,7 @@ targets=("$@")
 [[ ${#targets[@]} -gt 0 ]] || targets=(bvh face script control_protocol description motion_database eaf)
 root=$(cd "$(dirname "$0")/.." && pwd)
 work="$build/fuzz-run"
+rm -rf "$work/crashes"  # this run's findings only; earlier ones are kept in tests/corpus
 mkdir -p "$work"
 "$root/fuzz/seeds.sh" "$work/seeds" "$avatara"
 
