@@ -19,7 +19,12 @@ inline Run runAvatara(const QStringList& args, const QProcessEnvironment* enviro
   if (environment) process.setProcessEnvironment(*environment);
   process.start(AVATARA_BINARY, args);
   Run run;
-  if (!process.waitForFinished(120000)) {
+#ifdef AVATARA_SANITIZED
+  constexpr int kLimitMs = 480000;  // a debug build under ASan and UBSan renders several times slower
+#else
+  constexpr int kLimitMs = 120000;
+#endif
+  if (!process.waitForFinished(kLimitMs)) {
     process.kill();
     return run;
   }
