@@ -3,7 +3,9 @@
 #   make test    install what is missing, build, run every test
 #   make bench   build optimised and print the benchmark table
 #   make sanitize  build with ASan+UBSan and run every test (a small quarantine, so the
-#                  bounded-memory test measures our memory, not ASan's freed-block cache)
+#                  bounded-memory test measures our memory, not ASan's freed-block cache; a
+#                  test function may take 30 minutes, not QtTest's 5: the shoulder measure over
+#                  every sample gesture takes about 5 in an instrumented debug build)
 #   make fuzz    build the libFuzzer targets (clang, ASan+UBSan) and run each for FUZZ_SECONDS
 #                (default 60); crashes land in tests/corpus/, which make test replays
 
@@ -44,7 +46,7 @@ sanitize: setup
 	cmake -S . -B $(BUILD_SAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DAVATARA_SANITIZE=ON -DAVATARA_BUILD_BENCH=OFF
 	cmake --build $(BUILD_SAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=8 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(BUILD_SAN) --output-on-failure -j $(JOBS)
+	  QTEST_FUNCTION_TIMEOUT=1800000 ctest --test-dir $(BUILD_SAN) --output-on-failure -j $(JOBS)
 
 # Every code path instrumented (CMAKE_CXX_FLAGS), so coverage reaches into the libraries; the
 # normal build makes the seeds (a schedule, a motion database) with the avatara command.
