@@ -1,18 +1,16 @@
 #include "runtime/body/bvh.h"
 
+#include "runtime/core/angles.h"
+#include "runtime/core/atomic_file.h"
 #include "runtime/core/file_reading.h"
 #include "runtime/core/limits.h"
-
-#include "runtime/core/angles.h"
 #include "runtime/core/number.h"
-
-#include "runtime/core/atomic_file.h"
+#include "runtime/core/xml_text.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -23,13 +21,8 @@ namespace avatara::body {
 
 namespace {
 
-constexpr float kMaxChannelValue = 1e6f;
-
-std::string formatNumber(double value) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, end);
-}
+// BVH values are authored numbers: the same bound as any number in an XML file.
+constexpr double kMaxChannelValue = limits::kMaxAuthoredMagnitude;
 
 // A line-oriented tokenizer: words separated by spaces, tabs and line ends (LF or CRLF),
 // remembering the line of each word for errors.
@@ -168,7 +161,7 @@ class BvhParser {
       const int line = tokens_.line();
       AVATARA_TRY(v, number("an OFFSET value"));
       if (std::fabs(v) > kMaxChannelValue)
-        return tokens_.errorOnLine(line, "an OFFSET value of " + formatNumber(v) + " is out of range (at most 1e6 in size)");
+        return tokens_.errorOnLine(line, "an OFFSET value of " + xml_text::number(v) + " is out of range (at most 1e6 in size)");
       joint.offset[axis] = v;
     }
     std::vector<BvhChannel> channels;
@@ -231,10 +224,10 @@ class BvhParser {
     // 1 to 1000 frames a second: captures run at 24–480; beyond, the number is not a frame time.
     if (!(frameTime >= 1.0f / float(limits::kMaxFramesPerSecond) && frameTime <= 1.0f / float(limits::kMinFramesPerSecond)))
       return tokens_.errorOnLine(timeLine, "the frame time must be 0.001 to 1 s (1 to 1000 frames a second), got " +
-                                               formatNumber(frameTime));
+                                               xml_text::number(frameTime));
     if (double(frames) * frameTime > limits::kMaxPerformanceSeconds)
-      return tokens_.errorOnLine(timeLine, "the motion lasts " + formatNumber(double(frames) * frameTime) + " s; at most " +
-                                               formatNumber(limits::kMaxPerformanceSeconds) + " s are accepted (docs/limits.md)");
+      return tokens_.errorOnLine(timeLine, "the motion lasts " + xml_text::number(double(frames) * frameTime) + " s; at most " +
+                                               xml_text::number(limits::kMaxPerformanceSeconds) + " s are accepted (docs/limits.md)");
     motion_.frameTime = frameTime;
     motion_.frameCount = std::size_t(frames);
 

@@ -2,9 +2,6 @@
 
 #include "runtime/core/file_reading.h"
 #include "runtime/core/limits.h"
-
-#include <fstream>
-
 #include "runtime/face/face_knowledge.h"
 #include "runtime/model/avatar.h"
 #include "runtime/pipeline/schedule.h"

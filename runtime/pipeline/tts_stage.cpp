@@ -1,15 +1,14 @@
 #include "runtime/pipeline/stages.h"
 
-#include "runtime/core/limits.h"
-
 #include <map>
 
+#include "runtime/core/limits.h"
 #include "runtime/core/utf8.h"
 #include "runtime/core/xml_text.h"
 #include "runtime/pipeline/control_protocol.h"
-#include "runtime/speech/event_lip_sync.h"
 #include "runtime/pipeline/stage_support.h"
 #include "runtime/pipeline/word_timing.h"
+#include "runtime/speech/event_lip_sync.h"
 
 namespace avatara::pipeline {
 

@@ -1,13 +1,11 @@
 #include "runtime/speech/mandarin_reader.h"
 
-#include "runtime/core/file_reading.h"
-#include "runtime/core/limits.h"
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
 #include "runtime/core/utf8.h"
 #include "runtime/speech/mandarin_numbers.h"
 #include "runtime/speech/mandarin_tones.h"
