@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Installs every Debian package that building, the demo, the tests and the benchmarks need.
-# Idempotent: when everything is present it only asks dpkg and returns in well under a second.
+# Installs every Debian package that building, the demo, the tests and the benchmarks need, and
+# the node packages the export checks run (tests/web/package-lock.json: the glTF validator,
+# three.js, three-vrm, puppeteer-core) into tests/web/node_modules — never globally.
+# Idempotent: when everything is present it only asks dpkg, compares one checksum and returns
+# in well under a second.
 set -euo pipefail
 
 packages=(
@@ -28,6 +31,8 @@ packages=(
   ffmpeg
   # data: the MakeHuman mesh, CMU mocap, broken files for bad-input tests
   assimp-testmodels
+  # the exports' checks: node for the glTF validator, Chromium for three.js as users see it
+  nodejs chromium
 )
 
 # One dpkg query for all packages; a package dpkg has never heard of prints nothing.
@@ -38,14 +43,29 @@ for p in "${packages[@]}"; do
   grep -qx -- "$p" <<<"$installed" || missing+=("$p")
 done
 
-if [[ ${#missing[@]} -eq 0 ]]; then
-  exit 0
-fi
-
-echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]}"
 sudo=""
 [[ $(id -u) -eq 0 ]] || sudo="sudo"
 export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "setup: done"
+updated=0
+apt_install() {
+  [[ $updated -eq 1 ]] || { $sudo apt-get update -qq; updated=1; }
+  $sudo apt-get install -y -qq --no-install-recommends "$@"
+}
+
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]}"
+  apt_install "${missing[@]}"
+fi
+# Debian packages npm apart from nodejs; some nodejs builds carry their own.
+command -v npm >/dev/null || { echo "setup: installing npm"; apt_install npm; }
+
+# The node packages, at the versions the lock file pins; reinstalled only when it changes.
+web="$(cd "$(dirname "$0")/.." && pwd)/tests/web"
+stamp="$web/node_modules/.avatara-lock.sha256"
+want=$(sha256sum "$web/package-lock.json" | cut -d' ' -f1)
+if [[ ! -f $stamp || $(cat "$stamp") != "$want" ]]; then
+  echo "setup: installing the node packages of tests/web"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$want" >"$stamp"
+fi
+[[ ${#missing[@]} -eq 0 ]] || echo "setup: done"

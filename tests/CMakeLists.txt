@@ -68,6 +68,10 @@ avatara_add_test(test_player QUICK SOURCES test_player.cpp fixtures/keyed_unit_l
 avatara_add_test(test_performance GL SOURCES test_performance.cpp media_support.h
                  LIBS Qt6::Gui avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_ffmpeg)
 avatara_add_test(test_io QUICK SOURCES test_io.cpp LIBS avatara_plugin_assimp)
+# tinygltf and assimp read the exported file back; the Khronos validator runs in node.
+find_package(TinyGLTF REQUIRED)
+avatara_add_test(test_export SOURCES test_export.cpp cli_support.h LIBS avatara_plugin_assimp assimp::assimp TinyGLTF::TinyGLTF)
+add_dependencies(test_export avatara)
 # The editor, driven through its widgets with QTest events, on xcb under Xvfb: real windows,
 # as a user sees them.
 avatara_add_test(test_editor GL SOURCES test_editor.cpp LIBS avatara_editor avatara_motiondb avatara_plugin_assimp)

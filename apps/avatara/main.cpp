@@ -21,6 +21,7 @@ commands:
   info      describe an avatar: parts, meshes, regions, landmarks, bounds
   render    render an avatar to a PNG (face, bust or body view)
   face      pose the muscle face (expression, viseme, action units), render, measure, export
+  export    write the avatar as glTF 2.0 (.glb): skeleton, skinned meshes, the face as morph targets
   bvh info  describe a BVH motion-capture file
   rig       fit the biped skeleton to the avatar's body and keep its markers
   play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
@@ -76,6 +77,7 @@ int dispatch(std::vector<std::string> args) {
   const std::string command = args[0];
   args.erase(args.begin());
   if (command == "info") return avatara::cli::runInfo(args);
+  if (command == "export") return avatara::cli::runExport(args);
   if (command == "render") return avatara::cli::runRender(args);
   if (command == "face") return avatara::cli::runFace(args);
   if (command == "bvh") return avatara::cli::runBvh(args);

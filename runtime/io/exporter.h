@@ -21,6 +21,7 @@ namespace avatara::io {
 struct ExportSubject {
   const model::Avatar* avatar = nullptr;
   const model::AvatarFrame* frame = nullptr;  // the avatar posed
+  const face::FaceModel* face = nullptr;      // its muscle face, loaded (for morph targets)
   const body::Skeleton* skeleton = nullptr;
   const body::Clip* clip = nullptr;  // on `skeleton`
   const pipeline::Schedule* schedule = nullptr;

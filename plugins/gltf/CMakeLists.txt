@@ -1,0 +1,5 @@
+# glTF 2.0 export through tinygltf (Debian's libtinygltf-dev, a shared library): the skeleton,
+# skinned meshes and the muscle face baked to morph targets, implementing io::Exporter.
+find_package(TinyGLTF REQUIRED)
+avatara_add_library(avatara_plugin_gltf gltf_export.cpp humanoid_skeleton.cpp morph_targets.cpp)
+target_link_libraries(avatara_plugin_gltf PUBLIC avatara_runtime PRIVATE TinyGLTF::TinyGLTF)

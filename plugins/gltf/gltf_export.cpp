@@ -1,0 +1,557 @@
+#include "plugins/gltf/gltf_export.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <tiny_gltf.h>
+
+#include "plugins/gltf/humanoid_skeleton.h"
+#include "runtime/body/rig.h"
+#include "runtime/core/atomic_file.h"
+#include "runtime/core/build_config.h"
+#include "runtime/core/file_reading.h"
+#include "runtime/face/face_model.h"
+#include "runtime/model/avatar.h"
+
+namespace avatara::gltf {
+
+namespace {
+
+constexpr int kArrayBuffer = TINYGLTF_TARGET_ARRAY_BUFFER;
+constexpr int kElementArrayBuffer = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
+// Textures embedded in the file are capped like any image a mesh file carries.
+constexpr std::size_t kMaxTextureBytes = 64u << 20;
+
+// glTF's colours are linear; Avatara's materials are written as they look (sRGB).
+float linearFromSrgb(float c) {
+  c = std::clamp(c, 0.0f, 1.0f);
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+glm::vec3 linearFromSrgb(glm::vec3 c) { return {linearFromSrgb(c.x), linearFromSrgb(c.y), linearFromSrgb(c.z)}; }
+
+// The Blinn–Phong exponent as a GGX roughness (the usual match of their lobes' widths).
+double roughnessFromShininess(float shininess) { return std::clamp(std::sqrt(2.0 / (double(shininess) + 2.0)), 0.05, 1.0); }
+
+// One buffer, its views 4-byte aligned, accessors over them.
+class BufferBuilder {
+ public:
+  explicit BufferBuilder(tinygltf::Model& model) : model_(model) {
+    model_.buffers.emplace_back();
+  }
+
+  int view(const void* data, std::size_t bytes, int target) {
+    auto& buffer = model_.buffers[0].data;
+    while (buffer.size() % 4) buffer.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = buffer.size();
+    view.byteLength = bytes;
+    view.target = target;
+    const auto* bytesIn = static_cast<const unsigned char*>(data);
+    buffer.insert(buffer.end(), bytesIn, bytesIn + bytes);
+    model_.bufferViews.push_back(view);
+    return int(model_.bufferViews.size() - 1);
+  }
+
+  int accessor(int view, int componentType, int type, std::size_t count, std::string name = {}) {
+    tinygltf::Accessor a;
+    a.bufferView = view;
+    a.byteOffset = 0;
+    a.componentType = componentType;
+    a.type = type;
+    a.count = count;
+    a.name = std::move(name);
+    model_.accessors.push_back(std::move(a));
+    return int(model_.accessors.size() - 1);
+  }
+
+  int vec3s(const std::vector<glm::vec3>& values, bool bounds, std::string name = {}) {
+    const int v = view(values.data(), values.size() * sizeof(glm::vec3), kArrayBuffer);
+    const int a = accessor(v, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, values.size(), std::move(name));
+    if (bounds) setBounds(a, values, values.size() < 1);
+    return a;
+  }
+
+  // A morph target's deltas: sparse when listing the moved vertices costs less than all of them.
+  int deltas(std::size_t vertexCount, const std::vector<std::uint32_t>& indices, const std::vector<glm::vec3>& values,
+             bool bounds, std::string name) {
+    const std::size_t sparseBytes = indices.size() * (sizeof(std::uint32_t) + sizeof(glm::vec3));
+    if (!indices.empty() && sparseBytes >= vertexCount * sizeof(glm::vec3)) {
+      std::vector<glm::vec3> dense(vertexCount, glm::vec3(0.0f));
+      for (std::size_t i = 0; i < indices.size(); ++i) dense[indices[i]] = values[i];
+      return vec3s(dense, bounds, std::move(name));
+    }
+    // A target that moves nothing here still needs one entry: a sparse accessor lists at least one.
+    std::vector<std::uint32_t> sparseIndices = indices;
+    std::vector<glm::vec3> sparseValues = values;
+    if (sparseIndices.empty()) sparseIndices = {0}, sparseValues = {glm::vec3(0.0f)};
+    const int indexView = view(sparseIndices.data(), sparseIndices.size() * sizeof(std::uint32_t), 0);
+    const int valueView = view(sparseValues.data(), sparseValues.size() * sizeof(glm::vec3), 0);
+    tinygltf::Accessor a;
+    a.bufferView = -1;
+    a.byteOffset = 0;
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = TINYGLTF_TYPE_VEC3;
+    a.count = vertexCount;
+    a.name = std::move(name);
+    a.sparse.isSparse = true;
+    a.sparse.count = int(sparseIndices.size());
+    a.sparse.indices.bufferView = indexView;
+    a.sparse.indices.byteOffset = 0;
+    a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    a.sparse.values.bufferView = valueView;
+    a.sparse.values.byteOffset = 0;
+    model_.accessors.push_back(std::move(a));
+    const int index = int(model_.accessors.size() - 1);
+    // The bounds of the whole array: the listed values and, where vertices are left out, zero.
+    if (bounds) setBounds(index, sparseValues, sparseIndices.size() < vertexCount);
+    return index;
+  }
+
+ private:
+  void setBounds(int accessor, const std::vector<glm::vec3>& values, bool includeZero) {
+    glm::vec3 lo(includeZero ? 0.0f : INFINITY), hi(includeZero ? 0.0f : -INFINITY);
+    for (const glm::vec3& v : values) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    if (values.empty()) lo = hi = glm::vec3(0.0f);
+    model_.accessors[std::size_t(accessor)].minValues = {lo.x, lo.y, lo.z};
+    model_.accessors[std::size_t(accessor)].maxValues = {hi.x, hi.y, hi.z};
+  }
+  tinygltf::Model& model_;
+};
+
+// The triangles of one frame mesh that go into one glTF mesh, and the glTF vertices they make:
+// one per distinct (vertex, texture coordinate) pair, since glTF has no per-corner attributes.
+struct Piece {
+  std::string name;
+  std::size_t frameMesh = 0;
+  std::vector<std::size_t> triangles{};
+  bool morphs = false;
+  std::vector<std::uint32_t> source{};     // glTF vertex → frame mesh vertex
+  std::vector<glm::vec2> uvs{};            // per glTF vertex, if the mesh has them
+  std::vector<std::uint32_t> indices{};    // 3 per triangle, into the glTF vertices
+};
+
+void buildVertices(const geometry::Mesh& mesh, Piece& piece) {
+  std::map<std::pair<std::uint32_t, std::pair<float, float>>, std::uint32_t> made;
+  const bool uvs = mesh.hasUvs();
+  for (std::size_t t : piece.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t v = mesh.triangles[t][std::size_t(c)];
+      const glm::vec2 uv = uvs ? mesh.cornerUvs[3 * t + std::size_t(c)] : glm::vec2(0.0f);
+      const auto key = std::pair(v, std::pair(uv.x, uv.y));
+      auto [it, fresh] = made.emplace(key, std::uint32_t(piece.source.size()));
+      if (fresh) {
+        piece.source.push_back(v);
+        if (uvs) piece.uvs.push_back(uv);
+      }
+      piece.indices.push_back(it->second);
+    }
+}
+
+// The skin's vertex colours: the skin's own colour with each painted region laid over it by its
+// weight, in the order the description lists them (what the renderer paints per pixel, here per
+// vertex).
+std::vector<glm::vec3> paintedColours(const model::Avatar& avatar, const model::MeshInstance& mesh) {
+  const model::Material* base = avatar.findMaterial(mesh.material);
+  std::vector<glm::vec3> colours(mesh.mesh.vertexCount(), base ? base->diffuse : glm::vec3(0.8f));
+  bool painted = false;
+  for (const model::Part& part : avatar.parts)
+    for (const std::string& id : part.render.paintedRegions) {
+      const model::Region* region = avatar.findRegion(id);
+      const model::Material* paint = region ? avatar.findMaterial(region->material) : nullptr;
+      if (!region || !paint || region->mesh != mesh.id) continue;
+      for (std::size_t i = 0; i < region->vertices.size(); ++i) {
+        glm::vec3& c = colours[region->vertices[i]];
+        c = glm::mix(c, paint->diffuse, region->weights[i]);
+      }
+      painted = true;
+    }
+  if (!painted) return {};
+  for (glm::vec3& c : colours) c = linearFromSrgb(c);
+  return colours;
+}
+
+tinygltf::Value stringArray(const std::vector<std::string>& names) {
+  tinygltf::Value::Array array;
+  for (const std::string& n : names) array.emplace_back(n);
+  return tinygltf::Value(std::move(array));
+}
+
+// The avatar's eyeball centres and the joint they ride on, from its `eyes` attachment.
+std::optional<std::pair<std::array<glm::vec3, 2>, std::size_t>> eyesOf(const model::Avatar& avatar, const body::Rig& rig) {
+  for (const body::RigidAttachment& a : rig.attachments) {
+    if (!a.eyes) continue;
+    const auto balls = body::eyeballs(avatar.findMesh(a.mesh)->mesh.positions);
+    if (balls[0].radius <= 0.0f || balls[1].radius <= 0.0f) continue;
+    return std::pair(std::array{balls[0].centre, balls[1].centre}, a.joint);
+  }
+  return std::nullopt;
+}
+
+class GlbWriter {
+ public:
+  GlbWriter(const model::Avatar& avatar, const face::FaceModel* face, const GltfOptions& options)
+      : avatar_(avatar), face_(face), options_(options), rig_(*avatar.rig()), buffers_(model_) {}
+
+  Result<GltfSummary> write(const std::filesystem::path& file) {
+    scale_ = avatar_.metresPerUnit;
+    if (face_) baked_ = bakeTargets(avatar_, *face_, options_.progress);
+    eyes_ = eyesOf(avatar_, rig_);
+    skeleton_ = humanoidSkeleton(rig_, eyes_ ? std::optional(eyes_->first) : std::nullopt, eyes_ ? eyes_->second : 0);
+    for (const HumanoidJoint& j : skeleton_.joints) summary_.jointNames.push_back(j.name);
+    for (const TargetRecipe& r : baked_.recipes) summary_.targetNames.push_back(r.name);
+
+    model_.asset.version = "2.0";
+    model_.asset.generator = std::string("Avatara ") + kVersion;
+    AVATARA_CHECK(addMaterials());
+    const int armature = addNode("Armature");
+    model_.scenes.emplace_back();
+    model_.scenes[0].name = avatar_.name;
+    model_.scenes[0].nodes = {armature};
+    model_.defaultScene = 0;
+    addSkeleton(armature);
+    AVATARA_CHECK(addMeshes(armature));
+
+    tinygltf::TinyGLTF writer;
+    std::ostringstream out;
+    if (!writer.WriteGltfSceneToStream(&model_, out, false, true)) return errorAt(file.string(), "tinygltf could not write the model");
+    const std::string bytes = out.str();
+    AVATARA_CHECK(writeFileAtomically(file, bytes));
+    summary_.bytes = bytes.size();
+    summary_.joints = skeleton_.joints.size();
+    summary_.targets = baked_.recipes.size();
+    return summary_;
+  }
+
+ private:
+  int addNode(std::string name) {
+    tinygltf::Node node;
+    node.name = std::move(name);
+    model_.nodes.push_back(std::move(node));
+    return int(model_.nodes.size() - 1);
+  }
+
+  // The materials some mesh uses, in the avatar's order.
+  Status addMaterials() {
+    std::set<std::string> used;
+    for (std::size_t m = 0; m < countMeshes(); ++m) used.insert(avatar_.meshAt(m)->material);
+    for (const model::Material& m : avatar_.materials) {
+      if (!used.count(m.id)) continue;
+      tinygltf::Material material;
+      material.name = m.id;
+      const glm::vec3 colour = linearFromSrgb(m.diffuse);
+      material.pbrMetallicRoughness.baseColorFactor = {colour.x, colour.y, colour.z, 1.0};
+      material.pbrMetallicRoughness.metallicFactor = 0.0;
+      material.pbrMetallicRoughness.roughnessFactor = roughnessFromShininess(m.shininess);
+      if (!m.diffuseMap.empty()) {
+        auto image = addImage(m.diffuseMap);
+        if (!image) return image.error();
+        tinygltf::Texture texture;
+        texture.source = *image;
+        model_.textures.push_back(texture);
+        material.pbrMetallicRoughness.baseColorTexture.index = int(model_.textures.size() - 1);
+        material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+      }
+      materialIndex_[m.id] = int(model_.materials.size());
+      model_.materials.push_back(std::move(material));
+    }
+    return Done{};
+  }
+
+  Result<int> addImage(const model::TextureImage& texture) {
+    std::string bytes;
+    std::string format = texture.formatHint;
+    if (!texture.encoded.empty()) bytes.assign(texture.encoded.begin(), texture.encoded.end());
+    else {
+      auto read = readFileBounded(texture.file, kMaxTextureBytes, "texture");
+      if (!read) return read.error();
+      bytes = std::move(*read);
+      format = texture.file.extension().string();
+    }
+    std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (!format.empty() && format[0] == '.') format.erase(0, 1);
+    // glTF carries PNG and JPEG; the bytes say which, whatever the name says.
+    const bool png = bytes.size() > 4 && std::memcmp(bytes.data(), "\x89PNG", 4) == 0;
+    const bool jpeg = bytes.size() > 3 && std::memcmp(bytes.data(), "\xFF\xD8\xFF", 3) == 0;
+    if (!png && !jpeg)
+      return Error{"texture " + texture.name + " is " + (format.empty() ? "of an unknown format" : format) +
+                   "; glTF holds PNG or JPEG images only"};
+    // The same picture used by two materials is stored once.
+    if (auto it = imageIndex_.find(bytes); it != imageIndex_.end()) return it->second;
+    tinygltf::Image image;
+    image.name = texture.name;
+    image.mimeType = png ? "image/png" : "image/jpeg";
+    image.bufferView = buffers_.view(bytes.data(), bytes.size(), 0);
+    model_.images.push_back(std::move(image));
+    imageIndex_[bytes] = int(model_.images.size() - 1);
+    return int(model_.images.size() - 1);
+  }
+
+  void addSkeleton(int armature) {
+    const std::size_t first = model_.nodes.size();
+    for (const HumanoidJoint& j : skeleton_.joints) {
+      tinygltf::Node node;
+      node.name = j.name;
+      glm::vec3 translation = j.position * scale_;
+      glm::quat rotation = j.orientation;
+      if (j.parent >= 0) {
+        const HumanoidJoint& p = skeleton_.joints[std::size_t(j.parent)];
+        const glm::quat back = glm::inverse(p.orientation);
+        translation = back * ((j.position - p.position) * scale_);
+        rotation = back * j.orientation;
+      }
+      rotation = glm::normalize(rotation);
+      node.translation = {translation.x, translation.y, translation.z};
+      node.rotation = {rotation.x, rotation.y, rotation.z, rotation.w};
+      model_.nodes.push_back(std::move(node));
+    }
+    tinygltf::Skin skin;
+    skin.name = "skin";
+    std::vector<glm::mat4> inverseBind;
+    for (std::size_t j = 0; j < skeleton_.joints.size(); ++j) {
+      const HumanoidJoint& joint = skeleton_.joints[j];
+      const int node = int(first + j);
+      skin.joints.push_back(node);
+      if (joint.parent >= 0) model_.nodes[first + std::size_t(joint.parent)].children.push_back(node);
+      else model_.nodes[std::size_t(armature)].children.push_back(node), skin.skeleton = node;
+      const glm::mat4 bind = glm::translate(glm::mat4(1.0f), joint.position * scale_) * glm::mat4_cast(joint.orientation);
+      inverseBind.push_back(glm::inverse(bind));
+    }
+    const int view = buffers_.view(inverseBind.data(), inverseBind.size() * sizeof(glm::mat4), 0);
+    skin.inverseBindMatrices = buffers_.accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, inverseBind.size());
+    model_.skins.push_back(std::move(skin));
+  }
+
+  // Each mesh's influences on the exported skeleton: the rig's weights for the skin and its
+  // garments; the joint they ride on for rigid meshes; each eyeball on its eye joint.
+  std::vector<body::VertexInfluences> influences(std::size_t frameMesh) {
+    const model::MeshInstance& mesh = *avatar_.meshAt(frameMesh);
+    std::vector<body::VertexInfluences> out(mesh.mesh.vertexCount());
+    const auto fromWeights = [&](const body::SkinWeights& weights) {
+      for (std::uint32_t v = 0; v < out.size(); ++v) {
+        const auto list = weights.of(v);
+        for (std::size_t k = 0; k < list.size() && k < body::kMaxInfluences; ++k)
+          out[v][k] = {std::uint16_t(skeleton_.fromRig[list[k].joint]), list[k].weight};
+      }
+    };
+    if (mesh.id == rig_.mesh) fromWeights(rig_.weights);
+    for (const body::SkinnedShell& shell : rig_.shells)
+      if (shell.mesh == mesh.id) fromWeights(shell.weights);
+    for (const body::RigidAttachment& a : rig_.attachments) {
+      if (a.mesh != mesh.id) continue;
+      for (std::uint32_t v = 0; v < out.size(); ++v) {
+        std::size_t joint = skeleton_.fromRig[a.joint];
+        if (a.eyes && skeleton_.eyes[0] && skeleton_.eyes[1]) joint = *skeleton_.eyes[mesh.mesh.positions[v].x < 0.0f ? 0 : 1];
+        out[v][0] = {std::uint16_t(joint), 1.0f};
+      }
+    }
+    return out;
+  }
+
+  std::vector<Piece> pieces() {
+    std::vector<Piece> out;
+    for (std::size_t m = 0; m < countMeshes(); ++m) {
+      const model::MeshInstance& instance = *avatar_.meshAt(m);
+      const bool morphs = std::binary_search(baked_.morphingMeshes.begin(), baked_.morphingMeshes.end(), m);
+      if (morphs && instance.id == rig_.mesh) {
+        // The skin: the triangles the face moves become the head, the rest the body; the
+        // vertices where they meet are in both and move in neither.
+        Piece head{.name = "Head", .frameMesh = m, .morphs = true}, body{.name = "Body", .frameMesh = m};
+        const auto& moved = baked_.moved[m];
+        for (std::size_t t = 0; t < instance.mesh.triangles.size(); ++t) {
+          const auto& tri = instance.mesh.triangles[t];
+          (moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? head : body).triangles.push_back(t);
+        }
+        out.push_back(std::move(head));
+        out.push_back(std::move(body));
+        continue;
+      }
+      Piece piece{.name = instance.id, .frameMesh = m, .morphs = morphs};
+      piece.triangles.resize(instance.mesh.triangles.size());
+      for (std::size_t t = 0; t < piece.triangles.size(); ++t) piece.triangles[t] = t;
+      out.push_back(std::move(piece));
+    }
+    return out;
+  }
+
+  std::size_t countMeshes() const {
+    std::size_t n = 0;
+    for (const model::Part& p : avatar_.parts) n += p.geometry.meshes.size();
+    return n;
+  }
+
+  Status addMeshes(int armature) {
+    for (Piece& piece : pieces()) {
+      if (piece.triangles.empty()) continue;
+      const model::MeshInstance& instance = *avatar_.meshAt(piece.frameMesh);
+      const geometry::Mesh& mesh = instance.mesh;
+      buildVertices(mesh, piece);
+      const std::size_t count = piece.source.size();
+
+      std::vector<glm::vec3> positions(count), normals(count);
+      for (std::size_t i = 0; i < count; ++i) {
+        positions[i] = mesh.positions[piece.source[i]] * scale_;
+        const glm::vec3 n = mesh.normals[piece.source[i]];
+        normals[i] = glm::length(n) > 1e-12f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+      }
+      tinygltf::Primitive primitive;
+      primitive.mode = TINYGLTF_MODE_TRIANGLES;
+      primitive.attributes["POSITION"] = buffers_.vec3s(positions, true);
+      primitive.attributes["NORMAL"] = buffers_.vec3s(normals, false);
+      if (!piece.uvs.empty()) {
+        // glTF's texture origin is the image's top left; Avatara's (OpenGL's) its bottom left.
+        std::vector<glm::vec2> uvs(piece.uvs);
+        for (glm::vec2& uv : uvs) uv.y = 1.0f - uv.y;
+        const int view = buffers_.view(uvs.data(), uvs.size() * sizeof(glm::vec2), kArrayBuffer);
+        primitive.attributes["TEXCOORD_0"] = buffers_.accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, count);
+      }
+      int material = -1;
+      if (auto it = materialIndex_.find(instance.material); it != materialIndex_.end()) material = it->second;
+      if (auto colours = paintedColours(avatar_, instance); !colours.empty()) {
+        std::vector<glm::vec3> perVertex(count);
+        for (std::size_t i = 0; i < count; ++i) perVertex[i] = colours[piece.source[i]];
+        primitive.attributes["COLOR_0"] = buffers_.vec3s(perVertex, false);
+        material = vertexColourMaterial(instance.material);
+      }
+      primitive.material = material;
+
+      addSkinAttributes(piece, primitive);
+
+      const int indexView = buffers_.view(piece.indices.data(), piece.indices.size() * sizeof(std::uint32_t), kElementArrayBuffer);
+      primitive.indices = buffers_.accessor(indexView, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, piece.indices.size());
+
+      tinygltf::Mesh gltfMesh;
+      gltfMesh.name = piece.name;
+      if (piece.morphs) addTargets(piece, primitive, gltfMesh);
+      gltfMesh.primitives.push_back(std::move(primitive));
+      model_.meshes.push_back(std::move(gltfMesh));
+
+      const int node = addNode(piece.name);
+      model_.nodes[std::size_t(node)].mesh = int(model_.meshes.size() - 1);
+      model_.nodes[std::size_t(node)].skin = 0;
+      model_.nodes[std::size_t(armature)].children.push_back(node);
+
+      ++summary_.meshes;
+      summary_.vertices += count;
+      summary_.triangles += piece.triangles.size();
+      if (piece.morphs) summary_.morphingMeshes.push_back(piece.name);
+    }
+    return Done{};
+  }
+
+  // A copy of a material whose colour the vertices carry (the factor white, so COLOR_0 shows as
+  // it is).
+  int vertexColourMaterial(const std::string& id) {
+    const std::string name = (id.empty() ? std::string("skin") : id) + "-painted";
+    if (auto it = materialIndex_.find(name); it != materialIndex_.end()) return it->second;
+    tinygltf::Material material;
+    if (auto it = materialIndex_.find(id); it != materialIndex_.end()) material = model_.materials[std::size_t(it->second)];
+    material.name = name;
+    material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+    materialIndex_[name] = int(model_.materials.size());
+    model_.materials.push_back(std::move(material));
+    return materialIndex_[name];
+  }
+
+  void addSkinAttributes(const Piece& piece, tinygltf::Primitive& primitive) {
+    const auto influences = this->influences(piece.frameMesh);
+    const std::size_t count = piece.source.size();
+    std::vector<std::uint16_t> joints(4 * count, 0);
+    std::vector<float> weights(4 * count, 0.0f);
+    for (std::size_t i = 0; i < count; ++i) {
+      body::VertexInfluences list = influences[piece.source[i]];
+      std::sort(list.begin(), list.end(), [](const body::Influence& a, const body::Influence& b) { return a.weight > b.weight; });
+      float sum = 0.0f;
+      for (const body::Influence& f : list) sum += std::max(f.weight, 0.0f);
+      if (sum <= 0.0f) list = {body::Influence{0, 1.0f}}, sum = 1.0f;
+      // Normalised so the sum is 1 in float arithmetic: the largest takes what the others leave.
+      float rest = 0.0f;
+      for (int k = 1; k < 4; ++k) {
+        const float w = std::max(list[std::size_t(k)].weight, 0.0f) / sum;
+        weights[4 * i + std::size_t(k)] = w;
+        joints[4 * i + std::size_t(k)] = w > 0.0f ? list[std::size_t(k)].joint : 0;
+        rest += w;
+      }
+      weights[4 * i] = 1.0f - rest;
+      joints[4 * i] = list[0].joint;
+    }
+    const int jointView = buffers_.view(joints.data(), joints.size() * sizeof(std::uint16_t), kArrayBuffer);
+    primitive.attributes["JOINTS_0"] = buffers_.accessor(jointView, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, count);
+    const int weightView = buffers_.view(weights.data(), weights.size() * sizeof(float), kArrayBuffer);
+    primitive.attributes["WEIGHTS_0"] = buffers_.accessor(weightView, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, count);
+  }
+
+  void addTargets(const Piece& piece, tinygltf::Primitive& primitive, tinygltf::Mesh& mesh) {
+    // The frame vertex → the glTF vertices made from it (a seam vertex makes several).
+    std::map<std::uint32_t, std::vector<std::uint32_t>> copies;
+    for (std::uint32_t i = 0; i < piece.source.size(); ++i) copies[piece.source[i]].push_back(i);
+    for (std::size_t t = 0; t < baked_.recipes.size(); ++t) {
+      const MeshDelta& delta = baked_.deltas[t][piece.frameMesh];
+      std::vector<std::pair<std::uint32_t, std::size_t>> entries;  // glTF vertex, index into delta
+      for (std::size_t k = 0; k < delta.vertices.size(); ++k)
+        if (auto it = copies.find(delta.vertices[k]); it != copies.end())
+          for (std::uint32_t copy : it->second) entries.emplace_back(copy, k);
+      std::sort(entries.begin(), entries.end());
+      std::vector<std::uint32_t> indices;
+      std::vector<glm::vec3> positions, normals;
+      for (const auto& [vertex, k] : entries) {
+        indices.push_back(vertex);
+        positions.push_back(delta.positions[k] * scale_);
+        normals.push_back(delta.normals[k]);
+      }
+      const std::string& name = baked_.recipes[t].name;
+      std::map<std::string, int> target;
+      target["POSITION"] = buffers_.deltas(piece.source.size(), indices, positions, true, name);
+      target["NORMAL"] = buffers_.deltas(piece.source.size(), indices, normals, false, name);
+      primitive.targets.push_back(std::move(target));
+      mesh.weights.push_back(0.0);
+    }
+    tinygltf::Value::Object extras;
+    extras["targetNames"] = stringArray(summary_.targetNames);
+    mesh.extras = tinygltf::Value(std::move(extras));
+  }
+
+  const model::Avatar& avatar_;
+  const face::FaceModel* face_;
+  const GltfOptions& options_;
+  const body::Rig& rig_;
+  tinygltf::Model model_;
+  BufferBuilder buffers_;
+  float scale_ = 1.0f;
+  BakedTargets baked_;
+  std::optional<std::pair<std::array<glm::vec3, 2>, std::size_t>> eyes_;
+  HumanoidSkeleton skeleton_;
+  std::map<std::string, int> materialIndex_;
+  std::map<std::string, int> imageIndex_;  // by the encoded bytes
+  GltfSummary summary_;
+};
+
+}  // namespace
+
+Result<GltfSummary> writeGlb(const model::Avatar& avatar, const face::FaceModel* face, const std::filesystem::path& file,
+                             const GltfOptions& options) {
+  if (!avatar.rig()) return errorAt(avatar.description.string(), "the avatar has no <skeleton>; a glTF export needs its rig (avatara rig)");
+  return GlbWriter(avatar, face, options).write(file);
+}
+
+std::optional<std::string> GlbExporter::missing(const io::ExportSubject& subject) const {
+  if (!subject.avatar) return "an avatar";
+  if (!subject.avatar->rig()) return "an avatar with a rig";
+  return std::nullopt;
+}
+
+Status GlbExporter::write(const io::ExportSubject& subject, const std::filesystem::path& file) const {
+  auto written = writeGlb(*subject.avatar, subject.face, file);
+  if (!written) return written.error();
+  return Done{};
+}
+
+}  // namespace avatara::gltf

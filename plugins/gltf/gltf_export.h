@@ -1,0 +1,46 @@
+// glTF 2.0 binary (.glb) of an avatar, for engines and web players: the rig's skeleton under a
+// root node `Armature` with Mixamo joint names (humanoid_skeleton.h), the skinned meshes with at
+// most four normalised influences, the skin mesh split into a head that carries the muscle
+// face's morph targets and a body that carries none (morph_targets.h), materials as glTF's
+// metallic-roughness with the painted regions (lips, brows, the mouth's inside) as vertex
+// colours. Written atomically, with tinygltf.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "plugins/gltf/morph_targets.h"
+#include "runtime/core/result.h"
+#include "runtime/io/exporter.h"
+#include "runtime/fwd.h"
+
+namespace avatara::gltf {
+
+struct GltfOptions {
+  Progress progress;  // baking the morph targets, the long part
+};
+
+// What was written, for `--json` and the tests.
+struct GltfSummary {
+  std::size_t meshes = 0, vertices = 0, triangles = 0, joints = 0, targets = 0, bytes = 0;
+  std::vector<std::string> targetNames;
+  std::vector<std::string> jointNames;
+  std::vector<std::string> morphingMeshes;  // node names of the meshes with targets
+};
+
+// `face` may be null (an avatar without a muscle face exports without targets); the avatar needs
+// a rig.
+Result<GltfSummary> writeGlb(const model::Avatar& avatar, const face::FaceModel* face, const std::filesystem::path& file,
+                             const GltfOptions& options = {});
+
+// The same, as an io::Exporter for the registry (`.glb`).
+class GlbExporter final : public io::Exporter {
+ public:
+  std::string name() const override { return "glb"; }
+  bool handles(const std::string& extension) const override { return extension == ".glb"; }
+  std::optional<std::string> missing(const io::ExportSubject& subject) const override;
+  Status write(const io::ExportSubject& subject, const std::filesystem::path& file) const override;
+};
+
+}  // namespace avatara::gltf
