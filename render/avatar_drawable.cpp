@@ -18,22 +18,11 @@
 #include "render/shaders.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
+#include "runtime/model/colour_grade.h"
 
 namespace avatara::render {
 
 namespace {
-
-// A colour grade as one matrix on sRGB values: to YIQ, the chroma (I, Q) turned by the hue and
-// scaled by the saturation, back to RGB. A positive hue turns red toward yellow, as on the
-// colour wheel (the chroma plane's sense in YIQ is the wheel's reversed).
-glm::mat3 colourGrade(float hueDegrees, float saturation) {
-  if (hueDegrees == 0.0f && saturation == 1.0f) return glm::mat3(1.0f);
-  const glm::mat3 toYiq = glm::transpose(glm::mat3(0.299f, 0.587f, 0.114f, 0.596f, -0.274f, -0.322f, 0.211f, -0.523f, 0.312f));
-  const glm::mat3 toRgb = glm::transpose(glm::mat3(1.0f, 0.956f, 0.621f, 1.0f, -0.272f, -0.647f, 1.0f, -1.106f, 1.703f));
-  const float a = -glm::radians(hueDegrees), c = saturation * std::cos(a), s = saturation * std::sin(a);
-  const glm::mat3 turn = glm::transpose(glm::mat3(1.0f, 0.0f, 0.0f, 0.0f, c, -s, 0.0f, s, c));
-  return toRgb * turn * toYiq;
-}
 
 // Painted regions tint their vertices with the paint's colour, blended by the region weight,
 // so edges are as soft as the region's falloff and independent of the mesh's resolution.
@@ -326,7 +315,7 @@ void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec
         program.setUniformValue("uWrap", m.wrap);
         program.setUniformValue("uOcclusion", m.occlusion);
         program.setUniformValue("uHasTexture", group.texture != nullptr);
-        const glm::mat3 grade = colourGrade(m.hue, m.saturation);
+        const glm::mat3 grade = model::colourGrade(m.hue, m.saturation);
         gl.glUniformMatrix3fv(program.uniformLocation("uGrade"), 1, GL_FALSE, glm::value_ptr(grade));
         if (group.texture) group.texture->bind(0);
         gl.glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group.indexCount), GL_UNSIGNED_INT,

@@ -50,6 +50,7 @@ avatara_add_library(avatara_runtime
   model/avatar.cpp
   model/avatar_description.cpp
   model/avatar_frame.cpp
+  model/colour_grade.cpp
   model/avatar_report.cpp
   model/landmark_writer.cpp
   model/description_copy.cpp

@@ -17,6 +17,8 @@ packages=(
   # geometry, math, storage, formats
   libglm-dev libtinygltf-dev libopenmesh-dev libeigen3-dev libsqlite3-dev libxxhash-dev
   libassimp-dev libpugixml-dev libzip-dev
+  # images the glTF export decodes and writes (its baked paint texture, graded eye textures)
+  libstb-dev
   # speech
   libespeak-ng-dev espeak-ng-data
   # Mandarin from Chinese characters: tone-numbered readings (Rime Terra Pinyin, traditional

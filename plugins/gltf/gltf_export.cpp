@@ -14,6 +14,7 @@
 #include <tiny_gltf.h>
 
 #include "plugins/gltf/humanoid_skeleton.h"
+#include "plugins/gltf/texture_bake.h"
 #include "runtime/body/rig.h"
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/build_config.h"
@@ -37,8 +38,18 @@ float linearFromSrgb(float c) {
 }
 glm::vec3 linearFromSrgb(glm::vec3 c) { return {linearFromSrgb(c.x), linearFromSrgb(c.y), linearFromSrgb(c.z)}; }
 
-// The Blinn–Phong exponent as a GGX roughness (the usual match of their lobes' widths).
-double roughnessFromShininess(float shininess) { return std::clamp(std::sqrt(2.0 / (double(shininess) + 2.0)), 0.05, 1.0); }
+// The Blinn–Phong lobe as a GGX roughness: the usual match of their widths, made rougher as the
+// specular colour is weaker (glTF's dielectric reflects 4 % at normal incidence whatever the
+// material, so a faint Phong highlight needs a broad lobe to stay faint).
+double roughness(const model::Material& m) {
+  const double width = std::sqrt(2.0 / (double(m.shininess) + 2.0));
+  const double strength = std::clamp(double(glm::dot(m.specular, glm::vec3(0.2126f, 0.7152f, 0.0722f))), 0.0, 1.0);
+  return std::clamp(width + (1.0 - width) * (1.0 - strength) * 0.6, 0.05, 1.0);
+}
+
+// The size of a baked paint texture: fine enough for an eyebrow's 7 mm on a head that takes a
+// fraction of the body's texture space.
+constexpr int kPaintTextureSize = 2048;
 
 // One buffer, its views 4-byte aligned, accessors over them.
 class BufferBuilder {
@@ -250,15 +261,18 @@ class GlbWriter {
       const glm::vec3 colour = linearFromSrgb(m.diffuse);
       material.pbrMetallicRoughness.baseColorFactor = {colour.x, colour.y, colour.z, 1.0};
       material.pbrMetallicRoughness.metallicFactor = 0.0;
-      material.pbrMetallicRoughness.roughnessFactor = roughnessFromShininess(m.shininess);
+      material.pbrMetallicRoughness.roughnessFactor = roughness(m);
+      // Avatara lights both sides of a surface (the lining of the lips, a shell's inside).
+      material.doubleSided = true;
       if (!m.diffuseMap.empty()) {
-        auto image = addImage(m.diffuseMap);
+        auto image = addImage(m.diffuseMap, m.hue, m.saturation);
         if (!image) return image.error();
-        tinygltf::Texture texture;
-        texture.source = *image;
-        model_.textures.push_back(texture);
-        material.pbrMetallicRoughness.baseColorTexture.index = int(model_.textures.size() - 1);
+        material.pbrMetallicRoughness.baseColorTexture.index = addTexture(image->first);
         material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+        if (image->second) {
+          material.alphaMode = "MASK";
+          material.alphaCutoff = 0.5;
+        }
       }
       materialIndex_[m.id] = int(model_.materials.size());
       model_.materials.push_back(std::move(material));
@@ -266,33 +280,37 @@ class GlbWriter {
     return Done{};
   }
 
-  Result<int> addImage(const model::TextureImage& texture) {
+  // The image as glTF holds it (PNG, the material's grade baked in) and whether it cuts out.
+  Result<std::pair<int, bool>> addImage(const model::TextureImage& texture, float hue, float saturation) {
     std::string bytes;
-    std::string format = texture.formatHint;
     if (!texture.encoded.empty()) bytes.assign(texture.encoded.begin(), texture.encoded.end());
     else {
       auto read = readFileBounded(texture.file, kMaxTextureBytes, "texture");
       if (!read) return read.error();
       bytes = std::move(*read);
-      format = texture.file.extension().string();
     }
-    std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (!format.empty() && format[0] == '.') format.erase(0, 1);
-    // glTF carries PNG and JPEG; the bytes say which, whatever the name says.
-    const bool png = bytes.size() > 4 && std::memcmp(bytes.data(), "\x89PNG", 4) == 0;
-    const bool jpeg = bytes.size() > 3 && std::memcmp(bytes.data(), "\xFF\xD8\xFF", 3) == 0;
-    if (!png && !jpeg)
-      return Error{"texture " + texture.name + " is " + (format.empty() ? "of an unknown format" : format) +
-                   "; glTF holds PNG or JPEG images only"};
-    // The same picture used by two materials is stored once.
-    if (auto it = imageIndex_.find(bytes); it != imageIndex_.end()) return it->second;
+    auto prepared = prepareTexture(bytes, hue, saturation);
+    if (!prepared) return errorAt(texture.file.empty() ? texture.name : texture.file.string(), prepared.error().message);
+    return std::pair(storeImage(texture.name, prepared->png), prepared->cutout);
+  }
+
+  // The same picture used by two materials is stored once.
+  int storeImage(const std::string& name, const std::string& png) {
+    if (auto it = imageIndex_.find(png); it != imageIndex_.end()) return it->second;
     tinygltf::Image image;
-    image.name = texture.name;
-    image.mimeType = png ? "image/png" : "image/jpeg";
-    image.bufferView = buffers_.view(bytes.data(), bytes.size(), 0);
+    image.name = name;
+    image.mimeType = "image/png";
+    image.bufferView = buffers_.view(png.data(), png.size(), 0);
     model_.images.push_back(std::move(image));
-    imageIndex_[bytes] = int(model_.images.size() - 1);
+    imageIndex_[png] = int(model_.images.size() - 1);
     return int(model_.images.size() - 1);
+  }
+
+  int addTexture(int image) {
+    tinygltf::Texture texture;
+    texture.source = image;
+    model_.textures.push_back(texture);
+    return int(model_.textures.size() - 1);
   }
 
   void addSkeleton(int armature) {
@@ -415,7 +433,9 @@ class GlbWriter {
       }
       int material = -1;
       if (auto it = materialIndex_.find(instance.material); it != materialIndex_.end()) material = it->second;
-      if (auto colours = paintedColours(avatar_, instance); !colours.empty()) {
+      if (auto texture = paintTexture(instance)) {
+        material = *texture;
+      } else if (auto colours = paintedColours(avatar_, instance); !colours.empty()) {
         std::vector<glm::vec3> perVertex(count);
         for (std::size_t i = 0; i < count; ++i) perVertex[i] = colours[piece.source[i]];
         primitive.attributes["COLOR_0"] = buffers_.vec3s(perVertex, false);
@@ -445,6 +465,23 @@ class GlbWriter {
       if (piece.morphs) summary_.morphingMeshes.push_back(piece.name);
     }
     return Done{};
+  }
+
+  // The material of a mesh whose painted regions are baked into a texture (made once per mesh,
+  // shared by its pieces), or nothing if it has none or no texture coordinates.
+  std::optional<int> paintTexture(const model::MeshInstance& instance) {
+    const std::string name = instance.id + "-painted";
+    if (auto it = materialIndex_.find(name); it != materialIndex_.end()) return it->second;
+    auto png = bakePaintTexture(avatar_, instance, kPaintTextureSize);
+    if (!png) return std::nullopt;
+    tinygltf::Material material;
+    if (auto it = materialIndex_.find(instance.material); it != materialIndex_.end()) material = model_.materials[std::size_t(it->second)];
+    material.name = name;
+    material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+    material.pbrMetallicRoughness.baseColorTexture.index = addTexture(storeImage(name, *png));
+    materialIndex_[name] = int(model_.materials.size());
+    model_.materials.push_back(std::move(material));
+    return materialIndex_[name];
   }
 
   // A copy of a material whose colour the vertices carry (the factor white, so COLOR_0 shows as

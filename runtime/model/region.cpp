@@ -88,18 +88,30 @@ std::string checkVertexShapes(const RegionDefinition& definition, std::size_t ve
   return {};
 }
 
+float RegionDefinition::weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const {
+  float in = 0.0f;
+  for (const RegionGroup& group : include) in = std::max(in, group.weight(p, normal, vertex));
+  if (in == 0.0f) return 0.0f;
+  float out = 0.0f;
+  for (const RegionGroup& group : exclude) out = std::max(out, group.weight(p, normal, vertex));
+  return in * (1.0f - out);
+}
+
+bool RegionDefinition::perVertex() const {
+  for (const auto* groups : {&include, &exclude})
+    for (const RegionGroup& group : *groups)
+      for (const RegionShape& shape : group.shapes)
+        if (shape.kind == RegionShape::Kind::Vertices || shape.kind == RegionShape::Kind::Painted) return true;
+  return false;
+}
+
 Region selectRegion(const RegionDefinition& definition, std::span<const glm::vec3> positions,
                     std::span<const glm::vec3> normals) {
   Region region;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const auto vertex = static_cast<std::uint32_t>(i);
     const glm::vec3 normal = i < normals.size() ? normals[i] : glm::vec3(0.0f);
-    float in = 0.0f;
-    for (const RegionGroup& group : definition.include) in = std::max(in, group.weight(positions[i], normal, vertex));
-    if (in == 0.0f) continue;
-    float out = 0.0f;
-    for (const RegionGroup& group : definition.exclude) out = std::max(out, group.weight(positions[i], normal, vertex));
-    const float w = in * (1.0f - out);
+    const float w = definition.weight(positions[i], normal, vertex);
     if (w <= 0.0f) continue;
     region.vertices.push_back(vertex);
     region.weights.push_back(w);

@@ -52,6 +52,12 @@ struct RegionDefinition {
 
   // The painted shape of the definition, if it has one (an include group of its own).
   const RegionShape* painted() const;
+  // Max over the include groups times (1 − max over the exclude groups), at a point with its
+  // normal (and vertex, for shapes that list vertices).
+  float weight(const glm::vec3& p, const glm::vec3& normal, std::uint32_t vertex) const;
+  // Whether some shape lists vertices or painted weights: then the weight is known at vertices
+  // only, and between them is interpolated.
+  bool perVertex() const;
 };
 
 struct Region {

@@ -1,0 +1,189 @@
+// The exported avatar as a web visitor sees it: three.js in Debian's Chromium loads the .glb,
+// sets morph targets by name, and its pictures are compared with Avatara's own render of the same
+// pose from the same camera — the silhouettes must agree (IoU ≥ 0.95), and where the mouth
+// changes from the neutral face it must change in the same place.
+#include <QtTest>
+
+#include <cmath>
+#include <numeric>
+
+#include "plugins/gltf/gltf_export.h"
+#include "plugins/gltf/morph_targets.h"
+#include "render/camera.h"
+#include "render/image.h"
+#include "render/offscreen_renderer.h"
+#include "runtime/face/face_model.h"
+#include "runtime/model/avatar_frame.h"
+#include "test_support.h"
+
+using namespace avatara;
+
+namespace {
+
+constexpr int kSize = 480;
+// A background no skin, cloth or eye has, so a silhouette is every pixel far from it.
+const glm::vec3 kBackground(1.0f, 0.0f, 1.0f);
+
+struct Mask {
+  std::vector<bool> on;
+  int count() const { return int(std::count(on.begin(), on.end(), true)); }
+};
+
+glm::vec3 rgbAt(const QImage& image, int x, int y) {
+  const QRgb p = image.pixel(x, y);
+  return glm::vec3(qRed(p), qGreen(p), qBlue(p)) / 255.0f;
+}
+
+QImage toQImage(const render::Image& image) {
+  return QImage(image.rgba.data(), image.width, image.height, QImage::Format_RGBA8888).copy();
+}
+
+Mask silhouette(const QImage& image) {
+  Mask m{std::vector<bool>(std::size_t(image.width() * image.height()))};
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) m.on[std::size_t(y * image.width() + x)] = glm::distance(rgbAt(image, x, y), kBackground) > 0.35f;
+  return m;
+}
+
+float brightness(const QImage& image, int x, int y) { return glm::dot(rgbAt(image, x, y), glm::vec3(0.3f, 0.59f, 0.11f)); }
+
+// How alike two pictures' changes from their neutral pictures are inside `box`: the correlation
+// of the brightness differences, pixel by pixel. The two renderers light differently, so their
+// brightness is compared in how it changes, not in its value; a target that moves the lips
+// elsewhere, or not at all, correlates poorly.
+double changeCorrelation(const QImage& a, const QImage& aNeutral, const QImage& b, const QImage& bNeutral, const QRect& box,
+                         double* aChange) {
+  std::vector<double> da, db;
+  for (int y = box.top(); y <= box.bottom(); ++y)
+    for (int x = box.left(); x <= box.right(); ++x) {
+      da.push_back(brightness(a, x, y) - brightness(aNeutral, x, y));
+      db.push_back(brightness(b, x, y) - brightness(bNeutral, x, y));
+    }
+  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); };
+  const double ma = mean(da), mb = mean(db);
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < da.size(); ++i) sab += (da[i] - ma) * (db[i] - mb), saa += (da[i] - ma) * (da[i] - ma), sbb += (db[i] - mb) * (db[i] - mb);
+  *aChange = std::sqrt(saa / double(da.size()));
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0.0;
+}
+
+double iou(const Mask& a, const Mask& b) {
+  int both = 0, either = 0;
+  for (std::size_t i = 0; i < a.on.size(); ++i) both += a.on[i] && b.on[i], either += a.on[i] || b.on[i];
+  return either ? double(both) / double(either) : 1.0;
+}
+
+}  // namespace
+
+class TestExportBrowser : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void threeJsShowsWhatAvataraShows() {
+    const QString web = QString::fromStdString(test::sourcePath("tests/web"));
+    QVERIFY2(QFileInfo::exists(web + "/node_modules/puppeteer-core"), "puppeteer-core is missing: scripts/setup.sh installs it");
+    QVERIFY2(QFileInfo::exists("/usr/bin/chromium"), "chromium is missing: scripts/setup.sh installs it");
+    render::GuiSession gui;
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY(avatar.ok());
+    auto face = face::loadFaceModel(*avatar);
+    QVERIFY(face.ok());
+    QTemporaryDir dir;
+    const std::string glb = dir.filePath("sample.glb").toStdString();
+    QVERIFY(gltf::writeGlb(*avatar, &*face, glb).ok());
+
+    render::RenderOptions options;
+    options.width = options.height = kSize;
+    auto renderer = render::OffscreenRenderer::create(options);
+    QVERIFY2(renderer.ok(), renderer.ok() ? "" : renderer.error().message.c_str());
+    QVERIFY((*renderer)->load(*avatar).ok());
+    const render::Camera camera = render::frameAvatar(*avatar, render::CameraPreset::Face, 1.0f);
+
+    // Each shot: the targets three.js sets, and the recipe Avatara poses for the same thing.
+    const std::vector<gltf::TargetRecipe> recipes = gltf::targetRecipes(*face);
+    const auto recipe = [&](const std::string& name) {
+      return *std::find_if(recipes.begin(), recipes.end(), [&](const gltf::TargetRecipe& r) { return r.name == name; });
+    };
+    const QStringList shots = {"neutral", "viseme_PP", "jawOpen", "mouthSmileLeft", "viseme_aa"};
+    QJsonArray jobShots;
+    std::vector<QImage> ours;
+    model::AvatarFrame frame = model::restFrame(*avatar);
+    for (const QString& shot : shots) {
+      const QString out = dir.filePath(shot + "-three.png");
+      QJsonObject weights;
+      if (shot != "neutral") weights[shot] = 1.0;
+      jobShots.append(QJsonObject{{"out", out}, {"weights", weights}});
+      if (shot == "neutral") model::resetToRest(*avatar, frame);
+      else gltf::evaluateRecipe(*avatar, *face, recipe(shot.toStdString()), frame);
+      (*renderer)->upload(frame);
+      render::DrawOptions draw;
+      draw.background = kBackground;
+      QVERIFY((*renderer)->drawUploaded(camera, draw).ok());
+      ours.push_back(toQImage((*renderer)->readImage()));
+      ours.back().save(dir.filePath(shot + "-avatara.png"));
+    }
+    const auto vec = [](glm::vec3 v) { return QJsonArray{v.x, v.y, v.z}; };
+    const QJsonObject job{{"file", QString::fromStdString(glb)}, {"width", kSize}, {"height", kSize},
+                          {"background", vec(kBackground)},
+                          {"camera", QJsonObject{{"eye", vec(camera.eye)}, {"target", vec(camera.target)}, {"fov", camera.verticalFovDegrees},
+                                                 {"near", camera.nearPlane}, {"far", camera.farPlane}}},
+                          {"shots", jobShots}};
+    QFile jobFile(dir.filePath("job.json"));
+    QVERIFY(jobFile.open(QIODevice::WriteOnly));
+    jobFile.write(QJsonDocument(job).toJson());
+    jobFile.close();
+
+    QProcess node;
+    node.start("node", {web + "/screenshot.mjs", jobFile.fileName()});
+    QVERIFY(node.waitForFinished(300000));
+    const QByteArray printed = node.readAllStandardOutput();
+    const QJsonObject result = QJsonDocument::fromJson(printed).object();
+    QVERIFY2(node.exitCode() == 0, (printed + node.readAllStandardError()).constData());
+    QCOMPARE(result["targets"].toInt(), int(recipes.size()));
+    for (const QJsonValue& s : result["shots"].toArray()) QVERIFY2(s.toObject()["missing"].toArray().isEmpty(), "a target name was not found");
+
+    // AVATARA_KEEP_PICTURES=DIR keeps both renders of every shot, to look at.
+    if (qEnvironmentVariableIsSet("AVATARA_KEEP_PICTURES")) {
+      const QString keep = qEnvironmentVariable("AVATARA_KEEP_PICTURES");
+      QDir().mkpath(keep);
+      for (const QString& f : QDir(dir.path()).entryList({"*.png"})) QFile::copy(dir.filePath(f), keep + "/" + f);
+    }
+    // The mouth's box on screen: around the corners, from the nose tip down past the chin.
+    const glm::mat4 toClip = camera.projection(1.0f) * camera.view();
+    const auto pixel = [&](const std::string& landmark) {
+      const glm::vec4 clip = toClip * glm::vec4(avatar->findLandmark(landmark)->position, 1.0f);
+      return QPoint(int((clip.x / clip.w * 0.5f + 0.5f) * kSize), int((0.5f - clip.y / clip.w * 0.5f) * kSize));
+    };
+    const QPoint left = pixel("mouth_corner_left"), right = pixel("mouth_corner_right"), nose = pixel("nose_tip"), chin = pixel("chin");
+    const int margin = (left.x() - right.x()) / 3;
+    const QRect mouth(QPoint(std::min(left.x(), right.x()) - margin, nose.y()), QPoint(std::max(left.x(), right.x()) + margin, chin.y() + 2 * margin));
+
+    std::vector<QImage> three;
+    for (qsizetype i = 0; i < shots.size(); ++i) {
+      QImage picture(dir.filePath(shots[i] + "-three.png"));
+      QVERIFY(!picture.isNull() && picture.width() == kSize);
+      three.push_back(picture.convertToFormat(QImage::Format_RGB32));
+      ours[std::size_t(i)] = ours[std::size_t(i)].convertToFormat(QImage::Format_RGB32);
+      const double silhouettes = iou(silhouette(three.back()), silhouette(ours[std::size_t(i)]));
+      qInfo("%s: silhouette IoU %.4f", qPrintable(shots[i]), silhouettes);
+      QVERIFY2(silhouettes >= 0.95, qPrintable(shots[i] + QString(": silhouette IoU %1").arg(silhouettes)));
+    }
+    for (qsizetype i = 1; i < shots.size(); ++i) {
+      double change = 0.0;
+      const double r = changeCorrelation(ours[std::size_t(i)], ours[0], three[std::size_t(i)], three[0], mouth, &change);
+      qInfo("%s: the mouth's change from neutral correlates %.3f between Avatara and three.js (Avatara's change %.3f)",
+            qPrintable(shots[i]), r, change);
+      QVERIFY2(change > 0.01, qPrintable(shots[i] + " does not change Avatara's mouth"));
+      QVERIFY2(r >= 0.35, qPrintable(shots[i] + QString(": three.js changes the mouth unlike Avatara (correlation %1)").arg(r)));
+      // And more like Avatara's picture of the same target than like its picture of any other.
+      for (qsizetype j = 1; j < shots.size(); ++j) {
+        if (j == i) continue;
+        const double other = changeCorrelation(ours[std::size_t(j)], ours[0], three[std::size_t(i)], three[0], mouth, &change);
+        QVERIFY2(other < r, qPrintable(QString("three.js's %1 looks more like Avatara's %2 (%3) than its %1 (%4)").arg(shots[i], shots[j]).arg(other).arg(r)));
+      }
+    }
+  }
+};
+
+QTEST_MAIN(TestExportBrowser)
+#include "test_export_browser.moc"
