@@ -47,7 +47,11 @@ AnnotationTimeline::AnnotationTimeline(QWidget* parent) : QWidget(parent) {
 }
 
 void AnnotationTimeline::setUnits(const motiondb::ClipUnits* units, std::size_t frames) {
-  const bool otherClip = !units || !units_ || units->clip != units_->clip || frames != frames_;
+  // The clip shown is remembered by id: the units shown before may be gone already (a document
+  // reload replaces them all before it says so).
+  const std::optional<long long> clip = units ? std::optional(units->clip) : std::nullopt;
+  const bool otherClip = !clip || clip != shownClip_ || frames != frames_;
+  shownClip_ = clip;
   units_ = units;
   frames_ = frames;
   drag_ = {};

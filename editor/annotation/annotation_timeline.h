@@ -73,6 +73,7 @@ class AnnotationTimeline final : public QWidget {
   Tier tierAt(int y) const;
 
   const motiondb::ClipUnits* units_ = nullptr;
+  std::optional<long long> shownClip_;  // whose units units_ points to
   std::size_t frames_ = 0;
   double viewFirst_ = 0.0, viewLast_ = 1.0, playhead_ = 0.0;
   long long selected_ = 0;
