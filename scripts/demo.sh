@@ -2,7 +2,8 @@
 # The main job on the bundled sample: describe the MakeHuman avatar, then render its face,
 # bust and body offscreen (under Xvfb when there is no display), then its muscle face: joy, and
 # contact sheets of the 20 visemes and of the expressions, the body playing captured motion, and
-# the avatar speaking English and Mandarin, into out/.
+# the avatar speaking English and Mandarin, the motion database, the editor, and the glTF export
+# in three.js, into out/.
 set -euo pipefail
 build=${1:-build}
 avatara="$build/apps/avatara/avatara"
@@ -55,9 +56,25 @@ rm -f out/gestures.db out/gestures.db-wal out/gestures.db-shm
 "${run[@]}" "$build/editor/avatara-editor" "$avatar" --screenshot out/editor-preview.png \
   --motion-db out/gestures.db --view body --at 0.3 --say "Hello, and welcome! Here is the form you need."
 
+# The export: glTF 2.0 with the face as morph targets, shown by three.js in Chromium beside
+# Avatara's own render of the same expression from the same camera.
+"$avatara" export --avatar "$avatar" --out out/sample.glb
+"${run[@]}" "$avatara" face --avatar "$avatar" --expression smile_open --size 640x640 --out out/export-avatara.png \
+  --camera-out out/export-camera.json >/dev/null
+cat >out/export-browser-job.json <<EOF
+{"file": "$(pwd)/out/sample.glb", "width": 640, "height": 640, "background": [0.23, 0.25, 0.28],
+ "cameraFile": "$(pwd)/out/export-camera.json",
+ "shots": [{"out": "$(pwd)/out/browser.png", "weights": {"avatara_expression_smile_open": 1}}]}
+EOF
+node tests/web/screenshot.mjs out/export-browser-job.json >/dev/null
+ffmpeg -loglevel error -y -i out/export-avatara.png -i out/browser.png -filter_complex hstack=2 out/export-compare.png
+
 echo
 echo "pictures:"
-for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview; do echo "  $(pwd)/out/$f.png"; done
+for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview browser export-compare; do
+  echo "  $(pwd)/out/$f.png"
+done
+
 echo "videos:"
 for f in walk boxing hello-en hello-zh welcome gestures; do echo "  $(pwd)/out/$f.mp4"; done
 echo "schedule and its per-frame measures:"

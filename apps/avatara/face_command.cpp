@@ -6,6 +6,7 @@
 #include "apps/avatara/command_line.h"
 #include "render/face_sheet.h"
 #include "render/offscreen_renderer.h"
+#include "runtime/core/atomic_file.h"
 #include "runtime/core/json_writer.h"
 #include "runtime/core/nearest_names.h"
 #include "runtime/face/face_metrics.h"
@@ -30,6 +31,7 @@ const std::vector<FlagSpec> kFlags = {
     {"out", "FILE.png", "where to write the picture"},
     {"obj", "FILE.obj", "also write the deformed avatar as Wavefront OBJ"},
     {"json", "", "print measurements as JSON"},
+    {"camera-out", "FILE.json", "also write the camera of the picture (eye, target, fov, near, far), to show an export the same way"},
 };
 
 Result<face::ActionUnitWeights> parseActionUnits(const std::string& text) {
@@ -151,6 +153,16 @@ int runFace(const std::vector<std::string>& args) {
     if (!renderer) return fail("face", renderer.error().message);
     if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("face", loaded.error().message);
     const render::Camera camera = render::frameAvatar(*avatar, *preset, float(size->first) / float(size->second));
+    if (auto cameraFile = flags.get("camera-out")) {
+      JsonWriter json;
+      const auto vec = [&](const glm::vec3& v) { json.beginArray().value(v.x).value(v.y).value(v.z).endArray(); };
+      json.beginObject().key("eye");
+      vec(camera.eye);
+      json.key("target");
+      vec(camera.target);
+      json.key("fov").value(camera.verticalFovDegrees).key("near").value(camera.nearPlane).key("far").value(camera.farPlane).endObject();
+      if (auto written = writeFileAtomically(*cameraFile, json.text() + "\n"); !written) return fail("face", written.error().message);
+    }
     auto image = sheet ? render::drawFaceSheet(**renderer, *avatar, *face, *sheet, camera,
                                                [&](std::size_t done, std::size_t total) { reportProgress("rendering " + *flags.get("sheet"), done, total); })
                        : (*renderer)->render(frame, camera);

@@ -1,6 +1,6 @@
 // node screenshot.mjs JOB.json — renders an exported avatar in three.js in headless Chromium
 // (Debian's, through puppeteer-core) and writes PNGs. JOB: {file, width, height, background?,
-// camera: {eye, target, fov, near, far}, shots: [{out, weights?: {name: w}, time?: seconds}]}.
+// camera: {eye, target, fov, near, far} or cameraFile: the JSON `avatara face --camera-out` wrote, shots: [{out, weights?: {name: w}, time?: seconds}]}.
 // Serves this folder and the file's own over a local HTTP server, since module scripts do not
 // load from file:// URLs. Prints {targets, animations, shots: [{out, missing}]} as JSON.
 import { createServer } from 'node:http';
@@ -12,6 +12,7 @@ import puppeteer from 'puppeteer-core';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const job = JSON.parse(await readFile(process.argv[2], 'utf8'));
 const model = path.resolve(job.file);
+if (job.cameraFile) job.camera = JSON.parse(await readFile(job.cameraFile, 'utf8'));
 const types = { '.html': 'text/html', '.mjs': 'text/javascript', '.js': 'text/javascript', '.glb': 'model/gltf-binary',
                 '.vrm': 'model/gltf-binary', '.json': 'application/json' };
 

@@ -36,10 +36,10 @@
   <viseme id="11" name="ao" mandarin="ao" english="ao aw oy ay" oculus="aa">
     <au id="25" intensity="1"/><au id="26" intensity="0.1"/><au id="22" intensity="0.4"/>
   </viseme>
-  <viseme id="12" name="o" mandarin="o" english="uh" oculus="oh">
+  <viseme id="12" name="o" mandarin="o" english="uh" oculus="O">
     <au id="25" intensity="0.9"/><au id="18" intensity="0.6"/><au id="22" intensity="0.3"/>
   </viseme>
-  <viseme id="13" name="ou" mandarin="ou" english="ow" oculus="ou">
+  <viseme id="13" name="ou" mandarin="ou" english="ow" oculus="U">
     <au id="25" intensity="0.8"/><au id="18" intensity="0.9"/>
   </viseme>
   <viseme id="14" name="e" mandarin="e eng" english="eh" oculus="E">
@@ -51,13 +51,13 @@
   <viseme id="16" name="er" mandarin="er" english="er" oculus="RR">
     <au id="25" intensity="0.45"/><au id="22" intensity="0.5"/>
   </viseme>
-  <viseme id="17" name="i" mandarin="i" english="y iy ih ix" oculus="ih">
+  <viseme id="17" name="i" mandarin="i" english="y iy ih ix" oculus="I">
     <au id="25" intensity="0.6"/><au id="20" intensity="0.9"/><au id="12" intensity="0.25"/><channel name="upper_lip" value="-3"/>
   </viseme>
-  <viseme id="18" name="u" mandarin="u" english="w uw" oculus="ou">
+  <viseme id="18" name="u" mandarin="u" english="w uw" oculus="U">
     <au id="25" intensity="0.4"/><au id="18" intensity="1"/>
   </viseme>
-  <viseme id="19" name="ü" mandarin="ü (v)" english="jh" oculus="ou">
+  <viseme id="19" name="ü" mandarin="ü (v)" english="jh" oculus="U">
     <au id="25" intensity="0.4"/><au id="18" intensity="0.8"/><au id="20" intensity="0.15"/>
   </viseme>
   <viseme id="20" name="neutral" mandarin="silence" english="silence" oculus="sil"/>
