@@ -6,6 +6,7 @@
 #include "bench_support.h"
 #include "plugins/gltf/gltf_export.h"
 #include "plugins/gltf/morph_targets.h"
+#include "plugins/gltf/occlusion.h"
 #include "runtime/face/face_model.h"
 
 namespace {
@@ -59,3 +60,14 @@ static void BM_BakeMorphTargets(benchmark::State& state) {
   state.counters["targets"] = double(targets);
 }
 BENCHMARK(BM_BakeMorphTargets)->Unit(benchmark::kMillisecond);
+
+// The ambient occlusion the export bakes by ray casting (the head's vertices, 48 directions each, as the renderer's bake).
+static void BM_BakeExposure(benchmark::State& state) {
+  const Sample* s = sample();
+  if (!s) {
+    state.SkipWithError("the sample avatar does not load");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(avatara::gltf::bakeExposure(s->avatar).size());
+}
+BENCHMARK(BM_BakeExposure)->Unit(benchmark::kMillisecond);

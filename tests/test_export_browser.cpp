@@ -174,7 +174,7 @@ class TestExportBrowser : public QObject {
       qInfo("%s: the mouth's change from neutral correlates %.3f between Avatara and three.js (Avatara's change %.3f)",
             qPrintable(shots[i]), r, change);
       QVERIFY2(change > 0.01, qPrintable(shots[i] + " does not change Avatara's mouth"));
-      QVERIFY2(r >= 0.35, qPrintable(shots[i] + QString(": three.js changes the mouth unlike Avatara (correlation %1)").arg(r)));
+      QVERIFY2(r >= 0.7, qPrintable(shots[i] + QString(": three.js changes the mouth unlike Avatara (correlation %1)").arg(r)));
       // And more like Avatara's picture of the same target than like its picture of any other.
       for (qsizetype j = 1; j < shots.size(); ++j) {
         if (j == i) continue;

@@ -14,6 +14,7 @@
 #include <tiny_gltf.h>
 
 #include "plugins/gltf/humanoid_skeleton.h"
+#include "plugins/gltf/occlusion.h"
 #include "plugins/gltf/texture_bake.h"
 #include "runtime/body/rig.h"
 #include "runtime/core/atomic_file.h"
@@ -216,6 +217,7 @@ class GlbWriter {
     scale_ = avatar_.metresPerUnit;
     if (face_) baked_ = bakeTargets(avatar_, *face_, options_.progress);
     eyes_ = eyesOf(avatar_, rig_);
+    exposure_ = bakeExposure(avatar_);
     skeleton_ = humanoidSkeleton(rig_, eyes_ ? std::optional(eyes_->first) : std::nullopt, eyes_ ? eyes_->second : 0);
     for (const HumanoidJoint& j : skeleton_.joints) summary_.jointNames.push_back(j.name);
     for (const TargetRecipe& r : baked_.recipes) summary_.targetNames.push_back(r.name);
@@ -433,14 +435,25 @@ class GlbWriter {
       }
       int material = -1;
       if (auto it = materialIndex_.find(instance.material); it != materialIndex_.end()) material = it->second;
+      // Vertex colours: the paint, where it cannot go into a texture, and the baked occlusion,
+      // which glTF multiplies into the base colour.
+      std::vector<glm::vec3> perVertex(count, glm::vec3(1.0f));
+      bool coloured = false;
       if (auto texture = paintTexture(instance)) {
         material = *texture;
       } else if (auto colours = paintedColours(avatar_, instance); !colours.empty()) {
-        std::vector<glm::vec3> perVertex(count);
         for (std::size_t i = 0; i < count; ++i) perVertex[i] = colours[piece.source[i]];
-        primitive.attributes["COLOR_0"] = buffers_.vec3s(perVertex, false);
+        coloured = true;
         material = vertexColourMaterial(instance.material);
       }
+      const model::Material* surface = avatar_.findMaterial(instance.material);
+      const float strength = surface ? surface->occlusion : 1.0f;
+      for (std::size_t i = 0; i < count; ++i) {
+        const float factor = occlusionFactor(exposure_[piece.frameMesh][piece.source[i]], strength);
+        if (factor < 0.995f) coloured = true;
+        perVertex[i] *= factor;
+      }
+      if (coloured) primitive.attributes["COLOR_0"] = buffers_.vec3s(perVertex, false);
       primitive.material = material;
 
       addSkinAttributes(piece, primitive);
@@ -564,6 +577,7 @@ class GlbWriter {
   BufferBuilder buffers_;
   float scale_ = 1.0f;
   BakedTargets baked_;
+  std::vector<std::vector<float>> exposure_;  // per frame mesh and vertex
   std::optional<std::pair<std::array<glm::vec3, 2>, std::size_t>> eyes_;
   HumanoidSkeleton skeleton_;
   std::map<std::string, int> materialIndex_;

@@ -80,11 +80,11 @@ void TriangleBvh::refit(std::span<const glm::vec3> positions) {
   }
 }
 
-std::optional<SurfaceHit> TriangleBvh::intersect(const Ray& ray, std::span<const glm::vec3> positions) const {
+std::optional<SurfaceHit> TriangleBvh::intersect(const Ray& ray, std::span<const glm::vec3> positions, float maxDistance) const {
   if (nodes_.empty() || ray.direction == glm::vec3(0.0f)) return std::nullopt;
   const glm::vec3 inverse = 1.0f / ray.direction;  // ±inf on an axis the ray is parallel to
   std::optional<SurfaceHit> best;
-  float nearest = std::numeric_limits<float>::max();
+  float nearest = maxDistance;
   std::uint32_t stack[64];
   int top = 0;
   stack[top++] = 0;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -35,8 +36,11 @@ class TriangleBvh {
   void build(std::span<const glm::vec3> positions, std::span<const Triangle> triangles);
   // The same triangles at new positions (same count): boxes recomputed, tree kept.
   void refit(std::span<const glm::vec3> positions);
-  // The nearest hit in front of the ray's origin, if any; positions as last built or refitted.
-  std::optional<SurfaceHit> intersect(const Ray& ray, std::span<const glm::vec3> positions) const;
+  // The nearest hit in front of the ray's origin and nearer than `maxDistance` (in the ray's
+  // units), if any; positions as last built or refitted. A bounded ray (occlusion within a
+  // reach) skips every box beyond it.
+  std::optional<SurfaceHit> intersect(const Ray& ray, std::span<const glm::vec3> positions,
+                                      float maxDistance = std::numeric_limits<float>::max()) const;
 
   bool empty() const { return nodes_.empty(); }
   std::size_t nodeCount() const { return nodes_.size(); }
