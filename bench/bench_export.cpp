@@ -27,14 +27,18 @@ const Sample* sample() {
   return loaded ? &*loaded : nullptr;
 }
 
+// The sample, or null with the benchmark marked as skipped.
+const Sample* sampleOrSkip(benchmark::State& state) {
+  const Sample* s = sample();
+  if (!s) state.SkipWithError("the sample avatar does not load");
+  return s;
+}
+
 }  // namespace
 
 static void BM_ExportSampleGlb(benchmark::State& state) {
-  const Sample* s = sample();
-  if (!s) {
-    state.SkipWithError("the sample avatar does not load");
-    return;
-  }
+  const Sample* s = sampleOrSkip(state);
+  if (!s) return;
   static const avatara::bench::ScratchFolder folder("avatara-bench-export");
   std::size_t bytes = 0;
   for (auto _ : state) {
@@ -50,11 +54,8 @@ static void BM_ExportSampleGlb(benchmark::State& state) {
 BENCHMARK(BM_ExportSampleGlb)->Unit(benchmark::kMillisecond);
 
 static void BM_BakeMorphTargets(benchmark::State& state) {
-  const Sample* s = sample();
-  if (!s) {
-    state.SkipWithError("the sample avatar does not load");
-    return;
-  }
+  const Sample* s = sampleOrSkip(state);
+  if (!s) return;
   std::size_t targets = 0;
   for (auto _ : state) targets = avatara::gltf::bakeTargets(s->avatar, s->face).recipes.size();
   state.counters["targets"] = double(targets);
@@ -63,11 +64,8 @@ BENCHMARK(BM_BakeMorphTargets)->Unit(benchmark::kMillisecond);
 
 // The ambient occlusion the export bakes by ray casting (the head's vertices, 48 directions each, as the renderer's bake).
 static void BM_BakeExposure(benchmark::State& state) {
-  const Sample* s = sample();
-  if (!s) {
-    state.SkipWithError("the sample avatar does not load");
-    return;
-  }
+  const Sample* s = sampleOrSkip(state);
+  if (!s) return;
   for (auto _ : state) benchmark::DoNotOptimize(avatara::gltf::bakeExposure(s->avatar).size());
 }
 BENCHMARK(BM_BakeExposure)->Unit(benchmark::kMillisecond);

@@ -9,6 +9,7 @@
 #include "plugins/gltf/morph_targets.h"
 #include "runtime/core/json_writer.h"
 #include "runtime/face/face_model.h"
+#include "runtime/io/registry.h"
 #include "runtime/model/avatar.h"
 
 namespace avatara::cli {
@@ -30,12 +31,6 @@ const CommandHelp kHelp = {
     "mouthSmileLeft …), the 20 visemes (avatara_viseme_01 …) and every expression\n"
     "(avatara_expression_joy …). docs/export.md lists how each target is made."};
 
-std::string lowerExtension(const std::string& file) {
-  std::string ext = std::filesystem::path(file).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
 }  // namespace
 
 int runExport(const std::vector<std::string>& args) {
@@ -43,11 +38,12 @@ int runExport(const std::vector<std::string>& args) {
   if (auto exit = parseCommand("export", args, kFlags, kHelp, flags)) return *exit;
   const auto out = flags.get("out");
   if (!out || out->empty()) return usageError("export", "--out FILE is required");
-  std::string format = flags.get("format").value_or(lowerExtension(*out).empty() ? "" : lowerExtension(*out).substr(1));
+  const std::string extension = io::lowerExtension(*out);
+  std::string format = flags.get("format").value_or(extension.empty() ? "" : extension.substr(1));
   if (format != "glb")
     return usageError("export", flags.has("format") ? "--format must be glb, got '" + format + "'"
                                                      : "cannot tell the format from '" + *out + "'; name it .glb or give --format glb");
-  if (lowerExtension(*out) != ".glb") return usageError("export", "a glb export is written to a .glb file, not '" + *out + "'");
+  if (extension != ".glb") return usageError("export", "a glb export is written to a .glb file, not '" + *out + "'");
 
   std::optional<model::Avatar> avatar;
   if (auto exit = loadAvatarFlag("export", flags, avatar)) return *exit;
@@ -59,8 +55,12 @@ int runExport(const std::vector<std::string>& args) {
     face = std::move(*loaded);
   }
   const auto started = std::chrono::steady_clock::now();
+  // Baked here, once, for the file and for the report of --json.
+  std::optional<gltf::BakedTargets> baked;
+  if (face)
+    baked = gltf::bakeTargets(*avatar, *face, [](std::size_t done, std::size_t total) { reportProgress("baking morph targets", done, total); });
   gltf::GltfOptions options;
-  options.progress = [](std::size_t done, std::size_t total) { reportProgress("baking morph targets", done, total); };
+  options.targets = baked ? &*baked : nullptr;
   auto written = gltf::writeGlb(*avatar, face ? &*face : nullptr, *out, options);
   if (!written) return fail("export", written.error().message);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -79,12 +79,11 @@ int runExport(const std::vector<std::string>& args) {
   for (const std::string& name : written->morphingMeshes) json.value(name);
   json.endArray().key("targets").beginArray();
   if (face) {
-    const gltf::BakedTargets baked = gltf::bakeTargets(*avatar, *face);
-    for (const gltf::TargetRecipe& r : baked.recipes)
+    for (const gltf::TargetRecipe& r : baked->recipes)
       json.beginObject().key("name").value(r.name).key("set").value(gltf::toString(r.set)).key("madeFrom").value(r.madeFrom)
           .key("zero").value(r.zero()).endObject();
     json.endArray().key("linearBlendError").beginArray();
-    for (const gltf::BlendError& e : gltf::measureBlendError(*avatar, *face, baked))
+    for (const gltf::BlendError& e : gltf::measureBlendError(*avatar, *face, *baked))
       json.beginObject().key("what").value(e.what).key("maxMillimetres").value(e.maxMillimetres).endObject();
   }
   json.endArray().endObject();

@@ -15,6 +15,7 @@
 
 #include "plugins/gltf/humanoid_skeleton.h"
 #include "plugins/gltf/occlusion.h"
+#include "plugins/gltf/srgb.h"
 #include "plugins/gltf/texture_bake.h"
 #include "runtime/body/rig.h"
 #include "runtime/core/atomic_file.h"
@@ -31,13 +32,6 @@ constexpr int kArrayBuffer = TINYGLTF_TARGET_ARRAY_BUFFER;
 constexpr int kElementArrayBuffer = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
 // Textures embedded in the file are capped like any image a mesh file carries.
 constexpr std::size_t kMaxTextureBytes = 64u << 20;
-
-// glTF's colours are linear; Avatara's materials are written as they look (sRGB).
-float linearFromSrgb(float c) {
-  c = std::clamp(c, 0.0f, 1.0f);
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-glm::vec3 linearFromSrgb(glm::vec3 c) { return {linearFromSrgb(c.x), linearFromSrgb(c.y), linearFromSrgb(c.z)}; }
 
 // The Blinn–Phong lobe as a GGX roughness: the usual match of their widths, made rougher as the
 // specular colour is weaker (glTF's dielectric reflects 4 % at normal incidence whatever the
@@ -88,7 +82,7 @@ class BufferBuilder {
   int vec3s(const std::vector<glm::vec3>& values, bool bounds, std::string name = {}) {
     const int v = view(values.data(), values.size() * sizeof(glm::vec3), kArrayBuffer);
     const int a = accessor(v, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, values.size(), std::move(name));
-    if (bounds) setBounds(a, values, values.size() < 1);
+    if (bounds) setBounds(a, values, false);
     return a;
   }
 
@@ -102,9 +96,10 @@ class BufferBuilder {
       return vec3s(dense, bounds, std::move(name));
     }
     // A target that moves nothing here still needs one entry: a sparse accessor lists at least one.
-    std::vector<std::uint32_t> sparseIndices = indices;
-    std::vector<glm::vec3> sparseValues = values;
-    if (sparseIndices.empty()) sparseIndices = {0}, sparseValues = {glm::vec3(0.0f)};
+    static const std::vector<std::uint32_t> kFirstVertex = {0};
+    static const std::vector<glm::vec3> kNoMove = {glm::vec3(0.0f)};
+    const std::vector<std::uint32_t>& sparseIndices = indices.empty() ? kFirstVertex : indices;
+    const std::vector<glm::vec3>& sparseValues = indices.empty() ? kNoMove : values;
     const int indexView = view(sparseIndices.data(), sparseIndices.size() * sizeof(std::uint32_t), 0);
     const int valueView = view(sparseValues.data(), sparseValues.size() * sizeof(glm::vec3), 0);
     tinygltf::Accessor a;
@@ -168,29 +163,6 @@ void buildVertices(const geometry::Mesh& mesh, Piece& piece) {
     }
 }
 
-// The skin's vertex colours: the skin's own colour with each painted region laid over it by its
-// weight, in the order the description lists them (what the renderer paints per pixel, here per
-// vertex).
-std::vector<glm::vec3> paintedColours(const model::Avatar& avatar, const model::MeshInstance& mesh) {
-  const model::Material* base = avatar.findMaterial(mesh.material);
-  std::vector<glm::vec3> colours(mesh.mesh.vertexCount(), base ? base->diffuse : glm::vec3(0.8f));
-  bool painted = false;
-  for (const model::Part& part : avatar.parts)
-    for (const std::string& id : part.render.paintedRegions) {
-      const model::Region* region = avatar.findRegion(id);
-      const model::Material* paint = region ? avatar.findMaterial(region->material) : nullptr;
-      if (!region || !paint || region->mesh != mesh.id) continue;
-      for (std::size_t i = 0; i < region->vertices.size(); ++i) {
-        glm::vec3& c = colours[region->vertices[i]];
-        c = glm::mix(c, paint->diffuse, region->weights[i]);
-      }
-      painted = true;
-    }
-  if (!painted) return {};
-  for (glm::vec3& c : colours) c = linearFromSrgb(c);
-  return colours;
-}
-
 tinygltf::Value stringArray(const std::vector<std::string>& names) {
   tinygltf::Value::Array array;
   for (const std::string& n : names) array.emplace_back(n);
@@ -215,12 +187,14 @@ class GlbWriter {
 
   Result<GltfSummary> write(const std::filesystem::path& file) {
     scale_ = avatar_.metresPerUnit;
-    if (face_) baked_ = bakeTargets(avatar_, *face_, options_.progress);
+    if (options_.targets) baked_ = options_.targets;
+    else if (face_) baked_ = &ownTargets_.emplace(bakeTargets(avatar_, *face_, options_.progress));
+    else baked_ = &ownTargets_.emplace();
     eyes_ = eyesOf(avatar_, rig_);
     exposure_ = bakeExposure(avatar_);
     skeleton_ = humanoidSkeleton(rig_, eyes_ ? std::optional(eyes_->first) : std::nullopt, eyes_ ? eyes_->second : 0);
     for (const HumanoidJoint& j : skeleton_.joints) summary_.jointNames.push_back(j.name);
-    for (const TargetRecipe& r : baked_.recipes) summary_.targetNames.push_back(r.name);
+    for (const TargetRecipe& r : baked_->recipes) summary_.targetNames.push_back(r.name);
 
     model_.asset.version = "2.0";
     model_.asset.generator = std::string("Avatara ") + kVersion;
@@ -240,7 +214,7 @@ class GlbWriter {
     AVATARA_CHECK(writeFileAtomically(file, bytes));
     summary_.bytes = bytes.size();
     summary_.joints = skeleton_.joints.size();
-    summary_.targets = baked_.recipes.size();
+    summary_.targets = baked_->recipes.size();
     return summary_;
   }
 
@@ -351,10 +325,13 @@ class GlbWriter {
   }
 
   // Each mesh's influences on the exported skeleton: the rig's weights for the skin and its
-  // garments; the joint they ride on for rigid meshes; each eyeball on its eye joint.
-  std::vector<body::VertexInfluences> influences(std::size_t frameMesh) {
+  // garments; the joint they ride on for rigid meshes; each eyeball on its eye joint. Made once
+  // per mesh (the skin's head and body share them).
+  const std::vector<body::VertexInfluences>& influences(std::size_t frameMesh) {
+    if (auto it = influences_.find(frameMesh); it != influences_.end()) return it->second;
     const model::MeshInstance& mesh = *avatar_.meshAt(frameMesh);
-    std::vector<body::VertexInfluences> out(mesh.mesh.vertexCount());
+    std::vector<body::VertexInfluences>& out = influences_[frameMesh];
+    out.resize(mesh.mesh.vertexCount());
     const auto fromWeights = [&](const body::SkinWeights& weights) {
       for (std::uint32_t v = 0; v < out.size(); ++v) {
         const auto list = weights.of(v);
@@ -380,12 +357,12 @@ class GlbWriter {
     std::vector<Piece> out;
     for (std::size_t m = 0; m < countMeshes(); ++m) {
       const model::MeshInstance& instance = *avatar_.meshAt(m);
-      const bool morphs = std::binary_search(baked_.morphingMeshes.begin(), baked_.morphingMeshes.end(), m);
+      const bool morphs = std::binary_search(baked_->morphingMeshes.begin(), baked_->morphingMeshes.end(), m);
       if (morphs && instance.id == rig_.mesh) {
         // The skin: the triangles the face moves become the head, the rest the body; the
         // vertices where they meet are in both and move in neither.
         Piece head{.name = "Head", .frameMesh = m, .morphs = true}, body{.name = "Body", .frameMesh = m};
-        const auto& moved = baked_.moved[m];
+        const auto& moved = baked_->moved[m];
         for (std::size_t t = 0; t < instance.mesh.triangles.size(); ++t) {
           const auto& tri = instance.mesh.triangles[t];
           (moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? head : body).triangles.push_back(t);
@@ -441,7 +418,7 @@ class GlbWriter {
       bool coloured = false;
       if (auto texture = paintTexture(instance)) {
         material = *texture;
-      } else if (auto colours = paintedColours(avatar_, instance); !colours.empty()) {
+      } else if (auto colours = paintVertexColours(avatar_, instance); !colours.empty()) {
         for (std::size_t i = 0; i < count; ++i) perVertex[i] = colours[piece.source[i]];
         coloured = true;
         material = vertexColourMaterial(instance.material);
@@ -487,32 +464,31 @@ class GlbWriter {
     if (auto it = materialIndex_.find(name); it != materialIndex_.end()) return it->second;
     auto png = bakePaintTexture(avatar_, instance, kPaintTextureSize);
     if (!png) return std::nullopt;
-    tinygltf::Material material;
-    if (auto it = materialIndex_.find(instance.material); it != materialIndex_.end()) material = model_.materials[std::size_t(it->second)];
-    material.name = name;
-    material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
-    material.pbrMetallicRoughness.baseColorTexture.index = addTexture(storeImage(name, *png));
-    materialIndex_[name] = int(model_.materials.size());
-    model_.materials.push_back(std::move(material));
-    return materialIndex_[name];
+    return derivedMaterial(instance.material, name, addTexture(storeImage(name, *png)));
   }
 
-  // A copy of a material whose colour the vertices carry (the factor white, so COLOR_0 shows as
-  // it is).
+  // A material whose colour the vertices carry (COLOR_0 shows as it is).
   int vertexColourMaterial(const std::string& id) {
     const std::string name = (id.empty() ? std::string("skin") : id) + "-painted";
     if (auto it = materialIndex_.find(name); it != materialIndex_.end()) return it->second;
+    return derivedMaterial(id, name, std::nullopt);
+  }
+
+  // A copy of material `id` named `name`, its colour factor white (the texture or the vertices
+  // carry the colour).
+  int derivedMaterial(const std::string& id, const std::string& name, std::optional<int> texture) {
     tinygltf::Material material;
     if (auto it = materialIndex_.find(id); it != materialIndex_.end()) material = model_.materials[std::size_t(it->second)];
     material.name = name;
     material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+    if (texture) material.pbrMetallicRoughness.baseColorTexture.index = *texture;
     materialIndex_[name] = int(model_.materials.size());
     model_.materials.push_back(std::move(material));
     return materialIndex_[name];
   }
 
   void addSkinAttributes(const Piece& piece, tinygltf::Primitive& primitive) {
-    const auto influences = this->influences(piece.frameMesh);
+    const auto& influences = this->influences(piece.frameMesh);
     const std::size_t count = piece.source.size();
     std::vector<std::uint16_t> joints(4 * count, 0);
     std::vector<float> weights(4 * count, 0.0f);
@@ -543,8 +519,8 @@ class GlbWriter {
     // The frame vertex → the glTF vertices made from it (a seam vertex makes several).
     std::map<std::uint32_t, std::vector<std::uint32_t>> copies;
     for (std::uint32_t i = 0; i < piece.source.size(); ++i) copies[piece.source[i]].push_back(i);
-    for (std::size_t t = 0; t < baked_.recipes.size(); ++t) {
-      const MeshDelta& delta = baked_.deltas[t][piece.frameMesh];
+    for (std::size_t t = 0; t < baked_->recipes.size(); ++t) {
+      const MeshDelta& delta = baked_->deltas[t][piece.frameMesh];
       std::vector<std::pair<std::uint32_t, std::size_t>> entries;  // glTF vertex, index into delta
       for (std::size_t k = 0; k < delta.vertices.size(); ++k)
         if (auto it = copies.find(delta.vertices[k]); it != copies.end())
@@ -557,7 +533,7 @@ class GlbWriter {
         positions.push_back(delta.positions[k] * scale_);
         normals.push_back(delta.normals[k]);
       }
-      const std::string& name = baked_.recipes[t].name;
+      const std::string& name = baked_->recipes[t].name;
       std::map<std::string, int> target;
       target["POSITION"] = buffers_.deltas(piece.source.size(), indices, positions, true, name);
       target["NORMAL"] = buffers_.deltas(piece.source.size(), indices, normals, false, name);
@@ -576,12 +552,14 @@ class GlbWriter {
   tinygltf::Model model_;
   BufferBuilder buffers_;
   float scale_ = 1.0f;
-  BakedTargets baked_;
+  const BakedTargets* baked_ = nullptr;  // the caller's, or ownTargets_
+  std::optional<BakedTargets> ownTargets_;
   std::vector<std::vector<float>> exposure_;  // per frame mesh and vertex
   std::optional<std::pair<std::array<glm::vec3, 2>, std::size_t>> eyes_;
   HumanoidSkeleton skeleton_;
   std::map<std::string, int> materialIndex_;
   std::map<std::string, int> imageIndex_;  // by the encoded bytes
+  std::map<std::size_t, std::vector<body::VertexInfluences>> influences_;  // by frame mesh
   GltfSummary summary_;
 };
 

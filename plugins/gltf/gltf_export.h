@@ -18,7 +18,8 @@
 namespace avatara::gltf {
 
 struct GltfOptions {
-  Progress progress;  // baking the morph targets, the long part
+  Progress progress;                     // baking the morph targets, the long part
+  const BakedTargets* targets = nullptr;  // baked already (bakeTargets of the same avatar and face)
 };
 
 // What was written, for `--json` and the tests.

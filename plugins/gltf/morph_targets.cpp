@@ -21,6 +21,7 @@ namespace {
 
 constexpr float kDegree = std::numbers::pi_v<float> / 180.0f;
 
+// Which side of the face an ARKit shape moves.
 enum class Side { Both, Left, Right };
 
 struct ActionUnitTerm {
@@ -116,16 +117,13 @@ std::string oculusName(const std::string& written) {
   return written;
 }
 
-bool hasSide(const std::string& channel, const char* suffix) { return channel.ends_with(suffix); }
-
-// Adds an action unit's channels for one side: the side's own, and half the central ones.
+// Adds an action unit's channels for one side: the side's own (as the muscle layout declares
+// them), and half the central ones.
 void addSidedActionUnit(face::FaceBlend& blend, const face::FaceModel& face, std::size_t au, float intensity, Side side) {
+  const face::Side wanted = side == Side::Left ? face::Side::Left : face::Side::Right;
   for (const face::BoundKnowledge::Term& t : face.bound.actionUnitChannels(au)) {
-    const std::string& name = face.rig.channelName(t.index);
-    const bool left = hasSide(name, "_left"), right = hasSide(name, "_right");
-    float share = 1.0f;
-    if (left || right) share = (side == Side::Left) == left ? 1.0f : 0.0f;
-    else share = 0.5f;
+    const face::Side channelSide = face.layout.sideOf(face.rig.channelName(t.index));
+    const float share = channelSide == face::Side::Centre ? 0.5f : channelSide == wanted ? 1.0f : 0.0f;
     blend.addChannel(t.index, t.value * std::min(intensity, 1.0f) * share);
   }
 }

@@ -11,19 +11,13 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "plugins/gltf/srgb.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/colour_grade.h"
 
 namespace avatara::gltf {
 
 namespace {
-
-float toLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
-float toSrgb(float c) {
-  c = std::clamp(c, 0.0f, 1.0f);
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-glm::vec3 toLinear(glm::vec3 c) { return {toLinear(c.x), toLinear(c.y), toLinear(c.z)}; }
 
 std::string encodePng(const std::vector<unsigned char>& pixels, int width, int height, int channels) {
   std::string bytes;
@@ -37,8 +31,27 @@ std::string encodePng(const std::vector<unsigned char>& pixels, int width, int h
 struct Paint {
   const model::Region* region;
   glm::vec3 colour;  // linear
-  bool perVertex;
+  bool perVertex;    // known at vertices only (listed or painted vertices, or no shapes kept)
 };
+
+// The mesh's painted regions, in the order the description lists them.
+std::vector<Paint> paintsOf(const model::Avatar& avatar, const model::MeshInstance& mesh) {
+  std::vector<Paint> paints;
+  for (const model::Part& part : avatar.parts)
+    for (const std::string& id : part.render.paintedRegions) {
+      const model::Region* region = avatar.findRegion(id);
+      const model::Material* material = region ? avatar.findMaterial(region->material) : nullptr;
+      if (region && material && region->mesh == mesh.id)
+        paints.push_back({region, linearFromSrgb(material->diffuse), region->definition.perVertex() || region->definition.include.empty()});
+    }
+  return paints;
+}
+
+// The mesh's own colour, linear.
+glm::vec3 baseColourOf(const model::Avatar& avatar, const model::MeshInstance& mesh) {
+  const model::Material* base = avatar.findMaterial(mesh.material);
+  return linearFromSrgb(base ? base->diffuse : glm::vec3(0.8f));
+}
 
 // Whether a region defined by shapes can reach into a ball: some include group none of whose
 // shapes is farther than the ball's radius plus its falloff. The shapes' distances grow at most
@@ -65,17 +78,9 @@ bool mayReach(const model::RegionDefinition& definition, const glm::vec3& centre
 std::optional<std::string> bakePaintTexture(const model::Avatar& avatar, const model::MeshInstance& instance, int size) {
   const geometry::Mesh& mesh = instance.mesh;
   if (!mesh.hasUvs()) return std::nullopt;
-  std::vector<Paint> paints;
-  for (const model::Part& part : avatar.parts)
-    for (const std::string& id : part.render.paintedRegions) {
-      const model::Region* region = avatar.findRegion(id);
-      const model::Material* material = region ? avatar.findMaterial(region->material) : nullptr;
-      if (region && material && region->mesh == instance.id)
-        paints.push_back({region, toLinear(material->diffuse), region->definition.perVertex() || region->definition.include.empty()});
-    }
+  const std::vector<Paint> paints = paintsOf(avatar, instance);
   if (paints.empty()) return std::nullopt;
-  const model::Material* base = avatar.findMaterial(instance.material);
-  const glm::vec3 baseColour = toLinear(base ? base->diffuse : glm::vec3(0.8f));
+  const glm::vec3 baseColour = baseColourOf(avatar, instance);
 
   std::vector<glm::vec3> texels(std::size_t(size) * std::size_t(size), baseColour);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -120,10 +125,22 @@ std::optional<std::string> bakePaintTexture(const model::Avatar& avatar, const m
   }
   std::vector<unsigned char> pixels(texels.size() * 3);
   for (std::size_t i = 0; i < texels.size(); ++i)
-    for (int c = 0; c < 3; ++c) pixels[3 * i + std::size_t(c)] = (unsigned char)std::lround(255.0f * toSrgb(texels[i][c]));
+    for (int c = 0; c < 3; ++c) pixels[3 * i + std::size_t(c)] = (unsigned char)std::lround(255.0f * srgbFromLinear(texels[i][c]));
   std::string png = encodePng(pixels, size, size, 3);
   if (png.empty()) return std::nullopt;
   return png;
+}
+
+std::vector<glm::vec3> paintVertexColours(const model::Avatar& avatar, const model::MeshInstance& mesh) {
+  const std::vector<Paint> paints = paintsOf(avatar, mesh);
+  if (paints.empty()) return {};
+  std::vector<glm::vec3> colours(mesh.mesh.vertexCount(), baseColourOf(avatar, mesh));
+  for (const Paint& paint : paints)
+    for (std::size_t i = 0; i < paint.region->vertices.size(); ++i) {
+      glm::vec3& c = colours[paint.region->vertices[i]];
+      c = glm::mix(c, paint.colour, paint.region->weights[i]);
+    }
+  return colours;
 }
 
 Result<PreparedTexture> prepareTexture(std::string_view encoded, float hueDegrees, float saturation) {

@@ -7,6 +7,9 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "runtime/core/result.h"
 #include "runtime/fwd.h"
@@ -21,6 +24,10 @@ namespace avatara::gltf {
 // top row is texture coordinate v = 1 (glTF's v = 0); nothing if the mesh has no painted region
 // or no texture coordinates.
 std::optional<std::string> bakePaintTexture(const model::Avatar& avatar, const model::MeshInstance& mesh, int size);
+
+// The same per vertex, in linear light, for a mesh without texture coordinates (what the
+// renderer paints per pixel, here at the vertices' resolution); empty if nothing is painted.
+std::vector<glm::vec3> paintVertexColours(const model::Avatar& avatar, const model::MeshInstance& mesh);
 
 struct PreparedTexture {
   std::string png;

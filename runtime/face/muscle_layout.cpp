@@ -238,6 +238,14 @@ const NamedRegion* MuscleLayout::findRegion(const std::string& name) const {
   return nullptr;
 }
 
+Side MuscleLayout::sideOf(const std::string& name) const {
+  for (const LinearMuscleSpec& m : linear)
+    if (m.muscle.name == name) return m.side;
+  for (const RotatorSpec& r : rotators)
+    if (r.rotator.name == name) return r.side;
+  return Side::Centre;
+}
+
 Result<MuscleLayout> loadMuscleLayout(const std::filesystem::path& file) {
   auto xml = XmlFile::load(file);
   if (!xml) return xml.error();

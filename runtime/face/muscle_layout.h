@@ -75,6 +75,9 @@ struct MuscleLayout {
   std::vector<RotatorSpec> rotators;
 
   const NamedRegion* findRegion(const std::string& name) const;
+  // The side a muscle or rotator is declared on (a sphincter, or a name not in the layout: the
+  // centre).
+  Side sideOf(const std::string& name) const;
 };
 
 // Reads a layout file. Parameters are checked (Rs < Rf, 0 < Ω < π, finite numbers, regions and
