@@ -29,6 +29,7 @@ struct Schedule;
 
 namespace avatara::player {
 struct BodyLanguage;
+class PerformancePlayer;
 }
 
 namespace avatara::speech {

@@ -72,8 +72,12 @@ avatara_add_test(test_io QUICK SOURCES test_io.cpp LIBS avatara_plugin_assimp)
 find_package(TinyGLTF REQUIRED)
 avatara_add_test(test_export SOURCES test_export.cpp cli_support.h LIBS avatara_plugin_assimp assimp::assimp TinyGLTF::TinyGLTF)
 add_dependencies(test_export avatara)
+# A spoken sentence with gestures as the file's animation, evaluated as glTF defines it.
+avatara_add_test(test_export_animation SOURCES test_export_animation.cpp
+                 LIBS avatara_motiondb avatara_plugin_gltf avatara_plugin_assimp avatara_plugin_espeak TinyGLTF::TinyGLTF)
 # three.js in Chromium against Avatara's own render (OpenGL under Xvfb).
-avatara_add_test(test_export_browser GL SOURCES test_export_browser.cpp LIBS Qt6::Gui avatara_render avatara_plugin_gltf avatara_plugin_assimp)
+avatara_add_test(test_export_browser GL SOURCES test_export_browser.cpp
+                 LIBS Qt6::Gui avatara_render avatara_plugin_gltf avatara_plugin_assimp avatara_plugin_espeak)
 # The editor, driven through its widgets with QTest events, on xcb under Xvfb: real windows,
 # as a user sees them.
 avatara_add_test(test_editor GL SOURCES test_editor.cpp LIBS avatara_editor avatara_motiondb avatara_plugin_assimp)

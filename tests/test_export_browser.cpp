@@ -1,19 +1,24 @@
 // The exported avatar as a web visitor sees it: three.js in Debian's Chromium loads the .glb,
 // sets morph targets by name, and its pictures are compared with Avatara's own render of the same
 // pose from the same camera — the silhouettes must agree (IoU ≥ 0.95), and where the mouth
-// changes from the neutral face it must change in the same place.
+// changes from the neutral face it must change in the same place; a spoken sentence exported as
+// the file's animation plays in three.js as in Avatara.
 #include <QtTest>
 
 #include <cmath>
 #include <numeric>
 
+#include "plugins/espeak/espeak_engine.h"
 #include "plugins/gltf/gltf_export.h"
 #include "plugins/gltf/morph_targets.h"
+#include "plugins/gltf/performance_animation.h"
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar_frame.h"
+#include "runtime/pipeline/scheduler.h"
+#include "runtime/player/performance_player.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -73,6 +78,55 @@ double iou(const Mask& a, const Mask& b) {
   return either ? double(both) / double(either) : 1.0;
 }
 
+QJsonArray vec(glm::vec3 v) { return QJsonArray{v.x, v.y, v.z}; }
+
+// Renders `shots` of the file in three.js in Chromium from `camera` (tests/web/screenshot.mjs);
+// returns what it printed, or fails the test.
+QJsonObject shootInBrowser(const QString& dir, const QString& glb, const render::Camera& camera, const QJsonArray& shots) {
+  const QString web = QString::fromStdString(test::sourcePath("tests/web"));
+  const QJsonObject job{{"file", glb}, {"width", kSize}, {"height", kSize}, {"background", vec(kBackground)},
+                        {"camera", QJsonObject{{"eye", vec(camera.eye)}, {"target", vec(camera.target)}, {"fov", camera.verticalFovDegrees},
+                                               {"near", camera.nearPlane}, {"far", camera.farPlane}}},
+                        {"shots", shots}};
+  QFile jobFile(dir + "/job.json");
+  if (!jobFile.open(QIODevice::WriteOnly)) return {};
+  jobFile.write(QJsonDocument(job).toJson());
+  jobFile.close();
+  QProcess node;
+  node.start("node", {web + "/screenshot.mjs", jobFile.fileName()});
+  node.waitForFinished(300000);
+  const QByteArray printed = node.readAllStandardOutput();
+  QJsonObject result = QJsonDocument::fromJson(printed).object();
+  if (node.exitCode() != 0) result["failure"] = QString::fromUtf8(printed + node.readAllStandardError());
+  // AVATARA_KEEP_PICTURES=DIR keeps both renders of every shot, to look at.
+  if (qEnvironmentVariableIsSet("AVATARA_KEEP_PICTURES")) {
+    const QString keep = qEnvironmentVariable("AVATARA_KEEP_PICTURES");
+    QDir().mkpath(keep);
+    for (const QString& f : QDir(dir).entryList({"*.png"})) QFile::copy(dir + "/" + f, keep + "/" + f);
+  }
+  return result;
+}
+
+// The mouth's box on screen: around the corners, from the nose tip down past the chin.
+QRect mouthBox(const model::Avatar& avatar, const render::Camera& camera) {
+  const glm::mat4 toClip = camera.projection(1.0f) * camera.view();
+  const auto pixel = [&](const std::string& landmark) {
+    const glm::vec4 clip = toClip * glm::vec4(avatar.findLandmark(landmark)->position, 1.0f);
+    return QPoint(int((clip.x / clip.w * 0.5f + 0.5f) * kSize), int((0.5f - clip.y / clip.w * 0.5f) * kSize));
+  };
+  const QPoint left = pixel("mouth_corner_left"), right = pixel("mouth_corner_right"), nose = pixel("nose_tip"), chin = pixel("chin");
+  const int margin = (left.x() - right.x()) / 3;
+  return QRect(QPoint(std::min(left.x(), right.x()) - margin, nose.y()), QPoint(std::max(left.x(), right.x()) + margin, chin.y() + 2 * margin));
+}
+
+QImage drawFrame(render::OffscreenRenderer& renderer, const model::AvatarFrame& frame, const render::Camera& camera) {
+  renderer.upload(frame);
+  render::DrawOptions draw;
+  draw.background = kBackground;
+  if (!renderer.drawUploaded(camera, draw).ok()) return {};
+  return toQImage(renderer.readImage()).convertToFormat(QImage::Format_RGB32);
+}
+
 }  // namespace
 
 class TestExportBrowser : public QObject {
@@ -115,55 +169,21 @@ class TestExportBrowser : public QObject {
       jobShots.append(QJsonObject{{"out", out}, {"weights", weights}});
       if (shot == "neutral") model::resetToRest(*avatar, frame);
       else gltf::evaluateRecipe(*avatar, *face, recipe(shot.toStdString()), frame);
-      (*renderer)->upload(frame);
-      render::DrawOptions draw;
-      draw.background = kBackground;
-      QVERIFY((*renderer)->drawUploaded(camera, draw).ok());
-      ours.push_back(toQImage((*renderer)->readImage()));
+      ours.push_back(drawFrame(**renderer, frame, camera));
+      QVERIFY(!ours.back().isNull());
       ours.back().save(dir.filePath(shot + "-avatara.png"));
     }
-    const auto vec = [](glm::vec3 v) { return QJsonArray{v.x, v.y, v.z}; };
-    const QJsonObject job{{"file", QString::fromStdString(glb)}, {"width", kSize}, {"height", kSize},
-                          {"background", vec(kBackground)},
-                          {"camera", QJsonObject{{"eye", vec(camera.eye)}, {"target", vec(camera.target)}, {"fov", camera.verticalFovDegrees},
-                                                 {"near", camera.nearPlane}, {"far", camera.farPlane}}},
-                          {"shots", jobShots}};
-    QFile jobFile(dir.filePath("job.json"));
-    QVERIFY(jobFile.open(QIODevice::WriteOnly));
-    jobFile.write(QJsonDocument(job).toJson());
-    jobFile.close();
-
-    QProcess node;
-    node.start("node", {web + "/screenshot.mjs", jobFile.fileName()});
-    QVERIFY(node.waitForFinished(300000));
-    const QByteArray printed = node.readAllStandardOutput();
-    const QJsonObject result = QJsonDocument::fromJson(printed).object();
-    QVERIFY2(node.exitCode() == 0, (printed + node.readAllStandardError()).constData());
+    const QJsonObject result = shootInBrowser(dir.path(), QString::fromStdString(glb), camera, jobShots);
+    QVERIFY2(!result.contains("failure"), qPrintable(result["failure"].toString()));
     QCOMPARE(result["targets"].toInt(), int(recipes.size()));
     for (const QJsonValue& s : result["shots"].toArray()) QVERIFY2(s.toObject()["missing"].toArray().isEmpty(), "a target name was not found");
-
-    // AVATARA_KEEP_PICTURES=DIR keeps both renders of every shot, to look at.
-    if (qEnvironmentVariableIsSet("AVATARA_KEEP_PICTURES")) {
-      const QString keep = qEnvironmentVariable("AVATARA_KEEP_PICTURES");
-      QDir().mkpath(keep);
-      for (const QString& f : QDir(dir.path()).entryList({"*.png"})) QFile::copy(dir.filePath(f), keep + "/" + f);
-    }
-    // The mouth's box on screen: around the corners, from the nose tip down past the chin.
-    const glm::mat4 toClip = camera.projection(1.0f) * camera.view();
-    const auto pixel = [&](const std::string& landmark) {
-      const glm::vec4 clip = toClip * glm::vec4(avatar->findLandmark(landmark)->position, 1.0f);
-      return QPoint(int((clip.x / clip.w * 0.5f + 0.5f) * kSize), int((0.5f - clip.y / clip.w * 0.5f) * kSize));
-    };
-    const QPoint left = pixel("mouth_corner_left"), right = pixel("mouth_corner_right"), nose = pixel("nose_tip"), chin = pixel("chin");
-    const int margin = (left.x() - right.x()) / 3;
-    const QRect mouth(QPoint(std::min(left.x(), right.x()) - margin, nose.y()), QPoint(std::max(left.x(), right.x()) + margin, chin.y() + 2 * margin));
+    const QRect mouth = mouthBox(*avatar, camera);
 
     std::vector<QImage> three;
     for (qsizetype i = 0; i < shots.size(); ++i) {
       QImage picture(dir.filePath(shots[i] + "-three.png"));
       QVERIFY(!picture.isNull() && picture.width() == kSize);
       three.push_back(picture.convertToFormat(QImage::Format_RGB32));
-      ours[std::size_t(i)] = ours[std::size_t(i)].convertToFormat(QImage::Format_RGB32);
       const double silhouettes = iou(silhouette(three.back()), silhouette(ours[std::size_t(i)]));
       qInfo("%s: silhouette IoU %.4f", qPrintable(shots[i]), silhouettes);
       QVERIFY2(silhouettes >= 0.95, qPrintable(shots[i] + QString(": silhouette IoU %1").arg(silhouettes)));
@@ -181,6 +201,67 @@ class TestExportBrowser : public QObject {
         const double other = changeCorrelation(ours[std::size_t(j)], ours[0], three[std::size_t(i)], three[0], mouth, &change);
         QVERIFY2(other < r, qPrintable(QString("three.js's %1 looks more like Avatara's %2 (%3) than its %1 (%4)").arg(shots[i], shots[j]).arg(other).arg(r)));
       }
+    }
+  }
+
+  // A sentence exported as the file's animation and played by three.js's AnimationMixer: at
+  // moments of the speech its picture is Avatara's own picture of the same moment.
+  void aSpokenSentencePlaysInThreeJsAsInAvatara() {
+    render::GuiSession gui;
+    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
+    QVERIFY(avatar.ok());
+    auto face = face::loadFaceModel(*avatar);
+    QVERIFY(face.ok());
+    auto engine = plugins::EspeakEngine::create();
+    QVERIFY(engine.ok());
+    pipeline::ScheduleRequest request;
+    request.text = "Good morning, what would you like to know?";
+    auto scheduler = pipeline::Scheduler::create(*avatar, **engine, request);
+    QVERIFY(scheduler.ok());
+    auto job = (*scheduler)->wait();
+    QVERIFY(job.ok());
+    player::PerformancePlayer performance(*avatar, &*face, *job->schedule, {.audioDuration = job->audio->duration()});
+    const gltf::BakedTargets baked = gltf::bakeTargets(*avatar, *face);
+    const gltf::SampledPerformance sampled = gltf::samplePerformance(*avatar, performance, &*face, baked, 30.0);
+    QTemporaryDir dir;
+    const QString glb = dir.filePath("sentence.glb");
+    QVERIFY(gltf::writeGlb(*avatar, &*face, glb.toStdString(), {.targets = &baked, .animation = &sampled}).ok());
+
+    auto renderer = render::OffscreenRenderer::create({kSize, kSize, 4});
+    QVERIFY(renderer.ok());
+    QVERIFY((*renderer)->load(*avatar).ok());
+    const render::Camera camera = render::frameAvatar(*avatar, render::CameraPreset::Face, 1.0f);
+    // The neutral face first (the mixer then holds the pose it last played), then the frames
+    // where the jaw is open widest in each third of the speech.
+    model::AvatarFrame frame = model::restFrame(*avatar);
+    std::vector<QImage> ours = {drawFrame(**renderer, frame, camera)};
+    QJsonArray shots = {QJsonObject{{"out", dir.filePath("neutral-three.png")}}};
+    const std::size_t jaw = *face->rig.channel("jaw");
+    const std::size_t frames = sampled.times.size();
+    for (int third = 0; third < 3; ++third) {
+      std::size_t widest = third * frames / 3;
+      for (std::size_t f = third * frames / 3; f < (third + 1) * frames / 3; ++f)
+        if (sampled.poses[f].values[jaw] > sampled.poses[widest].values[jaw]) widest = f;
+      performance.evaluate(performance.timeOfFrame(widest, sampled.fps), frame);
+      ours.push_back(drawFrame(**renderer, frame, camera));
+      ours.back().save(dir.filePath(QString("frame%1-avatara.png").arg(widest)));
+      shots.append(QJsonObject{{"out", dir.filePath(QString("frame%1-three.png").arg(widest))}, {"time", double(sampled.times[widest])}});
+    }
+    const QJsonObject result = shootInBrowser(dir.path(), glb, camera, shots);
+    QVERIFY2(!result.contains("failure"), qPrintable(result["failure"].toString()));
+    QCOMPARE(result["animations"].toArray().size(), qsizetype(1));
+    const QRect mouth = mouthBox(*avatar, camera);
+    std::vector<QImage> three;
+    for (const QJsonValue& shot : shots) three.push_back(QImage(shot.toObject()["out"].toString()).convertToFormat(QImage::Format_RGB32));
+    for (std::size_t i = 1; i < ours.size(); ++i) {
+      const double silhouettes = iou(silhouette(three[i]), silhouette(ours[i]));
+      double change = 0.0;
+      const double r = changeCorrelation(ours[i], ours[0], three[i], three[0], mouth, &change);
+      qInfo("%s: silhouette IoU %.4f, the mouth's change from neutral correlates %.3f (Avatara's change %.3f)",
+            qPrintable(shots[qsizetype(i)].toObject()["out"].toString().section('/', -1)), silhouettes, r, change);
+      QVERIFY2(silhouettes >= 0.95, qPrintable(QString("silhouette IoU %1").arg(silhouettes)));
+      QVERIFY2(change > 0.01, "the speech does not open Avatara's mouth");
+      QVERIFY2(r >= 0.7, qPrintable(QString("three.js's mouth moves unlike Avatara's (correlation %1)").arg(r)));
     }
   }
 };

@@ -2,6 +2,7 @@
 add_executable(avatara
   main.cpp
   bvh_command.cpp
+  camera_file.cpp
   command_line.cpp
   db_clips_command.cpp
   db_command.cpp

@@ -1,12 +1,23 @@
 // avatara export: an avatar into a file other programs read — glTF 2.0 binary (.glb) with the
-// Mixamo-named skeleton, skinned meshes and the muscle face baked into morph targets.
+// Mixamo-named skeleton, skinned meshes and the muscle face baked into morph targets, and a
+// spoken sentence as its animation with the speech and the timings beside it.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/performance.h"
+#include "motiondb/database.h"
+#include "motiondb/database_unit_library.h"
+#include "plugins/espeak/espeak_engine.h"
 #include "plugins/gltf/gltf_export.h"
 #include "plugins/gltf/morph_targets.h"
+#include "plugins/gltf/performance_animation.h"
+#include "plugins/gltf/talking_head.h"
+#include "runtime/core/atomic_file.h"
+#include "runtime/core/number.h"
+#include "runtime/player/performance_player.h"
+#include "runtime/speech/tts_engine.h"
 #include "runtime/core/json_writer.h"
 #include "runtime/face/face_model.h"
 #include "runtime/io/registry.h"
@@ -16,24 +27,88 @@ namespace avatara::cli {
 
 namespace {
 
-const std::vector<FlagSpec> kFlags = {
-    {"avatar", "FILE", "avatar description (XML) with a <skeleton>"},
-    {"format", "glb", "what to write (default: from the --out file's extension)"},
-    {"out", "FILE", "where to write it"},
-    {"json", "", "print what was written, every morph target and how it was made, and the linear-blend error"},
-};
+std::vector<FlagSpec> exportFlags() {
+  std::vector<FlagSpec> flags = {
+      {"avatar", "FILE", "avatar description (XML) with a <skeleton>"},
+      {"format", "glb", "what to write (default: from the --out file's extension)"},
+      {"out", "FILE", "where to write it"},
+  };
+  // A sentence to add as the file's animation: the flags of `say`.
+  for (const FlagSpec& f : kPerformanceFlags)
+    if (f.name != "avatar") flags.push_back(f);
+  flags.push_back({"motion-db", "FILE", "a motion database (avatara db): the sentence's gestures are spliced onto the body"});
+  flags.push_back({"still", "", "no eye movements, accents, breathing or sway of their own in the animation"});
+  flags.push_back({"no-blinks", "", "no blinks in the animation"});
+  flags.push_back({"seed", "N", "another seed for the blinks and eye movements (default 1)"});
+  flags.push_back({"json", "", "print what was written, every morph target and how it was made, and the linear-blend error"});
+  return flags;
+}
 
 const CommandHelp kHelp = {
-    "avatara export --avatar FILE --out FILE.glb [--format glb] [--json]",
+    "avatara export --avatar FILE --out FILE.glb [--format glb] [--json]\n"
+    "                      [--text \"...\" [--lang en|zh] | --script FILE.xml] [--motion-db FILE.db] [--fps 30]",
     "Writes the avatar as glTF 2.0 binary: a root node Armature with the skeleton (Mixamo joint\n"
     "names, +Y along each bone) and the skinned meshes; the skin's head carries the muscle face\n"
     "as morph targets — the 15 Oculus visemes (viseme_PP …), ARKit's 52 blend shapes (jawOpen,\n"
-    "mouthSmileLeft …), the 20 visemes (avatara_viseme_01 …) and every expression\n"
-    "(avatara_expression_joy …). docs/export.md lists how each target is made."};
+    "mouthSmileLeft …), the 20 visemes (avatara_viseme_01 …), every expression\n"
+    "(avatara_expression_joy …) and each muscle and rotator alone (avatara_channel_…).\n"
+    "With --text or --script the sentence is spoken (espeak-ng) and played, and added as the\n"
+    "file's animation — morph weights, head, gaze, gestures — with FILE.wav (the speech, from the\n"
+    "animation's start) and FILE.json (words and Oculus visemes, TalkingHead's speakAudio form)\n"
+    "beside it. docs/export.md lists every target and how it is made."};
+
+// The speech as the animation hears it: silent for the body's lead, then the voice.
+speech::Speech delayedSpeech(const speech::Speech& spoken, double lead) {
+  speech::Speech out;
+  out.sampleRate = spoken.sampleRate;
+  out.samples.assign(std::size_t(std::lround(lead * spoken.sampleRate)), 0);
+  out.samples.insert(out.samples.end(), spoken.samples.begin(), spoken.samples.end());
+  return out;
+}
+
+struct SpokenSentence {
+  std::optional<player::PerformancePlayer> performance;
+  speech::Speech speech;
+  double fps = 30.0;
+};
+
+// The sentence of --text or --script, scheduled and played as `say` plays it.
+std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar, const face::FaceModel* face, SpokenSentence& out) {
+  auto request = performanceRequest(flags);
+  if (!request) return usageError("export", request.error().message);
+  std::uint32_t seed = 1;
+  if (auto given = flags.get("seed"))
+    if (!parseNumber(*given, seed)) return usageError("export", "--seed takes a whole number, got '" + *given + "'");
+  auto engine = plugins::EspeakEngine::create();
+  if (!engine) return fail("export", engine.error().message);
+  auto scheduler = pipeline::Scheduler::create(avatar, **engine, *request);
+  if (!scheduler) return fail("export", scheduler.error().message);
+  if (auto submitted = (*scheduler)->submit(); !submitted) return fail("export", submitted.error().message);
+  auto job = (*scheduler)->wait();
+  if (!job) return fail("export", job.error().message);
+  printWarnings("export", job->warnings);
+  const player::PerformanceOptions options{.audioDuration = job->audio->duration(), .blinks = !flags.has("no-blinks"),
+                                           .life = !flags.has("still"), .seed = seed};
+  out.performance.emplace(avatar, face, *job->schedule, options);
+  if (auto db = flags.get("motion-db")) {
+    auto database = motiondb::Database::open(*db);
+    if (!database) return fail("export", database.error().message);
+    auto library = motiondb::DatabaseUnitLibrary::load(*database);
+    if (!library) return fail("export", library.error().message);
+    auto realised = out.performance->realiseGestures(**library);
+    if (!realised) return fail("export", realised.error().message);
+    for (const std::string& function : (*realised)->skipped)
+      std::cerr << "avatara export: warning: " << *db << " has no unit for '" << function << "'; that gesture is left out\n";
+  }
+  out.speech = delayedSpeech(*job->audio, out.performance->lead());
+  out.fps = request->framesPerSecond;
+  return std::nullopt;
+}
 
 }  // namespace
 
 int runExport(const std::vector<std::string>& args) {
+  const auto kFlags = exportFlags();
   Flags flags;
   if (auto exit = parseCommand("export", args, kFlags, kHelp, flags)) return *exit;
   const auto out = flags.get("out");
@@ -44,6 +119,9 @@ int runExport(const std::vector<std::string>& args) {
     return usageError("export", flags.has("format") ? "--format must be glb, got '" + format + "'"
                                                      : "cannot tell the format from '" + *out + "'; name it .glb or give --format glb");
   if (extension != ".glb") return usageError("export", "a glb export is written to a .glb file, not '" + *out + "'");
+  const bool spoken = flags.has("text") || flags.has("script");
+  for (const char* name : {"motion-db", "lang", "config", "mode", "fps", "still", "no-blinks", "seed"})
+    if (flags.has(name) && !spoken) return usageError("export", std::string("--") + name + " is for a sentence: give --text or --script");
 
   std::optional<model::Avatar> avatar;
   if (auto exit = loadAvatarFlag("export", flags, avatar)) return *exit;
@@ -54,19 +132,38 @@ int runExport(const std::vector<std::string>& args) {
     if (!loaded) return fail("export", loaded.error().message);
     face = std::move(*loaded);
   }
+  if (!avatar->rig()) return fail("export", avatar->description.string() + ": the avatar has no <skeleton>; a glTF export needs its rig (avatara rig)");
+  SpokenSentence sentence;
+  if (spoken)
+    if (auto exit = speakSentence(flags, *avatar, face ? &*face : nullptr, sentence)) return *exit;
+
   const auto started = std::chrono::steady_clock::now();
-  // Baked here, once, for the file and for the report of --json.
-  std::optional<gltf::BakedTargets> baked;
+  // Baked here, once, for the file, its animation and the report of --json.
+  gltf::BakedTargets baked;
   if (face)
     baked = gltf::bakeTargets(*avatar, *face, [](std::size_t done, std::size_t total) { reportProgress("baking morph targets", done, total); });
   gltf::GltfOptions options;
-  options.targets = baked ? &*baked : nullptr;
-  auto written = gltf::writeGlb(*avatar, face ? &*face : nullptr, *out, options);
+  options.targets = &baked;
+  std::optional<gltf::SampledPerformance> sampled;
+  const std::filesystem::path glb(*out);
+  const std::filesystem::path wav = std::filesystem::path(glb).replace_extension(".wav");
+  const std::filesystem::path timings = std::filesystem::path(glb).replace_extension(".json");
+  if (spoken) {
+    sampled = gltf::samplePerformance(*avatar, *sentence.performance, face ? &*face : nullptr, baked, sentence.fps,
+                                      [](std::size_t done, std::size_t total) { reportProgress("sampling frame", done, total); });
+    sampled->audio = wav.filename().string();
+    options.animation = &*sampled;
+    // The sound and the timings first: a file whose animation names a WAV never lacks it.
+    if (auto written = speech::writeWav(sentence.speech, wav.string()); !written) return fail("export", written.error().message);
+    if (auto written = writeFileAtomically(timings, gltf::talkingHeadJson(*sampled)); !written) return fail("export", written.error().message);
+  }
+  auto written = gltf::writeGlb(*avatar, face ? &*face : nullptr, glb, options);
   if (!written) return fail("export", written.error().message);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   if (!flags.has("json")) {
     std::cout << *out << "\n";
+    if (spoken) std::cout << wav.string() << "\n" << timings.string() << "\n";
     return kExitOk;
   }
   JsonWriter json;
@@ -79,14 +176,28 @@ int runExport(const std::vector<std::string>& args) {
   for (const std::string& name : written->morphingMeshes) json.value(name);
   json.endArray().key("targets").beginArray();
   if (face) {
-    for (const gltf::TargetRecipe& r : baked->recipes)
+    for (const gltf::TargetRecipe& r : baked.recipes)
       json.beginObject().key("name").value(r.name).key("set").value(gltf::toString(r.set)).key("madeFrom").value(r.madeFrom)
           .key("zero").value(r.zero()).endObject();
     json.endArray().key("linearBlendError").beginArray();
-    for (const gltf::BlendError& e : gltf::measureBlendError(*avatar, *face, *baked))
+    for (const gltf::BlendError& e : gltf::measureBlendError(*avatar, *face, baked))
       json.beginObject().key("what").value(e.what).key("maxMillimetres").value(e.maxMillimetres).endObject();
   }
-  json.endArray().endObject();
+  json.endArray();
+  if (sampled) {
+    json.key("animation").beginObject().key("frames").value(written->animationFrames).key("fps").value(sampled->fps);
+    json.key("duration").value(double(sampled->times.back())).key("speechStart").value(sampled->lead);
+    json.key("animatedJoints").value(written->animatedJoints).key("audio").value(wav.string()).key("timings").value(timings.string());
+    json.key("words").value(sampled->words.size()).key("visemes").value(sampled->visemes.size());
+    if (face) {
+      // How far the file's blended targets stray from the muscle face, frame by frame.
+      std::vector<double> errors = gltf::faceErrorPerFrame(*avatar, *face, baked, *sampled);
+      std::sort(errors.begin(), errors.end());
+      json.key("faceErrorMillimetres").beginObject().key("median").value(errors[errors.size() / 2]).key("max").value(errors.back()).endObject();
+    }
+    json.endObject();
+  }
+  json.endObject();
   std::cout << json.text() << "\n";
   return kExitOk;
 }

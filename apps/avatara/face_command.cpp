@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/avatara/camera_file.h"
 #include "apps/avatara/command_line.h"
 #include "render/face_sheet.h"
 #include "render/offscreen_renderer.h"
@@ -153,16 +154,8 @@ int runFace(const std::vector<std::string>& args) {
     if (!renderer) return fail("face", renderer.error().message);
     if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("face", loaded.error().message);
     const render::Camera camera = render::frameAvatar(*avatar, *preset, float(size->first) / float(size->second));
-    if (auto cameraFile = flags.get("camera-out")) {
-      JsonWriter json;
-      const auto vec = [&](const glm::vec3& v) { json.beginArray().value(v.x).value(v.y).value(v.z).endArray(); };
-      json.beginObject().key("eye");
-      vec(camera.eye);
-      json.key("target");
-      vec(camera.target);
-      json.key("fov").value(camera.verticalFovDegrees).key("near").value(camera.nearPlane).key("far").value(camera.farPlane).endObject();
-      if (auto written = writeFileAtomically(*cameraFile, json.text() + "\n"); !written) return fail("face", written.error().message);
-    }
+    if (auto cameraFile = flags.get("camera-out"))
+      if (auto written = writeCameraFile(camera, *cameraFile); !written) return fail("face", written.error().message);
     auto image = sheet ? render::drawFaceSheet(**renderer, *avatar, *face, *sheet, camera,
                                                [&](std::size_t done, std::size_t total) { reportProgress("rendering " + *flags.get("sheet"), done, total); })
                        : (*renderer)->render(frame, camera);

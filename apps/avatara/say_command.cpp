@@ -3,9 +3,11 @@
 // one is given), recorded offscreen and streamed into ffmpeg with the speech.
 #include <iostream>
 
+#include "apps/avatara/camera_file.h"
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/performance.h"
 #include "runtime/core/number.h"
+#include "runtime/core/xml_text.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
 #include "plugins/espeak/espeak_engine.h"
@@ -39,6 +41,9 @@ std::vector<FlagSpec> sayFlags() {
   flags.push_back({"seed", "N", "another seed for the blinks, eye movements and accents (default 1; the same seed, the same video)"});
   flags.push_back({"blink-seed", "N", "the same as --seed (kept for scripts that use it)"});
   flags.push_back({"strokes", "FILE.png", "also draw each gesture at its stroke, labelled, on one sheet (with --motion-db)"});
+  flags.push_back({"snapshot", "FILE.png", "also draw one frame of the performance, at --at (the video's middle otherwise)"});
+  flags.push_back({"at", "SECONDS", "the snapshot's time from the video's start (an exported animation's clock)"});
+  flags.push_back({"camera-out", "FILE.json", "also write the camera of the pictures (eye, target, fov, near, far), to show an export the same way"});
   flags.push_back({"metrics", "FILE.json", "also write per-frame measures: lip and lid gaps, eyeball offsets, gaze, blinks (docs/performance-metrics.md)"});
   flags.push_back({"json", "", "print the schedule's visemes and words as JSON"});
   return flags;
@@ -65,8 +70,12 @@ int runSay(const std::vector<std::string>& args) {
   auto request = performanceRequest(flags);
   if (!request) return usageError("say", request.error().message);
   const auto strokes = flags.get("strokes");
-  if (!out && !flags.has("wav") && !flags.has("json") && !flags.has("schedule") && !flags.has("metrics") && !strokes)
-    return usageError("say", "give --out, --wav, --schedule, --strokes, --metrics or --json");
+  const auto snapshot = flags.get("snapshot");
+  if (!out && !flags.has("wav") && !flags.has("json") && !flags.has("schedule") && !flags.has("metrics") && !strokes && !snapshot)
+    return usageError("say", "give --out, --wav, --schedule, --strokes, --snapshot, --metrics or --json");
+  if (flags.has("at") && !snapshot) return usageError("say", "--at is the time of a --snapshot");
+  double at = -1.0;
+  if (!numberFlag(flags, "at", 0.0, 3600.0, at)) return usageError("say", "--at must be seconds from the video's start, 0..3600");
   std::uint32_t blinkSeed = 1;
   for (const char* name : {"blink-seed", "seed"})
     if (auto seed = flags.get(name))
@@ -91,7 +100,7 @@ int runSay(const std::vector<std::string>& args) {
   // The pipeline's stages work in their threads while the renderer is made.
   std::unique_ptr<render::GuiSession> gui;
   std::unique_ptr<render::OffscreenRenderer> renderer;
-  if (out || strokes) {
+  if (out || strokes || snapshot) {
     auto session = render::GuiSession::open();
     if (!session) return fail("say", session.error().message);
     gui = std::move(session).value();
@@ -176,6 +185,19 @@ int runSay(const std::vector<std::string>& args) {
     const int columns = int(std::min<std::size_t>(cells.size(), 5));
     if (auto written = render::writePng(render::composeContactSheet(cells, columns), *strokes); !written)
       return fail("say", written.error().message);
+  }
+  if (auto cameraFile = flags.get("camera-out"))
+    if (auto written = writeCameraFile(camera, *cameraFile); !written) return fail("say", written.error().message);
+  if (snapshot) {
+    // On the video's clock, which starts `lead` before the speech, as an exported animation's does.
+    if (at < 0.0) at = 0.5 * performance.duration();
+    if (at > performance.duration())
+      return fail("say", "--at " + xml_text::number(at) + " is past the performance's end (" + xml_text::number(performance.duration()) + " s)");
+    model::AvatarFrame frame = model::restFrame(*avatar);
+    performance.evaluate(performance.begin() + at, frame);
+    auto image = renderer->render(frame, camera);
+    if (!image) return fail("say", image.error().message);
+    if (auto written = render::writePng(*image, *snapshot); !written) return fail("say", written.error().message);
   }
   if (flags.has("json")) std::cout << io::scheduleJson(subject);
   else if (out) std::cout << *out << "\n";

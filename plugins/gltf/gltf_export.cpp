@@ -206,6 +206,7 @@ class GlbWriter {
     model_.defaultScene = 0;
     addSkeleton(armature);
     AVATARA_CHECK(addMeshes(armature));
+    if (options_.animation) addAnimation(*options_.animation);
 
     tinygltf::TinyGLTF writer;
     std::ostringstream out;
@@ -291,6 +292,7 @@ class GlbWriter {
 
   void addSkeleton(int armature) {
     const std::size_t first = model_.nodes.size();
+    firstJointNode_ = first;
     for (const HumanoidJoint& j : skeleton_.joints) {
       tinygltf::Node node;
       node.name = j.name;
@@ -452,7 +454,7 @@ class GlbWriter {
       ++summary_.meshes;
       summary_.vertices += count;
       summary_.triangles += piece.triangles.size();
-      if (piece.morphs) summary_.morphingMeshes.push_back(piece.name);
+      if (piece.morphs) summary_.morphingMeshes.push_back(piece.name), morphingNodes_.push_back(node);
     }
     return Done{};
   }
@@ -545,6 +547,124 @@ class GlbWriter {
     mesh.extras = tinygltf::Value(std::move(extras));
   }
 
+  // Each exported joint's model-space transform at one frame of the performance (avatar units):
+  // what moves the rig joint's skin moves the joint with it, and an eye joint turns about the
+  // eyeball's centre on the joint it hangs from.
+  std::vector<glm::mat4> jointGlobals(const std::vector<glm::mat4>& rigJoints, const std::array<glm::mat3, 2>& eyeTurns) const {
+    std::vector<glm::mat4> globals(skeleton_.joints.size());
+    const auto skinning = [&](std::size_t rigJoint) { return rigJoints[rigJoint] * rig_.inverseBind[rigJoint]; };
+    for (std::size_t j = 0; j < skeleton_.joints.size(); ++j) {
+      const HumanoidJoint& joint = skeleton_.joints[j];
+      const glm::mat4 orientation = glm::mat4_cast(joint.orientation);
+      const glm::mat4 rest = glm::translate(glm::mat4(1.0f), joint.position) * orientation;
+      if (joint.rigJoint) {
+        globals[j] = skinning(*joint.rigJoint) * rest;
+        continue;
+      }
+      const int side = skeleton_.eyes[1] == j ? 1 : 0;
+      const HumanoidJoint& parent = skeleton_.joints[std::size_t(joint.parent)];
+      const glm::mat4 carrier = parent.rigJoint ? skinning(*parent.rigJoint) : glm::mat4(1.0f);
+      globals[j] = carrier * glm::translate(glm::mat4(1.0f), joint.position) * glm::mat4(eyeTurns[std::size_t(side)]) * orientation;
+    }
+    return globals;
+  }
+
+  // The performance as one animation: each joint's translation and rotation where they move,
+  // every morphing mesh's weights, sampled at the performance's frames and played linearly; the
+  // words and visemes in its extras.
+  void addAnimation(const SampledPerformance& sampled) {
+    tinygltf::Animation animation;
+    animation.name = sampled.name;
+    const std::size_t frames = sampled.times.size();
+    const int timeView = buffers_.view(sampled.times.data(), frames * sizeof(float), 0);
+    const int input = buffers_.accessor(timeView, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, frames, "time");
+    model_.accessors[std::size_t(input)].minValues = {sampled.times.front()};
+    model_.accessors[std::size_t(input)].maxValues = {sampled.times.back()};
+
+    // Local transforms, joint by joint, frame by frame.
+    const std::size_t joints = skeleton_.joints.size();
+    std::vector<std::vector<glm::vec3>> translations(joints, std::vector<glm::vec3>(frames));
+    std::vector<std::vector<glm::quat>> rotations(joints, std::vector<glm::quat>(frames));
+    for (std::size_t f = 0; f < frames; ++f) {
+      const auto globals = jointGlobals(sampled.joints[f], sampled.eyeTurns[f]);
+      for (std::size_t j = 0; j < joints; ++j) {
+        const int parent = skeleton_.joints[j].parent;
+        const glm::mat4 local = parent >= 0 ? glm::inverse(globals[std::size_t(parent)]) * globals[j] : globals[j];
+        translations[j][f] = glm::vec3(local[3]) * scale_;
+        glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(glm::normalize(glm::vec3(local[0])), glm::normalize(glm::vec3(local[1])),
+                                                              glm::normalize(glm::vec3(local[2])))));
+        // The shorter way from the frame before: linear interpolation of quaternions takes it.
+        if (f > 0 && glm::dot(q, rotations[j][f - 1]) < 0.0f) q = -q;
+        rotations[j][f] = q;
+      }
+    }
+    const auto addChannel = [&](int node, const char* path, int output) {
+      tinygltf::AnimationSampler sampler;
+      sampler.input = input;
+      sampler.output = output;
+      sampler.interpolation = "LINEAR";
+      animation.samplers.push_back(sampler);
+      tinygltf::AnimationChannel channel;
+      channel.sampler = int(animation.samplers.size() - 1);
+      channel.target_node = node;
+      channel.target_path = path;
+      animation.channels.push_back(channel);
+    };
+    for (std::size_t j = 0; j < joints; ++j) {
+      const tinygltf::Node& node = model_.nodes[firstJointNode_ + j];
+      const glm::vec3 restTranslation(float(node.translation[0]), float(node.translation[1]), float(node.translation[2]));
+      const glm::quat restRotation(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2]));
+      // A channel only where the joint moves: most fingers keep still, and every joint's
+      // length does.
+      const bool moves = std::any_of(translations[j].begin(), translations[j].end(),
+                                     [&](const glm::vec3& t) { return glm::distance(t, restTranslation) > 1e-6f; });
+      const bool turns = std::any_of(rotations[j].begin(), rotations[j].end(),
+                                     [&](const glm::quat& q) { return 1.0f - std::fabs(glm::dot(q, restRotation)) > 1e-9f; });
+      if (moves) {
+        const int view = buffers_.view(translations[j].data(), frames * sizeof(glm::vec3), 0);
+        addChannel(int(firstJointNode_ + j), "translation", buffers_.accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, frames));
+      }
+      if (turns) {
+        std::vector<float> xyzw;
+        for (const glm::quat& q : rotations[j]) xyzw.insert(xyzw.end(), {q.x, q.y, q.z, q.w});
+        const int view = buffers_.view(xyzw.data(), xyzw.size() * sizeof(float), 0);
+        addChannel(int(firstJointNode_ + j), "rotation", buffers_.accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, frames));
+      }
+      summary_.animatedJoints += moves || turns;
+    }
+    if (!sampled.weights.empty() && !morphingNodes_.empty()) {
+      std::vector<float> weights;
+      weights.reserve(frames * baked_->recipes.size());
+      for (const auto& frame : sampled.weights) weights.insert(weights.end(), frame.begin(), frame.end());
+      const int view = buffers_.view(weights.data(), weights.size() * sizeof(float), 0);
+      const int output = buffers_.accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, weights.size(), "weights");
+      for (int node : morphingNodes_) addChannel(node, "weights", output);
+    }
+
+    // The timings, for a player that shows subtitles or drives its own visemes.
+    const auto marks = [](const std::vector<TimedMark>& list, bool visemes) {
+      tinygltf::Value::Array array;
+      for (const TimedMark& m : list) {
+        tinygltf::Value::Object o;
+        o[visemes ? "viseme" : "text"] = tinygltf::Value(m.text);
+        if (visemes) o["id"] = tinygltf::Value(m.viseme);
+        o["start"] = tinygltf::Value(m.start);
+        o["end"] = tinygltf::Value(m.end);
+        array.emplace_back(std::move(o));
+      }
+      return tinygltf::Value(std::move(array));
+    };
+    tinygltf::Value::Object extras;
+    if (!sampled.audio.empty()) extras["audio"] = tinygltf::Value(sampled.audio);
+    extras["fps"] = tinygltf::Value(sampled.fps);
+    extras["speechStart"] = tinygltf::Value(sampled.lead);
+    extras["words"] = marks(sampled.words, false);
+    extras["visemes"] = marks(sampled.visemes, true);
+    animation.extras = tinygltf::Value(std::move(extras));
+    model_.animations.push_back(std::move(animation));
+    summary_.animationFrames = frames;
+  }
+
   const model::Avatar& avatar_;
   const face::FaceModel* face_;
   const GltfOptions& options_;
@@ -560,6 +680,8 @@ class GlbWriter {
   std::map<std::string, int> materialIndex_;
   std::map<std::string, int> imageIndex_;  // by the encoded bytes
   std::map<std::size_t, std::vector<body::VertexInfluences>> influences_;  // by frame mesh
+  std::size_t firstJointNode_ = 0;
+  std::vector<int> morphingNodes_;
   GltfSummary summary_;
 };
 
@@ -568,6 +690,8 @@ class GlbWriter {
 Result<GltfSummary> writeGlb(const model::Avatar& avatar, const face::FaceModel* face, const std::filesystem::path& file,
                              const GltfOptions& options) {
   if (!avatar.rig()) return errorAt(avatar.description.string(), "the avatar has no <skeleton>; a glTF export needs its rig (avatara rig)");
+  if (options.animation && !options.targets)
+    return errorAt(file.string(), "an animation's weights are of baked targets; give the targets it was sampled with");
   return GlbWriter(avatar, face, options).write(file);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "plugins/gltf/morph_targets.h"
+#include "plugins/gltf/performance_animation.h"
 #include "runtime/core/result.h"
 #include "runtime/io/exporter.h"
 #include "runtime/fwd.h"
@@ -20,6 +21,9 @@ namespace avatara::gltf {
 struct GltfOptions {
   Progress progress;                     // baking the morph targets, the long part
   const BakedTargets* targets = nullptr;  // baked already (bakeTargets of the same avatar and face)
+  // A performance to add as the file's animation, sampled with the same targets
+  // (performance_animation.h); `targets` must then be given.
+  const SampledPerformance* animation = nullptr;
 };
 
 // What was written, for `--json` and the tests.
@@ -28,6 +32,7 @@ struct GltfSummary {
   std::vector<std::string> targetNames;
   std::vector<std::string> jointNames;
   std::vector<std::string> morphingMeshes;  // node names of the meshes with targets
+  std::size_t animationFrames = 0, animatedJoints = 0;
 };
 
 // `face` may be null (an avatar without a muscle face exports without targets); the avatar needs

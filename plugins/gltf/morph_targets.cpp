@@ -152,8 +152,50 @@ const char* toString(TargetSet set) {
     case TargetSet::ARKit: return "arkit";
     case TargetSet::Viseme: return "viseme";
     case TargetSet::Expression: return "expression";
+    case TargetSet::Channel: return "channel";
   }
   return "";
+}
+
+namespace {
+
+// Each channel alone. A rotator's side (opening, closing) gets two in-betweens: half its limit
+// and all of it, so a linear player follows the arc through two chords instead of one.
+void addChannelRecipes(const face::FaceModel& face, std::vector<TargetRecipe>& recipes) {
+  const face::FaceRig& rig = face.rig;
+  for (std::size_t c = 0; c < rig.channelCount(); ++c) {
+    const std::string& name = rig.channelName(c);
+    const auto add = [&](std::string suffix, float value, std::string madeFrom) {
+      face::FacePose pose = rig.neutral();
+      pose.values[c] = value;
+      recipes.push_back({.name = "avatara_channel_" + name + suffix, .set = TargetSet::Channel, .madeFrom = std::move(madeFrom),
+                         .pose = std::move(pose), .channel = c});
+    };
+    const face::Rotator* rotator = rig.rotator(c);
+    if (!rotator) {
+      add("", 1.0f, "muscle " + name + " at full contraction");
+      continue;
+    }
+    const auto degrees = [](float radians) { return std::to_string(int(std::lround(radians / kDegree))) + "°"; };
+    for (const float limit : {rotator->maxAngle, rotator->minAngle}) {
+      if (limit == 0.0f) continue;
+      const std::string sign = limit > 0.0f ? "_pos" : "_neg";
+      add(sign + "50", 0.5f * limit, name + " turned " + degrees(0.5f * limit) + " (half its limit)");
+      add(sign + "100", limit, name + " turned " + degrees(limit) + " (its limit)");
+    }
+  }
+}
+
+}  // namespace
+
+std::string oculusVisemeOf(const face::FaceModel& face, int viseme) {
+  for (const face::Viseme& v : face.knowledge.visemes) {
+    if (v.id != viseme) continue;
+    const std::string name = oculusName(v.oculus);
+    for (const char* known : kOculusVisemes)
+      if (name == known) return name;
+  }
+  return "sil";
 }
 
 std::vector<TargetRecipe> targetRecipes(const face::FaceModel& face) {
@@ -234,6 +276,7 @@ std::vector<TargetRecipe> targetRecipes(const face::FaceModel& face) {
     recipes.push_back({.name = "avatara_expression_" + face.knowledge.expressions[e].name, .set = TargetSet::Expression,
                        .madeFrom = "expression " + face.knowledge.expressions[e].name, .pose = blend.pose(), .expression = e});
   }
+  addChannelRecipes(face, recipes);
   return recipes;
 }
 
@@ -290,6 +333,55 @@ BakedTargets bakeTargets(const model::Avatar& avatar, const face::FaceModel& fac
   for (std::size_t m = 0; m < baked.moved.size(); ++m)
     if (std::find(baked.moved[m].begin(), baked.moved[m].end(), true) != baked.moved[m].end()) baked.morphingMeshes.push_back(m);
   return baked;
+}
+
+std::vector<float> channelWeights(const BakedTargets& baked, const face::FaceRig& rig, const face::FacePose& pose) {
+  std::vector<float> weights(baked.recipes.size(), 0.0f);
+  face::FacePose clamped = pose;
+  rig.clamp(clamped);
+  // The in-betweens of each channel and side, by their value: (value, target).
+  std::vector<std::vector<std::pair<float, std::size_t>>> steps(rig.channelCount());
+  for (std::size_t t = 0; t < baked.recipes.size(); ++t) {
+    const TargetRecipe& r = baked.recipes[t];
+    if (r.set == TargetSet::Channel && r.channel && *r.channel < steps.size()) steps[*r.channel].emplace_back(r.pose->values[*r.channel], t);
+  }
+  for (std::size_t c = 0; c < steps.size(); ++c) {
+    const float v = clamped.values[c];
+    if (v == 0.0f) continue;
+    // This side's steps, nearest the rest first: 0 → first → second …
+    std::vector<std::pair<float, std::size_t>> side;
+    for (const auto& s : steps[c])
+      if ((s.first > 0.0f) == (v > 0.0f)) side.push_back(s);
+    std::sort(side.begin(), side.end(), [](const auto& a, const auto& b) { return std::fabs(a.first) < std::fabs(b.first); });
+    float below = 0.0f;  // the step under v, and its target (none: the rest)
+    std::optional<std::size_t> belowTarget;
+    for (const auto& [value, target] : side) {
+      if (std::fabs(v) <= std::fabs(value)) {
+        const float share = (v - below) / (value - below);
+        weights[target] += share;
+        if (belowTarget) weights[*belowTarget] += 1.0f - share;
+        belowTarget.reset();
+        below = value;
+        break;
+      }
+      below = value, belowTarget = target;
+    }
+    if (belowTarget) weights[*belowTarget] += 1.0f;  // beyond the last step (cannot be, clamped)
+  }
+  return weights;
+}
+
+void blendTargets(const model::Avatar& avatar, const BakedTargets& baked, const std::vector<float>& weights,
+                  model::AvatarFrame& frame) {
+  model::resetToRest(avatar, frame);
+  for (std::size_t t = 0; t < weights.size() && t < baked.deltas.size(); ++t) {
+    if (weights[t] == 0.0f) continue;
+    for (std::size_t m = 0; m < baked.deltas[t].size(); ++m) {
+      const MeshDelta& d = baked.deltas[t][m];
+      auto& positions = frame.meshes[m].positions;
+      for (std::size_t i = 0; i < d.vertices.size(); ++i) positions[d.vertices[i]] += weights[t] * d.positions[i];
+    }
+  }
 }
 
 std::vector<BlendError> measureBlendError(const model::Avatar& avatar, const face::FaceModel& face, const BakedTargets& baked) {

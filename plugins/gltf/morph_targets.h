@@ -18,7 +18,9 @@
 
 namespace avatara::gltf {
 
-enum class TargetSet { Oculus, ARKit, Viseme, Expression };
+// Channel: one channel of the muscle rig alone, what an animation is written in (a muscle at
+// full contraction; a rotator at half and all of its limit on each side, as in-betweens).
+enum class TargetSet { Oculus, ARKit, Viseme, Expression, Channel };
 const char* toString(TargetSet set);
 
 struct EyeTurn {
@@ -36,13 +38,19 @@ struct TargetRecipe {
   std::optional<EyeTurn> eyeTurn{};      // an eyeball turned instead
   int viseme = 0;                      // the knowledge base's viseme it shows (1..20), or 0
   std::optional<std::size_t> expression{};  // the expression it shows, by index
+  std::optional<std::size_t> channel{};     // the rig channel it is (TargetSet::Channel), at `pose`'s value
   bool zero() const { return !pose && !eyeTurn; }
 };
 
 // Every target, in the order the exported files list them: the 15 Oculus visemes, the 52 ARKit
 // shapes, the knowledge base's visemes (avatara_viseme_01 …) and expressions
-// (avatara_expression_<name>).
+// (avatara_expression_<name>), then each rig channel alone (avatara_channel_<muscle>,
+// avatara_channel_<rotator>_pos50/_pos100/_neg50/_neg100).
 std::vector<TargetRecipe> targetRecipes(const face::FaceModel& face);
+
+// The Oculus name of the knowledge base's viseme `viseme` ("PP", "aa"; older descriptions' VRM
+// names read as Oculus's), or "sil" for the neutral mouth and a viseme that names none.
+std::string oculusVisemeOf(const face::FaceModel& face, int viseme);
 
 // One target on one mesh: the vertices it moves, with their position and normal deltas.
 struct MeshDelta {
@@ -68,6 +76,16 @@ BakedTargets bakeTargets(const model::Avatar& avatar, const face::FaceModel& fac
 // The avatar's own frame of a face pose, with the eyes turned if asked (rest space: no body pose).
 void evaluateRecipe(const model::Avatar& avatar, const face::FaceModel& face, const TargetRecipe& recipe,
                     model::AvatarFrame& frame);
+
+// The weights of every target that show `pose` through the channel targets alone (the named
+// targets stay at 0): a muscle's contraction is its target's weight, since a muscle displaces
+// linearly; a rotator's angle is split between the two in-betweens around it on its side, so
+// its arc is followed through chords at half and all of its limit. Clamped as the rig clamps.
+std::vector<float> channelWeights(const BakedTargets& baked, const face::FaceRig& rig, const face::FacePose& pose);
+
+// The avatar's rest meshes plus the weighted targets: what a player that blends linearly shows.
+void blendTargets(const model::Avatar& avatar, const BakedTargets& baked, const std::vector<float>& weights,
+                  model::AvatarFrame& frame);
 
 // How far linear blending of the baked targets strays from the muscle face: for each visemes
 // and expression at `weight` (the jaw turns and the clamps are not linear), and for each viseme

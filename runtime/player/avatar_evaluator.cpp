@@ -50,7 +50,7 @@ void AvatarEvaluator::skin(const SplitWeights& weights, model::MeshFrame& mesh) 
   body::SkinningJob job{skinMatrices_, &weights.linear, scratchPositions_, scratchNormals_, mesh.positions, mesh.normals};
   job.run(body::SkinningMethod::LinearBlend);
   job.weights = &weights.dual;
-  job.run(body::SkinningMethod::DualQuaternion);
+  job.run(linearOnly_ ? body::SkinningMethod::LinearBlend : body::SkinningMethod::DualQuaternion);
 }
 
 void AvatarEvaluator::convergeAt(float distance) {
@@ -60,6 +60,12 @@ void AvatarEvaluator::convergeAt(float distance) {
   vergence_ = std::atan(0.5f * (e.centre[1].x - e.centre[0].x) / distance);
 }
 
+glm::mat3 AvatarEvaluator::eyeTurn(int side) const {
+  // The left eye (x > 0) turns in toward the avatar's right, the right eye toward its left.
+  const float yaw = side == 0 ? gazeYaw_ + vergence_ : gazeYaw_ - vergence_;
+  return glm::mat3(glm::rotate(glm::mat4(1.0f), yaw, glm::vec3(0, 1, 0)) * glm::rotate(glm::mat4(1.0f), -gazePitch_, glm::vec3(1, 0, 0)));
+}
+
 void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const glm::mat4> joints,
                                model::AvatarFrame& frame) {
   if (face_ && facePose) face::evaluate(avatar_, *face_, *facePose, frame);
@@ -67,13 +73,8 @@ void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const g
   if (!rig_ || joints.size() != rig_->skeleton.size()) return;
 
   if (gazeYaw_ != 0.0f || gazePitch_ != 0.0f || vergence_ != 0.0f) {
-    // Turn each eyeball in the head's rest space, before it rides on the head; the left eye
-    // (x > 0) turns in toward the avatar's right, the right eye toward its left.
-    auto turnFor = [&](float yaw) {
-      return glm::mat3(glm::rotate(glm::mat4(1.0f), yaw, glm::vec3(0, 1, 0)) *
-                       glm::rotate(glm::mat4(1.0f), -gazePitch_, glm::vec3(1, 0, 0)));
-    };
-    const glm::mat3 turn[2] = {turnFor(gazeYaw_ + vergence_), turnFor(gazeYaw_ - vergence_)};
+    // Turn each eyeball in the head's rest space, before it rides on the head.
+    const glm::mat3 turn[2] = {eyeTurn(0), eyeTurn(1)};
     for (const Eyes& e : eyes_) {
       model::MeshFrame& m = frame.meshes[e.mesh];
       for (std::size_t v = 0; v < m.positions.size(); ++v) {

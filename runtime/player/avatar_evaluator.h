@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -31,8 +32,14 @@ class AvatarEvaluator {
   // The eyes converge on a point `distance` metres ahead rather than looking parallel (0: they
   // look parallel): each turns in by atan(half the distance between their centres / distance).
   void convergeAt(float distance);
+  // Skin every vertex by linear blending, the shoulders too (which otherwise blend dual
+  // quaternions): what a glTF player shows, for comparing an export with its source.
+  void setLinearSkinningOnly(bool linear) { linearOnly_ = linear; }
   // How far each eye turns in toward the other, radians.
   float vergence() const { return vergence_; }
+  // The turn of eyeball `side` (0 the right eye, x < 0; 1 the left) about its centre, in the
+  // head's rest space: the gaze, with the vergence turning each in.
+  glm::mat3 eyeTurn(int side) const;
 
  private:
   const model::Avatar& avatar_;
@@ -47,6 +54,7 @@ class AvatarEvaluator {
   };
   std::vector<Eyes> eyes_;
   float gazeYaw_ = 0.0f, gazePitch_ = 0.0f, vergence_ = 0.0f;
+  bool linearOnly_ = false;
   std::vector<glm::mat4> skinMatrices_;
   // Per skinned mesh (the skin, then each shell): the vertices the shoulder girdle and the
   // upper arm share, skinned with dual quaternions (linear blending folds them into the joint

@@ -20,6 +20,7 @@ PerformancePlayer::PerformancePlayer(const model::Avatar& avatar, const face::Fa
   // With the life layer the eyes converge on a listener about a metre ahead (1.6° each on the
   // sample) rather than looking parallel.
   if (options.life) evaluator_.convergeAt(1.0f);
+  evaluator_.setLinearSkinningOnly(options.linearSkinning);
   if (const body::Rig* rig = avatar.rig()) joints_.reserve(rig->skeleton.size());
   // From well before the speech (a gesture's preparation may lead it) to the end.
   std::vector<double> lookAways;

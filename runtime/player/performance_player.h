@@ -24,6 +24,7 @@ struct PerformanceOptions {
   bool blinks = true;          // blink at a human rate (blinks.h), seeded
   bool life = true;            // saccades, accents, breathing and sway (life.h), seeded
   std::uint32_t seed = 1;      // of the blinks and the life layer: the same seed, the same performance
+  bool linearSkinning = false; // the shoulders skinned linearly too, as a glTF player skins them
 };
 
 class PerformancePlayer {
@@ -54,6 +55,8 @@ class PerformancePlayer {
   Gaze gaze() const { return gaze_; }
   // How far each eye turns in toward the listener (radians; 0 without the life layer).
   float vergence() const { return evaluator_.vergence(); }
+  // Each eyeball's turn about its centre at the last evaluate() (AvatarEvaluator::eyeTurn).
+  glm::mat3 eyeTurn(int side) const { return evaluator_.eyeTurn(side); }
 
   const pipeline::Schedule& schedule() const { return channels_.schedule(); }
   const std::vector<Blink>& blinks() const { return channels_.blinks(); }
