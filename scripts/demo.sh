@@ -57,21 +57,33 @@ rm -f out/gestures.db out/gestures.db-wal out/gestures.db-shm
   --motion-db out/gestures.db --view body --at 0.3 --say "Hello, and welcome! Here is the form you need."
 
 # The export: glTF 2.0 with the face as morph targets, shown by three.js in Chromium beside
-# Avatara's own render of the same expression from the same camera.
+# Avatara's own render of the same expression from the same camera; then a sentence with its
+# gestures as the file's animation (hello.glb, hello.wav, hello.json), played by three.js and
+# pictured mid-sentence beside Avatara's own frame of the same moment.
 "$avatara" export --avatar "$avatar" --out out/sample.glb
-"${run[@]}" "$avatara" face --avatar "$avatar" --expression smile_open --size 640x640 --out out/export-avatara.png \
-  --camera-out out/export-camera.json >/dev/null
+"${run[@]}" "$avatara" face --avatar "$avatar" --expression smile_open --size 640x640 --out out/export-smile-avatara.png \
+  --camera-out out/export-smile-camera.json >/dev/null
+sentence="Hello, and welcome! Here is the form you need."
+"$avatara" export --avatar "$avatar" --motion-db out/gestures.db --out out/hello.glb --text "$sentence" >/dev/null
+"${run[@]}" "$avatara" say --avatar "$avatar" --motion-db out/gestures.db --text "$sentence" --view body --size 480x640 \
+  --snapshot out/export-avatara.png --at 1.2 --camera-out out/export-camera.json >/dev/null
 cat >out/export-browser-job.json <<EOF
-{"file": "$(pwd)/out/sample.glb", "width": 640, "height": 640, "background": [0.23, 0.25, 0.28],
- "cameraFile": "$(pwd)/out/export-camera.json",
- "shots": [{"out": "$(pwd)/out/browser.png", "weights": {"avatara_expression_smile_open": 1}}]}
+{"file": "$(pwd)/out/hello.glb", "width": 480, "height": 640, "background": [0.23, 0.25, 0.28],
+ "cameraFile": "$(pwd)/out/export-camera.json", "shots": [{"out": "$(pwd)/out/browser.png", "time": 1.2}]}
 EOF
 node tests/web/screenshot.mjs out/export-browser-job.json >/dev/null
+cat >out/export-smile-job.json <<EOF
+{"file": "$(pwd)/out/sample.glb", "width": 640, "height": 640, "background": [0.23, 0.25, 0.28],
+ "cameraFile": "$(pwd)/out/export-smile-camera.json",
+ "shots": [{"out": "$(pwd)/out/export-smile-browser.png", "weights": {"avatara_expression_smile_open": 1}}]}
+EOF
+node tests/web/screenshot.mjs out/export-smile-job.json >/dev/null
 ffmpeg -loglevel error -y -i out/export-avatara.png -i out/browser.png -filter_complex hstack=2 out/export-compare.png
+ffmpeg -loglevel error -y -i out/export-smile-avatara.png -i out/export-smile-browser.png -filter_complex hstack=2 out/export-smile.png
 
 echo
 echo "pictures:"
-for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview browser export-compare; do
+for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview browser export-compare export-smile; do
   echo "  $(pwd)/out/$f.png"
 done
 
@@ -82,3 +94,5 @@ echo "  $(pwd)/out/welcome-schedule.xml"
 echo "  $(pwd)/out/welcome-metrics.json"
 echo "motion database:"
 echo "  $(pwd)/out/gestures.db"
+echo "exports (glTF 2.0; the sentence's animation with its speech and timings):"
+for f in sample.glb hello.glb hello.wav hello.json; do echo "  $(pwd)/out/$f"; done
