@@ -78,12 +78,20 @@ cat >out/export-smile-job.json <<EOF
  "shots": [{"out": "$(pwd)/out/export-smile-browser.png", "weights": {"avatara_expression_smile_open": 1}}]}
 EOF
 node tests/web/screenshot.mjs out/export-smile-job.json >/dev/null
+# VRM 1.0: bound in a T-pose, read by @pixiv/three-vrm, smiling through its "happy" preset.
+"$avatara" export --avatar "$avatar" --out out/sample.vrm >/dev/null
+cat >out/export-vrm-job.json <<EOF
+{"file": "$(pwd)/out/sample.vrm", "vrm": true, "width": 640, "height": 480, "background": [0.23, 0.25, 0.28],
+ "camera": {"eye": [0, 0.95, 3.6], "target": [0, 0.85, 0], "fov": 30, "near": 0.1, "far": 20},
+ "shots": [{"out": "$(pwd)/out/vrm.png", "expressions": {"happy": 1}}]}
+EOF
+node tests/web/screenshot.mjs out/export-vrm-job.json >/dev/null
 ffmpeg -loglevel error -y -i out/export-avatara.png -i out/browser.png -filter_complex hstack=2 out/export-compare.png
 ffmpeg -loglevel error -y -i out/export-smile-avatara.png -i out/export-smile-browser.png -filter_complex hstack=2 out/export-smile.png
 
 echo
 echo "pictures:"
-for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview browser export-compare export-smile; do
+for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview browser export-compare export-smile vrm; do
   echo "  $(pwd)/out/$f.png"
 done
 
@@ -94,5 +102,5 @@ echo "  $(pwd)/out/welcome-schedule.xml"
 echo "  $(pwd)/out/welcome-metrics.json"
 echo "motion database:"
 echo "  $(pwd)/out/gestures.db"
-echo "exports (glTF 2.0; the sentence's animation with its speech and timings):"
-for f in sample.glb hello.glb hello.wav hello.json; do echo "  $(pwd)/out/$f"; done
+echo "exports (glTF 2.0, VRM 1.0; the sentence's animation with its speech and timings):"
+for f in sample.glb sample.vrm hello.glb hello.wav hello.json; do echo "  $(pwd)/out/$f"; done

@@ -70,7 +70,7 @@ avatara_add_test(test_performance GL SOURCES test_performance.cpp media_support.
 avatara_add_test(test_io QUICK SOURCES test_io.cpp LIBS avatara_plugin_assimp)
 # tinygltf and assimp read the exported file back; the Khronos validator runs in node.
 find_package(TinyGLTF REQUIRED)
-avatara_add_test(test_export SOURCES test_export.cpp cli_support.h LIBS avatara_plugin_assimp assimp::assimp TinyGLTF::TinyGLTF)
+avatara_add_test(test_export SOURCES test_export.cpp cli_support.h LIBS Qt6::Gui avatara_plugin_assimp assimp::assimp TinyGLTF::TinyGLTF)
 add_dependencies(test_export avatara)
 # A spoken sentence with gestures as the file's animation, evaluated as glTF defines it.
 avatara_add_test(test_export_animation SOURCES test_export_animation.cpp

@@ -2,6 +2,7 @@
 // assimp read back the meshes, joints and morph targets with their names; the skeleton has the
 // names and bone frames engines look for; the targets do what their names say (a left smile
 // lifts the left mouth corner, jawOpen drops the chin); bad requests are refused cleanly.
+#include <QImage>
 #include <QtTest>
 
 #include <cmath>
@@ -263,7 +264,86 @@ class TestExport : public QObject {
     }
   }
 
+  // VRM 1.0: the same avatar bound in a T-pose, standing on y = 0, facing +z, read by
+  // @pixiv/three-vrm with its humanoid bones, meta and expressions.
+  void theVrmLoadsInThreeVrmWithItsHumanoidAndExpressions() {
+    const QString vrm = dir_.filePath("sample.vrm");
+    const auto run = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--out", vrm,
+                                       "--author", "Avatara tests"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QString web = QString::fromStdString(test::sourcePath("tests/web"));
+    QProcess validator;
+    validator.start("node", {web + "/validate.mjs", vrm});
+    QVERIFY(validator.waitForFinished(120000));
+    const QJsonObject report = QJsonDocument::fromJson(validator.readAllStandardOutput()).object();
+    QVERIFY2(validator.exitCode() == 0 && report["errors"].toInt() == 0, QJsonDocument(report).toJson().constData());
+    QVERIFY(report["info"].toObject()["extensionsUsed"].toArray().contains("VRMC_vrm"));
+
+    tinygltf::Model model;
+    tinygltf::TinyGLTF loader;
+    std::string error, warning;
+    QVERIFY2(loader.LoadBinaryFromFile(&model, &error, &warning, vrm.toStdString()), error.c_str());
+    QVERIFY(model.extensions.count("VRMC_vrm"));
+    QCOMPARE(model.meshes.size(), model_.meshes.size());
+    QCOMPARE(targetNames(*meshNamed(model, "Head")), targetNames(*meshNamed(model_, "Head")));
+
+    QTemporaryDir shots;
+    const QJsonObject job{{"file", vrm}, {"vrm", true}, {"width", 320}, {"height", 320}, {"background", QJsonArray{1.0, 0.0, 1.0}},
+                          {"camera", QJsonObject{{"eye", QJsonArray{0, 1.55, 0.7}}, {"target", QJsonArray{0, 1.55, 0}}, {"fov", 25},
+                                                 {"near", 0.1}, {"far", 10}}},
+                          {"shots", QJsonArray{QJsonObject{{"out", shots.filePath("neutral.png")}},
+                                               QJsonObject{{"out", shots.filePath("aa.png")}, {"expressions", QJsonObject{{"aa", 1.0}}}}}}};
+    QFile jobFile(shots.filePath("job.json"));
+    QVERIFY(jobFile.open(QIODevice::WriteOnly));
+    jobFile.write(QJsonDocument(job).toJson());
+    jobFile.close();
+    QProcess node;
+    node.start("node", {web + "/screenshot.mjs", jobFile.fileName()});
+    QVERIFY(node.waitForFinished(300000));
+    const QByteArray printed = node.readAllStandardOutput();
+    QVERIFY2(node.exitCode() == 0, (printed + node.readAllStandardError()).constData());
+    const QJsonObject found = QJsonDocument::fromJson(printed).object()["vrm"].toObject();
+    QCOMPARE(found["meta"].toObject()["version"].toString(), QString("1"));  // three-vrm read it as VRM 1.0
+    QCOMPARE(found["meta"].toObject()["authors"].toArray().first().toString(), QString("Avatara tests"));
+    QStringList bones;
+    for (const QJsonValue& b : found["humanBones"].toArray()) bones << b.toString();
+    for (const char* required : {"hips", "spine", "head", "leftUpperArm", "leftLowerArm", "leftHand", "rightUpperArm", "rightLowerArm",
+                                 "rightHand", "leftUpperLeg", "leftLowerLeg", "leftFoot", "rightUpperLeg", "rightLowerLeg", "rightFoot",
+                                 "neck", "chest", "leftEye", "rightEye", "leftIndexProximal", "rightThumbDistal"})
+      QVERIFY2(bones.contains(required), required);
+    QStringList expressions;
+    for (const QJsonValue& e : found["expressions"].toArray()) expressions << e.toString();
+    for (const char* preset : {"aa", "ih", "ou", "ee", "oh", "blink", "blinkLeft", "blinkRight", "happy", "angry", "sad", "relaxed", "surprised", "neutral"})
+      QVERIFY2(expressions.contains(preset), preset);
+    QVERIFY(expressions.contains("smile_open"));  // the knowledge base's others, as custom expressions
+    // A T-pose: each hand straight out from its shoulder, the left at +x (facing +z); standing on 0.
+    const QJsonObject at = found["bonePositions"].toObject();
+    const auto y = [&](const char* bone) { return at[bone].toArray()[1].toDouble(); };
+    const auto x = [&](const char* bone) { return at[bone].toArray()[0].toDouble(); };
+    QVERIFY2(std::fabs(y("leftHand") - y("leftUpperArm")) < 0.03 && x("leftHand") > x("leftUpperArm") + 0.4,
+             qPrintable(QString("the left hand at %1 %2, its upper arm at %3 %4").arg(x("leftHand")).arg(y("leftHand")).arg(x("leftUpperArm")).arg(y("leftUpperArm"))));
+    QVERIFY(std::fabs(y("rightHand") - y("rightUpperArm")) < 0.03 && x("rightHand") < x("rightUpperArm") - 0.4);
+    QVERIFY(x("leftEye") > 0.0 && x("rightEye") < 0.0);
+    QVERIFY2(std::fabs(found["box"].toObject()["min"].toArray()[1].toDouble()) < 0.002, "the soles rest on y = 0");
+    // The aa preset opens the mouth in three-vrm's picture.
+    const QImage neutral(shots.filePath("neutral.png")), aa(shots.filePath("aa.png"));
+    QVERIFY(!neutral.isNull() && neutral.size() == aa.size());
+    int changed = 0;
+    for (int py = 0; py < neutral.height(); ++py)
+      for (int px = 0; px < neutral.width(); ++px) changed += std::abs(qGray(neutral.pixel(px, py)) - qGray(aa.pixel(px, py))) > 24;
+    QVERIFY2(changed > 200, qPrintable(QString("aa changed %1 pixels").arg(changed)));
+  }
+
   void badRequestsAreRefusedAndLeaveNoFile() {
+    // A VRM holds no animation; a licence is for a VRM.
+    auto refused = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--out",
+                                     dir_.filePath("talk.vrm"), "--text", "Hello"});
+    QCOMPARE(refused.code, 2);
+    QVERIFY2(refused.err.contains("VRM") && !QFileInfo::exists(dir_.filePath("talk.vrm")), refused.err.constData());
+    refused = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--out", dir_.filePath("a.glb"),
+                                "--licence", "https://example.com"});
+    QCOMPARE(refused.code, 2);
+    QVERIFY(!QFileInfo::exists(dir_.filePath("a.glb")));
     // An unknown format is a usage error.
     auto run = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--out", dir_.filePath("a.fbx")});
     QCOMPARE(run.code, 2);

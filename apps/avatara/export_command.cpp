@@ -30,8 +30,10 @@ namespace {
 std::vector<FlagSpec> exportFlags() {
   std::vector<FlagSpec> flags = {
       {"avatar", "FILE", "avatar description (XML) with a <skeleton>"},
-      {"format", "glb", "what to write (default: from the --out file's extension)"},
+      {"format", "glb|vrm", "what to write (default: from the --out file's extension)"},
       {"out", "FILE", "where to write it"},
+      {"author", "NAME", "a VRM's author, in its meta (default: Avatara)"},
+      {"licence", "URL", "a VRM's licence (default: https://vrm.dev/licenses/1.0/)"},
   };
   // A sentence to add as the file's animation: the flags of `say`.
   for (const FlagSpec& f : kPerformanceFlags)
@@ -45,7 +47,7 @@ std::vector<FlagSpec> exportFlags() {
 }
 
 const CommandHelp kHelp = {
-    "avatara export --avatar FILE --out FILE.glb [--format glb] [--json]\n"
+    "avatara export --avatar FILE --out FILE.glb|FILE.vrm [--format glb|vrm] [--json]\n"
     "                      [--text \"...\" [--lang en|zh] | --script FILE.xml] [--motion-db FILE.db] [--fps 30]",
     "Writes the avatar as glTF 2.0 binary: a root node Armature with the skeleton (Mixamo joint\n"
     "names, +Y along each bone) and the skinned meshes; the skin's head carries the muscle face\n"
@@ -55,7 +57,9 @@ const CommandHelp kHelp = {
     "With --text or --script the sentence is spoken (espeak-ng) and played, and added as the\n"
     "file's animation — morph weights, head, gaze, gestures — with FILE.wav (the speech, from the\n"
     "animation's start) and FILE.json (words and Oculus visemes, TalkingHead's speakAudio form)\n"
-    "beside it. docs/export.md lists every target and how it is made."};
+    "beside it. As .vrm (VRM 1.0) the skin is bound in a T-pose, grounded, with VRMC_vrm's humanoid\n"
+    "bones, meta (--author, --licence) and expressions (aa ih ou ee oh, blinks, happy angry sad\n"
+    "relaxed surprised, every other expression as a custom one). docs/export.md lists every target."};
 
 // The speech as the animation hears it: silent for the body's lead, then the voice.
 speech::Speech delayedSpeech(const speech::Speech& spoken, double lead) {
@@ -115,11 +119,15 @@ int runExport(const std::vector<std::string>& args) {
   if (!out || out->empty()) return usageError("export", "--out FILE is required");
   const std::string extension = io::lowerExtension(*out);
   std::string format = flags.get("format").value_or(extension.empty() ? "" : extension.substr(1));
-  if (format != "glb")
-    return usageError("export", flags.has("format") ? "--format must be glb, got '" + format + "'"
-                                                     : "cannot tell the format from '" + *out + "'; name it .glb or give --format glb");
-  if (extension != ".glb") return usageError("export", "a glb export is written to a .glb file, not '" + *out + "'");
+  if (format != "glb" && format != "vrm")
+    return usageError("export", flags.has("format") ? "--format must be glb or vrm, got '" + format + "'"
+                                                     : "cannot tell the format from '" + *out + "'; name it .glb or .vrm, or give --format");
+  if (extension != "." + format) return usageError("export", "a " + format + " export is written to a ." + format + " file, not '" + *out + "'");
+  const bool vrm = format == "vrm";
   const bool spoken = flags.has("text") || flags.has("script");
+  if (vrm && spoken) return usageError("export", "a VRM holds no animation; export a sentence as .glb");
+  for (const char* name : {"author", "licence"})
+    if (flags.has(name) && !vrm) return usageError("export", std::string("--") + name + " is for a VRM's meta: give --format vrm");
   for (const char* name : {"motion-db", "lang", "config", "mode", "fps", "still", "no-blinks", "seed"})
     if (flags.has(name) && !spoken) return usageError("export", std::string("--") + name + " is for a sentence: give --text or --script");
 
@@ -157,6 +165,10 @@ int runExport(const std::vector<std::string>& args) {
     if (auto written = speech::writeWav(sentence.speech, wav.string()); !written) return fail("export", written.error().message);
     if (auto written = writeFileAtomically(timings, gltf::talkingHeadJson(*sampled)); !written) return fail("export", written.error().message);
   }
+  gltf::VrmMeta meta;
+  meta.authors = {flags.get("author").value_or("Avatara")};
+  if (auto licence = flags.get("licence")) meta.licenseUrl = *licence;
+  if (vrm) options.vrm = &meta;
   auto written = gltf::writeGlb(*avatar, face ? &*face : nullptr, glb, options);
   if (!written) return fail("export", written.error().message);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

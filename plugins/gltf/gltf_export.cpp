@@ -17,12 +17,15 @@
 #include "plugins/gltf/occlusion.h"
 #include "plugins/gltf/srgb.h"
 #include "plugins/gltf/texture_bake.h"
+#include "plugins/gltf/vrm_extension.h"
 #include "runtime/body/rig.h"
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/build_config.h"
 #include "runtime/core/file_reading.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar.h"
+#include "runtime/model/avatar_frame.h"
+#include "runtime/player/avatar_evaluator.h"
 
 namespace avatara::gltf {
 
@@ -192,7 +195,9 @@ class GlbWriter {
     else baked_ = &ownTargets_.emplace();
     eyes_ = eyesOf(avatar_, rig_);
     exposure_ = bakeExposure(avatar_);
-    skeleton_ = humanoidSkeleton(rig_, eyes_ ? std::optional(eyes_->first) : std::nullopt, eyes_ ? eyes_->second : 0);
+    std::vector<glm::mat4> bindPose;
+    if (options_.vrm) bindPose = poseForVrm();
+    skeleton_ = humanoidSkeleton(rig_, eyes_ ? std::optional(eyes_->first) : std::nullopt, eyes_ ? eyes_->second : 0, bindPose);
     for (const HumanoidJoint& j : skeleton_.joints) summary_.jointNames.push_back(j.name);
     for (const TargetRecipe& r : baked_->recipes) summary_.targetNames.push_back(r.name);
 
@@ -207,6 +212,7 @@ class GlbWriter {
     addSkeleton(armature);
     AVATARA_CHECK(addMeshes(armature));
     if (options_.animation) addAnimation(*options_.animation);
+    if (options_.vrm) addVrm();
 
     tinygltf::TinyGLTF writer;
     std::ostringstream out;
@@ -220,6 +226,41 @@ class GlbWriter {
   }
 
  private:
+  // The T-pose a VRM is bound in: the rig's joints turned (tPose), the meshes skinned into it by
+  // Avatara's own evaluator (the shoulders with dual quaternions), the whole lifted or lowered
+  // so the soles touch y = 0. The face's targets stay valid: T-posing turns no joint of the head.
+  std::vector<glm::mat4> poseForVrm() {
+    std::vector<glm::mat4> joints = tPose(rig_);
+    bindFrame_ = model::restFrame(avatar_);
+    player::AvatarEvaluator(avatar_, nullptr).evaluate(nullptr, joints, *bindFrame_);
+    float lowest = INFINITY;
+    for (const model::MeshFrame& m : bindFrame_->meshes)
+      for (const glm::vec3& p : m.positions) lowest = std::min(lowest, p.y);
+    const glm::vec3 lift(0.0f, std::isfinite(lowest) ? -lowest : 0.0f, 0.0f);
+    for (model::MeshFrame& m : bindFrame_->meshes)
+      for (glm::vec3& p : m.positions) p += lift;
+    for (glm::mat4& j : joints) j[3] += glm::vec4(lift, 0.0f);
+    if (eyes_)
+      for (glm::vec3& c : eyes_->first) c += lift;
+    return joints;
+  }
+
+  void addVrm() {
+    VrmInputs inputs{.meta = options_.vrm, .avatarName = avatar_.name, .morphingNodes = morphingNodes_,
+                     .targetNames = summary_.targetNames};
+    std::optional<std::size_t> head;
+    for (std::size_t j = 0; j < skeleton_.joints.size(); ++j) {
+      inputs.joints.emplace_back(skeleton_.joints[j].name, int(firstJointNode_ + j));
+      if (skeleton_.joints[j].name == "Head") head = j;
+    }
+    if (head && skeleton_.eyes[0] && skeleton_.eyes[1]) {
+      const glm::vec3 between = 0.5f * (skeleton_.joints[*skeleton_.eyes[0]].position + skeleton_.joints[*skeleton_.eyes[1]].position);
+      inputs.lookAtOffset = (between - skeleton_.joints[*head].position) * scale_;
+    }
+    model_.extensionsUsed.push_back("VRMC_vrm");
+    model_.extensions["VRMC_vrm"] = vrmExtension(inputs);
+  }
+
   int addNode(std::string name) {
     tinygltf::Node node;
     node.name = std::move(name);
@@ -396,9 +437,12 @@ class GlbWriter {
       const std::size_t count = piece.source.size();
 
       std::vector<glm::vec3> positions(count), normals(count);
+      // Bound at rest, or in the VRM's T-pose.
+      const auto& restPositions = bindFrame_ ? bindFrame_->meshes[piece.frameMesh].positions : mesh.positions;
+      const auto& restNormals = bindFrame_ ? bindFrame_->meshes[piece.frameMesh].normals : mesh.normals;
       for (std::size_t i = 0; i < count; ++i) {
-        positions[i] = mesh.positions[piece.source[i]] * scale_;
-        const glm::vec3 n = mesh.normals[piece.source[i]];
+        positions[i] = restPositions[piece.source[i]] * scale_;
+        const glm::vec3 n = restNormals[piece.source[i]];
         normals[i] = glm::length(n) > 1e-12f ? glm::normalize(n) : glm::vec3(0, 0, 1);
       }
       tinygltf::Primitive primitive;
@@ -676,6 +720,7 @@ class GlbWriter {
   std::optional<BakedTargets> ownTargets_;
   std::vector<std::vector<float>> exposure_;  // per frame mesh and vertex
   std::optional<std::pair<std::array<glm::vec3, 2>, std::size_t>> eyes_;
+  std::optional<model::AvatarFrame> bindFrame_;  // the meshes in the VRM's T-pose
   HumanoidSkeleton skeleton_;
   std::map<std::string, int> materialIndex_;
   std::map<std::string, int> imageIndex_;  // by the encoded bytes
@@ -690,9 +735,18 @@ class GlbWriter {
 Result<GltfSummary> writeGlb(const model::Avatar& avatar, const face::FaceModel* face, const std::filesystem::path& file,
                              const GltfOptions& options) {
   if (!avatar.rig()) return errorAt(avatar.description.string(), "the avatar has no <skeleton>; a glTF export needs its rig (avatara rig)");
+  if (options.vrm && options.animation)
+    return errorAt(file.string(), "a VRM holds no animation (VRM keeps motion in .vrma files); export the sentence as .glb");
+  if (options.vrm && options.vrm->authors.empty()) return errorAt(file.string(), "a VRM names at least one author");
   if (options.animation && !options.targets)
     return errorAt(file.string(), "an animation's weights are of baked targets; give the targets it was sampled with");
   return GlbWriter(avatar, face, options).write(file);
+}
+
+Result<GltfSummary> writeVrm(const model::Avatar& avatar, const face::FaceModel* face, const std::filesystem::path& file,
+                             const VrmMeta& meta, GltfOptions options) {
+  options.vrm = &meta;
+  return writeGlb(avatar, face, file, options);
 }
 
 std::optional<std::string> GlbExporter::missing(const io::ExportSubject& subject) const {

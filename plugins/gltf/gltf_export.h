@@ -18,12 +18,29 @@
 
 namespace avatara::gltf {
 
+// What a VRM 1.0 file says of its avatar (VRMC_vrm's meta): who made it and what others may do
+// with it. VRM requires a name, at least one author and a licence.
+struct VrmMeta {
+  std::string name;                  // default: the avatar's name
+  std::vector<std::string> authors;  // at least one
+  std::string version;
+  std::string copyright;
+  std::string licenseUrl = "https://vrm.dev/licenses/1.0/";
+  std::string avatarPermission = "onlyAuthor";      // onlyAuthor | onlySeparatelyLicensedPerson | everyone
+  std::string commercialUsage = "personalNonProfit";  // personalNonProfit | personalProfit | corporation
+  bool allowRedistribution = false;
+  std::string modification = "prohibited";          // prohibited | allowModification | allowModificationRedistribution
+};
+
 struct GltfOptions {
   Progress progress;                     // baking the morph targets, the long part
   const BakedTargets* targets = nullptr;  // baked already (bakeTargets of the same avatar and face)
   // A performance to add as the file's animation, sampled with the same targets
   // (performance_animation.h); `targets` must then be given.
   const SampledPerformance* animation = nullptr;
+  // VRM 1.0 instead of plain glTF: the skin bound anew in a T-pose, grounded at y = 0, with the
+  // VRMC_vrm extension (vrm_extension.h). No animation then (VRM keeps those in .vrma files).
+  const VrmMeta* vrm = nullptr;
 };
 
 // What was written, for `--json` and the tests.
@@ -39,6 +56,10 @@ struct GltfSummary {
 // a rig.
 Result<GltfSummary> writeGlb(const model::Avatar& avatar, const face::FaceModel* face, const std::filesystem::path& file,
                              const GltfOptions& options = {});
+
+// VRM 1.0 (`.vrm`): writeGlb with `options.vrm = &meta`.
+Result<GltfSummary> writeVrm(const model::Avatar& avatar, const face::FaceModel* face, const std::filesystem::path& file,
+                             const VrmMeta& meta, GltfOptions options = {});
 
 // The same, as an io::Exporter for the registry (`.glb`).
 class GlbExporter final : public io::Exporter {

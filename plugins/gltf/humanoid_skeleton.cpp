@@ -4,6 +4,7 @@
 #include <map>
 
 #include <glm/gtc/matrix_access.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "runtime/body/rig.h"
 
@@ -68,12 +69,69 @@ std::string humanoidName(const std::string& bipedName) {
   return side + "Hand" + finger->second + number;
 }
 
-HumanoidSkeleton humanoidSkeleton(const body::Rig& rig, const std::optional<std::array<glm::vec3, 2>>& eyeCentres,
-                                  std::size_t eyeParentJoint) {
-  const body::Skeleton& skeleton = rig.skeleton;
+namespace {
+
+// The shortest turn that takes direction `from` to `to` (both unit length).
+glm::quat turnBetween(const glm::vec3& from, const glm::vec3& to) {
+  const float d = glm::dot(from, to);
+  if (d < -0.999999f) {
+    const glm::vec3 axis = std::fabs(from.x) < 0.9f ? glm::cross(from, glm::vec3(1, 0, 0)) : glm::cross(from, glm::vec3(0, 1, 0));
+    return glm::angleAxis(glm::pi<float>(), glm::normalize(axis));
+  }
+  const glm::vec3 c = glm::cross(from, to);
+  return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
+}
+
+std::vector<glm::mat4> restModel(const body::Skeleton& skeleton) {
   std::vector<glm::mat4> model(skeleton.size());
   const auto rest = body::restPose(skeleton);
   body::localToModel(skeleton, rest, model);
+  return model;
+}
+
+}  // namespace
+
+std::vector<glm::mat4> tPose(const body::Rig& rig) {
+  const body::Skeleton& skeleton = rig.skeleton;
+  const std::vector<glm::mat4> rest = restModel(skeleton);
+  std::map<std::string, std::size_t> byName;
+  for (std::size_t j = 0; j < skeleton.size(); ++j) byName[humanoidName(skeleton.joints[j].name)] = j;
+  // The joints turned, the child their bone runs to, and where it must point.
+  struct Aim {
+    const char* joint;
+    const char* child;
+    glm::vec3 direction;
+  };
+  const Aim aims[] = {
+      {"LeftArm", "LeftForeArm", {1, 0, 0}},        {"LeftForeArm", "LeftHand", {1, 0, 0}},
+      {"LeftHand", "LeftHandMiddle1", {1, 0, 0}},   {"RightArm", "RightForeArm", {-1, 0, 0}},
+      {"RightForeArm", "RightHand", {-1, 0, 0}},    {"RightHand", "RightHandMiddle1", {-1, 0, 0}},
+      {"LeftUpLeg", "LeftLeg", {0, -1, 0}},         {"LeftLeg", "LeftFoot", {0, -1, 0}},
+      {"RightUpLeg", "RightLeg", {0, -1, 0}},       {"RightLeg", "RightFoot", {0, -1, 0}},
+  };
+  std::vector<glm::mat4> posed = rest;
+  for (std::size_t j = 0; j < skeleton.size(); ++j) {
+    const int parent = skeleton.joints[j].parent;
+    // Carried by its parent as it was at rest.
+    if (parent >= 0) posed[j] = posed[std::size_t(parent)] * glm::inverse(rest[std::size_t(parent)]) * rest[j];
+    const std::string name = humanoidName(skeleton.joints[j].name);
+    for (const Aim& aim : aims) {
+      const auto child = byName.find(aim.child);
+      if (name != aim.joint || child == byName.end()) continue;
+      const glm::vec3 at(posed[j][3]);
+      const glm::vec3 childAt(posed[j] * glm::inverse(rest[j]) * rest[child->second][3]);
+      if (glm::distance(childAt, at) < 1e-6f) continue;
+      const glm::quat turn = turnBetween(glm::normalize(childAt - at), aim.direction);
+      posed[j] = glm::translate(glm::mat4(1.0f), at) * glm::mat4_cast(turn) * glm::translate(glm::mat4(1.0f), -at) * posed[j];
+    }
+  }
+  return posed;
+}
+
+HumanoidSkeleton humanoidSkeleton(const body::Rig& rig, const std::optional<std::array<glm::vec3, 2>>& eyeCentres,
+                                  std::size_t eyeParentJoint, std::span<const glm::mat4> pose) {
+  const body::Skeleton& skeleton = rig.skeleton;
+  const std::vector<glm::mat4> model = pose.size() == skeleton.size() ? std::vector<glm::mat4>(pose.begin(), pose.end()) : restModel(skeleton);
 
   std::vector<std::vector<std::size_t>> children(skeleton.size());
   std::vector<std::size_t> descendants(skeleton.size(), 0);

@@ -6,10 +6,12 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "runtime/fwd.h"
@@ -36,8 +38,15 @@ struct HumanoidSkeleton {
 std::string humanoidName(const std::string& bipedName);
 
 // `eyeCentres` are the eyeballs' rest centres ([0] right, [1] left), if the avatar has eyes; the
-// eye joints hang from the joint the eyes are attached to.
+// eye joints hang from the joint the eyes are attached to. The joints sit where the rig's rest
+// pose puts them, or where `pose` does (model-space transforms of the rig's joints: the skin
+// bound anew in that pose, as a VRM's T-pose).
 HumanoidSkeleton humanoidSkeleton(const body::Rig& rig, const std::optional<std::array<glm::vec3, 2>>& eyeCentres,
-                                  std::size_t eyeParentJoint);
+                                  std::size_t eyeParentJoint, std::span<const glm::mat4> pose = {});
+
+// The rig's joints in a T-pose, model space: each arm's upper arm, forearm and hand turned to run
+// straight out sideways (+x for the left), each leg's thigh and shin straight down, everything
+// else carried along unchanged (the clavicles, the fingers' curl, the head).
+std::vector<glm::mat4> tPose(const body::Rig& rig);
 
 }  // namespace avatara::gltf

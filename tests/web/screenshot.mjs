@@ -1,6 +1,8 @@
 // node screenshot.mjs JOB.json — renders an exported avatar in three.js in headless Chromium
 // (Debian's, through puppeteer-core) and writes PNGs. JOB: {file, width, height, background?,
 // camera: {eye, target, fov, near, far} or cameraFile: the JSON `avatara face --camera-out` wrote, shots: [{out, weights?: {name: w}, time?: seconds}]}.
+// With "vrm": true the file is read by @pixiv/three-vrm, and a shot may set VRM expressions
+// ({out, expressions: {happy: 1}}); what three-vrm found is printed as "vrm".
 // Serves this folder and the file's own over a local HTTP server, since module scripts do not
 // load from file:// URLs. Prints {targets, animations, shots: [{out, missing}]} as JSON.
 import { createServer } from 'node:http';
@@ -46,18 +48,20 @@ try {
   await page.setViewport({ width: job.width, height: job.height });
   await page.goto(`${origin}/viewer.html`);
   await page.waitForFunction('window.avataraReady === true', { timeout: 60000 });
-  const loaded = await page.evaluate((url) => window.avatara.load(url), `${origin}/model`);
+  const vrm = job.vrm ? await page.evaluate((url) => window.avatara.loadVrm(url), `${origin}/model`) : null;
+  const loaded = vrm ? { targets: [], meshes: [], animations: [] } : await page.evaluate((url) => window.avatara.load(url), `${origin}/model`);
   await page.evaluate((c) => window.avatara.setCamera(c), job.camera);
   const shots = [];
   for (const shot of job.shots) {
-    const missing = await page.evaluate((w) => window.avatara.setWeights(w), shot.weights ?? {});
+    const missing = vrm ? await page.evaluate((e) => window.avatara.setExpressions(e), shot.expressions ?? {})
+                        : await page.evaluate((w) => window.avatara.setWeights(w), shot.weights ?? {});
     if (shot.time !== undefined) await page.evaluate((t) => window.avatara.seek(t), shot.time);
     const url = await page.evaluate((w, h, b) => window.avatara.render(w, h, b), job.width, job.height, job.background ?? null);
     await writeFile(shot.out, Buffer.from(url.split(',')[1], 'base64'));
     shots.push({ out: shot.out, missing });
   }
   if (errors.length) failed = true;
-  console.log(JSON.stringify({ targets: loaded.targets.length, morphingMeshes: loaded.meshes, animations: loaded.animations, shots, errors }));
+  console.log(JSON.stringify({ targets: loaded.targets.length, morphingMeshes: loaded.meshes, animations: loaded.animations, vrm, shots, errors }));
 } catch (error) {
   console.log(JSON.stringify({ errors: [String(error.message ?? error)] }));
   failed = true;

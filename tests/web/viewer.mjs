@@ -3,6 +3,7 @@
 // or the demo needs to compare three.js's picture of an export with Avatara's own.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { VRMLoaderPlugin } from '@pixiv/three-vrm';
 
 const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
 renderer.outputColorSpace = THREE.SRGBColorSpace;
@@ -22,6 +23,7 @@ scene.add(fill);
 const camera = new THREE.PerspectiveCamera(25, 1, 0.01, 100);
 let gltf = null;
 let mixer = null;
+let vrm = null;
 
 function morphMeshes() {
   const meshes = [];
@@ -37,6 +39,35 @@ window.avatara = {
     const names = morphMeshes().map((m) => m.name);
     return { meshes: names, animations: gltf.animations.map((a) => ({ name: a.name, duration: a.duration })),
              targets: morphMeshes()[0] ? Object.keys(morphMeshes()[0].morphTargetDictionary) : [] };
+  },
+  // A VRM through @pixiv/three-vrm: what it found of the humanoid, the expressions and the meta.
+  async loadVrm(url) {
+    const loader = new GLTFLoader();
+    loader.register((parser) => new VRMLoaderPlugin(parser));
+    gltf = await loader.loadAsync(url);
+    vrm = gltf.userData.vrm;
+    if (!vrm) throw new Error('three-vrm found no VRM in the file');
+    scene.add(vrm.scene);
+    vrm.update(0);
+    const bones = Object.keys(vrm.humanoid.humanBones).filter((name) => vrm.humanoid.getRawBoneNode(name));
+    const box = new THREE.Box3().setFromObject(vrm.scene);
+    return { meta: { name: vrm.meta.name, authors: vrm.meta.authors, licenseUrl: vrm.meta.licenseUrl, version: vrm.meta.metaVersion },
+             humanBones: bones, expressions: vrm.expressionManager.expressions.map((e) => e.expressionName),
+             lookAt: vrm.lookAt ? vrm.lookAt.applier.type ?? 'present' : null,
+             box: { min: box.min.toArray(), max: box.max.toArray() },
+             bonePositions: Object.fromEntries(bones.map((name) => [name, vrm.humanoid.getRawBoneNode(name).getWorldPosition(new THREE.Vector3()).toArray()])) };
+  },
+  // expressions: {vrmExpressionName: weight} on the loaded VRM; every other one goes to 0.
+  setExpressions(weights) {
+    if (!vrm) return Object.keys(weights);
+    const missing = [];
+    for (const e of vrm.expressionManager.expressions) vrm.expressionManager.setValue(e.expressionName, 0);
+    for (const [name, w] of Object.entries(weights)) {
+      if (vrm.expressionManager.getExpression(name)) vrm.expressionManager.setValue(name, w);
+      else missing.push(name);
+    }
+    vrm.update(0);
+    return missing;
   },
   // weights: {targetName: weight}; every other target goes to 0. Returns the names not found.
   setWeights(weights) {
