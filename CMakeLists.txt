@@ -46,6 +46,7 @@ add_custom_target(avatara_layering ALL DEPENDS "${PROJECT_BINARY_DIR}/layering.s
 
 add_subdirectory(runtime)
 add_subdirectory(motiondb)
+add_subdirectory(package)
 add_subdirectory(plugins)
 add_subdirectory(render)
 add_subdirectory(apps)

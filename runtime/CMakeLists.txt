@@ -6,6 +6,7 @@ avatara_add_library(avatara_runtime
   core/data_path.cpp
   core/file_reading.cpp
   core/json_writer.cpp
+  core/mounted_files.cpp
   core/nearest_names.cpp
   core/result.cpp
   core/xml_file.cpp
@@ -44,6 +45,7 @@ avatara_add_library(avatara_runtime
   face/rotator.cpp
   face/sphincter_muscle.cpp
   face/symmetry_report.cpp
+  io/native_scene.cpp
   io/clip_importer.cpp
   io/exporters.cpp
   io/registry.cpp

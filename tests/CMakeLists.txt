@@ -72,6 +72,11 @@ avatara_add_test(test_io QUICK SOURCES test_io.cpp LIBS avatara_plugin_assimp)
 find_package(TinyGLTF REQUIRED)
 avatara_add_test(test_export SOURCES test_export.cpp cli_support.h LIBS Qt6::Gui avatara_plugin_assimp assimp::assimp TinyGLTF::TinyGLTF)
 add_dependencies(test_export avatara)
+# The .avatara package: packed, played the same as its folder, unpacked, and refused when bad.
+pkg_check_modules(TEST_XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+avatara_add_test(test_package SOURCES test_package.cpp cli_support.h
+                 LIBS avatara_package avatara_motiondb avatara_plugin_assimp avatara_plugin_espeak PkgConfig::TEST_XXHASH)
+add_dependencies(test_package avatara)
 # A spoken sentence with gestures as the file's animation, evaluated as glTF defines it.
 avatara_add_test(test_export_animation SOURCES test_export_animation.cpp
                  LIBS avatara_motiondb avatara_plugin_gltf avatara_plugin_assimp avatara_plugin_espeak TinyGLTF::TinyGLTF)

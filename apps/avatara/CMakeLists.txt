@@ -11,6 +11,8 @@ add_executable(avatara
   db_support.cpp
   db_units_command.cpp
   export_command.cpp
+  package_report.cpp
+  unpack_command.cpp
   face_command.cpp
   info_command.cpp
   performance.cpp
@@ -21,6 +23,6 @@ add_executable(avatara
   say_command.cpp
   schedule_command.cpp
 )
-target_link_libraries(avatara PRIVATE avatara_runtime avatara_motiondb avatara_render avatara_plugin_assimp avatara_plugin_gltf avatara_plugin_espeak avatara_plugin_opencc
+target_link_libraries(avatara PRIVATE avatara_runtime avatara_motiondb avatara_package avatara_render avatara_plugin_assimp avatara_plugin_gltf avatara_plugin_espeak avatara_plugin_opencc
                                       avatara_plugin_ffmpeg Qt6::Core)
 avatara_configure_target(avatara)

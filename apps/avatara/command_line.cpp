@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "package/package.h"
 #include "plugins/assimp/assimp_importer.h"
 #include "runtime/core/data_path.h"
 #include "runtime/model/avatar_description.h"
@@ -102,7 +103,8 @@ Result<std::string> resolveDataArgument(const std::string& name) {
 
 Result<model::Avatar> loadAvatarFile(const std::string& file) {
   const plugins::AssimpImporter importer;
-  return model::loadAvatar(file, importer, DataSearchPath::fromEnvironment());
+  // A description, or an .avatara package (read from itself alone).
+  return package::loadAvatar(file, importer, DataSearchPath::fromEnvironment());
 }
 
 std::optional<int> loadAvatarFlag(const std::string& command, const Flags& flags, std::optional<model::Avatar>& avatar) {

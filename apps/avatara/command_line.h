@@ -90,6 +90,7 @@ int usageError(const std::string& command, const std::string& message);
 
 int runInfo(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
+int runUnpack(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runFace(const std::vector<std::string>& args);
 int runBvh(const std::vector<std::string>& args);

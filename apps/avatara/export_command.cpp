@@ -6,9 +6,12 @@
 #include <iostream>
 
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/package_report.h"
 #include "apps/avatara/performance.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
+#include "package/package.h"
+#include "plugins/assimp/assimp_importer.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/gltf/gltf_export.h"
 #include "plugins/gltf/morph_targets.h"
@@ -30,7 +33,7 @@ namespace {
 std::vector<FlagSpec> exportFlags() {
   std::vector<FlagSpec> flags = {
       {"avatar", "FILE", "avatar description (XML) with a <skeleton>"},
-      {"format", "glb|vrm", "what to write (default: from the --out file's extension)"},
+      {"format", "avatara|glb|vrm", "what to write (default: from the --out file's extension)"},
       {"out", "FILE", "where to write it"},
       {"author", "NAME", "a VRM's author, in its meta (default: Avatara)"},
       {"licence", "URL", "a VRM's licence (default: https://vrm.dev/licenses/1.0/)"},
@@ -38,7 +41,7 @@ std::vector<FlagSpec> exportFlags() {
   // A sentence to add as the file's animation: the flags of `say`.
   for (const FlagSpec& f : kPerformanceFlags)
     if (f.name != "avatar") flags.push_back(f);
-  flags.push_back({"motion-db", "FILE", "a motion database (avatara db): the sentence's gestures are spliced onto the body"});
+  flags.push_back({"motion-db", "FILE", "a motion database (avatara db): packed into an .avatara; for a sentence, its gestures are spliced onto the body"});
   flags.push_back({"still", "", "no eye movements, accents, breathing or sway of their own in the animation"});
   flags.push_back({"no-blinks", "", "no blinks in the animation"});
   flags.push_back({"seed", "N", "another seed for the blinks and eye movements (default 1)"});
@@ -47,9 +50,12 @@ std::vector<FlagSpec> exportFlags() {
 }
 
 const CommandHelp kHelp = {
-    "avatara export --avatar FILE --out FILE.glb|FILE.vrm [--format glb|vrm] [--json]\n"
+    "avatara export --avatar FILE --out FILE.avatara|FILE.glb|FILE.vrm [--format avatara|glb|vrm] [--json]\n"
     "                      [--text \"...\" [--lang en|zh] | --script FILE.xml] [--motion-db FILE.db] [--fps 30]",
-    "Writes the avatar as glTF 2.0 binary: a root node Armature with the skeleton (Mixamo joint\n"
+    "As .avatara: one SQLite file holding the description and every file it names (meshes in\n"
+    "Avatara's own form, the face, speech and skeleton files, --motion-db's database), which\n"
+    "every command and the editor open in place of avatar.xml (docs/package.md).\n"
+    "As .glb, glTF 2.0 binary: a root node Armature with the skeleton (Mixamo joint\n"
     "names, +Y along each bone) and the skinned meshes; the skin's head carries the muscle face\n"
     "as morph targets — the 15 Oculus visemes (viseme_PP …), ARKit's 52 blend shapes (jawOpen,\n"
     "mouthSmileLeft …), the 20 visemes (avatara_viseme_01 …), every expression\n"
@@ -109,6 +115,29 @@ std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar
   return std::nullopt;
 }
 
+// The avatar and everything it names, as one .avatara package (package/package.h).
+int exportPackage(const Flags& flags, const std::string& out) {
+  for (const char* name : {"text", "script", "lang", "config", "mode", "fps", "still", "no-blinks", "seed", "author", "licence"})
+    if (flags.has(name)) return usageError("export", std::string("--") + name + " is not for a package");
+  // Loaded first: a description that does not load is not packed.
+  std::optional<model::Avatar> avatar;
+  if (auto exit = loadAvatarFlag("export", flags, avatar)) return *exit;
+  const plugins::AssimpImporter importer;
+  package::PackOptions options;
+  if (auto db = flags.get("motion-db")) options.motionDatabase = *db;
+  options.progress = [](std::size_t done, std::size_t total) { reportProgress("packing", done, total); };
+  const auto started = std::chrono::steady_clock::now();
+  auto written = package::writePackage(avatar->description, out, importer, DataSearchPath::fromEnvironment(), options);
+  if (!written) return fail("export", written.error().message);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!flags.has("json")) {
+    std::cout << out << "\n";
+    return kExitOk;
+  }
+  std::cout << packageJson(*written, seconds) << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int runExport(const std::vector<std::string>& args) {
@@ -119,15 +148,16 @@ int runExport(const std::vector<std::string>& args) {
   if (!out || out->empty()) return usageError("export", "--out FILE is required");
   const std::string extension = io::lowerExtension(*out);
   std::string format = flags.get("format").value_or(extension.empty() ? "" : extension.substr(1));
-  if (format != "glb" && format != "vrm")
-    return usageError("export", flags.has("format") ? "--format must be glb or vrm, got '" + format + "'"
-                                                     : "cannot tell the format from '" + *out + "'; name it .glb or .vrm, or give --format");
+  if (format != "glb" && format != "vrm" && format != "avatara")
+    return usageError("export", flags.has("format") ? "--format must be avatara, glb or vrm, got '" + format + "'"
+                                                     : "cannot tell the format from '" + *out + "'; name it .avatara, .glb or .vrm, or give --format");
   if (extension != "." + format) return usageError("export", "a " + format + " export is written to a ." + format + " file, not '" + *out + "'");
   const bool vrm = format == "vrm";
   const bool spoken = flags.has("text") || flags.has("script");
   if (vrm && spoken) return usageError("export", "a VRM holds no animation; export a sentence as .glb");
   for (const char* name : {"author", "licence"})
     if (flags.has(name) && !vrm) return usageError("export", std::string("--") + name + " is for a VRM's meta: give --format vrm");
+  if (format == "avatara") return exportPackage(flags, *out);
   for (const char* name : {"motion-db", "lang", "config", "mode", "fps", "still", "no-blinks", "seed"})
     if (flags.has(name) && !spoken) return usageError("export", std::string("--") + name + " is for a sentence: give --text or --script");
 

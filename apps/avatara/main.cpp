@@ -21,7 +21,8 @@ commands:
   info      describe an avatar: parts, meshes, regions, landmarks, bounds
   render    render an avatar to a PNG (face, bust or body view)
   face      pose the muscle face (expression, viseme, action units), render, measure, export
-  export    write the avatar as glTF 2.0 (.glb): skeleton, skinned meshes, the face as morph targets
+  export    write the avatar as one .avatara package, or as glTF 2.0 (.glb, with a spoken sentence) or VRM 1.0
+  unpack    write an .avatara package's files back out as an editable folder
   bvh info  describe a BVH motion-capture file
   rig       fit the biped skeleton to the avatar's body and keep its markers
   play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
@@ -78,6 +79,7 @@ int dispatch(std::vector<std::string> args) {
   args.erase(args.begin());
   if (command == "info") return avatara::cli::runInfo(args);
   if (command == "export") return avatara::cli::runExport(args);
+  if (command == "unpack") return avatara::cli::runUnpack(args);
   if (command == "render") return avatara::cli::runRender(args);
   if (command == "face") return avatara::cli::runFace(args);
   if (command == "bvh") return avatara::cli::runBvh(args);

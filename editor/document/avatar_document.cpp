@@ -23,6 +23,7 @@
 #include "runtime/body/biped.h"
 #include "runtime/model/avatar_description.h"
 #include "runtime/model/description_copy.h"
+#include "package/package.h"
 #include "runtime/model/landmark_writer.h"
 #include "runtime/model/marker_writer.h"
 
@@ -38,9 +39,11 @@ AvatarDocument::~AvatarDocument() = default;
 
 Result<std::unique_ptr<AvatarDocument>> AvatarDocument::open(const fs::path& description) {
   const plugins::AssimpImporter importer;
-  AVATARA_TRY(avatar, model::loadAvatar(description, importer, DataSearchPath::fromEnvironment()));
+  // A description, or an .avatara package: then the document is its mounted description
+  // (<package>/avatar.xml), which Save As writes out as an editable folder.
+  AVATARA_TRY(avatar, package::loadAvatar(description, importer, DataSearchPath::fromEnvironment()));
   std::unique_ptr<AvatarDocument> document(new AvatarDocument);
-  document->description_ = description;
+  document->description_ = package::isPackageFile(description) ? avatar.description : description;
   document->avatar_ = std::make_unique<model::Avatar>(std::move(avatar));
   AVATARA_TRY(face, face::loadFaceModel(*document->avatar_));
   document->layoutPath_ = face.layout.file;

@@ -1,5 +1,7 @@
 #include "runtime/core/data_path.h"
 
+#include "runtime/core/mounted_files.h"
+
 #include <cstdlib>
 #include <system_error>
 
@@ -34,7 +36,7 @@ Result<fs::path> DataSearchPath::resolve(const std::string& name, const fs::path
   std::error_code ec;
   const fs::path wanted(name);
   if (wanted.is_absolute()) {
-    if (fs::is_regular_file(wanted, ec)) return wanted;
+    if (isFileOrEntry(wanted)) return wanted;
     return Error{"data file '" + name + "' does not exist"};
   }
 
@@ -44,7 +46,7 @@ Result<fs::path> DataSearchPath::resolve(const std::string& name, const fs::path
   std::string searched;
   for (const auto& folder : candidates) {
     const fs::path path = folder / wanted;
-    if (fs::is_regular_file(path, ec)) return path;
+    if (isFileOrEntry(path)) return path;
     searched += (searched.empty() ? "" : ", ") + (folder.empty() ? std::string(".") : folder.string());
   }
   return Error{"data file '" + name + "' not found in " + searched + " (set AVATARA_DATA_PATH to add folders)"};

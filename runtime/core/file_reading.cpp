@@ -1,5 +1,7 @@
 #include "runtime/core/file_reading.h"
 
+#include "runtime/core/mounted_files.h"
+
 #include <cerrno>
 #include <cstring>
 
@@ -17,6 +19,14 @@ std::string describeBytes(std::size_t bytes) {
 
 Result<std::string> readFileBounded(const std::filesystem::path& path, std::size_t maxBytes, std::string_view kind) {
   const std::string name = path.string();
+  // An entry of a package is read from the package.
+  bool underMount = false;
+  if (auto entry = readMountedFile(path, &underMount)) {
+    if (entry->size() > maxBytes)
+      return errorAt(name, "is larger than the " + describeBytes(maxBytes) + " Avatara accepts for " + std::string(kind) + " (docs/limits.md)");
+    return std::move(*entry);
+  }
+  if (underMount) return errorAt(name, "is not in the package");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
     const int error = errno;

@@ -12,6 +12,7 @@
 #include "runtime/body/rig.h"
 #include "runtime/geometry/shell.h"
 #include "runtime/io/mesh_importer.h"
+#include "runtime/io/native_scene.h"
 #include "runtime/model/region_reader.h"
 
 namespace avatara::model {
@@ -252,7 +253,8 @@ class DescriptionReader {
     const std::string key = fs::weakly_canonical(*file).string();
     auto it = scenes_.find(key);
     if (it == scenes_.end()) {
-      auto scene = importer_.read(*file);
+      // Avatara's own mesh files (a package's) need no importer.
+      auto scene = io::isNativeScene(*file) ? io::readNativeScene(*file) : importer_.read(*file);
       if (!scene) return xml_.error(node, scene.error().message);
       it = scenes_.emplace(key, std::move(scene).value()).first;
     }

@@ -12,23 +12,13 @@
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/xml_file.h"
 #include "runtime/core/xml_text.h"
+#include "runtime/model/description_files.h"
 
 namespace avatara::model {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// Every attribute of the description format that names a file (docs/avatar-description.md).
-struct FileAttribute {
-  const char* element;
-  const char* attribute;
-};
-constexpr FileAttribute kFileAttributes[] = {
-    {"mesh", "src"},          {"material", "texture"},      {"face", "muscles"},         {"face", "action-units"},
-    {"face", "expressions"},  {"face", "visemes"},          {"skeleton", "template"},    {"skeleton", "joint-maps"},
-    {"phonemes", "src"},      {"behaviour-rules", "src"},   {"reading", "src"},       {"reading", "words"},
-};
 
 // `path` inside `folder` (both canonical): its path relative to the folder, else empty.
 fs::path inside(const fs::path& path, const fs::path& folder) {
