@@ -4,6 +4,7 @@
 
 #include "runtime/core/file_reading.h"
 #include "runtime/core/limits.h"
+#include "runtime/core/mounted_files.h"
 
 #include <cstdio>
 #include <cstring>
@@ -80,6 +81,23 @@ Result<Database> Database::create(const fs::path& file, const std::string& skele
 
 Result<Database> Database::open(const fs::path& file) {
   std::error_code ec;
+  // A database inside an .avatara package is read from the package's copy, read-only.
+  bool inPackage = false;
+  if (auto image = readMountedFile(file, &inPackage)) {
+    AVATARA_TRY(connection, Connection::openImage(*image, file));
+    Database db(std::move(connection));
+    auto application = db.db_.scalar("PRAGMA application_id");
+    if (!application || *application != kApplicationId) return errorAt(file.string(), "is not an Avatara motion database");
+    AVATARA_TRY(version, db.db_.scalar("PRAGMA user_version"));
+    if (version != kSchemaVersion)
+      return errorAt(file.string(), "has schema version " + std::to_string(version) + "; a packaged database is read as it is, at version " +
+                                        std::to_string(kSchemaVersion) + " (unpack it and open it to upgrade it)");
+    db.openedAt_ = int(version);
+    db.readOnly_ = true;
+    AVATARA_CHECK(db.load());
+    return db;
+  }
+  if (inPackage) return errorAt(file.string(), "is not in the package");
   if (!fs::exists(file, ec)) return errorAt(file.string(), "no such database (make one with: avatara db init)");
   if (!fs::is_regular_file(file, ec)) return errorAt(file.string(), "is not a file");
   // A database others may only read (a read-only file system, a file without write

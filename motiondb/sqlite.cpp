@@ -113,6 +113,22 @@ Result<Connection> Connection::open(const std::filesystem::path& file, Mode mode
   return c;
 }
 
+Result<Connection> Connection::openImage(const std::string& bytes, const std::filesystem::path& name) {
+  Connection c;
+  c.file_ = name;
+  if (sqlite3_open_v2(":memory:", &c.db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK)
+    return errorAt(name.string(), "cannot open the database image");
+  // SQLite owns the copy and frees it with the connection.
+  auto* copy = static_cast<unsigned char*>(sqlite3_malloc64(bytes.size()));
+  if (!copy && !bytes.empty()) return errorAt(name.string(), "no memory for the database image");
+  std::memcpy(copy, bytes.data(), bytes.size());
+  const int rc = sqlite3_deserialize(c.db_, "main", copy, sqlite3_int64(bytes.size()), sqlite3_int64(bytes.size()),
+                                     SQLITE_DESERIALIZE_FREEONCLOSE | SQLITE_DESERIALIZE_READONLY);
+  if (rc != SQLITE_OK) return errorAt(name.string(), std::string("cannot read the database image (") + sqlite3_errstr(rc) + ")");
+  sqlite3_extended_result_codes(c.db_, 1);
+  return c;
+}
+
 Connection::Connection(Connection&& other) noexcept : db_(std::exchange(other.db_, nullptr)), file_(std::move(other.file_)) {}
 
 Connection& Connection::operator=(Connection&& other) noexcept {

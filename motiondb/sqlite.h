@@ -59,6 +59,8 @@ class Connection {
   // needs no -shm beside a WAL database, which it could not make there.
   enum class Mode { ReadWrite, ReadWriteCreate, ReadOnly, Immutable };
   static Result<Connection> open(const std::filesystem::path& file, Mode mode);
+  // A database image held in memory (a package's entry), read-only; `name` is what messages call it.
+  static Result<Connection> openImage(const std::string& bytes, const std::filesystem::path& name);
 
   Connection(Connection&& other) noexcept;
   Connection& operator=(Connection&& other) noexcept;

@@ -174,6 +174,16 @@ class TestPackage : public QObject {
     QVERIFY2(worst <= 1e-6, qPrintable(QString("the package strays %1 m").arg(worst)));
   }
 
+  // With nothing but the package, `say` gestures from the database it carries.
+  void thePackagesMotionDatabaseGivesTheGestures() {
+    const auto run = test::runAvatara({"say", "--avatar", package_, "--text", "Hello, and welcome! Here is the form you need.", "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QJsonArray gestures = QJsonDocument::fromJson(run.out).object()["gestures"].toArray();
+    QVERIFY(!gestures.isEmpty());
+    QCOMPARE(gestures[0].toObject()["function"].toString(), QString("greeting"));
+    QVERIFY2(gestures[0].toObject().contains("unit"), "the greeting is spliced from a unit of the packaged database");
+  }
+
   void unpackingGivesAnEditableFolderThatPacksTheSame() {
     const QString folder = dir_.filePath("unpacked");
     auto run = test::runAvatara({"unpack", package_, "--out", folder});

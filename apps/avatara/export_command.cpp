@@ -100,7 +100,7 @@ std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar
   const player::PerformanceOptions options{.audioDuration = job->audio->duration(), .blinks = !flags.has("no-blinks"),
                                            .life = !flags.has("still"), .seed = seed};
   out.performance.emplace(avatar, face, *job->schedule, options);
-  if (auto db = flags.get("motion-db")) {
+  if (auto db = motionDatabaseFlag(flags, avatar)) {
     auto database = motiondb::Database::open(*db);
     if (!database) return fail("export", database.error().message);
     auto library = motiondb::DatabaseUnitLibrary::load(*database);

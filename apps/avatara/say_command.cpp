@@ -33,7 +33,7 @@ std::vector<FlagSpec> sayFlags() {
   flags.push_back({"wav", "FILE.wav", "also write the speech alone"});
   flags.push_back({"schedule", "FILE.xml|FILE.json", "also write the schedule (control protocol, or JSON)"});
   flags.push_back({"view", "face|bust|body", "camera preset (default face; body shows the gestures)"});
-  flags.push_back({"motion-db", "FILE", "a motion database (avatara db) to gesture from: the schedule's gestures are spliced onto the body"});
+  flags.push_back({"motion-db", "FILE", "a motion database (avatara db) to gesture from: the schedule's gestures are spliced onto the body (default: the one an .avatara package holds)"});
   flags.push_back({"size", "WxH", "frame size (default 640x640)"});
   flags.push_back({"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front; 90: its left side)"});
   flags.push_back({"no-blinks", "", "do not blink (the avatar blinks about 17 times a minute otherwise)"});
@@ -117,7 +117,7 @@ int runSay(const std::vector<std::string>& args) {
   player::PerformanceOptions options{.audioDuration = spoken.duration(), .blinks = !flags.has("no-blinks"),
                                       .life = !flags.has("still"), .seed = blinkSeed};
   player::PerformancePlayer performance(*avatar, &*face, *job->schedule, options);
-  if (auto db = flags.get("motion-db")) {
+  if (auto db = motionDatabaseFlag(flags, *avatar)) {
     auto database = motiondb::Database::open(*db);
     if (!database) return fail("say", database.error().message);
     auto library = motiondb::DatabaseUnitLibrary::load(*database);
