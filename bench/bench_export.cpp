@@ -1,5 +1,5 @@
-// Exporting the sample avatar as glTF binary with every morph target (157: Oculus visemes, ARKit
-// shapes, the 20 visemes, 70 expressions), its paint baked to a 2048² texture; budget 5 s. And
+// Exporting the sample avatar as glTF binary with every morph target (204: Oculus visemes, ARKit
+// shapes, the 20 visemes, 70 expressions, 47 channels), its paint baked to a 2048² texture; budget 5 s. And
 // the baking of the targets alone, the part that grows with the knowledge base.
 #include <benchmark/benchmark.h>
 

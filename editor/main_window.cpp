@@ -12,6 +12,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
@@ -47,6 +48,12 @@
 #include "editor/tools/tool.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
+#include "package/package.h"
+#include "plugins/assimp/assimp_importer.h"
+#include "plugins/gltf/gltf_export.h"
+#include "plugins/gltf/morph_targets.h"
+#include "runtime/face/face_model.h"
+#include "runtime/model/avatar.h"
 #include "runtime/body/rig.h"
 #include "runtime/face/symmetry_report.h"
 
@@ -182,7 +189,7 @@ void MainWindow::createDocks() {
 void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open…"), this, [this] {
-    const QString name = QFileDialog::getOpenFileName(this, tr("Open avatar"), QString(), tr("Avatar descriptions (*.xml)"));
+    const QString name = QFileDialog::getOpenFileName(this, tr("Open avatar"), QString(), tr("Avatars (*.xml *.avatara);;Avatar descriptions (*.xml);;Avatara packages (*.avatara)"));
     if (!name.isEmpty()) openFile(name);
   });
   open->setShortcut(QKeySequence::Open);
@@ -198,6 +205,17 @@ void MainWindow::createActions() {
     if (!name.isEmpty()) saveAs(name.endsWith(QLatin1String(".xml")) ? name : name + QStringLiteral(".xml"));
   });
   saveAsAction->setShortcut(QKeySequence::SaveAs);
+  file->addAction(tr("&Export…"), this, [this] {
+    if (!document_) return;
+    QString filter;
+    const QString name = QFileDialog::getSaveFileName(
+        this, tr("Export avatar"), QString::fromStdString(document_->descriptionPath().parent_path().string()),
+        tr("Avatara package (*.avatara);;glTF 2.0 binary (*.glb);;VRM 1.0 (*.vrm)"), &filter);
+    if (name.isEmpty()) return;
+    // The extension the chosen filter names, when the name gives none.
+    const QString extension = filter.section(QLatin1String("*"), 1, 1).section(QLatin1Char(')'), 0, 0);
+    exportTo(QFileInfo(name).suffix().isEmpty() ? name + extension : name);
+  });
   file->addSeparator();
   file->addAction(tr("Open &Unit Database…"), this, [this] { emit clipsPanel_->openRequested(); });
   file->addAction(tr("&New Unit Database…"), this, [this] { emit clipsPanel_->createRequested(); });
@@ -462,6 +480,53 @@ bool MainWindow::save() {
   }
   autosaveTimer_->stop();
   statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(document_->layoutPath().string())), 4000);
+  return true;
+}
+
+bool MainWindow::exportTo(const QString& file) {
+  if (!document_) return false;
+  const QString suffix = QFileInfo(file).suffix().toLower();
+  if (suffix != QLatin1String("avatara") && suffix != QLatin1String("glb") && suffix != QLatin1String("vrm")) {
+    QMessageBox::warning(this, tr("Export"), tr("%1: export to an .avatara, .glb or .vrm file").arg(file));
+    return false;
+  }
+  // The export is of the avatar's files, as `avatara export` makes it: unsaved edits go first.
+  if (document_->isModified() && !save()) return false;
+  QProgressDialog progress(tr("Exporting %1…").arg(QFileInfo(file).fileName()), QString(), 0, 100, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  const auto report = [&](std::size_t done, std::size_t total) {
+    progress.setMaximum(int(total));
+    progress.setValue(int(done));
+    QApplication::processEvents();
+  };
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  Status written = success();
+  const model::Avatar& avatar = document_->avatar();
+  if (suffix == QLatin1String("avatara")) {
+    const plugins::AssimpImporter importer;
+    auto packed = package::writePackage(avatar.description, file.toStdString(), importer, DataSearchPath::fromEnvironment(),
+                                        {.progress = report});
+    if (!packed) written = packed.error();
+  } else {
+    auto face = face::loadFaceModel(avatar);
+    if (!face) written = face.error();
+    else {
+      const gltf::BakedTargets baked = gltf::bakeTargets(avatar, *face, report);
+      gltf::GltfOptions options{.targets = &baked};
+      gltf::VrmMeta meta;
+      meta.authors = {"Avatara"};
+      if (suffix == QLatin1String("vrm")) options.vrm = &meta;
+      auto glb = gltf::writeGlb(avatar, &*face, file.toStdString(), options);
+      if (!glb) written = glb.error();
+    }
+  }
+  QApplication::restoreOverrideCursor();
+  if (!written) {
+    QMessageBox::warning(this, tr("Export"), QString::fromStdString(written.error().message));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
   return true;
 }
 

@@ -85,7 +85,7 @@ avatara_add_test(test_export_browser GL SOURCES test_export_browser.cpp
                  LIBS Qt6::Gui avatara_render avatara_plugin_gltf avatara_plugin_assimp avatara_plugin_espeak)
 # The editor, driven through its widgets with QTest events, on xcb under Xvfb: real windows,
 # as a user sees them.
-avatara_add_test(test_editor GL SOURCES test_editor.cpp LIBS avatara_editor avatara_motiondb avatara_plugin_assimp)
+avatara_add_test(test_editor GL SOURCES test_editor.cpp LIBS avatara_editor avatara_motiondb avatara_package avatara_plugin_assimp)
 avatara_add_test(test_editor_annotation GL SOURCES test_editor_annotation.cpp cli_support.h
                  LIBS avatara_editor avatara_motiondb avatara_plugin_assimp)
 add_dependencies(test_editor_annotation avatara)

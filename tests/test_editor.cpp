@@ -32,6 +32,7 @@
 #include "editor/document/avatar_document.h"
 #include "editor/editor_state.h"
 #include "editor/main_window.h"
+#include "package/package.h"
 #include "editor/panels/issues_panel.h"
 #include "editor/panels/muscle_list_model.h"
 #include "editor/panels/muscle_panel.h"
@@ -924,6 +925,30 @@ class TestEditor : public QObject {
     QVERIFY(window_->openFile(QString::fromStdString(copy.string())));
     QCOMPARE(window_->issuesPanel()->count(), 0);
     QVERIFY(std::abs(document()->findLinear("zygomatic_major_left")->muscle.elasticity - 0.0047f) < 1e-6f);
+  }
+
+  // File > Export writes what `avatara export` writes; the package then opens in the editor,
+  // and Save As turns it back into a folder.
+  void exportWritesAPackageAndGltfThatOpenAgain() {
+    const fs::path avatar = copySamples(dir_, "export");
+    QVERIFY(window_->openFile(QString::fromStdString(avatar.string())));
+    const QString package = dir_.filePath("export/sample.avatara"), glb = dir_.filePath("export/sample.glb");
+    QVERIFY(window_->exportTo(package));
+    QVERIFY(window_->exportTo(glb));
+    QVERIFY(QFileInfo(glb).size() > 1000000);
+    auto info = package::readPackageInfo(package.toStdString());
+    QVERIFY2(info.ok(), info.ok() ? "" : info.error().message.c_str());
+    QVERIFY(info->entries.size() > 10);
+
+    QVERIFY(window_->openFile(package));
+    QCOMPARE(window_->issuesPanel()->count(), 0);
+    QVERIFY(QString::fromStdString(document()->descriptionPath().string()).startsWith(package));
+    QVERIFY(document()->findLinear("zygomatic_major_left"));
+    const fs::path folder = fs::path(dir_.path().toStdString()) / "export/unpacked/avatar.xml";
+    QVERIFY(window_->saveAs(QString::fromStdString(folder.string())));
+    QVERIFY(fs::exists(folder) && fs::exists(folder.parent_path() / "face/muscles.xml"));
+    QVERIFY(window_->openFile(QString::fromStdString(folder.string())));
+    QCOMPARE(window_->issuesPanel()->count(), 0);
   }
 
   void cleanupTestCase() {
