@@ -1,23 +1,24 @@
 # `cmake --install BUILD [--prefix DIR]`: the avatara command and the editor, and for programs
 # that embed Avatara the libraries, their headers, a CMake package and a pkg-config file:
-#   find_package(Avatara) → Avatara::runtime, Avatara::espeak, Avatara::opencc, Avatara::assimp
+#   find_package(Avatara) → Avatara::runtime, Avatara::espeak, Avatara::opencc, Avatara::assimp, Avatara::gltf
 #   pkg-config --cflags --libs avatara
 # The libraries are static; the package finds what they link (glm, pugixml, Eigen, espeak-ng,
-# OpenCC, assimp, libzip) again on the integrator's machine.
+# OpenCC, assimp, libzip, tinygltf, stb) again on the integrator's machine.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(avatara_exported avatara_runtime avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_assimp)
+set(avatara_exported avatara_runtime avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_assimp avatara_plugin_gltf)
 set_target_properties(avatara_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(avatara_plugin_espeak PROPERTIES EXPORT_NAME espeak)
 set_target_properties(avatara_plugin_opencc PROPERTIES EXPORT_NAME opencc)
 set_target_properties(avatara_plugin_assimp PROPERTIES EXPORT_NAME assimp)
+set_target_properties(avatara_plugin_gltf PROPERTIES EXPORT_NAME gltf)
 
 install(TARGETS avatara avatara-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${avatara_exported} EXPORT AvataraTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/avatara)
-foreach(folder runtime plugins/espeak plugins/opencc plugins/assimp)
+foreach(folder runtime plugins/espeak plugins/opencc plugins/assimp plugins/gltf)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/${folder}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/avatara/${folder}
           FILES_MATCHING PATTERN "*.h")
 endforeach()

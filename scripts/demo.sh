@@ -56,6 +56,9 @@ rm -f out/gestures.db out/gestures.db-wal out/gestures.db-shm
 "${run[@]}" "$build/editor/avatara-editor" "$avatar" --screenshot out/editor-preview.png \
   --motion-db out/gestures.db --view body --at 0.3 --say "Hello, and welcome! Here is the form you need."
 
+# The avatar as one package with its motion database, and what it holds.
+"$avatara" export --avatar "$avatar" --motion-db out/gestures.db --out out/sample.avatara >/dev/null
+"$avatara" info --avatar out/sample.avatara | tail -n 18
 # The export: glTF 2.0 with the face as morph targets, shown by three.js in Chromium beside
 # Avatara's own render of the same expression from the same camera; then a sentence with its
 # gestures as the file's animation (hello.glb, hello.wav, hello.json), played by three.js and
@@ -102,5 +105,5 @@ echo "  $(pwd)/out/welcome-schedule.xml"
 echo "  $(pwd)/out/welcome-metrics.json"
 echo "motion database:"
 echo "  $(pwd)/out/gestures.db"
-echo "exports (glTF 2.0, VRM 1.0; the sentence's animation with its speech and timings):"
-for f in sample.glb sample.vrm hello.glb hello.wav hello.json; do echo "  $(pwd)/out/$f"; done
+echo "exports (the package; glTF 2.0, VRM 1.0; the sentence's animation with its speech and timings):"
+for f in sample.avatara sample.glb sample.vrm hello.glb hello.wav hello.json; do echo "  $(pwd)/out/$f"; done
