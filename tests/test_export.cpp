@@ -334,6 +334,27 @@ class TestExport : public QObject {
     QVERIFY2(changed > 200, qPrintable(QString("aa changed %1 pixels").arg(changed)));
   }
 
+  // `--text`: the sentence as the file's animation, its speech and timings beside it.
+  void aSentenceComesWithItsSpeechAndTimings() {
+    const QString glb = dir_.filePath("hello.glb");
+    const auto run = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--out", glb,
+                                       "--text", "Hello, Bob!", "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QJsonObject animation = QJsonDocument::fromJson(run.out).object()["animation"].toObject();
+    QVERIFY(animation["frames"].toInt() > 20);
+    QVERIFY2(animation["faceErrorMillimetres"].toObject()["max"].toDouble() < 3.0, run.out.constData());
+    QFile wav(dir_.filePath("hello.wav")), timings(dir_.filePath("hello.json"));
+    QVERIFY(wav.exists() && timings.open(QIODevice::ReadOnly));
+    const QJsonObject head = QJsonDocument::fromJson(timings.readAll()).object();
+    QCOMPARE(head["audio"].toString(), QString("hello.wav"));
+    QCOMPARE(head["words"].toArray(), (QJsonArray{"Hello", "Bob"}));
+    QVERIFY(head["visemes"].toArray().contains(QJsonValue("PP")));  // the b of Bob closes the lips
+    // The sound lasts as the animation does, give or take its silent tail.
+    const double seconds = double(wav.size() - 44) / (2.0 * 22050.0);
+    QVERIFY2(std::fabs(seconds - animation["duration"].toDouble()) < 0.6,
+             qPrintable(QString("speech %1 s, animation %2 s").arg(seconds).arg(animation["duration"].toDouble())));
+  }
+
   void badRequestsAreRefusedAndLeaveNoFile() {
     // A VRM holds no animation; a licence is for a VRM.
     auto refused = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--out",
