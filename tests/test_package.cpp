@@ -22,6 +22,7 @@
 #include "plugins/assimp/assimp_importer.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "runtime/body/rig.h"
+#include "runtime/io/native_scene.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
@@ -276,6 +277,34 @@ class TestPackage : public QObject {
       forge(file, "UPDATE entries SET hash = '" + hash + "' WHERE path = 'avatar.xml'");
       refused(file, "outside the package");
     }
+  }
+
+  // Avatara's own mesh file read back whole, and cut or corrupted anywhere refused by name.
+  void aDamagedMeshFileIsAnErrorNotACrash() {
+    const QString folder = dir_.filePath("meshes");
+    QVERIFY(QDir().mkpath(folder));
+    const auto run = test::runAvatara({"unpack", package_, "--out", folder});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QFile file(folder + "/meshes/teeth.amesh");
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const std::string bytes = file.readAll().toStdString();
+    auto whole = io::decodeNativeScene(bytes, "teeth.amesh");
+    QVERIFY2(whole.ok(), whole.ok() ? "" : whole.error().message.c_str());
+    QCOMPARE(whole->meshes.size(), std::size_t(2));  // teeth_upper, teeth_lower
+    for (std::size_t cut = 0; cut < bytes.size(); cut += std::max<std::size_t>(1, bytes.size() / 97)) {
+      auto damaged = io::decodeNativeScene(bytes.substr(0, cut), "teeth.amesh");
+      QVERIFY2(!damaged.ok(), qPrintable(QString("cut at %1 read as whole").arg(cut)));
+      QVERIFY(QString::fromStdString(damaged.error().message).contains("teeth.amesh"));
+    }
+    // A count that promises more than the file holds; a triangle naming a vertex it lacks.
+    std::string huge = bytes;
+    const std::uint32_t many = 0xfffffff0u;
+    std::memcpy(huge.data() + 12, &many, 4);
+    QVERIFY(!io::decodeNativeScene(huge, "teeth.amesh").ok());
+    std::string wrong = bytes;
+    for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 64; ++i) wrong[i] = char(0xff);
+    auto corrupt = io::decodeNativeScene(wrong, "teeth.amesh");
+    if (corrupt.ok()) QVERIFY(geometry::validate(corrupt->meshes[0].mesh).empty() && geometry::validate(corrupt->meshes[1].mesh).empty());
   }
 
   void aKilledExportLeavesNoHalfPackage() {
