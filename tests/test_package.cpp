@@ -185,6 +185,20 @@ class TestPackage : public QObject {
     QVERIFY2(gestures[0].toObject().contains("unit"), "the greeting is spliced from a unit of the packaged database");
   }
 
+  // A package is read-only: a command that would write into the description says so.
+  void writingIntoAPackageIsRefusedClearly() {
+    const QByteArray before = [&] {
+      QFile f(package_);
+      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    }();
+    const auto run = test::runAvatara({"rig", "--avatar", package_, "--refit"});
+    QCOMPARE(run.code, 1);
+    QVERIFY2(run.err.contains("read-only") && run.err.contains("avatara unpack"), run.err.constData());
+    QFile after(package_);
+    QVERIFY(after.open(QIODevice::ReadOnly));
+    QVERIFY(after.readAll() == before);
+  }
+
   void unpackingGivesAnEditableFolderThatPacksTheSame() {
     const QString folder = dir_.filePath("unpacked");
     auto run = test::runAvatara({"unpack", package_, "--out", folder});

@@ -34,7 +34,8 @@ int runRig(const std::vector<std::string>& args) {
   if (auto exit = parseCommand("rig", args, kRigFlags, kHelp, flags)) return *exit;
   std::optional<model::Avatar> avatar;
   if (auto exit = loadAvatarFlag("rig", flags, avatar)) return *exit;
-  const std::string file = *flags.get("avatar");
+  // The description loaded: for a package, its mounted avatar.xml, which is read-only.
+  const std::string file = avatar->description.string();
   const body::Rig* rig = avatar->rig();
   if (!rig) return fail("rig", file + ": no part has a <skeleton>");
   body::Markers markers = rig->markers;

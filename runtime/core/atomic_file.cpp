@@ -1,5 +1,7 @@
 #include "runtime/core/atomic_file.h"
 
+#include "runtime/core/mounted_files.h"
+
 #include <cerrno>
 #include <cstring>
 #include <random>
@@ -29,6 +31,8 @@ fs::path temporaryBeside(const fs::path& target) {
 
 Result<AtomicFile> AtomicFile::open(const fs::path& requested) {
   if (requested.empty() || !requested.has_filename()) return errorAt(requested.string(), "is not a file name");
+  if (isUnderMount(requested))
+    return errorAt(requested.string(), "is inside a package, which is read-only: unpack it (avatara unpack) to edit the avatar");
   std::error_code ec;
   fs::path target = requested;
   if (fs::is_symlink(fs::symlink_status(requested, ec))) {

@@ -71,6 +71,10 @@ std::optional<std::string> readMountedFile(const fs::path& path, bool* underMoun
   return bytes;
 }
 
+bool isUnderMount(const fs::path& path) {
+  return withEntry(path, [](const std::string*) {});
+}
+
 bool isFileOrEntry(const fs::path& path) {
   bool found = false;
   if (withEntry(path, [&](const std::string* entry) { found = entry != nullptr; })) return found;

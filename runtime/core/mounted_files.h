@@ -31,6 +31,9 @@ void unmountFiles(const std::filesystem::path& root);
 // `underMount` tells a missing entry (under a mount, so not to be looked for on disk) apart.
 std::optional<std::string> readMountedFile(const std::filesystem::path& path, bool* underMount = nullptr);
 
+// Whether `path` lies under a mount (an entry of it or not): nothing can be written there.
+bool isUnderMount(const std::filesystem::path& path);
+
 // A regular file on disk, or an entry of a mount.
 bool isFileOrEntry(const std::filesystem::path& path);
 
