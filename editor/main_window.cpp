@@ -49,6 +49,7 @@
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
 #include "package/package.h"
+#include "runtime/core/mounted_files.h"
 #include "plugins/assimp/assimp_importer.h"
 #include "plugins/gltf/gltf_export.h"
 #include "plugins/gltf/morph_targets.h"
@@ -367,6 +368,10 @@ bool MainWindow::openFile(const QString& file) {
   setDocument(std::move(opened).value());
   rememberRecent(QFileInfo(file).absoluteFilePath());
   offerRecovery();
+  // A package that carries a unit database opens it too (read-only, as the package is).
+  const std::filesystem::path packaged = std::filesystem::path(file.toStdString()) / package::kMotionDatabaseEntry;
+  if (!motion_ && package::isPackageFile(file.toStdString()) && isFileOrEntry(packaged))
+    openMotionDatabase(QString::fromStdString(packaged.string()));
   return true;
 }
 
@@ -504,9 +509,11 @@ bool MainWindow::exportTo(const QString& file) {
   Status written = success();
   const model::Avatar& avatar = document_->avatar();
   if (suffix == QLatin1String("avatara")) {
+    // With the unit database that is open, as `avatara export --motion-db` packs it.
     const plugins::AssimpImporter importer;
-    auto packed = package::writePackage(avatar.description, file.toStdString(), importer, DataSearchPath::fromEnvironment(),
-                                        {.progress = report});
+    package::PackOptions options{.progress = report};
+    if (motion_) options.motionDatabase = motion_->database().file();
+    auto packed = package::writePackage(avatar.description, file.toStdString(), importer, DataSearchPath::fromEnvironment(), options);
     if (!packed) written = packed.error();
   } else {
     auto face = face::loadFaceModel(avatar);

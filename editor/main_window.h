@@ -51,8 +51,9 @@ class MainWindow final : public QMainWindow {
   bool save();
   // Save As to a chosen description file (the dialog's answer, or a test's).
   bool saveAs(const QString& description);
-  // File > Export: the saved avatar as an .avatara package, glTF binary (.glb) or VRM 1.0 (.vrm),
-  // by the file's extension, through the same library calls as `avatara export`.
+  // File > Export: the saved avatar as an .avatara package (with the open unit database), glTF
+  // binary (.glb) or VRM 1.0 (.vrm), by the file's extension, through the same library calls as
+  // `avatara export`.
   bool exportTo(const QString& file);
   // False when the user cancelled.
   bool closeDocument();

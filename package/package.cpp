@@ -194,6 +194,8 @@ class Planner {
 Result<std::string> databaseImage(const fs::path& database, const fs::path& scratch) {
   AVATARA_TRY(opened, motiondb::Database::open(database));
   (void)opened;
+  // Another package's database is an image already.
+  if (auto packaged = readMountedFile(database)) return std::move(*packaged);
   AVATARA_TRY(connection, Connection::open(database, Connection::Mode::ReadOnly));
   std::error_code ec;
   fs::remove(scratch, ec);

@@ -26,6 +26,9 @@ std::unique_ptr<MotionDocument> MotionDocument::open(const QString& file, QStrin
   std::unique_ptr<MotionDocument> document(new MotionDocument(std::make_unique<motiondb::Database>(std::move(*db))));
   auto report = document->db_->check();
   if (!report) document->readOnly_ = q(report.error().message);
+  else if (document->db_->readOnly() && report->problems.empty())
+    document->readOnly_ = tr("%1 can only be read here (a package's database, a read-only file or folder); it is open read-only")
+                              .arg(file);
   else if (!report->problems.empty())
     document->readOnly_ = tr("the database fails its check (%1%2); it is open read-only")
                               .arg(q(report->problems.front()))
