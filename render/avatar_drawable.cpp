@@ -16,6 +16,8 @@
 #include "render/camera.h"
 #include "render/occlusion_bake.h"
 #include "render/shaders.h"
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
 #include "runtime/model/colour_grade.h"
@@ -184,7 +186,13 @@ const AvatarDrawable::Texture* AvatarDrawable::textureFor(const model::Material&
   if (!source.encoded.empty()) {
     image.loadFromData(source.encoded.data(), static_cast<int>(source.encoded.size()));
   } else {
-    image.load(QString::fromStdString(source.file.string()));
+    // Read as every file is (a package's texture is an entry of the package, not a file).
+    auto bytes = readFileBounded(source.file, limits::kMaxTextureBytes, "a texture");
+    if (!bytes) {
+      problem = bytes.error().message;
+      return nullptr;
+    }
+    image.loadFromData(reinterpret_cast<const uchar*>(bytes->data()), static_cast<int>(bytes->size()));
   }
   if (image.isNull()) {
     problem = "cannot decode the image";

@@ -75,7 +75,7 @@ add_dependencies(test_export avatara)
 # The .avatara package: packed, played the same as its folder, unpacked, and refused when bad.
 pkg_check_modules(TEST_XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 avatara_add_test(test_package SOURCES test_package.cpp cli_support.h
-                 LIBS avatara_package avatara_motiondb avatara_plugin_assimp avatara_plugin_espeak PkgConfig::TEST_XXHASH)
+                 LIBS Qt6::Gui avatara_package avatara_motiondb avatara_plugin_assimp avatara_plugin_espeak PkgConfig::TEST_XXHASH)
 add_dependencies(test_package avatara)
 # A spoken sentence with gestures as the file's animation, evaluated as glTF defines it.
 avatara_add_test(test_export_animation SOURCES test_export_animation.cpp

@@ -5,6 +5,7 @@
 // the same contents; packages from a newer Avatara, foreign SQLite files, truncated or damaged
 // files and entries naming paths outside the package are refused with clear messages; a killed
 // export leaves no half package.
+#include <QImage>
 #include <QtTest>
 
 #include <csignal>
@@ -22,7 +23,9 @@
 #include "plugins/assimp/assimp_importer.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "runtime/body/rig.h"
+#include "runtime/core/file_reading.h"
 #include "runtime/io/native_scene.h"
+#include "runtime/model/description_copy.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
@@ -319,6 +322,39 @@ class TestPackage : public QObject {
     for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 64; ++i) wrong[i] = char(0xff);
     auto corrupt = io::decodeNativeScene(wrong, "teeth.amesh");
     if (corrupt.ok()) QVERIFY(geometry::validate(corrupt->meshes[0].mesh).empty() && geometry::validate(corrupt->meshes[1].mesh).empty());
+  }
+
+  // A material's own texture file travels in the package, and is read from it.
+  void aTextureTheDescriptionNamesIsPacked() {
+    const QString folder = dir_.filePath("textured");
+    auto copied = model::copyDescription(test::sampleAvatarPath(), (folder + "/avatar.xml").toStdString(), DataSearchPath::fromEnvironment());
+    QVERIFY2(copied.ok(), copied.ok() ? "" : copied.error().message.c_str());
+    QImage stripes(8, 8, QImage::Format_RGB32);
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) stripes.setPixel(x, y, y % 2 ? qRgb(200, 40, 40) : qRgb(240, 240, 240));
+    QVERIFY(stripes.save(folder + "/stripes.png"));
+    QFile description(folder + "/avatar.xml");
+    QVERIFY(description.open(QIODevice::ReadOnly));
+    QByteArray text = description.readAll();
+    description.close();
+    text.replace("<material id=\"shirt\"", "<material id=\"shirt\" texture=\"stripes.png\"");
+    QVERIFY(description.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    description.write(text);
+    description.close();
+    const QString packed = dir_.filePath("textured.avatara");
+    const auto run = test::runAvatara({"export", "--avatar", folder + "/avatar.xml", "--out", packed, "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QVERIFY(run.out.contains("\"stripes.png\"") && run.out.contains("\"texture\""));
+    QVERIFY(QFile::remove(folder + "/stripes.png"));  // only the package has it now
+    auto avatar = load(packed);
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    const model::Material* shirt = avatar->findMaterial("shirt");
+    QVERIFY(shirt && QString::fromStdString(shirt->diffuseMap.file.string()).startsWith(packed));
+    auto bytes = readFileBounded(shirt->diffuseMap.file, 1 << 20, "a texture");
+    QVERIFY(bytes.ok());
+    QImage read;
+    QVERIFY(read.loadFromData(reinterpret_cast<const uchar*>(bytes->data()), int(bytes->size())));
+    QCOMPARE(read.pixel(0, 1), qRgb(200, 40, 40));
   }
 
   void aKilledExportLeavesNoHalfPackage() {

@@ -22,6 +22,7 @@
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/build_config.h"
 #include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
@@ -33,8 +34,6 @@ namespace {
 
 constexpr int kArrayBuffer = TINYGLTF_TARGET_ARRAY_BUFFER;
 constexpr int kElementArrayBuffer = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-// Textures embedded in the file are capped like any image a mesh file carries.
-constexpr std::size_t kMaxTextureBytes = 64u << 20;
 
 // The Blinn–Phong lobe as a GGX roughness: the usual match of their widths, made rougher as the
 // specular colour is weaker (glTF's dielectric reflects 4 % at normal incidence whatever the
@@ -303,7 +302,7 @@ class GlbWriter {
     std::string bytes;
     if (!texture.encoded.empty()) bytes.assign(texture.encoded.begin(), texture.encoded.end());
     else {
-      auto read = readFileBounded(texture.file, kMaxTextureBytes, "texture");
+      auto read = readFileBounded(texture.file, limits::kMaxTextureBytes, "texture");
       if (!read) return read.error();
       bytes = std::move(*read);
     }

@@ -16,6 +16,7 @@ inline constexpr std::size_t kMaxDescriptionBytes = 64 * kMiB;  // avatar files,
 inline constexpr std::size_t kMaxScriptBytes = 16 * kMiB;       // a script or BML: about three million words
 inline constexpr std::size_t kMaxTextBytes = 16 * kMiB;         // plain text to read or say
 inline constexpr std::size_t kMaxMotionBytes = 512 * kMiB;      // a BVH or an authored clip
+inline constexpr std::size_t kMaxTextureBytes = 64 * kMiB;     // an image a material names or a mesh file embeds
 inline constexpr std::size_t kMaxMeshBytes = 1024 * kMiB;       // an Avatara mesh file (.amesh), textures embedded
 inline constexpr std::size_t kMaxPackageBytes = 4096 * kMiB;    // an .avatara package, every entry in it
 

@@ -12,8 +12,6 @@ namespace {
 
 constexpr char kMagic[8] = {'A', 'V', 'T', 'M', 'E', 'S', 'H', '\n'};
 constexpr std::uint32_t kVersion = 1;
-// The largest texture a material may embed, as the glTF export caps it.
-constexpr std::size_t kMaxTextureBytes = 64u << 20;
 
 class Writer {
  public:
@@ -104,7 +102,7 @@ Result<std::string> encodeNativeScene(const ImportedScene& scene) {
     std::string format = m.diffuseMap.formatHint;
     std::vector<std::uint8_t> encoded = m.diffuseMap.encoded;
     if (encoded.empty() && !m.diffuseMap.file.empty()) {
-      AVATARA_TRY(bytes, readFileBounded(m.diffuseMap.file, kMaxTextureBytes, "a texture"));
+      AVATARA_TRY(bytes, readFileBounded(m.diffuseMap.file, limits::kMaxTextureBytes, "a texture"));
       encoded.assign(bytes.begin(), bytes.end());
       if (format.empty()) format = m.diffuseMap.file.extension().string().substr(std::min<std::size_t>(1, m.diffuseMap.file.extension().string().size()));
     }
