@@ -92,11 +92,12 @@ tinygltf::Value vrmExtension(const VrmInputs& in) {
   for (const auto& [name, node] : in.joints) {
     const std::string bone = vrmBoneName(name);
     if (bone.empty()) continue;
-    // VRM's upperChest needs a chest; a spine of two joints maps to spine and chest alone.
     Object b;
     b["node"] = tinygltf::Value(node);
     bones[bone] = tinygltf::Value(std::move(b));
   }
+  // VRM's upperChest needs a chest below it.
+  if (bones.count("upperChest") && !bones.count("chest")) bones.erase("upperChest");
   Object humanoid;
   humanoid["humanBones"] = tinygltf::Value(std::move(bones));
   vrm["humanoid"] = tinygltf::Value(std::move(humanoid));
