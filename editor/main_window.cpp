@@ -49,10 +49,8 @@
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/viewport.h"
 #include "package/package.h"
-#include "runtime/core/mounted_files.h"
 #include "plugins/assimp/assimp_importer.h"
 #include "plugins/gltf/gltf_export.h"
-#include "plugins/gltf/morph_targets.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar.h"
 #include "runtime/body/rig.h"
@@ -369,9 +367,8 @@ bool MainWindow::openFile(const QString& file) {
   rememberRecent(QFileInfo(file).absoluteFilePath());
   offerRecovery();
   // A package that carries a unit database opens it too (read-only, as the package is).
-  const std::filesystem::path packaged = std::filesystem::path(file.toStdString()) / package::kMotionDatabaseEntry;
-  if (!motion_ && package::isPackageFile(file.toStdString()) && isFileOrEntry(packaged))
-    openMotionDatabase(QString::fromStdString(packaged.string()));
+  if (auto packaged = package::packagedMotionDatabase(file.toStdString()); packaged && !motion_)
+    openMotionDatabase(QString::fromStdString(packaged->string()));
   return true;
 }
 
@@ -516,17 +513,12 @@ bool MainWindow::exportTo(const QString& file) {
     auto packed = package::writePackage(avatar.description, file.toStdString(), importer, DataSearchPath::fromEnvironment(), options);
     if (!packed) written = packed.error();
   } else {
+    const gltf::VrmMeta meta;
     auto face = face::loadFaceModel(avatar);
-    if (!face) written = face.error();
-    else {
-      const gltf::BakedTargets baked = gltf::bakeTargets(avatar, *face, report);
-      gltf::GltfOptions options{.targets = &baked};
-      gltf::VrmMeta meta;
-      meta.authors = {"Avatara"};
-      if (suffix == QLatin1String("vrm")) options.vrm = &meta;
-      auto glb = gltf::writeGlb(avatar, &*face, file.toStdString(), options);
-      if (!glb) written = glb.error();
-    }
+    auto glb = face ? gltf::writeGlb(avatar, &*face, file.toStdString(),
+                                     {.progress = report, .vrm = suffix == QLatin1String("vrm") ? &meta : nullptr})
+                    : Result<gltf::GltfSummary>(face.error());
+    if (!glb) written = glb.error();
   }
   QApplication::restoreOverrideCursor();
   if (!written) {

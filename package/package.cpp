@@ -40,6 +40,16 @@ CREATE TABLE contents(hash TEXT PRIMARY KEY, bytes INTEGER NOT NULL, data BLOB N
 CREATE TABLE entries(path TEXT PRIMARY KEY, kind TEXT NOT NULL, hash TEXT NOT NULL REFERENCES contents(hash));
 )sql";
 
+// The file begins as every SQLite database does.
+bool hasSqliteHeader(const fs::path& file) {
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f) return false;
+  char header[16] = {};
+  const std::size_t read = std::fread(header, 1, sizeof header, f);
+  std::fclose(f);
+  return read == sizeof header && std::string_view(header, sizeof header) == std::string_view("SQLite format 3\0", 16);
+}
+
 std::string contentHash(std::string_view bytes) {
   const XXH128_hash_t h = XXH3_128bits(bytes.data(), bytes.size());
   char text[33];
@@ -92,6 +102,7 @@ class Planner {
   Result<std::vector<PlannedEntry>> plan() {
     AVATARA_TRY(text, readFileBounded(description_, limits::kMaxDescriptionBytes, "an avatar description"));
     AVATARA_TRY(xml, XmlFile::parse(text, description_));
+    avatarName_ = xml.root().attribute("name").value();
     std::error_code ec;
     folder_ = fs::weakly_canonical(fs::absolute(description_), ec).parent_path();
     taken_.insert(kDescriptionEntry);
@@ -130,6 +141,7 @@ class Planner {
     entries_.insert(entries_.begin(), {kDescriptionEntry, "description", xml_text::applyEdits(text, std::move(edits))});
     return std::move(entries_);
   }
+  const std::string& avatarName() const { return avatarName_; }
 
  private:
   // Each mesh file once, as Avatara's own mesh file with only the objects the description uses
@@ -183,6 +195,7 @@ class Planner {
   }
 
   fs::path description_, folder_;
+  std::string avatarName_;
   const io::MeshImporter& importer_;
   const DataSearchPath& searchPath_;
   std::vector<PlannedEntry> entries_;
@@ -207,16 +220,16 @@ Result<std::string> databaseImage(const fs::path& database, const fs::path& scra
   return bytes;
 }
 
-Status writeEntries(const Connection& db, const std::vector<PlannedEntry>& entries, const std::string& avatarName,
-                    const Progress& progress) {
+// Writes the entries and says what was written, as readPackageInfo would read it back.
+Status writeEntries(const Connection& db, const std::vector<PlannedEntry>& entries, PackageInfo& info, const Progress& progress) {
   AVATARA_CHECK(db.execute(kSchema));
   AVATARA_CHECK(db.execute("PRAGMA application_id = " + std::to_string(kApplicationId)));
   AVATARA_CHECK(db.execute("PRAGMA user_version = " + std::to_string(kFormatVersion)));
   AVATARA_TRY(tx, motiondb::Transaction::begin(db));
   AVATARA_TRY(meta, db.prepare("INSERT INTO package(key, value) VALUES (?1, ?2)"));
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"format", std::to_string(kFormatVersion)}, {"avatar", avatarName}, {"description", kDescriptionEntry},
-           {"created-by", std::string("Avatara ") + kVersion}, {"created-at", nowUtc()}}) {
+           {"format", std::to_string(kFormatVersion)}, {"avatar", info.avatarName}, {"description", kDescriptionEntry},
+           {"created-by", info.createdBy}, {"created-at", info.createdAt}}) {
     meta.bind(1, key).bind(2, value);
     AVATARA_CHECK(meta.run());
     meta.reset();
@@ -230,9 +243,11 @@ Status writeEntries(const Connection& db, const std::vector<PlannedEntry>& entri
         .bind(3, std::span<const std::byte>(reinterpret_cast<const std::byte*>(e.bytes.data()), e.bytes.size()));
     AVATARA_CHECK(content.run());
     content.reset();
+    if (db.changes() > 0) info.contentBytes += e.bytes.size();  // a content new to the package
     entry.bind(1, e.path).bind(2, e.kind).bind(3, hash);
     AVATARA_CHECK(entry.run());
     entry.reset();
+    info.entries.push_back({e.path, e.kind, hash, e.bytes.size()});
     if (progress) progress(i + 1, entries.size());
   }
   return tx.commit();
@@ -265,12 +280,7 @@ Result<Opened> openPackage(const fs::path& package) {
   auto application = db.scalar("PRAGMA application_id");
   if (!application) {
     // An SQLite file whose header cannot be read whole is a damaged one, a truncated copy most often.
-    std::FILE* f = std::fopen(package.c_str(), "rb");
-    char header[16] = {};
-    const bool sqlite = f && std::fread(header, 1, sizeof header, f) == sizeof header &&
-                        std::string_view(header, sizeof header) == std::string_view("SQLite format 3\0", 16);
-    if (f) std::fclose(f);
-    if (sqlite) return errorAt(name, "is damaged, truncated perhaps: " + application.error().message);
+    if (hasSqliteHeader(package)) return errorAt(name, "is damaged, truncated perhaps: " + application.error().message);
     return errorAt(name, "is not an Avatara package (" + application.error().message + ")");
   }
   if (*application != kApplicationId) {
@@ -338,18 +348,12 @@ Result<Opened> openPackage(const fs::path& package) {
 
 }  // namespace
 
-bool PackageInfo::hasMotionDatabase() const {
-  return std::any_of(entries.begin(), entries.end(), [](const Entry& e) { return e.kind == "motion-db"; });
-}
+bool isPackageFile(const fs::path& file) { return file.extension() == kExtension || hasSqliteHeader(file); }
 
-bool isPackageFile(const fs::path& file) {
-  if (file.extension() == kExtension) return true;
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (!f) return false;
-  char header[16] = {};
-  const std::size_t read = std::fread(header, 1, sizeof header, f);
-  std::fclose(f);
-  return read == sizeof header && std::string_view(header, sizeof header) == std::string_view("SQLite format 3\0", 16);
+std::optional<fs::path> packagedMotionDatabase(const fs::path& package) {
+  const fs::path database = package / kMotionDatabaseEntry;
+  if (isPackageFile(package) && isFileOrEntry(database)) return database;
+  return std::nullopt;
 }
 
 Result<PackageInfo> writePackage(const fs::path& description, const fs::path& out, const io::MeshImporter& importer,
@@ -357,27 +361,27 @@ Result<PackageInfo> writePackage(const fs::path& description, const fs::path& ou
   if (out.extension() != kExtension) return errorAt(out.string(), std::string("a package is written to a ") + kExtension + " file");
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_regular_file(out, ec)) return errorAt(out.string(), "exists and is not a regular file; not replaced");
-  AVATARA_TRY(planned, Planner(description, importer, searchPath).plan());
+  Planner planner(description, importer, searchPath);
+  AVATARA_TRY(planned, planner.plan());
   if (options.motionDatabase) {
     AVATARA_TRY(image, databaseImage(*options.motionDatabase, fs::path(out).concat(".db-" + std::to_string(::getpid()))));
     planned.push_back({kMotionDatabaseEntry, "motion-db", std::move(image)});
   }
-  std::string avatarName;
-  {
-    pugi::xml_document doc;
-    if (doc.load_string(planned.front().bytes.c_str())) avatarName = doc.child("avatar").attribute("name").value();
-  }
   // SQLite fills a temporary beside the target (the same file system, so the rename is
   // atomic); it is flushed and renamed only when whole. A killed export leaves no package.
+  PackageInfo info{.file = out, .formatVersion = kFormatVersion, .avatarName = planner.avatarName(),
+                   .createdBy = std::string("Avatara ") + kVersion, .createdAt = nowUtc()};
   AVATARA_TRY(file, AtomicFile::reserve(out));
   {
     auto db = Connection::open(file.temporary(), Connection::Mode::ReadWriteCreate);
     if (!db) return errorAt(out.string(), "cannot be written: " + db.error().message);
-    if (auto written = writeEntries(*db, planned, avatarName, options.progress); !written)
+    if (auto written = writeEntries(*db, planned, info, options.progress); !written)
       return errorAt(out.string(), "cannot be written: " + written.error().message);
   }
   AVATARA_CHECK(file.commit());
-  return readPackageInfo(out);
+  // Listed as a reader lists them.
+  std::sort(info.entries.begin(), info.entries.end(), [](const Entry& a, const Entry& b) { return a.path < b.path; });
+  return info;
 }
 
 Result<PackageInfo> readPackageInfo(const fs::path& package) {

@@ -49,7 +49,6 @@ struct PackageInfo {
   std::string avatarName, createdBy, createdAt;
   std::vector<Entry> entries;
   std::size_t contentBytes = 0;   // the distinct contents, as stored
-  bool hasMotionDatabase() const;
 };
 
 using Progress = std::function<void(std::size_t done, std::size_t total)>;
@@ -67,6 +66,10 @@ Result<PackageInfo> writePackage(const std::filesystem::path& description, const
 // Whether `file` is meant as a package: its name ends in .avatara, or it starts as an SQLite
 // file does (a description is XML).
 bool isPackageFile(const std::filesystem::path& file);
+
+// The motion database a package carries, as the name it is read by (<package>/motion/gestures.db),
+// once mounted; nothing for a package without one, or for a file that is no package.
+std::optional<std::filesystem::path> packagedMotionDatabase(const std::filesystem::path& package);
 
 // Opens and checks a package — an Avatara package (application_id), of a version this Avatara
 // reads, whole (SQLite's quick check, every content's size and hash), every entry's name inside

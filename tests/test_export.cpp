@@ -18,6 +18,7 @@
 #include "cli_support.h"
 #include "runtime/model/avatar.h"
 #include "test_support.h"
+#include "web_support.h"
 
 using namespace avatara;
 
@@ -122,13 +123,9 @@ class TestExport : public QObject {
   }
 
   void theKhronosValidatorFindsNoError() {
-    const QString web = QString::fromStdString(test::sourcePath("tests/web"));
-    QVERIFY2(QFileInfo::exists(web + "/node_modules/gltf-validator"), "gltf-validator is missing: scripts/setup.sh installs it");
-    QProcess node;
-    node.start("node", {web + "/validate.mjs", glb_});
-    QVERIFY(node.waitForFinished(120000));
-    const QJsonObject report = QJsonDocument::fromJson(node.readAllStandardOutput()).object();
-    QVERIFY2(node.exitCode() == 0, QJsonDocument(report).toJson().constData());
+    QVERIFY2(QFileInfo::exists(test::webFolder() + "/node_modules/gltf-validator"), "gltf-validator is missing: scripts/setup.sh installs it");
+    const QJsonObject report = test::validateGltf(glb_);
+    QVERIFY2(!report.contains("failure"), qPrintable(report["failure"].toString()));
     QCOMPARE(report["errors"].toInt(), 0);
     const QJsonObject info = report["info"].toObject();
     QVERIFY(info["hasMorphTargets"].toBool());
@@ -271,12 +268,8 @@ class TestExport : public QObject {
     const auto run = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--out", vrm,
                                        "--author", "Avatara tests"});
     QVERIFY2(run.code == 0, run.err.constData());
-    const QString web = QString::fromStdString(test::sourcePath("tests/web"));
-    QProcess validator;
-    validator.start("node", {web + "/validate.mjs", vrm});
-    QVERIFY(validator.waitForFinished(120000));
-    const QJsonObject report = QJsonDocument::fromJson(validator.readAllStandardOutput()).object();
-    QVERIFY2(validator.exitCode() == 0 && report["errors"].toInt() == 0, QJsonDocument(report).toJson().constData());
+    const QJsonObject report = test::validateGltf(vrm);
+    QVERIFY2(!report.contains("failure") && report["errors"].toInt() == 0, QJsonDocument(report).toJson().constData());
     QVERIFY(report["info"].toObject()["extensionsUsed"].toArray().contains("VRMC_vrm"));
 
     tinygltf::Model model;
@@ -293,16 +286,9 @@ class TestExport : public QObject {
                                                  {"near", 0.1}, {"far", 10}}},
                           {"shots", QJsonArray{QJsonObject{{"out", shots.filePath("neutral.png")}},
                                                QJsonObject{{"out", shots.filePath("aa.png")}, {"expressions", QJsonObject{{"aa", 1.0}}}}}}};
-    QFile jobFile(shots.filePath("job.json"));
-    QVERIFY(jobFile.open(QIODevice::WriteOnly));
-    jobFile.write(QJsonDocument(job).toJson());
-    jobFile.close();
-    QProcess node;
-    node.start("node", {web + "/screenshot.mjs", jobFile.fileName()});
-    QVERIFY(node.waitForFinished(300000));
-    const QByteArray printed = node.readAllStandardOutput();
-    QVERIFY2(node.exitCode() == 0, (printed + node.readAllStandardError()).constData());
-    const QJsonObject found = QJsonDocument::fromJson(printed).object()["vrm"].toObject();
+    const QJsonObject printed = test::renderInBrowser(shots.path(), job);
+    QVERIFY2(!printed.contains("failure"), qPrintable(printed["failure"].toString()));
+    const QJsonObject found = printed["vrm"].toObject();
     QCOMPARE(found["meta"].toObject()["version"].toString(), QString("1"));  // three-vrm read it as VRM 1.0
     QCOMPARE(found["meta"].toObject()["authors"].toArray().first().toString(), QString("Avatara tests"));
     QStringList bones;

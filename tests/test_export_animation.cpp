@@ -16,8 +16,6 @@
 
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
-#include "motiondb/clip_import.h"
-#include "plugins/assimp/assimp_clip_importer.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/gltf/gltf_export.h"
 #include "plugins/gltf/performance_animation.h"
@@ -29,7 +27,9 @@
 #include "runtime/pipeline/schedule.h"
 #include "runtime/pipeline/scheduler.h"
 #include "runtime/player/performance_player.h"
+#include "fixtures/motion_database.h"
 #include "test_support.h"
+#include "web_support.h"
 
 using namespace avatara;
 
@@ -162,17 +162,10 @@ class TestExportAnimation : public QObject {
     face_ = std::move(*face);
 
     // Gestures from the real captures: a greeting wave and an offer, spliced on their words.
-    auto db = motiondb::Database::create(dir_.filePath("gestures.db").toStdString(), "makehuman", avatar_->rig()->skeleton,
-                                         avatar_->jointMaps());
-    QVERIFY(db.ok());
-    const io::ClipImporters importers = plugins::clipImporters();
-    for (const char* name : {"rest.xml", "wave.xml", "offer.xml"}) {
-      auto clip = motiondb::clipFromFile(*db, test::sourcePath(std::string("samples/motions/") + name), importers);
-      QVERIFY2(clip.ok(), clip.ok() ? "" : clip.error().message.c_str());
-      QVERIFY(db->importClip(*clip).ok());
-    }
-    QVERIFY(db->buildGraph({}).ok());
-    auto library = motiondb::DatabaseUnitLibrary::load(*db);
+    motiondb::Database db = test::makeDatabase(dir_.filePath("gestures.db"));
+    test::importGestures(db, {"rest.xml", "wave.xml", "offer.xml"});
+    if (QTest::currentTestFailed()) return;
+    auto library = motiondb::DatabaseUnitLibrary::load(db);
     QVERIFY(library.ok());
 
     auto engine = plugins::EspeakEngine::create();
@@ -211,12 +204,8 @@ class TestExportAnimation : public QObject {
   }
 
   void theKhronosValidatorFindsNoError() {
-    const QString web = QString::fromStdString(test::sourcePath("tests/web"));
-    QProcess node;
-    node.start("node", {web + "/validate.mjs", glb_});
-    QVERIFY(node.waitForFinished(120000));
-    const QJsonObject report = QJsonDocument::fromJson(node.readAllStandardOutput()).object();
-    QVERIFY2(node.exitCode() == 0 && report["errors"].toInt() == 0, QJsonDocument(report).toJson().constData());
+    const QJsonObject report = test::validateGltf(glb_);
+    QVERIFY2(!report.contains("failure") && report["errors"].toInt() == 0, QJsonDocument(report).toJson().constData());
     QCOMPARE(report["info"].toObject()["animationCount"].toInt(), 1);
   }
 

@@ -20,6 +20,7 @@
 #include "runtime/pipeline/scheduler.h"
 #include "runtime/player/performance_player.h"
 #include "test_support.h"
+#include "web_support.h"
 
 using namespace avatara;
 
@@ -83,21 +84,11 @@ QJsonArray vec(glm::vec3 v) { return QJsonArray{v.x, v.y, v.z}; }
 // Renders `shots` of the file in three.js in Chromium from `camera` (tests/web/screenshot.mjs);
 // returns what it printed, or fails the test.
 QJsonObject shootInBrowser(const QString& dir, const QString& glb, const render::Camera& camera, const QJsonArray& shots) {
-  const QString web = QString::fromStdString(test::sourcePath("tests/web"));
   const QJsonObject job{{"file", glb}, {"width", kSize}, {"height", kSize}, {"background", vec(kBackground)},
                         {"camera", QJsonObject{{"eye", vec(camera.eye)}, {"target", vec(camera.target)}, {"fov", camera.verticalFovDegrees},
                                                {"near", camera.nearPlane}, {"far", camera.farPlane}}},
                         {"shots", shots}};
-  QFile jobFile(dir + "/job.json");
-  if (!jobFile.open(QIODevice::WriteOnly)) return {};
-  jobFile.write(QJsonDocument(job).toJson());
-  jobFile.close();
-  QProcess node;
-  node.start("node", {web + "/screenshot.mjs", jobFile.fileName()});
-  node.waitForFinished(300000);
-  const QByteArray printed = node.readAllStandardOutput();
-  QJsonObject result = QJsonDocument::fromJson(printed).object();
-  if (node.exitCode() != 0) result["failure"] = QString::fromUtf8(printed + node.readAllStandardError());
+  const QJsonObject result = test::renderInBrowser(dir, job);
   // AVATARA_KEEP_PICTURES=DIR keeps both renders of every shot, to look at.
   if (qEnvironmentVariableIsSet("AVATARA_KEEP_PICTURES")) {
     const QString keep = qEnvironmentVariable("AVATARA_KEEP_PICTURES");
@@ -134,8 +125,7 @@ class TestExportBrowser : public QObject {
 
  private slots:
   void threeJsShowsWhatAvataraShows() {
-    const QString web = QString::fromStdString(test::sourcePath("tests/web"));
-    QVERIFY2(QFileInfo::exists(web + "/node_modules/puppeteer-core"), "puppeteer-core is missing: scripts/setup.sh installs it");
+    QVERIFY2(QFileInfo::exists(test::webFolder() + "/node_modules/puppeteer-core"), "puppeteer-core is missing: scripts/setup.sh installs it");
     QVERIFY2(QFileInfo::exists("/usr/bin/chromium"), "chromium is missing: scripts/setup.sh installs it");
     render::GuiSession gui;
     auto avatar = test::loadAvatarFile(test::sampleAvatarPath());

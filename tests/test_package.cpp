@@ -14,12 +14,10 @@
 #include <xxhash.h>
 
 #include "cli_support.h"
-#include "motiondb/clip_import.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
 #include "motiondb/sqlite.h"
 #include "package/package.h"
-#include "plugins/assimp/assimp_clip_importer.h"
 #include "plugins/assimp/assimp_importer.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "runtime/body/rig.h"
@@ -32,6 +30,7 @@
 #include "runtime/pipeline/schedule.h"
 #include "runtime/pipeline/scheduler.h"
 #include "runtime/player/performance_player.h"
+#include "fixtures/motion_database.h"
 #include "test_support.h"
 
 using namespace avatara;
@@ -68,17 +67,12 @@ class TestPackage : public QObject {
  private slots:
   void initTestCase() {
     // The motion database: rest, a wave and an offer, from the sample captures.
-    auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
-    QVERIFY(avatar.ok());
     db_ = dir_.filePath("gestures.db");
-    auto db = motiondb::Database::create(db_.toStdString(), "makehuman", avatar->rig()->skeleton, avatar->jointMaps());
-    QVERIFY(db.ok());
-    for (const char* name : {"rest.xml", "wave.xml", "offer.xml"}) {
-      auto clip = motiondb::clipFromFile(*db, test::sourcePath(std::string("samples/motions/") + name), plugins::clipImporters());
-      QVERIFY(clip.ok());
-      QVERIFY(db->importClip(*clip).ok());
+    {
+      motiondb::Database db = test::makeDatabase(db_);
+      test::importGestures(db, {"rest.xml", "wave.xml", "offer.xml"});
+      if (QTest::currentTestFailed()) return;
     }
-    QVERIFY(db->buildGraph({}).ok());
 
     package_ = dir_.filePath("sample.avatara");
     const auto run = test::runAvatara({"export", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--motion-db", db_,

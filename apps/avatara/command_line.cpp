@@ -9,7 +9,6 @@
 #include "package/package.h"
 #include "plugins/assimp/assimp_importer.h"
 #include "runtime/core/data_path.h"
-#include "runtime/core/mounted_files.h"
 #include "runtime/model/avatar_description.h"
 
 namespace avatara::cli {
@@ -119,8 +118,7 @@ std::optional<int> loadAvatarFlag(const std::string& command, const Flags& flags
 
 std::optional<std::string> motionDatabaseFlag(const Flags& flags, const model::Avatar& avatar) {
   if (auto given = flags.get("motion-db")) return given;
-  const std::filesystem::path packaged = avatar.description.parent_path() / package::kMotionDatabaseEntry;
-  if (package::isPackageFile(avatar.description.parent_path()) && isFileOrEntry(packaged)) return packaged.string();
+  if (auto packaged = package::packagedMotionDatabase(avatar.description.parent_path())) return packaged->string();
   return std::nullopt;
 }
 

@@ -80,11 +80,11 @@ Result<model::Avatar> loadAvatarFile(const std::string& file);
 // flag is missing, the failure when the file does not load.
 std::optional<int> loadAvatarFlag(const std::string& command, const Flags& flags, std::optional<model::Avatar>& avatar);
 
-// Progress of long work on stderr: a line rewritten in place on a terminal, a line per quarter
-// otherwise (logs stay readable).
 // The motion database to gesture from: --motion-db, or the one an .avatara package carries.
 std::optional<std::string> motionDatabaseFlag(const Flags& flags, const model::Avatar& avatar);
 
+// Progress of long work on stderr: a line rewritten in place on a terminal, a line per quarter
+// otherwise (logs stay readable).
 void reportProgress(const std::string& what, std::size_t done, std::size_t total);
 
 // Prints "avatara <command>: message" to stderr and returns kExitFailure.

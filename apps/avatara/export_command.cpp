@@ -8,8 +8,6 @@
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/package_report.h"
 #include "apps/avatara/performance.h"
-#include "motiondb/database.h"
-#include "motiondb/database_unit_library.h"
 #include "package/package.h"
 #include "plugins/assimp/assimp_importer.h"
 #include "plugins/espeak/espeak_engine.h"
@@ -18,7 +16,6 @@
 #include "plugins/gltf/performance_animation.h"
 #include "plugins/gltf/talking_head.h"
 #include "runtime/core/atomic_file.h"
-#include "runtime/core/number.h"
 #include "runtime/player/performance_player.h"
 #include "runtime/speech/tts_engine.h"
 #include "runtime/core/json_writer.h"
@@ -41,10 +38,8 @@ std::vector<FlagSpec> exportFlags() {
   // A sentence to add as the file's animation: the flags of `say`.
   for (const FlagSpec& f : kPerformanceFlags)
     if (f.name != "avatar") flags.push_back(f);
-  flags.push_back({"motion-db", "FILE", "a motion database (avatara db): packed into an .avatara; for a sentence, its gestures are spliced onto the body"});
-  flags.push_back({"still", "", "no eye movements, accents, breathing or sway of their own in the animation"});
-  flags.push_back({"no-blinks", "", "no blinks in the animation"});
-  flags.push_back({"seed", "N", "another seed for the blinks and eye movements (default 1)"});
+  // How it is played; --motion-db is packed into an .avatara too.
+  flags.insert(flags.end(), kPlayingFlags.begin(), kPlayingFlags.end());
   flags.push_back({"json", "", "print what was written, every morph target and how it was made, and the linear-blend error"});
   return flags;
 }
@@ -86,9 +81,7 @@ struct SpokenSentence {
 std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar, const face::FaceModel* face, SpokenSentence& out) {
   auto request = performanceRequest(flags);
   if (!request) return usageError("export", request.error().message);
-  std::uint32_t seed = 1;
-  if (auto given = flags.get("seed"))
-    if (!parseNumber(*given, seed)) return usageError("export", "--seed takes a whole number, got '" + *given + "'");
+  if (auto checked = playingOptions(flags, 0.0); !checked) return usageError("export", checked.error().message);
   auto engine = plugins::EspeakEngine::create();
   if (!engine) return fail("export", engine.error().message);
   auto scheduler = pipeline::Scheduler::create(avatar, **engine, *request);
@@ -97,19 +90,8 @@ std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar
   auto job = (*scheduler)->wait();
   if (!job) return fail("export", job.error().message);
   printWarnings("export", job->warnings);
-  const player::PerformanceOptions options{.audioDuration = job->audio->duration(), .blinks = !flags.has("no-blinks"),
-                                           .life = !flags.has("still"), .seed = seed};
-  out.performance.emplace(avatar, face, *job->schedule, options);
-  if (auto db = motionDatabaseFlag(flags, avatar)) {
-    auto database = motiondb::Database::open(*db);
-    if (!database) return fail("export", database.error().message);
-    auto library = motiondb::DatabaseUnitLibrary::load(*database);
-    if (!library) return fail("export", library.error().message);
-    auto realised = out.performance->realiseGestures(**library);
-    if (!realised) return fail("export", realised.error().message);
-    for (const std::string& function : (*realised)->skipped)
-      std::cerr << "avatara export: warning: " << *db << " has no unit for '" << function << "'; that gesture is left out\n";
-  }
+  out.performance.emplace(avatar, face, *job->schedule, *playingOptions(flags, job->audio->duration()));
+  if (auto exit = spliceGestures("export", flags, avatar, *out.performance)) return *exit;
   out.speech = delayedSpeech(*job->audio, out.performance->lead());
   out.fps = request->framesPerSecond;
   return std::nullopt;
@@ -117,7 +99,7 @@ std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar
 
 // The avatar and everything it names, as one .avatara package (package/package.h).
 int exportPackage(const Flags& flags, const std::string& out) {
-  for (const char* name : {"text", "script", "lang", "config", "mode", "fps", "still", "no-blinks", "seed", "author", "licence"})
+  for (const char* name : {"text", "script", "lang", "config", "mode", "fps", "still", "no-blinks", "seed", "blink-seed", "author", "licence"})
     if (flags.has(name)) return usageError("export", std::string("--") + name + " is not for a package");
   // Loaded first: a description that does not load is not packed.
   std::optional<model::Avatar> avatar;
@@ -158,7 +140,7 @@ int runExport(const std::vector<std::string>& args) {
   for (const char* name : {"author", "licence"})
     if (flags.has(name) && !vrm) return usageError("export", std::string("--") + name + " is for a VRM's meta: give --format vrm");
   if (format == "avatara") return exportPackage(flags, *out);
-  for (const char* name : {"motion-db", "lang", "config", "mode", "fps", "still", "no-blinks", "seed"})
+  for (const char* name : {"motion-db", "lang", "config", "mode", "fps", "still", "no-blinks", "seed", "blink-seed"})
     if (flags.has(name) && !spoken) return usageError("export", std::string("--") + name + " is for a sentence: give --text or --script");
 
   std::optional<model::Avatar> avatar;
@@ -196,7 +178,7 @@ int runExport(const std::vector<std::string>& args) {
     if (auto written = writeFileAtomically(timings, gltf::talkingHeadJson(*sampled)); !written) return fail("export", written.error().message);
   }
   gltf::VrmMeta meta;
-  meta.authors = {flags.get("author").value_or("Avatara")};
+  if (auto author = flags.get("author")) meta.authors = {*author};
   if (auto licence = flags.get("licence")) meta.licenseUrl = *licence;
   if (vrm) options.vrm = &meta;
   auto written = gltf::writeGlb(*avatar, face ? &*face : nullptr, glb, options);

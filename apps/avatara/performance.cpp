@@ -2,7 +2,10 @@
 
 #include <iostream>
 
+#include "motiondb/database.h"
+#include "motiondb/database_unit_library.h"
 #include "motiondb/schema.h"
+#include "runtime/core/number.h"
 #include "plugins/opencc/opencc_scripts.h"
 
 namespace avatara::cli {
@@ -36,6 +39,37 @@ Result<pipeline::ScheduleRequest> performanceRequest(const Flags& flags) {
   if (scripts) r.chineseScripts = *scripts;
   else std::cerr << "avatara: warning: " << scripts.error().message << "\n";
   return r;
+}
+
+const std::vector<FlagSpec> kPlayingFlags = {
+    {"motion-db", "FILE", "a motion database (avatara db) to gesture from: the schedule's gestures are spliced onto the body (default: the one an .avatara package holds)"},
+    {"no-blinks", "", "do not blink (the avatar blinks about 17 times a minute otherwise)"},
+    {"still", "", "no eye movements, accents, breathing or sway of their own (the script's behaviours only)"},
+    {"seed", "N", "another seed for the blinks, eye movements and accents (default 1; the same seed, the same performance)"},
+    {"blink-seed", "N", "the same as --seed (kept for scripts that use it)"},
+};
+
+Result<player::PerformanceOptions> playingOptions(const Flags& flags, double audioDuration) {
+  player::PerformanceOptions options{.audioDuration = audioDuration, .blinks = !flags.has("no-blinks"), .life = !flags.has("still")};
+  for (const char* name : {"blink-seed", "seed"})
+    if (auto seed = flags.get(name))
+      if (!parseNumber(*seed, options.seed)) return Error{std::string("--") + name + " takes a whole number, got '" + *seed + "'"};
+  return options;
+}
+
+std::optional<int> spliceGestures(const std::string& command, const Flags& flags, const model::Avatar& avatar,
+                                  player::PerformancePlayer& performance) {
+  const auto db = motionDatabaseFlag(flags, avatar);
+  if (!db) return std::nullopt;
+  auto database = motiondb::Database::open(*db);
+  if (!database) return fail(command, database.error().message);
+  auto library = motiondb::DatabaseUnitLibrary::load(*database);
+  if (!library) return fail(command, library.error().message);
+  auto realised = performance.realiseGestures(**library);
+  if (!realised) return fail(command, realised.error().message);
+  for (const std::string& function : (*realised)->skipped)
+    std::cerr << "avatara " << command << ": warning: " << *db << " has no unit for '" << function << "'; that gesture is left out\n";
+  return std::nullopt;
 }
 
 void printWarnings(const std::string& command, const std::vector<std::string>& warnings) {

@@ -6,10 +6,7 @@
 #include "apps/avatara/camera_file.h"
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/performance.h"
-#include "runtime/core/number.h"
 #include "runtime/core/xml_text.h"
-#include "motiondb/database.h"
-#include "motiondb/database_unit_library.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_video.h"
 #include "render/contact_sheet.h"
@@ -29,17 +26,13 @@ namespace {
 
 std::vector<FlagSpec> sayFlags() {
   std::vector<FlagSpec> flags = kPerformanceFlags;
+  flags.insert(flags.end(), kPlayingFlags.begin(), kPlayingFlags.end());
   flags.push_back({"out", "FILE.mp4", "the video with sound"});
   flags.push_back({"wav", "FILE.wav", "also write the speech alone"});
   flags.push_back({"schedule", "FILE.xml|FILE.json", "also write the schedule (control protocol, or JSON)"});
   flags.push_back({"view", "face|bust|body", "camera preset (default face; body shows the gestures)"});
-  flags.push_back({"motion-db", "FILE", "a motion database (avatara db) to gesture from: the schedule's gestures are spliced onto the body (default: the one an .avatara package holds)"});
   flags.push_back({"size", "WxH", "frame size (default 640x640)"});
   flags.push_back({"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front; 90: its left side)"});
-  flags.push_back({"no-blinks", "", "do not blink (the avatar blinks about 17 times a minute otherwise)"});
-  flags.push_back({"still", "", "no eye movements, accents, breathing or sway of their own (the script's behaviours only)"});
-  flags.push_back({"seed", "N", "another seed for the blinks, eye movements and accents (default 1; the same seed, the same video)"});
-  flags.push_back({"blink-seed", "N", "the same as --seed (kept for scripts that use it)"});
   flags.push_back({"strokes", "FILE.png", "also draw each gesture at its stroke, labelled, on one sheet (with --motion-db)"});
   flags.push_back({"snapshot", "FILE.png", "also draw one frame of the performance, at --at (the video's middle otherwise)"});
   flags.push_back({"at", "SECONDS", "the snapshot's time from the video's start (an exported animation's clock)"});
@@ -76,10 +69,8 @@ int runSay(const std::vector<std::string>& args) {
   if (flags.has("at") && !snapshot) return usageError("say", "--at is the time of a --snapshot");
   double at = -1.0;
   if (!numberFlag(flags, "at", 0.0, 3600.0, at)) return usageError("say", "--at must be seconds from the video's start, 0..3600");
-  std::uint32_t blinkSeed = 1;
-  for (const char* name : {"blink-seed", "seed"})
-    if (auto seed = flags.get(name))
-      if (!parseNumber(*seed, blinkSeed)) return usageError("say", std::string("--") + name + " takes a whole number, got '" + *seed + "'");
+  // Checked before anything is spoken; the speech's length comes later.
+  if (auto checked = playingOptions(flags, 0.0); !checked) return usageError("say", checked.error().message);
   const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("say", "--view must be face, bust or body");
   const auto size = parseSize(flags.get("size").value_or("640x640"));
@@ -114,19 +105,8 @@ int runSay(const std::vector<std::string>& args) {
   printWarnings("say", job->warnings);
   const speech::Speech& spoken = *job->audio;
 
-  player::PerformanceOptions options{.audioDuration = spoken.duration(), .blinks = !flags.has("no-blinks"),
-                                      .life = !flags.has("still"), .seed = blinkSeed};
-  player::PerformancePlayer performance(*avatar, &*face, *job->schedule, options);
-  if (auto db = motionDatabaseFlag(flags, *avatar)) {
-    auto database = motiondb::Database::open(*db);
-    if (!database) return fail("say", database.error().message);
-    auto library = motiondb::DatabaseUnitLibrary::load(*database);
-    if (!library) return fail("say", library.error().message);
-    auto realised = performance.realiseGestures(**library);
-    if (!realised) return fail("say", realised.error().message);
-    for (const std::string& function : (*realised)->skipped)
-      std::cerr << "avatara say: warning: " << *db << " has no unit for '" << function << "'; that gesture is left out\n";
-  }
+  player::PerformancePlayer performance(*avatar, &*face, *job->schedule, *playingOptions(flags, spoken.duration()));
+  if (auto exit = spliceGestures("say", flags, *avatar, performance)) return *exit;
   const io::ExportSubject subject{.schedule = job->schedule.get(), .bodyLanguage = performance.bodyLanguage(),
                                   .language = request->language, .sampleRate = spoken.sampleRate};
   if (auto path = flags.get("schedule"))

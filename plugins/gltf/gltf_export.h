@@ -22,7 +22,7 @@ namespace avatara::gltf {
 // with it. VRM requires a name, at least one author and a licence.
 struct VrmMeta {
   std::string name;                  // default: the avatar's name
-  std::vector<std::string> authors;  // at least one
+  std::vector<std::string> authors{"Avatara"};  // at least one
   std::string version;
   std::string copyright;
   std::string licenseUrl = "https://vrm.dev/licenses/1.0/";

@@ -353,20 +353,21 @@ std::vector<float> channelWeights(const BakedTargets& baked, const face::FaceRig
     for (const auto& s : steps[c])
       if ((s.first > 0.0f) == (v > 0.0f)) side.push_back(s);
     std::sort(side.begin(), side.end(), [](const auto& a, const auto& b) { return std::fabs(a.first) < std::fabs(b.first); });
-    float below = 0.0f;  // the step under v, and its target (none: the rest)
+    // Between the step below v (the rest at first) and the one above it.
+    float below = 0.0f;
     std::optional<std::size_t> belowTarget;
+    bool placed = false;
     for (const auto& [value, target] : side) {
       if (std::fabs(v) <= std::fabs(value)) {
         const float share = (v - below) / (value - below);
         weights[target] += share;
         if (belowTarget) weights[*belowTarget] += 1.0f - share;
-        belowTarget.reset();
-        below = value;
+        placed = true;
         break;
       }
       below = value, belowTarget = target;
     }
-    if (belowTarget) weights[*belowTarget] += 1.0f;  // beyond the last step (cannot be, clamped)
+    if (!placed && belowTarget) weights[*belowTarget] += 1.0f;  // past the last step (the clamp keeps v within it)
   }
   return weights;
 }
@@ -384,26 +385,26 @@ void blendTargets(const model::Avatar& avatar, const BakedTargets& baked, const 
   }
 }
 
+double largestDistanceMillimetres(const model::Avatar& avatar, const model::AvatarFrame& a, const model::AvatarFrame& b) {
+  double worst = 0.0;
+  for (std::size_t m = 0; m < a.meshes.size(); ++m)
+    for (std::size_t v = 0; v < a.meshes[m].positions.size(); ++v)
+      worst = std::max(worst, double(glm::distance(a.meshes[m].positions[v], b.meshes[m].positions[v])));
+  return worst * 1000.0 * double(avatar.metresPerUnit);
+}
+
 std::vector<BlendError> measureBlendError(const model::Avatar& avatar, const face::FaceModel& face, const BakedTargets& baked) {
   std::vector<BlendError> errors;
-  const model::AvatarFrame rest = model::restFrame(avatar);
-  model::AvatarFrame frame = rest;
+  model::AvatarFrame frame = model::restFrame(avatar), blended = frame;
   std::map<std::string, std::size_t> byName;
   for (std::size_t t = 0; t < baked.recipes.size(); ++t) byName[baked.recipes[t].name] = t;
 
   // The largest distance between the avatar's frame and the rest plus the weighted targets.
-  const auto compare = [&](const std::vector<std::pair<std::size_t, float>>& weights) {
-    double worst = 0.0;
-    for (std::size_t m = 0; m < rest.meshes.size(); ++m) {
-      std::vector<glm::vec3> blended = rest.meshes[m].positions;
-      for (const auto& [t, w] : weights) {
-        const MeshDelta& d = baked.deltas[t][m];
-        for (std::size_t i = 0; i < d.vertices.size(); ++i) blended[d.vertices[i]] += w * d.positions[i];
-      }
-      for (std::size_t v = 0; v < blended.size(); ++v)
-        worst = std::max(worst, double(glm::distance(blended[v], frame.meshes[m].positions[v])));
-    }
-    return worst * 1000.0 * double(avatar.metresPerUnit);
+  const auto compare = [&](const std::vector<std::pair<std::size_t, float>>& sparse) {
+    std::vector<float> weights(baked.recipes.size(), 0.0f);
+    for (const auto& [t, w] : sparse) weights[t] = w;
+    blendTargets(avatar, baked, weights, blended);
+    return largestDistanceMillimetres(avatar, frame, blended);
   };
 
   face::FaceBlend blend(face.rig, face.bound);

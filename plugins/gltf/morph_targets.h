@@ -87,6 +87,9 @@ std::vector<float> channelWeights(const BakedTargets& baked, const face::FaceRig
 void blendTargets(const model::Avatar& avatar, const BakedTargets& baked, const std::vector<float>& weights,
                   model::AvatarFrame& frame);
 
+// The largest distance between the same vertex in two frames of the avatar, in millimetres.
+double largestDistanceMillimetres(const model::Avatar& avatar, const model::AvatarFrame& a, const model::AvatarFrame& b);
+
 // How far linear blending of the baked targets strays from the muscle face: for each visemes
 // and expression at `weight` (the jaw turns and the clamps are not linear), and for each viseme
 // spoken with a smile; the largest vertex error in millimetres.

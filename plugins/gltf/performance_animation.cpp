@@ -44,11 +44,7 @@ std::vector<double> faceErrorPerFrame(const model::Avatar& avatar, const face::F
   for (std::size_t i = 0; i < sampled.poses.size(); ++i) {
     face::evaluate(avatar, face.rig, sampled.poses[i], own);
     blendTargets(avatar, baked, sampled.weights[i], blended);
-    double worst = 0.0;
-    for (std::size_t m = 0; m < own.meshes.size(); ++m)
-      for (std::size_t v = 0; v < own.meshes[m].positions.size(); ++v)
-        worst = std::max(worst, double(glm::distance(own.meshes[m].positions[v], blended.meshes[m].positions[v])));
-    errors.push_back(worst * 1000.0 * double(avatar.metresPerUnit));
+    errors.push_back(largestDistanceMillimetres(avatar, own, blended));
   }
   return errors;
 }

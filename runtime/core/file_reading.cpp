@@ -19,11 +19,12 @@ std::string describeBytes(std::size_t bytes) {
 
 Result<std::string> readFileBounded(const std::filesystem::path& path, std::size_t maxBytes, std::string_view kind) {
   const std::string name = path.string();
+  const std::string tooLarge = "is larger than the " + describeBytes(maxBytes) + " Avatara accepts for " + std::string(kind) +
+                               " (docs/limits.md)";
   // An entry of a package is read from the package.
   bool underMount = false;
   if (auto entry = readMountedFile(path, &underMount)) {
-    if (entry->size() > maxBytes)
-      return errorAt(name, "is larger than the " + describeBytes(maxBytes) + " Avatara accepts for " + std::string(kind) + " (docs/limits.md)");
+    if (entry->size() > maxBytes) return errorAt(name, tooLarge);
     return std::move(*entry);
   }
   if (underMount) return errorAt(name, "is not in the package");
@@ -40,8 +41,6 @@ Result<std::string> readFileBounded(const std::filesystem::path& path, std::size
   struct stat info {};
   if (::fstat(fd, &info) != 0) return errorAt(name, std::string("cannot read: ") + std::strerror(errno));
   if (S_ISDIR(info.st_mode)) return errorAt(name, "is a folder, not " + std::string(kind));
-  const std::string tooLarge = "is larger than the " + describeBytes(maxBytes) + " Avatara accepts for " + std::string(kind) +
-                               " (docs/limits.md)";
   std::string text;
   if (S_ISREG(info.st_mode)) {
     if (std::size_t(info.st_size) > maxBytes) return errorAt(name, tooLarge);

@@ -24,22 +24,6 @@ std::string key(const fs::path& path) {
   return fs::absolute(path, ec).lexically_normal().generic_string();
 }
 
-}  // namespace
-
-void mountFiles(const fs::path& root, std::shared_ptr<const FileSource> source) {
-  Mounts& m = mounts();
-  std::lock_guard lock(m.mutex);
-  m.byRoot[key(root)] = std::move(source);
-}
-
-void unmountFiles(const fs::path& root) {
-  Mounts& m = mounts();
-  std::lock_guard lock(m.mutex);
-  m.byRoot.erase(key(root));
-}
-
-namespace {
-
 // Calls `use` with the entry's bytes (or null) under the lock; false if `path` is under no mount.
 template <class Use>
 bool withEntry(const fs::path& path, Use use) {
@@ -61,6 +45,12 @@ bool withEntry(const fs::path& path, Use use) {
 }
 
 }  // namespace
+
+void mountFiles(const fs::path& root, std::shared_ptr<const FileSource> source) {
+  Mounts& m = mounts();
+  std::lock_guard lock(m.mutex);
+  m.byRoot[key(root)] = std::move(source);
+}
 
 std::optional<std::string> readMountedFile(const fs::path& path, bool* underMount) {
   std::optional<std::string> bytes;

@@ -24,7 +24,6 @@ class FileSource {
 // Mounts `source` at `root` (made absolute and lexically normal), replacing any source there.
 // Mounts last for the process: what an avatar names is read whenever it is needed.
 void mountFiles(const std::filesystem::path& root, std::shared_ptr<const FileSource> source);
-void unmountFiles(const std::filesystem::path& root);
 
 // The bytes of `path` if it names an entry under a mount (a copy: a source may be replaced by a
 // later mount of the same root); nothing if it is under no mount or names no entry there.
