@@ -55,15 +55,6 @@ AvatarDrawable::~AvatarDrawable() = default;
 Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar& avatar) {
   release();
   gl_ = &gl;
-  for (const bool cutout : {false, true}) {
-    auto program = std::make_unique<QOpenGLShaderProgram>();
-    if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
-        !program->addShaderFromSourceCode(QOpenGLShader::Fragment, QString::fromStdString(shaders::avatarFragment(cutout))) ||
-        !program->link())
-      return Error{"cannot build the avatar shader: " + program->log().toStdString()};
-    (cutout ? cutout_ : opaque_) = std::move(program);
-  }
-
   // One GPU mesh per avatar mesh, in the order frames list them.
   for (std::size_t i = 0; const model::MeshInstance* mesh = avatar.meshAt(i); ++i) {
     meshes_.emplace_back();
@@ -71,6 +62,22 @@ Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar
   }
   bakeOcclusion(avatar);
   return success();
+}
+
+Result<const AvatarDrawable::Programs*> AvatarDrawable::programsFor(const FragmentPaint& paint) {
+  const std::string paintCode = paintShader(paint);
+  if (auto found = programs_.find(paintCode); found != programs_.end()) return &found->second;
+  Programs made;
+  for (const bool cutout : {false, true}) {
+    auto program = std::make_unique<QOpenGLShaderProgram>();
+    if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
+        !program->addShaderFromSourceCode(QOpenGLShader::Fragment,
+                                          QString::fromStdString(shaders::avatarFragment(cutout, paintCode))) ||
+        !program->link())
+      return Error{"cannot build the avatar shader: " + program->log().toStdString()};
+    (cutout ? made.cutout : made.opaque) = std::move(program);
+  }
+  return &programs_.emplace(paintCode, std::move(made)).first->second;
 }
 
 Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu) {
@@ -137,10 +144,17 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   makeBuffer(gpu.restBuffer, 5, 3, wedgeBytes, wedgePositions.data(), GL_STATIC_DRAW);
   makeBuffer(gpu.restNormalBuffer, 6, 3, wedgeBytes, wedgeNormals.data(), GL_STATIC_DRAW);
   gpu.pixelPaint = fragmentPaint(avatar, instance);
+  AVATARA_TRY(programs, programsFor(gpu.pixelPaint));
+  gpu.programs = programs;
   gpu.regionPaint = vertexPaint(avatar, instance, gpu.pixelPaint.regionIds);
   std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
   for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgePaint[w] = gpu.regionPaint[gpu.wedgeVertex[w]];
   makeBuffer(gpu.paintBuffer, 4, 4, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data(), GL_STATIC_DRAW);
+  // The region bits as floats, which hold them exactly (at most FragmentPaint::kMaxRegions).
+  const std::vector<std::uint32_t> reach = paintReach(gpu.pixelPaint, instance);
+  std::vector<float> wedgeReach(gpu.wedgeVertex.size());
+  for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgeReach[w] = float(reach[gpu.wedgeVertex[w]]);
+  makeBuffer(gpu.paintReachBuffer, 7, 1, static_cast<GLsizeiptr>(wedgeReach.size() * sizeof(float)), wedgeReach.data(), GL_STATIC_DRAW);
   gl.glGenBuffers(1, &gpu.indexBuffer);
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
   gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
@@ -276,18 +290,6 @@ void AvatarDrawable::drawWireframe(const Camera& camera, float aspect, const glm
 
 void AvatarDrawable::draw(const Camera& camera, float aspect) { drawWith(camera, aspect, glm::vec4(0.0f)); }
 
-void AvatarDrawable::setPixelPaint(QOpenGLShaderProgram& program, const FragmentPaint& paint) {
-  auto& gl = *gl_;
-  gl.glUniform1i(program.uniformLocation("uPaintRegions"), GLint(paint.regions.size()));
-  if (paint.regions.empty()) return;
-  gl.glUniform4iv(program.uniformLocation("uPaintRegion"), GLsizei(paint.regions.size()), glm::value_ptr(paint.regions[0]));
-  gl.glUniform3fv(program.uniformLocation("uPaintColour"), GLsizei(paint.colours.size()), glm::value_ptr(paint.colours[0]));
-  gl.glUniform4iv(program.uniformLocation("uPaintGroup"), GLsizei(paint.groups.size()), glm::value_ptr(paint.groups[0]));
-  gl.glUniform4iv(program.uniformLocation("uPaintKind"), GLsizei(paint.kinds.size()), glm::value_ptr(paint.kinds[0]));
-  gl.glUniform4fv(program.uniformLocation("uPaintA"), GLsizei(paint.a.size()), glm::value_ptr(paint.a[0]));
-  gl.glUniform4fv(program.uniformLocation("uPaintB"), GLsizei(paint.b.size()), glm::value_ptr(paint.b[0]));
-}
-
 void AvatarDrawable::setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat) {
   auto& gl = *gl_;
   program.bind();
@@ -304,16 +306,23 @@ void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec
   gl.glEnable(GL_DEPTH_TEST);
   gl.glDisable(GL_CULL_FACE);  // MakeHuman-style meshes are seen from inside at the lips
   // Opaque materials first, so that the cutouts behind them fail the depth test.
+  std::vector<QOpenGLShaderProgram*> prepared;  // programs given this draw's camera
+  QOpenGLShaderProgram* bound = nullptr;
   for (const bool cutout : {false, true}) {
-    QOpenGLShaderProgram& program = cutout ? *cutout_ : *opaque_;
-    bool bound = false;
     for (GpuMesh& gpu : meshes_) {
+      QOpenGLShaderProgram& program = cutout ? *gpu.programs->cutout : *gpu.programs->opaque;
       for (const MaterialGroup& group : gpu.groups) {
         if (group.cutout != cutout) continue;
-        if (!bound) setCamera(program, camera, aspect, flat);
-        bound = true;
+        if (bound != &program) {
+          if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
+            setCamera(program, camera, aspect, flat);
+            prepared.push_back(&program);
+          } else {
+            program.bind();
+          }
+          bound = &program;
+        }
         gl.glBindVertexArray(gpu.vao);
-        setPixelPaint(program, gpu.pixelPaint);
         const model::Material fallback;
         const model::Material& m = group.material ? *group.material : fallback;
         const glm::vec3 albedo = glm::pow(glm::clamp(m.diffuse, 0.0f, 1.0f), glm::vec3(2.2f));
@@ -331,8 +340,8 @@ void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec
         if (group.texture) group.texture->release(0);
       }
     }
-    if (bound) program.release();
   }
+  if (bound) bound->release();
   gl.glBindVertexArray(0);
 }
 
@@ -341,14 +350,13 @@ void AvatarDrawable::release() {
     for (GpuMesh& gpu : meshes_) {
       gl_->glDeleteVertexArrays(1, &gpu.vao);
       unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.exposureBuffer,
-                            gpu.paintBuffer, gpu.restBuffer, gpu.restNormalBuffer, gpu.indexBuffer};
+                            gpu.paintBuffer, gpu.restBuffer, gpu.restNormalBuffer, gpu.paintReachBuffer, gpu.indexBuffer};
       gl_->glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     }
   }
   meshes_.clear();
   textures_.clear();
-  opaque_.reset();
-  cutout_.reset();
+  programs_.clear();
 }
 
 }  // namespace avatara::render

@@ -4,6 +4,7 @@
 // Works in any current OpenGL 3.3 core context: offscreen or an editor viewport.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -58,13 +59,19 @@ class AvatarDrawable {
     QOpenGLTexture* texture = nullptr;
     bool cutout = false;  // the texture has transparent texels: drawn with the discarding shader
   };
+  // The shader's two variants, made for one paint of regions (paintShader's code).
+  struct Programs {
+    std::unique_ptr<QOpenGLShaderProgram> opaque, cutout;
+  };
+
   struct GpuMesh {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
     std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
     std::vector<glm::vec4> regionPaint;      // per vertex: the painted regions, under any overlay
     FragmentPaint pixelPaint;                // the painted regions weighed per pixel instead
+    const Programs* programs = nullptr;      // the shaders that weigh them
     unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, paintBuffer = 0, indexBuffer = 0;
-    unsigned restBuffer = 0, restNormalBuffer = 0;
+    unsigned restBuffer = 0, restNormalBuffer = 0, paintReachBuffer = 0;
     std::vector<MaterialGroup> groups;
   };
 
@@ -78,10 +85,10 @@ class AvatarDrawable {
   };
   const Texture* textureFor(const model::Material& material, std::string& problem);
   void setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat);
-  void setPixelPaint(QOpenGLShaderProgram& program, const FragmentPaint& paint);
+  Result<const Programs*> programsFor(const FragmentPaint& paint);
 
   QOpenGLFunctions_3_3_Core* gl_ = nullptr;
-  std::unique_ptr<QOpenGLShaderProgram> opaque_, cutout_;
+  std::map<std::string, Programs> programs_;  // by the paint's shader code: meshes without paint share one
   std::vector<GpuMesh> meshes_;
   std::vector<Texture> textures_;
 };

@@ -10,6 +10,7 @@ layout(location = 3) in float aExposure;
 layout(location = 4) in vec4 aPaint;
 layout(location = 5) in vec3 aRest;        // the rest position and normal: painted regions
 layout(location = 6) in vec3 aRestNormal;  // are weighed on them, per pixel
+layout(location = 7) in float aPaintReach;  // bits of the painted regions that may reach (paintReach)
 
 uniform mat4 uView;
 uniform mat4 uProjection;
@@ -21,8 +22,10 @@ centroid out float vExposure;
 centroid out vec4 vPaint;
 out vec3 vRest;
 out vec3 vRestNormal;
+flat out int vPaintReach;
 
 void main() {
+  vPaintReach = int(aPaintReach + 0.5);
   vRest = aRest;
   vRestNormal = aRestNormal;
   vExposure = aExposure;
@@ -46,6 +49,7 @@ in vec2 vUv;
 centroid in float vExposure;
 in vec3 vRest;
 in vec3 vRestNormal;
+flat in int vPaintReach;  // the provoking vertex's: a superset of the regions reaching the triangle
 centroid in vec4 vPaint;
 
 uniform vec3 uAlbedo;  // the material's diffuse colour in linear light
@@ -57,53 +61,15 @@ uniform bool uHasTexture;
 uniform sampler2D uTexture;
 uniform mat3 uGrade;  // the material's colour grade of its texture, in sRGB (identity: none)
 uniform vec4 uFlat;  // alpha > 0: one flat colour (wireframes), no lighting
-// Painted regions weighed per pixel (render/region_paint.h): regions → groups → shapes.
-uniform int uPaintRegions;
-uniform ivec4 uPaintRegion[8];   // first group, group count
-uniform vec3 uPaintColour[8];    // linear light
-uniform ivec4 uPaintGroup[24];   // first shape, shape count, excludes
-uniform ivec4 uPaintKind[48];    // 0 box, 1 sphere, 2 ellipsoid, 3 half-space, 4 facing
-uniform vec4 uPaintA[48];        // a, radius (the facing's least cosine)
-uniform vec4 uPaintB[48];        // b, falloff
 
-// model::RegionShape::weight, for one pixel's rest position p and rest normal n.
-float shapeWeight(int i, vec3 p, vec3 n) {
-  int kind = uPaintKind[i].x;
-  vec3 a = uPaintA[i].xyz, b = uPaintB[i].xyz;
-  float d;
-  if (kind == 0) {
-    vec3 outside = max(max(a - p, p - b), vec3(0.0));
-    vec3 lo = a - p, hi = p - b;
-    d = length(outside) + min(0.0, max(max(max(lo.x, hi.x), max(lo.y, hi.y)), max(lo.z, hi.z)));
-  } else if (kind == 1) {
-    d = length(p - a) - uPaintA[i].w;
-  } else if (kind == 2) {
-    d = (length((p - a) / b) - 1.0) * min(b.x, min(b.y, b.z));
-  } else if (kind == 3) {
-    d = dot(p - a, normalize(b));
-  } else {
-    d = uPaintA[i].w - dot(n, normalize(b));
-  }
-  float falloff = uPaintB[i].w;
-  if (d <= 0.0) return 1.0;
-  if (falloff <= 0.0 || d >= falloff) return 0.0;
-  return 1.0 - smoothstep(0.0, falloff, d);
+// Helpers of the painted regions' code (render/region_paint.h, paintShader), which follows.
+float boxDistance(vec3 p, vec3 a, vec3 b) {
+  vec3 outside = max(max(a - p, p - b), vec3(0.0));
+  vec3 lo = a - p, hi = p - b;
+  return length(outside) + min(0.0, max(max(max(lo.x, hi.x), max(lo.y, hi.y)), max(lo.z, hi.z)));
 }
 
-vec3 paintRegions(vec3 albedo) {
-  vec3 n = normalize(vRestNormal);
-  for (int r = 0; r < uPaintRegions; ++r) {
-    float included = 0.0, excluded = 0.0;
-    for (int g = uPaintRegion[r].x; g < uPaintRegion[r].x + uPaintRegion[r].y; ++g) {
-      float w = uPaintGroup[g].y > 0 ? 1.0 : 0.0;
-      for (int s = uPaintGroup[g].x; s < uPaintGroup[g].x + uPaintGroup[g].y; ++s) w = min(w, shapeWeight(s, vRest, n));
-      if (uPaintGroup[g].z != 0) excluded = max(excluded, w);
-      else included = max(included, w);
-    }
-    albedo = mix(albedo, uPaintColour[r], included * (1.0 - excluded));
-  }
-  return albedo;
-}
+// PAINT_REGIONS
 
 out vec4 fragColor;
 
@@ -170,8 +136,11 @@ void main() {
 // before it runs, and under Mesa's llvmpipe that early test is most of what keeps hidden
 // surfaces cheap; so only materials whose texture has transparent texels get the CUTOUT
 // variant, and they are drawn after everything opaque.
-std::string avatarFragment(bool cutout) {
-  return std::string("#version 330 core\n") + (cutout ? "#define CUTOUT\n" : "") + kAvatarFragment;
+std::string avatarFragment(bool cutout, const std::string& paintRegions) {
+  std::string source = kAvatarFragment;
+  const std::string mark = "// PAINT_REGIONS\n";
+  source.replace(source.find(mark), mark.size(), paintRegions);
+  return std::string("#version 330 core\n") + (cutout ? "#define CUTOUT\n" : "") + source;
 }
 
 }  // namespace avatara::render::shaders

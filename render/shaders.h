@@ -8,7 +8,8 @@ namespace avatara::render::shaders {
 
 extern const char* const kAvatarVertex;
 // With `cutout`, texels of alpha < 0.5 are discarded but for the key light's glint (the
-// cornea); without, the shader never discards.
-std::string avatarFragment(bool cutout);
+// cornea); without, the shader never discards. `paintRegions` is the GLSL of
+// `vec3 paintRegions(vec3 albedo)` (render/region_paint.h, paintShader).
+std::string avatarFragment(bool cutout, const std::string& paintRegions);
 
 }  // namespace avatara::render::shaders

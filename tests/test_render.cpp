@@ -10,6 +10,7 @@
 #include "render/frame_recorder.h"
 #include "render/frame_sink.h"
 #include "render/offscreen_renderer.h"
+#include "render/region_paint.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar_frame.h"
 #include "test_support.h"
@@ -129,6 +130,73 @@ class TestRender : public QObject {
     for (std::size_t i = 1; i + 1 < edge.size(); ++i) worst = std::max(worst, std::abs(edge[i - 1] - 2 * edge[i] + edge[i + 1]));
     qInfo("the brow's upper edge over %zu columns: at most %d px off its neighbours' line", edge.size(), worst);
     QVERIFY(worst <= 1);
+  }
+
+  // The shader weighs a painted region only on triangles whose corners carry its bit
+  // (paintReach); a triangle the region paints anywhere must have it on every corner, or a
+  // piece of eyebrow would vanish. Checked on the sample's regions and on a box, a sphere and
+  // a facing shape added to the skin, sampling each triangle densely as the rasteriser would.
+  void paintIsWeighedWhereverARegionReaches() {
+    model::Avatar avatar = avatar_;
+    model::Part* head = nullptr;
+    for (model::Part& part : avatar.parts)
+      for (const model::Region& region : part.geometry.regions)
+        if (region.id == "lips") head = &part;
+    QVERIFY(head);
+    const model::Region lips = *avatar.findRegion("lips");
+    auto addRegion = [&](const std::string& id, model::RegionShape shape) {
+      model::Region region;
+      region.id = id;
+      region.mesh = lips.mesh;
+      region.material = lips.material;
+      region.definition.include.push_back({{std::move(shape)}});
+      head->geometry.regions.push_back(std::move(region));
+      head->render.paintedRegions.push_back(id);
+    };
+    model::RegionShape box;
+    box.a = {0.02f, 1.50f, 0.05f}, box.b = {0.05f, 1.53f, 0.2f}, box.falloff = 0.004f;
+    addRegion("test_box", box);
+    model::RegionShape sphere;
+    sphere.kind = model::RegionShape::Kind::Sphere;
+    sphere.a = avatar.findLandmark("nose_tip")->position, sphere.radius = 0.008f;
+    addRegion("test_sphere", sphere);
+    model::RegionShape facing;
+    facing.kind = model::RegionShape::Kind::Facing;
+    facing.b = {0.0f, 1.0f, 0.0f}, facing.radius = 0.97f, facing.falloff = 0.02f;
+    addRegion("test_facing", facing);
+
+    const model::MeshInstance& skin = *avatar.findMesh(lips.mesh);
+    const render::FragmentPaint paint = render::fragmentPaint(avatar, skin);
+    QCOMPARE(int(paint.regions.size()), 7);  // lips, mouth, two brows and the three above
+    const std::vector<std::uint32_t> reach = render::paintReach(paint, skin);
+    const geometry::Mesh& mesh = skin.mesh;
+    for (std::size_t r = 0; r < paint.regions.size(); ++r) {
+      const model::RegionDefinition& definition = avatar.findRegion(paint.regionIds[r])->definition;
+      std::size_t painted = 0, missed = 0;
+      for (const auto& t : mesh.triangles) {
+        bool paints = false;
+        constexpr int kSteps = 8;
+        for (int i = 0; i <= kSteps && !paints; ++i)
+          for (int j = 0; i + j <= kSteps && !paints; ++j) {
+            const float u = float(i) / kSteps, v = float(j) / kSteps, w = 1.0f - u - v;
+            const glm::vec3 p = w * mesh.positions[t[0]] + u * mesh.positions[t[1]] + v * mesh.positions[t[2]];
+            const glm::vec3 n = glm::normalize(w * mesh.normals[t[0]] + u * mesh.normals[t[1]] + v * mesh.normals[t[2]]);
+            paints = definition.weight(p, n, 0) > 0.0f;
+          }
+        if (!paints) continue;
+        ++painted;
+        for (int c = 0; c < 3; ++c) missed += ((reach[t[c]] >> r) & 1u) == 0;
+      }
+      QVERIFY2(painted > 0, qPrintable(QString::fromStdString(paint.regionIds[r]) + " paints nothing"));
+      QVERIFY2(missed == 0, qPrintable(QString("%1: %2 corners of the %3 triangles it paints lack its bit")
+                                           .arg(QString::fromStdString(paint.regionIds[r])).arg(missed).arg(painted)));
+    }
+    // And it prunes: the regions of the sample reach a small part of the skin.
+    const render::FragmentPaint sample = render::fragmentPaint(avatar_, skin);
+    const std::vector<std::uint32_t> sampleReach = render::paintReach(sample, skin);
+    const auto reached = std::count_if(sampleReach.begin(), sampleReach.end(), [](std::uint32_t bits) { return bits != 0; });
+    qInfo("the sample's painted regions reach %td of the skin's %zu vertices", reached, sampleReach.size());
+    QVERIFY(reached > 0 && reached * 20 < std::ptrdiff_t(sampleReach.size()));
   }
 
   void silhouetteIsSymmetric() {
