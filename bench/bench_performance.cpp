@@ -137,12 +137,14 @@ void BM_VideoEncodeThroughPngFiles(benchmark::State& state) {
   for (auto _ : state) {
     auto sink = orExit(render::pngFolder(folder));
     for (std::size_t f = 0; f < kEncodedFrames; ++f) orExit(sink->write(images[f % images.size()]));
+    orExit(sink->finish());  // the frames appear in the folder only now
     const std::string command = "ffmpeg -nostdin -y -loglevel error -framerate 30 -i '" + (folder / "frame_%05d.png").string() +
                                 "' -c:v libx264 -preset medium -pix_fmt yuv420p -f mp4 '" + out.string() + "'";
     if (std::system(command.c_str()) != 0) {
       state.SkipWithError("ffmpeg failed");
       return;
     }
+    fs::remove_all(folder);
   }
   state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations() * kEncodedFrames), benchmark::Counter::kIsRate);
 }

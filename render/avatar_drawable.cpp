@@ -64,20 +64,21 @@ Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar
   return success();
 }
 
-Result<const AvatarDrawable::Programs*> AvatarDrawable::programsFor(const FragmentPaint& paint) {
-  const std::string paintCode = paintShader(paint);
-  if (auto found = programs_.find(paintCode); found != programs_.end()) return &found->second;
-  Programs made;
-  for (const bool cutout : {false, true}) {
-    auto program = std::make_unique<QOpenGLShaderProgram>();
-    if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
-        !program->addShaderFromSourceCode(QOpenGLShader::Fragment,
-                                          QString::fromStdString(shaders::avatarFragment(cutout, paintCode))) ||
-        !program->link())
-      return Error{"cannot build the avatar shader: " + program->log().toStdString()};
-    (cutout ? made.cutout : made.opaque) = std::move(program);
+Result<QOpenGLShaderProgram*> AvatarDrawable::programFor(const GpuMesh& mesh, const MaterialGroup& group) {
+  const shaders::FragmentVariant variant{group.texture != nullptr, group.cutout, mesh.vertexPaint};
+  auto& program = programs_[{variant, mesh.paintCode}];
+  if (program) return program.get();
+  auto made = std::make_unique<QOpenGLShaderProgram>();
+  if (!made->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
+      !made->addShaderFromSourceCode(QOpenGLShader::Fragment,
+                                     QString::fromStdString(shaders::avatarFragment(variant, mesh.paintCode))) ||
+      !made->link()) {
+    std::string log = made->log().toStdString();
+    programs_.erase({variant, mesh.paintCode});
+    return Error{"cannot build the avatar shader: " + log};
   }
-  return &programs_.emplace(paintCode, std::move(made)).first->second;
+  program = std::move(made);
+  return program.get();
 }
 
 Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu) {
@@ -144,9 +145,9 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   makeBuffer(gpu.restBuffer, 5, 3, wedgeBytes, wedgePositions.data(), GL_STATIC_DRAW);
   makeBuffer(gpu.restNormalBuffer, 6, 3, wedgeBytes, wedgeNormals.data(), GL_STATIC_DRAW);
   gpu.pixelPaint = fragmentPaint(avatar, instance);
-  AVATARA_TRY(programs, programsFor(gpu.pixelPaint));
-  gpu.programs = programs;
+  gpu.paintCode = paintShader(gpu.pixelPaint);
   gpu.regionPaint = vertexPaint(avatar, instance, gpu.pixelPaint.regionIds);
+  gpu.vertexPaint = std::any_of(gpu.regionPaint.begin(), gpu.regionPaint.end(), [](const glm::vec4& p) { return p.a > 0.0f; });
   std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
   for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgePaint[w] = gpu.regionPaint[gpu.wedgeVertex[w]];
   makeBuffer(gpu.paintBuffer, 4, 4, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data(), GL_STATIC_DRAW);
@@ -254,6 +255,7 @@ void AvatarDrawable::setOverlay(std::size_t mesh, std::span<const glm::vec4> col
   GpuMesh& gpu = meshes_[mesh];
   const bool clear = colours.size() != gpu.regionPaint.size();
   std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
+  gpu.vertexPaint = false;
   for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) {
     const std::uint32_t v = gpu.wedgeVertex[w];
     const glm::vec4 under = gpu.regionPaint[v];
@@ -264,13 +266,14 @@ void AvatarDrawable::setOverlay(std::size_t mesh, std::span<const glm::vec4> col
       wedgePaint[w] = glm::vec4(glm::mix(glm::vec3(under), glm::vec3(over), over.a / std::max(over.a, under.a)),
                                 std::max(over.a, under.a));
     }
+    gpu.vertexPaint = gpu.vertexPaint || wedgePaint[w].a > 0.0f;
   }
   gl_->glBindBuffer(GL_ARRAY_BUFFER, gpu.paintBuffer);
   gl_->glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data());
   gl_->glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void AvatarDrawable::drawWireframe(const Camera& camera, float aspect, const glm::vec4& colour) {
+Status AvatarDrawable::drawWireframe(const Camera& camera, float aspect, const glm::vec4& colour) {
   auto& gl = *gl_;
   // Lines drawn a little toward the viewer, so that they win the depth test against the
   // surface they lie on and lose it against surfaces in front.
@@ -281,14 +284,15 @@ void AvatarDrawable::drawWireframe(const Camera& camera, float aspect, const glm
   gl.glEnable(GL_BLEND);
   gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   gl.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-  drawWith(camera, aspect, colour);
+  const Status drawn = drawWith(camera, aspect, colour);
   gl.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.glDisable(GL_BLEND);
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   gl.glDisable(GL_POLYGON_OFFSET_LINE);
+  return drawn;
 }
 
-void AvatarDrawable::draw(const Camera& camera, float aspect) { drawWith(camera, aspect, glm::vec4(0.0f)); }
+Status AvatarDrawable::draw(const Camera& camera, float aspect) { return drawWith(camera, aspect, glm::vec4(0.0f)); }
 
 void AvatarDrawable::setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat) {
   auto& gl = *gl_;
@@ -301,7 +305,7 @@ void AvatarDrawable::setCamera(QOpenGLShaderProgram& program, const Camera& came
   program.setUniformValue("uTexture", 0);
 }
 
-void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec4& flat) {
+Status AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec4& flat) {
   auto& gl = *gl_;
   gl.glEnable(GL_DEPTH_TEST);
   gl.glDisable(GL_CULL_FACE);  // MakeHuman-style meshes are seen from inside at the lips
@@ -310,9 +314,15 @@ void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec
   QOpenGLShaderProgram* bound = nullptr;
   for (const bool cutout : {false, true}) {
     for (GpuMesh& gpu : meshes_) {
-      QOpenGLShaderProgram& program = cutout ? *gpu.programs->cutout : *gpu.programs->opaque;
       for (const MaterialGroup& group : gpu.groups) {
         if (group.cutout != cutout) continue;
+        auto made = programFor(gpu, group);
+        if (!made) {
+          if (bound) bound->release();
+          gl.glBindVertexArray(0);
+          return made.error();
+        }
+        QOpenGLShaderProgram& program = **made;
         if (bound != &program) {
           if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
             setCamera(program, camera, aspect, flat);
@@ -331,7 +341,6 @@ void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec
         program.setUniformValue("uShininess", m.shininess);
         program.setUniformValue("uWrap", m.wrap);
         program.setUniformValue("uOcclusion", m.occlusion);
-        program.setUniformValue("uHasTexture", group.texture != nullptr);
         const glm::mat3 grade = model::colourGrade(m.hue, m.saturation);
         gl.glUniformMatrix3fv(program.uniformLocation("uGrade"), 1, GL_FALSE, glm::value_ptr(grade));
         if (group.texture) group.texture->bind(0);
@@ -343,6 +352,7 @@ void AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::vec
   }
   if (bound) bound->release();
   gl.glBindVertexArray(0);
+  return success();
 }
 
 void AvatarDrawable::release() {

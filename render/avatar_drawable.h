@@ -14,6 +14,7 @@
 #include <glm/vec4.hpp>
 
 #include "render/region_paint.h"
+#include "render/shaders.h"
 #include "runtime/core/result.h"
 
 class QOpenGLFunctions_3_3_Core;
@@ -43,9 +44,9 @@ class AvatarDrawable {
   bool created() const { return gl_ != nullptr; }
   // Nothing happens before create().
   void update(const model::AvatarFrame& frame);
-  void draw(const Camera& camera, float aspect);
+  Status draw(const Camera& camera, float aspect);
   // The mesh's edges in one flat colour, over what draw() left (the editor's wireframe).
-  void drawWireframe(const Camera& camera, float aspect, const glm::vec4& colour);
+  Status drawWireframe(const Camera& camera, float aspect, const glm::vec4& colour);
   // Colours laid over a mesh's vertices (one per vertex; alpha 0 leaves a vertex alone), e.g.
   // a muscle's influence or a region's weights; an empty span takes the overlay off.
   void setOverlay(std::size_t mesh, std::span<const glm::vec4> colours);
@@ -59,23 +60,19 @@ class AvatarDrawable {
     QOpenGLTexture* texture = nullptr;
     bool cutout = false;  // the texture has transparent texels: drawn with the discarding shader
   };
-  // The shader's two variants, made for one paint of regions (paintShader's code).
-  struct Programs {
-    std::unique_ptr<QOpenGLShaderProgram> opaque, cutout;
-  };
-
   struct GpuMesh {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
     std::vector<glm::vec3> staging;          // positions then normals, gathered per wedge
     std::vector<glm::vec4> regionPaint;      // per vertex: the painted regions, under any overlay
     FragmentPaint pixelPaint;                // the painted regions weighed per pixel instead
-    const Programs* programs = nullptr;      // the shaders that weigh them
+    std::string paintCode;                   // paintShader's GLSL of them
+    bool vertexPaint = false;                // some vertex is painted (a region's or an overlay's)
     unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, paintBuffer = 0, indexBuffer = 0;
     unsigned restBuffer = 0, restNormalBuffer = 0, paintReachBuffer = 0;
     std::vector<MaterialGroup> groups;
   };
 
-  void drawWith(const Camera& camera, float aspect, const glm::vec4& flat);
+  Status drawWith(const Camera& camera, float aspect, const glm::vec4& flat);
   Status createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu);
   void bakeOcclusion(const model::Avatar& avatar);
   struct Texture {
@@ -85,10 +82,12 @@ class AvatarDrawable {
   };
   const Texture* textureFor(const model::Material& material, std::string& problem);
   void setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat);
-  Result<const Programs*> programsFor(const FragmentPaint& paint);
+  // The shader for a group of a mesh, made on first use.
+  Result<QOpenGLShaderProgram*> programFor(const GpuMesh& mesh, const MaterialGroup& group);
 
   QOpenGLFunctions_3_3_Core* gl_ = nullptr;
-  std::map<std::string, Programs> programs_;  // by the paint's shader code: meshes without paint share one
+  // By variant and paint code: meshes alike (no painted regions, no texture) share one.
+  std::map<std::pair<shaders::FragmentVariant, std::string>, std::unique_ptr<QOpenGLShaderProgram>> programs_;
   std::vector<GpuMesh> meshes_;
   std::vector<Texture> textures_;
 };

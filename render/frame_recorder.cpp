@@ -5,13 +5,14 @@
 
 namespace avatara::render {
 
-Status recordFrames(OffscreenRenderer& renderer, const Camera& camera, const Timeline& timeline, const FrameSource& source,
+Status recordFrames(OffscreenRenderer& renderer, const Camera& camera, const DrawOptions& draw, const Timeline& timeline,
+                    const FrameSource& source,
                     model::AvatarFrame& frame, FrameSink& sink, const RecordingProgress& progress,
                     const RecordingCancelled& cancelled) {
   for (std::size_t f = 0; f < timeline.frames; ++f) {
     if (cancelled && cancelled()) return Error{"the recording was cancelled"};
     source(timeline.timeOf(f), frame);
-    AVATARA_TRY(image, renderer.render(frame, camera));
+    AVATARA_TRY(image, renderer.render(frame, camera, draw));
     AVATARA_CHECK(sink.write(image));
     if (progress) progress(f + 1, timeline.frames);
   }

@@ -7,13 +7,23 @@
 #include <functional>
 
 #include "render/camera.h"
+#include "render/offscreen_renderer.h"
 #include "runtime/core/result.h"
 #include "runtime/fwd.h"
 
 namespace avatara::render {
 
 class FrameSink;
-class OffscreenRenderer;
+
+// How videos are smoothed unless asked otherwise: the post-process, which under llvmpipe costs
+// a third of what 4x multisampling does for a picture between the two (bench_render; the
+// numbers are in docs/performance.md).
+inline constexpr DrawOptions::Antialias kVideoAntialias = DrawOptions::Antialias::PostProcess;
+inline DrawOptions videoDrawOptions() {
+  DrawOptions draw;
+  draw.antialias = kVideoAntialias;
+  return draw;
+}
 
 struct Timeline {
   double start = 0.0;  // time of frame 0
@@ -32,7 +42,8 @@ using RecordingCancelled = std::function<bool()>;
 // `frame` is the storage the source fills (model::restFrame of the loaded avatar). The sink is
 // finished after the last frame; an error at any frame stops the recording and is returned, as
 // does a cancel — the sink then is not finished, so a file sink leaves no output.
-Status recordFrames(OffscreenRenderer& renderer, const Camera& camera, const Timeline& timeline, const FrameSource& source,
+Status recordFrames(OffscreenRenderer& renderer, const Camera& camera, const DrawOptions& draw, const Timeline& timeline,
+                    const FrameSource& source,
                     model::AvatarFrame& frame, FrameSink& sink, const RecordingProgress& progress = {},
                     const RecordingCancelled& cancelled = {});
 

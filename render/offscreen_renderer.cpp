@@ -12,10 +12,12 @@
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLShaderProgram>
 #include <QOpenGLVersionFunctionsFactory>
 #include <QSurfaceFormat>
 
 #include "render/avatar_drawable.h"
+#include "render/shaders.h"
 #include "render/virtual_display.h"
 #include "runtime/model/avatar_frame.h"
 
@@ -28,12 +30,16 @@ struct OffscreenRenderer::Impl {
   QOpenGLFunctions_3_3_Core* gl = nullptr;
   std::unique_ptr<QOpenGLFramebufferObject> multisampled;  // only with options.samples > 0
   std::unique_ptr<QOpenGLFramebufferObject> resolved;      // what is read back
+  std::unique_ptr<QOpenGLFramebufferObject> unsmoothed;    // drawn into before the post-process (made when first needed)
+  std::unique_ptr<QOpenGLShaderProgram> postAntialias;
+  unsigned emptyVao = 0;                                    // the full-screen triangle needs no buffers, but a VAO
   std::vector<std::uint8_t> readback;                      // rows bottom to top, as OpenGL gives them
   AvatarDrawable drawable;
 
   Status makeFramebuffers() {
     const QSize size(options.width, options.height);
     multisampled.reset();
+    unsmoothed.reset();
     if (options.samples > 0) {
       QOpenGLFramebufferObjectFormat msFormat;
       msFormat.setAttachment(QOpenGLFramebufferObject::Depth);
@@ -51,6 +57,50 @@ struct OffscreenRenderer::Impl {
     return success();
   }
 
+  // The single-sampled picture, bilinearly sampled and clamped for the post-process.
+  Status makeUnsmoothed() {
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::Depth);
+    format.setInternalTextureFormat(GL_RGBA8);
+    unsmoothed = std::make_unique<QOpenGLFramebufferObject>(QSize(options.width, options.height), format);
+    if (!unsmoothed->isValid()) return Error{"cannot create the framebuffer to smooth"};
+    gl->glBindTexture(GL_TEXTURE_2D, unsmoothed->texture());
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl->glBindTexture(GL_TEXTURE_2D, 0);
+    return success();
+  }
+
+  Status makePostAntialias() {
+    auto program = std::make_unique<QOpenGLShaderProgram>();
+    if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kFullScreenVertex) ||
+        !program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaders::kPostAntialiasFragment) || !program->link())
+      return Error{"cannot build the antialiasing shader: " + program->log().toStdString()};
+    postAntialias = std::move(program);
+    gl->glGenVertexArrays(1, &emptyVao);
+    return success();
+  }
+
+  // From `unsmoothed` into `resolved`.
+  void smooth() {
+    resolved->bind();
+    gl->glViewport(0, 0, options.width, options.height);
+    gl->glDisable(GL_DEPTH_TEST);
+    postAntialias->bind();
+    postAntialias->setUniformValue("uPicture", 0);
+    postAntialias->setUniformValue("uTexel", 1.0f / float(options.width), 1.0f / float(options.height));
+    gl->glActiveTexture(GL_TEXTURE0);
+    gl->glBindTexture(GL_TEXTURE_2D, unsmoothed->texture());
+    gl->glBindVertexArray(emptyVao);
+    gl->glDrawArrays(GL_TRIANGLES, 0, 3);
+    gl->glBindVertexArray(0);
+    gl->glBindTexture(GL_TEXTURE_2D, 0);
+    postAntialias->release();
+    resolved->release();
+  }
+
   // glReadPixels into `readback`: the picture with its rows bottom to top.
   void read(GLenum order) {
     readback.resize(static_cast<std::size_t>(options.width) * options.height * 4);
@@ -63,12 +113,22 @@ struct OffscreenRenderer::Impl {
   ~Impl() {
     if (context.makeCurrent(&surface)) {
       drawable.release();
+      postAntialias.reset();
+      if (emptyVao) gl->glDeleteVertexArrays(1, &emptyVao);
+      unsmoothed.reset();
       multisampled.reset();
       resolved.reset();
       context.doneCurrent();
     }
   }
 };
+
+std::optional<DrawOptions::Antialias> antialiasFromString(const std::string& text) {
+  if (text == "multisample") return DrawOptions::Antialias::Multisample;
+  if (text == "post-process") return DrawOptions::Antialias::PostProcess;
+  if (text == "none") return DrawOptions::Antialias::None;
+  return std::nullopt;
+}
 
 OffscreenRenderer::OffscreenRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 OffscreenRenderer::~OffscreenRenderer() = default;
@@ -107,10 +167,10 @@ Status OffscreenRenderer::load(const model::Avatar& avatar) {
   return impl_->drawable.create(*impl_->gl, avatar);
 }
 
-Status OffscreenRenderer::draw(const model::AvatarFrame& frame, const Camera& camera) {
+Status OffscreenRenderer::draw(const model::AvatarFrame& frame, const Camera& camera, const DrawOptions& options) {
   if (!impl_->drawable.created()) return Error{"no avatar was loaded into the renderer to draw"};
   upload(frame);
-  return drawUploaded(camera);
+  return drawUploaded(camera, options);
 }
 
 void OffscreenRenderer::upload(const model::AvatarFrame& frame) {
@@ -124,20 +184,27 @@ void OffscreenRenderer::setOverlay(std::size_t mesh, std::span<const glm::vec4> 
 }
 
 Status OffscreenRenderer::drawUploaded(const Camera& camera, const DrawOptions& draw) {
-  auto& gl = *impl_->gl;
-  if (!impl_->context.makeCurrent(&impl_->surface)) return Error{"lost the OpenGL context"};
-  QOpenGLFramebufferObject* target =
-      draw.antialias && impl_->multisampled ? impl_->multisampled.get() : impl_->resolved.get();
+  Impl& impl = *impl_;
+  auto& gl = *impl.gl;
+  if (!impl.context.makeCurrent(&impl.surface)) return Error{"lost the OpenGL context"};
+  using Antialias = DrawOptions::Antialias;
+  const bool smoothing = draw.antialias == Antialias::PostProcess;
+  if (smoothing && !impl.unsmoothed) AVATARA_CHECK(impl.makeUnsmoothed());
+  if (smoothing && !impl.postAntialias) AVATARA_CHECK(impl.makePostAntialias());
+  QOpenGLFramebufferObject* target = smoothing ? impl.unsmoothed.get()
+                                     : draw.antialias == Antialias::Multisample && impl.multisampled ? impl.multisampled.get()
+                                                                                                    : impl.resolved.get();
   target->bind();
-  gl.glViewport(0, 0, impl_->options.width, impl_->options.height);
+  gl.glViewport(0, 0, impl.options.width, impl.options.height);
   gl.glClearColor(draw.background.r, draw.background.g, draw.background.b, 1.0f);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const float aspect = float(impl_->options.width) / float(impl_->options.height);
-  impl_->drawable.draw(camera, aspect);
-  if (draw.wireframe) impl_->drawable.drawWireframe(camera, aspect, *draw.wireframe);
+  const float aspect = float(impl.options.width) / float(impl.options.height);
+  Status drawn = impl.drawable.draw(camera, aspect);
+  if (drawn && draw.wireframe) drawn = impl.drawable.drawWireframe(camera, aspect, *draw.wireframe);
   target->release();
-  if (target != impl_->resolved.get())
-    QOpenGLFramebufferObject::blitFramebuffer(impl_->resolved.get(), target);
+  AVATARA_CHECK(drawn);
+  if (smoothing) impl.smooth();
+  else if (target != impl.resolved.get()) QOpenGLFramebufferObject::blitFramebuffer(impl.resolved.get(), target);
   return success();
 }
 
@@ -176,8 +243,8 @@ Status OffscreenRenderer::resize(int width, int height) {
   return impl_->makeFramebuffers();
 }
 
-Result<Image> OffscreenRenderer::render(const model::AvatarFrame& frame, const Camera& camera) {
-  AVATARA_CHECK(draw(frame, camera));
+Result<Image> OffscreenRenderer::render(const model::AvatarFrame& frame, const Camera& camera, const DrawOptions& options) {
+  AVATARA_CHECK(draw(frame, camera, options));
   return readImage();
 }
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -29,12 +30,19 @@ struct RenderOptions {
 };
 
 struct DrawOptions {
-  // Through the multisampled framebuffer; false draws without it (when speed matters more).
-  bool antialias = true;
+  // How edges are smoothed. Multisample draws through the multisampled framebuffer (none
+  // without RenderOptions::samples); PostProcess draws single-sampled and then smooths the
+  // picture's edges (shaders::kPostAntialiasFragment), at a fraction of multisampling's cost
+  // under a software renderer; None leaves the stairs.
+  enum class Antialias { None, Multisample, PostProcess };
+  Antialias antialias = Antialias::Multisample;
   // A soft studio grey: light enough to read the dark hair and inner mouth against it.
   glm::vec3 background{0.23f, 0.25f, 0.28f};
   std::optional<glm::vec4> wireframe;  // the meshes' edges over the surface, in this colour
 };
+
+// "multisample", "post-process" or "none", as the command line's --antialias takes them.
+std::optional<DrawOptions::Antialias> antialiasFromString(const std::string& text);
 
 class OffscreenRenderer {
  public:
@@ -46,9 +54,9 @@ class OffscreenRenderer {
   // Uploads meshes, textures and material groups; the avatar must outlive the renderer's use.
   Status load(const model::Avatar& avatar);
   // Draws a frame of the loaded avatar; the image is read back only when asked for.
-  Status draw(const model::AvatarFrame& frame, const Camera& camera);
+  Status draw(const model::AvatarFrame& frame, const Camera& camera, const DrawOptions& options = {});
   Image readImage();
-  Result<Image> render(const model::AvatarFrame& frame, const Camera& camera);
+  Result<Image> render(const model::AvatarFrame& frame, const Camera& camera, const DrawOptions& options = {});
 
   // The same in steps, for a view that draws one pose many times (orbiting, overlays):
   // upload a pose once, then draw it as often as needed.

@@ -57,7 +57,6 @@ uniform vec3 uSpecular;
 uniform float uShininess;
 uniform float uWrap;
 uniform float uOcclusion;
-uniform bool uHasTexture;
 uniform sampler2D uTexture;
 uniform mat3 uGrade;  // the material's colour grade of its texture, in sRGB (identity: none)
 uniform vec4 uFlat;  // alpha > 0: one flat colour (wireframes), no lighting
@@ -93,7 +92,8 @@ void main() {
   vec3 v = normalize(-vViewPosition);
 
   vec3 albedo = uAlbedo;
-  if (uHasTexture) {
+#ifdef TEXTURED
+  {
     vec4 texel = texture(uTexture, vUv);
 #ifdef CUTOUT
     // Transparent texels (the cornea over the iris) show only the key light's glint.
@@ -108,11 +108,14 @@ void main() {
     albedo = texel.rgb;  // an sRGB texture: sampled in linear light
     albedo = pow(clamp(uGrade * pow(albedo, vec3(1.0 / 2.2)), 0.0, 1.0), vec3(2.2));
   }
+#endif
   albedo = paintRegions(albedo);
   // Regions painted per vertex (vertex lists, painted weights) and the editor's overlays.
   // Clamped: at the silhouette of a triangle, multisampling evaluates attributes a little
   // outside it, where a steep paint gradient would overshoot.
+#ifdef VERTEX_PAINT
   albedo = mix(albedo, clamp(vPaint.rgb, 0.0, 1.0), clamp(vPaint.a, 0.0, 1.0));
+#endif
 
   vec3 color = vec3(0.0);
   color += light(n, v, normalize(vec3(-0.45, 0.55, 0.70)), vec3(1.00, 0.95, 0.88) * 1.05, albedo);
@@ -132,15 +135,67 @@ void main() {
 )";
 }  // namespace
 
-// The fragment shader has two variants. A shader that may discard cannot have its depth tested
-// before it runs, and under Mesa's llvmpipe that early test is most of what keeps hidden
-// surfaces cheap; so only materials whose texture has transparent texels get the CUTOUT
-// variant, and they are drawn after everything opaque.
-std::string avatarFragment(bool cutout, const std::string& paintRegions) {
+// The fragment shader has variants, so that each mesh pays only for what it shows: under
+// llvmpipe every interpolated attribute costs each triangle its setup (and each pixel its
+// interpolation), whether a pixel uses it or not, and the linker drops those a variant never
+// reads. A shader that may discard cannot have its depth tested before it runs, and under
+// llvmpipe that early test is most of what keeps hidden surfaces cheap; so only materials
+// whose texture has transparent texels get the CUTOUT variant, drawn after everything opaque.
+std::string avatarFragment(const FragmentVariant& variant, const std::string& paintRegions) {
   std::string source = kAvatarFragment;
   const std::string mark = "// PAINT_REGIONS\n";
   source.replace(source.find(mark), mark.size(), paintRegions);
-  return std::string("#version 330 core\n") + (cutout ? "#define CUTOUT\n" : "") + source;
+  std::string defines;
+  if (variant.cutout) defines += "#define CUTOUT\n";
+  if (variant.textured) defines += "#define TEXTURED\n";
+  if (variant.vertexPaint) defines += "#define VERTEX_PAINT\n";
+  return "#version 330 core\n" + defines + source;
 }
+
+const char* const kFullScreenVertex = R"(#version 330 core
+out vec2 vUv;
+void main() {
+  vec2 corner = vec2(float((gl_VertexID & 1) << 2), float((gl_VertexID & 2) << 1));  // (0,0) (4,0) (0,4)
+  vUv = corner * 0.5;
+  gl_Position = vec4(corner - 1.0, 0.0, 1.0);
+}
+)";
+
+// Written for llvmpipe as much as for a GPU: llvmpipe shades blocks of pixels in SIMD lanes and
+// runs every branch and loop under a mask, so work cannot be skipped where there is no edge
+// (and a discard makes a pass cost twice over). So this is the short form of the method, the
+// same few taps for every pixel and no search along the edge: the luma gradient from four
+// bilinear taps between the pixel and its diagonal neighbours gives the edge's direction, the
+// picture is averaged along it, and the wider average is kept only where it stays within the
+// neighbourhood's luma (else it crossed onto another surface and the narrow one is used).
+const char* const kPostAntialiasFragment = R"(#version 330 core
+in vec2 vUv;
+out vec4 fragColor;
+uniform sampler2D uPicture;  // bilinear, clamped to its edge
+uniform vec2 uTexel;         // 1 / size
+
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+vec3 at(vec2 uv) { return textureLod(uPicture, uv, 0.0).rgb; }
+
+void main() {
+  vec3 centre = texelFetch(uPicture, ivec2(gl_FragCoord.xy), 0).rgb;
+  // Each tap averages the pixel with three neighbours toward one corner.
+  float nw = luma(at(vUv + vec2(-0.5, 0.5) * uTexel)), ne = luma(at(vUv + vec2(0.5, 0.5) * uTexel));
+  float sw = luma(at(vUv + vec2(-0.5, -0.5) * uTexel)), se = luma(at(vUv + vec2(0.5, -0.5) * uTexel));
+  float m = luma(centre);
+  float lo = min(m, min(min(nw, ne), min(sw, se))), hi = max(m, max(max(nw, ne), max(sw, se)));
+
+  // Along the edge: perpendicular to the luma gradient, scaled so its shorter component is one
+  // pixel (a gently sloped edge is averaged far along itself), at most 8 pixels.
+  vec2 along = vec2((sw + se) - (nw + ne), (nw + sw) - (ne + se));
+  float reduce = max(0.25 * (nw + ne + sw + se) * 0.125, 1.0 / 128.0);
+  along = clamp(along / (min(abs(along.x), abs(along.y)) + reduce), vec2(-8.0), vec2(8.0)) * uTexel;
+
+  vec3 narrow = 0.5 * (at(vUv - along / 6.0) + at(vUv + along / 6.0));
+  vec3 wide = 0.5 * narrow + 0.25 * (at(vUv - along * 0.5) + at(vUv + along * 0.5));
+  float w = luma(wide);
+  fragColor = vec4(w < lo || w > hi ? narrow : wide, 1.0);
+}
+)";
 
 }  // namespace avatara::render::shaders

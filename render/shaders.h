@@ -7,9 +7,22 @@
 namespace avatara::render::shaders {
 
 extern const char* const kAvatarVertex;
-// With `cutout`, texels of alpha < 0.5 are discarded but for the key light's glint (the
-// cornea); without, the shader never discards. `paintRegions` is the GLSL of
-// `vec3 paintRegions(vec3 albedo)` (render/region_paint.h, paintShader).
-std::string avatarFragment(bool cutout, const std::string& paintRegions);
+struct FragmentVariant {
+  bool textured = false;     // samples the material's texture at the mesh's UVs
+  bool cutout = false;       // texels of alpha < 0.5 are discarded but for the key light's glint
+                             // (the cornea); without, the shader never discards
+  bool vertexPaint = false;  // paint per vertex: regions of listed or painted vertices, overlays
+  auto operator<=>(const FragmentVariant&) const = default;
+};
+// `paintRegions` is the GLSL of `vec3 paintRegions(vec3 albedo)` (render/region_paint.h,
+// paintShader).
+std::string avatarFragment(const FragmentVariant& variant, const std::string& paintRegions);
+
+// A triangle over the whole viewport from gl_VertexID alone (no vertex buffer), with vUv.
+extern const char* const kFullScreenVertex;
+// Antialiasing after the fact (after Lottes' FXAA): finds luma edges in the single-sampled
+// picture `uPicture` and blends each edge pixel with its neighbour across the edge by how
+// far along the edge's staircase it lies.
+extern const char* const kPostAntialiasFragment;
 
 }  // namespace avatara::render::shaders

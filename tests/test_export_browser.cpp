@@ -215,7 +215,7 @@ class TestExportBrowser : public QObject {
     const gltf::SampledPerformance sampled = gltf::samplePerformance(*avatar, performance, &*face, baked, 30.0);
     QTemporaryDir dir;
     const QString glb = dir.filePath("sentence.glb");
-    QVERIFY(gltf::writeGlb(*avatar, &*face, glb.toStdString(), {.targets = &baked, .animation = &sampled}).ok());
+    QVERIFY(gltf::writeGlb(*avatar, &*face, glb.toStdString(), {.progress = {}, .targets = &baked, .animation = &sampled}).ok());
 
     auto renderer = render::OffscreenRenderer::create({kSize, kSize, 4});
     QVERIFY(renderer.ok());

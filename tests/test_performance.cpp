@@ -125,7 +125,7 @@ class TestPerformance : public QObject {
     KeepingSink sink(**video, {0, strokeFrame});
     model::AvatarFrame frame = model::restFrame(*avatar);
     const render::Camera camera = render::frameAvatar(*avatar, render::CameraPreset::Body, 160.0f / 200.0f);
-    auto recorded = render::recordFrames(**renderer, camera, timeline, [&](double t, model::AvatarFrame& f) { performance.evaluate(t, f); },
+    auto recorded = render::recordFrames(**renderer, camera, render::videoDrawOptions(), timeline, [&](double t, model::AvatarFrame& f) { performance.evaluate(t, f); },
                                          frame, sink);
     QVERIFY2(recorded.ok(), recorded.ok() ? "" : recorded.error().message.c_str());
 

@@ -199,6 +199,48 @@ class TestRender : public QObject {
     QVERIFY(reached > 0 && reached * 20 < std::ptrdiff_t(sampleReach.size()));
   }
 
+  // The post-process smooths the stairs of the single-sampled picture as multisampling does,
+  // about as well, and leaves everything away from an edge as it was.
+  void thePostProcessSmoothsEdgesLikeMultisampling() {
+    using Antialias = render::DrawOptions::Antialias;
+    const render::Camera camera = render::frameAvatar(avatar_, render::CameraPreset::Face, 1.0f);
+    const model::AvatarFrame frame = model::restFrame(avatar_);
+    auto draw = [&](Antialias antialias) {
+      render::DrawOptions options;
+      options.antialias = antialias;
+      auto image = renderer_->render(frame, camera, options);
+      if (!image) qFatal("%s", image.error().message.c_str());
+      return std::move(image).value();
+    };
+    const render::Image multisampled = draw(Antialias::Multisample), stairs = draw(Antialias::None),
+                        smoothed = draw(Antialias::PostProcess);
+    auto difference = [](const render::Image& a, const render::Image& b, std::size_t pixel) {
+      int most = 0;
+      for (int c = 0; c < 3; ++c) most = std::max(most, std::abs(int(a.rgba[4 * pixel + c]) - int(b.rgba[4 * pixel + c])));
+      return most;
+    };
+    // Edge pixels: where multisampling changed the single-sampled picture.
+    double stairsError = 0.0, smoothedError = 0.0, awayChange = 0.0;
+    std::size_t edges = 0, away = 0;
+    for (std::size_t i = 0; i < stairs.rgba.size() / 4; ++i) {
+      if (difference(stairs, multisampled, i) > 8) {
+        ++edges;
+        stairsError += difference(stairs, multisampled, i);
+        smoothedError += difference(smoothed, multisampled, i);
+      } else {
+        ++away;
+        awayChange += difference(smoothed, stairs, i);
+      }
+    }
+    QVERIFY(edges > 200);
+    stairsError /= double(edges), smoothedError /= double(edges), awayChange /= double(away);
+    qInfo("on %zu edge pixels: %.1f from the multisampled picture without smoothing, %.1f after the post-process; "
+          "%.2f changed on average elsewhere",
+          edges, stairsError, smoothedError, awayChange);
+    QVERIFY(smoothedError < 0.6 * stairsError);
+    QVERIFY(awayChange < 1.0);
+  }
+
   void silhouetteIsSymmetric() {
     const render::Image image = renderView(render::CameraPreset::Face, model::restFrame(avatar_));
     int both = 0, either = 0;
@@ -308,7 +350,8 @@ class TestRender : public QObject {
     model::AvatarFrame frame = model::restFrame(avatar_);
     std::vector<double> times;
     const render::Timeline timeline{-0.5, 4.0, 3};
-    const auto recorded = render::recordFrames(*renderer_, render::frameAvatar(avatar_, render::CameraPreset::Face, 1.0f), timeline,
+    const auto recorded = render::recordFrames(*renderer_, render::frameAvatar(avatar_, render::CameraPreset::Face, 1.0f),
+                                               render::videoDrawOptions(), timeline,
                                                [&](double t, model::AvatarFrame&) { times.push_back(t); }, frame, **sink);
     QVERIFY(recorded.ok());
     QCOMPARE(times, (std::vector<double>{-0.5, -0.25, 0.0}));

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/avatara/antialias_flag.h"
 #include "apps/avatara/command_line.h"
 #include "plugins/assimp/assimp_clip_importer.h"
 #include "plugins/ffmpeg/ffmpeg_video.h"
@@ -26,6 +27,7 @@ const std::vector<FlagSpec> kPlayFlags = {
     {"to", "S", "end time in the clip, seconds (default: its end)"},
     {"fps", "N", "frames per second of the output (default 30)"},
     {"size", "WxH", "frame size (default 540x720)"},
+    antialiasFlag("post-process"),
     {"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front)"},
     {"out", "FILE.mp4|DIR", "an H.264 video, or a folder for PNG frames"},
     {"metrics", "FILE.json", "also write per-frame measures: lip and lid gaps, eyeball offsets (docs/performance-metrics.md)"},
@@ -55,6 +57,8 @@ int runPlay(const std::vector<std::string>& args) {
   if (!numberFlag(flags, "fps", 1, 240, fps)) return usageError("play", "--fps must be 1..240");
   const auto size = parseSize(flags.get("size").value_or("540x720"));
   if (!size) return usageError("play", "--size must be WxH");
+  const auto draw = drawOptionsFrom(flags, "play", "post-process");
+  if (!draw) return kExitUsage;
 
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("play", avatar.error().message);
@@ -89,7 +93,7 @@ int runPlay(const std::vector<std::string>& args) {
     player->evaluate(t, f);
     if (metrics) metrics->record(t, f, player->joints());
   };
-  auto recorded = render::recordFrames(**renderer, camera, timeline, evaluate, frame, **sink,
+  auto recorded = render::recordFrames(**renderer, camera, *draw, timeline, evaluate, frame, **sink,
                                        [](std::size_t done, std::size_t total) { reportProgress("frame", done, total); });
   if (!recorded) return fail("play", recorded.error().message);
   if (metrics)

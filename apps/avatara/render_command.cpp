@@ -2,6 +2,7 @@
 #include <charconv>
 #include <iostream>
 
+#include "apps/avatara/antialias_flag.h"
 #include "apps/avatara/command_line.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/model/avatar_frame.h"
@@ -15,12 +16,14 @@ const std::vector<FlagSpec> kFlags = {
     {"view", "face|bust|body", "camera preset (default face)"},
     {"size", "WxH", "image size in pixels (default 1280x720)"},
     {"samples", "N", "multisampling samples, 0 for none (default 4)"},
+    antialiasFlag("multisample"),
     {"out", "FILE.png", "where to write the picture"},
 };
 
 
 const CommandHelp kHelp = {
-    "avatara render --avatar FILE [--view face|bust|body] [--size WxH] --out FILE.png",
+    "avatara render --avatar FILE [--view face|bust|body] [--size WxH] [--antialias multisample|post-process|none]\n"
+    "                      --out FILE.png",
     "Renders the avatar in its rest pose offscreen (OpenGL 3.3 core; under Xvfb when there\n"
     "is no display: xvfb-run -a avatara render ...) and writes a PNG."};
 
@@ -45,6 +48,9 @@ int runRender(const std::vector<std::string>& args) {
       return usageError("render", "--samples must be an integer in 0..16");
   }
 
+  const auto draw = drawOptionsFrom(flags, "render", "multisample");
+  if (!draw) return kExitUsage;
+
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("render", avatar.error().message);
 
@@ -56,7 +62,7 @@ int runRender(const std::vector<std::string>& args) {
   if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("render", loaded.error().message);
   const model::AvatarFrame frame = model::restFrame(*avatar);
   const render::Camera camera = render::frameAvatar(*avatar, *preset, float(options.width) / float(options.height));
-  auto image = (*renderer)->render(frame, camera);
+  auto image = (*renderer)->render(frame, camera, *draw);
   if (!image) return fail("render", image.error().message);
   if (auto written = render::writePng(*image, *out); !written) return fail("render", written.error().message);
   std::cout << *out << "\n";

@@ -3,6 +3,7 @@
 // one is given), recorded offscreen and streamed into ffmpeg with the speech.
 #include <iostream>
 
+#include "apps/avatara/antialias_flag.h"
 #include "apps/avatara/camera_file.h"
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/performance.h"
@@ -32,6 +33,7 @@ std::vector<FlagSpec> sayFlags() {
   flags.push_back({"schedule", "FILE.xml|FILE.json", "also write the schedule (control protocol, or JSON)"});
   flags.push_back({"view", "face|bust|body", "camera preset (default face; body shows the gestures)"});
   flags.push_back({"size", "WxH", "frame size (default 640x640)"});
+  flags.push_back(antialiasFlag("post-process; the stills of --strokes and --snapshot are multisampled"));
   flags.push_back({"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front; 90: its left side)"});
   flags.push_back({"strokes", "FILE.png", "also draw each gesture at its stroke, labelled, on one sheet (with --motion-db)"});
   flags.push_back({"snapshot", "FILE.png", "also draw one frame of the performance, at --at (the video's middle otherwise)"});
@@ -73,6 +75,8 @@ int runSay(const std::vector<std::string>& args) {
   if (auto checked = playingOptions(flags, 0.0); !checked) return usageError("say", checked.error().message);
   const auto preset = render::cameraPresetFromString(flags.get("view").value_or("face"));
   if (!preset) return usageError("say", "--view must be face, bust or body");
+  const auto draw = drawOptionsFrom(flags, "say", "post-process");
+  if (!draw) return kExitUsage;
   const auto size = parseSize(flags.get("size").value_or("640x640"));
   if (!size) return usageError("say", "--size must be WxH");
   double angle = 0.0;
@@ -130,7 +134,7 @@ int runSay(const std::vector<std::string>& args) {
       performance.evaluate(t, f);
       if (metrics) metrics->record(t, performance, f);
     };
-    auto recorded = render::recordFrames(*renderer, camera, timeline, evaluate, frame, **video,
+    auto recorded = render::recordFrames(*renderer, camera, *draw, timeline, evaluate, frame, **video,
                                          [](std::size_t done, std::size_t total) { reportProgress("frame", done, total); });
     if (!recorded) return fail("say", recorded.error().message);
   } else if (metrics) {

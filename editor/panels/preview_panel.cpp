@@ -242,7 +242,7 @@ Status PreviewPanel::renderVideo(const QString& file, int width, int height) {
   progress.setMinimumDuration(500);
   model::AvatarFrame frame = model::restFrame(document_->avatar());
   const Status recorded = render::recordFrames(
-      *renderer, camera, timeline, [&](double t, model::AvatarFrame& f) { player->evaluate(t, f); }, frame, *video,
+      *renderer, camera, render::videoDrawOptions(), timeline, [&](double t, model::AvatarFrame& f) { player->evaluate(t, f); }, frame, *video,
       [&](std::size_t done, std::size_t) { progress.setValue(int(done)); }, [&] { return progress.wasCanceled(); });
   progress.reset();
   if (!recorded) return errorAt(file.toStdString(), recorded.error().message);

@@ -322,7 +322,7 @@ bool Viewport::renderScene(bool antialias) {
   }
   if (overlayDirty_) updateOverlay();
   render::DrawOptions draw;
-  draw.antialias = antialias;
+  draw.antialias = antialias ? render::DrawOptions::Antialias::Multisample : render::DrawOptions::Antialias::None;
   draw.background = kBackground;
   if (wireframe_) draw.wireframe = glm::vec4(0.05f, 0.05f, 0.08f, 0.35f);
   if (Status drawn = renderer_->drawUploaded(camera_.camera(), draw); !drawn) {
