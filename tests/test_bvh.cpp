@@ -3,7 +3,11 @@
 // round trips, resampling, and broken files that must fail on the right line.
 #include <QtTest>
 
+#include <charconv>
+#include <cmath>
+#include <cstring>
 #include <fstream>
+#include <random>
 #include <map>
 
 #include <assimp/Importer.hpp>
@@ -173,6 +177,42 @@ class TestBvh : public QObject {
     auto a = body::parseBvh(text, "lf"), b = body::parseBvh(crlf, "crlf");
     QVERIFY(a.ok() && b.ok());
     QVERIFY(a->values == b->values);
+  }
+
+  // Channel values are read by a fast path for plain decimals and by from_chars otherwise;
+  // every value must come out as from_chars reads it, to the bit, whatever its form.
+  void valuesReadAsFromCharsDoes() {
+    std::string motion = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
+                         " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\n";
+    std::vector<std::string> words;
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> magnitude(-7.0, 5.99);
+    const char* formats[] = {"%.6f", "%.2f", "%.0f", "%.9f", "%.12f", "%g", "%e", "%.8f", "%+.4f", "%.10f"};
+    for (int i = 0; i < 30000; ++i) {
+      const double value = (random() % 2 ? -1.0 : 1.0) * std::pow(10.0, magnitude(random));
+      char text[64];
+      std::snprintf(text, sizeof text, formats[i % std::size(formats)], value);
+      words.emplace_back(text);
+    }
+    // Around the fast path's bounds: 2^24 in the digits, ten after the point.
+    for (const char* edge : {"0", "-0", "+0.0", "1677.7216", "1677.7217", "-167772.16", "0.0000000001", "0.00000000001",
+                             "1.", ".5", "-.25", "123456.7890", "99999.999", "838860.85", "1000000"})
+      words.emplace_back(edge);
+    while (words.size() % 3) words.emplace_back("1");
+    motion += "Frames: " + std::to_string(words.size() / 3) + "\nFrame Time: 0.01\n";
+    for (std::size_t i = 0; i < words.size(); ++i) motion += words[i] + (i % 3 == 2 ? "\n" : " ");
+    auto parsed = body::parseBvh(motion, "values.bvh");
+    QVERIFY2(parsed.ok(), parsed.ok() ? "" : parsed.error().message.c_str());
+    QCOMPARE(parsed->values.size(), words.size());
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      std::string_view word = words[i];
+      if (word.size() > 1 && word[0] == '+') word.remove_prefix(1);
+      float expected = 0.0f;
+      std::from_chars(word.data(), word.data() + word.size(), expected);
+      QVERIFY2(std::memcmp(&expected, &parsed->values[i], sizeof(float)) == 0,
+               qPrintable(QString("'%1' read as %2, from_chars gives %3")
+                              .arg(QString::fromStdString(words[i])).arg(double(parsed->values[i]), 0, 'g', 12).arg(double(expected), 0, 'g', 12)));
+    }
   }
 
   void badFiles_data() {

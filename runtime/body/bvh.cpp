@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <set>
 #include <sstream>
@@ -86,6 +87,46 @@ class Tokens {
   int line_ = 1;
 };
 
+bool isValueSeparator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// A channel value, as exporters write them: a sign, digits and a point. Such a decimal of at
+// most 2^24 in its digits and at most ten after the point is two floats exactly, and their
+// quotient is the correctly rounded float (Clinger's fast path), so it is read here in the
+// same pass that finds the value's end; anything else (an exponent, more digits, junk) goes to
+// from_chars with the whole word. The two agree on every value. `p` is at the value's first
+// character and is left at the separator after it.
+bool readChannelValue(const char*& p, const char* end, std::string_view& word, float& out) {
+  static constexpr float kPowersOfTen[] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
+  constexpr std::uint64_t kExactDigits = std::uint64_t(1) << 24;
+  const char* const start = p;
+  bool negative = false;
+  if (*p == '-' || *p == '+') negative = *p++ == '-';
+  std::uint64_t digits = 0;
+  int afterPoint = 0;
+  bool point = false, any = false;
+  for (; p != end; ++p) {
+    const unsigned digit = unsigned(*p - '0');
+    if (digit < 10) {
+      if (digits <= kExactDigits) digits = digits * 10 + digit;  // past it the slow path reads the word
+      afterPoint += point;
+      any = true;
+    } else if (*p == '.' && !point) {
+      point = true;
+    } else {
+      break;
+    }
+  }
+  if (any && digits <= kExactDigits && afterPoint <= 10 && (p == end || isValueSeparator(*p))) {
+    const float value = float(digits) / kPowersOfTen[afterPoint];
+    out = negative ? -value : value;
+    word = std::string_view(start, std::size_t(p - start));
+    return true;
+  }
+  while (p != end && !isValueSeparator(*p)) ++p;
+  word = std::string_view(start, std::size_t(p - start));
+  return parseNumber(word, out);
+}
+
 std::optional<BvhChannel> channelFromString(std::string_view word) {
   static const std::pair<const char*, BvhChannel> names[] = {
       {"Xposition", BvhChannel::Xposition}, {"Yposition", BvhChannel::Yposition}, {"Zposition", BvhChannel::Zposition},
@@ -121,10 +162,14 @@ class BvhParser {
   Status expect(std::string_view word) {
     const int line = tokens_.line();
     const auto got = tokens_.next();
-    if (got != word)
-      return tokens_.errorOnLine(line, "expected '" + std::string(word) + "', got " +
-                                           (got.empty() ? std::string("the end of the file") : "'" + std::string(got) + "'"));
-    return success();
+    if (got == word) return success();
+    std::string found = "the end of the file";
+    if (!got.empty()) {  // appended, not "'" + string: GCC 12 warns falsely of that (-Wrestrict)
+      found = "'";
+      found.append(got);
+      found += "'";
+    }
+    return tokens_.errorOnLine(line, "expected '" + std::string(word) + "', got " + found);
   }
 
   Result<float> number(const char* what) {
@@ -233,10 +278,13 @@ class BvhParser {
 
     std::size_t perFrame = 0;
     for (const auto& c : motion_.channels) perFrame += c.size();
-    // Reserve no more than the rest of the file could hold (two characters per value at
-    // least), so an absurd frame count cannot allocate what the file does not contain.
+    // Room for no more than the rest of the file could hold (two characters per value at
+    // least), so an absurd frame count cannot allocate what the file does not contain; values
+    // are stored by index (a push_back per value was a tenth of the reading) and the storage
+    // cut to what was read.
     const std::size_t remaining = tokens_.text().size() - tokens_.position();
-    motion_.values.reserve(std::min(motion_.frameCount * perFrame, remaining / 2 + 1));
+    motion_.values.resize(std::min(motion_.frameCount * perFrame, remaining / 2 + 1));
+    std::size_t stored = 0;
 
     // One line per frame: a frame line with the wrong number of values is an error on it.
     std::string_view text = tokens_.text();
@@ -254,28 +302,30 @@ class BvhParser {
         return tokens_.errorOnLine(line, "the file ends after " + std::to_string(f) + " of " +
                                              std::to_string(motion_.frameCount) + " frames");
       std::size_t values = 0;
-      while (pos < text.size() && text[pos] != '\n') {
-        while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == '\r')) ++pos;
-        if (pos >= text.size() || text[pos] == '\n') break;
-        const std::size_t start = pos;
-        while (pos < text.size() && text[pos] != ' ' && text[pos] != '\t' && text[pos] != '\r' && text[pos] != '\n') ++pos;
+      const char* p = text.data() + pos;
+      const char* const end = text.data() + text.size();
+      while (p != end && *p != '\n') {
+        while (p != end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+        if (p == end || *p == '\n') break;
         float value = 0.0f;
-        const std::string_view word = text.substr(start, pos - start);
-        if (!parseNumber(word, value))
+        std::string_view word;
+        if (!readChannelValue(p, end, word, value))
           return tokens_.errorOnLine(line, "frame " + std::to_string(f + 1) + ": expected a finite number, got '" +
                                                std::string(word.substr(0, 40)) + "'");
         // Degrees or length units (centimetres, inches): a million of either is no pose.
         if (std::fabs(value) > kMaxChannelValue)
           return tokens_.errorOnLine(line, "frame " + std::to_string(f + 1) + ": the value " + std::string(word.substr(0, 40)) +
                                                " is out of range (at most 1e6 in size)");
-        if (++values > perFrame) break;
-        motion_.values.push_back(value);
+        if (++values > perFrame || stored == motion_.values.size()) break;
+        motion_.values[stored++] = value;
       }
+      pos = std::size_t(p - text.data());
       if (values != perFrame)
         return tokens_.errorOnLine(line, "frame " + std::to_string(f + 1) + " has " + (values > perFrame ? "more than " : "") +
                                              std::to_string(std::min(values, perFrame + 1) - (values > perFrame ? 1 : 0)) +
                                              " values, the hierarchy has " + std::to_string(perFrame) + " channels");
     }
+    motion_.values.resize(stored);
     return success();
   }
 
