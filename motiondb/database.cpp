@@ -226,8 +226,8 @@ Result<std::vector<UnitRow>> Database::selectUnits(std::optional<long long> clip
                 "JOIN clips c ON c.id = u.clip_id WHERE " + filter + " ORDER BY u.clip_id, u.first_frame");
   // Rows are read as if from a file someone else wrote: a value no edit of ours makes (a
   // frame past the clip, an intensity of 1e308) is refused here, before anything uses it.
-  const auto damaged = [&](long long unit, const std::string& what) {
-    return at(db_, "unit " + std::to_string(unit) + " " + what + " (the database is damaged; see avatara db check)");
+  const auto damaged = [&](long long id, const std::string& what) {
+    return at(db_, "unit " + std::to_string(id) + " " + what + " (the database is damaged; see avatara db check)");
   };
   bind(s);
   std::vector<UnitRow> out;

@@ -1,11 +1,12 @@
 #include "motiondb/transition_graph.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
-#include <queue>
+#include <thread>
 
 #include "motiondb/pose_features.h"
 
@@ -25,37 +26,55 @@ class FeatureTree {
     if (count) build(0, count);
   }
 
+  // The search's queues, kept between searches so that a search allocates nothing.
+  struct Scratch {
+    std::vector<std::pair<float, std::size_t>> best;  // a max-heap: the current m best, worst on top
+    std::vector<std::pair<float, std::size_t>> open;  // a min-heap of nodes by box distance
+  };
+
   // The `m` nearest points to `q` for which `accept` is true, nearest first (squared distances).
   template <typename Accept>
-  void nearest(const float* q, std::size_t m, Accept accept, std::vector<std::pair<float, std::size_t>>& out) const {
+  void nearest(const float* q, std::size_t m, Accept accept, Scratch& scratch, std::vector<std::pair<float, std::size_t>>& out) const {
     out.clear();
     if (nodes_.empty()) return;
-    std::priority_queue<std::pair<float, std::size_t>> heap;  // the current m best, worst on top
+    auto& best = scratch.best;
+    auto& open = scratch.open;
+    best.clear(), open.clear();
+    const auto later = std::greater<>();
     // Best-first over nodes by box distance.
-    std::priority_queue<std::pair<float, std::size_t>, std::vector<std::pair<float, std::size_t>>, std::greater<>> open;
-    open.emplace(0.0f, 0);
+    open.emplace_back(0.0f, 0);
     while (!open.empty()) {
-      const auto [bound, index] = open.top();
-      open.pop();
-      if (heap.size() == m && bound >= heap.top().first) break;
+      std::pop_heap(open.begin(), open.end(), later);
+      const auto [bound, index] = open.back();
+      open.pop_back();
+      if (best.size() == m && bound >= best.front().first) break;
       const Node& n = nodes_[index];
       if (n.left == 0) {
         for (std::size_t i = n.begin; i < n.end; ++i) {
           const std::size_t p = order_[i];
           if (!accept(p)) continue;
           const float d = squared(q, &points_[p * D]);
-          if (heap.size() < m) heap.emplace(d, p);
-          else if (d < heap.top().first) heap.pop(), heap.emplace(d, p);
+          if (best.size() < m) {
+            best.emplace_back(d, p);
+            std::push_heap(best.begin(), best.end());
+          } else if (d < best.front().first) {
+            std::pop_heap(best.begin(), best.end());
+            best.back() = {d, p};
+            std::push_heap(best.begin(), best.end());
+          }
         }
         continue;
       }
       for (std::size_t child : {n.left, n.left + 1}) {
         const float b = boxDistance(q, nodes_[child]);
-        if (heap.size() < m || b < heap.top().first) open.emplace(b, child);
+        if (best.size() < m || b < best.front().first) {
+          open.emplace_back(b, child);
+          std::push_heap(open.begin(), open.end(), later);
+        }
       }
     }
-    while (!heap.empty()) out.push_back(heap.top()), heap.pop();
-    std::reverse(out.begin(), out.end());
+    std::sort_heap(best.begin(), best.end());  // ascending: nearest first
+    out.assign(best.begin(), best.end());
   }
 
  private:
@@ -186,7 +205,6 @@ GraphReport buildTransitionGraph(const body::Skeleton& skeleton, std::span<const
   const FeatureTree tree(features, windows);
 
   const auto distance = [&](std::size_t a, std::size_t b) {
-    ++report.distances;
     return motion::alignWindows(clouds[clipOf[a]], frameOf[a], clouds[clipOf[b]], frameOf[b], k);
   };
   // Neighbouring windows (i ± 1, j ± 1) that exist.
@@ -197,33 +215,75 @@ GraphReport buildTransitionGraph(const body::Skeleton& skeleton, std::span<const
     return firstOf[c] + std::size_t(f);
   };
 
-  std::vector<GraphTransition> found;
-  std::vector<std::pair<float, std::size_t>> near;
-  for (std::size_t a = 0; a < windows; ++a) {
-    if (progress && (a % 4096 == 0)) progress(a, windows);
-    // Not the frames just around a itself: those are the clip playing on.
-    const auto accept = [&](std::size_t b) {
-      return clipOf[b] != clipOf[a] || (frameOf[b] + 2 * k <= frameOf[a] || frameOf[a] + 2 * k <= frameOf[b]);
-    };
-    tree.nearest(&features[a * D], options.neighbours, accept, near);
-    report.candidates += near.size();
-    for (const auto& [featureDistance, b] : near) {
-      const motion::Alignment here = distance(a, b);
-      if (here.distance > options.threshold) continue;
-      // A local minimum of the distance over (i, j).
-      bool minimum = true;
-      for (int di = -1; di <= 1 && minimum; ++di)
-        for (int dj = -1; dj <= 1 && minimum; ++dj) {
-          if (di == 0 && dj == 0) continue;
-          const std::size_t a2 = shifted(a, di), b2 = shifted(b, dj);
-          if (a2 == windows || b2 == windows) continue;
-          if (distance(a2, b2).distance < here.distance) minimum = false;
+  // Each window's search is independent of every other's: the windows are dealt out in blocks
+  // to one worker per core, each with its own scratch and findings, and the findings are put
+  // back in window order, so the graph is the same whatever the number of workers.
+  struct Worker {
+    FeatureTree::Scratch scratch;
+    std::vector<std::pair<float, std::size_t>> near;
+    std::vector<std::pair<std::size_t, GraphTransition>> found;  // with the window it starts from
+    std::size_t candidates = 0, distances = 0, localMinima = 0;
+  };
+  constexpr std::size_t kBlock = 512;
+  const std::size_t blocks = (windows + kBlock - 1) / kBlock;
+  std::atomic<std::size_t> nextBlock{0}, doneWindows{0};
+  // The calling thread reports progress between its blocks (the callback need not be thread-safe).
+  const auto work = [&](Worker& worker, bool reports) {
+    for (std::size_t block; (block = nextBlock.fetch_add(1)) < blocks;) {
+      const std::size_t end = std::min(windows, (block + 1) * kBlock);
+      for (std::size_t a = block * kBlock; a < end; ++a) {
+        // Not the frames just around a itself: those are the clip playing on.
+        const auto accept = [&](std::size_t b) {
+          return clipOf[b] != clipOf[a] || (frameOf[b] + 2 * k <= frameOf[a] || frameOf[a] + 2 * k <= frameOf[b]);
+        };
+        tree.nearest(&features[a * D], options.neighbours, accept, worker.scratch, worker.near);
+        worker.candidates += worker.near.size();
+        for (const auto& [featureDistance, b] : worker.near) {
+          ++worker.distances;
+          const motion::Alignment here = distance(a, b);
+          if (here.distance > options.threshold) continue;
+          // A local minimum of the distance over (i, j). Distances within kTie of each other
+          // are equal (a flat stretch, as where two clips repeat each other): rounding must not
+          // decide, so of equals the one earlier in (i, j) wins, and a flat stretch gives one
+          // transition, not one per frame or a number set by arithmetic noise.
+          constexpr float kTie = 1e-4f;  // metres rms: a tenth of a millimetre
+          bool minimum = true;
+          for (int di = -1; di <= 1 && minimum; ++di)
+            for (int dj = -1; dj <= 1 && minimum; ++dj) {
+              if (di == 0 && dj == 0) continue;
+              const std::size_t a2 = shifted(a, di), b2 = shifted(b, dj);
+              if (a2 == windows || b2 == windows) continue;
+              ++worker.distances;
+              const float there = distance(a2, b2).distance;
+              const bool earlier = di < 0 || (di == 0 && dj < 0);
+              if (there < here.distance - kTie || (earlier && there <= here.distance + kTie)) minimum = false;
+            }
+          if (!minimum) continue;
+          ++worker.localMinima;
+          worker.found.push_back({a, {clipOf[a], frameOf[a], clipOf[b], frameOf[b], here.distance, here.transform}});
         }
-      if (!minimum) continue;
-      ++report.localMinima;
-      found.push_back({clipOf[a], frameOf[a], clipOf[b], frameOf[b], here.distance, here.transform});
+      }
+      doneWindows += end - block * kBlock;
+      if (reports && progress) progress(doneWindows.load(), windows);
     }
+  };
+  const std::size_t threads =
+      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(1, blocks));
+  std::vector<Worker> workers(threads);
+  {
+    std::vector<std::jthread> helpers;
+    for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back([&, t] { work(workers[t], false); });
+    work(workers[0], true);
+  }  // the helpers are joined here
+  std::vector<std::pair<std::size_t, GraphTransition>> numbered;
+  for (Worker& w : workers) {
+    report.candidates += w.candidates, report.distances += w.distances, report.localMinima += w.localMinima;
+    numbered.insert(numbered.end(), w.found.begin(), w.found.end());
   }
+  std::stable_sort(numbered.begin(), numbered.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<GraphTransition> found;
+  found.reserve(numbered.size());
+  for (auto& [window, transition] : numbered) found.push_back(transition);
   if (progress) progress(windows, windows);
 
   // The graph: nodes at each clip's first and last frame and at every transition's ends,

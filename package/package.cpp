@@ -370,7 +370,7 @@ Result<PackageInfo> writePackage(const fs::path& description, const fs::path& ou
   // SQLite fills a temporary beside the target (the same file system, so the rename is
   // atomic); it is flushed and renamed only when whole. A killed export leaves no package.
   PackageInfo info{.file = out, .formatVersion = kFormatVersion, .avatarName = planner.avatarName(),
-                   .createdBy = std::string("Avatara ") + kVersion, .createdAt = nowUtc()};
+                   .createdBy = std::string("Avatara ") + kVersion, .createdAt = nowUtc(), .entries = {}, .contentBytes = 0};
   AVATARA_TRY(file, AtomicFile::reserve(out));
   {
     auto db = Connection::open(file.temporary(), Connection::Mode::ReadWriteCreate);

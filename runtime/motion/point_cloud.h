@@ -34,6 +34,14 @@ std::vector<std::size_t> poseJoints(const body::Skeleton& skeleton);
 struct PointClouds {
   std::size_t pointsPerFrame = 0;
   std::vector<glm::vec3> points;
+  // Per frame, what a window's alignment needs from one cloud alone: Σx, Σz, Σ(x² + z²), Σy².
+  // A window adds up k of them, and only the cross terms need a pass over its points. (Not
+  // running sums over the clip: their differences lose digits that decide local minima where
+  // the distance is nearly flat.)
+  struct Sums {
+    double x = 0, z = 0, floor = 0, height = 0;
+  };
+  std::vector<Sums> frameSums;
 
   std::size_t frameCount() const { return pointsPerFrame ? points.size() / pointsPerFrame : 0; }
   std::span<const glm::vec3> frame(std::size_t f) const { return {points.data() + f * pointsPerFrame, pointsPerFrame}; }
