@@ -267,8 +267,8 @@ GraphReport buildTransitionGraph(const body::Skeleton& skeleton, std::span<const
       if (reports && progress) progress(doneWindows.load(), windows);
     }
   };
-  const std::size_t threads =
-      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(1, blocks));
+  const std::size_t cores = options.workers ? options.workers : std::thread::hardware_concurrency();
+  const std::size_t threads = std::clamp<std::size_t>(cores, 1, std::max<std::size_t>(1, blocks));
   std::vector<Worker> workers(threads);
   {
     std::vector<std::jthread> helpers;

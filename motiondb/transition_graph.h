@@ -26,6 +26,7 @@ struct GraphOptions {
   std::size_t window = 10;       // k, frames compared and blended over
   float threshold = 0.05f;       // largest point-cloud distance (rms, metres) of a transition
   std::size_t neighbours = 12;   // candidates examined per frame
+  std::size_t workers = 0;       // threads searching; 0: one per core (the graph is the same for any)
 };
 
 struct GraphTransition {

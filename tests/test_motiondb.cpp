@@ -15,6 +15,8 @@
 #include "motiondb/clip_import.h"
 #include "motiondb/database.h"
 #include "motiondb/database_unit_library.h"
+#include "motiondb/pose_features.h"
+#include "motiondb/transition_graph.h"
 #include "motiondb/schema.h"
 #include "motiondb/segmentation.h"
 #include "runtime/core/easing.h"
@@ -319,6 +321,44 @@ class TestMotionDb : public QObject {
       QVERIFY(!report.ok() || !report->problems.empty());
     }
     expectRefused(dir.filePath("missing.db").toStdString(), "no such database");
+  }
+
+  // The search is shared out among threads; the graph must not depend on how many. And where
+  // two clips repeat each other the distance is flat (zero) along the repeat: that stretch
+  // gives one transition each way, not one per frame, nor a number set by rounding.
+  void theGraphIsTheSameOnOneThreadAndOnMany() {
+    QTemporaryDir dir;
+    Database db = makeDatabase(dir.filePath("m.db"));
+    importCapture(db, "BVH/01_01.bvh");
+    importCapture(db, "BVH/Boxing_Toes.bvh");
+    auto rows = db.clips();
+    QVERIFY(rows.ok() && rows->size() == 2);
+    std::vector<body::Clip> clips;
+    for (const auto& row : *rows) clips.push_back(*db.clipMotion(row.id));
+    clips.push_back(clips[1]);  // the boxing again
+    std::vector<std::vector<float>> features;
+    std::vector<motiondb::GraphClip> input;
+    for (const auto& clip : clips) features.push_back(motiondb::poseFeatures(db.skeleton(), clip));
+    for (std::size_t i = 0; i < clips.size(); ++i) input.push_back({&clips[i], features[i]});
+    motiondb::GraphOptions one;
+    one.workers = 1;
+    motiondb::GraphOptions three = one;
+    three.workers = 3;
+    const auto a = motiondb::buildTransitionGraph(db.skeleton(), input, one);
+    const auto b = motiondb::buildTransitionGraph(db.skeleton(), input, three);
+    QVERIFY(a.transitions.size() > 10);
+    QCOMPARE(b.transitions.size(), a.transitions.size());
+    QCOMPARE(b.distances, a.distances);
+    for (std::size_t i = 0; i < a.transitions.size(); ++i) {
+      const auto &x = a.transitions[i], &y = b.transitions[i];
+      QVERIFY(x.fromClip == y.fromClip && x.fromFrame == y.fromFrame && x.toClip == y.toClip && x.toFrame == y.toFrame);
+      QCOMPARE(x.cost, y.cost);
+    }
+    std::size_t alongTheRepeat = 0;
+    for (const auto& t : a.transitions)
+      alongTheRepeat += ((t.fromClip == 1 && t.toClip == 2) || (t.fromClip == 2 && t.toClip == 1)) && t.fromFrame == t.toFrame;
+    qInfo("%zu transitions; %zu along the repeated clip", a.transitions.size(), alongTheRepeat);
+    QCOMPARE(alongTheRepeat, std::size_t(2));
   }
 
   void storedTransitionsBlendWithoutJumps() {
