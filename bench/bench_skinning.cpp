@@ -65,11 +65,13 @@ void skin(benchmark::State& state, SimdPath path, SkinningMethod method) {
 void BM_SkinLbs4_Scalar(benchmark::State& s) { skin(s, SimdPath::Scalar, SkinningMethod::LinearBlend); }
 void BM_SkinLbs4_Sse2(benchmark::State& s) { skin(s, SimdPath::Sse2, SkinningMethod::LinearBlend); }
 void BM_SkinLbs4_Avx2(benchmark::State& s) { skin(s, SimdPath::Avx2, SkinningMethod::LinearBlend); }
-void BM_SkinDqs4(benchmark::State& s) { skin(s, SimdPath::Scalar, SkinningMethod::DualQuaternion); }
+void BM_SkinDqs4_Scalar(benchmark::State& s) { skin(s, SimdPath::Scalar, SkinningMethod::DualQuaternion); }
+void BM_SkinDqs4_Avx2(benchmark::State& s) { skin(s, SimdPath::Avx2, SkinningMethod::DualQuaternion); }
 BENCHMARK(BM_SkinLbs4_Scalar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinLbs4_Sse2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinLbs4_Avx2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SkinDqs4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinDqs4_Scalar)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinDqs4_Avx2)->Unit(benchmark::kMicrosecond);
 
 void BM_ForwardKinematicsCmu(benchmark::State& state) {
   auto path = avatara::DataSearchPath::fromEnvironment().resolve("BVH/01_01.bvh", "/");

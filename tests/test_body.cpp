@@ -215,6 +215,15 @@ class TestBody : public QObject {
         QVERIFY(glm::length(p[i][v] - p[0][v]) < 1e-5f);
         QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
       }
+    // Dual quaternions too, where the joints' rotations (up to 3 radians) often lie in opposite
+    // hemispheres, on every path; the batches' last vertices (past a multiple of eight) included.
+    for (int i = 0; i < 3; ++i)
+      QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p[i], n[i]}.run(body::SkinningMethod::DualQuaternion, paths[i])));
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      for (int i = 1; i < 3; ++i) {
+        QVERIFY2(glm::length(p[i][v] - p[0][v]) < 1e-5f, qPrintable(QString("vertex %1 on path %2").arg(v).arg(i)));
+        QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
+      }
   }
 
   // The clothes are shells over the skin, skinned with its weights: through the CMU walk each

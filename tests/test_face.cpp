@@ -6,7 +6,9 @@
 
 #include "runtime/core/angles.h"
 
+#include <cstring>
 #include <fstream>
+#include <random>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -99,6 +101,28 @@ class TestFace : public QObject {
       QVERIFY2(right, spec.mirror.c_str());
       QCOMPARE(right->muscle.attachment, glm::vec3(-spec.muscle.attachment.x, spec.muscle.attachment.y, spec.muscle.attachment.z));
       QCOMPARE(right->muscle.zoneAngle, spec.muscle.zoneAngle);
+    }
+  }
+
+  // The rig recomputes normals only around what it can move; every normal of every bent mesh
+  // must be what a recompute of the whole mesh gives, to the bit, for any pose.
+  void normalsAreThoseOfAWholeRecompute() {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (int trial = 0; trial < 5; ++trial) {
+      face::FacePose pose = face_.rig.neutral();
+      for (std::size_t c = 0; c < pose.values.size(); ++c)
+        if (trial > 0) pose.values[c] = face_.rig.rotator(c) ? unit(random) * face_.rig.rotator(c)->maxAngle : unit(random);
+      model::AvatarFrame frame = model::restFrame(avatar_);
+      face::evaluate(avatar_, face_.rig, pose, frame);
+      QVERIFY(!face_.rig.meshes().empty());
+      for (std::size_t mesh : face_.rig.meshes()) {
+        std::vector<glm::vec3> whole;
+        geometry::computeVertexNormals(frame.meshes[mesh].positions, frame.meshes[mesh].instance->mesh.triangles, whole);
+        QCOMPARE(frame.meshes[mesh].normals.size(), whole.size());
+        QVERIFY2(std::memcmp(whole.data(), frame.meshes[mesh].normals.data(), whole.size() * sizeof(glm::vec3)) == 0,
+                 qPrintable(QString("mesh %1, pose %2").arg(mesh).arg(trial)));
+      }
     }
   }
 

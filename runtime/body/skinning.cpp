@@ -19,48 +19,58 @@ void skinScalar(const SkinWeights::Batch& batch, int k, const Streams& s) {
   }
 }
 
+// The scalar dual-quaternion path (also the AVX2 path's last few vertices of a batch).
+void skinDualQuaternionScalar(const SkinWeights::Batch& batch, int k, const float* joints, const Streams& s, std::size_t from) {
+  const auto real = [&](std::size_t j) { return glm::quat(joints[8 * j + 3], joints[8 * j], joints[8 * j + 1], joints[8 * j + 2]); };
+  const auto dual = [&](std::size_t j) { return glm::quat(joints[8 * j + 7], joints[8 * j + 4], joints[8 * j + 5], joints[8 * j + 6]); };
+  for (std::size_t i = from; i < batch.vertices.size(); ++i) {
+    const std::uint32_t v = batch.vertices[i];
+    const glm::quat first = real(batch.joints[i * std::size_t(k)]);
+    glm::quat r(0, 0, 0, 0), d(0, 0, 0, 0);
+    for (int n = 0; n < k; ++n) {
+      const std::size_t j = batch.joints[i * std::size_t(k) + std::size_t(n)];
+      float w = batch.weights[i * std::size_t(k) + std::size_t(n)];
+      // Hemisphere alignment: q and −q are one rotation; blend them on the same side.
+      if (glm::dot(first, real(j)) < 0.0f) w = -w;
+      r += w * real(j);
+      d += w * dual(j);
+    }
+    const float length = glm::length(r);
+    r /= length;
+    d /= length;
+    const glm::vec3 rv(r.x, r.y, r.z), dv(d.x, d.y, d.z);
+    const glm::vec3 translation = 2.0f * (r.w * dv - d.w * rv + glm::cross(rv, dv));
+    s.outPositions[v] = r * s.positions[v] + translation;
+    if (s.normals) s.outNormals[v] = r * s.normals[v];
+  }
+}
+
 }  // namespace kernels
 
 namespace {
 
-struct DualQuaternion {
-  glm::quat real, dual;
-};
-
-// A rigid matrix as a unit dual quaternion: rotation q, translation t → (q, ½·t·q).
-DualQuaternion toDualQuaternion(const glm::mat4& m) {
+// A rigid matrix as a unit dual quaternion: rotation q, translation t → (q, ½·t·q), as the
+// kernels take it (eight floats).
+void toDualQuaternion(const glm::mat4& m, float* out) {
   const glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(m)));
   const glm::vec3 t(m[3]);
-  return {q, 0.5f * (glm::quat(0.0f, t.x, t.y, t.z) * q)};
+  const glm::quat d = 0.5f * (glm::quat(0.0f, t.x, t.y, t.z) * q);
+  const float values[8] = {q.x, q.y, q.z, q.w, d.x, d.y, d.z, d.w};
+  std::copy(std::begin(values), std::end(values), out);
 }
 
-void skinDualQuaternion(const SkinningJob& job) {
+void skinDualQuaternion(const SkinningJob& job, SimdPath path) {
   // Kept per thread between calls: a player skinning every frame allocates nothing.
-  thread_local std::vector<DualQuaternion> joints;
-  joints.resize(job.matrices.size());
-  for (std::size_t j = 0; j < joints.size(); ++j) joints[j] = toDualQuaternion(job.matrices[j]);
+  thread_local std::vector<float> joints;
+  joints.resize(8 * job.matrices.size());
+  for (std::size_t j = 0; j < job.matrices.size(); ++j) toDualQuaternion(job.matrices[j], &joints[8 * j]);
+  const kernels::Streams streams{job.matrices.data(), job.positions.data(), job.normals.empty() ? nullptr : job.normals.data(),
+                                 job.outPositions.data(), job.outNormals.empty() ? nullptr : job.outNormals.data()};
   for (int k = 1; k <= kMaxInfluences; ++k) {
     const SkinWeights::Batch& batch = job.weights->batches[std::size_t(k - 1)];
-    for (std::size_t i = 0; i < batch.vertices.size(); ++i) {
-      const std::uint32_t v = batch.vertices[i];
-      const DualQuaternion& first = joints[batch.joints[i * std::size_t(k)]];
-      glm::quat real(0, 0, 0, 0), dual(0, 0, 0, 0);
-      for (int n = 0; n < k; ++n) {
-        const DualQuaternion& dq = joints[batch.joints[i * std::size_t(k) + std::size_t(n)]];
-        float w = batch.weights[i * std::size_t(k) + std::size_t(n)];
-        // Hemisphere alignment: q and −q are one rotation; blend them on the same side.
-        if (glm::dot(first.real, dq.real) < 0.0f) w = -w;
-        real += w * dq.real;
-        dual += w * dq.dual;
-      }
-      const float length = glm::length(real);
-      real /= length;
-      dual /= length;
-      const glm::vec3 r(real.x, real.y, real.z), d(dual.x, dual.y, dual.z);
-      const glm::vec3 translation = 2.0f * (real.w * d - dual.w * r + glm::cross(r, d));
-      job.outPositions[v] = real * job.positions[v] + translation;
-      if (!job.normals.empty()) job.outNormals[v] = real * job.normals[v];
-    }
+    if (batch.vertices.empty()) continue;
+    if (path == SimdPath::Avx2) kernels::skinDualQuaternionAvx2(batch, k, joints.data(), streams);
+    else kernels::skinDualQuaternionScalar(batch, k, joints.data(), streams);
   }
 }
 
@@ -93,11 +103,11 @@ bool SkinningJob::validate() const {
 
 bool SkinningJob::run(SkinningMethod method, SimdPath path) const {
   if (!validate()) return false;
+  if (path == SimdPath::Avx2 && bestSimdPath() != SimdPath::Avx2) path = SimdPath::Sse2;
   if (method == SkinningMethod::DualQuaternion) {
-    skinDualQuaternion(*this);
+    skinDualQuaternion(*this, path);  // SSE2 has no path of its own: the scalar one
     return true;
   }
-  if (path == SimdPath::Avx2 && bestSimdPath() != SimdPath::Avx2) path = SimdPath::Sse2;
   const kernels::Streams streams{matrices.data(), positions.data(), normals.empty() ? nullptr : normals.data(),
                                  outPositions.data(), outNormals.empty() ? nullptr : outNormals.data()};
   for (int k = 1; k <= kMaxInfluences; ++k) {

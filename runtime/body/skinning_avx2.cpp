@@ -3,6 +3,8 @@
 // fused multiply-adds halve the blending work of the SSE2 path.
 #include <immintrin.h>
 
+#include <cstdint>
+
 #include "runtime/body/skinning_kernels.h"
 
 namespace avatara::body::kernels {
@@ -61,6 +63,124 @@ void dispatch(const SkinWeights::Batch& batch, int influences, const Streams& s)
 void skinAvx2(const SkinWeights::Batch& batch, int influences, const Streams& s) {
   if (s.normals) dispatch<true>(batch, influences, s);
   else dispatch<false>(batch, influences, s);
+}
+
+}  // namespace avatara::body::kernels
+
+// Dual-quaternion skinning, eight vertices across the lanes: each component of the joints'
+// dual quaternions and of the vertices is gathered into a register of eight, and the blend, the
+// normalisation and the rigid transform are the scalar path's arithmetic lane by lane.
+namespace avatara::body::kernels {
+
+namespace {
+
+struct Lanes3 {
+  __m256 x, y, z;
+};
+
+inline Lanes3 cross(const Lanes3& a, const Lanes3& b) {
+  return {_mm256_fmsub_ps(a.y, b.z, _mm256_mul_ps(a.z, b.y)), _mm256_fmsub_ps(a.z, b.x, _mm256_mul_ps(a.x, b.z)),
+          _mm256_fmsub_ps(a.x, b.y, _mm256_mul_ps(a.y, b.x))};
+}
+
+// v + 2·(w·(u × v) + u × (u × v)) for the unit quaternion (u, w): glm's quat * vec3.
+inline Lanes3 rotate(const Lanes3& u, __m256 w, const Lanes3& v) {
+  const Lanes3 uv = cross(u, v), uuv = cross(u, uv);
+  const __m256 two = _mm256_set1_ps(2.0f);
+  return {_mm256_fmadd_ps(two, _mm256_fmadd_ps(uv.x, w, uuv.x), v.x), _mm256_fmadd_ps(two, _mm256_fmadd_ps(uv.y, w, uuv.y), v.y),
+          _mm256_fmadd_ps(two, _mm256_fmadd_ps(uv.z, w, uuv.z), v.z)};
+}
+
+inline Lanes3 gather3(const glm::vec3* points, const std::uint32_t* v) {
+  const glm::vec3 &a = points[v[0]], &b = points[v[1]], &c = points[v[2]], &d = points[v[3]];
+  const glm::vec3 &e = points[v[4]], &f = points[v[5]], &g = points[v[6]], &h = points[v[7]];
+  return {_mm256_setr_ps(a.x, b.x, c.x, d.x, e.x, f.x, g.x, h.x), _mm256_setr_ps(a.y, b.y, c.y, d.y, e.y, f.y, g.y, h.y),
+          _mm256_setr_ps(a.z, b.z, c.z, d.z, e.z, f.z, g.z, h.z)};
+}
+
+inline void scatter3(glm::vec3* points, const std::uint32_t* vertices, const Lanes3& p) {
+  alignas(32) float x[8], y[8], z[8];
+  _mm256_store_ps(x, p.x), _mm256_store_ps(y, p.y), _mm256_store_ps(z, p.z);
+  for (int l = 0; l < 8; ++l) points[vertices[l]] = glm::vec3(x[l], y[l], z[l]);
+}
+
+// Eight registers of eight floats turned so that register c holds float c of each.
+inline void transpose8(__m256 m[8]) {
+  const __m256 t0 = _mm256_unpacklo_ps(m[0], m[1]), t1 = _mm256_unpackhi_ps(m[0], m[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(m[2], m[3]), t3 = _mm256_unpackhi_ps(m[2], m[3]);
+  const __m256 t4 = _mm256_unpacklo_ps(m[4], m[5]), t5 = _mm256_unpackhi_ps(m[4], m[5]);
+  const __m256 t6 = _mm256_unpacklo_ps(m[6], m[7]), t7 = _mm256_unpackhi_ps(m[6], m[7]);
+  const __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  const __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+  const __m256 u4 = _mm256_shuffle_ps(t4, t6, 0x44), u5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+  const __m256 u6 = _mm256_shuffle_ps(t5, t7, 0x44), u7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+  m[0] = _mm256_permute2f128_ps(u0, u4, 0x20), m[1] = _mm256_permute2f128_ps(u1, u5, 0x20);
+  m[2] = _mm256_permute2f128_ps(u2, u6, 0x20), m[3] = _mm256_permute2f128_ps(u3, u7, 0x20);
+  m[4] = _mm256_permute2f128_ps(u0, u4, 0x31), m[5] = _mm256_permute2f128_ps(u1, u5, 0x31);
+  m[6] = _mm256_permute2f128_ps(u2, u6, 0x31), m[7] = _mm256_permute2f128_ps(u3, u7, 0x31);
+}
+
+template <int K, bool Normals>
+void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const Streams& s) {
+  const std::size_t whole = batch.vertices.size() / 8 * 8;
+  const std::uint16_t* influence = batch.joints.data();
+  const float* weight = batch.weights.data();
+  for (std::size_t i = 0; i < whole; i += 8) {
+    // Each vertex's blend as one register (its dual quaternion's eight floats), as the linear
+    // path blends matrices: one load and one fused multiply-add per influence.
+    __m256 blend[8];
+    for (int l = 0; l < 8; ++l, influence += K, weight += K) {
+      const __m256 first = _mm256_loadu_ps(joints + 8 * influence[0]);
+      __m256 sum = _mm256_mul_ps(_mm256_set1_ps(weight[0]), first);
+      for (int n = 1; n < K; ++n) {
+        const __m256 q = _mm256_loadu_ps(joints + 8 * influence[n]);
+        // Hemisphere alignment: a rotation opposite the first's blends negated (without a
+        // branch: the signs of a pose's joints are as good as random to a predictor).
+        const __m128 products = _mm_mul_ps(_mm256_castps256_ps128(first), _mm256_castps256_ps128(q));
+        const __m128 pairs = _mm_add_ps(products, _mm_shuffle_ps(products, products, _MM_SHUFFLE(2, 3, 0, 1)));
+        const __m128 dot = _mm_add_ps(pairs, _mm_shuffle_ps(pairs, pairs, _MM_SHUFFLE(1, 0, 3, 2)));  // in every lane
+        const __m128 flip = _mm_and_ps(_mm_cmplt_ps(dot, _mm_setzero_ps()), _mm_set1_ps(-0.0f));
+        const __m256 w = _mm256_xor_ps(_mm256_set1_ps(weight[n]), _mm256_set_m128(flip, flip));
+        sum = _mm256_fmadd_ps(w, q, sum);
+      }
+      blend[l] = sum;
+    }
+    transpose8(blend);
+    __m256 r[4] = {blend[0], blend[1], blend[2], blend[3]}, d[4] = {blend[4], blend[5], blend[6], blend[7]};
+    const __m256 length = _mm256_sqrt_ps(_mm256_fmadd_ps(r[0], r[0], _mm256_fmadd_ps(r[1], r[1],
+                                           _mm256_fmadd_ps(r[2], r[2], _mm256_mul_ps(r[3], r[3])))));
+    const __m256 inverse = _mm256_div_ps(_mm256_set1_ps(1.0f), length);
+    for (int c = 0; c < 4; ++c) r[c] = _mm256_mul_ps(r[c], inverse), d[c] = _mm256_mul_ps(d[c], inverse);
+    const Lanes3 rv{r[0], r[1], r[2]}, dv{d[0], d[1], d[2]};
+    // t = 2·(w_r·d − w_d·r + r × d)
+    const Lanes3 rd = cross(rv, dv);
+    const __m256 two = _mm256_set1_ps(2.0f);
+    const Lanes3 t{_mm256_mul_ps(two, _mm256_add_ps(_mm256_fnmadd_ps(d[3], rv.x, _mm256_mul_ps(r[3], dv.x)), rd.x)),
+                   _mm256_mul_ps(two, _mm256_add_ps(_mm256_fnmadd_ps(d[3], rv.y, _mm256_mul_ps(r[3], dv.y)), rd.y)),
+                   _mm256_mul_ps(two, _mm256_add_ps(_mm256_fnmadd_ps(d[3], rv.z, _mm256_mul_ps(r[3], dv.z)), rd.z))};
+    const std::uint32_t* vertices = batch.vertices.data() + i;
+    const Lanes3 p = rotate(rv, r[3], gather3(s.positions, vertices));
+    scatter3(s.outPositions, vertices, {_mm256_add_ps(p.x, t.x), _mm256_add_ps(p.y, t.y), _mm256_add_ps(p.z, t.z)});
+    if constexpr (Normals) scatter3(s.outNormals, vertices, rotate(rv, r[3], gather3(s.normals, vertices)));
+  }
+  skinDualQuaternionScalar(batch, K, joints, s, whole);
+}
+
+template <bool Normals>
+void dispatchDual(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s) {
+  switch (influences) {
+    case 1: skinDualBatch<1, Normals>(batch, joints, s); break;
+    case 2: skinDualBatch<2, Normals>(batch, joints, s); break;
+    case 3: skinDualBatch<3, Normals>(batch, joints, s); break;
+    default: skinDualBatch<4, Normals>(batch, joints, s); break;
+  }
+}
+
+}  // namespace
+
+void skinDualQuaternionAvx2(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s) {
+  if (s.normals) dispatchDual<true>(batch, influences, joints, s);
+  else dispatchDual<false>(batch, influences, joints, s);
 }
 
 }  // namespace avatara::body::kernels

@@ -21,4 +21,12 @@ void skinScalar(const SkinWeights::Batch& batch, int influences, const Streams& 
 void skinSse2(const SkinWeights::Batch& batch, int influences, const Streams& s);
 void skinAvx2(const SkinWeights::Batch& batch, int influences, const Streams& s);  // needs AVX2 + FMA
 
+// Dual-quaternion skinning of one batch. `joints` holds each joint's unit dual quaternion as
+// eight floats: the real part (x, y, z, w), then the dual part (x, y, z, w).
+// `from`: the first vertex of the batch to skin.
+void skinDualQuaternionScalar(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s,
+                              std::size_t from = 0);
+// Eight vertices at a time across the lanes of AVX2 registers (the rest as the scalar path).
+void skinDualQuaternionAvx2(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s);
+
 }  // namespace avatara::body::kernels

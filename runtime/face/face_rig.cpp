@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <glm/geometric.hpp>
+
 #include "runtime/geometry/mesh.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
@@ -112,7 +114,66 @@ Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& a
     rig.rotators_.push_back(spec.rotator);
     rig.rotations_.push_back(std::move(bound));
   }
+  rig.findNormalPatches(avatar);
   return rig;
+}
+
+void FaceRig::findNormalPatches(const model::Avatar& avatar) {
+  patches_.clear();
+  for (std::size_t mesh : meshes_) {
+    const geometry::Mesh& m = avatar.meshAt(mesh)->mesh;
+    std::vector<char> moved(m.vertexCount(), 0), inPatch(m.vertexCount(), 0);
+    const auto mark = [&](const std::vector<std::uint32_t>& vertices) {
+      for (std::uint32_t v : vertices) moved[v] = 1;
+    };
+    if (mesh == faceMesh_)
+      for (const BoundField& field : fields_) mark(field.vertices);
+    for (const auto& targets : rotations_)
+      for (const BoundRotation& rotation : targets)
+        if (rotation.mesh == mesh) mark(rotation.vertices);
+    for (const auto& carried : slides_)
+      for (const BoundSlide& slide : carried)
+        if (slide.mesh == mesh) mark(slide.vertices);
+    for (const geometry::Triangle& t : m.triangles)
+      if (moved[t[0]] || moved[t[1]] || moved[t[2]]) inPatch[t[0]] = inPatch[t[1]] = inPatch[t[2]] = 1;
+    NormalPatch patch;
+    patch.mesh = mesh;
+    for (std::uint32_t v = 0; v < m.vertexCount(); ++v)
+      if (inPatch[v]) patch.vertices.push_back(v);
+    for (std::uint32_t t = 0; t < m.triangleCount(); ++t) {
+      const geometry::Triangle& tri = m.triangles[t];
+      const std::uint8_t corners = std::uint8_t((inPatch[tri[0]] ? 1 : 0) | (inPatch[tri[1]] ? 2 : 0) | (inPatch[tri[2]] ? 4 : 0));
+      if (!corners) continue;
+      patch.triangles.push_back(t);
+      patch.corners.push_back(corners);
+    }
+    geometry::computeVertexNormals(m.positions, m.triangles, patch.rest);
+    patches_.push_back(std::move(patch));
+  }
+}
+
+void FaceRig::updateNormals(model::AvatarFrame& frame) const {
+  for (const NormalPatch& patch : patches_) {
+    model::MeshFrame& m = frame.meshes[patch.mesh];
+    const std::vector<geometry::Triangle>& triangles = m.instance->mesh.triangles;
+    std::copy(patch.rest.begin(), patch.rest.end(), m.normals.begin());
+    for (std::uint32_t v : patch.vertices) m.normals[v] = glm::vec3(0.0f);
+    // The same sums in the same order as computeVertexNormals makes for these vertices.
+    for (std::size_t i = 0; i < patch.triangles.size(); ++i) {
+      const geometry::Triangle& t = triangles[patch.triangles[i]];
+      const glm::vec3& a = m.positions[t[0]];
+      const glm::vec3 n = glm::cross(m.positions[t[1]] - a, m.positions[t[2]] - a);
+      const std::uint8_t corners = patch.corners[i];
+      if (corners & 1) m.normals[t[0]] += n;
+      if (corners & 2) m.normals[t[1]] += n;
+      if (corners & 4) m.normals[t[2]] += n;
+    }
+    for (std::uint32_t v : patch.vertices) {
+      glm::vec3& n = m.normals[v];
+      const float length = glm::length(n);
+      n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+  }
 }
 
 std::optional<std::size_t> FaceRig::channel(const std::string& name) const {
@@ -135,6 +196,7 @@ Status FaceRig::rebindLinear(const MuscleLayout& layout, const model::Avatar& av
     weights = denseWeights(selected, mesh.mesh.vertexCount());
   }
   fields_[channels_[*channel].index] = face::bind(spec->muscle, mesh.mesh.positions, weights);
+  findNormalPatches(avatar);  // the muscle may reach other vertices now
   return success();
 }
 
@@ -190,7 +252,7 @@ std::size_t FaceRig::boundVertexCount() const {
 void evaluate(const model::Avatar& avatar, const FaceRig& rig, const FacePose& pose, model::AvatarFrame& frame) {
   model::resetToRest(avatar, frame);
   rig.apply(pose, frame);
-  for (std::size_t mesh : rig.meshes()) model::updateNormals(frame, mesh);
+  rig.updateNormals(frame);
 }
 
 }  // namespace avatara::face

@@ -49,6 +49,10 @@ class FaceRig {
   // Frame indices of the meshes this rig bends (their normals are recomputed after apply; a
   // mesh it only turns or carries whole, the teeth and the tongue, keeps turned normals).
   const std::vector<std::size_t>& meshes() const { return meshes_; }
+  // Recomputes the normals of the meshes the rig bends, as computeVertexNormals over the
+  // whole mesh would — to the bit — but only around the vertices the rig can move: a face moves
+  // a few thousand of a body's vertices, and the rest keep their normals at rest.
+  void updateNormals(model::AvatarFrame& frame) const;
   std::size_t faceMesh() const { return faceMesh_; }
   std::size_t boundVertexCount() const;
 
@@ -70,6 +74,18 @@ class FaceRig {
   std::vector<std::vector<BoundSlide>> slides_;        // per rotator
   std::vector<std::size_t> meshes_;
   std::size_t faceMesh_ = 0;
+
+  // Per bent mesh: the vertices whose normals can change (the corners of every triangle that
+  // has a vertex the rig moves), the triangles around them in the mesh's order, which of each
+  // triangle's corners are among them (bits 0-2), and the normals computed at rest.
+  struct NormalPatch {
+    std::size_t mesh = 0;
+    std::vector<std::uint32_t> vertices, triangles;
+    std::vector<std::uint8_t> corners;
+    std::vector<glm::vec3> rest;
+  };
+  std::vector<NormalPatch> patches_;
+  void findNormalPatches(const model::Avatar& avatar);
 };
 
 // Rest pose, the face pose, then normals of the meshes the face moved: one evaluated frame.
