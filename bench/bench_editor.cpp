@@ -53,7 +53,7 @@ struct Scene {
     if (!QTest::qWaitForWindowExposed(viewport.get())) qFatal("the viewport was not shown");
     viewport->setDocument(document.get());
     state.selectMuscle("zygomatic_major_left");
-    QTest::qWaitFor([&] { return viewport->framesDrawn() >= 1; }, 20000);
+    if (!QTest::qWaitFor([&] { return viewport->framesDrawn() >= 1; }, 20000)) qFatal("the viewport drew nothing in 20 s");
   }
 };
 

@@ -1,4 +1,4 @@
-// The player and the recording path. A frame of a spliced performance through the runtime's
+// The player and the recording path, end to end. A frame of a spliced performance through the runtime's
 // PerformancePlayer — the sample script's visemes, expressions, head and gaze, gestures spliced
 // from a motion database of the sample's keyed gestures, skinning of the whole avatar — with
 // its allocations counted (budget ≤ 1 ms CPU, none). And the video encoding rate: frames per
@@ -17,6 +17,7 @@
 #include "plugins/assimp/assimp_clip_importer.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_video.h"
+#include "render/frame_recorder.h"
 #include "render/frame_sink.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/body/rig.h"
@@ -128,6 +129,39 @@ void BM_VideoEncodeThroughPipe(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations() * kEncodedFrames), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_VideoEncodeThroughPipe)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The video path as `say` runs it once the speech is synthesised: every frame of the sample
+// script's performance evaluated, drawn (bust view), smoothed, read back and streamed into
+// ffmpeg with the sound. Arguments: size (0: 640x640, say's default; 1: 1280x720), smoothing
+// (1: 4x multisampling, 2: the post-process, say's default). "realtime" is the performance's
+// length over the time taken: above 1, faster than real time.
+void BM_RecordVideo(benchmark::State& state) {
+  Performance& p = performance();
+  const model::Avatar& avatar = bench::sampleAvatar();
+  static render::GuiSession gui;
+  const int width = state.range(0) == 0 ? 640 : 1280, height = state.range(0) == 0 ? 640 : 720;
+  auto renderer = orExit(render::OffscreenRenderer::create({width, height, 4}));
+  orExit(renderer->load(avatar));
+  player::PerformancePlayer player(avatar, &p.face, *p.job.schedule, {p.job.audio->duration()});
+  const double fps = 30.0;
+  const render::Timeline timeline{player.begin(), fps, player.frameCount(fps)};
+  const render::Camera camera = render::frameAvatar(avatar, render::CameraPreset::Bust, float(width) / float(height));
+  render::DrawOptions draw;
+  draw.antialias = state.range(1) == 1 ? render::DrawOptions::Antialias::Multisample : render::DrawOptions::Antialias::PostProcess;
+  model::AvatarFrame frame = model::restFrame(avatar);
+  const fs::path out = p.folder.path / "recorded.mp4";
+  for (auto _ : state) {
+    auto video = orExit(plugins::openVideo(out, {fps, p.job.audio.get(), player.lead(), double(timeline.frames) / fps}));
+    orExit(render::recordFrames(*renderer, camera, draw, timeline, [&](double t, model::AvatarFrame& f) { player.evaluate(t, f); },
+                                frame, *video));
+  }
+  const double seconds = double(timeline.frames) / fps;
+  state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations() * timeline.frames), benchmark::Counter::kIsRate);
+  state.counters["realtime"] = benchmark::Counter(double(state.iterations()) * seconds, benchmark::Counter::kIsRate);
+  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + (state.range(1) == 1 ? ", 4x MSAA" : ", post-process AA") +
+                 ", " + std::to_string(timeline.frames) + " frames");
+}
+BENCHMARK(BM_RecordVideo)->ArgNames({"size", "aa"})->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 // What `say` did before: every frame a PNG on disk, then ffmpeg reading the folder.
 void BM_VideoEncodeThroughPngFiles(benchmark::State& state) {

@@ -508,7 +508,8 @@ bool MainWindow::exportTo(const QString& file) {
   if (suffix == QLatin1String("avatara")) {
     // With the unit database that is open, as `avatara export --motion-db` packs it.
     const plugins::AssimpImporter importer;
-    package::PackOptions options{.progress = report};
+    package::PackOptions options;
+    options.progress = report;
     if (motion_) options.motionDatabase = motion_->database().file();
     auto packed = package::writePackage(avatar.description, file.toStdString(), importer, DataSearchPath::fromEnvironment(), options);
     if (!packed) written = packed.error();

@@ -19,8 +19,10 @@ struct VideoOptions {
   const speech::Speech* audio = nullptr;
   double audioDelay = 0.0;
   double duration = 0.0;
-  // x264's speed/size trade-off (ultrafast … veryslow).
-  std::string preset = "medium";
+  // x264's speed/size trade-off (ultrafast … veryslow). veryfast: the encoder shares two
+  // cores with a software renderer, and a figure on a plain background loses nothing to see
+  // (BM_RecordVideo: 6-10 % more frames a second than medium).
+  std::string preset = "veryfast";
 };
 
 // The container by the file's extension: .mp4, .mov or .mkv (H.264 with AAC sound in each);
