@@ -103,7 +103,8 @@ void clickRow(QListView* list, const QModelIndex& index) {
 // Clicks a button of the next modal message box, as a user answering it.
 void answerNextMessageBox(const QString& buttonText) {
   QTimer::singleShot(0, [buttonText] {
-    QTest::qWaitFor([] { return qobject_cast<QMessageBox*>(QApplication::activeModalWidget()) != nullptr; }, 20000);
+    // Waited for, then looked at: if none came, the test's own check fails on what follows.
+    (void)QTest::qWaitFor([] { return qobject_cast<QMessageBox*>(QApplication::activeModalWidget()) != nullptr; }, 20000);
     auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
     if (!box) return;
     for (QAbstractButton* button : box->buttons())
@@ -540,7 +541,7 @@ class TestEditor : public QObject {
 
     // A new expression from the sliders, named in the dialog.
     QTimer::singleShot(0, [] {
-      QTest::qWaitFor([] { return qobject_cast<QInputDialog*>(QApplication::activeModalWidget()) != nullptr; }, 20000);
+      (void)QTest::qWaitFor([] { return qobject_cast<QInputDialog*>(QApplication::activeModalWidget()) != nullptr; }, 20000);
       if (auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget())) {
         dialog->setTextValue(QStringLiteral("wry_smile"));
         dialog->accept();

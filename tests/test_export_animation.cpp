@@ -195,7 +195,7 @@ class TestExportAnimation : public QObject {
     sampled_ = gltf::samplePerformance(*avatar_, *performance_, &*face_, baked_, 15.0);
     sampled_.audio = "hello.wav";
     glb_ = dir_.filePath("hello.glb");
-    auto written = gltf::writeGlb(*avatar_, &*face_, glb_.toStdString(), {.targets = &baked_, .animation = &sampled_});
+    auto written = gltf::writeGlb(*avatar_, &*face_, glb_.toStdString(), {.progress = {}, .targets = &baked_, .animation = &sampled_});
     QVERIFY2(written.ok(), written.ok() ? "" : written.error().message.c_str());
     QCOMPARE(written->animationFrames, sampled_.times.size());
     tinygltf::TinyGLTF loader;

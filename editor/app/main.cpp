@@ -75,9 +75,16 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "avatara-editor: --contraction must be a number from 0 to 1, got '%s'\n", qPrintable(parser.value(contraction)));
       return 2;
     }
-    avatara::editor::ScreenshotRequest request{files.front(), parser.value(screenshot), parser.value(select), value,
-                                               parser.value(tool), parser.value(region), parser.value(joint), parser.value(view),
-                                               parser.value(say)};
+    avatara::editor::ScreenshotRequest request;
+    request.avatar = files.front();
+    request.png = parser.value(screenshot);
+    request.muscle = parser.value(select);
+    request.contraction = value;
+    request.tool = parser.value(tool);
+    request.region = parser.value(region);
+    request.joint = parser.value(joint);
+    request.view = parser.value(view);
+    request.say = parser.value(say);
     request.motionDb = parser.value(motionDb);
     if (parser.isSet(annotate)) {
       request.annotateClip = parser.value(annotate).trimmed();

@@ -245,8 +245,11 @@ class GlbWriter {
   }
 
   void addVrm() {
-    VrmInputs inputs{.meta = options_.vrm, .avatarName = avatar_.name, .morphingNodes = morphingNodes_,
-                     .targetNames = summary_.targetNames};
+    VrmInputs inputs;
+    inputs.meta = options_.vrm;
+    inputs.avatarName = avatar_.name;
+    inputs.morphingNodes = morphingNodes_;
+    inputs.targetNames = summary_.targetNames;
     std::optional<std::size_t> head;
     for (std::size_t j = 0; j < skeleton_.joints.size(); ++j) {
       inputs.joints.emplace_back(skeleton_.joints[j].name, int(firstJointNode_ + j));
