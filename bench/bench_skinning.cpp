@@ -45,7 +45,9 @@ struct SkinFixture {
   }
 };
 
-void skin(benchmark::State& state, SimdPath path, SkinningMethod method) {
+// `threads` 1: one thread, the figure to compare with other libraries' kernels; 0: shared
+// among the cores as a player's large mesh is (timed in real time then).
+void skin(benchmark::State& state, SimdPath path, SkinningMethod method, std::size_t threads = 1) {
   static SkinFixture fixture(100'000, 4);
   if (path == SimdPath::Avx2 && bestSimdPath() != SimdPath::Avx2) {
     state.SkipWithError("this CPU has no AVX2+FMA");
@@ -53,7 +55,7 @@ void skin(benchmark::State& state, SimdPath path, SkinningMethod method) {
   }
   const SkinningJob job = fixture.job();
   for (auto _ : state) {
-    job.run(method, path);
+    job.run(method, path, threads);
     benchmark::DoNotOptimize(fixture.outPositions.data());
     benchmark::ClobberMemory();
   }
@@ -72,6 +74,10 @@ BENCHMARK(BM_SkinLbs4_Sse2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinLbs4_Avx2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinDqs4_Scalar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinDqs4_Avx2)->Unit(benchmark::kMicrosecond);
+void BM_SkinLbs4_Avx2_AllCores(benchmark::State& s) { skin(s, SimdPath::Avx2, SkinningMethod::LinearBlend, 0); }
+void BM_SkinDqs4_Avx2_AllCores(benchmark::State& s) { skin(s, SimdPath::Avx2, SkinningMethod::DualQuaternion, 0); }
+BENCHMARK(BM_SkinLbs4_Avx2_AllCores)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_SkinDqs4_Avx2_AllCores)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_ForwardKinematicsCmu(benchmark::State& state) {
   auto path = avatara::DataSearchPath::fromEnvironment().resolve("BVH/01_01.bvh", "/");

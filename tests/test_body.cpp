@@ -3,6 +3,8 @@
 // every SIMD path agrees, and a retargeted capture keeps the shape of its motion.
 #include <QtTest>
 
+#include <cstring>
+
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -223,6 +225,40 @@ class TestBody : public QObject {
       for (int i = 1; i < 3; ++i) {
         QVERIFY2(glm::length(p[i][v] - p[0][v]) < 1e-5f, qPrintable(QString("vertex %1 on path %2").arg(v).arg(i)));
         QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
+      }
+  }
+
+  // A large mesh is skinned on every core, each thread a share of every batch: the result must
+  // be the one thread's to the bit, on each path and with either method.
+  void sharedAmongThreadsTheSameToTheBit() {
+    std::mt19937 random(5);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    std::vector<glm::mat4> matrices;
+    for (int j = 0; j < 30; ++j) {
+      glm::mat4 m = glm::rotate(glm::mat4(1.0f), 3.0f * unit(random), glm::normalize(glm::vec3(unit(random), unit(random), 1.0f)));
+      m[3] = glm::vec4(unit(random), unit(random), unit(random), 1.0f);
+      matrices.push_back(m);
+    }
+    const std::size_t count = body::kParallelSkinningVertices + 1001;
+    std::vector<glm::vec3> positions, normals;
+    std::vector<body::VertexInfluences> influences;
+    for (std::size_t v = 0; v < count; ++v) {
+      positions.emplace_back(unit(random), unit(random), unit(random));
+      normals.emplace_back(unit(random), unit(random), unit(random));
+      body::VertexInfluences i{};
+      for (std::size_t k = 0; k <= v % 4; ++k) i[k] = {std::uint16_t((v * 7 + 11 * k) % 30), 0.3f + float(k)};
+      influences.push_back(i);
+    }
+    const auto weights = body::SkinWeights::fromInfluences(influences);
+    for (const auto method : {body::SkinningMethod::LinearBlend, body::SkinningMethod::DualQuaternion})
+      for (const auto path : {body::SimdPath::Scalar, body::SimdPath::Sse2, body::bestSimdPath()}) {
+        std::vector<glm::vec3> p1(count), n1(count), p3(count), n3(count), pAuto(count), nAuto(count);
+        QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p1, n1}.run(method, path, 1)));
+        QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p3, n3}.run(method, path, 3)));
+        QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, pAuto, nAuto}.run(method, path)));
+        const std::size_t bytes = count * sizeof(glm::vec3);
+        QVERIFY(std::memcmp(p1.data(), p3.data(), bytes) == 0 && std::memcmp(n1.data(), n3.data(), bytes) == 0);
+        QVERIFY(std::memcmp(p1.data(), pAuto.data(), bytes) == 0 && std::memcmp(n1.data(), nAuto.data(), bytes) == 0);
       }
   }
 

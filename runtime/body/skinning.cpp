@@ -1,5 +1,9 @@
 #include "runtime/body/skinning.h"
 
+#include <algorithm>
+#include <thread>
+#include <vector>
+
 #include <glm/gtc/quaternion.hpp>
 
 #include "runtime/body/skinning_kernels.h"
@@ -9,7 +13,7 @@ namespace avatara::body {
 namespace kernels {
 
 void skinScalar(const SkinWeights::Batch& batch, int k, const Streams& s) {
-  for (std::size_t i = 0; i < batch.vertices.size(); ++i) {
+  for (std::size_t i = s.first, end = s.end(batch); i < end; ++i) {
     const std::uint32_t v = batch.vertices[i];
     glm::mat4 blended(0.0f);
     for (int n = 0; n < k; ++n)
@@ -23,7 +27,7 @@ void skinScalar(const SkinWeights::Batch& batch, int k, const Streams& s) {
 void skinDualQuaternionScalar(const SkinWeights::Batch& batch, int k, const float* joints, const Streams& s, std::size_t from) {
   const auto real = [&](std::size_t j) { return glm::quat(joints[8 * j + 3], joints[8 * j], joints[8 * j + 1], joints[8 * j + 2]); };
   const auto dual = [&](std::size_t j) { return glm::quat(joints[8 * j + 7], joints[8 * j + 4], joints[8 * j + 5], joints[8 * j + 6]); };
-  for (std::size_t i = from; i < batch.vertices.size(); ++i) {
+  for (std::size_t i = from, end = s.end(batch); i < end; ++i) {
     const std::uint32_t v = batch.vertices[i];
     const glm::quat first = real(batch.joints[i * std::size_t(k)]);
     glm::quat r(0, 0, 0, 0), d(0, 0, 0, 0);
@@ -59,18 +63,29 @@ void toDualQuaternion(const glm::mat4& m, float* out) {
   std::copy(std::begin(values), std::end(values), out);
 }
 
-void skinDualQuaternion(const SkinningJob& job, SimdPath path) {
-  // Kept per thread between calls: a player skinning every frame allocates nothing.
-  thread_local std::vector<float> joints;
-  joints.resize(8 * job.matrices.size());
-  for (std::size_t j = 0; j < job.matrices.size(); ++j) toDualQuaternion(job.matrices[j], &joints[8 * j]);
-  const kernels::Streams streams{job.matrices.data(), job.positions.data(), job.normals.empty() ? nullptr : job.normals.data(),
-                                 job.outPositions.data(), job.outNormals.empty() ? nullptr : job.outNormals.data()};
+// One share of every batch, [share/shares, (share+1)/shares) of its entries.
+void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, const float* dualQuaternions,
+               std::size_t share, std::size_t shares) {
+  kernels::Streams streams{job.matrices.data(), job.positions.data(), job.normals.empty() ? nullptr : job.normals.data(),
+                           job.outPositions.data(), job.outNormals.empty() ? nullptr : job.outNormals.data()};
   for (int k = 1; k <= kMaxInfluences; ++k) {
     const SkinWeights::Batch& batch = job.weights->batches[std::size_t(k - 1)];
     if (batch.vertices.empty()) continue;
-    if (path == SimdPath::Avx2) kernels::skinDualQuaternionAvx2(batch, k, joints.data(), streams);
-    else kernels::skinDualQuaternionScalar(batch, k, joints.data(), streams);
+    // Share boundaries on multiples of eight: the AVX2 dual-quaternion path skins eight entries
+    // at a time and the last few alone, so every share must group them as one thread does.
+    const auto boundary = [&](std::size_t s) { return s == shares ? batch.vertices.size() : batch.vertices.size() * s / shares / 8 * 8; };
+    streams.first = boundary(share);
+    streams.last = boundary(share + 1);
+    if (method == SkinningMethod::DualQuaternion) {
+      if (path == SimdPath::Avx2) kernels::skinDualQuaternionAvx2(batch, k, dualQuaternions, streams);
+      else kernels::skinDualQuaternionScalar(batch, k, dualQuaternions, streams, streams.first);
+      continue;
+    }
+    switch (path) {
+      case SimdPath::Scalar: kernels::skinScalar(batch, k, streams); break;
+      case SimdPath::Sse2: kernels::skinSse2(batch, k, streams); break;
+      case SimdPath::Avx2: kernels::skinAvx2(batch, k, streams); break;
+    }
   }
 }
 
@@ -101,24 +116,25 @@ bool SkinningJob::validate() const {
   return !matrices.empty() && weights->maxJoint < matrices.size();
 }
 
-bool SkinningJob::run(SkinningMethod method, SimdPath path) const {
+bool SkinningJob::run(SkinningMethod method, SimdPath path, std::size_t threads) const {
   if (!validate()) return false;
   if (path == SimdPath::Avx2 && bestSimdPath() != SimdPath::Avx2) path = SimdPath::Sse2;
+  // Dual quaternions of the joints, once for every share. Kept per thread between calls: a
+  // player skinning every frame allocates nothing.
+  thread_local std::vector<float> dualQuaternions;
   if (method == SkinningMethod::DualQuaternion) {
-    skinDualQuaternion(*this, path);  // SSE2 has no path of its own: the scalar one
-    return true;
+    dualQuaternions.resize(8 * matrices.size());
+    for (std::size_t j = 0; j < matrices.size(); ++j) toDualQuaternion(matrices[j], &dualQuaternions[8 * j]);
   }
-  const kernels::Streams streams{matrices.data(), positions.data(), normals.empty() ? nullptr : normals.data(),
-                                 outPositions.data(), outNormals.empty() ? nullptr : outNormals.data()};
-  for (int k = 1; k <= kMaxInfluences; ++k) {
-    const SkinWeights::Batch& batch = weights->batches[std::size_t(k - 1)];
-    if (batch.vertices.empty()) continue;
-    switch (path) {
-      case SimdPath::Scalar: kernels::skinScalar(batch, k, streams); break;
-      case SimdPath::Sse2: kernels::skinSse2(batch, k, streams); break;
-      case SimdPath::Avx2: kernels::skinAvx2(batch, k, streams); break;
-    }
-  }
+  if (threads == 0)
+    threads = positions.size() >= kParallelSkinningVertices ? std::max(1u, std::thread::hardware_concurrency()) : 1;
+  // The shares write disjoint vertices (each is in one batch entry): no locks. (The table is
+  // passed by pointer: inside a helper, the thread_local's name would mean the helper's own.)
+  const float* table = dualQuaternions.data();
+  std::vector<std::jthread> helpers;
+  for (std::size_t share = 1; share < threads; ++share)
+    helpers.emplace_back([this, method, path, table, share, threads] { skinShare(*this, method, path, table, share, threads); });
+  skinShare(*this, method, path, table, 0, threads);
   return true;
 }
 

@@ -21,6 +21,10 @@ enum class SimdPath { Scalar, Sse2, Avx2 };
 SimdPath bestSimdPath();
 const char* toString(SimdPath path);
 
+// From this many vertices a job is shared among the cores (BM_SkinLbs4_Avx2 at 100k vertices:
+// ~450 µs alone; a thread starts in ~30 µs).
+inline constexpr std::size_t kParallelSkinningVertices = 50000;
+
 struct SkinningJob {
   std::span<const glm::mat4> matrices;   // per joint: M_j · L_j⁻¹, rigid (no shear)
   const SkinWeights* weights = nullptr;
@@ -31,8 +35,11 @@ struct SkinningJob {
 
   // False when sizes disagree or a joint index is out of range.
   bool validate() const;
-  // Validates, then skins; returns false (and does nothing) when invalid.
-  bool run(SkinningMethod method = SkinningMethod::LinearBlend, SimdPath path = bestSimdPath()) const;
+  // Validates, then skins; returns false (and does nothing) when invalid. `threads`: how many
+  // share the vertices (the result is the same to the bit for any number); 0 chooses: one per
+  // core from kParallelSkinningVertices up, else the calling thread alone, since starting a
+  // thread costs more than it saves on a smaller mesh.
+  bool run(SkinningMethod method = SkinningMethod::LinearBlend, SimdPath path = bestSimdPath(), std::size_t threads = 0) const;
 };
 
 }  // namespace avatara::body

@@ -18,10 +18,10 @@ inline void store3(glm::vec3& out, __m128 v) {
 
 template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
-  const std::size_t n = batch.vertices.size();
-  const std::uint16_t* joints = batch.joints.data();
-  const float* weights = batch.weights.data();
-  for (std::size_t i = 0; i < n; ++i, joints += K, weights += K) {
+  const std::size_t n = s.end(batch);
+  const std::uint16_t* joints = batch.joints.data() + s.first * K;
+  const float* weights = batch.weights.data() + s.first * K;
+  for (std::size_t i = s.first; i < n; ++i, joints += K, weights += K) {
     const std::uint32_t v = batch.vertices[i];
     const float* m = &s.matrices[joints[0]][0][0];
     __m256 w = _mm256_set1_ps(weights[0]);
@@ -122,10 +122,11 @@ inline void transpose8(__m256 m[8]) {
 
 template <int K, bool Normals>
 void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const Streams& s) {
-  const std::size_t whole = batch.vertices.size() / 8 * 8;
-  const std::uint16_t* influence = batch.joints.data();
-  const float* weight = batch.weights.data();
-  for (std::size_t i = 0; i < whole; i += 8) {
+  const std::size_t end = s.end(batch);
+  const std::size_t whole = end > s.first ? s.first + (end - s.first) / 8 * 8 : s.first;
+  const std::uint16_t* influence = batch.joints.data() + s.first * K;
+  const float* weight = batch.weights.data() + s.first * K;
+  for (std::size_t i = s.first; i < whole; i += 8) {
     // Each vertex's blend as one register (its dual quaternion's eight floats), as the linear
     // path blends matrices: one load and one fused multiply-add per influence.
     __m256 blend[8];

@@ -15,10 +15,10 @@ inline void store3(glm::vec3& out, __m128 v) {
 
 template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
-  const std::size_t n = batch.vertices.size();
-  const std::uint16_t* joints = batch.joints.data();
-  const float* weights = batch.weights.data();
-  for (std::size_t i = 0; i < n; ++i, joints += K, weights += K) {
+  const std::size_t n = s.end(batch);
+  const std::uint16_t* joints = batch.joints.data() + s.first * K;
+  const float* weights = batch.weights.data() + s.first * K;
+  for (std::size_t i = s.first; i < n; ++i, joints += K, weights += K) {
     const std::uint32_t v = batch.vertices[i];
     const float* m = &s.matrices[joints[0]][0][0];
     __m128 w = _mm_set1_ps(weights[0]);
