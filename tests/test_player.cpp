@@ -7,6 +7,7 @@
 
 #include "fixtures/keyed_unit_library.h"
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "runtime/body/rig.h"
 #include "runtime/core/angles.h"
@@ -142,6 +143,34 @@ class TestPlayer : public QObject {
     // Without blinks the lids hold still, but for following the eyes on the two glances.
     for (double at = 0.5; at < 20.0; at += 0.25)
       if ((at < 5.9 || at > 7.3) && (at < 12.9 || at > 14.3)) QCOMPARE(*measuredAt(still, at).eyelidGapLeft, *measuredAt(still, 0.4).eyelidGapLeft);
+  }
+
+  // The head's and the hips' heights say whether the avatar stands: as at rest, laid down (a
+  // Z-up capture played as Y-up) or upside down, in the frames and in the summary.
+  void theHeightsShowWhetherTheAvatarStands() {
+    const body::Rig& rig = *avatar_->rig();
+    std::vector<glm::mat4> rest(rig.skeleton.size());
+    for (std::size_t j = 0; j < rest.size(); ++j) rest[j] = glm::inverse(rig.inverseBind[j]);
+    const model::AvatarFrame frame = model::restFrame(*avatar_);
+    auto upright = [&](float degrees) {
+      // Turned about the feet (x axis through the origin), as a wrong up axis turns a capture.
+      const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(1, 0, 0));
+      std::vector<glm::mat4> joints(rest.size());
+      for (std::size_t j = 0; j < rest.size(); ++j) joints[j] = turn * rest[j];
+      player::PerformanceMetrics metrics(*avatar_);
+      metrics.record(0.0, frame, joints);
+      const auto& m = metrics.frames().back();
+      if (!m.headHeight || !m.hipsHeight) qFatal("no head or hips height");
+      const std::string json = metrics.json(30.0);
+      const auto at = json.find("\"leastUpright\":");
+      if (at == std::string::npos) qFatal("no leastUpright in the summary");
+      return std::stof(json.substr(at + 15));
+    };
+    const float standing = upright(0.0f), lying = upright(90.0f), headDown = upright(180.0f);
+    qInfo("upright: standing %.3f, lying %.3f, upside down %.3f", double(standing), double(lying), double(headDown));
+    QVERIFY(std::abs(standing - 1.0f) < 1e-3f);
+    QVERIFY(std::abs(lying) < 0.15f);
+    QVERIFY(headDown < -0.9f);
   }
 
   // When a blink has the lids down, they cover the eyes: no eyeball vertex is left without skin

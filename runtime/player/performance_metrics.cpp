@@ -65,6 +65,10 @@ PerformanceMetrics::PerformanceMetrics(const model::Avatar& avatar) : avatar_(av
   const body::Rig* rig = avatar.rig();
   if (!rig) return;
   if (auto head = rig->skeleton.find("head")) head_ = int(*head);
+  for (std::size_t j = 0; j < rig->skeleton.size() && root_ < 0; ++j)
+    if (rig->skeleton.joints[j].parent < 0) root_ = int(j);
+  if (head_ >= 0 && root_ >= 0 && rig->inverseBind.size() == rig->skeleton.size())
+    restHeadAboveHips_ = glm::inverse(rig->inverseBind[std::size_t(head_)])[3].y - glm::inverse(rig->inverseBind[std::size_t(root_)])[3].y;
   // The shoulders: the skin round each upper arm joint at rest, in two halves — above the bone
   // (the deltoid's cap) and below it (the armpit) — and the volume each encloses.
   skin_ = avatar.meshIndex(rig->mesh);
@@ -256,6 +260,8 @@ void PerformanceMetrics::record(double t, const model::AvatarFrame& frame, std::
       m.eyeballOffset[side] = glm::distance(carriedCentre(eyeVertices_[side], rest, posed, eyeCentre_[side]), expected);
     }
   }
+  if (rig && head_ >= 0 && std::size_t(head_) < joints.size()) m.headHeight = joints[std::size_t(head_)][3].y;
+  if (rig && root_ >= 0 && std::size_t(root_) < joints.size()) m.hipsHeight = joints[std::size_t(root_)][3].y;
   m.shoulderVolume = shoulderVolumes(frame, joints);
   m.invertedTriangles = invertedTriangles(frame, joints);
   for (const Blink& b : blinks)
@@ -271,6 +277,7 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   float lipMax = 0.0f, eyeMax = 0.0f;
   std::optional<float> shoulderMin;
   std::optional<std::size_t> invertedMax, exposedMax;
+  std::optional<float> uprightMin;  // the head's height over the hips, as a share of it at rest
   for (const FrameMetrics& m : frames_) {
     json.beginObject().key("time").value(m.time);
     optionalNumber(json, "lipGap", m.lipGap);
@@ -283,6 +290,8 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
     optionalNumber(json, "shoulderVolumeLeft", m.shoulderVolume[1]);
     optionalNumber(json, "exposedEyeball", m.exposedEyeball);
     optionalNumber(json, "invertedTriangles", m.invertedTriangles);
+    optionalNumber(json, "headHeight", m.headHeight);
+    optionalNumber(json, "hipsHeight", m.hipsHeight);
     json.key("gazeYaw").value(m.gazeYaw).key("gazePitch").value(m.gazePitch);
     json.key("blink").value(m.blink).endObject();
     if (m.lipGap) lipMax = std::max(lipMax, *m.lipGap);
@@ -292,6 +301,8 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
       if (volume) shoulderMin = std::min(shoulderMin.value_or(*volume), *volume);
     if (m.invertedTriangles) invertedMax = std::max(invertedMax.value_or(0), *m.invertedTriangles);
     if (m.exposedEyeball) exposedMax = std::max(exposedMax.value_or(0), *m.exposedEyeball);
+    if (m.headHeight && m.hipsHeight && restHeadAboveHips_ > 0.0f)
+      uprightMin = std::min(uprightMin.value_or(1e9f), (*m.headHeight - *m.hipsHeight) / restHeadAboveHips_);
   }
   json.endArray().key("blinks").beginArray();
   std::size_t blinks = 0;
@@ -307,6 +318,8 @@ std::string PerformanceMetrics::json(double fps, std::span<const Blink> planned)
   optionalNumber(json, "smallestShoulderVolume", shoulderMin);
   optionalNumber(json, "mostExposedEyeball", exposedMax);
   optionalNumber(json, "mostInvertedTriangles", invertedMax);
+  // 1 standing as at rest, about 0 lying down, below 0 upside down (the least over the frames).
+  optionalNumber(json, "leastUpright", uprightMin);
   json.endObject().endObject();
   return json.text();
 }

@@ -41,6 +41,9 @@ struct FrameMetrics {
   // Triangles of the skin turned inside out: the posed normal against the rest normal carried
   // by the triangle's bones (its vertices' skin weights, averaged). 0 when the rig is sound.
   std::optional<std::size_t> invertedTriangles;
+  // How high the head joint and the skeleton's root (the hips) are above the floor (y = 0):
+  // a retarget that lays the avatar down or stands it on its head shows here.
+  std::optional<float> headHeight, hipsHeight;
 };
 
 class PerformanceMetrics {
@@ -70,7 +73,8 @@ class PerformanceMetrics {
   const model::Avatar& avatar_;
   std::optional<Landmark> upperLip_, lowerLip_, cornerLeft_, cornerRight_;
   std::optional<Landmark> upperLidLeft_, lowerLidLeft_, upperLidRight_, lowerLidRight_;
-  int head_ = -1;
+  int head_ = -1, root_ = -1;
+  float restHeadAboveHips_ = 0.0f;
   std::optional<std::size_t> eyesMesh_;
   std::array<std::vector<std::size_t>, 2> eyeVertices_;  // each eyeball's vertices, [0] right
   std::array<glm::vec3, 2> eyeCentre_{};                 // at rest
