@@ -64,10 +64,12 @@ Status AvatarDrawable::create(QOpenGLFunctions_3_3_Core& gl, const model::Avatar
   return success();
 }
 
-Result<QOpenGLShaderProgram*> AvatarDrawable::programFor(const GpuMesh& mesh, const MaterialGroup& group) {
+Result<QOpenGLShaderProgram*> AvatarDrawable::programFor(const GpuMesh& mesh, MaterialGroup& group) {
+  QOpenGLShaderProgram*& cached = group.programs[mesh.vertexPaint ? 1 : 0];
+  if (cached) return cached;
   const shaders::FragmentVariant variant{group.texture != nullptr, group.cutout, mesh.vertexPaint};
   auto& program = programs_[{variant, mesh.paintCode}];
-  if (program) return program.get();
+  if (program) return cached = program.get();
   auto made = std::make_unique<QOpenGLShaderProgram>();
   if (!made->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kAvatarVertex) ||
       !made->addShaderFromSourceCode(QOpenGLShader::Fragment,
@@ -78,7 +80,7 @@ Result<QOpenGLShaderProgram*> AvatarDrawable::programFor(const GpuMesh& mesh, co
     return Error{"cannot build the avatar shader: " + log};
   }
   program = std::move(made);
-  return program.get();
+  return cached = program.get();
 }
 
 Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::MeshInstance& instance, GpuMesh& gpu) {
@@ -151,11 +153,6 @@ Status AvatarDrawable::createMesh(const model::Avatar& avatar, const model::Mesh
   std::vector<glm::vec4> wedgePaint(gpu.wedgeVertex.size());
   for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgePaint[w] = gpu.regionPaint[gpu.wedgeVertex[w]];
   makeBuffer(gpu.paintBuffer, 4, 4, static_cast<GLsizeiptr>(wedgePaint.size() * sizeof(glm::vec4)), wedgePaint.data(), GL_STATIC_DRAW);
-  // The region bits as floats, which hold them exactly (at most FragmentPaint::kMaxRegions).
-  const std::vector<std::uint32_t> reach = paintReach(gpu.pixelPaint, instance);
-  std::vector<float> wedgeReach(gpu.wedgeVertex.size());
-  for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) wedgeReach[w] = float(reach[gpu.wedgeVertex[w]]);
-  makeBuffer(gpu.paintReachBuffer, 7, 1, static_cast<GLsizeiptr>(wedgeReach.size() * sizeof(float)), wedgeReach.data(), GL_STATIC_DRAW);
   gl.glGenBuffers(1, &gpu.indexBuffer);
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
   gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
@@ -314,7 +311,7 @@ Status AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::v
   QOpenGLShaderProgram* bound = nullptr;
   for (const bool cutout : {false, true}) {
     for (GpuMesh& gpu : meshes_) {
-      for (const MaterialGroup& group : gpu.groups) {
+      for (MaterialGroup& group : gpu.groups) {
         if (group.cutout != cutout) continue;
         auto made = programFor(gpu, group);
         if (!made) {
@@ -360,7 +357,7 @@ void AvatarDrawable::release() {
     for (GpuMesh& gpu : meshes_) {
       gl_->glDeleteVertexArrays(1, &gpu.vao);
       unsigned buffers[] = {gpu.positionBuffer, gpu.normalBuffer, gpu.uvBuffer, gpu.exposureBuffer,
-                            gpu.paintBuffer, gpu.restBuffer, gpu.restNormalBuffer, gpu.paintReachBuffer, gpu.indexBuffer};
+                            gpu.paintBuffer, gpu.restBuffer, gpu.restNormalBuffer, gpu.indexBuffer};
       gl_->glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     }
   }

@@ -59,6 +59,9 @@ class AvatarDrawable {
     std::uint32_t indexCount = 0;
     QOpenGLTexture* texture = nullptr;
     bool cutout = false;  // the texture has transparent texels: drawn with the discarding shader
+    // Its shaders once made, without and with per-vertex paint (programs_ owns them): a draw
+    // looks nothing up.
+    QOpenGLShaderProgram* programs[2] = {nullptr, nullptr};
   };
   struct GpuMesh {
     std::vector<std::uint32_t> wedgeVertex;  // vertex of each wedge
@@ -68,7 +71,7 @@ class AvatarDrawable {
     std::string paintCode;                   // paintShader's GLSL of them
     bool vertexPaint = false;                // some vertex is painted (a region's or an overlay's)
     unsigned vao = 0, positionBuffer = 0, normalBuffer = 0, uvBuffer = 0, exposureBuffer = 0, paintBuffer = 0, indexBuffer = 0;
-    unsigned restBuffer = 0, restNormalBuffer = 0, paintReachBuffer = 0;
+    unsigned restBuffer = 0, restNormalBuffer = 0;
     std::vector<MaterialGroup> groups;
   };
 
@@ -83,7 +86,7 @@ class AvatarDrawable {
   const Texture* textureFor(const model::Material& material, std::string& problem);
   void setCamera(QOpenGLShaderProgram& program, const Camera& camera, float aspect, const glm::vec4& flat);
   // The shader for a group of a mesh, made on first use.
-  Result<QOpenGLShaderProgram*> programFor(const GpuMesh& mesh, const MaterialGroup& group);
+  Result<QOpenGLShaderProgram*> programFor(const GpuMesh& mesh, MaterialGroup& group);
 
   QOpenGLFunctions_3_3_Core* gl_ = nullptr;
   // By variant and paint code: meshes alike (no painted regions, no texture) share one.

@@ -10,7 +10,6 @@ layout(location = 3) in float aExposure;
 layout(location = 4) in vec4 aPaint;
 layout(location = 5) in vec3 aRest;        // the rest position and normal: painted regions
 layout(location = 6) in vec3 aRestNormal;  // are weighed on them, per pixel
-layout(location = 7) in float aPaintReach;  // bits of the painted regions that may reach (paintReach)
 
 uniform mat4 uView;
 uniform mat4 uProjection;
@@ -22,10 +21,8 @@ centroid out float vExposure;
 centroid out vec4 vPaint;
 out vec3 vRest;
 out vec3 vRestNormal;
-flat out int vPaintReach;
 
 void main() {
-  vPaintReach = int(aPaintReach + 0.5);
   vRest = aRest;
   vRestNormal = aRestNormal;
   vExposure = aExposure;
@@ -49,7 +46,6 @@ in vec2 vUv;
 centroid in float vExposure;
 in vec3 vRest;
 in vec3 vRestNormal;
-flat in int vPaintReach;  // the provoking vertex's: a superset of the regions reaching the triangle
 centroid in vec4 vPaint;
 
 uniform vec3 uAlbedo;  // the material's diffuse colour in linear light

@@ -20,9 +20,9 @@ std::string avatarFragment(const FragmentVariant& variant, const std::string& pa
 
 // A triangle over the whole viewport from gl_VertexID alone (no vertex buffer), with vUv.
 extern const char* const kFullScreenVertex;
-// Antialiasing after the fact (after Lottes' FXAA): finds luma edges in the single-sampled
-// picture `uPicture` and blends each edge pixel with its neighbour across the edge by how
-// far along the edge's staircase it lies.
+// Antialiasing after the fact (the short form of Lottes' FXAA): the luma gradient of the
+// single-sampled picture `uPicture` gives each pixel's edge direction, and the picture is
+// averaged along it where the average stays within the neighbourhood's luma.
 extern const char* const kPostAntialiasFragment;
 
 }  // namespace avatara::render::shaders

@@ -65,6 +65,43 @@ struct Cylinder {
   }
 };
 
+// A skin of random rigid joints (turned by up to 3 radians, so that their rotations often lie in
+// opposite hemispheres) and random vertices with one to four influences: vertex v's k-th on
+// joint (vertexStep·v + influenceStep·k) mod joints, weighted firstWeight + k.
+struct RandomSkin {
+  std::vector<glm::mat4> matrices;
+  std::vector<glm::vec3> positions, normals;
+  body::SkinWeights weights;
+
+  RandomSkin(unsigned seed, std::size_t joints, std::size_t vertices, std::size_t vertexStep, std::size_t influenceStep,
+             float firstWeight) {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    for (std::size_t j = 0; j < joints; ++j) {
+      glm::mat4 m = glm::rotate(glm::mat4(1.0f), 3.0f * unit(random), glm::normalize(glm::vec3(unit(random), unit(random), 1.0f)));
+      m[3] = glm::vec4(unit(random), unit(random), unit(random), 1.0f);
+      matrices.push_back(m);
+    }
+    std::vector<body::VertexInfluences> influences;
+    for (std::size_t v = 0; v < vertices; ++v) {
+      positions.emplace_back(unit(random), unit(random), unit(random));
+      normals.emplace_back(unit(random), unit(random), unit(random));
+      body::VertexInfluences i{};
+      for (std::size_t k = 0; k <= v % 4; ++k)
+        i[k] = {std::uint16_t((vertexStep * v + influenceStep * k) % joints), firstWeight + float(k)};
+      influences.push_back(i);
+    }
+    weights = body::SkinWeights::fromInfluences(influences);
+  }
+
+  bool skin(body::SkinningMethod method, body::SimdPath path, std::size_t threads, std::vector<glm::vec3>& p,
+            std::vector<glm::vec3>& n) const {
+    p.resize(positions.size());
+    n.resize(positions.size());
+    return body::SkinningJob{matrices, &weights, positions, normals, p, n}.run(method, path, threads);
+  }
+};
+
 }  // namespace
 
 class TestBody : public QObject {
@@ -185,78 +222,35 @@ class TestBody : public QObject {
     QVERIFY(rd > 0.97f * r0);  // kept
   }
 
+  // Every path agrees with the scalar one, with either method; the dual quaternions' joints
+  // often lie in opposite hemispheres, and the batches' last entries (past a multiple of eight,
+  // which the AVX2 path skins alone) are included.
   void simdPathsAgree() {
-    std::mt19937 random(3);
-    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-    std::vector<glm::mat4> matrices;
-    for (int j = 0; j < 12; ++j) {
-      glm::mat4 m = glm::rotate(glm::mat4(1.0f), 3.0f * unit(random), glm::normalize(glm::vec3(unit(random), unit(random), 1.0f)));
-      m[3] = glm::vec4(unit(random), unit(random), unit(random), 1.0f);
-      matrices.push_back(m);
-    }
-    std::vector<glm::vec3> positions, normals;
-    std::vector<body::VertexInfluences> influences;
-    for (int v = 0; v < 1000; ++v) {
-      positions.emplace_back(unit(random), unit(random), unit(random));
-      normals.emplace_back(unit(random), unit(random), unit(random));
-      body::VertexInfluences i{};
-      for (int k = 0; k <= v % 4; ++k) i[std::size_t(k)] = {std::uint16_t((v + 5 * k) % 12), 0.2f + float(k)};
-      influences.push_back(i);
-    }
-    const auto weights = body::SkinWeights::fromInfluences(influences);
-    for (std::size_t k = 0; k < 4; ++k) QVERIFY(!weights.batches[k].vertices.empty());
-    std::vector<glm::vec3> p[3], n[3];
+    const RandomSkin skin(3, 12, 1000, 1, 5, 0.2f);
+    for (std::size_t k = 0; k < 4; ++k) QVERIFY(!skin.weights.batches[k].vertices.empty());
     const body::SimdPath paths[3] = {body::SimdPath::Scalar, body::SimdPath::Sse2, body::bestSimdPath()};
-    for (int i = 0; i < 3; ++i) {
-      p[i].resize(positions.size());
-      n[i].resize(positions.size());
-      QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p[i], n[i]}.run(body::SkinningMethod::LinearBlend, paths[i])));
+    for (const auto method : {body::SkinningMethod::LinearBlend, body::SkinningMethod::DualQuaternion}) {
+      std::vector<glm::vec3> p[3], n[3];
+      for (int i = 0; i < 3; ++i) QVERIFY(skin.skin(method, paths[i], 1, p[i], n[i]));
+      for (std::size_t v = 0; v < skin.positions.size(); ++v)
+        for (int i = 1; i < 3; ++i) {
+          QVERIFY2(glm::length(p[i][v] - p[0][v]) < 1e-5f, qPrintable(QString("vertex %1 on path %2").arg(v).arg(i)));
+          QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
+        }
     }
-    for (std::size_t v = 0; v < positions.size(); ++v)
-      for (int i = 1; i < 3; ++i) {
-        QVERIFY(glm::length(p[i][v] - p[0][v]) < 1e-5f);
-        QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
-      }
-    // Dual quaternions too, where the joints' rotations (up to 3 radians) often lie in opposite
-    // hemispheres, on every path; the batches' last vertices (past a multiple of eight) included.
-    for (int i = 0; i < 3; ++i)
-      QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p[i], n[i]}.run(body::SkinningMethod::DualQuaternion, paths[i])));
-    for (std::size_t v = 0; v < positions.size(); ++v)
-      for (int i = 1; i < 3; ++i) {
-        QVERIFY2(glm::length(p[i][v] - p[0][v]) < 1e-5f, qPrintable(QString("vertex %1 on path %2").arg(v).arg(i)));
-        QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
-      }
   }
 
   // A large mesh is skinned on every core, each thread a share of every batch: the result must
   // be the one thread's to the bit, on each path and with either method.
   void sharedAmongThreadsTheSameToTheBit() {
-    std::mt19937 random(5);
-    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-    std::vector<glm::mat4> matrices;
-    for (int j = 0; j < 30; ++j) {
-      glm::mat4 m = glm::rotate(glm::mat4(1.0f), 3.0f * unit(random), glm::normalize(glm::vec3(unit(random), unit(random), 1.0f)));
-      m[3] = glm::vec4(unit(random), unit(random), unit(random), 1.0f);
-      matrices.push_back(m);
-    }
-    const std::size_t count = body::kParallelSkinningVertices + 1001;
-    std::vector<glm::vec3> positions, normals;
-    std::vector<body::VertexInfluences> influences;
-    for (std::size_t v = 0; v < count; ++v) {
-      positions.emplace_back(unit(random), unit(random), unit(random));
-      normals.emplace_back(unit(random), unit(random), unit(random));
-      body::VertexInfluences i{};
-      for (std::size_t k = 0; k <= v % 4; ++k) i[k] = {std::uint16_t((v * 7 + 11 * k) % 30), 0.3f + float(k)};
-      influences.push_back(i);
-    }
-    const auto weights = body::SkinWeights::fromInfluences(influences);
+    const RandomSkin skin(5, 30, body::kParallelSkinningVertices + 1001, 7, 11, 0.3f);
+    const std::size_t bytes = skin.positions.size() * sizeof(glm::vec3);
     for (const auto method : {body::SkinningMethod::LinearBlend, body::SkinningMethod::DualQuaternion})
       for (const auto path : {body::SimdPath::Scalar, body::SimdPath::Sse2, body::bestSimdPath()}) {
-        std::vector<glm::vec3> p1(count), n1(count), p3(count), n3(count), pAuto(count), nAuto(count);
-        QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p1, n1}.run(method, path, 1)));
-        QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, p3, n3}.run(method, path, 3)));
-        QVERIFY((body::SkinningJob{matrices, &weights, positions, normals, pAuto, nAuto}.run(method, path)));
-        const std::size_t bytes = count * sizeof(glm::vec3);
+        std::vector<glm::vec3> p1, n1, p3, n3, pAuto, nAuto;
+        QVERIFY(skin.skin(method, path, 1, p1, n1));
+        QVERIFY(skin.skin(method, path, 3, p3, n3));
+        QVERIFY(skin.skin(method, path, 0, pAuto, nAuto));
         QVERIFY(std::memcmp(p1.data(), p3.data(), bytes) == 0 && std::memcmp(n1.data(), n3.data(), bytes) == 0);
         QVERIFY(std::memcmp(p1.data(), pAuto.data(), bytes) == 0 && std::memcmp(n1.data(), nAuto.data(), bytes) == 0);
       }

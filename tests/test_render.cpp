@@ -132,71 +132,51 @@ class TestRender : public QObject {
     QVERIFY(worst <= 1);
   }
 
-  // The shader weighs a painted region only on triangles whose corners carry its bit
-  // (paintReach); a triangle the region paints anywhere must have it on every corner, or a
-  // piece of eyebrow would vanish. Checked on the sample's regions and on a box, a sphere and
-  // a facing shape added to the skin, sampling each triangle densely as the rasteriser would.
-  void paintIsWeighedWhereverARegionReaches() {
+  // Painted regions become code of the shader, each kind of shape written out as its own
+  // expression: a sphere round the nose tip and a box round a mouth corner, painted with the
+  // eyebrows' dark material, darken the pixels where they lie and nothing far from them.
+  void aSphereAndABoxArePaintedWhereTheyLie() {
     model::Avatar avatar = avatar_;
     model::Part* head = nullptr;
     for (model::Part& part : avatar.parts)
       for (const model::Region& region : part.geometry.regions)
         if (region.id == "lips") head = &part;
     QVERIFY(head);
-    const model::Region lips = *avatar.findRegion("lips");
+    const std::string skinMesh = avatar.findRegion("lips")->mesh;
+    const std::string dark = avatar.findRegion("eyebrow_left")->material;
     auto addRegion = [&](const std::string& id, model::RegionShape shape) {
       model::Region region;
       region.id = id;
-      region.mesh = lips.mesh;
-      region.material = lips.material;
+      region.mesh = skinMesh;
+      region.material = dark;
       region.definition.include.push_back({{std::move(shape)}});
       head->geometry.regions.push_back(std::move(region));
       head->render.paintedRegions.push_back(id);
     };
-    model::RegionShape box;
-    box.a = {0.02f, 1.50f, 0.05f}, box.b = {0.05f, 1.53f, 0.2f}, box.falloff = 0.004f;
-    addRegion("test_box", box);
+    const glm::vec3 nose = avatar.findLandmark("nose_tip")->position, corner = avatar.findLandmark("mouth_corner_left")->position;
     model::RegionShape sphere;
     sphere.kind = model::RegionShape::Kind::Sphere;
-    sphere.a = avatar.findLandmark("nose_tip")->position, sphere.radius = 0.008f;
+    sphere.a = nose, sphere.radius = 0.006f;
     addRegion("test_sphere", sphere);
-    model::RegionShape facing;
-    facing.kind = model::RegionShape::Kind::Facing;
-    facing.b = {0.0f, 1.0f, 0.0f}, facing.radius = 0.97f, facing.falloff = 0.02f;
-    addRegion("test_facing", facing);
+    model::RegionShape box;
+    box.a = corner - glm::vec3(0.004f), box.b = corner + glm::vec3(0.004f), box.falloff = 0.001f;
+    addRegion("test_box", box);
+    QCOMPARE(int(render::fragmentPaint(avatar, *avatar.findMesh(skinMesh)).regions.size()), 6);
 
-    const model::MeshInstance& skin = *avatar.findMesh(lips.mesh);
-    const render::FragmentPaint paint = render::fragmentPaint(avatar, skin);
-    QCOMPARE(int(paint.regions.size()), 7);  // lips, mouth, two brows and the three above
-    const std::vector<std::uint32_t> reach = render::paintReach(paint, skin);
-    const geometry::Mesh& mesh = skin.mesh;
-    for (std::size_t r = 0; r < paint.regions.size(); ++r) {
-      const model::RegionDefinition& definition = avatar.findRegion(paint.regionIds[r])->definition;
-      std::size_t painted = 0, missed = 0;
-      for (const auto& t : mesh.triangles) {
-        bool paints = false;
-        constexpr int kSteps = 8;
-        for (int i = 0; i <= kSteps && !paints; ++i)
-          for (int j = 0; i + j <= kSteps && !paints; ++j) {
-            const float u = float(i) / kSteps, v = float(j) / kSteps, w = 1.0f - u - v;
-            const glm::vec3 p = w * mesh.positions[t[0]] + u * mesh.positions[t[1]] + v * mesh.positions[t[2]];
-            const glm::vec3 n = glm::normalize(w * mesh.normals[t[0]] + u * mesh.normals[t[1]] + v * mesh.normals[t[2]]);
-            paints = definition.weight(p, n, 0) > 0.0f;
-          }
-        if (!paints) continue;
-        ++painted;
-        for (int c = 0; c < 3; ++c) missed += ((reach[t[c]] >> r) & 1u) == 0;
-      }
-      QVERIFY2(painted > 0, qPrintable(QString::fromStdString(paint.regionIds[r]) + " paints nothing"));
-      QVERIFY2(missed == 0, qPrintable(QString("%1: %2 corners of the %3 triangles it paints lack its bit")
-                                           .arg(QString::fromStdString(paint.regionIds[r])).arg(missed).arg(painted)));
+    render::Camera camera;
+    const render::Image before = renderView(render::CameraPreset::Face, model::restFrame(avatar_), &camera);
+    QVERIFY(renderer_->load(avatar).ok());
+    const render::Image after = renderView(render::CameraPreset::Face, model::restFrame(avatar));
+    QVERIFY(renderer_->load(avatar_).ok());
+    for (const glm::vec3& at : {nose, corner + glm::vec3(0.0025f, 0.0f, 0.0f)}) {
+      const glm::ivec2 pixel = project(camera, at, kSize, kSize);
+      const float was = luminance(before.pixel(pixel.x, pixel.y)), is = luminance(after.pixel(pixel.x, pixel.y));
+      qInfo("at (%d, %d): luminance %.0f, painted %.0f", pixel.x, pixel.y, double(was), double(is));
+      QVERIFY(is < 0.6f * was);
     }
-    // And it prunes: the regions of the sample reach a small part of the skin.
-    const render::FragmentPaint sample = render::fragmentPaint(avatar_, skin);
-    const std::vector<std::uint32_t> sampleReach = render::paintReach(sample, skin);
-    const auto reached = std::count_if(sampleReach.begin(), sampleReach.end(), [](std::uint32_t bits) { return bits != 0; });
-    qInfo("the sample's painted regions reach %td of the skin's %zu vertices", reached, sampleReach.size());
-    QVERIFY(reached > 0 && reached * 20 < std::ptrdiff_t(sampleReach.size()));
+    // The cheek, far from both, is as it was.
+    const glm::ivec2 cheek = project(camera, avatar.findLandmark("eye_center_right")->position + glm::vec3(0.0f, -0.035f, 0.01f), kSize, kSize);
+    QCOMPARE(luminance(after.pixel(cheek.x, cheek.y)), luminance(before.pixel(cheek.x, cheek.y)));
   }
 
   // The post-process smooths the stairs of the single-sampled picture as multisampling does,

@@ -24,10 +24,10 @@ void skinScalar(const SkinWeights::Batch& batch, int k, const Streams& s) {
 }
 
 // The scalar dual-quaternion path (also the AVX2 path's last few vertices of a batch).
-void skinDualQuaternionScalar(const SkinWeights::Batch& batch, int k, const float* joints, const Streams& s, std::size_t from) {
+void skinDualQuaternionScalar(const SkinWeights::Batch& batch, int k, const float* joints, const Streams& s) {
   const auto real = [&](std::size_t j) { return glm::quat(joints[8 * j + 3], joints[8 * j], joints[8 * j + 1], joints[8 * j + 2]); };
   const auto dual = [&](std::size_t j) { return glm::quat(joints[8 * j + 7], joints[8 * j + 4], joints[8 * j + 5], joints[8 * j + 6]); };
-  for (std::size_t i = from, end = s.end(batch); i < end; ++i) {
+  for (std::size_t i = s.first, end = s.end(batch); i < end; ++i) {
     const std::uint32_t v = batch.vertices[i];
     const glm::quat first = real(batch.joints[i * std::size_t(k)]);
     glm::quat r(0, 0, 0, 0), d(0, 0, 0, 0);
@@ -78,7 +78,7 @@ void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, con
     streams.last = boundary(share + 1);
     if (method == SkinningMethod::DualQuaternion) {
       if (path == SimdPath::Avx2) kernels::skinDualQuaternionAvx2(batch, k, dualQuaternions, streams);
-      else kernels::skinDualQuaternionScalar(batch, k, dualQuaternions, streams, streams.first);
+      else kernels::skinDualQuaternionScalar(batch, k, dualQuaternions, streams);
       continue;
     }
     switch (path) {

@@ -164,7 +164,9 @@ void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const S
     scatter3(s.outPositions, vertices, {_mm256_add_ps(p.x, t.x), _mm256_add_ps(p.y, t.y), _mm256_add_ps(p.z, t.z)});
     if constexpr (Normals) scatter3(s.outNormals, vertices, rotate(rv, r[3], gather3(s.normals, vertices)));
   }
-  skinDualQuaternionScalar(batch, K, joints, s, whole);
+  Streams rest = s;  // the last entries, fewer than eight
+  rest.first = whole;
+  skinDualQuaternionScalar(batch, K, joints, rest);
 }
 
 template <bool Normals>

@@ -30,9 +30,7 @@ void skinAvx2(const SkinWeights::Batch& batch, int influences, const Streams& s)
 
 // Dual-quaternion skinning of one batch. `joints` holds each joint's unit dual quaternion as
 // eight floats: the real part (x, y, z, w), then the dual part (x, y, z, w).
-// `from`: the first entry of the batch to skin (past s.first), up to s.end(batch).
-void skinDualQuaternionScalar(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s,
-                              std::size_t from);
+void skinDualQuaternionScalar(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s);
 // Eight vertices at a time across the lanes of AVX2 registers (the rest as the scalar path).
 void skinDualQuaternionAvx2(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s);
 
