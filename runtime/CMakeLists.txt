@@ -59,6 +59,10 @@ avatara_add_library(avatara_runtime
   model/marker_writer.cpp
   model/region.cpp
   model/region_reader.cpp
+  pipeline/bml_lexemes.cpp
+  pipeline/bml_reader.cpp
+  pipeline/bml_realiser.cpp
+  pipeline/bml_timing.cpp
   pipeline/compile_stage.cpp
   pipeline/control_protocol.cpp
   pipeline/lipsync_stage.cpp

@@ -53,6 +53,8 @@ avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp 
 avatara_add_test(test_mandarin QUICK SOURCES test_mandarin.cpp LIBS avatara_plugin_assimp avatara_plugin_opencc)
 avatara_add_test(test_behaviour_rules QUICK SOURCES test_behaviour_rules.cpp LIBS avatara_plugin_assimp avatara_plugin_opencc)
 avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc)
+avatara_add_test(test_bml SOURCES test_bml.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc avatara_motiondb)
+add_dependencies(test_bml avatara)
 find_package(SQLite3 REQUIRED)
 avatara_add_test(test_motiondb SOURCES test_motiondb.cpp cli_support.h fixtures/motion_database.h LIBS avatara_motiondb avatara_plugin_assimp SQLite::SQLite3)
 add_dependencies(test_motiondb avatara)

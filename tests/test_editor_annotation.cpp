@@ -7,6 +7,8 @@
 // database whole.
 #include <QtTest>
 
+#include <QProgressDialog>
+
 #include <csignal>
 #include <fstream>
 #include <sstream>
@@ -417,7 +419,7 @@ class TestEditorAnnotation : public QObject {
     const QString db = dir_.filePath(QStringLiteral("killed.db"));
     QVERIFY(QFile::copy(db_, db));
     const int clipsBefore = QJsonDocument::fromJson(test::runAvatara({"db", "check", db, "--json"}).out).object()["clips"].toInt();
-    const fs::path capture = longCapture(dir_.path(), 30);
+    const fs::path capture = longCapture(dir_.path(), 60);
     QProcess child;
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     environment.insert(QStringLiteral("AVATARA_ANNOTATION_TEST_CHILD"), db + QLatin1Char('|') + q(capture));
@@ -445,7 +447,14 @@ static int importThenDie(const QString& job) {
   window.show();
   if (!window.openFile(q(test::sampleAvatarPath()))) return 3;
   if (!window.openMotionDatabase(parts[0])) return 4;
-  QTimer::singleShot(1500, [] { std::raise(SIGKILL); });
+  // Killed once the import reports progress from inside the database's transaction (the
+  // dialog's value moves past the file's first step), however fast the machine imports.
+  auto* watch = new QTimer(&window);
+  QObject::connect(watch, &QTimer::timeout, [&window] {
+    for (auto* dialog : window.findChildren<QProgressDialog*>(QStringLiteral("importProgress")))
+      if (dialog->value() >= 1) std::raise(SIGKILL);
+  });
+  watch->start(1);
   window.clipsPanel()->importFiles({parts[1]});
   return 5;  // the import finished before the kill: the test cannot tell
 }

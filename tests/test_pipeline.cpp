@@ -112,8 +112,10 @@ class TestPipeline : public QObject {
     QVERIFY2(job.ok(), job.ok() ? "" : job.error().message.c_str());
     const auto s = scheduleOf(*job);
     QCOMPARE(s.expressions.front().name, std::string("joy"));
-    // faceLexeme start="s1:w1" is the word after <sync id="w1"/>: "morning".
-    QVERIFY(std::abs(s.expressions.front().peak - 0.1 - s.words[1].start) < 1e-6);
+    // faceLexeme start="s1:w1" is the word after <sync id="w1"/>: "morning"; BML's start is
+    // where the expression begins.
+    QVERIFY(std::abs(s.expressions.front().approach - s.words[1].start) < 1e-6);
+    QVERIFY(std::abs(s.expressions.front().end - s.words.back().end) < 1e-6);  // end="s1:end"
     QCOMPARE(s.head.size(), std::size_t(1));
     QCOMPARE(s.head[0].start, s.words[4].start);  // "meet", after <sync id="w2"/>
     QCOMPARE(s.gaze.size(), std::size_t(1));

@@ -18,6 +18,7 @@ const std::vector<FlagSpec> kPerformanceFlags = {
     {"config", "FILE.xml", "a pipeline configuration (default: parse, recommend, tts, lipsync, compile)"},
     {"fps", "N", "frames per second (default 30)"},
     {"mode", "time|event", "scheduling: from the finished timings, or from the TTS's events as it speaks"},
+    {"strict", "", "fail, listing them, if anything in the script is not realised (every warning of the parse and compile stages)"},
 };
 
 Result<pipeline::ScheduleRequest> performanceRequest(const Flags& flags) {
@@ -31,6 +32,7 @@ Result<pipeline::ScheduleRequest> performanceRequest(const Flags& flags) {
   const std::string mode = flags.get("mode").value_or("time");
   if (mode != "time" && mode != "event") return Error{"--mode must be time or event"};
   r.eventBased = mode == "event";
+  r.strict = flags.has("strict");
   if (!numberFlag(flags, "fps", 5.0, 120.0, r.framesPerSecond)) return Error{"--fps must be 5..120"};
   // Without OpenCC simplified characters the reading dictionary lacks go unread; the parse
   // stage names each, so this is a warning, not a failure.

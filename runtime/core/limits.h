@@ -32,6 +32,9 @@ inline constexpr double kMaxAuthoredMagnitude = 1e6;
 // into sentences by their author. A script may have many.
 inline constexpr std::size_t kMaxWordsPerSentence = 2000;
 inline constexpr std::size_t kMaxSentences = 100000;
+// Behaviours and speeches in a BML file, all blocks together: the timing solver joins them as
+// one problem per block (a block from a behaviour planner holds tens).
+inline constexpr std::size_t kMaxBmlBehaviours = 2000;
 inline constexpr double kMaxPauseSeconds = 60.0;
 
 // Times anywhere in a performance or a motion (a clip's length, a request's time, a

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "runtime/pipeline/bml_realiser.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/pipeline/stage_support.h"
 
@@ -24,6 +25,8 @@ class CompileStage final : public NamedStage {
     const xml_node performance = job.tree->child("performance");
     schedule->blinks = std::string_view(performance.attribute("blinks").value()) != "off";
     schedule->life = std::string_view(performance.attribute("life").value()) != "off";
+    // BML: the constraints solved now that words have times, the speech moved where they put it.
+    if (std::string_view(performance.attribute("timing").value()) == "bml") AVATARA_CHECK(realiseBml(job, *schedule));
     // Word times first, from every utterance: a sentence that changes language is several
     // utterances, and a behaviour in one may end on a word of the next.
     std::map<std::string, std::pair<double, double>, std::less<>> times;

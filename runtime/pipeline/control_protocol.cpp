@@ -102,11 +102,14 @@ void writeControlProtocol(const Schedule& s, pugi::xml_document& into) {
     xml_node n = protocol.append_child("head");
     n.append_attribute("action") = h.kind.c_str();
     appendTimes(n, {{"start", h.start}, {"end", h.end}});
+    if (h.intensity != 1.0f) n.append_attribute("intensity") = xml_text::number(h.intensity).c_str();
+    if (h.repetitions > 0) n.append_attribute("repetitions") = h.repetitions;
   }
   for (const ScheduledMovement& g : s.gaze) {
     xml_node n = protocol.append_child("gaze");
     n.append_attribute("target") = g.kind.c_str();
     appendTimes(n, {{"start", g.start}, {"end", g.end}});
+    if (g.intensity != 1.0f) n.append_attribute("intensity") = xml_text::number(g.intensity).c_str();
   }
 }
 
@@ -163,6 +166,8 @@ Result<Schedule> readControlProtocol(const XmlFile& file) {
       m.kind = r.text(kind == "head" ? "action" : "target");
       m.start = m.stroke = r.time("start");
       m.end = r.time("end");
+      m.intensity = float(r.number("intensity", 0.0, 2.0, 1.0));
+      if (kind == "head") m.repetitions = int(r.number("repetitions", 0, 20, 0));
       r.ordered(m.start, m.end, "the movement");
       (kind == "head" ? s.head : s.gaze).push_back(std::move(m));
     } else if (kind == "gesture") {

@@ -9,6 +9,9 @@
 #include "runtime/core/utf8.h"
 #include "runtime/core/xml_file.h"
 #include "runtime/speech/mandarin_reader.h"
+#include "runtime/pipeline/bml_lexemes.h"
+#include "runtime/pipeline/bml_reader.h"
+#include "runtime/pipeline/schedule.h"
 #include "runtime/pipeline/stage_support.h"
 
 namespace avatara::pipeline {
@@ -17,7 +20,7 @@ namespace {
 
 using pugi::xml_node;
 
-class ParseStage final : public NamedStage {
+class ParseStage final : public NamedStage, private bml::SpeechWriter {
  public:
   ParseStage(std::map<std::string, speech::ReadingFiles> readings, std::shared_ptr<const speech::ScriptConverter> scripts,
              std::vector<std::string> expressions, std::vector<std::string> functions)
@@ -37,10 +40,10 @@ class ParseStage final : public NamedStage {
     performance_.append_attribute("source") = job.source.c_str();
     words_ = sentenceStart_ = 0;
     const xml_node root = xml.root();
-    const std::string kind = root.name();
+    const std::string_view kind = bml::localName(root.name());
     if (kind == "script") AVATARA_CHECK(readScript(root));
-    else if (kind == "bml") AVATARA_CHECK(readBml(root));
-    else return xml.error(root, "the root element must be <script> or <bml>");
+    else if (kind == "bml" || kind == "act") AVATARA_CHECK(bml::readBml(xml, root, performance_, *this, {expressions_, functions_}));
+    else return xml.error(root, "the root element must be <script>, <bml> or SmartBody's <act> of <bml> blocks");
     job.tree = out_;
     xml_ = nullptr;
     return success();
@@ -57,11 +60,6 @@ class ParseStage final : public NamedStage {
   std::vector<std::string> functions_;    // gesture functions likewise
   std::shared_ptr<speech::MandarinReader> mandarin_;       // loaded when first needed
   bool mandarinFailed_ = false;
-
-  void warn(const xml_node& node, const std::string& what) {
-    job_->warnings.push_back(job_->source + ":" + std::to_string(xml_->lineOf(node)) + ":" +
-                             std::to_string(xml_->columnOf(node)) + ": " + what);
-  }
 
   // `token` is what the voice is given ("hao3?"), `text` the word as written when it differs
   // (好).
@@ -281,13 +279,19 @@ class ParseStage final : public NamedStage {
         pending_.push_back({b, "stroke"});
         AVATARA_CHECK(walk(child, emphasis));
       } else if (name == "head") {
+        const std::string action = child.attribute("action").value();
+        if (!headShape(action))
+          warn(child, "unknown head action '" + action + "'" + didYouMean(action, bml::headActions()) + "; the head will not move");
         xml_node b = behaviour("head");
-        b.append_attribute("action") = child.attribute("action").value();
+        b.append_attribute("action") = action.c_str();
         pending_.push_back({b, "start"});
         AVATARA_CHECK(walk(child, emphasis));
       } else if (name == "gaze") {
+        if (!bml::knownGazeTarget(child.attribute("target").value()))
+          warn(child, "unknown gaze target '" + std::string(child.attribute("target").value()) +
+                          "' (addressee, camera, left, up-right...); the eyes stay on the addressee");
         xml_node b = behaviour("gaze");
-        b.append_attribute("target") = child.attribute("target").value();
+        b.append_attribute("target") = toLower(child.attribute("target").value()).c_str();
         pending_.push_back({b, "start"});
         AVATARA_CHECK(walk(child, emphasis));
       } else {
@@ -344,80 +348,22 @@ class ParseStage final : public NamedStage {
     return success();
   }
 
-  Status readBml(const xml_node& root) {
-    const std::string language = xml_->text(root, "lang", xml_->text(root, "xml:lang", "en"));
-    newUtterance(language == "zh" ? "zh" : "en");
-    sentenceLanguage_ = language == "zh" ? "zh" : "en";
-    std::map<std::string, std::string> syncs;  // "speech:sync" → word id
-    // Speech first: the other behaviours refer to its sync points.
-    for (xml_node speech : root.children("speech")) {
-      const std::string id = speech.attribute("id").value();
-      const xml_node text = speech.child("text") ? speech.child("text") : speech;
-      std::string first;
-      for (xml_node part : text.children()) {
-        if (part.type() == pugi::node_pcdata) {
-          const std::size_t before = words_;
-          addText(part, part.value(), false);
-          if (first.empty() && words_ > before) first = "w" + std::to_string(before);
-        } else if (std::string_view(part.name()) == "sync" || std::string_view(part.name()) == "mark") {
-          syncs[id + ":" + part.attribute("id").value()] = "w" + std::to_string(words_);
-        }
-      }
-      syncs[id + ":start"] = first;
-      syncs[id + ":end"] = lastWord_;
-    }
-    AVATARA_CHECK(checkSentenceLength(root, words_));
-    auto resolve = [&](const xml_node& node, const char* attribute) -> std::string {
-      const std::string ref = node.attribute(attribute).value();
-      if (ref.empty()) return lastWord_.empty() ? "" : "w0";
-      auto it = syncs.find(ref);
-      if (it != syncs.end() && !it->second.empty() && it->second != "w" + std::to_string(words_)) return it->second;
-      if (it != syncs.end()) return lastWord_;  // a sync after the last word
-      warn(node, "cannot resolve " + std::string(attribute) + "=\"" + ref + "\" (only speech sync points are supported)");
-      return "";
-    };
-    for (xml_node node : root.children()) {
-      if (node.type() != pugi::node_element) continue;
-      const std::string name = node.name();
-      if (name == "speech") continue;
-      if (name == "faceLexeme" || name == "face") {
-        checkExpression(node, toLower(node.attribute("lexeme").value()));
-        AVATARA_TRY(amount, xml_->number(node, "amount", 0.0, limits::kMaxIntensity, 1.0f));
-        xml_node b = behaviour("expression");
-        b.append_attribute("name") = toLower(node.attribute("lexeme").value()).c_str();
-        b.append_attribute("intensity") = amount;
-        b.append_attribute("start") = resolve(node, "start").c_str();
-        b.append_attribute("end") = (node.attribute("end") ? resolve(node, "end") : lastWord_).c_str();
-      } else if (name == "head") {
-        xml_node b = behaviour("head");
-        const std::string lexeme = toLower(node.attribute("lexeme").value());
-        b.append_attribute("action") = lexeme == "shake" ? "shake" : "nod";
-        b.append_attribute("start") = resolve(node, "start").c_str();
-      } else if (name == "gaze") {
-        xml_node b = behaviour("gaze");
-        b.append_attribute("target") = node.attribute("target").value();
-        b.append_attribute("start") = resolve(node, "start").c_str();
-      } else if (name == "gesture") {
-        xml_node b = behaviour("gesture");
-        const std::string function = toLower(node.attribute("lexeme") ? node.attribute("lexeme").value() : node.attribute("type").value());
-        checkFunction(node, function);
-        b.append_attribute("function") = function.c_str();
-        b.append_attribute("stroke") = resolve(node, node.attribute("stroke") ? "stroke" : "start").c_str();
-      } else {
-        warn(node, "BML behaviour <" + name + "> is not supported; skipped");
-      }
-    }
-    // Behaviours whose sync points did not resolve are dropped.
-    for (xml_node b = utterance_.child("behaviour"); b;) {
-      xml_node next = b.next_sibling("behaviour");
-      for (const char* a : {"start", "end", "stroke"})
-        if (b.attribute(a) && !*b.attribute(a).value()) {
-          utterance_.remove_child(b);
-          break;
-        }
-      b = next;
-    }
-    return success();
+  // bml::SpeechWriter: each <speech> an utterance of its own.
+  // A BML file's speeches are one breath group for the limit, as its one block used to be.
+  xml_node beginSpeech(const std::string& language) override {
+    sentenceLanguage_ = language;
+    return newUtterance(language);
+  }
+  void speak(const xml_node& text, const std::string& value) override { addText(text, value, false); }
+  Status endSpeech(const xml_node& speech) override {
+    if (words_ <= limits::kMaxWordsPerSentence) return success();
+    return xml_->error(speech, "brings the file's speech to " + std::to_string(words_) + " words; the speeches of a BML file may have at most " +
+                                   std::to_string(limits::kMaxWordsPerSentence) + " together (docs/limits.md)");
+  }
+  std::size_t wordsSpoken() const override { return words_; }
+  void warn(const xml_node& node, const std::string& what) override {
+    job_->warnings.push_back(job_->source + ":" + std::to_string(xml_->lineOf(node)) + ":" +
+                             std::to_string(xml_->columnOf(node)) + ": " + what);
   }
 
   const XmlFile* xml_ = nullptr;

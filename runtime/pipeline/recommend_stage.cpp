@@ -90,6 +90,8 @@ class RecommendStage final : public NamedStage {
   explicit RecommendStage(std::map<std::string, std::vector<Rule>> rules) : NamedStage("recommend"), rules_(std::move(rules)) {}
 
   Status process(Job& job) override {
+    // A BML block says what the avatar does, as a behaviour planner decided it: nothing is added.
+    if (std::string_view(job.tree->child("performance").attribute("timing").value()) == "bml") return success();
     for (xml_node u : job.tree->child("performance").children("utterance")) {
       auto it = rules_.find(u.attribute("lang").value());
       if (it == rules_.end()) continue;

@@ -1,6 +1,7 @@
 #include "runtime/pipeline/schedule.h"
 
 #include <algorithm>
+#include <map>
 
 #include "runtime/core/easing.h"
 
@@ -51,6 +52,43 @@ ScheduledMovement headMovementAt(std::string action, double wordStart) {
 
 ScheduledMovement gestureStrokingAt(std::string function, double stroke, float intensity) {
   return {std::move(function), std::max(0.0, stroke - 0.6), stroke, stroke + 0.8, intensity};
+}
+
+std::optional<HeadShape> headShape(const std::string& action) {
+  using O = HeadShape::Oscillation;
+  constexpr float kTilt = 0.2f, kTurn = 0.35f, kUp = 0.2f;  // about 11, 20 and 11 degrees
+  static const std::map<std::string, HeadShape> shapes = {
+      {"nod", {O::Nod}},
+      {"shake", {O::Shake}},
+      {"tilt-left", {O::None, 0, 0, kTilt}},
+      {"tilt-right", {O::None, 0, 0, -kTilt}},
+      {"turn-left", {O::None, 0, kTurn, 0}},
+      {"turn-right", {O::None, 0, -kTurn, 0}},
+      {"up", {O::None, -kUp, 0, 0}},
+      {"down", {O::None, kUp, 0, 0}},
+      {"up-left", {O::None, -kUp, kTurn * 0.7f, 0}},
+      {"up-right", {O::None, -kUp, -kTurn * 0.7f, 0}},
+      {"down-left", {O::None, kUp, kTurn * 0.7f, 0}},
+      {"down-right", {O::None, kUp, -kTurn * 0.7f, 0}},
+  };
+  auto it = shapes.find(action);
+  if (it == shapes.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<GazeDirection> gazeDirectionOf(const std::string& target) {
+  // Eyes turn up to about 30 degrees before the head would follow; these stay well inside.
+  static const std::map<std::string, GazeDirection> targets = {
+      {"addressee", {0.0f, 0.0f}},     {"listener", {0.0f, 0.0f}},      {"camera", {0.0f, 0.0f}},
+      {"front", {0.0f, 0.0f}},         {"user", {0.0f, 0.0f}},          {"audience", {0.0f, 0.0f}},
+      {"left", {0.35f, 0.0f}},         {"right", {-0.35f, 0.0f}},       {"up", {0.0f, 0.25f}},
+      {"down", {0.0f, -0.3f}},         {"away", {-0.3f, 0.08f}},        {"aside", {-0.3f, 0.08f}},
+      {"up-left", {0.3f, 0.2f}},       {"up-right", {-0.3f, 0.2f}},     {"down-left", {0.3f, -0.25f}},
+      {"down-right", {-0.3f, -0.25f}}, {"thinking", {-0.25f, 0.22f}},
+  };
+  auto it = targets.find(target);
+  if (it == targets.end()) return std::nullopt;
+  return it->second;
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> phrases(const std::vector<ScheduledWord>& words, double pause) {

@@ -4,6 +4,7 @@
 // XML control protocol (control_protocol.h) is its form between processes and on disk.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,9 +22,12 @@ struct ScheduledExpression {
 };
 
 struct ScheduledMovement {
-  std::string kind;  // head action ("nod", "shake"), gesture function or gaze target
+  std::string kind;  // head action (headShape), gesture function or gaze target (gazeDirectionOf)
   double start = 0, stroke = 0, end = 0;
-  float intensity = 1.0f;  // of a gesture, 0..1
+  // Of a gesture, 0..1, choosing among units; of a head movement or gaze, a scale of its angles
+  // (BML's amount; 1 the usual size).
+  float intensity = 1.0f;
+  int repetitions = 0;  // of a nod or shake: dips or turns (0: its usual two or three)
 };
 
 struct ScheduledWord {
@@ -55,6 +59,24 @@ struct Schedule {
 ScheduledExpression expressionOver(std::string name, float intensity, double firstWordStart, double lastWordEnd);
 ScheduledMovement headMovementAt(std::string action, double wordStart);
 ScheduledMovement gestureStrokingAt(std::string function, double stroke, float intensity);
+
+// A head action as the player makes it: a held turn (radians about the head's own axes:
+// pitch down, yaw to the avatar's left, roll to its left), or an oscillation of nods or shakes.
+struct HeadShape {
+  enum class Oscillation { None, Nod, Shake };
+  Oscillation oscillation = Oscillation::None;
+  float pitch = 0, yaw = 0, roll = 0;
+};
+// nod, shake, tilt-left/right, turn-left/right, up, down, up-left, up-right, down-left,
+// down-right; nothing for another name.
+std::optional<HeadShape> headShape(const std::string& action);
+
+// Where the eyes turn for a named gaze target or direction (yaw to the avatar's left, pitch
+// up, radians; the addressee is straight ahead); nothing for a name it does not know.
+struct GazeDirection {
+  float yaw = 0, pitch = 0;
+};
+std::optional<GazeDirection> gazeDirectionOf(const std::string& target);
 
 // The phrases of the words: runs without a pause of `pause` seconds or more between them, as
 // the first and last word of each (the blinks are drawn to their ends, the life layer looks

@@ -58,18 +58,33 @@ Status Scheduler::submit() {
   return success();
 }
 
+namespace {
+
+Status strictly(const std::string& source, const std::vector<std::string>& warnings) {
+  if (warnings.empty()) return success();
+  std::string message = source + ": " + std::to_string(warnings.size()) + " thing" + (warnings.size() == 1 ? " is" : "s are") +
+                        " not realised, and --strict allows none:";
+  for (const std::string& w : warnings) message += "\n  " + w;
+  return Error{message};
+}
+
+}  // namespace
+
 Result<Job> Scheduler::wait() {
   if (!pending_) AVATARA_CHECK(submit());
   auto done = pending_->get();
   pending_.reset();
   if (!done) return done.error();
   if (!done->schedule) return Error{done->source + ": the pipeline has no compile stage, so it makes no schedule"};
+  if (request_.strict) AVATARA_CHECK(strictly(done->source, done->warnings));
   return std::move(done).value();
 }
 
 Result<StreamSummary> Scheduler::stream(const SentenceSink& sink) {
   AVATARA_TRY(j, job());
-  return streamScript(*pipeline_, j.script, j.source, sink);
+  AVATARA_TRY(summary, streamScript(*pipeline_, j.script, j.source, sink));
+  if (request_.strict) AVATARA_CHECK(strictly(j.source, summary.warnings));
+  return summary;
 }
 
 }  // namespace avatara::pipeline

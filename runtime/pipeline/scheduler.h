@@ -27,6 +27,8 @@ struct ScheduleRequest {
   std::shared_ptr<const speech::ScriptConverter> chineseScripts;
   // The gesture functions a script may name (motiondb's taxonomy); empty: not checked.
   std::vector<std::string> gestureFunctions;
+  // Anything not realised (every warning) is an error that lists them all.
+  bool strict = false;
 };
 
 // The stages' surroundings taken from the avatar description.

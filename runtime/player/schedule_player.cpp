@@ -20,13 +20,16 @@ SchedulePlayer::SchedulePlayer(pipeline::Schedule schedule, const face::FaceMode
     blend_.emplace(face_->rig, face_->bound);
     visemeIndex_.resize(speech::kNeutralViseme + 1);
     for (int v = 1; v <= speech::kNeutralViseme; ++v) visemeIndex_[std::size_t(v)] = face_->bound.viseme(v);
-    for (const auto& e : schedule_.expressions) expressionIndex_.push_back(face_->bound.expression(e.name));
+    for (const auto& e : schedule_.expressions) {
+      expressionIndex_.push_back(face_->bound.expression(e.name));
+      expressionUnits_.push_back(expressionIndex_.back() ? std::vector<std::size_t>{} : actionUnitsOf(e.name));
+    }
     blinkUnit_ = face_->bound.actionUnit(45);
     innerBrow_ = face_->bound.actionUnit(1), outerBrow_ = face_->bound.actionUnit(2);
     for (std::size_t c = 0; c < face_->rig.channelCount(); ++c)
       if (face_->rig.channelKind(c) == face::ChannelKind::Eyelid) eyelids_.push_back(c);
   }
-  for (const auto& h : schedule_.head) headAction_.push_back(h.kind == "shake" ? HeadAction::Shake : HeadAction::Nod);
+  for (const auto& h : schedule_.head) headShape_.push_back(pipeline::headShape(h.kind));
   for (const auto& g : schedule_.gaze) gazeDirection_.push_back(gazeTarget(g.kind));
   if (rig_) {
     if (auto h = rig_->skeleton.find("head")) head_ = int(*h);
@@ -52,9 +55,11 @@ void SchedulePlayer::facePose(double t, face::FacePose& pose) const {
       if (visemeWeights_[v] > 0.0f && visemeIndex_[v]) blend.addViseme(*visemeIndex_[v], visemeWeights_[v]);
   }
   for (std::size_t i = 0; i < schedule_.expressions.size(); ++i) {
-    if (!expressionIndex_[i]) continue;
+    if (!expressionIndex_[i] && expressionUnits_[i].empty()) continue;
     const float w = schedule_.expressions[i].weightAt(t);
-    if (w > 0.0f) blend.addExpression(*expressionIndex_[i], w);
+    if (w <= 0.0f) continue;
+    if (expressionIndex_[i]) blend.addExpression(*expressionIndex_[i], w);
+    for (std::size_t unit : expressionUnits_[i]) blend.addActionUnit(unit, w);
   }
   if (blinkUnit_ && !blinks_.empty()) {
     // The last blink starting before t is the only one that can be under way (they never overlap).
@@ -76,6 +81,22 @@ void SchedulePlayer::facePose(double t, face::FacePose& pose) const {
   blend.pose(pose);
 }
 
+std::vector<std::size_t> SchedulePlayer::actionUnitsOf(std::string_view name) const {
+  // "au1+au2": FACS action units by number, as BML's face lexemes are realised.
+  std::vector<std::size_t> units;
+  while (name.size() > 2 && name.substr(0, 2) == "au") {
+    name.remove_prefix(2);
+    int id = 0;
+    std::size_t digits = 0;
+    while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits]))) id = id * 10 + (name[digits++] - '0');
+    if (digits == 0) return {};
+    if (auto unit = face_->bound.actionUnit(id)) units.push_back(*unit);
+    name.remove_prefix(digits);
+    if (!name.empty() && name.front() == '+') name.remove_prefix(1);
+  }
+  return name.empty() ? units : std::vector<std::size_t>{};
+}
+
 void SchedulePlayer::setBlinks(std::vector<Blink> blinks) { blinks_ = std::move(blinks); }
 
 void SchedulePlayer::setLife(Life life) { life_ = std::move(life); }
@@ -87,16 +108,9 @@ face::FacePose SchedulePlayer::facePose(double t) const {
 }
 
 std::optional<Gaze> SchedulePlayer::gazeTarget(const std::string& name) {
-  // Eyes turn up to about 30° before the head would follow; these stay well inside.
-  static const std::map<std::string, Gaze> targets = {
-      {"addressee", {0.0f, 0.0f}}, {"listener", {0.0f, 0.0f}}, {"camera", {0.0f, 0.0f}}, {"front", {0.0f, 0.0f}},
-      {"left", {0.35f, 0.0f}},     {"right", {-0.35f, 0.0f}},  {"up", {0.0f, 0.25f}},    {"down", {0.0f, -0.3f}},
-      {"away", {-0.3f, 0.08f}},    {"aside", {-0.3f, 0.08f}},  {"up-left", {0.3f, 0.2f}}, {"up-right", {-0.3f, 0.2f}},
-      {"down-left", {0.3f, -0.25f}}, {"down-right", {-0.3f, -0.25f}}, {"thinking", {-0.25f, 0.22f}},
-  };
-  auto it = targets.find(name);
-  if (it == targets.end()) return std::nullopt;
-  return it->second;
+  auto direction = pipeline::gazeDirectionOf(name);
+  if (!direction) return std::nullopt;
+  return Gaze{direction->yaw, direction->pitch};
 }
 
 Gaze SchedulePlayer::gazeAt(double t) const {
@@ -109,8 +123,8 @@ Gaze SchedulePlayer::gazeAt(double t) const {
     if (t < s.start || t > s.end + kMove || !gazeDirection_[i]) continue;
     const double in = (t - s.start) / kMove, out = (s.end + kMove - t) / kMove;
     const float e = float(smoothstep(std::min(in, out)));
-    g.yaw = glm::mix(g.yaw, gazeDirection_[i]->yaw, e);
-    g.pitch = glm::mix(g.pitch, gazeDirection_[i]->pitch, e);
+    g.yaw = glm::mix(g.yaw, s.intensity * gazeDirection_[i]->yaw, e);
+    g.pitch = glm::mix(g.pitch, s.intensity * gazeDirection_[i]->pitch, e);
   }
   float yaw, pitch;
   life_.gazeAt(t, yaw, pitch);
@@ -148,15 +162,26 @@ void SchedulePlayer::jointsAt(double t, std::vector<glm::mat4>& joints) const {
         pose_[j].translation += motion_[std::size_t(k)].translation - bodyOffset_[std::size_t(k)];
     }
   }
-  // A nod is two dips of the head, a shake three turns, easing in and out over the movement.
+  // A nod is two dips of the head, a shake three turns, easing in and out over the movement; a
+  // tilt, turn or look up or down eases into its angle, holds, and eases back.
   for (std::size_t i = 0; i < schedule_.head.size(); ++i) {
     const auto& h = schedule_.head[i];
-    if (t < h.start || t > h.end || head_ < 0) continue;
-    const double u = (t - h.start) / std::max(h.end - h.start, 1e-3);
-    const bool shake = headAction_[i] == HeadAction::Shake;
-    const float ease = float(std::sin(kPi * u));
-    const float angle = (shake ? 0.16f : 0.14f) * ease * float(std::sin(2.0 * kPi * u * (shake ? 1.5 : 1.0)));
-    const glm::quat turn = glm::angleAxis(shake ? angle : std::abs(angle), shake ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+    if (t < h.start || t > h.end || head_ < 0 || !headShape_[i]) continue;
+    const pipeline::HeadShape& shape = *headShape_[i];
+    const double length = std::max(h.end - h.start, 1e-3), u = (t - h.start) / length;
+    glm::quat turn;
+    if (shape.oscillation != pipeline::HeadShape::Oscillation::None) {
+      const bool shake = shape.oscillation == pipeline::HeadShape::Oscillation::Shake;
+      const int swings = h.repetitions > 0 ? h.repetitions : shake ? 3 : 2;
+      const float ease = float(std::sin(kPi * u));
+      const float angle = h.intensity * (shake ? 0.16f : 0.14f) * ease * float(std::sin(kPi * u * swings));
+      turn = glm::angleAxis(shake ? angle : std::abs(angle), shake ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+    } else {
+      const double ramp = std::min(0.25, length / 3.0);
+      const float e = h.intensity * float(smoothstep(std::min({1.0, (t - h.start) / ramp, (h.end - t) / ramp})));
+      turn = glm::angleAxis(e * shape.yaw, glm::vec3(0, 1, 0)) * glm::angleAxis(e * shape.pitch, glm::vec3(1, 0, 0)) *
+             glm::angleAxis(e * shape.roll, glm::vec3(0, 0, 1));
+    }
     pose_[std::size_t(head_)].rotation = turn * pose_[std::size_t(head_)].rotation;
     if (neck_ >= 0) pose_[std::size_t(neck_)].rotation = glm::slerp(glm::quat(1, 0, 0, 0), turn, 0.4f) * pose_[std::size_t(neck_)].rotation;
   }

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -62,8 +63,8 @@ class SchedulePlayer {
   const Life& life() const { return life_; }
 
  private:
-  enum class HeadAction { Nod, Shake };
   void addLife(double t) const;  // into pose_
+  std::vector<std::size_t> actionUnitsOf(std::string_view name) const;
 
   pipeline::Schedule schedule_;
   speech::VisemeTrack track_;
@@ -72,7 +73,8 @@ class SchedulePlayer {
   // Bound once: per viseme id its knowledge index, per scheduled expression / head movement /
   // gaze its index, action or direction (nothing for a name the avatar does not know).
   std::vector<std::optional<std::size_t>> visemeIndex_, expressionIndex_;
-  std::vector<HeadAction> headAction_;
+  std::vector<std::vector<std::size_t>> expressionUnits_;  // an expression written as action units ("au1+au2")
+  std::vector<std::optional<pipeline::HeadShape>> headShape_;
   std::vector<std::optional<Gaze>> gazeDirection_;
   int head_ = -1, neck_ = -1;
   body::Clip body_;
