@@ -2,6 +2,7 @@
 
 #include "runtime/body/keyframe_clip.h"
 #include "runtime/body/retarget.h"
+#include "runtime/body/skeleton_mapping.h"
 
 namespace avatara::motiondb {
 
@@ -22,12 +23,9 @@ Result<NewClip> capturedClip(const Database& db, const std::filesystem::path& fi
                              const body::Clip& clip) {
   AVATARA_TRY(out, described(file));
   AVATARA_TRY(maps, body::parseJointMaps(db.jointMaps(), db.file().string() + " (joint maps)"));
-  const body::JointMap* map = body::chooseJointMap(maps, source);
-  if (!map)
-    return errorAt(file.string(), "no joint map of the database names this skeleton's joints (root '" +
-                                      (source.joints.empty() ? std::string() : source.joints[0].name) + "')");
-  AVATARA_TRY(retargeted, body::retarget(source, clip, db.skeleton(), *map));
-  out.clip = retargeted.clip.resampled(db.framesPerSecond());
+  auto capture = body::retargetCapture(source, clip, db.skeleton(), maps);
+  if (!capture) return errorAt(file.string(), capture.error().message);
+  out.clip = capture->retargeted.clip.resampled(db.framesPerSecond());
   out.clip.name = out.name;
   return out;
 }

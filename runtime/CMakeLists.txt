@@ -26,6 +26,7 @@ avatara_add_library(avatara_runtime
   body/rig.cpp
   body/shoulder_rhythm.cpp
   body/skeleton.cpp
+  body/skeleton_mapping.cpp
   body/rigid_regions.cpp
   body/skin_weights.cpp
   body/skinning.cpp

@@ -47,6 +47,7 @@ avatara_add_test(test_cli GL SOURCES test_cli.cpp LIBS Qt6::Gui avatara_plugin_a
 add_dependencies(test_cli avatara)
 avatara_add_test(test_face QUICK SOURCES test_face.cpp LIBS avatara_plugin_assimp avatara_plugin_openmesh)
 # assimp's own BVH importer is the independent reference the parser is checked against.
+avatara_add_test(test_skeleton_mapping QUICK SOURCES test_skeleton_mapping.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_bvh QUICK SOURCES test_bvh.cpp LIBS avatara_plugin_assimp assimp::assimp)
 avatara_add_test(test_body QUICK SOURCES test_body.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc)

@@ -307,7 +307,7 @@ class TestCli : public QObject {
     run = runAvatara({"play", "--avatar", avatar, "--clip", clip, "--from", "1", "--to", "2", "--fps", "4",
                       "--size", "96x128", "--out", frames, "--json"});
     QVERIFY2(run.code == 0, run.err.constData());
-    QCOMPARE(QJsonDocument::fromJson(run.out).object()["jointMap"].toString(), QString("collar-shoulder-elbow"));
+    QCOMPARE(QJsonDocument::fromJson(run.out).object()["jointMap"].toString(), QString("biovision"));
     QCOMPARE(QDir(frames).entryList({"*.png"}).size(), 5);
     const QImage first(frames + "/frame_00000.png"), last(frames + "/frame_00004.png");
     QCOMPARE(first.size(), QSize(96, 128));

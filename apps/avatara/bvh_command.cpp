@@ -6,20 +6,34 @@
 #include <QJsonObject>
 
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/mapping_flags.h"
 #include "runtime/body/bvh.h"
+#include "runtime/body/rig.h"
+#include "runtime/body/skeleton_mapping.h"
+#include "runtime/model/avatar.h"
 
 namespace avatara::cli {
 
 namespace {
 
-const std::vector<FlagSpec> kFlags = {{"json", "", "print JSON instead of text"}};
+const std::vector<FlagSpec> kFlags = {
+    {"json", "", "print JSON instead of text"},
+    {"avatar", "FILE", "read the skeleton against this avatar's biped and joint maps (default: the biped's joint names, --joint-maps)"},
+    {"joint-maps", "FILE", "joint maps to name the convention by, without --avatar"},
+    kUpFlag,
+    kUnitFlag,
+};
+
+const char* kSummary =
+    "Reads a BVH file and prints its joints, channels, frames, frame time and duration, and how\n"
+    "its skeleton is read: the naming convention detected, its up axis and unit, each joint's\n"
+    "limb on the biped, the joints left over; or why it cannot play on an avatar.";
 
 }  // namespace
 
 int runBvh(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << usage("avatara bvh info FILE.bvh [--json]",
-                       "Reads a BVH file and prints its joints, channels, frames, frame time and duration.", kFlags);
+    std::cout << usage("avatara bvh info FILE.bvh [--avatar FILE] [--up AXIS] [--unit UNIT] [--json]", kSummary, kFlags);
     return args.empty() ? kExitUsage : kExitOk;
   }
   if (args[0] != "info") return usageError("bvh", "unknown subcommand '" + args[0] + "' (expected info)");
@@ -32,7 +46,7 @@ int runBvh(const std::vector<std::string>& args) {
   auto flags = Flags::parse(rest, kFlags);
   if (!flags) return usageError("bvh", flags.error().message);
   if (flags->wantsHelp()) {
-    std::cout << usage("avatara bvh info FILE.bvh [--json]", "Describes a BVH file.", kFlags);
+    std::cout << usage("avatara bvh info FILE.bvh [--avatar FILE] [--up AXIS] [--unit UNIT] [--json]", kSummary, kFlags);
     return kExitOk;
   }
   if (file.empty()) return usageError("bvh", "bvh info needs a FILE.bvh");
@@ -41,6 +55,27 @@ int runBvh(const std::vector<std::string>& args) {
   file = *path;
   auto motion = body::readBvh(file);
   if (!motion) return fail("bvh", motion.error().message);
+
+  auto overrides = mappingOverrides(*flags);
+  if (!overrides) return usageError("bvh", overrides.error().message);
+  std::vector<body::JointMap> maps;
+  body::Skeleton target;  // empty: the biped's names, unchecked
+  if (auto avatarFile = flags->get("avatar")) {
+    auto avatar = loadAvatarFile(*avatarFile);
+    if (!avatar) return fail("bvh", avatar.error().message);
+    if (const body::Rig* rig = avatar->rig()) target = rig->skeleton;
+    if (!avatar->jointMaps().empty()) {
+      auto loaded = body::loadJointMaps(avatar->jointMaps());
+      if (!loaded) return fail("bvh", loaded.error().message);
+      maps = std::move(loaded).value();
+    }
+  } else if (auto mapsFile = flags->get("joint-maps")) {
+    auto loaded = body::loadJointMaps(*mapsFile);
+    if (!loaded) return fail("bvh", loaded.error().message);
+    maps = std::move(loaded).value();
+  }
+  const body::Clip clip = motion->toClip();
+  auto reading = body::readSkeleton(motion->skeleton, &clip, maps, target, *overrides);
 
   std::size_t joints = 0;
   for (const auto& j : motion->skeleton.joints) joints += !j.endSite;
@@ -66,7 +101,31 @@ int runBvh(const std::vector<std::string>& args) {
                            {"framesPerSecond", 1.0 / double(motion->frameTime)},
                            {"duration", duration},
                            {"hierarchy", list}};
-    std::cout << QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+    QJsonObject read;
+    if (reading) {
+      QJsonObject mapping;
+      for (const auto& [from, to] : reading->map.joints) mapping[QString::fromStdString(from)] = QString::fromStdString(to);
+      auto strings = [](const std::vector<std::string>& v) {
+        QJsonArray a;
+        for (const auto& s : v) a.append(QString::fromStdString(s));
+        return a;
+      };
+      read = QJsonObject{{"convention", QString::fromStdString(reading->convention)},
+                         {"conventionJoints", qint64(reading->conventionJoints)},
+                         {"byStructure", reading->byStructure},
+                         {"upAxis", QString::fromStdString(reading->upAxis)},
+                         {"unit", QString::fromStdString(reading->unit)},
+                         {"metresPerUnit", reading->metresPerUnit > 0 ? QJsonValue(double(reading->metresPerUnit)) : QJsonValue()},
+                         {"mapping", mapping},
+                         {"leftOver", strings(reading->leftOver)},
+                         {"notes", strings(reading->notes)},
+                         {"playable", true}};
+    } else {
+      read = QJsonObject{{"playable", false}, {"reason", QString::fromStdString(reading.error().message)}};
+    }
+    QJsonObject withReading = root;
+    withReading["skeleton"] = read;
+    std::cout << QJsonDocument(withReading).toJson(QJsonDocument::Indented).toStdString();
     return kExitOk;
   }
   std::cout << "file        " << file << "\n"
@@ -75,6 +134,20 @@ int runBvh(const std::vector<std::string>& args) {
             << "frames      " << motion->frameCount << "\n"
             << "frame time  " << motion->frameTime << " s (" << 1.0 / double(motion->frameTime) << " Hz)\n"
             << "duration    " << duration << " s\n";
+  if (!reading) {
+    std::cout << "playable    no: " << reading.error().message << "\n";
+    return kExitOk;
+  }
+  std::cout << "convention  " << reading->convention << (reading->byStructure ? " (limbs read from the hierarchy)" : "") << "\n"
+            << "up axis     " << reading->upAxis << (reading->upGiven ? " (given)" : "") << "\n"
+            << "unit        " << reading->unit << "\n";
+  for (const auto& [from, to] : reading->map.joints) std::cout << "  " << from << " -> " << to << "\n";
+  if (!reading->leftOver.empty()) {
+    std::cout << "left over  ";
+    for (const auto& j : reading->leftOver) std::cout << " " << j;
+    std::cout << "\n";
+  }
+  for (const auto& n : reading->notes) std::cout << "note        " << n << "\n";
   return kExitOk;
 }
 

@@ -5,6 +5,7 @@
 
 #include "apps/avatara/antialias_flag.h"
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/mapping_flags.h"
 #include "plugins/assimp/assimp_clip_importer.h"
 #include "plugins/ffmpeg/ffmpeg_video.h"
 #include "render/frame_recorder.h"
@@ -31,13 +32,16 @@ const std::vector<FlagSpec> kPlayFlags = {
     {"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front)"},
     {"out", "FILE.mp4|DIR", "an H.264 video, or a folder for PNG frames"},
     {"metrics", "FILE.json", "also write per-frame measures: lip and lid gaps, eyeball offsets (docs/performance-metrics.md)"},
+    kUpFlag,
+    kUnitFlag,
     {"json", "", "print what was played as JSON"},
 };
 
 const CommandHelp kHelp = {
     "avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR\n"
     "                    [--metrics FILE.json]",
-    "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names),\n"
+    "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names, or\n"
+    "its limbs read from the hierarchy; up axis and unit read from its pose; docs/skeleton.md),\n"
     "skins the body and renders every frame offscreen (xvfb-run -a without a display); an .mp4\n"
     "is streamed into ffmpeg, anything else is a folder of PNG frames."};
 
@@ -66,7 +70,9 @@ int runPlay(const std::vector<std::string>& args) {
   if (!clipPath) return fail("play", clipPath.error().message);
   auto source = plugins::clipImporters().read(*clipPath);
   if (!source) return fail("play", source.error().message);
-  auto player = player::ClipPlayer::create(*avatar, *source, *clipFile);
+  auto overrides = mappingOverrides(flags);
+  if (!overrides) return usageError("play", overrides.error().message);
+  auto player = player::ClipPlayer::create(*avatar, *source, *clipFile, *overrides);
   if (!player) return fail("play", player.error().message);
   if (to < 0.0 || to > player->duration()) to = player->duration();
   if (from > to) return usageError("play", "--from must lie between 0 and --to");
@@ -102,6 +108,11 @@ int runPlay(const std::vector<std::string>& args) {
   if (flags.has("json")) {
     JsonWriter json;
     json.beginObject().key("clip").value(*clipFile).key("jointMap").value(player->jointMap()).key("mappedJoints").value(player->mappedJoints());
+    const body::SkeletonReading& read = player->reading();
+    json.key("convention").value(read.convention).key("byStructure").value(read.byStructure).key("upAxis").value(read.upAxis);
+    json.key("unit").value(read.unit).key("leftOver").beginArray();
+    for (const auto& j : read.leftOver) json.value(j);
+    json.endArray();
     json.key("scale").value(player->scale()).key("frames").value(timeline.frames).key("fps").value(fps).key("out").value(*out);
     std::cout << json.endObject().text();
   } else {

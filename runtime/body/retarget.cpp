@@ -130,7 +130,7 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
   Retargeted out;
   out.mappedJoints = mapped;
   const float sourceLeg = legLength(sourceRest), targetLeg = legLength(targetRest);
-  out.scale = sourceLeg > 0.0f ? targetLeg / sourceLeg : 1.0f;
+  out.scale = options.scale ? *options.scale : sourceLeg > 0.0f ? targetLeg / sourceLeg : 1.0f;
   out.clip.name = clip.name;
   out.clip.frameTime = clip.frameTime;
   out.clip.jointCount = target.size();
@@ -144,11 +144,21 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
     sourceRestWorld[s] = (parent < 0 ? glm::quat(1, 0, 0, 0) : sourceRestWorld[std::size_t(parent)]) * source.joints[s].restRotation;
   }
   std::vector<glm::quat> sourceWorld(source.size()), targetWorld(target.size());
-  const glm::vec3 start = clip.frameCount() ? clip.frame(0)[*from[0]].translation : glm::vec3(0.0f);
-  // The heading the capture starts with: where the root's rest forward (+z) points, on the floor.
+  // The root travels as the source joint mapped to it moves in the world: its parents (a
+  // "joint_Root" above the hips) carry it too.
+  std::vector<glm::mat4> sourceModel(source.size());
+  auto rootAt = [&](std::size_t f) {
+    localToModel(source, clip.frame(f), sourceModel);
+    return glm::vec3(sourceModel[*from[0]][3]);
+  };
+  const glm::vec3 start = clip.frameCount() ? rootAt(0) : glm::vec3(0.0f);
+  // The heading the capture starts with: where it faces (or the root's rest forward, +z,
+  // points), on the floor.
   glm::quat heading(1, 0, 0, 0);
   if (options.faceForward && clip.frameCount()) {
-    glm::vec3 forward = clip.frame(0)[*from[0]].rotation * glm::inverse(source.joints[*from[0]].restRotation) * glm::vec3(0, 0, 1);
+    glm::vec3 forward = options.forward ? *options.forward
+                                        : clip.frame(0)[*from[0]].rotation * glm::inverse(source.joints[*from[0]].restRotation) *
+                                              glm::vec3(0, 0, 1);
     forward.y = 0.0f;
     if (glm::length(forward) > 1e-3f) heading = glm::rotation(glm::normalize(forward), glm::vec3(0, 0, 1));
   }
@@ -169,7 +179,7 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
     }
     // The root travels as the source's root, scaled by the legs; it starts where the target
     // stands, at the height the scaled capture puts it.
-    const glm::vec3 travelled = heading * (poses[*from[0]].translation - start) * out.scale;
+    const glm::vec3 travelled = heading * (rootAt(f) - start) * out.scale;
     const glm::vec3 rest = target.joints[0].offset;
     targetPoses[0].translation = glm::vec3(rest.x + travelled.x, start.y * out.scale + travelled.y, rest.z + travelled.z);
   }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +39,11 @@ struct RetargetOptions {
   // Turn the whole performance about the vertical so that it starts facing +z, the way the
   // avatar faces, whatever direction the capture was made in.
   bool faceForward = true;
+  // Where the capture faces in its first frame (on the floor, in the source's frame); without
+  // it, where the root's rest +z points.
+  std::optional<glm::vec3> forward;
+  // Target leg / source leg; without it, measured from the rest poses' heights.
+  std::optional<float> scale;
 };
 
 Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skeleton& target, const JointMap& map,

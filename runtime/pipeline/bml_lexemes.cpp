@@ -45,6 +45,15 @@ Realisation headLexeme(std::string_view lexeme) {
       {"left_down", "down-left"}, {"right_down", "down-right"}, {"raise", "up"},            {"lower", "down"},
       {"nod_up", "up"},         {"nod_down", "nod"},          {"tilt_down", "down"},        {"tilt_up", "up"}};
   if (auto it = direct.find(l); it != direct.end()) return {it->second, {}};
+  // Greta's sized nods and shakes: "Nod_Middle", "Shake_Big", "NOD_small".
+  for (const char* base : {"nod", "shake"}) {
+    const std::string prefix = std::string(base) + "_";
+    if (l.rfind(prefix, 0) != 0) continue;
+    const std::string size = l.substr(prefix.size());
+    if (size == "small" || size == "little") return {base, {}, 0.6f};
+    if (size == "middle" || size == "medium" || size == "normal") return {base, {}, 1.0f};
+    if (size == "big" || size == "large") return {base, {}, 1.5f};
+  }
   if (l == "tilt") return {"tilt-right", "head lexeme '" + std::string(lexeme) + "' names no side; the head tilts to the right"};
   if (l == "turn") return {"turn-right", "head lexeme '" + std::string(lexeme) + "' names no side; the head turns to the right"};
   return {{}, "head lexeme '" + std::string(lexeme) + "' is not one the avatar makes (" + join(headActions(), ", ") + ")"};
@@ -68,14 +77,25 @@ Realisation faceLexeme(std::string_view lexeme, const std::vector<std::string>& 
       {"open_lips", {"au25", nullptr}},            {"widen_eyes", {"au5", nullptr}},
       {"close_eyes", {"au43", nullptr}},           {"blink", {"au45", nullptr}},
       {"wrinkle_nose", {"au9", nullptr}},          {"press_lips", {"au24", nullptr}},
-      {"pucker_lips", {"au18", nullptr}},          {"squint", {"au7", nullptr}}};
+      {"pucker_lips", {"au18", nullptr}},          {"squint", {"au7", nullptr}},
+      // Greta's names for the same.
+      {"eyebrows_raise", {"au1+au2", nullptr}},    {"eyebrows_frown", {"au4", nullptr}},
+      {"eyebrows_up", {"au1+au2", nullptr}},       {"eyebrows_down", {"au4", nullptr}}};
   if (auto it = core.find(l); it != core.end()) {
     if (!it->second.side) return {it->second.units, {}};
     return {it->second.units, "face lexeme '" + std::string(lexeme) + "' moves one side; this face moves both (" +
                                   it->second.side + " alone is not realised)"};
   }
-  // Anything else is an expression of the face knowledge ("joy", Greta's "smile").
+  // Anything else is an expression of the face knowledge ("joy", Greta's "smile"), or of its
+  // family ("Smile_Small_Open" → smile_open, else smile).
   if (contains(expressions, l)) return {l, {}};
+  for (std::size_t cut = l.rfind('_'); cut != std::string::npos && cut > 0; cut = l.rfind('_', cut - 1)) {
+    const std::string family = l.substr(0, cut);
+    const std::string last = family.substr(0, family.find('_')) + l.substr(l.rfind('_'));
+    for (const std::string& candidate : {last, family, family.substr(0, family.find('_'))})
+      if (!expressions.empty() && contains(expressions, candidate))
+        return {candidate, "face lexeme '" + std::string(lexeme) + "' is shown as the expression '" + candidate + "'"};
+  }
   return {{}, "face lexeme '" + std::string(lexeme) + "' is neither a BML 1.0 face lexeme nor an expression this face knows"};
 }
 
@@ -97,8 +117,23 @@ Realisation gestureLexeme(std::string_view lexeme, const std::vector<std::string
       {"chin", "thinking"},            {"count", "enumeration"},         {"enumerate", "enumeration"},
       {"no", "negation"},              {"sweep", "negation"},            {"negate", "negation"},
       {"welcome", "welcome"},          {"open_arms", "welcome"},         {"agree", "agreement"},
-      {"yes", "agreement"},            {"wag", "reprimand"},             {"finger_wag", "reprimand"}};
+      {"yes", "agreement"},            {"wag", "reprimand"},             {"finger_wag", "reprimand"},
+      // Greta's gesture families (ask_Ges_B, inform_Ges_B_Spread...): the palm-up open hand of
+      // asking, informing and suggesting; refusal's sweep; the index's point.
+      {"ask", "offer"},                {"inform", "offer"},              {"suggest", "offer"},
+      {"refuse", "negation"},          {"index", "point-addressee"},     {"allright", "agreement"}};
   if (auto it = common.find(l); it != common.end() && contains(functions, it->second)) return {it->second, {}};
+  // A lexeme of a family ("Beat_Pos_B_Social", "Deictic_Self"): the family's function, which
+  // makes a gesture of that kind though not the form named.
+  if (const std::size_t cut = l.find('_'); cut != std::string::npos) {
+    const std::string family = l.substr(0, cut);
+    std::string function;
+    if (l.find("self") != std::string::npos && (family == "deictic" || family == "point" || family == "pointing")) function = "point-self";
+    else if (auto it = common.find(family); it != common.end()) function = it->second;
+    if (!function.empty() && contains(functions, function))
+      return {function, "gesture lexeme '" + std::string(lexeme) + "' is made as its family's function '" + function +
+                            "'; the form it names is not in the motion database"};
+  }
   // Unchecked (no database to ask): the name as a function.
   if (functions.empty()) return {dashed, {}};
   return {{}, "gesture lexeme '" + std::string(lexeme) + "' matches no communicative function of the motion database"};

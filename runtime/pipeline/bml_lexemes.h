@@ -14,6 +14,7 @@ namespace avatara::pipeline::bml {
 struct Realisation {
   std::string name;  // what the avatar does; empty: nothing
   std::string note;  // what is lost on the way, to warn about (empty: nothing)
+  float scale = 1.0f;  // of the movement's size, where the lexeme names one ("Nod_Big")
 };
 
 // → nod, shake, tilt-left, tilt-right, turn-left, turn-right, up, down, up-left, up-right,

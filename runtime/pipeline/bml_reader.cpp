@@ -66,6 +66,7 @@ class Reader {
       const std::string value = a.value();
       if (name == "composition") {
         composition = toLower(value);
+        if (composition == "blend") composition = "merge";  // pre-1.0's name for it (Greta writes it)
         if (composition != "merge" && composition != "append" && composition != "replace") {
           writer_.warn(bml, "composition '" + value + "' is not merge, append or replace; merged");
           composition = "merge";
@@ -73,7 +74,8 @@ class Reader {
       } else if (name == "appendAfter" || name == "chunkAfter") {
         after += (after.empty() ? "" : " ") + value;
         if (name == "chunkAfter") writer_.warn(bml, "chunkAfter is realised as appendAfter (the block starts when those end)");
-      } else if (name != "id" && name != "characterId" && name != "lang" && std::string_view(a.name()).substr(0, 5) != "xmlns") {
+      } else if (name != "id" && name != "characterId" && name != "character" && name != "lang" &&
+                 std::string_view(a.name()).substr(0, 5) != "xmlns") {
         writer_.warn(bml, "attribute '" + std::string(a.name()) + "' of the block is not realised");
       }
     }
@@ -193,8 +195,15 @@ class Reader {
   }
 
   Result<xml_node> speech(const xml_node& e) {
-    checkAttributes(e, {"lang"});
+    checkAttributes(e, {"lang", "language"});
     std::string language = e.attribute("xml:lang") ? e.attribute("xml:lang").value() : defaultLanguage_;
+    // Greta's language="english"; the voice speaks English and Mandarin.
+    if (e.attribute("language")) {
+      const std::string named = toLower(e.attribute("language").value());
+      if (named.rfind("en", 0) == 0) language = "en";
+      else if (named.rfind("zh", 0) == 0 || named == "chinese" || named == "mandarin") language = "zh";
+      else notRealised(e, "language '" + named + "' is not one the voice speaks (English, Mandarin); spoken as English");
+    }
     language = language.substr(0, 2) == "zh" ? "zh" : "en";
     xml_node u = writer_.beginSpeech(language);
     registerId(e, u, true);
@@ -261,7 +270,9 @@ class Reader {
       const std::string side = toLower(e.attribute("side").value());
       if (!side.empty() && side != "both") notRealised(e, "side '" + side + "' is not realised; this face moves both sides");
     } else {
-      const std::string lexeme = e.attribute("lexeme").value();
+      // Greta writes <face><lexeme lexeme="..."/></face>.
+      std::string lexeme = e.attribute("lexeme").value();
+      if (lexeme.empty()) lexeme = e.child("lexeme").attribute("lexeme").value();
       if (lexeme.empty()) {
         notRealised(e, "has no lexeme or au; skipped");
         return xml_node();
@@ -290,7 +301,7 @@ class Reader {
     if (repetition > 0 && r.name != "nod" && r.name != "shake") notRealised(e, "repetition is realised on nods and shakes only");
     xml_node b = behaviour(e, "head");
     b.append_attribute("action") = r.name.c_str();
-    b.append_attribute("intensity") = amount;
+    b.append_attribute("intensity") = amount * r.scale;
     if (repetition > 0) b.append_attribute("repetitions") = int(std::lround(repetition));
     return b;
   }
@@ -339,7 +350,7 @@ class Reader {
         notRealised(e, "target '" + std::string(e.attribute("target").value()) + "' is not an object Avatara knows; it points at the addressee");
     }
     Realisation r = gestureLexeme(lexeme, names_.functions);
-    if (!r.note.empty()) notRealised(e, r.note + "; skipped");
+    if (!r.note.empty()) notRealised(e, r.note + (r.name.empty() ? "; skipped" : ""));
     if (r.name.empty()) return xml_node();
     xml_node b = behaviour(e, "gesture");
     b.append_attribute("function") = r.name.c_str();
@@ -354,8 +365,10 @@ class Reader {
     Anchor a;
     double t = 0;
     if (parseNumber(value, t)) {
-      if (t < 0 || t > kMax)
-        return xml_.error(element, quoted + ": an absolute time must be 0 to " + std::to_string(int(kMax)) + " s from the block's start");
+      // Before the block's start is allowed (Greta starts a head movement before its speech);
+      // the realiser says what it does with it.
+      if (std::abs(t) > kMax)
+        return xml_.error(element, quoted + ": an absolute time must be within " + std::to_string(int(kMax)) + " s of the block's start");
       a.time = t;
       return std::optional<Anchor>(a);
     }

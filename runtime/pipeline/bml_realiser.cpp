@@ -144,6 +144,12 @@ void approximations(const Item& item, std::vector<std::string>& warnings) {
       if (std::none_of(exact.begin(), exact.end(), [&](const char* e) { return p == e; })) rest += (rest.empty() ? "" : ", ") + p;
     return rest;
   };
+  // Given points before the performance begins are moved to its start.
+  for (const std::string& p : given)
+    if (item.times.count(p) && item.times.at(p) < -1.0 / 60.0) {
+      warnings.push_back(who + "its " + p + " is at " + seconds(item.times.at(p)) + ", before the performance begins; it is at 0");
+      break;
+    }
   if (item.type == "gesture") {
     if (const std::string rest = others({"stroke"}); !rest.empty())
       warnings.push_back(who + "only its stroke is placed exactly (at " + seconds(item.times.at("stroke")) + "); for its " + rest +

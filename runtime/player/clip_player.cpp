@@ -1,6 +1,7 @@
 #include "runtime/player/clip_player.h"
 
 #include "runtime/body/retarget.h"
+#include "runtime/body/skeleton_mapping.h"
 #include "runtime/body/rig.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
@@ -10,18 +11,19 @@ namespace avatara::player {
 ClipPlayer::ClipPlayer(const model::Avatar& avatar, body::Clip clip)
     : avatar_(&avatar), clip_(std::move(clip)), evaluator_(avatar, nullptr), pose_(clip_.jointCount), joints_(clip_.jointCount) {}
 
-Result<ClipPlayer> ClipPlayer::create(const model::Avatar& avatar, const io::ImportedClip& source, const std::string& clipName) {
+Result<ClipPlayer> ClipPlayer::create(const model::Avatar& avatar, const io::ImportedClip& source, const std::string& clipName,
+                                      const body::MappingOverrides& overrides) {
   const body::Rig* rig = avatar.rig();
   if (!rig) return errorAt(avatar.description.string(), "no part has a <skeleton> to play motion on");
   if (avatar.jointMaps().empty()) return errorAt(avatar.description.string(), "the <skeleton> names no joint-maps");
   AVATARA_TRY(maps, body::loadJointMaps(avatar.jointMaps()));
-  const body::JointMap* map = body::chooseJointMap(maps, source.skeleton);
-  if (!map) return errorAt(clipName, "no joint map in " + avatar.jointMaps().string() + " names this skeleton's joints");
-  AVATARA_TRY(retargeted, body::retarget(source.skeleton, source.clip, rig->skeleton, *map));
-  ClipPlayer player(avatar, std::move(retargeted.clip));
-  player.jointMap_ = map->name;
-  player.mappedJoints_ = retargeted.mappedJoints;
-  player.scale_ = retargeted.scale;
+  auto capture = body::retargetCapture(source.skeleton, source.clip, rig->skeleton, maps, overrides);
+  if (!capture) return errorAt(clipName, capture.error().message);
+  ClipPlayer player(avatar, std::move(capture->retargeted.clip));
+  player.jointMap_ = capture->reading.map.name;
+  player.mappedJoints_ = capture->retargeted.mappedJoints;
+  player.scale_ = capture->retargeted.scale;
+  player.reading_ = std::move(capture->reading);
   return player;
 }
 

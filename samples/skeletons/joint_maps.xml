@@ -27,7 +27,7 @@
     <joint from="RightFoot" to="foot_right"/>
     <joint from="RightToeBase" to="toes_right"/>
   </map>
-  <map name="collar-shoulder-elbow">
+  <map name="biovision">
     <joint from="Hips" to="pelvis"/>
     <joint from="Ab" to="spine_01"/>
     <joint from="Chest" to="spine_03"/>
@@ -73,6 +73,180 @@
     <joint from="mixamorig:RightLeg" to="calf_right"/>
     <joint from="mixamorig:RightFoot" to="foot_right"/>
     <joint from="mixamorig:RightToeBase" to="toes_right"/>
+  </map>
+  <!-- Unity's humanoid avatar, and the Shoulder_L / UpperArm_L spelling some exporters write -->
+  <map name="unity">
+    <joint from="Hips" to="pelvis"/>
+    <joint from="Spine" to="spine_01"/>
+    <joint from="Chest" to="spine_02"/>
+    <joint from="UpperChest" to="spine_03"/>
+    <joint from="Neck" to="neck"/>
+    <joint from="Head" to="head"/>
+    <joint from="LeftShoulder" to="clavicle_left"/>
+    <joint from="Shoulder_L" to="clavicle_left"/>
+    <joint from="LeftUpperArm" to="upperarm_left"/>
+    <joint from="UpperArm_L" to="upperarm_left"/>
+    <joint from="LeftLowerArm" to="forearm_left"/>
+    <joint from="LowerArm_L" to="forearm_left"/>
+    <joint from="LeftHand" to="hand_left"/>
+    <joint from="Hand_L" to="hand_left"/>
+    <joint from="LeftUpperLeg" to="thigh_left"/>
+    <joint from="UpperLeg_L" to="thigh_left"/>
+    <joint from="LeftLowerLeg" to="calf_left"/>
+    <joint from="LowerLeg_L" to="calf_left"/>
+    <joint from="LeftFoot" to="foot_left"/>
+    <joint from="Foot_L" to="foot_left"/>
+    <joint from="LeftToes" to="toes_left"/>
+    <joint from="Toes_L" to="toes_left"/>
+    <joint from="RightShoulder" to="clavicle_right"/>
+    <joint from="Shoulder_R" to="clavicle_right"/>
+    <joint from="RightUpperArm" to="upperarm_right"/>
+    <joint from="UpperArm_R" to="upperarm_right"/>
+    <joint from="RightLowerArm" to="forearm_right"/>
+    <joint from="LowerArm_R" to="forearm_right"/>
+    <joint from="RightHand" to="hand_right"/>
+    <joint from="Hand_R" to="hand_right"/>
+    <joint from="RightUpperLeg" to="thigh_right"/>
+    <joint from="UpperLeg_R" to="thigh_right"/>
+    <joint from="RightLowerLeg" to="calf_right"/>
+    <joint from="LowerLeg_R" to="calf_right"/>
+    <joint from="RightFoot" to="foot_right"/>
+    <joint from="Foot_R" to="foot_right"/>
+    <joint from="RightToes" to="toes_right"/>
+    <joint from="Toes_R" to="toes_right"/>
+  </map>
+  <!-- MakeHuman and Poser: lowercase, l/r prefixes, a buttock above each thigh (left to the hips) -->
+  <map name="makehuman">
+    <joint from="hip" to="pelvis"/>
+    <joint from="abdomen" to="spine_01"/>
+    <joint from="chest" to="spine_03"/>
+    <joint from="neck" to="neck"/>
+    <joint from="head" to="head"/>
+    <joint from="lcollar" to="clavicle_left"/>
+    <joint from="lshoulder" to="upperarm_left"/>
+    <joint from="lshldr" to="upperarm_left"/>
+    <joint from="lelbow" to="forearm_left"/>
+    <joint from="lforearm" to="forearm_left"/>
+    <joint from="lhand" to="hand_left"/>
+    <joint from="lhip" to="thigh_left"/>
+    <joint from="lthigh" to="thigh_left"/>
+    <joint from="lknee" to="calf_left"/>
+    <joint from="lshin" to="calf_left"/>
+    <joint from="lfoot" to="foot_left"/>
+    <joint from="rcollar" to="clavicle_right"/>
+    <joint from="rshoulder" to="upperarm_right"/>
+    <joint from="rshldr" to="upperarm_right"/>
+    <joint from="relbow" to="forearm_right"/>
+    <joint from="rforearm" to="forearm_right"/>
+    <joint from="rhand" to="hand_right"/>
+    <joint from="rhip" to="thigh_right"/>
+    <joint from="rthigh" to="thigh_right"/>
+    <joint from="rknee" to="calf_right"/>
+    <joint from="rshin" to="calf_right"/>
+    <joint from="rfoot" to="foot_right"/>
+  </map>
+  <!-- Rokoko Studio -->
+  <map name="rokoko">
+    <joint from="Hips" to="pelvis"/>
+    <joint from="Spine1" to="spine_01"/>
+    <joint from="Spine2" to="spine_02"/>
+    <joint from="Spine4" to="spine_03"/>
+    <joint from="Neck" to="neck"/>
+    <joint from="Head" to="head"/>
+    <joint from="LeftShoulder" to="clavicle_left"/>
+    <joint from="LeftArm" to="upperarm_left"/>
+    <joint from="LeftForeArm" to="forearm_left"/>
+    <joint from="LeftHand" to="hand_left"/>
+    <joint from="LeftThigh" to="thigh_left"/>
+    <joint from="LeftShin" to="calf_left"/>
+    <joint from="LeftFoot" to="foot_left"/>
+    <joint from="LeftToe" to="toes_left"/>
+    <joint from="RightShoulder" to="clavicle_right"/>
+    <joint from="RightArm" to="upperarm_right"/>
+    <joint from="RightForeArm" to="forearm_right"/>
+    <joint from="RightHand" to="hand_right"/>
+    <joint from="RightThigh" to="thigh_right"/>
+    <joint from="RightShin" to="calf_right"/>
+    <joint from="RightFoot" to="foot_right"/>
+    <joint from="RightToe" to="toes_right"/>
+  </map>
+  <!-- Perception Neuron (Axis): CMU-like names, fingers on the hands -->
+  <map name="neuron">
+    <joint from="Hips" to="pelvis"/>
+    <joint from="Spine" to="spine_01"/>
+    <joint from="Spine1" to="spine_02"/>
+    <joint from="Spine2" to="spine_03"/>
+    <joint from="Neck" to="neck"/>
+    <joint from="Head" to="head"/>
+    <joint from="LeftShoulder" to="clavicle_left"/>
+    <joint from="LeftArm" to="upperarm_left"/>
+    <joint from="LeftForeArm" to="forearm_left"/>
+    <joint from="LeftHand" to="hand_left"/>
+    <joint from="LeftUpLeg" to="thigh_left"/>
+    <joint from="LeftLeg" to="calf_left"/>
+    <joint from="LeftFoot" to="foot_left"/>
+    <joint from="LeftHandThumb1" to="thumb_01_left"/>
+    <joint from="LeftHandThumb2" to="thumb_02_left"/>
+    <joint from="LeftHandThumb3" to="thumb_03_left"/>
+    <joint from="LeftHandIndex1" to="index_01_left"/>
+    <joint from="LeftHandIndex2" to="index_02_left"/>
+    <joint from="LeftHandIndex3" to="index_03_left"/>
+    <joint from="LeftHandMiddle1" to="middle_01_left"/>
+    <joint from="LeftHandMiddle2" to="middle_02_left"/>
+    <joint from="LeftHandMiddle3" to="middle_03_left"/>
+    <joint from="LeftHandRing1" to="ring_01_left"/>
+    <joint from="LeftHandRing2" to="ring_02_left"/>
+    <joint from="LeftHandRing3" to="ring_03_left"/>
+    <joint from="LeftHandPinky1" to="pinky_01_left"/>
+    <joint from="LeftHandPinky2" to="pinky_02_left"/>
+    <joint from="LeftHandPinky3" to="pinky_03_left"/>
+    <joint from="RightShoulder" to="clavicle_right"/>
+    <joint from="RightArm" to="upperarm_right"/>
+    <joint from="RightForeArm" to="forearm_right"/>
+    <joint from="RightHand" to="hand_right"/>
+    <joint from="RightUpLeg" to="thigh_right"/>
+    <joint from="RightLeg" to="calf_right"/>
+    <joint from="RightFoot" to="foot_right"/>
+    <joint from="RightHandThumb1" to="thumb_01_right"/>
+    <joint from="RightHandThumb2" to="thumb_02_right"/>
+    <joint from="RightHandThumb3" to="thumb_03_right"/>
+    <joint from="RightHandIndex1" to="index_01_right"/>
+    <joint from="RightHandIndex2" to="index_02_right"/>
+    <joint from="RightHandIndex3" to="index_03_right"/>
+    <joint from="RightHandMiddle1" to="middle_01_right"/>
+    <joint from="RightHandMiddle2" to="middle_02_right"/>
+    <joint from="RightHandMiddle3" to="middle_03_right"/>
+    <joint from="RightHandRing1" to="ring_01_right"/>
+    <joint from="RightHandRing2" to="ring_02_right"/>
+    <joint from="RightHandRing3" to="ring_03_right"/>
+    <joint from="RightHandPinky1" to="pinky_01_right"/>
+    <joint from="RightHandPinky2" to="pinky_02_right"/>
+    <joint from="RightHandPinky3" to="pinky_03_right"/>
+  </map>
+  <!-- Unreal's mannequin (its twist joints are left to follow their bones) -->
+  <map name="unreal">
+    <joint from="pelvis" to="pelvis"/>
+    <joint from="spine_01" to="spine_01"/>
+    <joint from="spine_02" to="spine_02"/>
+    <joint from="spine_03" to="spine_03"/>
+    <joint from="neck_01" to="neck"/>
+    <joint from="head" to="head"/>
+    <joint from="clavicle_l" to="clavicle_left"/>
+    <joint from="upperarm_l" to="upperarm_left"/>
+    <joint from="lowerarm_l" to="forearm_left"/>
+    <joint from="hand_l" to="hand_left"/>
+    <joint from="thigh_l" to="thigh_left"/>
+    <joint from="calf_l" to="calf_left"/>
+    <joint from="foot_l" to="foot_left"/>
+    <joint from="ball_l" to="toes_left"/>
+    <joint from="clavicle_r" to="clavicle_right"/>
+    <joint from="upperarm_r" to="upperarm_right"/>
+    <joint from="lowerarm_r" to="forearm_right"/>
+    <joint from="hand_r" to="hand_right"/>
+    <joint from="thigh_r" to="thigh_right"/>
+    <joint from="calf_r" to="calf_right"/>
+    <joint from="foot_r" to="foot_right"/>
+    <joint from="ball_r" to="toes_right"/>
   </map>
   <!-- The biped itself (motion spliced from a motion database, exported as BVH): every joint
        to itself. -->

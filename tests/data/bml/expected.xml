@@ -36,7 +36,7 @@
     <lands id="g1" point="stroke" word="there"/>
     <warns id="g2" text="IntensifierBeat"/>
     <warns id="f2" text="Furious"/>
-    <warns id="s1" text="language"/>
+    <warns id="s1" text="voice"/>
     <speech id="s1" start="0"/>
   </file>
   <file name="smartbody_act.xml">
