@@ -152,6 +152,13 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
     return glm::vec3(sourceModel[*from[0]][3]);
   };
   const glm::vec3 start = clip.frameCount() ? rootAt(0) : glm::vec3(0.0f);
+  // The floor the capture stands on: its lowest joint in the first frame (a file whose root has
+  // no position channels holds its hips at 0, the feet below).
+  float floor = 0.0f;
+  if (clip.frameCount()) {
+    floor = sourceModel[0][3].y;
+    for (const glm::mat4& m : sourceModel) floor = std::min(floor, m[3].y);
+  }
   // The heading the capture starts with: where it faces (or the root's rest forward, +z,
   // points), on the floor.
   glm::quat heading(1, 0, 0, 0);
@@ -178,10 +185,10 @@ Result<Retargeted> retarget(const Skeleton& source, const Clip& clip, const Skel
       targetPoses[t].translation = target.joints[t].offset;
     }
     // The root travels as the source's root, scaled by the legs; it starts where the target
-    // stands, at the height the scaled capture puts it.
+    // stands, at the height above the floor the scaled capture puts it.
     const glm::vec3 travelled = heading * (rootAt(f) - start) * out.scale;
     const glm::vec3 rest = target.joints[0].offset;
-    targetPoses[0].translation = glm::vec3(rest.x + travelled.x, start.y * out.scale + travelled.y, rest.z + travelled.z);
+    targetPoses[0].translation = glm::vec3(rest.x + travelled.x, (start.y - floor) * out.scale + travelled.y, rest.z + travelled.z);
   }
   return out;
 }
