@@ -1,9 +1,12 @@
 // BVH: any bytes are read or refused; what is read, written back and read again, is the same
-// motion to the bit (the writer's numbers are shortest round-trip forms).
+// motion to the bit (the writer's numbers are shortest round-trip forms). What is read is then
+// mapped onto the biped (convention, limbs from the hierarchy, up axis, unit) and retargeted,
+// or refused.
 #include <cstring>
 
 #include "fuzz/fuzz_support.h"
 #include "runtime/body/bvh.h"
+#include "runtime/body/skeleton_mapping.h"
 
 using namespace avatara;
 
@@ -28,6 +31,14 @@ extern "C" int AVATARA_FUZZ_ENTRY(const std::uint8_t* data, std::size_t size) {
     const body::Joint &a = motion->skeleton.joints[j], &b = again->skeleton.joints[j];
     if (a.name != b.name || a.parent != b.parent || a.offset != b.offset || a.endSite != b.endSite)
       fuzz::broken("joint " + a.name + " reads back differently");
+  }
+  static const std::vector<body::JointMap> maps = [] {
+    auto loaded = body::loadJointMaps(fuzz::sourcePath("samples/skeletons/joint_maps.xml"));
+    return loaded ? std::move(loaded).value() : std::vector<body::JointMap>{};
+  }();
+  if (!motion->skeleton.joints.empty() && clip.frameCount() <= 2000) {
+    body::Skeleton biped;  // the biped's names, unchecked: the reading alone
+    fuzz::note(body::readSkeleton(motion->skeleton, &clip, maps, biped));
   }
   return 0;
 }

@@ -1,6 +1,8 @@
 // Scripts and BML through the stages that read them (parse, then the behaviour rules), with
 // the sample avatar's speech knowledge: the first byte picks the language of a plain text, or
-// the bytes are a script.
+// the bytes are a script. Then the compile stage, which solves BML's timing, with every word
+// given a third of a second in turn where the voice would have timed it (the fuzzer runs no
+// TTS; the solver and the composition of blocks are what it exercises).
 #include "fuzz/fuzz_support.h"
 #include "runtime/core/data_path.h"
 #include "runtime/pipeline/pipeline.h"
@@ -11,7 +13,7 @@ using namespace avatara;
 namespace {
 
 struct Stages {
-  std::unique_ptr<pipeline::PipelineStage> parse, recommend;
+  std::unique_ptr<pipeline::PipelineStage> parse, recommend, compile;
 };
 
 // Built once: the Mandarin reader loads its dictionaries on the first Chinese text.
@@ -31,6 +33,7 @@ Stages& stages() {
     Stages built;
     built.parse = std::move(pipeline::makeParseStage(context, {})).value();
     built.recommend = std::move(pipeline::makeRecommendStage(context, {})).value();
+    built.compile = std::move(pipeline::makeCompileStage(context, {})).value();
     return built;
   }();
   return s;
@@ -48,5 +51,15 @@ extern "C" int AVATARA_FUZZ_ENTRY(const std::uint8_t* data, std::size_t size) {
   fuzz::note(parsed);
   if (!parsed) return 0;
   fuzz::note(stages().recommend->process(job));
+  double t = 0.0;
+  for (pugi::xml_node u : job.tree->child("performance").children("utterance")) {
+    u.append_attribute("start") = t;
+    for (pugi::xml_node w : u.children("word")) {
+      w.append_attribute("start") = t;
+      w.append_attribute("end") = t += 0.3;
+    }
+    u.append_attribute("end") = t;
+  }
+  fuzz::note(stages().compile->process(job));
   return 0;
 }

@@ -19,12 +19,19 @@ for f in /usr/share/assimp/models/BVH/*.bvh; do
   awk 'BEGIN { n = -1 } /^Frames:/ { print "Frames: 20"; next } /^Frame Time:/ { print; n = 0; next }
        n < 0 { print; next } n < 20 { print; n++ }' "$f" > "$out/bvh/$(basename "$f")"
 done
+# Our corpus of exporters' conventions (tests/data/bvh), cut likewise.
+for f in "$samples"/../tests/data/bvh/*.bvh; do
+  awk 'BEGIN { n = -1 } /^Frames:/ { print "Frames: 5"; next } /^Frame Time:/ { print; n = 0; next }
+       n < 0 { print; next } n < 5 { print; n++ }' "$f" > "$out/bvh/corpus-$(basename "$f")"
+done
 face="$samples/avatars/makehuman/face"
 with_kind 0 "$face/muscles.xml" "$out/face/muscles"
 with_kind 1 "$face/action_units.xml" "$out/face/action_units"
 with_kind 2 "$face/expressions.xml" "$out/face/expressions"
 with_kind 3 "$face/visemes.xml" "$out/face/visemes"
 for f in "$samples"/scripts/*; do cp "$f" "$out/script/"; done
+# BML as other realizers write it (tests/data/bml), each file a seed.
+for f in "$samples"/../tests/data/bml/*; do [ "$(basename "$f")" = expected.xml ] || cp "$f" "$out/script/bml-$(basename "$f")"; done
 printf 'eHello, and welcome! Is this the form you need?' > "$out/script/text-en"
 printf 'z你好，我不知道。今天是2024年5月3日，一共35元。' > "$out/script/text-zh"
 with_kind 0 "$samples/avatars/makehuman/avatar.xml" "$out/description/avatar"

@@ -172,7 +172,8 @@ void unitOf(SkeletonReading& r) {
     const char* name;
     float perMetre;
   };
-  constexpr Unit units[] = {{"m", 1.0f}, {"dm", 10.0f}, {"inch", 39.37f}, {"cm", 100.0f}, {"mm", 1000.0f}};
+  // CMU's captures are in the ASF's length unit, 0.45 inch (the file says so nowhere).
+  constexpr Unit units[] = {{"m", 1.0f}, {"dm", 10.0f}, {"cmu (0.45 inch)", 17.72f}, {"inch", 39.37f}, {"cm", 100.0f}, {"mm", 1000.0f}};
   const Unit* best = nullptr;
   float closest = 1e9f;
   for (const Unit& u : units) {
