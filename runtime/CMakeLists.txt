@@ -70,6 +70,7 @@ avatara_add_library(avatara_runtime
   pipeline/parse_stage.cpp
   pipeline/pipeline.cpp
   pipeline/recommend_stage.cpp
+  pipeline/recorded_speech.cpp
   pipeline/schedule.cpp
   pipeline/scheduler.cpp
   pipeline/stages.cpp

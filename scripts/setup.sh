@@ -21,6 +21,9 @@ packages=(
   libstb-dev
   # speech
   libespeak-ng-dev espeak-ng-data
+  # recorded speech aligned with its transcript: pocketsphinx with its English acoustic model;
+  # alsa-utils ships real recorded voices ("Front left") the tests and the demo lip-sync
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us alsa-utils
   # Mandarin from Chinese characters: tone-numbered readings (Rime Terra Pinyin, traditional
   # characters), a simplified word list with frequencies (Rime Pinyin Simp), and OpenCC to go
   # between the two scripts

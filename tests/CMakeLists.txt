@@ -54,6 +54,8 @@ avatara_add_test(test_speech SOURCES test_speech.cpp LIBS avatara_plugin_assimp 
 avatara_add_test(test_mandarin QUICK SOURCES test_mandarin.cpp LIBS avatara_plugin_assimp avatara_plugin_opencc)
 avatara_add_test(test_behaviour_rules QUICK SOURCES test_behaviour_rules.cpp LIBS avatara_plugin_assimp avatara_plugin_opencc)
 avatara_add_test(test_pipeline SOURCES test_pipeline.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc)
+avatara_add_test(test_recorded_speech GL SOURCES test_recorded_speech.cpp LIBS avatara_plugin_espeak avatara_plugin_ffmpeg avatara_plugin_pocketsphinx)
+add_dependencies(test_recorded_speech avatara)
 avatara_add_test(test_bml SOURCES test_bml.cpp LIBS avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc avatara_motiondb)
 add_dependencies(test_bml avatara)
 find_package(SQLite3 REQUIRED)

@@ -97,6 +97,7 @@ int runUnpack(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runFace(const std::vector<std::string>& args);
 int runBvh(const std::vector<std::string>& args);
+int runLipsync(const std::vector<std::string>& args);
 int runRig(const std::vector<std::string>& args);
 int runPlay(const std::vector<std::string>& args);
 int runSay(const std::vector<std::string>& args);

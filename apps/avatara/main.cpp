@@ -25,6 +25,7 @@ commands:
   unpack    write an .avatara package's files back out as an editable folder
   bvh info  describe a BVH motion-capture file
   rig       fit the biped skeleton to the avatar's body and keep its markers
+  lipsync   align a recording with its transcript: its words and visemes as a control protocol
   play      retarget a BVH clip onto the avatar and render it (mp4 or PNG frames)
   say       make the avatar perform a sentence or script (espeak-ng, English or Mandarin) to an mp4
   schedule  run a sentence or script through the pipeline and write the XML control protocol
@@ -85,6 +86,7 @@ int dispatch(std::vector<std::string> args) {
   if (command == "bvh") return avatara::cli::runBvh(args);
   if (command == "rig") return avatara::cli::runRig(args);
   if (command == "play") return avatara::cli::runPlay(args);
+  if (command == "lipsync") return avatara::cli::runLipsync(args);
   if (command == "say") return avatara::cli::runSay(args);
   if (command == "schedule") return avatara::cli::runSchedule(args);
   if (command == "read") return avatara::cli::runRead(args);

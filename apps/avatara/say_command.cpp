@@ -7,6 +7,7 @@
 #include "apps/avatara/camera_file.h"
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/performance.h"
+#include "apps/avatara/recorded_speech.h"
 #include "runtime/core/xml_text.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_video.h"
@@ -27,6 +28,7 @@ namespace {
 
 std::vector<FlagSpec> sayFlags() {
   std::vector<FlagSpec> flags = kPerformanceFlags;
+  flags.insert(flags.end(), kRecordedSpeechFlags.begin(), kRecordedSpeechFlags.end());
   flags.insert(flags.end(), kPlayingFlags.begin(), kPlayingFlags.end());
   flags.push_back({"out", "FILE.mp4", "the video with sound"});
   flags.push_back({"wav", "FILE.wav", "also write the speech alone"});
@@ -45,12 +47,15 @@ std::vector<FlagSpec> sayFlags() {
 }
 
 const CommandHelp kHelp = {
-    "avatara say --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml) --out FILE.mp4\n"
+    "avatara say --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml | --audio FILE --transcript TEXT)\n"
+    "                   --out FILE.mp4\n"
     "                   [--wav FILE.wav] [--schedule FILE.xml] [--fps 30] [--view face|bust|body]\n"
     "                   [--motion-db FILE.db] [--metrics FILE.json]",
     "Makes the avatar perform: the script goes through the pipeline of XML transducers (parse,\n"
     "recommend, tts with espeak-ng, lipsync, compile), then every frame of the schedule is\n"
-    "rendered offscreen (xvfb-run -a without a display) and streamed into ffmpeg with the sound."};
+    "rendered offscreen (xvfb-run -a without a display) and streamed into ffmpeg with the sound.\n"
+    "With --audio the avatar speaks a recording instead, lip-synced from its transcript\n"
+    "(docs/recorded-speech.md)."};
 
 }  // namespace
 
@@ -62,7 +67,16 @@ int runSay(const std::vector<std::string>& args) {
   if (!file) return usageError("say", "--avatar FILE is required");
   if (out && !plugins::isVideoFile(*out))
     return usageError("say", "--out must be a video file ending in " + std::string(plugins::kVideoExtensions) + ", got '" + *out + "'");
-  auto request = performanceRequest(flags);
+  // A recording in place of the voice: its language and frame rate are all the request holds.
+  const bool recording = flags.has("audio");
+  auto request = [&]() -> Result<pipeline::ScheduleRequest> {
+    if (!recording) return performanceRequest(flags);
+    if (flags.has("text") || flags.has("script")) return Error{"--audio replaces --text and --script; give one of them"};
+    pipeline::ScheduleRequest r;
+    r.language = flags.get("lang").value_or("en");
+    if (!numberFlag(flags, "fps", 5.0, 120.0, r.framesPerSecond)) return Error{"--fps must be 5..120"};
+    return r;
+  }();
   if (!request) return usageError("say", request.error().message);
   const auto strokes = flags.get("strokes");
   const auto snapshot = flags.get("snapshot");
@@ -86,11 +100,17 @@ int runSay(const std::vector<std::string>& args) {
   if (!avatar) return fail("say", avatar.error().message);
   auto face = face::loadFaceModel(*avatar);
   if (!face) return fail("say", face.error().message);
-  auto engine = plugins::EspeakEngine::create();
-  if (!engine) return fail("say", engine.error().message);
-  auto scheduler = pipeline::Scheduler::create(*avatar, **engine, *request);
-  if (!scheduler) return fail("say", scheduler.error().message);
-  if (auto submitted = (*scheduler)->submit(); !submitted) return fail("say", submitted.error().message);
+  std::unique_ptr<plugins::EspeakEngine> engine;
+  std::unique_ptr<pipeline::Scheduler> scheduler;
+  if (!recording) {
+    auto created = plugins::EspeakEngine::create();
+    if (!created) return fail("say", created.error().message);
+    engine = std::move(created).value();
+    auto made = pipeline::Scheduler::create(*avatar, *engine, *request);
+    if (!made) return fail("say", made.error().message);
+    scheduler = std::move(made).value();
+    if (auto submitted = scheduler->submit(); !submitted) return fail("say", submitted.error().message);
+  }
 
   // The pipeline's stages work in their threads while the renderer is made.
   std::unique_ptr<render::GuiSession> gui;
@@ -104,14 +124,23 @@ int runSay(const std::vector<std::string>& args) {
     renderer = std::move(created).value();
     if (auto loaded = renderer->load(*avatar); !loaded) return fail("say", loaded.error().message);
   }
-  auto job = (*scheduler)->wait();
-  if (!job) return fail("say", job.error().message);
-  printWarnings("say", job->warnings);
-  const speech::Speech& spoken = *job->audio;
+  std::shared_ptr<const pipeline::Schedule> scheduled;
+  std::shared_ptr<const speech::Speech> audio;
+  if (recording) {
+    auto recorded = recordedSpeech(flags, *avatar, request->language, request->framesPerSecond);
+    if (!recorded) return fail("say", recorded.error().message);
+    scheduled = recorded->schedule, audio = recorded->audio;
+  } else {
+    auto job = scheduler->wait();
+    if (!job) return fail("say", job.error().message);
+    printWarnings("say", job->warnings);
+    scheduled = job->schedule, audio = job->audio;
+  }
+  const speech::Speech& spoken = *audio;
 
-  player::PerformancePlayer performance(*avatar, &*face, *job->schedule, *playingOptions(flags, spoken.duration()));
+  player::PerformancePlayer performance(*avatar, &*face, *scheduled, *playingOptions(flags, spoken.duration()));
   if (auto exit = spliceGestures("say", flags, *avatar, performance)) return *exit;
-  const io::ExportSubject subject{.schedule = job->schedule.get(), .bodyLanguage = performance.bodyLanguage(),
+  const io::ExportSubject subject{.schedule = scheduled.get(), .bodyLanguage = performance.bodyLanguage(),
                                   .language = request->language, .sampleRate = spoken.sampleRate};
   if (auto path = flags.get("schedule"))
     if (auto written = io::Exporters().write(subject, *path); !written) return fail("say", written.error().message);

@@ -89,6 +89,12 @@ std::filesystem::path Avatar::phonemeMap(const std::string& language) const {
   return {};
 }
 
+std::filesystem::path Avatar::recognizerPhonemeMap(const std::string& language) const {
+  for (const Part& part : parts)
+    if (auto it = part.motion.recognizerPhonemeMaps.find(language); it != part.motion.recognizerPhonemeMaps.end()) return it->second;
+  return {};
+}
+
 std::map<std::string, std::filesystem::path> Avatar::phonemeMaps() const {
   std::map<std::string, std::filesystem::path> all;
   for (const Part& part : parts) all.insert(part.motion.phonemeMaps.begin(), part.motion.phonemeMaps.end());

@@ -58,6 +58,7 @@ struct MotionModel {
   FaceFiles face;
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
   std::map<std::string, std::filesystem::path> phonemeMaps;     // language → phoneme-to-viseme map
+  std::map<std::string, std::filesystem::path> recognizerPhonemeMaps;  // language → the same for a recogniser's phones
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → behaviour recommendation rules
   std::map<std::string, speech::ReadingFiles> readings;         // language → how its script is read (hanzi → pinyin)
   std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
@@ -100,6 +101,9 @@ struct Avatar {
   // The phoneme → viseme map for a language, from the part that has one; empty if none.
   std::filesystem::path phonemeMap(const std::string& language) const;
   std::map<std::string, std::filesystem::path> phonemeMaps() const;
+  // The map of a recogniser's phones (ARPAbet for English) to visemes, for recorded speech; empty
+  // when the description gives none.
+  std::filesystem::path recognizerPhonemeMap(const std::string& language) const;
   std::map<std::string, std::filesystem::path> behaviourRules() const;
   std::map<std::string, speech::ReadingFiles> readings() const;
 

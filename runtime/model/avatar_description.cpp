@@ -89,7 +89,9 @@ class DescriptionReader {
         const std::string_view element = node.name();
         if (element != "phonemes" && element != "behaviour-rules" && element != "reading") continue;
         const bool reading = element == "reading";
-        AVATARA_CHECK(reading ? xml_.allowAttributes(node, {"language", "src", "words"}) : xml_.allowAttributes(node, {"language", "src"}));
+        AVATARA_CHECK(reading                  ? xml_.allowAttributes(node, {"language", "src", "words"})
+                      : element == "phonemes" ? xml_.allowAttributes(node, {"language", "src", "alphabet"})
+                                              : xml_.allowAttributes(node, {"language", "src"}));
         AVATARA_CHECK(xml_.allowChildren(node, {}));
         AVATARA_TRY(language, xml_.text(node, "language"));
         AVATARA_TRY(src, xml_.text(node, "src"));
@@ -106,7 +108,14 @@ class DescriptionReader {
           }
           added = part.motion.readings.emplace(language, std::move(files)).second;
         } else {
-          auto& table = element == "phonemes" ? part.motion.phonemeMaps : part.motion.behaviourRules;
+          // alphabet="arpabet": the phones a speech recogniser reports (recorded speech), kept
+          // apart from the TTS's mnemonics, which can be the same letters for other sounds.
+          const std::string alphabet = xml_.text(node, "alphabet", "espeak");
+          if (alphabet != "espeak" && alphabet != "arpabet")
+            return xml_.error(node, "attribute 'alphabet' must be espeak or arpabet, got '" + alphabet + "'");
+          auto& table = element == "behaviour-rules" ? part.motion.behaviourRules
+                        : alphabet == "arpabet"      ? part.motion.recognizerPhonemeMaps
+                                                     : part.motion.phonemeMaps;
           added = table.emplace(language, *file).second;
         }
         if (!added) return xml_.error(node, "a file for language '" + language + "' is already given");

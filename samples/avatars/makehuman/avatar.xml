@@ -82,6 +82,8 @@
     <!-- What espeak-ng's phonemes look like on this face, per language. -->
     <phonemes language="en" src="../../speech/phonemes_en.xml"/>
     <phonemes language="zh" src="../../speech/phonemes_zh.xml"/>
+    <!-- What the English recogniser's phones (ARPAbet) look like, for recorded speech. -->
+    <phonemes language="en" alphabet="arpabet" src="../../speech/phonemes_en_arpabet.xml"/>
     <!-- Gestures, nods and brow raises for words a script leaves untagged. -->
     <behaviour-rules language="en" src="../../speech/behaviour_rules_en.xml"/>
     <behaviour-rules language="zh" src="../../speech/behaviour_rules_zh.xml"/>

@@ -1,0 +1,27 @@
+// What `lipsync` and `say --audio` share: a recording and its transcript on the command line,
+// aligned by the pocketsphinx plugin, made a schedule (pipeline/recorded_speech.h).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "apps/avatara/command_line.h"
+#include "runtime/fwd.h"
+#include "runtime/pipeline/schedule.h"
+#include "runtime/speech/tts_engine.h"
+
+namespace avatara::cli {
+
+extern const std::vector<FlagSpec> kRecordedSpeechFlags;  // --audio, --transcript, --transcript-file
+
+struct RecordedSpeech {
+  std::shared_ptr<const pipeline::Schedule> schedule;
+  std::shared_ptr<const speech::Speech> audio;  // as it will be heard (22.05 kHz mono)
+  std::size_t words = 0, phones = 0;
+  double alignSeconds = 0;  // how long the alignment took, for --json
+};
+
+// An error names the file or the flag; `language` is --lang's.
+Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& avatar, const std::string& language, double fps);
+
+}  // namespace avatara::cli
