@@ -29,6 +29,9 @@ run=()
   --text "Hello, I am Avatara. Bob met Pam by the pub, and we talked about maps." >/dev/null
 "${run[@]}" "$avatara" say --avatar "$avatar" --lang zh --out out/hello-zh.mp4 \
   --text "你好，我是阿瓦塔拉。爸爸和妈妈都很好。" >/dev/null
+# A real recording (a voice alsa-utils ships) lip-synced from its transcript.
+"${run[@]}" "$avatara" say --avatar "$avatar" --audio /usr/share/sounds/alsa/Front_Left.wav --transcript "Front left" \
+  --out out/recorded.mp4 >/dev/null
 # A tagged script through the whole pipeline: gestures, expressions and nods on their words.
 "${run[@]}" "$avatara" say --avatar "$avatar" --script samples/scripts/welcome.xml --view bust --out out/welcome.mp4 \
   --schedule out/welcome-schedule.xml --metrics out/welcome-metrics.json >/dev/null
