@@ -1,0 +1,64 @@
+// Recorded speech aligned with its transcript (plugins/pocketsphinx): the real-time factor —
+// seconds of alignment per second of sound, one core — on a real recording (alsa-utils'
+// "Front left") and on a 20-word sentence espeak-ng speaks (issue 14's budget: ≤ 0.3).
+#include <chrono>
+
+#include <benchmark/benchmark.h>
+
+#include "plugins/espeak/espeak_engine.h"
+#include "plugins/ffmpeg/ffmpeg_audio.h"
+#include "plugins/pocketsphinx/transcript_aligner.h"
+
+namespace {
+
+using namespace avatara;
+
+void align(benchmark::State& state, const speech::Speech& heard, const std::string& transcript) {
+  auto aligner = plugins::TranscriptAligner::create();
+  if (!aligner) {
+    state.SkipWithError(aligner.error().message.c_str());
+    return;
+  }
+  double spent = 0.0;
+  for (auto _ : state) {
+    const auto begun = std::chrono::steady_clock::now();
+    auto alignment = (*aligner)->align(heard.samples, transcript);
+    spent += std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+    if (!alignment) {
+      state.SkipWithError(alignment.error().message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(alignment->phones.data());
+  }
+  state.counters["real_time_factor"] = spent / (double(state.iterations()) * heard.duration());
+  state.counters["sound_s"] = heard.duration();
+}
+
+void BM_AlignRecording(benchmark::State& state) {
+  auto heard = plugins::decodeAudio("/usr/share/sounds/alsa/Front_Left.wav", 16000);
+  if (!heard) {
+    state.SkipWithError(heard.error().message.c_str());
+    return;
+  }
+  align(state, *heard, "Front left");
+}
+BENCHMARK(BM_AlignRecording)->Unit(benchmark::kMillisecond);
+
+void BM_AlignSentence(benchmark::State& state) {
+  const std::string sentence = "Good morning, welcome to the help desk, I can show you where the forms are and how to fill them.";
+  auto engine = plugins::EspeakEngine::create();
+  auto said = engine ? (*engine)->synthesize({sentence, "en", false}) : Result<speech::Speech>(engine.error());
+  if (!said || !speech::writeWav(*said, "/tmp/avatara-bench-align.wav")) {
+    state.SkipWithError("espeak-ng cannot speak the sentence");
+    return;
+  }
+  auto heard = plugins::decodeAudio("/tmp/avatara-bench-align.wav", 16000);
+  if (!heard) {
+    state.SkipWithError(heard.error().message.c_str());
+    return;
+  }
+  align(state, *heard, sentence);
+}
+BENCHMARK(BM_AlignSentence)->Unit(benchmark::kMillisecond);
+
+}  // namespace
