@@ -12,6 +12,7 @@
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
 #include "plugins/pocketsphinx/transcript_aligner.h"
+#include "runtime/core/xml_file.h"
 #include "runtime/pipeline/recorded_speech.h"
 #include "runtime/speech/phoneme_map.h"
 #include "test_support.h"
@@ -164,6 +165,49 @@ class TestRecordedSpeech : public QObject {
         QVERIFY2(closed, name);
       }
     }
+  }
+
+  // BML's prerecorded speech: the recording is heard where the block puts the speech, its
+  // words and visemes from it, and the behaviours tied to its sync points follow it.
+  void bmlPlaysItsPrerecordedSpeech() {
+    QVERIFY(QFile::copy("/usr/share/sounds/alsa/Front_Left.wav", dir_.filePath("announcement.wav")));
+    const QString bml = dir_.filePath("prerecorded.bml");
+    QFile file(bml);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"bml1\">\n"
+               "  <speech id=\"s1\" start=\"1.0\"><text>Front <sync id=\"t1\"/>left</text>\n"
+               "    <description priority=\"1\" type=\"audio/x-wav\"><audiofile ref=\"announcement.wav\"/></description>\n"
+               "  </speech>\n"
+               "  <head id=\"h1\" lexeme=\"NOD\" start=\"s1:t1\"/>\n"
+               "</bml>\n");
+    file.close();
+    const QString out = dir_.filePath("prerecorded.xml"), wav = dir_.filePath("prerecorded.wav");
+    auto run = test::runAvatara({"say", "--avatar", QString::fromStdString(test::sampleAvatarPath()), "--script", bml, "--schedule", out,
+                                 "--wav", wav, "--strict"});
+    QVERIFY2(run.code == 0, run.err.constData());  // nothing left unrealised
+    auto protocol = XmlFile::load(out.toStdString());
+    QVERIFY(protocol.ok());
+    std::vector<std::pair<std::string, double>> words;
+    double nod = -1;
+    for (pugi::xml_node n : protocol->root().children()) {
+      if (std::string_view(n.name()) == "word") words.push_back({n.attribute("text").value(), n.attribute("start").as_double()});
+      if (std::string_view(n.name()) == "head") nod = n.attribute("start").as_double();
+    }
+    QCOMPARE(words.size(), std::size_t(2));
+    QVERIFY(std::abs(words[0].second - 1.0) < 1e-3);  // the speech starts where the block says
+    QVERIFY(words[1].second > 1.4 && words[1].second < 2.2);
+    QVERIFY(std::abs(nod - words[1].second) < 1e-3);  // the nod on "left", as heard
+    // The sound: silence, then the recording.
+    auto heard = plugins::decodeAudio(wav.toStdString(), 16000);
+    QVERIFY(heard.ok());
+    auto loudest = [&](double from, double to) {
+      int peak = 0;
+      for (std::size_t i = std::size_t(from * 16000); i < std::min(heard->samples.size(), std::size_t(to * 16000)); ++i)
+        peak = std::max(peak, std::abs(int(heard->samples[i])));
+      return peak;
+    };
+    QVERIFY(loudest(0.0, 0.95) < 50);
+    QVERIFY(loudest(1.0, 2.0) > 2000);
   }
 
   void theCommandsLipSyncARecording() {

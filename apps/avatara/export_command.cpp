@@ -8,6 +8,7 @@
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/package_report.h"
 #include "apps/avatara/performance.h"
+#include "apps/avatara/recorded_speech.h"
 #include "package/package.h"
 #include "plugins/assimp/assimp_importer.h"
 #include "plugins/espeak/espeak_engine.h"
@@ -84,6 +85,7 @@ std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar
   if (auto checked = playingOptions(flags, 0.0); !checked) return usageError("export", checked.error().message);
   auto engine = plugins::EspeakEngine::create();
   if (!engine) return fail("export", engine.error().message);
+  request->recordings = recordingReader(avatar);
   auto scheduler = pipeline::Scheduler::create(avatar, **engine, *request);
   if (!scheduler) return fail("export", scheduler.error().message);
   if (auto submitted = (*scheduler)->submit(); !submitted) return fail("export", submitted.error().message);

@@ -7,6 +7,7 @@
 
 #include "apps/avatara/command_line.h"
 #include "runtime/fwd.h"
+#include "runtime/pipeline/recorded_speech.h"
 #include "runtime/pipeline/schedule.h"
 #include "runtime/speech/tts_engine.h"
 
@@ -20,6 +21,9 @@ struct RecordedSpeech {
   std::size_t words = 0, phones = 0;
   double alignSeconds = 0;  // how long the alignment took, for --json
 };
+
+// What the pipeline reads a script's recordings with (BML's prerecorded speech), for the avatar.
+std::shared_ptr<pipeline::RecordingReader> recordingReader(const model::Avatar& avatar);
 
 // An error names the file or the flag; `language` is --lang's.
 Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& avatar, const std::string& language, double fps);

@@ -106,6 +106,7 @@ int runSay(const std::vector<std::string>& args) {
     auto created = plugins::EspeakEngine::create();
     if (!created) return fail("say", created.error().message);
     engine = std::move(created).value();
+    request->recordings = recordingReader(*avatar);
     auto made = pipeline::Scheduler::create(*avatar, *engine, *request);
     if (!made) return fail("say", made.error().message);
     scheduler = std::move(made).value();

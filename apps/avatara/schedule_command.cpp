@@ -3,6 +3,7 @@
 
 #include "apps/avatara/command_line.h"
 #include "apps/avatara/performance.h"
+#include "apps/avatara/recorded_speech.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "runtime/pipeline/control_protocol.h"
 #include "runtime/pipeline/schedule.h"
@@ -30,6 +31,7 @@ int runSchedule(const std::vector<std::string>& args) {
   if (auto exit = loadAvatarFlag("schedule", flags, avatar)) return *exit;
   auto engine = plugins::EspeakEngine::create();
   if (!engine) return fail("schedule", engine.error().message);
+  request->recordings = recordingReader(*avatar);
   auto scheduler = pipeline::Scheduler::create(*avatar, **engine, *request);
   if (!scheduler) return fail("schedule", scheduler.error().message);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <ranges>
 #include <set>
 
 #include "runtime/core/limits.h"
@@ -141,11 +142,27 @@ class Reader {
     return b;
   }
 
-  void descriptions(const xml_node& element) {
+  void descriptions(const xml_node& element, const xml_node& out) {
     for (xml_node d : element.children())
-      if (d.type() == pugi::node_element && localName(d.name()) == "description")
-        notRealised(element, "its <description> of type '" + std::string(d.attribute("type").value()) +
-                                 "' is not realised; the core behaviour is");
+      if (d.type() == pugi::node_element && localName(d.name()) == "description" && !(out.attribute("recording") && recordingIn(d)))
+        notRealised(element, "its <description> of type '" + std::string(d.attribute("type").value()) + "' is not realised; the core behaviour is" +
+                                 (recordingIn(d) && !names_.playsRecordings ? " (this program plays no recordings)" : ""));
+  }
+
+  // A prerecorded description's sound file: an element inside it whose ref, src or file names
+  // an audio file that exists (beside the BML file when relative).
+  std::optional<std::filesystem::path> recordingIn(const xml_node& description) const {
+    static const std::set<std::string> kinds = {".wav", ".flac", ".mp3", ".ogg", ".opus", ".m4a", ".aac"};
+    for (pugi::xml_node n : description.select_nodes(".//*[@ref or @src or @file]") | std::views::transform([](const pugi::xpath_node& x) { return x.node(); })) {
+      for (const char* a : {"ref", "src", "file"}) {
+        std::filesystem::path file = n.attribute(a).value();
+        if (file.empty() || !kinds.count(toLower(file.extension().string()))) continue;
+        if (file.is_relative()) file = names_.folder / file;
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(file, ec)) return file;
+      }
+    }
+    return std::nullopt;
   }
 
   Status declare(const xml_node& parent, std::vector<std::pair<xml_node, xml_node>>& timed) {
@@ -185,7 +202,7 @@ class Reader {
         return xml_.error(e, "one behaviour too many: a BML file may have at most " + std::to_string(limits::kMaxBmlBehaviours) +
                                  " behaviours, speeches included (docs/limits.md)");
       if (out) {
-        descriptions(e);
+        descriptions(e, out);
         timed.push_back({e, out});
       } else if (e.attribute("id")) {
         skipped_.insert(e.attribute("id").value());
@@ -207,6 +224,11 @@ class Reader {
     language = language.substr(0, 2) == "zh" ? "zh" : "en";
     xml_node u = writer_.beginSpeech(language);
     registerId(e, u, true);
+    // Prerecorded: the recording is heard in place of the voice, lip-synced from the text.
+    if (names_.playsRecordings)
+      for (xml_node d : e.children())
+        if (d.type() == pugi::node_element && localName(d.name()) == "description" && !u.attribute("recording"))
+          if (auto file = recordingIn(d)) u.append_attribute("recording") = file->string().c_str();
     Declared* d = declared_.count(e.attribute("id").value()) ? &declared_[e.attribute("id").value()] : nullptr;
     const std::size_t first = writer_.wordsSpoken();
     bool givenTimes = false;

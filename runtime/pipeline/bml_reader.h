@@ -9,6 +9,7 @@
 // (docs/script.md has the table).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ class SpeechWriter {
 struct KnownNames {
   const std::vector<std::string>& expressions;  // empty: unchecked
   const std::vector<std::string>& functions;
+  // Whether the pipeline plays recordings (a RecordingReader), and the folder a <speech>'s
+  // prerecorded <description> names its file from (the BML file's).
+  bool playsRecordings = false;
+  std::filesystem::path folder;
 };
 
 // `root` is <bml>, or a wrapper of <bml> blocks (SmartBody's <act>).

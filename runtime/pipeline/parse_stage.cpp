@@ -23,8 +23,9 @@ using pugi::xml_node;
 class ParseStage final : public NamedStage, private bml::SpeechWriter {
  public:
   ParseStage(std::map<std::string, speech::ReadingFiles> readings, std::shared_ptr<const speech::ScriptConverter> scripts,
-             std::vector<std::string> expressions, std::vector<std::string> functions)
+             std::vector<std::string> expressions, std::vector<std::string> functions, bool playsRecordings)
       : NamedStage("parse"),
+        playsRecordings_(playsRecordings),
         readings_(std::move(readings)),
         scripts_(std::move(scripts)),
         expressions_(std::move(expressions)),
@@ -42,7 +43,7 @@ class ParseStage final : public NamedStage, private bml::SpeechWriter {
     const xml_node root = xml.root();
     const std::string_view kind = bml::localName(root.name());
     if (kind == "script") AVATARA_CHECK(readScript(root));
-    else if (kind == "bml" || kind == "act") AVATARA_CHECK(bml::readBml(xml, root, performance_, *this, {expressions_, functions_}));
+    else if (kind == "bml" || kind == "act") AVATARA_CHECK(bml::readBml(xml, root, performance_, *this, {expressions_, functions_, playsRecordings_, std::filesystem::path(job.source).parent_path()}));
     else return xml.error(root, "the root element must be <script>, <bml> or SmartBody's <act> of <bml> blocks");
     job.tree = out_;
     xml_ = nullptr;
@@ -54,6 +55,7 @@ class ParseStage final : public NamedStage, private bml::SpeechWriter {
     xml_node behaviour;
     const char* attribute;
   };
+  bool playsRecordings_;  // the pipeline has a RecordingReader
   std::map<std::string, speech::ReadingFiles> readings_;  // language → reading dictionaries
   std::shared_ptr<const speech::ScriptConverter> scripts_;
   std::vector<std::string> expressions_;  // the face's, to check names against (empty: unchecked)
@@ -381,7 +383,7 @@ class ParseStage final : public NamedStage, private bml::SpeechWriter {
 
 Result<std::unique_ptr<PipelineStage>> makeParseStage(const StageContext& context, const pugi::xml_node&) {
   return std::unique_ptr<PipelineStage>(
-      new ParseStage(context.readings, context.chineseScripts, context.expressions, context.gestureFunctions));
+      new ParseStage(context.readings, context.chineseScripts, context.expressions, context.gestureFunctions, bool(context.recordings)));
 }
 
 }  // namespace avatara::pipeline

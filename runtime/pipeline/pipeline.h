@@ -27,6 +27,7 @@
 namespace avatara::pipeline {
 
 struct Schedule;
+class RecordingReader;
 
 // What travels down the pipeline: the tree, the audio a TTS stage made (trees do not carry
 // audio), the typed schedule the compile stage made, and warnings for the user (an unknown tag
@@ -66,6 +67,9 @@ struct StageContext {
   // The communicative functions gestures may name (the motion database's taxonomy); a script
   // naming another is warned about likewise. Empty: not checked.
   std::vector<std::string> gestureFunctions;
+  // Reads recordings a script names in place of the voice (BML's prerecorded speech); null:
+  // those are warned about and their text is spoken.
+  std::shared_ptr<RecordingReader> recordings;
   double framesPerSecond = 30.0;
   // Event-based scheduling: the TTS stage decides visemes from the engine's events as it speaks
   // (the lipsync stage then has nothing left to do); time-based otherwise.

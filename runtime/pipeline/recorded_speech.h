@@ -5,8 +5,12 @@
 // the avatar's own speech does.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
+
+#include "runtime/core/result.h"
+#include "runtime/speech/tts_engine.h"
 
 #include "runtime/pipeline/schedule.h"
 #include "runtime/speech/phoneme_map.h"
@@ -28,5 +32,21 @@ struct RecognisedPhone {
 Schedule recordedSpeechSchedule(const std::vector<RecognisedWord>& words, const std::vector<RecognisedPhone>& phones,
                                 double duration, const speech::PhonemeMap& map, double framesPerSecond = 30.0,
                                 double silence = 0.04);
+
+// A recording a script names (BML's <speech> with a prerecorded <description>), read and
+// lip-synced from the speech's text. The runtime only declares it: an application that has the
+// plugins (ffmpeg to decode, pocketsphinx to align) gives one to the pipeline
+// (StageContext::recordings); without one, such speech is warned about and its text spoken.
+struct RecordedUtterance {
+  speech::Speech audio;  // at the rate asked for, mono
+  Schedule schedule;     // its words and visemes, from its start
+};
+
+class RecordingReader {
+ public:
+  virtual ~RecordingReader() = default;
+  virtual Result<RecordedUtterance> read(const std::filesystem::path& file, const std::string& transcript,
+                                         const std::string& language, int sampleRate, double framesPerSecond) = 0;
+};
 
 }  // namespace avatara::pipeline

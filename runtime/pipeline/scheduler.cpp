@@ -36,6 +36,7 @@ Result<std::unique_ptr<Scheduler>> Scheduler::create(const model::Avatar& avatar
   StageContext context = stageContextFor(avatar, &tts, request.framesPerSecond, request.eventBased);
   context.chineseScripts = request.chineseScripts;
   context.gestureFunctions = request.gestureFunctions;
+  context.recordings = request.recordings;
   if (request.config) {
     AVATARA_TRY(p, Pipeline::fromConfig(*request.config, registry, context));
     s->pipeline_ = std::move(p);

@@ -29,6 +29,8 @@ struct ScheduleRequest {
   std::vector<std::string> gestureFunctions;
   // Anything not realised (every warning) is an error that lists them all.
   bool strict = false;
+  // Reads recordings the script names (pipeline/recorded_speech.h); null: not played.
+  std::shared_ptr<RecordingReader> recordings;
 };
 
 // The stages' surroundings taken from the avatar description.

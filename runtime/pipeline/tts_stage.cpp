@@ -6,6 +6,7 @@
 #include "runtime/core/utf8.h"
 #include "runtime/core/xml_text.h"
 #include "runtime/pipeline/control_protocol.h"
+#include "runtime/pipeline/recorded_speech.h"
 #include "runtime/pipeline/stage_support.h"
 #include "runtime/pipeline/word_timing.h"
 #include "runtime/speech/event_lip_sync.h"
@@ -18,12 +19,17 @@ using pugi::xml_node;
 
 class TtsStage final : public NamedStage {
  public:
-  TtsStage(speech::TtsEngine* engine, std::map<std::string, speech::PhonemeMap> eventMaps, double fps)
-      : NamedStage("tts"), engine_(engine), eventMaps_(std::move(eventMaps)), fps_(fps) {}
+  TtsStage(speech::TtsEngine* engine, std::map<std::string, speech::PhonemeMap> eventMaps, double fps,
+           std::shared_ptr<RecordingReader> recordings)
+      : NamedStage("tts"), engine_(engine), eventMaps_(std::move(eventMaps)), fps_(fps), recordings_(std::move(recordings)) {}
 
   Status process(Job& job) override {
     job.audio = std::make_shared<speech::Speech>();
     for (xml_node u : job.tree->child("performance").children("utterance")) {
+      if (u.attribute("recording") && recordings_) {
+        AVATARA_CHECK(playRecording(job, u));
+        continue;
+      }
       // Pauses after the same word add up, to no more than one pause can be.
       std::map<std::string, long long> pauses;
       for (xml_node p : u.children("pause")) {
@@ -102,9 +108,40 @@ class TtsStage final : public NamedStage {
   }
 
  private:
+  // A recording in place of the voice: its sound appended, its words timed and its visemes
+  // decided from it (so the lipsync stage leaves it alone).
+  Status playRecording(Job& job, xml_node u) {
+    std::string transcript;
+    std::vector<xml_node> words;
+    for (xml_node w : u.children("word")) {
+      words.push_back(w);
+      transcript += std::string(transcript.empty() ? "" : " ") + w.attribute("text").value();
+    }
+    const double offset = job.audio->duration();
+    const int rate = job.audio->sampleRate ? job.audio->sampleRate : engine_->sampleRate();
+    auto recorded = recordings_->read(u.attribute("recording").value(), transcript, u.attribute("lang").value(), rate, fps_);
+    if (!recorded) return recorded.error();
+    if (job.audio->sampleRate == 0) job.audio->sampleRate = rate;
+    job.audio->samples.insert(job.audio->samples.end(), recorded->audio.samples.begin(), recorded->audio.samples.end());
+    const double end = job.audio->duration();
+    const auto& heard = recorded->schedule.words;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      // Words in the text's order; one the aligner did not report takes the end of the one before.
+      const double start = i < heard.size() ? offset + heard[i].start : (i ? words[i - 1].attribute("end").as_double() : offset);
+      const double stop = i < heard.size() ? offset + heard[i].end : start;
+      words[i].append_attribute("start") = start;
+      words[i].append_attribute("end") = stop;
+    }
+    for (const speech::VisemeSegment& v : recorded->schedule.visemes) appendViseme(u, v, offset);
+    u.append_attribute("start") = offset;
+    u.append_attribute("end") = end;
+    return success();
+  }
+
   speech::TtsEngine* engine_;
   std::map<std::string, speech::PhonemeMap> eventMaps_;
   double fps_;
+  std::shared_ptr<RecordingReader> recordings_;
 };
 
 }  // namespace
@@ -118,7 +155,7 @@ Result<std::unique_ptr<PipelineStage>> makeTtsStage(const StageContext& context,
       AVATARA_TRY(map, speech::loadPhonemeMap(file));
       eventMaps[language] = std::move(map);
     }
-  return std::unique_ptr<PipelineStage>(new TtsStage(context.tts, std::move(eventMaps), context.framesPerSecond));
+  return std::unique_ptr<PipelineStage>(new TtsStage(context.tts, std::move(eventMaps), context.framesPerSecond, context.recordings));
 }
 
 }  // namespace avatara::pipeline
