@@ -9,6 +9,7 @@
 
 #include <pocketsphinx.h>
 
+#include "runtime/core/limits.h"
 #include "runtime/core/text.h"
 
 namespace avatara::plugins {
@@ -158,6 +159,11 @@ Result<Alignment> TranscriptAligner::alignWith(std::span<const std::int16_t> sam
     rule += " (" + alternatives + " )";
   }
   if (out.words.empty()) return Error{"the transcript has no words"};
+  // One grammar for the whole recording: past a sentence's worth of words the search grows
+  // beyond what a forced alignment needs (cut the recording; docs/limits.md).
+  if (out.words.size() > limits::kMaxWordsPerSentence)
+    return Error{"the transcript has " + std::to_string(out.words.size()) + " words; a recording is aligned with at most " +
+                 std::to_string(limits::kMaxWordsPerSentence) + " (cut it into parts; docs/limits.md)"};
   std::size_t left = phoneWords.size();
   for (const auto& [name, what] : phoneWords) {
     --left;
