@@ -138,7 +138,8 @@ int runBvh(const std::vector<std::string>& args) {
     std::cout << "playable    no: " << reading.error().message << "\n";
     return kExitOk;
   }
-  std::cout << "convention  " << reading->convention << (reading->byStructure ? " (limbs read from the hierarchy)" : "") << "\n"
+  std::cout << "convention  " << reading->convention << (reading->byStructure ? " (limbs read from the hierarchy)" : "")
+            << (maps.empty() ? " (no joint maps to name it by: --avatar or --joint-maps)" : "") << "\n"
             << "up axis     " << reading->upAxis << (reading->upGiven ? " (given)" : "") << "\n"
             << "unit        " << reading->unit << "\n";
   for (const auto& [from, to] : reading->map.joints) std::cout << "  " << from << " -> " << to << "\n";
