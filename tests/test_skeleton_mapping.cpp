@@ -133,6 +133,38 @@ class TestSkeletonMapping : public QObject {
     }
   }
 
+  // The hierarchy alone finds the limbs the names say: for every file whose convention names
+  // them, the structural reading (no joint maps at all) maps each limb's joints to the same
+  // source joints.
+  void theStructureAgreesWithTheNames() {
+    std::vector<std::string> files = {test::dataFile("BVH/01_01.bvh").string(), test::dataFile("BVH/01_03.bvh").string(),
+                                      test::dataFile("BVH/Boxing_Toes.bvh").string()};
+    for (const char* f : {"mixamo_cm", "unity_zero_pose", "biovision_inches", "rokoko_zup", "neuron_fingers", "unreal_twist"})
+      files.push_back(test::sourcePath(std::string("tests/data/bvh/") + f + ".bvh"));
+    const std::vector<std::string> limbs = {"pelvis", "head", "upperarm_left", "forearm_left", "hand_left", "upperarm_right",
+                                            "forearm_right", "hand_right", "thigh_left", "calf_left", "foot_left", "thigh_right",
+                                            "calf_right", "foot_right", "clavicle_left", "clavicle_right"};
+    for (const std::string& file : files) {
+      auto motion = body::readBvh(file);
+      QVERIFY(motion.ok());
+      const body::Clip clip = motion->toClip();
+      auto named = body::readSkeleton(motion->skeleton, &clip, maps_, test::sampleBiped());
+      auto structural = body::readSkeleton(motion->skeleton, &clip, {}, test::sampleBiped());
+      QVERIFY2(named.ok() && structural.ok(), file.c_str());
+      QVERIFY2(structural->byStructure, file.c_str());
+      auto sourceOf = [](const body::SkeletonReading& r, const std::string& target) {
+        for (const auto& [from, to] : r.map.joints)
+          if (to == target) return from;
+        return std::string("(none)");
+      };
+      for (const std::string& limb : limbs)
+        QVERIFY2(sourceOf(*named, limb) == sourceOf(*structural, limb),
+                 qPrintable(QString("%1: %2 is %3 by name, %4 by structure")
+                                .arg(QString::fromStdString(file), QString::fromStdString(limb),
+                                     QString::fromStdString(sourceOf(*named, limb)), QString::fromStdString(sourceOf(*structural, limb)))));
+    }
+  }
+
   void theUpAxisCanBeGiven() {
     auto motion = body::readBvh(test::sourcePath("tests/data/bvh/rokoko_zup.bvh"));
     QVERIFY(motion.ok());

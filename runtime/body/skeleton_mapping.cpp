@@ -103,8 +103,13 @@ struct Structure {
     std::vector<std::size_t> out;
     for (std::size_t j = start;;) {
       if (!isTwist(name(j))) out.push_back(j);
-      if (kids[j].size() != 1) break;
-      j = kids[j][0];
+      // On through the one child that is not a twist joint beside the bone (Unreal's
+      // upperarm_twist_01_l hangs off the upper arm).
+      std::vector<std::size_t> on;
+      for (std::size_t k : kids[j])
+        if (!isTwist(name(k))) on.push_back(k);
+      if (on.size() != 1) break;
+      j = on[0];
     }
     return out;
   }
@@ -405,12 +410,16 @@ Result<SkeletonReading> readSkeleton(const Skeleton& source, const Clip* clip, c
   if (guessedSides) r.notes.push_back("the limbs' sides are read from where they lie, the capture taken to face " + axisName(forward));
   for (std::size_t i = 0; i < armChains.size(); ++i) {
     const std::string side = kSides[armSides[i]];
-    const auto& c = armChains[i];
-    if (auto u = longPair(s, c)) {
-      labels["upperarm_" + side] = c[*u];
-      labels["forearm_" + side] = c[*u + 1];
-      labels["hand_" + side] = c[*u + 2];
-      if (*u >= 1) labels["clavicle_" + side] = c[*u - 1];
+    // From the hand back: the chain ends at the hand (where the fingers branch, or its last
+    // joint that is not a tip); bone lengths do not tell a long clavicle (CMU's) from an arm.
+    std::vector<std::size_t> c = armChains[i];
+    while (c.size() > 3 && s.kids[c.back()].empty() && isTip(s.name(c.back()))) c.pop_back();
+    if (c.size() >= 3) {
+      const std::size_t hand = c.size() - 1;
+      labels["hand_" + side] = c[hand];
+      labels["forearm_" + side] = c[hand - 1];
+      labels["upperarm_" + side] = c[hand - 2];
+      if (hand >= 3) labels["clavicle_" + side] = c[hand - 3];
     }
   }
   for (std::size_t i = 0; i < legChains.size(); ++i) {
