@@ -830,6 +830,28 @@ class TestEditor : public QObject {
     QVERIFY(lipGap() < open);
   }
 
+  // A recording of the typed sentence (alsa-utils' real voice) is performed in place of the
+  // voice: its words as heard, its sound, the lips on it; without typed words it is refused.
+  void aRecordingIsPerformedLipSyncedFromTheText() {
+    editor::PreviewPanel* panel = window_->previewPanel();
+    auto* text = panel->findChild<QLineEdit*>(QStringLiteral("previewText"));
+    QVERIFY(panel->findChild<QPushButton*>(QStringLiteral("previewRecording")));
+    const QString typed = text->text();  // the sentence the tests after this one speak
+    text->clear();
+    QVERIFY(!panel->speakRecording(QStringLiteral("/usr/share/sounds/alsa/Front_Left.wav")));
+    text->setText(QStringLiteral("Front left"));
+    QVERIFY(panel->speakRecording(QStringLiteral("/usr/share/sounds/alsa/Front_Left.wav")));
+    QVERIFY(QTest::qWaitFor([&] { return !panel->preview()->busy(); }, 60000));
+    QVERIFY(panel->preview()->player());
+    const pipeline::Schedule& schedule = *panel->preview()->schedule();
+    QCOMPARE(schedule.words.size(), std::size_t(2));
+    QCOMPARE(schedule.words[1].text, std::string("left"));
+    QVERIFY(std::abs(panel->preview()->audio()->duration() - 1.48) < 0.05);  // the recording's own length
+    QVERIFY(std::any_of(schedule.visemes.begin(), schedule.visemes.end(), [](const auto& v) { return v.viseme == 2; }));  // the f
+    panel->stop();
+    text->setText(typed);
+  }
+
   // With a unit database of the sample gestures, the greeting is spliced onto the body: at its
   // stroke a hand is up, far above where it hangs at rest.
   void thePreviewSplicesGesturesFromAUnitDatabase() {

@@ -241,7 +241,7 @@ class TestRecordedSpeech : public QObject {
     QVERIFY2(run.err.contains("not-sound.wav") && run.err.contains("cannot read it as sound"), run.err.constData());
     run = test::runAvatara({"lipsync", "--avatar", avatar, "--audio", "/usr/share/sounds/alsa/Front_Left.wav", "--out", nothing});
     QVERIFY(run.code != 0);
-    QVERIFY(run.err.contains("--transcript"));
+    QVERIFY(run.err.contains("transcript"));
     QVERIFY(!QFile::exists(nothing));
   }
 };

@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QFileDialog>
+#include <QFile>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -17,6 +18,8 @@
 #include "editor/preview/timeline_view.h"
 #include "editor/viewport/viewport.h"
 #include "plugins/ffmpeg/ffmpeg_video.h"
+#include "plugins/pocketsphinx/recording_reader.h"
+#include "runtime/core/xml_text.h"
 #include "render/camera.h"
 #include "render/frame_recorder.h"
 #include "render/frame_sink.h"
@@ -37,6 +40,7 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
       language_(new QComboBox),
       speak_(new QPushButton(tr("Speak"))),
       script_(new QPushButton(tr("Script…"))),
+      recording_(new QPushButton(tr("Recording…"))),
       playPause_(new QPushButton(tr("Play"))),
       gestures_(new QPushButton(tr("Gestures: none"))),
       render_(new QPushButton(tr("Render…"))),
@@ -56,6 +60,7 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
   row->addWidget(language_);
   row->addWidget(speak_);
   row->addWidget(script_);
+  row->addWidget(recording_);
   row->addWidget(playPause_);
   row->addWidget(gestures_);
   row->addWidget(render_);
@@ -83,6 +88,13 @@ PreviewPanel::PreviewPanel(Viewport* viewport, QWidget* parent)
     const QString file = QFileDialog::getOpenFileName(this, tr("Perform a script"), QString(),
                                                       tr("Scripts (*.xml *.bml);;All files (*)"));
     if (!file.isEmpty()) speakScript(file);
+  });
+  recording_->setObjectName(QStringLiteral("previewRecording"));
+  recording_->setToolTip(tr("Perform a recording of the typed sentence (English), lip-synced from it"));
+  connect(recording_, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Perform a recording of the typed sentence"), QString(),
+                                                      tr("Sound (*.wav *.flac *.mp3 *.ogg *.opus *.m4a);;All files (*)"));
+    if (!file.isEmpty()) speakRecording(file);
   });
   connect(playPause_, &QPushButton::clicked, this, [this] { playing() ? pause() : play(); });
   gestures_->setObjectName(QStringLiteral("previewGestures"));
@@ -165,6 +177,33 @@ void PreviewPanel::speakScript(const QString& file) {
   request.script = file.toStdString();
   request.language = language_->currentData().toString().toStdString();
   schedule(request);
+}
+
+bool PreviewPanel::speakRecording(const QString& file) {
+  if (!document_) return false;
+  const QString transcript = text_->text().trimmed();
+  if (transcript.isEmpty()) {
+    status_->setText(tr("Type what the recording says, then choose it: the lips are aligned with those words."));
+    return false;
+  }
+  // Through the pipeline as BML's prerecorded speech, so the rules, life and gestures treat it
+  // as any sentence.
+  const QString bml = scratch_.filePath(QStringLiteral("recording.bml"));
+  QFile out(bml);
+  if (!scratch_.isValid() || !out.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+    status_->setText(tr("Cannot write the preview's BML in %1").arg(scratch_.path()));
+    return false;
+  }
+  out.write(("<bml id=\"recording\"><speech id=\"s1\"><text>" + xml_text::escape(transcript.toStdString()) +
+             "</text><description type=\"audio\"><audiofile ref=\"" + xml_text::escape(QFileInfo(file).absoluteFilePath().toStdString()) +
+             "\"/></description></speech></bml>\n").c_str());
+  out.close();
+  pipeline::ScheduleRequest request;
+  request.script = bml.toStdString();
+  request.language = "en";
+  request.recordings = plugins::makeRecordingReader(document_->avatar().recognizerPhonemeMap("en"), document_->avatar().description.string());
+  schedule(request);
+  return true;
 }
 
 void PreviewPanel::schedule(const pipeline::ScheduleRequest& request) {

@@ -1,5 +1,6 @@
 // The preview dock: type a sentence (English, or Mandarin in characters or tone-numbered
-// pinyin) or open a script (tagged XML or BML), and the avatar performs it as the runtime will
+// pinyin), open a script (tagged XML or BML) or a recording of the typed sentence, and the
+// avatar performs it as the runtime will
 // — visemes, expressions, head moves, gaze, gestures spliced from the unit database — with its
 // sound and its tracks on a timeline under the words. The pipeline runs in the background;
 // playback keeps its own clock (with no sound device it plays silently at the right speed), and
@@ -7,6 +8,8 @@
 #pragma once
 
 #include <memory>
+
+#include <QTemporaryDir>
 
 #include <QElapsedTimer>
 #include <QWidget>
@@ -44,6 +47,10 @@ class PreviewPanel final : public QWidget {
   void speak();
   // Schedules a script file (its language from the file; the typed text is left alone).
   void speakScript(const QString& file);
+  // Performs a recording in place of the voice, lip-synced from the typed text, which must be
+  // what it says (English; docs/recorded-speech.md). False, with the reason shown, when there
+  // is no text to align it with.
+  bool speakRecording(const QString& file);
   // The unit database gestures are spliced from (empty: none).
   void setMotionDatabase(const QString& file);
   void play();
@@ -76,8 +83,10 @@ class PreviewPanel final : public QWidget {
   QComboBox* language_;
   QPushButton* speak_;
   QPushButton* script_;
+  QPushButton* recording_;
   QPushButton* playPause_;
   QPushButton* gestures_;
+  QTemporaryDir scratch_;  // the BML a recording is performed through
   QPushButton* render_;
   QLabel* status_;
   QTimer* clock_;
