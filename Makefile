@@ -6,6 +6,7 @@
 #                  bounded-memory test measures our memory, not ASan's freed-block cache; a
 #                  test function may take 30 minutes, not QtTest's 5: the shoulder measure over
 #                  every sample gesture takes about 5 in an instrumented debug build)
+#   make train   retrain the frame classifier of recorded speech (samples/speech/visemes_en.model)
 #   make fuzz    build the libFuzzer targets (clang, ASan+UBSan) and run each for FUZZ_SECONDS
 #                (default 60); crashes land in tests/corpus/, which make test replays
 
@@ -16,7 +17,7 @@ BUILD_FUZZ ?= build-fuzz
 FUZZ_SECONDS ?= 60
 JOBS      ?= $(shell nproc)
 
-.PHONY: all setup build demo test bench sanitize fuzz clean
+.PHONY: all setup build demo test bench sanitize fuzz train clean
 
 all: build
 
@@ -57,6 +58,12 @@ fuzz: build
 	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target avatara_fuzzers
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=0 \
 	  scripts/fuzz.sh $(BUILD_FUZZ) $(BUILD)/apps/avatara/avatara $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+# The frame classifier of recorded speech (docs/recorded-speech.md): trained on what espeak-ng
+# says with its own phoneme times, seeded, about a minute; writes the model the sample avatar names.
+train: build
+	$(BUILD)/apps/train-visemes/avatara-train-visemes --sentences tests/data/behaviour/en.tsv \
+	  --map samples/speech/phonemes_en.xml --out samples/speech/visemes_en.model --seed 1 --epochs 10
 
 clean:
 	rm -rf $(BUILD) $(BUILD_REL) $(BUILD_SAN) $(BUILD_FUZZ) out

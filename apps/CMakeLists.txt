@@ -1,1 +1,2 @@
 add_subdirectory(avatara)
+add_subdirectory(train-visemes)

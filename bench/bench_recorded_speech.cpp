@@ -8,6 +8,7 @@
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
 #include "plugins/pocketsphinx/transcript_aligner.h"
+#include "runtime/speech/frame_classifier.h"
 
 namespace {
 
@@ -60,5 +61,29 @@ void BM_AlignSentence(benchmark::State& state) {
   align(state, *heard, sentence);
 }
 BENCHMARK(BM_AlignSentence)->Unit(benchmark::kMillisecond);
+
+// The same sentence without its transcript: features, the network and the Viterbi pass
+// (issue 14's budget: ≥ 50x faster than real time, a factor ≤ 0.02).
+void BM_ClassifyFrames(benchmark::State& state) {
+  auto classifier = speech::FrameClassifier::load(AVATARA_SOURCE_DIR "/samples/speech/visemes_en.model");
+  auto engine = plugins::EspeakEngine::create();
+  if (!classifier || !engine) {
+    state.SkipWithError("the classifier's model or espeak-ng is missing");
+    return;
+  }
+  auto said = (*engine)->synthesize({"Good morning, welcome to the help desk, I can show you where the forms are and how to fill them.", "en", false});
+  if (!said || !speech::writeWav(*said, "/tmp/avatara-bench-classify.wav")) return state.SkipWithError("espeak-ng cannot speak");
+  auto heard = plugins::decodeAudio("/tmp/avatara-bench-classify.wav", 16000);
+  if (!heard) return state.SkipWithError(heard.error().message.c_str());
+  double spent = 0.0;
+  for (auto _ : state) {
+    const auto begun = std::chrono::steady_clock::now();
+    auto segments = classifier->classify(heard->samples);
+    spent += std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+    benchmark::DoNotOptimize(segments.data());
+  }
+  state.counters["real_time_factor"] = spent / (double(state.iterations()) * heard->duration());
+}
+BENCHMARK(BM_ClassifyFrames)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -91,6 +91,8 @@ avatara_add_library(avatara_runtime
   player/performance_player.cpp
   player/schedule_player.cpp
   speech/event_lip_sync.cpp
+  speech/frame_classifier.cpp
+  speech/frame_features.cpp
   speech/phoneme_map.cpp
   speech/mandarin_numbers.cpp
   speech/mandarin_reader.cpp

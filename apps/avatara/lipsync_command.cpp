@@ -12,11 +12,12 @@ namespace avatara::cli {
 namespace {
 
 const CommandHelp kHelp = {
-    "avatara lipsync --avatar FILE --audio FILE (--transcript TEXT | --transcript-file FILE) [--lang en]\n"
+    "avatara lipsync --avatar FILE --audio FILE [--transcript TEXT | --transcript-file FILE] [--lang en]\n"
     "                       [--fps 30] [--out schedule.xml] [--json]",
-    "Aligns a recording with its transcript (pocketsphinx, English) and writes the lip-sync as the\n"
-    "XML control protocol (docs/control-protocol.md): the words with their times and the 20\n"
-    "visemes, as a TTS sentence's schedule is. docs/recorded-speech.md."};
+    "Lip-syncs a recording and writes it as the XML control protocol (docs/control-protocol.md),\n"
+    "as a TTS sentence's schedule is: aligned with its transcript (pocketsphinx, English), the\n"
+    "words with their times and the 20 visemes; without a transcript, each 10 ms frame classified\n"
+    "into its viseme (no words). docs/recorded-speech.md."};
 
 }  // namespace
 

@@ -10,12 +10,20 @@ namespace avatara::cli {
 
 const std::vector<FlagSpec> kRecordedSpeechFlags = {
     {"audio", "FILE", "a recording to lip-sync: WAV, FLAC, MP3, OGG..., any rate and channels (read through ffmpeg)"},
-    {"transcript", "TEXT", "what the recording says (English), for the aligner"},
+    {"transcript", "TEXT", "what the recording says (English), for the aligner; without it each frame is classified into its viseme"},
     {"transcript-file", "FILE", "the same from a text file"},
 };
 
+namespace {
+
+plugins::RecordingKnowledge recordingKnowledge(const model::Avatar& avatar, const std::string& language) {
+  return {avatar.recognizerPhonemeMap(language), avatar.visemeClassifier(language), avatar.description.string()};
+}
+
+}  // namespace
+
 std::shared_ptr<pipeline::RecordingReader> recordingReader(const model::Avatar& avatar) {
-  return plugins::makeRecordingReader(avatar.recognizerPhonemeMap("en"), avatar.description.string());
+  return plugins::makeRecordingReader(recordingKnowledge(avatar, "en"));
 }
 
 Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& avatar, const std::string& language, double fps) {
@@ -27,8 +35,7 @@ Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& a
     AVATARA_TRY(read, readFileBounded(*file, limits::kMaxTextBytes, "a transcript"));
     transcript = std::move(read);
   }
-  AVATARA_TRY(aligned, plugins::alignRecording(*audioFile, transcript, language, 22050, fps, avatar.recognizerPhonemeMap(language),
-                                               avatar.description.string()));
+  AVATARA_TRY(aligned, plugins::alignRecording(*audioFile, transcript, language, 22050, fps, recordingKnowledge(avatar, language)));
   RecordedSpeech out;
   out.alignSeconds = aligned.alignSeconds;
   out.words = aligned.utterance.schedule.words.size();

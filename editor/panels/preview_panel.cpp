@@ -201,7 +201,9 @@ bool PreviewPanel::speakRecording(const QString& file) {
   pipeline::ScheduleRequest request;
   request.script = bml.toStdString();
   request.language = "en";
-  request.recordings = plugins::makeRecordingReader(document_->avatar().recognizerPhonemeMap("en"), document_->avatar().description.string());
+  const model::Avatar& avatar = document_->avatar();
+  request.recordings =
+      plugins::makeRecordingReader({avatar.recognizerPhonemeMap("en"), avatar.visemeClassifier("en"), avatar.description.string()});
   schedule(request);
   return true;
 }

@@ -1,11 +1,13 @@
 #include "plugins/pocketsphinx/recording_reader.h"
 
 #include <chrono>
+#include <map>
 #include <mutex>
 
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
 #include "plugins/pocketsphinx/transcript_aligner.h"
+#include "runtime/speech/frame_classifier.h"
 #include "runtime/speech/phoneme_map.h"
 
 namespace avatara::plugins {
@@ -34,19 +36,47 @@ Result<TranscriptAligner*> sharedAligner() {
   return aligner.get();
 }
 
+// Without a transcript: every frame classified into its viseme.
+Result<AlignedRecording> classified(const std::filesystem::path& file, int rate, const RecordingKnowledge& knowledge) {
+  if (knowledge.classifier.empty())
+    return errorAt(knowledge.description, "no <viseme-classifier language=\"en\"> for recordings without a transcript; give the "
+                                          "transcript, or train one (make train; docs/recorded-speech.md)");
+  static std::mutex lock;
+  static std::map<std::filesystem::path, speech::FrameClassifier> loaded;
+  const speech::FrameClassifier* classifier = nullptr;
+  {
+    std::lock_guard<std::mutex> hold(lock);
+    auto it = loaded.find(knowledge.classifier);
+    if (it == loaded.end()) {
+      AVATARA_TRY(model, speech::FrameClassifier::load(knowledge.classifier));
+      it = loaded.emplace(knowledge.classifier, std::move(model)).first;
+    }
+    classifier = &it->second;
+  }
+  AVATARA_TRY(heard, decodeAudio(file, speech::kFeatureRate));
+  AVATARA_TRY(played, decodeAudio(file, rate));
+  AlignedRecording out;
+  const auto begun = std::chrono::steady_clock::now();
+  const auto segments = classifier->classify(heard.samples);
+  out.alignSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+  out.utterance.schedule.duration = played.duration();
+  for (const speech::ClassifiedSegment& s : segments) out.utterance.schedule.visemes.push_back({s.viseme, s.start, s.end, ""});
+  out.utterance.audio = std::move(played);
+  return out;
+}
+
 }  // namespace
 
 Result<AlignedRecording> alignRecording(const std::filesystem::path& file, const std::string& transcript, const std::string& language,
-                                        int rate, double fps, const std::filesystem::path& mapFile, const std::string& description) {
+                                        int rate, double fps, const RecordingKnowledge& knowledge) {
   if (language != "en")
-    return Error{"recorded speech is aligned in English only so far: Mandarin needs the frame classifier (issue 14), "
-                 "which is not built yet"};
-  if (transcript.empty())
-    return Error{"the recording needs its transcript (--transcript, or the speech's text): without one it needs the frame "
-                 "classifier (issue 14), which is not built yet"};
+    return Error{"recorded speech is lip-synced in English only so far (Mandarin needs a classifier trained on it, "
+                 "issue 14)"};
+  if (transcript.empty()) return classified(file, rate, knowledge);
+  const std::filesystem::path& mapFile = knowledge.arpabetMap;
   if (mapFile.empty())
-    return errorAt(description, "no <phonemes language=\"" + language +
-                                    "\" alphabet=\"arpabet\"> map for the recogniser's phones (docs/recorded-speech.md)");
+    return errorAt(knowledge.description, "no <phonemes language=\"" + language +
+                                              "\" alphabet=\"arpabet\"> map for the recogniser's phones (docs/recorded-speech.md)");
   AVATARA_TRY(map, speech::loadPhonemeMap(mapFile));
   AVATARA_TRY(heard, decodeAudio(file, 16000));
   AVATARA_TRY(played, decodeAudio(file, rate));
@@ -75,22 +105,21 @@ namespace {
 
 class PluginRecordings final : public pipeline::RecordingReader {
  public:
-  PluginRecordings(std::filesystem::path map, std::string description) : map_(std::move(map)), description_(std::move(description)) {}
+  explicit PluginRecordings(RecordingKnowledge knowledge) : knowledge_(std::move(knowledge)) {}
   Result<pipeline::RecordedUtterance> read(const std::filesystem::path& file, const std::string& transcript, const std::string& language,
                                            int sampleRate, double framesPerSecond) override {
-    AVATARA_TRY(aligned, alignRecording(file, transcript, language, sampleRate, framesPerSecond, map_, description_));
+    AVATARA_TRY(aligned, alignRecording(file, transcript, language, sampleRate, framesPerSecond, knowledge_));
     return std::move(aligned.utterance);
   }
 
  private:
-  std::filesystem::path map_;
-  std::string description_;
+  RecordingKnowledge knowledge_;
 };
 
 }  // namespace
 
-std::shared_ptr<pipeline::RecordingReader> makeRecordingReader(std::filesystem::path arpabetMap, std::string description) {
-  return std::make_shared<PluginRecordings>(std::move(arpabetMap), std::move(description));
+std::shared_ptr<pipeline::RecordingReader> makeRecordingReader(RecordingKnowledge knowledge) {
+  return std::make_shared<PluginRecordings>(std::move(knowledge));
 }
 
 }  // namespace avatara::plugins

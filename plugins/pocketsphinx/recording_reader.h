@@ -1,7 +1,8 @@
-// Recordings lip-synced from their transcript, for the pipeline and the tools: the sound
-// decoded by the ffmpeg plugin, aligned by the transcript aligner (one per process: the acoustic
-// model takes a while to load; words it lacks pronounced by espeak-ng), made a schedule through
-// the avatar's map of the recogniser's phones.
+// Recordings lip-synced, for the pipeline and the tools: the sound decoded by the ffmpeg
+// plugin, aligned with its transcript by the transcript aligner (one per process: the acoustic
+// model takes a while to load; words it lacks pronounced by espeak-ng) and made a schedule
+// through the avatar's map of the recogniser's phones — or, without a transcript, its frames
+// classified into visemes (speech/frame_classifier.h).
 #pragma once
 
 #include <filesystem>
@@ -18,13 +19,20 @@ struct AlignedRecording {
   double alignSeconds = 0;  // the alignment alone
 };
 
-// `arpabetMap`: the avatar's <phonemes alphabet="arpabet"> (empty: an error naming
-// `description`, the avatar file). English only; an empty transcript is an error that says why.
+// What an avatar lip-syncs recordings with: its <phonemes alphabet="arpabet"> map for the
+// aligner's phones, its <viseme-classifier> for recordings without a transcript, and its file
+// for messages.
+struct RecordingKnowledge {
+  std::filesystem::path arpabetMap, classifier;
+  std::string description;
+};
+
+// With a transcript, aligned (English); without one, the frame classifier's visemes (no words).
 Result<AlignedRecording> alignRecording(const std::filesystem::path& audio, const std::string& transcript,
                                         const std::string& language, int sampleRate, double framesPerSecond,
-                                        const std::filesystem::path& arpabetMap, const std::string& description);
+                                        const RecordingKnowledge& knowledge);
 
 // A pipeline::RecordingReader doing the same, for StageContext::recordings.
-std::shared_ptr<pipeline::RecordingReader> makeRecordingReader(std::filesystem::path arpabetMap, std::string description);
+std::shared_ptr<pipeline::RecordingReader> makeRecordingReader(RecordingKnowledge knowledge);
 
 }  // namespace avatara::plugins

@@ -95,6 +95,12 @@ std::filesystem::path Avatar::recognizerPhonemeMap(const std::string& language) 
   return {};
 }
 
+std::filesystem::path Avatar::visemeClassifier(const std::string& language) const {
+  for (const Part& part : parts)
+    if (auto it = part.motion.visemeClassifiers.find(language); it != part.motion.visemeClassifiers.end()) return it->second;
+  return {};
+}
+
 std::map<std::string, std::filesystem::path> Avatar::phonemeMaps() const {
   std::map<std::string, std::filesystem::path> all;
   for (const Part& part : parts) all.insert(part.motion.phonemeMaps.begin(), part.motion.phonemeMaps.end());

@@ -59,6 +59,7 @@ struct MotionModel {
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
   std::map<std::string, std::filesystem::path> phonemeMaps;     // language → phoneme-to-viseme map
   std::map<std::string, std::filesystem::path> recognizerPhonemeMaps;  // language → the same for a recogniser's phones
+  std::map<std::string, std::filesystem::path> visemeClassifiers;      // language → frame classifier of recorded speech
   std::map<std::string, std::filesystem::path> behaviourRules;  // language → behaviour recommendation rules
   std::map<std::string, speech::ReadingFiles> readings;         // language → how its script is read (hanzi → pinyin)
   std::filesystem::path jointMaps;        // how captured skeletons map onto the rig's biped
@@ -104,6 +105,8 @@ struct Avatar {
   // The map of a recogniser's phones (ARPAbet for English) to visemes, for recorded speech; empty
   // when the description gives none.
   std::filesystem::path recognizerPhonemeMap(const std::string& language) const;
+  // The frame classifier that lip-syncs a recording without its transcript; empty when none.
+  std::filesystem::path visemeClassifier(const std::string& language) const;
   std::map<std::string, std::filesystem::path> behaviourRules() const;
   std::map<std::string, speech::ReadingFiles> readings() const;
 

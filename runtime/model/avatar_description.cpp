@@ -69,7 +69,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "garment", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules", "reading"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "garment", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules", "reading", "viseme-classifier"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -87,7 +87,7 @@ class DescriptionReader {
       // dictionaries (how a language's script is read aloud).
       for (xml_node node : partNode.children()) {
         const std::string_view element = node.name();
-        if (element != "phonemes" && element != "behaviour-rules" && element != "reading") continue;
+        if (element != "phonemes" && element != "behaviour-rules" && element != "reading" && element != "viseme-classifier") continue;
         const bool reading = element == "reading";
         AVATARA_CHECK(reading                  ? xml_.allowAttributes(node, {"language", "src", "words"})
                       : element == "phonemes" ? xml_.allowAttributes(node, {"language", "src", "alphabet"})
@@ -113,9 +113,10 @@ class DescriptionReader {
           const std::string alphabet = xml_.text(node, "alphabet", "espeak");
           if (alphabet != "espeak" && alphabet != "arpabet")
             return xml_.error(node, "attribute 'alphabet' must be espeak or arpabet, got '" + alphabet + "'");
-          auto& table = element == "behaviour-rules" ? part.motion.behaviourRules
-                        : alphabet == "arpabet"      ? part.motion.recognizerPhonemeMaps
-                                                     : part.motion.phonemeMaps;
+          auto& table = element == "behaviour-rules"     ? part.motion.behaviourRules
+                        : element == "viseme-classifier" ? part.motion.visemeClassifiers
+                        : alphabet == "arpabet"          ? part.motion.recognizerPhonemeMaps
+                                                         : part.motion.phonemeMaps;
           added = table.emplace(language, *file).second;
         }
         if (!added) return xml_.error(node, "a file for language '" + language + "' is already given");

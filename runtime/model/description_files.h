@@ -12,6 +12,7 @@ inline constexpr FileAttribute kFileAttributes[] = {
     {"mesh", "src"},          {"material", "texture"},      {"face", "muscles"},         {"face", "action-units"},
     {"face", "expressions"},  {"face", "visemes"},          {"skeleton", "template"},    {"skeleton", "joint-maps"},
     {"phonemes", "src"},      {"behaviour-rules", "src"},   {"reading", "src"},          {"reading", "words"},
+    {"viseme-classifier", "src"},
 };
 
 }  // namespace avatara::model

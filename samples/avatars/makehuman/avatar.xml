@@ -84,6 +84,8 @@
     <phonemes language="zh" src="../../speech/phonemes_zh.xml"/>
     <!-- What the English recogniser's phones (ARPAbet) look like, for recorded speech. -->
     <phonemes language="en" alphabet="arpabet" src="../../speech/phonemes_en_arpabet.xml"/>
+    <!-- The frame classifier for recordings without a transcript (make train). -->
+    <viseme-classifier language="en" src="../../speech/visemes_en.model"/>
     <!-- Gestures, nods and brow raises for words a script leaves untagged. -->
     <behaviour-rules language="en" src="../../speech/behaviour_rules_en.xml"/>
     <behaviour-rules language="zh" src="../../speech/behaviour_rules_zh.xml"/>
