@@ -327,6 +327,34 @@ class TestPlayer : public QObject {
     QCOMPARE(player.gaze().yaw, 0.0f);
   }
 
+  // The held head actions go where their names say, on the avatar's own sides (its left is
+  // +x): a tilt to the left tips the top of the head toward the left shoulder, a turn to the left
+  // faces the left, up and down lift and lower the face; each holds and comes back.
+  void headActionsGoWhereTheirNamesSay() {
+    const std::size_t head = *avatar_->rig()->skeleton.find("head");
+    auto headAt = [&](const char* action, double t) {
+      pipeline::Schedule s;
+      s.duration = 2.0;
+      s.head.push_back({action, 0.2, 0.2, 1.4, 1.0f});
+      player::PerformancePlayer player(*avatar_, &*face_, s, {.life = false});
+      model::AvatarFrame frame = model::restFrame(*avatar_);
+      player.evaluate(t, frame);
+      return player.joints()[head];
+    };
+    const glm::mat3 rest(headAt("tilt-left", 0.0));
+    auto moved = [&](const char* action, const glm::vec3& axis) { return glm::mat3(headAt(action, 0.8)) * axis - rest * axis; };
+    const glm::vec3 up(0, 1, 0), forward(0, 0, 1);
+    QVERIFY2(moved("tilt-left", up).x > 0.1f, "tilt-left does not tip the head to its left");
+    QVERIFY2(moved("tilt-right", up).x < -0.1f, "tilt-right does not tip the head to its right");
+    QVERIFY2(moved("turn-left", forward).x > 0.2f, "turn-left does not face the left");
+    QVERIFY2(moved("turn-right", forward).x < -0.2f, "turn-right does not face the right");
+    QVERIFY2(moved("up", forward).y > 0.1f && moved("down", forward).y < -0.1f, "up and down do not lift and lower the face");
+    QVERIFY(moved("down-left", forward).x > 0.1f && moved("down-left", forward).y < -0.1f);
+    // Back where it was once the movement ends.
+    const glm::mat3 after(headAt("turn-left", 1.6));
+    QVERIFY(glm::length(after * forward - rest * forward) < 1e-4f);
+  }
+
   void theEyesTurnInTheirSockets() {
     // Looking left: the front of each eyeball (its cornea) moves toward the avatar's left; the
     // eyes' centres stay where they were.

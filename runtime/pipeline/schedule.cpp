@@ -56,12 +56,13 @@ ScheduledMovement gestureStrokingAt(std::string function, double stroke, float i
 
 std::optional<HeadShape> headShape(const std::string& action) {
   using O = HeadShape::Oscillation;
-  constexpr float kTilt = 0.2f, kTurn = 0.35f, kUp = 0.2f;  // about 11, 20 and 11 degrees
+  // The head joint turns by these and the neck by 0.4 of them: about 11, 21 and 11 degrees in all.
+  constexpr float kTilt = 0.14f, kTurn = 0.26f, kUp = 0.14f;
   static const std::map<std::string, HeadShape> shapes = {
       {"nod", {O::Nod}},
       {"shake", {O::Shake}},
-      {"tilt-left", {O::None, 0, 0, kTilt}},
-      {"tilt-right", {O::None, 0, 0, -kTilt}},
+      {"tilt-left", {O::None, 0, 0, -kTilt}},
+      {"tilt-right", {O::None, 0, 0, kTilt}},
       {"turn-left", {O::None, 0, kTurn, 0}},
       {"turn-right", {O::None, 0, -kTurn, 0}},
       {"up", {O::None, -kUp, 0, 0}},

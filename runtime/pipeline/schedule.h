@@ -60,8 +60,9 @@ ScheduledExpression expressionOver(std::string name, float intensity, double fir
 ScheduledMovement headMovementAt(std::string action, double wordStart);
 ScheduledMovement gestureStrokingAt(std::string function, double stroke, float intensity);
 
-// A head action as the player makes it: a held turn (radians about the head's own axes:
-// pitch down, yaw to the avatar's left, roll to its left), or an oscillation of nods or shakes.
+// A head action as the player makes it: a held turn (radians about the body's axes — x to the
+// avatar's left, y up, z forward: pitch tips the face down, yaw turns it to the avatar's left,
+// roll tips the top of the head toward its right shoulder), or an oscillation of nods or shakes.
 struct HeadShape {
   enum class Oscillation { None, Nod, Shake };
   Oscillation oscillation = Oscillation::None;
