@@ -1,11 +1,14 @@
 // The built-in stages of the pipeline, in order:
-//   parse      the XML-tagged script (our format, or BML 1.0's speech, faceLexeme, head, gaze,
-//              gesture) → <performance> of utterances, words and behaviours tied to words
+//   parse      the XML-tagged script → <performance> of utterances, words and behaviours tied
+//              to words; or BML 1.0 (bml_reader.h) → utterances and behaviours with their
+//              timing constraints as written
 //   recommend  behaviour rules (per-language XML) attach gestures, nods, shakes and brow raises
 //              to words the script left untagged (BEAT-style)
-//   tts        SSML with a mark before every word → audio, word and phoneme timings
+//   tts        SSML with a mark before every word → audio, word and phoneme timings (a
+//              recording named by the script instead, through StageContext::recordings)
 //   lipsync    phonemes → visemes (dropping what is too short to be seen)
-//   compile    → the typed schedule (schedule.h; as XML, the control protocol of
+//   compile    BML's constraints solved (bml_realiser.h), then → the typed schedule (schedule.h;
+//              as XML, the control protocol of
 //              docs/control-protocol.md): visemes, expressions with approach/peak/relax,
 //              gestures with their strokes on words, head and gaze
 #pragma once
