@@ -20,10 +20,10 @@ Result<NewClip> described(const std::filesystem::path& file) {
 }  // namespace
 
 Result<NewClip> capturedClip(const Database& db, const std::filesystem::path& file, const body::Skeleton& source,
-                             const body::Clip& clip) {
+                             const body::Clip& clip, const body::MappingOverrides& overrides) {
   AVATARA_TRY(out, described(file));
   AVATARA_TRY(maps, body::parseJointMaps(db.jointMaps(), db.file().string() + " (joint maps)"));
-  auto capture = body::retargetCapture(source, clip, db.skeleton(), maps);
+  auto capture = body::retargetCapture(source, clip, db.skeleton(), maps, overrides);
   if (!capture) return errorAt(file.string(), capture.error().message);
   out.clip = capture->retargeted.clip.resampled(db.framesPerSecond());
   out.clip.name = out.name;
@@ -39,10 +39,11 @@ Result<NewClip> authoredClip(const Database& db, const std::filesystem::path& fi
   return out;
 }
 
-Result<NewClip> clipFromFile(const Database& db, const std::filesystem::path& file, const io::ClipImporters& importers) {
+Result<NewClip> clipFromFile(const Database& db, const std::filesystem::path& file, const io::ClipImporters& importers,
+                             const body::MappingOverrides& overrides) {
   if (io::lowerExtension(file) == ".xml") return authoredClip(db, file);
   AVATARA_TRY(imported, importers.read(file));
-  return capturedClip(db, file, imported.skeleton, imported.clip);
+  return capturedClip(db, file, imported.skeleton, imported.clip, overrides);
 }
 
 }  // namespace avatara::motiondb

@@ -8,15 +8,18 @@
 #include <string>
 
 #include "motiondb/database.h"
+#include "runtime/body/skeleton_mapping.h"
 #include "runtime/io/clip_importer.h"
 
 namespace avatara::motiondb {
 
+// `overrides`: the capture's up axis and unit when its pose and legs say otherwise than it means.
 Result<NewClip> capturedClip(const Database& db, const std::filesystem::path& file, const body::Skeleton& source,
-                             const body::Clip& clip);
+                             const body::Clip& clip, const body::MappingOverrides& overrides = {});
 Result<NewClip> authoredClip(const Database& db, const std::filesystem::path& file);
 
 // Any motion file: an authored gesture (.xml, any case), else a capture read by `importers`.
-Result<NewClip> clipFromFile(const Database& db, const std::filesystem::path& file, const io::ClipImporters& importers);
+Result<NewClip> clipFromFile(const Database& db, const std::filesystem::path& file, const io::ClipImporters& importers,
+                             const body::MappingOverrides& overrides = {});
 
 }  // namespace avatara::motiondb

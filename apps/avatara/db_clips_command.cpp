@@ -5,6 +5,7 @@
 #include <QJsonObject>
 
 #include "apps/avatara/db_support.h"
+#include "apps/avatara/mapping_flags.h"
 #include "motiondb/clip_import.h"
 #include "plugins/assimp/assimp_clip_importer.h"
 
@@ -15,8 +16,10 @@ namespace fs = std::filesystem;
 int runImport(const std::vector<std::string>& args) {
   Command c;
   if (auto done = parse("import", args, {{"min", "S", "shortest automatic unit, seconds (default 0.5)"},
-                                         {"max", "S", "longest automatic unit, seconds (default 3)"}},
-                        "FILE... [--min S] [--max S]",
+                                         {"max", "S", "longest automatic unit, seconds (default 3)"},
+                                         kUpFlag,
+                                         kUnitFlag},
+                        "FILE... [--min S] [--max S] [--up AXIS] [--unit UNIT]",
                         "Imports clips, each in one transaction: BVH and what assimp reads are retargeted onto the\n"
                         "database's skeleton and cut into units at low joint speed; an authored <gesture-clip> becomes\n"
                         "one unit annotated as its file says. A file already imported (same content) is skipped.",
@@ -26,6 +29,8 @@ int runImport(const std::vector<std::string>& args) {
   if (files.empty()) return usageError(c.name, "name at least one clip file to import");
   motiondb::SegmentationOptions segmentation;
   if (auto bad = readSegmentation(c, segmentation)) return *bad;
+  auto overrides = mappingOverrides(c.flags);
+  if (!overrides) return usageError(c.name, overrides.error().message);
   auto db = Database::open(c.db);
   if (!db) return fail(c.name, db.error().message);
   QJsonArray results;
@@ -33,7 +38,7 @@ int runImport(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < files.size(); ++i) {
     const auto path = resolveDataArgument(files[i]);
     if (!path) return fail(c.name, path.error().message);
-    auto clip = motiondb::clipFromFile(*db, *path, importers);
+    auto clip = motiondb::clipFromFile(*db, *path, importers, *overrides);
     if (!clip) return fail(c.name, clip.error().message);
     clip->segmentation = segmentation;
     auto imported = db->importClip(*clip, [&](const std::string& stage, std::size_t done, std::size_t total) {
