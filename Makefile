@@ -6,7 +6,7 @@
 #                  bounded-memory test measures our memory, not ASan's freed-block cache; a
 #                  test function may take 30 minutes, not QtTest's 5: the shoulder measure over
 #                  every sample gesture takes about 5 in an instrumented debug build)
-#   make train   retrain the frame classifier of recorded speech (samples/speech/visemes_en.model)
+#   make train   retrain the frame classifiers of recorded speech (samples/speech/visemes_{en,zh}.model)
 #   make fuzz    build the libFuzzer targets (clang, ASan+UBSan) and run each for FUZZ_SECONDS
 #                (default 60); crashes land in tests/corpus/, which make test replays
 
@@ -64,6 +64,8 @@ fuzz: build
 train: build
 	$(BUILD)/apps/train-visemes/avatara-train-visemes --sentences tests/data/behaviour/en.tsv \
 	  --map samples/speech/phonemes_en.xml --out samples/speech/visemes_en.model --seed 1 --epochs 10
+	$(BUILD)/apps/train-visemes/avatara-train-visemes --lang zh --sentences tests/data/behaviour/zh.tsv \
+	  --map samples/speech/phonemes_zh.xml --out samples/speech/visemes_zh.model --seed 1 --epochs 10
 
 clean:
 	rm -rf $(BUILD) $(BUILD_REL) $(BUILD_SAN) $(BUILD_FUZZ) out

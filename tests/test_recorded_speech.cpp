@@ -16,6 +16,7 @@
 #include "runtime/core/xml_file.h"
 #include "runtime/pipeline/recorded_speech.h"
 #include "runtime/speech/frame_classifier.h"
+#include "runtime/speech/mandarin_reader.h"
 #include "runtime/speech/phoneme_map.h"
 #include "test_support.h"
 
@@ -38,6 +39,55 @@ class TestRecordedSpeech : public QObject {
   std::unique_ptr<plugins::TranscriptAligner> aligner_;
   speech::PhonemeMap espeakMap_, arpabetMap_;
   QTemporaryDir dir_;
+
+  struct Classified {
+    std::size_t closures = 0, hit = 0, frames = 0, agree = 0;
+    std::vector<double> onsetErrors;
+  };
+  // espeak-ng speaks each sentence (`language`), the classifier hears it; against the voice's own
+  // phoneme times through `map`.
+  Classified classifyHeldOut(const speech::FrameClassifier& classifier, const std::vector<std::string>& sentences,
+                             const std::string& language, const speech::PhonemeMap& map) {
+    Classified c;
+    for (std::size_t i = 0; i < sentences.size(); ++i) {
+      auto said = espeak_->synthesize({sentences[i], language, false});
+      if (!said) qFatal("espeak-ng cannot say %s", sentences[i].c_str());
+      const std::string wav = dir_.filePath(QString("u%1%2.wav").arg(QString::fromStdString(language)).arg(i)).toStdString();
+      if (!speech::writeWav(*said, wav)) qFatal("cannot write %s", wav.c_str());
+      auto heard = plugins::decodeAudio(wav, 16000);
+      if (!heard) qFatal("%s", heard.error().message.c_str());
+      const auto segments = classifier.classify(heard->samples);
+      std::vector<std::pair<double, int>> reference;
+      for (const auto& e : said->events)
+        if (e.kind == speech::SpeechEventKind::Phoneme)
+          if (auto v = map.visemeOf(e.name)) reference.push_back({said->seconds(e.sample), *v});
+      auto referenceAt = [&](double t) {
+        int v = speech::kNeutralViseme;
+        for (const auto& [start, viseme] : reference)
+          if (start <= t) v = viseme;
+        return v;
+      };
+      for (const auto& s : segments)
+        for (double t = s.start + 0.005; t < s.end; t += 0.01, ++c.frames) c.agree += referenceAt(t) == s.viseme;
+      for (std::size_t k = 0; k < reference.size(); ++k) {
+        if (k > 0 && reference[k].second == reference[k - 1].second) continue;
+        double nearest = 1e9;
+        for (const auto& s : segments)
+          if (s.viseme == reference[k].second) nearest = std::min(nearest, std::abs(s.start - reference[k].first));
+        if (nearest < 0.15) c.onsetErrors.push_back(nearest);
+        if (reference[k].second == 1) ++c.closures, c.hit += nearest <= 0.06;
+      }
+    }
+    return c;
+  }
+
+  static std::vector<std::string> sentencesOf(const std::string& file) {
+    std::ifstream in(file);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line[0] != '#') out.push_back(line.substr(0, line.find('\t')));
+    return out;
+  }
 
  private slots:
   void initTestCase() {
@@ -129,56 +179,24 @@ class TestRecordedSpeech : public QObject {
   }
 
   // Without a transcript, each 10 ms frame classified into its viseme (the paper's method),
-  // on sentences the classifier never heard (tests/data/behaviour/en-unseen.tsv; it was trained
-  // on en.tsv), espeak-ng's phoneme times the reference; noise alone keeps the mouth closed.
+  // on sentences the classifier never heard (tests/data/behaviour/*-unseen.tsv; it was trained
+  // on en.tsv and zh.tsv), espeak-ng's phoneme times the reference; noise alone keeps the mouth
+  // closed.
   void framesAreClassifiedWithoutATranscript() {
     auto classifier = speech::FrameClassifier::load(test::sourcePath("samples/speech/visemes_en.model"));
     QVERIFY2(classifier.ok(), classifier.ok() ? "" : classifier.error().message.c_str());
-    std::ifstream in(test::sourcePath("tests/data/behaviour/en-unseen.tsv"));
-    std::vector<std::string> sentences;
-    for (std::string line; std::getline(in, line);)
-      if (!line.empty() && line[0] != '#') sentences.push_back(line.substr(0, line.find('\t')));
+    const std::vector<std::string> sentences = sentencesOf(test::sourcePath("tests/data/behaviour/en-unseen.tsv"));
     QVERIFY(sentences.size() >= 20);
-    std::size_t closures = 0, hit = 0, frames = 0, agree = 0;
-    std::vector<double> onsetErrors;
-    for (std::size_t i = 0; i < sentences.size(); ++i) {
-      auto said = espeak_->synthesize({sentences[i], "en", false});
-      QVERIFY(said.ok());
-      const std::string wav = dir_.filePath(QString("u%1.wav").arg(i)).toStdString();
-      QVERIFY(speech::writeWav(*said, wav).ok());
-      auto heard = plugins::decodeAudio(wav, 16000);
-      QVERIFY(heard.ok());
-      const auto segments = classifier->classify(heard->samples);
-      std::vector<std::pair<double, int>> reference;
-      for (const auto& e : said->events)
-        if (e.kind == speech::SpeechEventKind::Phoneme)
-          if (auto v = espeakMap_.visemeOf(e.name)) reference.push_back({said->seconds(e.sample), *v});
-      auto referenceAt = [&](double t) {
-        int v = speech::kNeutralViseme;
-        for (const auto& [start, viseme] : reference)
-          if (start <= t) v = viseme;
-        return v;
-      };
-      for (const auto& s : segments)
-        for (double t = s.start + 0.005; t < s.end; t += 0.01, ++frames) agree += referenceAt(t) == s.viseme;
-      for (std::size_t k = 0; k < reference.size(); ++k) {
-        if (k > 0 && reference[k].second == reference[k - 1].second) continue;
-        double nearest = 1e9;
-        for (const auto& s : segments)
-          if (s.viseme == reference[k].second) nearest = std::min(nearest, std::abs(s.start - reference[k].first));
-        if (nearest < 0.15) onsetErrors.push_back(nearest);
-        if (reference[k].second == 1) ++closures, hit += nearest <= 0.06;
-      }
-    }
-    const double closed = double(hit) / double(closures), accuracy = double(agree) / double(frames);
+    const Classified c = classifyHeldOut(*classifier, sentences, "en", espeakMap_);
+    const double closed = double(c.hit) / double(c.closures), accuracy = double(c.agree) / double(c.frames);
     qInfo("%zu unseen sentences, no transcript: lips closed within 60 ms of %zu of %zu b/p/m onsets (%.1f %%); viseme onsets "
           "found within 150 ms: median %.0f ms, 90th percentile %.0f ms; frames agreeing %.1f %%",
-          sentences.size(), hit, closures, 100.0 * closed, 1e3 * percentile(onsetErrors, 0.5), 1e3 * percentile(onsetErrors, 0.9),
-          100.0 * accuracy);
+          sentences.size(), c.hit, c.closures, 100.0 * closed, 1e3 * percentile(c.onsetErrors, 0.5),
+          1e3 * percentile(c.onsetErrors, 0.9), 100.0 * accuracy);
     // Floors at what it reaches (issue 14 asks 95 % of closures on synthetic speech).
     QVERIFY2(closed >= 0.80, qPrintable(QString::number(closed)));
     QVERIFY2(accuracy >= 0.70, qPrintable(QString::number(accuracy)));
-    QVERIFY(percentile(onsetErrors, 0.5) <= 0.04);
+    QVERIFY(percentile(c.onsetErrors, 0.5) <= 0.04);
     // Noise alone (alsa-utils' test noise): the mouth stays closed.
     auto noise = plugins::decodeAudio("/usr/share/sounds/alsa/Noise.wav", 16000);
     QVERIFY(noise.ok());
@@ -197,6 +215,34 @@ class TestRecordedSpeech : public QObject {
     auto refused = speech::FrameClassifier::load(broken.toStdString());
     QVERIFY(!refused.ok());
     QVERIFY(refused.error().message.find("broken.model") != std::string::npos);
+  }
+
+  // Mandarin, the same way: the unseen sentences read as pinyin (Rime's dictionaries), spoken
+  // by the Mandarin voice, classified by the Mandarin model.
+  void mandarinFramesAreClassified() {
+    auto classifier = speech::FrameClassifier::load(test::sourcePath("samples/speech/visemes_zh.model"));
+    QVERIFY2(classifier.ok(), classifier.ok() ? "" : classifier.error().message.c_str());
+    auto zhMap = speech::loadPhonemeMap(test::sourcePath("samples/speech/phonemes_zh.xml"));
+    QVERIFY(zhMap.ok());
+    auto reader = speech::MandarinReader::load({test::dataFile("terra_pinyin.dict.yaml"), test::dataFile("pinyin_simp.dict.yaml")}, nullptr);
+    QVERIFY2(reader.ok(), reader.ok() ? "" : reader.error().message.c_str());
+    std::vector<std::string> sentences;
+    for (const std::string& s : sentencesOf(test::sourcePath("tests/data/behaviour/zh-unseen.tsv"))) {
+      std::string pinyin;
+      for (const auto& t : reader->read(s).tokens)
+        if (t.kind == speech::ReadToken::Kind::Word || t.kind == speech::ReadToken::Kind::Number) pinyin += (pinyin.empty() ? "" : " ") + t.pinyin;
+        else if (t.kind == speech::ReadToken::Kind::Punctuation) pinyin += t.pinyin;
+      sentences.push_back(pinyin);
+    }
+    QVERIFY(sentences.size() >= 20);
+    const Classified c = classifyHeldOut(*classifier, sentences, "zh", *zhMap);
+    const double closed = double(c.hit) / double(c.closures), accuracy = double(c.agree) / double(c.frames);
+    qInfo("%zu unseen Mandarin sentences: lips closed within 60 ms of %zu of %zu b/p/m onsets (%.1f %%); onsets median %.0f ms, "
+          "90th percentile %.0f ms; frames agreeing %.1f %%",
+          sentences.size(), c.hit, c.closures, 100.0 * closed, 1e3 * percentile(c.onsetErrors, 0.5), 1e3 * percentile(c.onsetErrors, 0.9),
+          100.0 * accuracy);
+    QVERIFY2(closed >= 0.80, qPrintable(QString::number(closed)));
+    QVERIFY2(accuracy >= 0.70, qPrintable(QString::number(accuracy)));
   }
 
   // Real voices: the words sit where the voice is loud, the pause between them is quiet and

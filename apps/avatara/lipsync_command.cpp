@@ -12,7 +12,7 @@ namespace avatara::cli {
 namespace {
 
 const CommandHelp kHelp = {
-    "avatara lipsync --avatar FILE --audio FILE [--transcript TEXT | --transcript-file FILE] [--lang en]\n"
+    "avatara lipsync --avatar FILE --audio FILE [--transcript TEXT | --transcript-file FILE] [--lang en|zh]\n"
     "                       [--fps 30] [--out schedule.xml] [--json]",
     "Lip-syncs a recording and writes it as the XML control protocol (docs/control-protocol.md),\n"
     "as a TTS sentence's schedule is: aligned with its transcript (pocketsphinx, English), the\n"
@@ -23,7 +23,7 @@ const CommandHelp kHelp = {
 
 int runLipsync(const std::vector<std::string>& args) {
   std::vector<FlagSpec> kFlags = {{"avatar", "FILE", "avatar description (its <phonemes alphabet=\"arpabet\"> map)"},
-                                  {"lang", "en", "the recording's language (English)"},
+                                  {"lang", "en|zh", "the recording's language (default en; Mandarin is classified frame by frame)"},
                                   {"fps", "N", "frames per second the visemes are kept visible at (default 30)"},
                                   {"out", "FILE.xml", "where to write the control protocol (default: standard output)"},
                                   {"json", "", "print a summary as JSON (words, phones, visemes, times)"}};

@@ -16,14 +16,15 @@ const std::vector<FlagSpec> kRecordedSpeechFlags = {
 
 namespace {
 
-plugins::RecordingKnowledge recordingKnowledge(const model::Avatar& avatar, const std::string& language) {
-  return {avatar.recognizerPhonemeMap(language), avatar.visemeClassifier(language), avatar.description.string()};
+plugins::RecordingKnowledge recordingKnowledge(const model::Avatar& avatar) {
+  return {avatar.recognizerPhonemeMap("en"), {{"en", avatar.visemeClassifier("en")}, {"zh", avatar.visemeClassifier("zh")}},
+          avatar.description.string()};
 }
 
 }  // namespace
 
 std::shared_ptr<pipeline::RecordingReader> recordingReader(const model::Avatar& avatar) {
-  return plugins::makeRecordingReader(recordingKnowledge(avatar, "en"));
+  return plugins::makeRecordingReader(recordingKnowledge(avatar));
 }
 
 Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& avatar, const std::string& language, double fps) {
@@ -35,7 +36,7 @@ Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& a
     AVATARA_TRY(read, readFileBounded(*file, limits::kMaxTextBytes, "a transcript"));
     transcript = std::move(read);
   }
-  AVATARA_TRY(aligned, plugins::alignRecording(*audioFile, transcript, language, 22050, fps, recordingKnowledge(avatar, language)));
+  AVATARA_TRY(aligned, plugins::alignRecording(*audioFile, transcript, language, 22050, fps, recordingKnowledge(avatar)));
   RecordedSpeech out;
   out.alignSeconds = aligned.alignSeconds;
   out.words = aligned.utterance.schedule.words.size();

@@ -12,7 +12,9 @@
 
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
+#include "runtime/core/data_path.h"
 #include "runtime/core/xml_text.h"
+#include "runtime/speech/mandarin_reader.h"
 #include "runtime/speech/frame_classifier.h"
 #include "runtime/speech/phoneme_map.h"
 
@@ -21,14 +23,16 @@ using namespace avatara;
 namespace {
 
 int usage() {
-  std::cerr << "usage: avatara-train-visemes --sentences FILE.tsv --map phonemes_en.xml --out FILE.model [--seed N] [--epochs N]\n";
+  std::cerr << "usage: avatara-train-visemes --sentences FILE.tsv --map phonemes_LANG.xml --out FILE.model [--lang en|zh]\n"
+               "                             [--seed N] [--epochs N]\n"
+               "  (zh: sentences in Chinese characters, read as pinyin with the Rime dictionaries on the data path)\n";
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sentencesFile, mapFile, out;
+  std::string sentencesFile, mapFile, out, language = "en";
   std::uint32_t seed = 1;
   int epochs = 12;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -38,6 +42,7 @@ int main(int argc, char** argv) {
     else if (flag == "--out") out = value;
     else if (flag == "--seed") seed = std::uint32_t(std::stoul(value));
     else if (flag == "--epochs") epochs = std::stoi(value);
+    else if (flag == "--lang") language = value;
     else return usage();
   }
   if (sentencesFile.empty() || mapFile.empty() || out.empty()) return usage();
@@ -46,6 +51,29 @@ int main(int argc, char** argv) {
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
     sentences.push_back(line.substr(0, line.find('\t')));
+  }
+  if (language != "en" && language != "zh") return usage();
+  // Mandarin sentences in characters, read as the tone-numbered pinyin the Mandarin voice speaks.
+  if (language == "zh") {
+    const DataSearchPath data = DataSearchPath::fromEnvironment();
+    auto readings = data.resolve("terra_pinyin.dict.yaml", ".");
+    auto words = data.resolve("pinyin_simp.dict.yaml", ".");
+    if (!readings || !words) {
+      std::cerr << (readings ? words.error().message : readings.error().message) << "\n";
+      return 1;
+    }
+    auto reader = speech::MandarinReader::load({*readings, *words}, nullptr);
+    if (!reader) {
+      std::cerr << reader.error().message << "\n";
+      return 1;
+    }
+    for (std::string& sentence : sentences) {
+      std::string pinyin;
+      for (const auto& t : reader->read(sentence).tokens)
+        if (t.kind == speech::ReadToken::Kind::Word || t.kind == speech::ReadToken::Kind::Number) pinyin += (pinyin.empty() ? "" : " ") + t.pinyin;
+        else if (t.kind == speech::ReadToken::Kind::Punctuation) pinyin += t.pinyin;
+      sentence = pinyin;
+    }
   }
   auto map = speech::loadPhonemeMap(mapFile);
   auto engine = plugins::EspeakEngine::create();
@@ -65,7 +93,7 @@ int main(int argc, char** argv) {
       for (const char* pitch : pitches) {
         const std::string ssml = std::string("<speak><prosody rate=\"") + rate + "\" pitch=\"" + pitch + "\">" +
                                  xml_text::escape(sentence) + "</prosody></speak>";
-        auto said = (*engine)->synthesize({ssml, "en", true});
+        auto said = (*engine)->synthesize({ssml, language, true});
         if (!said || said->samples.empty()) continue;
         // 16 kHz through ffmpeg, as a recording is read.
         if (!speech::writeWav(*said, wav)) return 1;

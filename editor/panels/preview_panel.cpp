@@ -194,16 +194,17 @@ bool PreviewPanel::speakRecording(const QString& file) {
     status_->setText(tr("Cannot write the preview's BML in %1").arg(scratch_.path()));
     return false;
   }
-  out.write(("<bml id=\"recording\"><speech id=\"s1\"><text>" + xml_text::escape(transcript.toStdString()) +
+  const std::string language = language_->currentData().toString().toStdString();
+  out.write(("<bml id=\"recording\" xml:lang=\"" + language + "\"><speech id=\"s1\"><text>" + xml_text::escape(transcript.toStdString()) +
              "</text><description type=\"audio\"><audiofile ref=\"" + xml_text::escape(QFileInfo(file).absoluteFilePath().toStdString()) +
              "\"/></description></speech></bml>\n").c_str());
   out.close();
   pipeline::ScheduleRequest request;
   request.script = bml.toStdString();
-  request.language = "en";
+  request.language = language;
   const model::Avatar& avatar = document_->avatar();
-  request.recordings =
-      plugins::makeRecordingReader({avatar.recognizerPhonemeMap("en"), avatar.visemeClassifier("en"), avatar.description.string()});
+  request.recordings = plugins::makeRecordingReader(
+      {avatar.recognizerPhonemeMap("en"), {{"en", avatar.visemeClassifier("en")}, {"zh", avatar.visemeClassifier("zh")}}, avatar.description.string()});
   schedule(request);
   return true;
 }

@@ -37,19 +37,23 @@ Result<TranscriptAligner*> sharedAligner() {
 }
 
 // Without a transcript: every frame classified into its viseme.
-Result<AlignedRecording> classified(const std::filesystem::path& file, int rate, const RecordingKnowledge& knowledge) {
-  if (knowledge.classifier.empty())
-    return errorAt(knowledge.description, "no <viseme-classifier language=\"en\"> for recordings without a transcript; give the "
-                                          "transcript, or train one (make train; docs/recorded-speech.md)");
+Result<AlignedRecording> classified(const std::filesystem::path& file, const std::string& language, int rate,
+                                    const RecordingKnowledge& knowledge) {
+  auto model = knowledge.classifiers.find(language);
+  if (model == knowledge.classifiers.end() || model->second.empty())
+    return errorAt(knowledge.description, "no <viseme-classifier language=\"" + language + "\"> to lip-sync a recording " +
+                                              (language == "en" ? "without its transcript" : "in this language") +
+                                              " (make train; docs/recorded-speech.md)");
+  const std::filesystem::path& modelFile = model->second;
   static std::mutex lock;
   static std::map<std::filesystem::path, speech::FrameClassifier> loaded;
   const speech::FrameClassifier* classifier = nullptr;
   {
     std::lock_guard<std::mutex> hold(lock);
-    auto it = loaded.find(knowledge.classifier);
+    auto it = loaded.find(modelFile);
     if (it == loaded.end()) {
-      AVATARA_TRY(model, speech::FrameClassifier::load(knowledge.classifier));
-      it = loaded.emplace(knowledge.classifier, std::move(model)).first;
+      AVATARA_TRY(read, speech::FrameClassifier::load(modelFile));
+      it = loaded.emplace(modelFile, std::move(read)).first;
     }
     classifier = &it->second;
   }
@@ -69,10 +73,10 @@ Result<AlignedRecording> classified(const std::filesystem::path& file, int rate,
 
 Result<AlignedRecording> alignRecording(const std::filesystem::path& file, const std::string& transcript, const std::string& language,
                                         int rate, double fps, const RecordingKnowledge& knowledge) {
-  if (language != "en")
-    return Error{"recorded speech is lip-synced in English only so far (Mandarin needs a classifier trained on it, "
-                 "issue 14)"};
-  if (transcript.empty()) return classified(file, rate, knowledge);
+  if (language != "en" && language != "zh") return Error{"recorded speech is lip-synced in English and Mandarin, not '" + language + "'"};
+  // Mandarin has no aligner here (no Mandarin acoustic model in Debian): its frames are
+  // classified, the transcript only gives the words.
+  if (transcript.empty() || language == "zh") return classified(file, language, rate, knowledge);
   const std::filesystem::path& mapFile = knowledge.arpabetMap;
   if (mapFile.empty())
     return errorAt(knowledge.description, "no <phonemes language=\"" + language +

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -23,11 +24,13 @@ struct AlignedRecording {
 // aligner's phones, its <viseme-classifier> for recordings without a transcript, and its file
 // for messages.
 struct RecordingKnowledge {
-  std::filesystem::path arpabetMap, classifier;
+  std::filesystem::path arpabetMap;                                // English
+  std::map<std::string, std::filesystem::path> classifiers;        // language → model
   std::string description;
 };
 
-// With a transcript, aligned (English); without one, the frame classifier's visemes (no words).
+// English with a transcript: aligned. Without one, or in Mandarin (no Mandarin aligner in
+// Debian): the frame classifier's visemes, and no word times.
 Result<AlignedRecording> alignRecording(const std::filesystem::path& audio, const std::string& transcript,
                                         const std::string& language, int sampleRate, double framesPerSecond,
                                         const RecordingKnowledge& knowledge);

@@ -124,7 +124,26 @@ class TtsStage final : public NamedStage {
     if (job.audio->sampleRate == 0) job.audio->sampleRate = rate;
     job.audio->samples.insert(job.audio->samples.end(), recorded->audio.samples.begin(), recorded->audio.samples.end());
     const double end = job.audio->duration();
-    const auto& heard = recorded->schedule.words;
+    auto heard = recorded->schedule.words;
+    // A recording classified frame by frame has no word times: the words share the span where
+    // the mouth moves, by their length.
+    if (heard.empty() && !words.empty()) {
+      double from = -1, to = 0;
+      for (const speech::VisemeSegment& v : recorded->schedule.visemes)
+        if (v.viseme != speech::kNeutralViseme) {
+          if (from < 0) from = v.start;
+          to = v.end;
+        }
+      if (from < 0) from = 0, to = recorded->audio.duration();
+      double letters = 0;
+      for (xml_node w : words) letters += std::max<std::size_t>(1, std::string_view(w.attribute("spoken").value()).size());
+      double t = from;
+      for (xml_node w : words) {
+        const double length = (to - from) * double(std::max<std::size_t>(1, std::string_view(w.attribute("spoken").value()).size())) / letters;
+        heard.push_back({w.attribute("text").value(), t, t + length});
+        t += length;
+      }
+    }
     for (std::size_t i = 0; i < words.size(); ++i) {
       // Words in the text's order; one the aligner did not report takes the end of the one before.
       const double start = i < heard.size() ? offset + heard[i].start : (i ? words[i - 1].attribute("end").as_double() : offset);

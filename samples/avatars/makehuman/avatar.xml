@@ -86,6 +86,7 @@
     <phonemes language="en" alphabet="arpabet" src="../../speech/phonemes_en_arpabet.xml"/>
     <!-- The frame classifier for recordings without a transcript (make train). -->
     <viseme-classifier language="en" src="../../speech/visemes_en.model"/>
+    <viseme-classifier language="zh" src="../../speech/visemes_zh.model"/>
     <!-- Gestures, nods and brow raises for words a script leaves untagged. -->
     <behaviour-rules language="en" src="../../speech/behaviour_rules_en.xml"/>
     <behaviour-rules language="zh" src="../../speech/behaviour_rules_zh.xml"/>
