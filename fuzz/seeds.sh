@@ -19,11 +19,6 @@ for f in /usr/share/assimp/models/BVH/*.bvh; do
   awk 'BEGIN { n = -1 } /^Frames:/ { print "Frames: 20"; next } /^Frame Time:/ { print; n = 0; next }
        n < 0 { print; next } n < 20 { print; n++ }' "$f" > "$out/bvh/$(basename "$f")"
 done
-# Our corpus of exporters' conventions (tests/data/bvh), cut likewise.
-for f in "$samples"/../tests/data/bvh/*.bvh; do
-  awk 'BEGIN { n = -1 } /^Frames:/ { print "Frames: 5"; next } /^Frame Time:/ { print; n = 0; next }
-       n < 0 { print; next } n < 5 { print; n++ }' "$f" > "$out/bvh/corpus-$(basename "$f")"
-done
 face="$samples/avatars/makehuman/face"
 with_kind 0 "$face/muscles.xml" "$out/face/muscles"
 with_kind 1 "$face/action_units.xml" "$out/face/action_units"

@@ -227,13 +227,7 @@ class TestRecordedSpeech : public QObject {
     auto reader = speech::MandarinReader::load({test::dataFile("terra_pinyin.dict.yaml"), test::dataFile("pinyin_simp.dict.yaml")}, nullptr);
     QVERIFY2(reader.ok(), reader.ok() ? "" : reader.error().message.c_str());
     std::vector<std::string> sentences;
-    for (const std::string& s : sentencesOf(test::sourcePath("tests/data/behaviour/zh-unseen.tsv"))) {
-      std::string pinyin;
-      for (const auto& t : reader->read(s).tokens)
-        if (t.kind == speech::ReadToken::Kind::Word || t.kind == speech::ReadToken::Kind::Number) pinyin += (pinyin.empty() ? "" : " ") + t.pinyin;
-        else if (t.kind == speech::ReadToken::Kind::Punctuation) pinyin += t.pinyin;
-      sentences.push_back(pinyin);
-    }
+    for (const std::string& s : sentencesOf(test::sourcePath("tests/data/behaviour/zh-unseen.tsv"))) sentences.push_back(reader->pinyin(s));
     QVERIFY(sentences.size() >= 20);
     const Classified c = classifyHeldOut(*classifier, sentences, "zh", *zhMap);
     const double closed = double(c.hit) / double(c.closures), accuracy = double(c.agree) / double(c.frames);

@@ -1,12 +1,13 @@
-// BVH from every common exporter: a corpus we wrote in the naming conventions, up axes, units
-// and quirks of Mixamo, Unity, MakeHuman, Biovision, Rokoko, Perception Neuron and Unreal (and
-// one with no names at all). Each plays on the avatar upright, facing the camera, with its left
+// BVH from every common exporter: a corpus we write at test time (fixtures/bvh_corpus.h) in the
+// naming conventions, up axes, units and quirks of Mixamo, Unity, MakeHuman, Biovision, Rokoko,
+// Perception Neuron and Unreal (and one with no names at all). Each plays on the avatar upright, facing the camera, with its left
 // arm rising on the avatar's left arm and its step going forward; or is refused with a message
 // that names what was found. The real CMU and Biovision captures still map by their names.
 #include <QtTest>
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "fixtures/bvh_corpus.h"
 #include "fixtures/sample_files.h"
 #include "runtime/body/bvh.h"
 #include "runtime/body/skeleton_mapping.h"
@@ -19,6 +20,8 @@ class TestSkeletonMapping : public QObject {
   Q_OBJECT
 
   std::vector<body::JointMap> maps_;
+  QTemporaryDir corpus_;
+  std::string corpusFile(const std::string& name) const { return (std::filesystem::path(corpus_.path().toStdString()) / name).string(); }
 
   struct Pose {
     std::vector<glm::mat4> model;
@@ -36,6 +39,7 @@ class TestSkeletonMapping : public QObject {
     auto maps = body::loadJointMaps(test::sampleJointMaps());
     QVERIFY(maps.ok());
     maps_ = std::move(maps).value();
+    QVERIFY(corpus_.isValid() && test::writeBvhCorpus(corpus_.path().toStdString()));
   }
 
   void foldedNamesIgnoreCaseSeparatorsAndPrefixes() {
@@ -62,7 +66,7 @@ class TestSkeletonMapping : public QObject {
     for (pugi::xml_node e : expectations->root().children()) {
       if (e.type() != pugi::node_element) continue;
       const std::string name = e.attribute("name").value();
-      auto motion = body::readBvh(test::sourcePath("tests/data/bvh/" + name));
+      auto motion = body::readBvh(corpusFile(name));
       QVERIFY2(motion.ok(), (name + ": " + (motion.ok() ? "" : motion.error().message)).c_str());
       auto capture = body::retargetCapture(motion->skeleton, motion->toClip(), biped, maps_);
       if (std::string_view(e.name()) == "refused") {
@@ -140,7 +144,7 @@ class TestSkeletonMapping : public QObject {
     std::vector<std::string> files = {test::dataFile("BVH/01_01.bvh").string(), test::dataFile("BVH/01_03.bvh").string(),
                                       test::dataFile("BVH/Boxing_Toes.bvh").string()};
     for (const char* f : {"mixamo_cm", "unity_zero_pose", "biovision_inches", "rokoko_zup", "neuron_fingers", "unreal_twist"})
-      files.push_back(test::sourcePath(std::string("tests/data/bvh/") + f + ".bvh"));
+      files.push_back(corpusFile(std::string(f) + ".bvh"));
     const std::vector<std::string> limbs = {"pelvis", "head", "upperarm_left", "forearm_left", "hand_left", "upperarm_right",
                                             "forearm_right", "hand_right", "thigh_left", "calf_left", "foot_left", "thigh_right",
                                             "calf_right", "foot_right", "clavicle_left", "clavicle_right"};
@@ -166,7 +170,7 @@ class TestSkeletonMapping : public QObject {
   }
 
   void theUpAxisCanBeGiven() {
-    auto motion = body::readBvh(test::sourcePath("tests/data/bvh/rokoko_zup.bvh"));
+    auto motion = body::readBvh(corpusFile("rokoko_zup.bvh"));
     QVERIFY(motion.ok());
     auto r = body::readSkeleton(motion->skeleton, nullptr, maps_, test::sampleBiped(), {glm::vec3(0, 1, 0), 0.01f});
     QVERIFY(r.ok());

@@ -67,13 +67,7 @@ int main(int argc, char** argv) {
       std::cerr << reader.error().message << "\n";
       return 1;
     }
-    for (std::string& sentence : sentences) {
-      std::string pinyin;
-      for (const auto& t : reader->read(sentence).tokens)
-        if (t.kind == speech::ReadToken::Kind::Word || t.kind == speech::ReadToken::Kind::Number) pinyin += (pinyin.empty() ? "" : " ") + t.pinyin;
-        else if (t.kind == speech::ReadToken::Kind::Punctuation) pinyin += t.pinyin;
-      sentence = pinyin;
-    }
+    for (std::string& sentence : sentences) sentence = reader->pinyin(sentence);
   }
   auto map = speech::loadPhonemeMap(mapFile);
   auto engine = plugins::EspeakEngine::create();

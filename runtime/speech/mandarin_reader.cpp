@@ -157,6 +157,14 @@ const MandarinReader::WordReading* MandarinReader::mostFrequent(const std::strin
   return it == words_.end() || it->second.empty() ? nullptr : &it->second.front();
 }
 
+std::string MandarinReader::pinyin(std::string_view text) const {
+  std::string out;
+  for (const ReadToken& t : read(text).tokens)
+    if (t.kind == ReadToken::Kind::Word || t.kind == ReadToken::Kind::Number) out += (out.empty() ? "" : " ") + t.pinyin;
+    else if (t.kind == ReadToken::Kind::Punctuation) out += t.pinyin;
+  return out;
+}
+
 MandarinReading MandarinReader::read(std::string_view text) const {
   MandarinReading out;
   const std::vector<utf8::CodePoint> points = utf8::codePoints(text);

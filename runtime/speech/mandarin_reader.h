@@ -52,6 +52,9 @@ class MandarinReader {
   static bool hasHan(std::string_view utf8);
 
   MandarinReading read(std::string_view utf8) const;
+  // The text as the Mandarin voice is given it: words' and numbers' syllables space-separated,
+  // punctuation in its ASCII form, anything else left out.
+  std::string pinyin(std::string_view utf8) const;
 
   std::size_t readingCount() const { return readings_.size(); }
   std::size_t wordCount() const { return words_.size(); }

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- What test_skeleton_mapping expects of each BVH file here (written by us in the styles of
-     the exporters named; the same standing figure raising its left arm while stepping forward):
+<!-- What test_skeleton_mapping expects of each BVH file of the corpus it writes at test time
+     (tests/fixtures/bvh_corpus.h: our standing figure in the styles of the exporters named,
+     raising its left arm while stepping forward):
      the convention its names are detected as, its up axis and unit, whether its limbs come from
      the hierarchy; or that it is refused, with words the message must hold. -->
 <expectations>
