@@ -36,7 +36,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui OpenGL)
 
 # The layering rule, checked whenever a source changes (cmake/CheckLayering.cmake).
 file(GLOB_RECURSE avatara_layered_sources CONFIGURE_DEPENDS
-     runtime/*.h runtime/*.cpp motiondb/*.h motiondb/*.cpp render/*.h render/*.cpp plugins/*.h plugins/*.cpp)
+     runtime/*.h runtime/*.cpp motiondb/*.h motiondb/*.cpp dialogue/*.h dialogue/*.cpp render/*.h render/*.cpp plugins/*.h plugins/*.cpp)
 add_custom_command(OUTPUT "${PROJECT_BINARY_DIR}/layering.stamp"
                    COMMAND "${CMAKE_COMMAND}" -DROOT=${PROJECT_SOURCE_DIR} -DSTAMP=${PROJECT_BINARY_DIR}/layering.stamp
                            -P "${PROJECT_SOURCE_DIR}/cmake/CheckLayering.cmake"
@@ -46,6 +46,7 @@ add_custom_target(avatara_layering ALL DEPENDS "${PROJECT_BINARY_DIR}/layering.s
 
 add_subdirectory(runtime)
 add_subdirectory(motiondb)
+add_subdirectory(dialogue)
 add_subdirectory(package)
 add_subdirectory(plugins)
 add_subdirectory(render)

@@ -117,3 +117,4 @@ add_dependencies(test_fuzz_corpus avatara)
 # Hostile inputs through the real command line (issue 17), each run bounded in time and memory.
 avatara_add_test(test_hostile SOURCES test_hostile.cpp LIBS avatara_plugin_assimp SQLite::SQLite3)
 add_dependencies(test_hostile avatara)
+avatara_add_test(test_dialogue QUICK SOURCES test_dialogue.cpp LIBS avatara_dialogue avatara_motiondb avatara_plugin_opencc)
