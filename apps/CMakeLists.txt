@@ -1,2 +1,3 @@
 add_subdirectory(avatara)
+add_subdirectory(live-help)
 add_subdirectory(train-visemes)

@@ -38,6 +38,9 @@ packages=(
   assimp-testmodels
   # the exports' checks: node for the glTF validator, Chromium for three.js as users see it
   nodejs chromium
+  # the live-help service: Qt's HTTP server and WebSockets; a font with Chinese characters for
+  # the page as Chromium shows it (its screenshots, Mandarin answers in the transcript)
+  qt6-httpserver-dev qt6-websockets-dev fonts-wqy-microhei
 )
 
 # One dpkg query for all packages; a package dpkg has never heard of prints nothing.

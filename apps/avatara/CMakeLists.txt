@@ -1,9 +1,12 @@
+# What the commands share (flags, loading an avatar, errors): `avatara` and `avatara-live-help`.
+avatara_add_library(avatara_cli_support command_line.cpp)
+target_link_libraries(avatara_cli_support PUBLIC avatara_runtime PRIVATE avatara_package avatara_plugin_assimp)
+
 # The `avatara` command: git-style subcommands over the libraries, kept thin.
 add_executable(avatara
   main.cpp
   bvh_command.cpp
   camera_file.cpp
-  command_line.cpp
   db_clips_command.cpp
   db_command.cpp
   db_elan_command.cpp
@@ -16,6 +19,7 @@ add_executable(avatara
   face_command.cpp
   info_command.cpp
   lipsync_command.cpp
+  live_help_command.cpp
   performance.cpp
   play_command.cpp
   read_command.cpp
@@ -25,6 +29,6 @@ add_executable(avatara
   say_command.cpp
   schedule_command.cpp
 )
-target_link_libraries(avatara PRIVATE avatara_runtime avatara_motiondb avatara_package avatara_render avatara_plugin_assimp avatara_plugin_gltf avatara_plugin_espeak avatara_plugin_opencc
+target_link_libraries(avatara PRIVATE avatara_cli_support avatara_runtime avatara_motiondb avatara_package avatara_render avatara_plugin_assimp avatara_plugin_gltf avatara_plugin_espeak avatara_plugin_opencc
                                       avatara_plugin_ffmpeg avatara_plugin_pocketsphinx Qt6::Core)
 avatara_configure_target(avatara)

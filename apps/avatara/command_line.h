@@ -104,5 +104,6 @@ int runSay(const std::vector<std::string>& args);
 int runSchedule(const std::vector<std::string>& args);
 int runRead(const std::vector<std::string>& args);
 int runDb(const std::vector<std::string>& args);
+int runLiveHelp(const std::vector<std::string>& args);
 
 }  // namespace avatara::cli

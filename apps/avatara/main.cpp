@@ -32,6 +32,8 @@ commands:
   read      show how Chinese text is read aloud: its words and their pinyin
   db        the motion database: init, import, segment, annotate, list, query, build-graph,
             splice, check
+  live-help serve the help desk: a web page where visitors talk with the avatar (--console:
+            the recipes on the terminal)
 
 Run 'avatara <command> --help' for a command's options.
 Data files named in avatar descriptions are searched in the description's folder, then in
@@ -91,6 +93,7 @@ int dispatch(std::vector<std::string> args) {
   if (command == "schedule") return avatara::cli::runSchedule(args);
   if (command == "read") return avatara::cli::runRead(args);
   if (command == "db") return avatara::cli::runDb(args);
+  if (command == "live-help") return avatara::cli::runLiveHelp(args);
   std::cerr << "avatara: unknown command '" << command << "' (see avatara --help)\n";
   return avatara::cli::kExitUsage;
 }

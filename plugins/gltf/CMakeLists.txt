@@ -4,5 +4,5 @@
 find_package(TinyGLTF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-avatara_add_library(avatara_plugin_gltf gltf_export.cpp humanoid_skeleton.cpp morph_targets.cpp occlusion.cpp performance_animation.cpp talking_head.cpp texture_bake.cpp vrm_extension.cpp)
+avatara_add_library(avatara_plugin_gltf gltf_export.cpp humanoid_skeleton.cpp joint_tracks.cpp morph_targets.cpp occlusion.cpp performance_animation.cpp talking_head.cpp texture_bake.cpp vrm_extension.cpp)
 target_link_libraries(avatara_plugin_gltf PUBLIC avatara_runtime PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)

@@ -14,6 +14,7 @@
 #include <tiny_gltf.h>
 
 #include "plugins/gltf/humanoid_skeleton.h"
+#include "plugins/gltf/joint_tracks.h"
 #include "plugins/gltf/occlusion.h"
 #include "plugins/gltf/srgb.h"
 #include "plugins/gltf/texture_bake.h"
@@ -169,17 +170,6 @@ tinygltf::Value stringArray(const std::vector<std::string>& names) {
   tinygltf::Value::Array array;
   for (const std::string& n : names) array.emplace_back(n);
   return tinygltf::Value(std::move(array));
-}
-
-// The avatar's eyeball centres and the joint they ride on, from its `eyes` attachment.
-std::optional<std::pair<std::array<glm::vec3, 2>, std::size_t>> eyesOf(const model::Avatar& avatar, const body::Rig& rig) {
-  for (const body::RigidAttachment& a : rig.attachments) {
-    if (!a.eyes) continue;
-    const auto balls = body::eyeballs(avatar.findMesh(a.mesh)->mesh.positions);
-    if (balls[0].radius <= 0.0f || balls[1].radius <= 0.0f) continue;
-    return std::pair(std::array{balls[0].centre, balls[1].centre}, a.joint);
-  }
-  return std::nullopt;
 }
 
 class GlbWriter {
@@ -593,28 +583,6 @@ class GlbWriter {
     mesh.extras = tinygltf::Value(std::move(extras));
   }
 
-  // Each exported joint's model-space transform at one frame of the performance (avatar units):
-  // what moves the rig joint's skin moves the joint with it, and an eye joint turns about the
-  // eyeball's centre on the joint it hangs from.
-  std::vector<glm::mat4> jointGlobals(const std::vector<glm::mat4>& rigJoints, const std::array<glm::mat3, 2>& eyeTurns) const {
-    std::vector<glm::mat4> globals(skeleton_.joints.size());
-    const auto skinning = [&](std::size_t rigJoint) { return rigJoints[rigJoint] * rig_.inverseBind[rigJoint]; };
-    for (std::size_t j = 0; j < skeleton_.joints.size(); ++j) {
-      const HumanoidJoint& joint = skeleton_.joints[j];
-      const glm::mat4 orientation = glm::mat4_cast(joint.orientation);
-      const glm::mat4 rest = glm::translate(glm::mat4(1.0f), joint.position) * orientation;
-      if (joint.rigJoint) {
-        globals[j] = skinning(*joint.rigJoint) * rest;
-        continue;
-      }
-      const int side = skeleton_.eyes[1] == j ? 1 : 0;
-      const HumanoidJoint& parent = skeleton_.joints[std::size_t(joint.parent)];
-      const glm::mat4 carrier = parent.rigJoint ? skinning(*parent.rigJoint) : glm::mat4(1.0f);
-      globals[j] = carrier * glm::translate(glm::mat4(1.0f), joint.position) * glm::mat4(eyeTurns[std::size_t(side)]) * orientation;
-    }
-    return globals;
-  }
-
   // The performance as one animation: each joint's translation and rotation where they move,
   // every morphing mesh's weights, sampled at the performance's frames and played linearly; the
   // words and visemes in its extras.
@@ -629,21 +597,9 @@ class GlbWriter {
 
     // Local transforms, joint by joint, frame by frame.
     const std::size_t joints = skeleton_.joints.size();
-    std::vector<std::vector<glm::vec3>> translations(joints, std::vector<glm::vec3>(frames));
-    std::vector<std::vector<glm::quat>> rotations(joints, std::vector<glm::quat>(frames));
-    for (std::size_t f = 0; f < frames; ++f) {
-      const auto globals = jointGlobals(sampled.joints[f], sampled.eyeTurns[f]);
-      for (std::size_t j = 0; j < joints; ++j) {
-        const int parent = skeleton_.joints[j].parent;
-        const glm::mat4 local = parent >= 0 ? glm::inverse(globals[std::size_t(parent)]) * globals[j] : globals[j];
-        translations[j][f] = glm::vec3(local[3]) * scale_;
-        glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(glm::normalize(glm::vec3(local[0])), glm::normalize(glm::vec3(local[1])),
-                                                              glm::normalize(glm::vec3(local[2])))));
-        // The shorter way from the frame before: linear interpolation of quaternions takes it.
-        if (f > 0 && glm::dot(q, rotations[j][f - 1]) < 0.0f) q = -q;
-        rotations[j][f] = q;
-      }
-    }
+    const JointTracks tracks = jointTracks(skeleton_, rig_, scale_, sampled);
+    const auto& translations = tracks.translations;
+    const auto& rotations = tracks.rotations;
     const auto addChannel = [&](int node, const char* path, int output) {
       tinygltf::AnimationSampler sampler;
       sampler.input = input;

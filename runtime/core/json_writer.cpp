@@ -14,6 +14,7 @@ void JsonWriter::separate() {
   if (levels_.empty()) return;
   if (!levels_.back().empty) out_ += ',';
   levels_.back().empty = false;
+  if (compact_) return;
   out_ += '\n';
   out_.append(2 * levels_.size(), ' ');
 }
@@ -45,7 +46,7 @@ JsonWriter& JsonWriter::endArray() {
 void JsonWriter::close(char bracket) {
   const bool empty = levels_.back().empty;
   levels_.pop_back();
-  if (!empty) {
+  if (!empty && !compact_) {
     out_ += '\n';
     out_.append(2 * levels_.size(), ' ');
   }
@@ -55,7 +56,7 @@ void JsonWriter::close(char bracket) {
 JsonWriter& JsonWriter::key(std::string_view name) {
   separate();
   writeString(name);
-  out_ += ": ";
+  out_ += compact_ ? ":" : ": ";
   afterKey_ = true;
   return *this;
 }

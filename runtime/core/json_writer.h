@@ -11,6 +11,10 @@ namespace avatara {
 
 class JsonWriter {
  public:
+  JsonWriter() = default;
+  // Compact: no indentation, one line (a message on a socket, a line of a log).
+  explicit JsonWriter(bool compact) : compact_(compact) {}
+
   JsonWriter& beginObject();
   JsonWriter& endObject();
   JsonWriter& beginArray();
@@ -28,7 +32,7 @@ class JsonWriter {
   JsonWriter& value(bool flag);
   JsonWriter& null();
 
-  // The document, indented by two spaces, ending in a newline.
+  // The document, indented by two spaces (unless compact), ending in a newline.
   const std::string& text();
 
  private:
@@ -43,6 +47,7 @@ class JsonWriter {
   };
   std::vector<Level> levels_;
   bool afterKey_ = false;
+  bool compact_ = false;
 };
 
 }  // namespace avatara

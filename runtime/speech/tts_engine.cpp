@@ -43,7 +43,7 @@ void TtsWorker::run() {
   }
 }
 
-Status writeWav(const Speech& speech, const std::string& file) {
+std::string wavBytes(const Speech& speech) {
   const std::uint32_t dataBytes = std::uint32_t(speech.samples.size() * 2);
   std::string bytes;
   bytes.reserve(44 + dataBytes);
@@ -62,7 +62,9 @@ Status writeWav(const Speech& speech, const std::string& file) {
   bytes += "data";
   u32(dataBytes);
   bytes.append(reinterpret_cast<const char*>(speech.samples.data()), dataBytes);
-  return writeFileAtomically(file, bytes);
+  return bytes;
 }
+
+Status writeWav(const Speech& speech, const std::string& file) { return writeFileAtomically(file, wavBytes(speech)); }
 
 }  // namespace avatara::speech

@@ -78,7 +78,8 @@ class TtsWorker {
   std::thread thread_;
 };
 
-// Writes 16-bit mono PCM as a WAV file, atomically.
+// 16-bit mono PCM as a WAV file's bytes, and written to a file atomically.
+std::string wavBytes(const Speech& speech);
 Status writeWav(const Speech& speech, const std::string& file);
 
 }  // namespace avatara::speech
