@@ -1,6 +1,7 @@
 #include "dialogue/recipes.h"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -44,13 +45,16 @@ namespace {
 
 const std::set<std::string_view> kMoments{"arrive", "leave", "fallback", "clarify", "abandon"};
 
-// "open, opening hours, 开门、营业" → phrases.
-std::vector<Phrase> phraseList(std::string_view text, const std::string& language) {
+// "open, opening hours, 开门、营业" → phrases, and each as written (trimmed).
+std::vector<Phrase> phraseList(std::string_view text, const std::string& language, std::vector<std::string>* written = nullptr) {
   std::vector<Phrase> phrases;
   std::string current;
   const auto flush = [&] {
     Phrase p = tokenTexts(current, language);
-    if (!p.empty()) phrases.push_back(std::move(p));
+    if (!p.empty()) {
+      phrases.push_back(std::move(p));
+      if (written) written->emplace_back(trimmed(current));
+    }
     current.clear();
   };
   for (std::size_t i = 0; i < text.size();) {
@@ -104,7 +108,7 @@ class Reader {
     AVATARA_CHECK(xml_.allowAttributes(node, {"id"}));
     const std::string id = node.attribute("id").as_string();
     AVATARA_CHECK(unique(synonymIds_, node, id, "<synonyms>"));
-    auto phrases = phraseList(node.text().get(), set_.language);
+    auto phrases = phraseList(node.text().get(), set_.language, &set_.synonymsWritten[id]);
     if (phrases.empty()) return xml_.error(node, "<synonyms id=\"" + id + "\"> lists no words (comma-separated phrases)");
     set_.synonyms[id] = std::move(phrases);
     return success();
@@ -138,7 +142,7 @@ class Reader {
         value.id = v.attribute("id").as_string();
         AVATARA_CHECK(unique(values, v, value.id, "<value>"));
         value.say = v.attribute("say").as_string(value.id.c_str());
-        value.phrases = phraseList(v.text().get(), set_.language);
+        value.phrases = phraseList(v.text().get(), set_.language, &value.written);
         if (value.phrases.empty()) return xml_.error(v, "<value id=\"" + value.id + "\"> lists no words");
         slot.values.push_back(std::move(value));
       }
@@ -173,6 +177,7 @@ class Reader {
           Phrase p = tokenTexts(inside.substr(from, bar - from), set_.language);
           if (p.empty()) return bad("an empty alternative in '(" + inside + ")'");
           t.alternatives.push_back(std::move(p));
+          t.written.emplace_back(trimmed(inside.substr(from, bar - from)));
           from = bar + 1;
         }
         terms.push_back(std::move(t));
@@ -192,18 +197,21 @@ class Reader {
           const auto found = set_.synonyms.find(name);
           if (found == set_.synonyms.end()) return bad("no <synonyms id=\"" + name + "\"> in this file");
           t.alternatives = found->second;
+          t.written = set_.synonymsWritten.at(name);
         }
         terms.push_back(std::move(t));
         i = slot ? end + 1 : end;
       } else {
         // A plain word: in English one token, in Chinese its characters standing together.
         const std::size_t end = std::min(s.find_first_of(" \t\n()[]{}~", i), s.size());
-        Phrase p = tokenTexts(s.substr(i, end - i), set_.language);
+        const std::string word = s.substr(i, end - i);
+        Phrase p = tokenTexts(word, set_.language);
         i = end;
         if (set_.language == "zh" || p.size() <= 1) {
-          if (!p.empty()) terms.push_back({{p}, "", optional});
+          if (!p.empty()) terms.push_back({{p}, {word}, "", optional});
         } else {
-          for (std::string& token : p) terms.push_back({{{std::move(token)}}, "", optional});
+          // "e-mail" is two tokens in order, each a term.
+          for (std::string& token : p) terms.push_back({{{token}}, {token}, "", optional});
         }
       }
       return terms;
@@ -454,6 +462,50 @@ class Reader {
 };
 
 }  // namespace
+
+std::vector<std::string> domainSentences(const RecipeSet& recipes, std::size_t perPattern) {
+  // Written words, lower case, as a recogniser's dictionary spells them.
+  const auto spoken = [](const std::string& text) {
+    std::string out;
+    for (char c : text) {
+      const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '\'' || (c & 0x80);
+      out += keep ? char(std::tolower(static_cast<unsigned char>(c))) : ' ';
+    }
+    return std::string(trimmed(out));
+  };
+  std::vector<std::string> sentences;
+  const auto slotPhrases = [&](const std::string& slot) {
+    std::vector<std::string> phrases;
+    for (const SlotValue& v : recipes.slotTypes.at(slot).values)
+      for (const std::string& w : v.written) phrases.push_back(w);
+    return phrases;
+  };
+  for (const Intent& intent : recipes.intents)
+    for (const Pattern& pattern : intent.patterns) {
+      std::size_t variants = 1;
+      for (const Term& t : pattern.terms) {
+        const std::size_t n = t.slot.empty() ? t.written.size() : slotPhrases(t.slot).size();
+        variants = std::max(variants, std::max<std::size_t>(n, t.optional ? 2 : 1));
+      }
+      variants = std::min(variants, perPattern);
+      for (std::size_t k = 0; k < variants; ++k) {
+        std::string sentence;
+        for (const Term& t : pattern.terms) {
+          if (t.optional && k % 2 == 1) continue;
+          const std::vector<std::string> choices = t.slot.empty() ? t.written : slotPhrases(t.slot);
+          if (choices.empty()) continue;  // a number slot: digits, spoken separately
+          sentence += " " + choices[k % choices.size()];
+        }
+        if (!spoken(sentence).empty()) sentences.push_back(spoken(sentence));
+      }
+    }
+  for (const auto& [id, written] : recipes.synonymsWritten)
+    for (const std::string& w : written) sentences.push_back(spoken(w));
+  for (const auto& [id, slot] : recipes.slotTypes)
+    for (const SlotValue& v : slot.values)
+      for (const std::string& w : v.written) sentences.push_back(spoken(w));
+  return sentences;
+}
 
 Result<RecipeSet> loadRecipeSet(const std::filesystem::path& file) {
   AVATARA_TRY(xml, XmlFile::load(file));

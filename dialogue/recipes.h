@@ -24,6 +24,7 @@ struct SlotValue {
   std::string id;               // what conditions test ("sunday")
   std::string say;              // what answers say ("Sunday"); the id if not given
   std::vector<Phrase> phrases;  // how visitors say it
+  std::vector<std::string> written;  // the same phrases as the file writes them
 };
 
 // A value the visitor gives: one of a list, or a number (a card's digits, a count).
@@ -38,6 +39,7 @@ struct Slot {
 // One term of a pattern: one of its phrases, or a slot's value, at the next place in order.
 struct Term {
   std::vector<Phrase> alternatives;  // empty for a slot term
+  std::vector<std::string> written;  // the alternatives as the file writes them (a recogniser's words)
   std::string slot;                  // the slot it takes, if a slot term
   bool optional = false;
 };
@@ -106,6 +108,7 @@ struct RecipeSet {
   std::string name;      // the desk's name
   std::vector<std::string> stopwords;  // tokens that carry no meaning for coverage
   std::map<std::string, std::vector<Phrase>> synonyms;
+  std::map<std::string, std::vector<std::string>> synonymsWritten;  // as the file writes them
   std::map<std::string, Slot> slotTypes;
   std::vector<Intent> intents;
   std::map<std::string, Recipe> recipes;
@@ -125,6 +128,11 @@ struct RecipeBook {
 Result<RecipeSet> loadRecipeSet(const std::filesystem::path& file);
 // A folder of recipe files (one per language, `*.xml`) or a single file.
 Result<RecipeBook> loadRecipeBook(const std::filesystem::path& folderOrFile);
+
+// What visitors may say to the desk, as sentences of written words: every pattern with each of
+// its alternatives and slot values in turn (optional terms with and without), every synonym and
+// slot value alone. What a recogniser's language model is estimated from.
+std::vector<std::string> domainSentences(const RecipeSet& recipes, std::size_t perPattern = 24);
 
 // The elements an answer may hold: the script format's sentence-level markup.
 bool isScriptElement(std::string_view name);
