@@ -39,9 +39,10 @@ test: build
 
 bench: setup
 	cmake -S . -B $(BUILD_REL) -G Ninja -DCMAKE_BUILD_TYPE=Release -DAVATARA_BUILD_TESTS=OFF
-	cmake --build $(BUILD_REL) -j $(JOBS) --target avatara_bench avatara_editor_bench
+	cmake --build $(BUILD_REL) -j $(JOBS) --target avatara_bench avatara_editor_bench avatara_live_help_bench
 	xvfb-run -a $(BUILD_REL)/bench/avatara_bench --benchmark_counters_tabular=true
 	QT_QPA_PLATFORM=xcb xvfb-run -a $(BUILD_REL)/bench/avatara_editor_bench --benchmark_counters_tabular=true
+	$(BUILD_REL)/bench/avatara_live_help_bench --benchmark_counters_tabular=true
 
 sanitize: setup
 	cmake -S . -B $(BUILD_SAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DAVATARA_SANITIZE=ON -DAVATARA_BUILD_BENCH=OFF

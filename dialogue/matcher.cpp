@@ -50,6 +50,7 @@ std::size_t slotAt(const Slot& slot, const std::vector<Token>& tokens, std::size
 
 struct PatternResult {
   bool complete = false;
+  std::size_t meaningfulMatched = 0;  // meaningful tokens the matched terms took
   std::size_t requiredTerms = 0, requiredMatched = 0;
   std::vector<bool> used;  // tokens the pattern took
   std::size_t patternTokens = 0;
@@ -126,7 +127,10 @@ PatternResult tryPattern(const RecipeSet& recipes, const Pattern& pattern, const
     const Best& b = best[t][c];
     if (b.choice == SIZE_MAX) continue;
     const std::size_t len = length[t][b.choice];
-    for (std::size_t k = b.choice; k < b.choice + len; ++k) r.used[k] = true;
+    for (std::size_t k = b.choice; k < b.choice + len; ++k) {
+      r.used[k] = true;
+      r.meaningfulMatched += meaningful[k];
+    }
     r.patternTokens += len;
     r.lastToken = b.choice + len - 1;
     r.requiredMatched += !pattern.terms[t].optional;
@@ -182,8 +186,9 @@ Understanding understand(const RecipeSet& recipes, std::string_view utterance) {
     for (const Pattern& pattern : intent.patterns) {
       PatternResult r = tryPattern(recipes, pattern, tokens, meaningful);
       if (!r.complete) {
-        // Close: most of a pattern of two terms or more, one of them meaningful.
-        if (r.requiredTerms >= 2 && r.requiredMatched * 2 >= r.requiredTerms) {
+        // Close: most of a pattern of two terms or more, and something meaningful among what
+        // matched ("can you" alone is close to nothing).
+        if (r.requiredTerms >= 2 && r.requiredMatched * 2 >= r.requiredTerms && r.meaningfulMatched > 0) {
           const double share = double(r.requiredMatched) / double(r.requiredTerms);
           if (share > nearMissShare) {
             nearMissShare = share;

@@ -118,3 +118,7 @@ add_dependencies(test_fuzz_corpus avatara)
 avatara_add_test(test_hostile SOURCES test_hostile.cpp LIBS avatara_plugin_assimp SQLite::SQLite3)
 add_dependencies(test_hostile avatara)
 avatara_add_test(test_dialogue QUICK SOURCES test_dialogue.cpp LIBS avatara_dialogue avatara_motiondb avatara_plugin_opencc)
+# The help desk served for real: its server as `avatara live-help`, WebSocket visitors, Chromium.
+find_package(Qt6 REQUIRED COMPONENTS WebSockets Network Gui)
+avatara_add_test(test_live_help SOURCES test_live_help.cpp LIBS avatara_live_help_core avatara_plugin_espeak Qt6::WebSockets Qt6::Network Qt6::Gui)
+add_dependencies(test_live_help avatara avatara-live-help)

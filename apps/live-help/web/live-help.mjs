@@ -258,7 +258,11 @@ function addLine(who, text) {
 }
 
 let socket = null;
-function send(message) { if (socket?.readyState === WebSocket.OPEN) socket.send(typeof message === 'string' ? message : JSON.stringify(message)); }
+// A recording goes as it is (a binary message), anything else as JSON.
+function send(message) {
+  if (socket?.readyState !== WebSocket.OPEN) return;
+  socket.send(message instanceof ArrayBuffer || typeof message === 'string' ? message : JSON.stringify(message));
+}
 
 function connect() {
   socket = new WebSocket(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
