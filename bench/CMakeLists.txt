@@ -19,6 +19,6 @@ find_package(Qt6 REQUIRED COMPONENTS Core WebSockets)
 add_executable(avatara_live_help_bench bench_live_help.cpp)
 target_link_libraries(avatara_live_help_bench PRIVATE avatara_live_help_core avatara_plugin_espeak Qt6::Core Qt6::WebSockets benchmark::benchmark_main)
 target_compile_definitions(avatara_live_help_bench PRIVATE AVATARA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           AVATARA_LIVE_HELP_BINARY="$<TARGET_FILE:avatara-live-help>")
-add_dependencies(avatara_live_help_bench avatara-live-help)
+                           AVATARA_LIVE_HELP_BINARY="$<TARGET_FILE:avatara-live-help>" AVATARA_BINARY="$<TARGET_FILE:avatara>")
+add_dependencies(avatara_live_help_bench avatara-live-help avatara)
 avatara_configure_target(avatara_live_help_bench)

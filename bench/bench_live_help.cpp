@@ -4,9 +4,11 @@
 //   BM_VoiceQuestion         a spoken question recognised (pocketsphinx, the recipes' model):
 //                            its real-time factor, and how many of twelve espeak-ng questions
 //                            get their intent
-//   BM_LiveHelpLoad          the real server, 50 visitors on loopback asking for 60 s: p50/p99
-//                            time to first audio and to the full answer, the server's CPU and
-//                            peak memory, failed sessions
+//   BM_LiveHelpLoad          the real server, 50 visitors on loopback asking for 60 s, each
+//                            listening to the answer (and, as a stress test, not): p50/p99 time
+//                            to first audio and to the full answer, the server's CPU and peak
+//                            memory, failed sessions
+// The sample avatar gestures from a motion database of the sample's authored gestures.
 #include <benchmark/benchmark.h>
 
 #include <QCoreApplication>
@@ -18,8 +20,11 @@
 #include <QTimer>
 #include <QWebSocket>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -32,10 +37,37 @@ using namespace avatara;
 
 namespace {
 
+// The sample's gestures as a motion database, made once with the avatara command (as the demo
+// makes it, without the long captures): the answers gesture as they do in the service.
+struct GestureDatabase {
+  std::string path;
+  GestureDatabase() {
+    path = (std::filesystem::temp_directory_path() / ("avatara-live-help-bench-" + std::to_string(::getpid()) + ".db")).string();
+    const std::string avatara = AVATARA_BINARY, avatar = std::string(AVATARA_SOURCE_DIR) + "/samples/avatars/makehuman/avatar.xml";
+    const std::string commands = "'" + avatara + "' db init '" + path + "' --avatar '" + avatar + "' >/dev/null && '" + avatara +
+                                 "' db import '" + path + "' '" + AVATARA_SOURCE_DIR + "'/samples/motions/*.xml >/dev/null && '" + avatara +
+                                 "' db build-graph '" + path + "' >/dev/null";
+    if (std::system(commands.c_str()) != 0) {
+      std::fprintf(stderr, "could not make the gesture database\n");
+      std::exit(1);
+    }
+  }
+  ~GestureDatabase() {
+    std::error_code ignored;
+    for (const char* tail : {"", "-wal", "-shm"}) std::filesystem::remove(path + tail, ignored);
+  }
+};
+
+const std::string& gestureDatabase() {
+  static const GestureDatabase database;
+  return database.path;
+}
+
 const livehelp::Desk& desk() {
   static const std::unique_ptr<livehelp::Desk> made = [] {
     livehelp::DeskOptions options;
     options.avatar = std::string(AVATARA_SOURCE_DIR) + "/samples/avatars/makehuman/avatar.xml";
+    options.motionDatabase = gestureDatabase();
     options.recipes = std::string(AVATARA_SOURCE_DIR) + "/samples/dialogue/library";
     auto d = livehelp::Desk::open(options);
     if (!d) {
@@ -132,6 +164,7 @@ struct LoadVisitor {
   QElapsedTimer asked;
   int answer = 0, question = 0;
   bool waiting = false, failed = false, gotAudio = false;
+  double heard = 0;  // seconds of the answer's sound
 };
 
 // The server's CPU seconds and peak resident memory, from /proc.
@@ -153,9 +186,13 @@ std::pair<double, double> serverUsage(qint64 pid) {
   return {cpu, peakMb};
 }
 
+// range(2): 1 — a visitor listens to the whole answer and takes two seconds before asking
+// again; 0 — asks again one second after the answer has arrived (a stress test, far above
+// what people do).
 void BM_LiveHelpLoad(benchmark::State& state) {
   const int visitors = int(state.range(0));
   const int seconds = int(state.range(1));
+  const bool listens = state.range(2) != 0;
   int argc = 1;
   char name[] = "bench";
   char* argv[] = {name, nullptr};
@@ -163,8 +200,9 @@ void BM_LiveHelpLoad(benchmark::State& state) {
   (void)app;
   for (auto _ : state) {
     QProcess server;
-    server.start(AVATARA_LIVE_HELP_BINARY,
-                 {"--avatar", QString(AVATARA_SOURCE_DIR) + "/samples/avatars/makehuman/avatar.xml", "--port", "0", "--no-voice"});
+    server.start(AVATARA_LIVE_HELP_BINARY, {"--avatar", QString(AVATARA_SOURCE_DIR) + "/samples/avatars/makehuman/avatar.xml",
+                                            "--motion-db", QString::fromStdString(gestureDatabase()), "--port", "0", "--no-voice",
+                                            "--max-visitors", QString::number(visitors + 10)});
     QByteArray out;
     QElapsedTimer waited;
     waited.start();
@@ -196,30 +234,35 @@ void BM_LiveHelpLoad(benchmark::State& state) {
         p->asked.start();
         p->waiting = true;
         p->gotAudio = false;
+        p->heard = 0;
       };
       QObject::connect(&p->socket, &QWebSocket::connected, [ask] { ask(); });
       QObject::connect(&p->socket, &QWebSocket::binaryMessageReceived, [p, &firstAudio](const QByteArray& b) {
-        if (!p->waiting || p->gotAudio || b.size() < 8) return;
+        if (!p->waiting || b.size() < 8) return;
         quint32 n = 0;
         std::memcpy(&n, b.constData(), 4);
-        if (QJsonDocument::fromJson(b.mid(4, int(n))).object()["type"] != "sentence") return;
+        const QJsonObject header = QJsonDocument::fromJson(b.mid(4, int(n))).object();
+        if (header["type"] != "sentence") return;
+        p->heard += header["duration"].toDouble();
+        if (p->gotAudio) return;
         p->gotAudio = true;
         firstAudio.push_back(double(p->asked.nsecsElapsed()) / 1e6);
       });
-      QObject::connect(&p->socket, &QWebSocket::textMessageReceived, [p, &fullAnswer, &answers, &run, seconds, ask](const QString& t) {
+      QObject::connect(&p->socket, &QWebSocket::textMessageReceived, [p, &fullAnswer, &answers, &run, seconds, ask, listens](const QString& t) {
         const QJsonObject o = QJsonDocument::fromJson(t.toUtf8()).object();
         if (o["type"] == "error") p->failed = true;
         if (o["type"] != "answer-end" || !p->waiting) return;
         fullAnswer.push_back(double(p->asked.nsecsElapsed()) / 1e6);
         ++answers;
         p->waiting = false;
-        // A visitor reads the answer before asking again (a second, not the whole speech: a load test).
-        if (run.elapsed() < seconds * 1000) QTimer::singleShot(1000, &p->socket, ask);
+        const int pause = listens ? int(1000.0 * p->heard) + 2000 : 1000;
+        if (run.elapsed() < seconds * 1000) QTimer::singleShot(pause, &p->socket, ask);
       });
       QObject::connect(&p->socket, &QWebSocket::disconnected, [p, &run, seconds] {
         if (run.elapsed() < seconds * 1000) p->failed = true;
       });
-      p->socket.open(url);
+      // Visitors arrive over the first five seconds, not all in one instant.
+      QTimer::singleShot(i * 5000 / visitors, &p->socket, [p, url] { p->socket.open(url); });
       crowd.push_back(std::move(v));
     }
     // The event loop runs the visitors for `seconds`, then waits for their last answers.
@@ -235,6 +278,7 @@ void BM_LiveHelpLoad(benchmark::State& state) {
     server.terminate();
     server.waitForFinished(10000);
     state.counters["visitors"] = visitors;
+    state.counters["answers_per_s"] = double(answers) / (double(run.elapsed()) / 1000.0);
     state.counters["answers"] = answers;
     state.counters["first_audio_ms_p50"] = percentile(firstAudio, 0.5);
     state.counters["first_audio_ms_p99"] = percentile(firstAudio, 0.99);
@@ -245,6 +289,7 @@ void BM_LiveHelpLoad(benchmark::State& state) {
     state.counters["failed_sessions"] = failed;
   }
 }
-BENCHMARK(BM_LiveHelpLoad)->Args({50, 60})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_LiveHelpLoad)->ArgNames({"visitors", "seconds", "listening"})->Args({50, 60, 1})->Args({50, 60, 0})
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace

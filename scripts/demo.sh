@@ -2,8 +2,8 @@
 # The main job on the bundled sample: describe the MakeHuman avatar, then render its face,
 # bust and body offscreen (under Xvfb when there is no display), then its muscle face: joy, and
 # contact sheets of the 20 visemes and of the expressions, the body playing captured motion, and
-# the avatar speaking English and Mandarin, the motion database, the editor, and the glTF export
-# in three.js, into out/.
+# the avatar speaking English and Mandarin, the motion database, the editor, the glTF export
+# in three.js, and the live-help page in Chromium, into out/.
 set -euo pipefail
 build=${1:-build}
 avatara="$build/apps/avatara/avatara"
@@ -95,9 +95,26 @@ node tests/web/screenshot.mjs out/export-vrm-job.json >/dev/null
 ffmpeg -loglevel error -y -i out/export-avatara.png -i out/browser.png -filter_complex hstack=2 out/export-compare.png
 ffmpeg -loglevel error -y -i out/export-smile-avatara.png -i out/export-smile-browser.png -filter_complex hstack=2 out/export-smile.png
 
+# The live-help service on a free port with the packaged avatar (its gestures from the package's
+# motion database), visited by Chromium: a greeting, two typed questions, the page caught
+# mid-answer with its transcript. The server is stopped when the demo ends, however it ends.
+"$build/apps/live-help/avatara-live-help" --avatar out/sample.avatara --port 0 >out/live-help.log 2>&1 &
+server=$!
+trap 'kill $server 2>/dev/null || true' EXIT
+for _ in $(seq 1 240); do grep -q "serving http://" out/live-help.log && break; sleep 0.5; done
+url=$(grep -o "http://127.0.0.1:[0-9]*/" out/live-help.log | head -n 1)
+[[ -n $url ]] || { echo "the live-help server did not start:"; cat out/live-help.log; exit 1; }
+cat >out/live-help-job.json <<JOB
+{"url": "$url", "width": 1100, "height": 640, "screenshot": "$(pwd)/out/live-help.png",
+ "questions": [{"type": "Can I renew my books?"}, {"type": "Actually, where are the toilets?"}],
+ "screenshotQuestion": "And when are you open on Sunday?"}
+JOB
+node tests/web/live-help.mjs out/live-help-job.json >out/live-help.json
+kill $server 2>/dev/null || true
+
 echo
 echo "pictures:"
-for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview browser export-compare export-smile vrm; do
+for f in face bust body joy visemes expressions gestures editor editor-timeline editor-preview browser export-compare export-smile vrm live-help; do
   echo "  $(pwd)/out/$f.png"
 done
 
@@ -110,3 +127,5 @@ echo "motion database:"
 echo "  $(pwd)/out/gestures.db"
 echo "exports (the package; glTF 2.0, VRM 1.0; the sentence's animation with its speech and timings):"
 for f in sample.avatara sample.glb sample.vrm hello.glb hello.wav hello.json; do echo "  $(pwd)/out/$f"; done
+echo "the live-help service (then open http://127.0.0.1:8080/; Ctrl-C stops it):"
+echo "  $avatara live-help --avatar out/sample.avatara --port 8080"

@@ -458,9 +458,15 @@ class LiveHelpTest : public QObject {
     // The screenshot: the face on the stage, the transcript beside it.
     QImage image(screenshot);
     QVERIFY(!image.isNull());
-    // Skin in the middle of the stage's upper half: warm and bright, not the grey background.
-    const QColor skin = image.pixelColor(int(image.width() * 0.275), int(image.height() * 0.42));
+    // Where the page says the face is: skin, warm and bright — not the stage's grey-blue, not
+    // the shirt.
+    const QJsonObject face = seen["face"].toObject();
+    QVERIFY(face.contains("x"));
+    const QColor skin = image.pixelColor(int(face["x"].toDouble()), int(face["y"].toDouble()));
     QVERIFY2(skin.red() > skin.blue() + 30 && skin.red() > 120, qPrintable(skin.name()));
+    // And the transcript beside it is the page's light panel.
+    const QColor panel = image.pixelColor(image.width() - 4, 4);
+    QVERIFY2(panel.lightness() > 200, qPrintable(panel.name()));
   }
 };
 

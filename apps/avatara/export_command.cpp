@@ -63,15 +63,6 @@ const CommandHelp kHelp = {
     "bones, meta (--author, --licence) and expressions (aa ih ou ee oh, blinks, happy angry sad\n"
     "relaxed surprised, every other expression as a custom one). docs/export.md lists every target."};
 
-// The speech as the animation hears it: silent for the body's lead, then the voice.
-speech::Speech delayedSpeech(const speech::Speech& spoken, double lead) {
-  speech::Speech out;
-  out.sampleRate = spoken.sampleRate;
-  out.samples.assign(std::size_t(std::lround(lead * spoken.sampleRate)), 0);
-  out.samples.insert(out.samples.end(), spoken.samples.begin(), spoken.samples.end());
-  return out;
-}
-
 struct SpokenSentence {
   std::optional<player::PerformancePlayer> performance;
   speech::Speech speech;
@@ -94,7 +85,7 @@ std::optional<int> speakSentence(const Flags& flags, const model::Avatar& avatar
   printWarnings("export", job->warnings);
   out.performance.emplace(avatar, face, *job->schedule, *playingOptions(flags, job->audio->duration()));
   if (auto exit = spliceGestures("export", flags, avatar, *out.performance)) return *exit;
-  out.speech = delayedSpeech(*job->audio, out.performance->lead());
+  out.speech = speech::withLeadingSilence(*job->audio, out.performance->lead());
   out.fps = request->framesPerSecond;
   return std::nullopt;
 }

@@ -54,7 +54,9 @@ struct Desk::State {
     options.seed = seed;
     options.linearSkinning = true;  // as the browser skins
     player::PerformancePlayer performance(*avatar, &*face, schedule, options);
-    if (units && !schedule.gestures.empty()) {
+    // Always through the database when there is one: its rest units hold the arms down and
+    // breathing between gestures, and in the clips that have none.
+    if (units) {
       auto realised = performance.realiseGestures(*units);
       if (!realised) return realised.error();
       for (const std::string& f : (*realised)->skipped) warnings.push_back("the motion database has no unit for '" + f + "'");
@@ -64,11 +66,7 @@ struct Desk::State {
     std::string wav;
     if (audio) {
       // The sound as the animation hears it: silent for the body's lead, then the voice.
-      speech::Speech delayed;
-      delayed.sampleRate = audio->sampleRate;
-      delayed.samples.assign(std::size_t(std::lround(performance.lead() * audio->sampleRate)), 0);
-      delayed.samples.insert(delayed.samples.end(), audio->samples.begin(), audio->samples.end());
-      wav = speech::wavBytes(delayed);
+      wav = speech::wavBytes(speech::withLeadingSilence(*audio, performance.lead()));
     }
     return clipPacket(info, sampled, tracks, rest, wav);
   }
@@ -98,7 +96,6 @@ Result<std::unique_ptr<Desk>> Desk::open(const DeskOptions& options) {
   };
   AVATARA_TRY(recipes, dialogue::loadRecipeBook(options.recipes));
   s.recipes = std::move(recipes);
-  step("avatar", 0, 1);
   const plugins::AssimpImporter importer;
   AVATARA_TRY(avatar, package::loadAvatar(options.avatar, importer, DataSearchPath::fromEnvironment()));
   s.avatar = std::move(avatar);

@@ -14,7 +14,9 @@ namespace avatara::livehelp {
 
 LiveHelpServer::LiveHelpServer(const Desk& desk, const VoiceInput* voice, ServerOptions options, QObject* parent)
     : QAbstractHttpServer(parent), desk_(desk), voice_(voice), options_(std::move(options)) {
-  workers_.setMaxThreadCount(options_.workers > 0 ? options_.workers : std::max(2, QThread::idealThreadCount()));
+  // An answer's worker mostly waits for the pipeline's stages, so several per core keep the
+  // pipeline fed: the sampling of one sentence overlaps the synthesis of others.
+  workers_.setMaxThreadCount(options_.workers > 0 ? options_.workers : std::max(8, 4 * QThread::idealThreadCount()));
   connect(this, &QAbstractHttpServer::newWebSocketConnection, this, &LiveHelpServer::acceptVisitors);
 }
 
@@ -34,7 +36,8 @@ void LiveHelpServer::acceptVisitors() {
       continue;
     }
     if (int(sessions_.size()) >= options_.maxVisitors) {
-      socket->close(QWebSocketProtocol::CloseCodeAbnormalDisconnection, "the desk is full; try again in a minute");
+      // 4001, an application's own code: browsers pass it and the reason to the page.
+      socket->close(QWebSocketProtocol::CloseCode(4001), "the desk is full; try again in a minute");
       socket.release()->deleteLater();
       continue;
     }

@@ -23,7 +23,7 @@ struct ServerOptions {
   std::vector<Mount> mounts;  // the page, /vendor/three/
   SessionLimits limits;
   int maxVisitors = 500;
-  int workers = 0;  // threads performing answers; 0: one per core
+  int workers = 0;  // threads performing answers; 0: four per core (at least 8)
   bool verbose = false;
 };
 

@@ -1,5 +1,8 @@
 #include "runtime/speech/tts_engine.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "runtime/core/atomic_file.h"
 
 #include <cstdio>
@@ -41,6 +44,14 @@ void TtsWorker::run() {
     lock.unlock();
     promise.set_value(engine_->synthesize(request));
   }
+}
+
+Speech withLeadingSilence(const Speech& speech, double seconds) {
+  Speech out;
+  out.sampleRate = speech.sampleRate;
+  out.samples.assign(std::size_t(std::lround(std::max(0.0, seconds) * speech.sampleRate)), 0);
+  out.samples.insert(out.samples.end(), speech.samples.begin(), speech.samples.end());
+  return out;
 }
 
 std::string wavBytes(const Speech& speech) {

@@ -78,6 +78,10 @@ class TtsWorker {
   std::thread thread_;
 };
 
+// The speech with `seconds` of silence before it: the sound as an animation that begins before
+// the voice (a gesture's preparation) hears it.
+Speech withLeadingSilence(const Speech& speech, double seconds);
+
 // 16-bit mono PCM as a WAV file's bytes, and written to a file atomically.
 std::string wavBytes(const Speech& speech);
 Status writeWav(const Speech& speech, const std::string& file);

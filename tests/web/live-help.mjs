@@ -1,10 +1,12 @@
 // node live-help.mjs JOB.json — a visitor at the live-help page, in Debian's Chromium through
-// puppeteer-core: opens the page the server at job.url serves, presses start, waits for the
+// puppeteer-core: opens the page the server at job.url serves, picks job.language (en, zh) if
+// given, presses start, waits for the
 // greeting, then asks each question of job.questions (typed, or spoken: {"speak": seconds} with
 // Chromium's fake microphone playing job.microphone), sampling the avatar's morph weights while
 // it answers and after, and takes job.screenshot mid-answer. Prints what it saw as JSON:
-// {turns: [{question, answer, intent?, weightsWhileSpeaking, weightsAfter, mouthMax, heard?}],
-// transcript, errors, pageErrors}.
+// {turns: [{question, lines, intent, spoke, weightsWhileSpeaking, mouthMax, weightsAfter,
+// stateAfter}], greeting, transcript, errors, pageErrors, face: where the face is in the
+// screenshot}.
 import { readFile } from 'node:fs/promises';
 import puppeteer from 'puppeteer-core';
 
@@ -23,6 +25,7 @@ try {
   await page.setViewport({ width: job.width ?? 1100, height: job.height ?? 700 });
   await page.goto(job.url, { waitUntil: 'load' });
   await page.waitForFunction('window.liveHelp && window.liveHelp.loaded', { timeout: 120000 });
+  if (job.language) await page.click(`#languages button[data-language="${job.language}"]`);
   await page.click('#start');
   const answered = (n) => `window.liveHelp.live.lastAnswerEnd && window.liveHelp.live.lastAnswerEnd.answer >= ${n}`;
   // The greeting: spoken to its end.
@@ -68,6 +71,7 @@ try {
     await page.waitForFunction('window.liveHelp.live.state === "speaking"', { timeout: 60000, polling: 20 });
     await new Promise((r) => setTimeout(r, 700));
     await page.screenshot({ path: job.screenshot });
+    out.face = await page.evaluate(() => window.liveHelp.facePoint());
   }
   out.transcript = await page.evaluate(() => window.liveHelp.live.transcript);
   out.errors = await page.evaluate(() => window.liveHelp.live.errors);

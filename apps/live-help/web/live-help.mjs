@@ -45,23 +45,36 @@ async function loadAvatar(url) {
   });
   for (const [name, node] of avatar.nodes) avatar.rest.set(name, { q: node.quaternion.clone(), p: node.position.clone() });
   avatar.targetCount = avatar.morphMeshes[0]?.morphTargetInfluences.length ?? 0;
-  // A bust view: the head and shoulders, from the front, a little below the eyes.
+  // From the top of the head to the hips, from the front: the face large enough to read the
+  // lips, the hands seen when they gesture in front of the body.
   gltf.scene.updateMatrixWorld(true);
   const head = avatar.nodes.get('Head');
   const at = head ? head.getWorldPosition(new THREE.Vector3()) : new THREE.Vector3(0, 1.6, 0);
-  const target = at.clone().add(new THREE.Vector3(0, -0.02, 0));
-  camera.position.copy(target).add(new THREE.Vector3(0, 0.03, 1.25));
-  camera.lookAt(target);
+  avatar.head = at;
   avatar.loaded = true;
+  frameCamera();
 }
 
+// A tall stage shows the avatar to the hips; a wide one (a phone's, above the transcript) comes
+// closer, to the chest, so the face stays large enough to read.
+function frameCamera() {
+  if (!avatar.head) return;
+  const wide = camera.aspect > 1.1;
+  const target = avatar.head.clone().add(new THREE.Vector3(0, wide ? -0.09 : -0.16, 0));
+  camera.position.copy(target).add(new THREE.Vector3(0, 0.04, wide ? 1.35 : 2.05));
+  camera.lookAt(target);
+}
+
+let size = [0, 0];
 function resize() {
   const w = canvas.clientWidth, h = canvas.clientHeight;
-  if (!w || !h) return;
+  if (!w || !h || (w === size[0] && h === size[1])) return;
+  size = [w, h];
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.setSize(w, h, false);
   camera.aspect = w / h;
   camera.updateProjectionMatrix();
+  frameCamera();
 }
 window.addEventListener('resize', resize);
 
@@ -424,7 +437,16 @@ function start() {
 }
 $('start').addEventListener('click', start);
 
-window.liveHelp = { start, live, ask, startRecording, stopRecording, audioTime: heardTime, avatar,
+// Where the face is on the page (CSS pixels): the head joint, a little above, projected.
+function facePoint() {
+  const head = avatar.nodes.get('Head');
+  if (!head) return null;
+  const p = head.getWorldPosition(new THREE.Vector3()).add(new THREE.Vector3(0, 0.06, 0.08)).project(camera);
+  const r = canvas.getBoundingClientRect();
+  return { x: r.left + (p.x + 1) / 2 * r.width, y: r.top + (1 - p.y) / 2 * r.height };
+}
+
+window.liveHelp = { start, facePoint, live, ask, startRecording, stopRecording, audioTime: heardTime, avatar,
                     get loaded() { return avatar.loaded && Object.keys(live.behaviours).length === 3; } };
 connect();
 requestAnimationFrame(frame);
