@@ -174,13 +174,13 @@ void VisitorSession::onBinary(const QByteArray& message) {
           const QString text = QString::fromStdString(*heard);
           self->sendJson(json({{"type", "heard"}, {"text", text}}));
           if (text.trimmed().isEmpty()) return self->sendError("recognition", "no words were heard; try again or type the question");
-          self->respond(text, text);
+          self->respond(text);
         },
         Qt::QueuedConnection);
   });
 }
 
-void VisitorSession::respond(const QString& utterance, const QString&) {
+void VisitorSession::respond(const QString& utterance) {
   interrupt();
   perform(conversation_.respond(utterance.toStdString()));
 }

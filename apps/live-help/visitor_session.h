@@ -48,7 +48,7 @@ class VisitorSession : public QObject {
  private:
   void onText(const QString& message);
   void onBinary(const QByteArray& message);
-  void respond(const QString& utterance, const QString& heard = {});
+  void respond(const QString& utterance);
   void perform(const dialogue::Turn& turn);
   void interrupt();
   bool withinRate();

@@ -170,7 +170,7 @@ function heardTime() {
 
 const live = { connected: false, language: 'en', state: 'connecting', answer: 0, speaking: [], behaviours: {}, transcript: [],
                weightSum: 0, mouth: 0, packets: 0, sentencesPlayed: 0, errors: [], voice: false, lastAnswerEnd: null, welcome: null };
-let targetIndex = new Map(), jawTargets = [];
+let jawTargets = [];
 let scheduledUntil = 0;
 let chain = Promise.resolve();
 
@@ -294,7 +294,6 @@ function connect() {
     if (m.type === 'welcome') {
       live.welcome = m;
       live.voice = m.voice;
-      targetIndex = new Map(m.targets.map((n, i) => [n, i]));
       jawTargets = m.targets.flatMap((n, i) => (/^avatara_channel_jaw/.test(n) ? [i] : []));
       ui.name.textContent = m.names[live.language] ?? 'Live help';
       updateLanguageUi();
