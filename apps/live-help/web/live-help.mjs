@@ -60,8 +60,11 @@ async function loadAvatar(url) {
 function frameCamera() {
   if (!avatar.head) return;
   const wide = camera.aspect > 1.1;
+  // Far enough that a gesture's hands, about 45 cm to the side, stay in a narrow stage's view.
+  const halfWidth = Math.tan(THREE.MathUtils.degToRad(camera.fov / 2)) * camera.aspect;
+  const distance = wide ? 1.35 : Math.min(2.8, Math.max(2.05, 0.45 / halfWidth));
   const target = avatar.head.clone().add(new THREE.Vector3(0, wide ? -0.09 : -0.16, 0));
-  camera.position.copy(target).add(new THREE.Vector3(0, 0.04, wide ? 1.35 : 2.05));
+  camera.position.copy(target).add(new THREE.Vector3(0, 0.04, distance));
   camera.lookAt(target);
 }
 
