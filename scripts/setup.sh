@@ -41,6 +41,8 @@ packages=(
   # the live-help service: Qt's HTTP server and WebSockets; a font with Chinese characters for
   # the page as Chromium shows it (its screenshots, Mandarin answers in the transcript)
   qt6-httpserver-dev qt6-websockets-dev fonts-wqy-microhei
+  # the live-help page is checked in Firefox too (its ESR, driven by puppeteer-core over BiDi)
+  firefox-esr
 )
 
 # One dpkg query for all packages; a package dpkg has never heard of prints nothing.

@@ -7,7 +7,8 @@
 // static files; many visitors at once, each in their own conversation; in the browser, the
 // answer in the transcript, the face's morph weights moving while the sound plays and resting
 // after, a screenshot of the face, and a spoken question (made with espeak-ng, played through
-// Chromium's fake microphone into the page's own recording path) recognised as its intent.
+// Chromium's fake microphone into the page's own recording path) recognised as its intent; and
+// the page in Firefox.
 #include <QtTest>
 
 #include <QImage>
@@ -467,6 +468,35 @@ class LiveHelpTest : public QObject {
     // And the transcript beside it is the page's light panel.
     const QColor panel = image.pixelColor(image.width() - 4, 4);
     QVERIFY2(panel.lightness() > 200, qPrintable(panel.name()));
+  }
+
+  // The same page in Firefox (Debian's firefox-esr over WebDriver BiDi, in Xvfb for its WebGL):
+  // the answer in the transcript, the face moving while it speaks and resting after. This
+  // machine has no sound card, so Firefox's audio does not run and the page speaks silently on
+  // its own clock — the path a visitor without sound takes.
+  void thePageWorksInFirefox() {
+    const QJsonObject job{{"url", QString("http://127.0.0.1:%1/").arg(port_)},
+                          {"browser", "firefox"},
+                          {"questions", QJsonArray{QJsonObject{{"type", "How many books can I borrow?"}}}}};
+    const QString jobFile = scratch_.filePath("firefox.json");
+    QFile f(jobFile);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(QJsonDocument(job).toJson());
+    f.close();
+    QProcess node;
+    node.setWorkingDirectory(QString::fromStdString(test::sourcePath("tests/web")));
+    node.start("xvfb-run", {"-a", "-s", "-screen 0 1280x800x24", "node", "live-help.mjs", jobFile});
+    QVERIFY(node.waitForFinished(240000));
+    const QByteArray out = node.readAllStandardOutput();
+    QVERIFY2(node.exitCode() == 0, (out + node.readAllStandardError()).constData());
+    const QJsonObject seen = QJsonDocument::fromJson(out).object();
+    QVERIFY2(seen["pageErrors"].toArray().isEmpty(), QJsonDocument(seen["pageErrors"].toArray()).toJson().constData());
+    const QJsonObject turn = seen["turns"].toArray()[0].toObject();
+    QCOMPARE(turn["intent"].toString(), QString("borrow"));
+    QVERIFY(turn["lines"].toArray().last().toObject()["text"].toString().contains("twenty items"));
+    QVERIFY(turn["spoke"].toBool());
+    QVERIFY(turn["mouthMax"].toDouble() > 0.1);
+    QVERIFY(turn["weightsAfter"].toDouble() < 0.25 * turn["weightsWhileSpeaking"].toDouble());
   }
 };
 

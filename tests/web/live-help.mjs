@@ -15,7 +15,16 @@ const args = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swifts
               '--autoplay-policy=no-user-gesture-required', '--disable-background-networking', '--disable-component-update',
               '--no-first-run', '--disable-sync', '--use-fake-ui-for-media-stream', '--use-fake-device-for-media-stream'];
 if (job.microphone) args.push(`--use-file-for-fake-audio-capture=${job.microphone}`);
-const browser = await puppeteer.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', headless: true, args });
+// Firefox (Debian's firefox-esr, over WebDriver BiDi) when job.browser is "firefox": typed
+// questions only, its fake microphone plays a tone rather than a file.
+const browser = job.browser === 'firefox'
+  ? await puppeteer.launch({ browser: 'firefox', executablePath: process.env.FIREFOX ?? '/usr/bin/firefox-esr', headless: !process.env.DISPLAY,
+                             extraPrefsFirefox: { 'media.autoplay.default': 0, 'media.autoplay.blocking_policy': 0,
+                                                  'webgl.force-enabled': true, 'media.navigator.permission.disabled': true,
+                                                  'media.navigator.streams.fake': true,
+                                                  // no sound card here: a null audio device that still keeps time
+                                                  'media.cubeb.force_null_context': true } })
+  : await puppeteer.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', headless: true, args });
 const out = { turns: [], pageErrors: [] };
 let failed = false;
 try {

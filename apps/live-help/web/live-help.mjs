@@ -164,15 +164,19 @@ function applyPose(pose) {
 
 // ---- sound and the speaking queue ---------------------------------------------------------
 const audio = new AudioContext();
-// The context time being heard at the speakers now (what the lips must match).
+// The context time being heard at the speakers now (what the lips must match). A browser whose
+// audio does not run (no output device, or sound not yet allowed) plays the answers silently on
+// the page's own clock, so the avatar still speaks visibly.
+const sounding = () => audio.state === 'running';
 function heardTime() {
+  if (!sounding()) return performance.now() / 1000;
   const ts = audio.getOutputTimestamp ? audio.getOutputTimestamp() : null;
   if (ts && ts.contextTime > 0 && ts.performanceTime > 0) return ts.contextTime + (performance.now() - ts.performanceTime) / 1000;
   return audio.currentTime - (audio.outputLatency || audio.baseLatency || 0);
 }
 
 const live = { connected: false, language: 'en', state: 'connecting', answer: 0, speaking: [], behaviours: {}, transcript: [],
-               weightSum: 0, mouth: 0, packets: 0, sentencesPlayed: 0, errors: [], voice: false, lastAnswerEnd: null, welcome: null };
+               weightSum: 0, mouth: 0, packets: 0, silent: false, sentencesPlayed: 0, errors: [], voice: false, lastAnswerEnd: null, welcome: null };
 let jawTargets = [];
 let scheduledUntil = 0;
 let chain = Promise.resolve();
@@ -188,20 +192,22 @@ function enqueueSentence(clip) {
   chain = chain.then(async () => {
     if (clip.header.answer !== live.answer) return;
     const sentence = { clip, startAt: 0, endAt: 0, source: null };
-    if (clip.wav) {
+    const now = () => (sounding() ? audio.currentTime : heardTime());
+    if (clip.wav && sounding()) {
       const buffer = await audio.decodeAudioData(clip.wav.slice(0));
       if (clip.header.answer !== live.answer) return;
       const source = audio.createBufferSource();
       source.buffer = buffer;
       source.connect(audio.destination);
-      sentence.startAt = Math.max(audio.currentTime + 0.03, scheduledUntil);
+      sentence.startAt = Math.max(now() + 0.03, scheduledUntil);
       source.start(sentence.startAt);
       sentence.source = source;
       sentence.endAt = sentence.startAt + Math.max(buffer.duration, clip.duration);
     } else {
-      sentence.startAt = Math.max(audio.currentTime + 0.03, scheduledUntil);
+      sentence.startAt = Math.max(now() + 0.03, scheduledUntil);
       sentence.endAt = sentence.startAt + clip.duration;
     }
+    live.silent = !sounding();
     scheduledUntil = sentence.endAt;
     live.speaking.push(sentence);
   });
