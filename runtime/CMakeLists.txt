@@ -17,6 +17,7 @@ avatara_add_library(avatara_runtime
   geometry/triangle_bvh.cpp
   geometry/weld.cpp
   body/biped.cpp
+  physics/mass_spring.cpp
   body/bvh.cpp
   body/clip.cpp
   body/keyframe_clip.cpp
