@@ -14,6 +14,7 @@ avatara_add_library(avatara_runtime
   geometry/cone_volume.cpp
   geometry/mesh.cpp
   geometry/shell.cpp
+  geometry/hair.cpp
   geometry/triangle_bvh.cpp
   geometry/weld.cpp
   body/biped.cpp
@@ -83,6 +84,7 @@ avatara_add_library(avatara_runtime
   motion/splice_placement.cpp
   motion/splice_timeline.cpp
   motion/splicer.cpp
+  player/accessory_dynamics.cpp
   player/avatar_evaluator.cpp
   player/blinks.cpp
   player/body_language.cpp

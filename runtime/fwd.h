@@ -5,6 +5,7 @@
 
 namespace avatara::model {
 struct Avatar;
+struct DynamicMesh;
 struct AvatarFrame;
 struct MeshFrame;
 struct Material;

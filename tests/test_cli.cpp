@@ -53,7 +53,7 @@ class TestCli : public QObject {
     const QJsonObject root = doc.object();
     QCOMPARE(root["units"].toString(), QString("metre"));
     QVERIFY(root["vertices"].toInt() > 13380 + 1064);  // skin, eyes and the mouth's accessories
-    QCOMPARE(root["parts"].toArray().size(), 3);
+    QCOMPARE(root["parts"].toArray().size(), 4);  // body, head, hair, mouth
     QJsonObject skin;
     for (const auto part : root["parts"].toArray())
       for (const auto mesh : part.toObject()["meshes"].toArray())
@@ -62,12 +62,13 @@ class TestCli : public QObject {
     QCOMPARE(skin["sourceFaces"].toInt(), 13378);
     QVERIFY(root["landmarks"].toArray().size() >= 4);
     const QJsonArray size = root["bounds"].toObject()["size"].toArray();
-    QVERIFY(std::abs(size[1].toDouble() - 1.66) < 0.01);
-    // What deforms each part: the head's muscle face, the body's skin.
+    QVERIFY(size[1].toDouble() > 1.65 && size[1].toDouble() < 1.68);  // 1.66 m, and the hair on the crown
+    // What deforms each part: the head's muscle face, the body's skin, the hair's springs.
     std::map<QString, QJsonObject> deformers;
     for (const auto part : root["parts"].toArray())
       for (const auto d : part.toObject()["deformers"].toArray()) deformers[part.toObject()["name"].toString() + "/" + d.toObject()["kind"].toString()] = d.toObject();
-    QVERIFY(deformers.count("head/muscles") && deformers.count("body/skin"));
+    QVERIFY(deformers.count("head/muscles") && deformers.count("body/skin") && deformers.count("hair/mass-spring"));
+    QVERIFY(deformers["hair/mass-spring"]["static"].toInt() > 0);
     QVERIFY(deformers["head/muscles"]["channels"].toInt() >= 30);
     QCOMPARE(deformers["body/skin"]["joints"].toInt(), 65);
     // Floats as the floats they are: 0.5258, not 0.5257999897.

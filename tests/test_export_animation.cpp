@@ -6,6 +6,8 @@
 // TalkingHead JSON) are the schedule's, on the animation's clock.
 #include <QtTest>
 
+#include <set>
+
 #include <cmath>
 #include <map>
 
@@ -234,6 +236,9 @@ class TestExportAnimation : public QObject {
     model::AvatarFrame frame = model::restFrame(avatar);
     for (std::size_t m = 0; m < frame.meshes.size(); ++m) frameMeshOf[avatar.meshAt(m)->id] = m;
     frameMeshOf["Head"] = frameMeshOf["Body"] = frameMeshOf.at(avatar.rig()->mesh);
+    std::set<std::string> dynamic;
+    for (const model::Part& part : avatar.parts)
+      for (const model::DynamicMesh& d : part.motion.dynamics) dynamic.insert(d.mesh);
     std::map<std::string, std::vector<std::vector<std::uint32_t>>> sources;
     for (const tinygltf::Mesh& mesh : model_.meshes) {
       const std::size_t m = frameMeshOf.at(mesh.name);
@@ -256,6 +261,9 @@ class TestExportAnimation : public QObject {
       performance_->evaluate(performance_->timeOfFrame(f, sampled_.fps), frame);
       linear_->evaluate(linear_->timeOfFrame(f, sampled_.fps), linearFrame);
       for (const auto& [name, positions] : posed) {
+        // Hair and cloth are simulated by Avatara; the file carries them rigidly with the head
+        // (a glTF player simulates nothing), so they are not compared.
+        if (dynamic.count(name)) continue;
         const std::size_t m = frameMeshOf.at(name);
         const auto distance = [&](const model::AvatarFrame& to) {
           double worst = 0.0;

@@ -71,7 +71,7 @@ class PhysicsTest : public QObject {
     for (int f = 0; f < 120; ++f) {
       const float t = float(f) / 30.0f;
       targets[0] = {0.1f * std::sin(3.0f * t), 0.05f * std::cos(2.0f * t), 0.02f * t};
-      s.setStaticTargets(targets);
+      s.setTargets(targets);
       s.step(1.0 / 30.0, {});
       QVERIFY(glm::distance(s.positions()[0], targets[0]) < 1e-6f);
     }
@@ -145,7 +145,7 @@ class PhysicsTest : public QObject {
     QCOMPARE(s.substepsRun(), ran);  // asleep: nothing computed
     std::vector<glm::vec3> targets(s.size());
     targets[0] = {0.05f, 0.0f, 0.0f};
-    s.setStaticTargets(targets);
+    s.setTargets(targets);
     QVERIFY(!s.asleep());
     s.step(1.0 / 30.0, {});
     QVERIFY(s.substepsRun() > ran);

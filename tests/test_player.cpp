@@ -16,6 +16,7 @@
 #include "runtime/model/avatar_frame.h"
 #include "runtime/player/avatar_evaluator.h"
 #include "runtime/player/performance_metrics.h"
+#include "runtime/physics/mass_spring.h"
 #include "runtime/player/performance_player.h"
 #include "test_support.h"
 
@@ -353,6 +354,63 @@ class TestPlayer : public QObject {
     // Back where it was once the movement ends.
     const glm::mat3 after(headAt("turn-left", 1.6));
     QVERIFY(glm::length(after * forward - rest * forward) < 1e-4f);
+  }
+
+  // The hair (issue 16): its static roots exactly where the head carries them, its ends swinging
+  // behind a shake and settling, never inside the head's or neck's capsules, the same motion for
+  // the same schedule.
+  void theHairSwingsFromItsRootsAndStaysOutOfTheHead() {
+    pipeline::Schedule s;
+    s.duration = 4.0;
+    s.head.push_back({"shake", 0.3, 0.5, 1.3, 1.5f, 3});
+    s.head.push_back({"nod", 2.0, 2.2, 2.8, 1.5f, 2});
+    QString failure;  // the first thing wrong, checked after each run (QVERIFY returns from a lambda)
+    const auto run = [&](std::vector<std::vector<glm::vec3>>& tips, double& lag) {
+      player::PerformancePlayer player(*avatar_, &*face_, s, {.life = false});
+      model::AvatarFrame frame = model::restFrame(*avatar_);
+      const std::size_t hair = *avatar_->meshIndex("hair");
+      const model::DynamicMesh& d = avatar_->findPart("hair")->motion.dynamics.front();
+      lag = 0.0;
+      for (int f = 0; f <= 30 * 4; ++f) {
+        const double t = f / 30.0;
+        player.evaluate(t, frame);
+        const player::AccessoryDynamics& dynamics = player.dynamics();
+        const physics::MassSpring& system = dynamics.system(0);
+        // Where the head carries each particle rigidly: the rest particle by the head's skinning.
+        const std::size_t head = *avatar_->rig()->skeleton.find("head");
+        const glm::mat4 carry = player.joints()[head] * avatar_->rig()->inverseBind[head];
+        for (std::size_t i = 0; i < d.particles.size(); ++i) {
+          const glm::vec3 carried(carry * glm::vec4(d.particles[i], 1.0f));
+          const float off = glm::distance(system.positions()[i], carried);
+          if (d.isStatic[i] && off >= 1e-5f && failure.isEmpty()) failure = QString("a root %1 mm off at %2 s").arg(off * 1000.0f).arg(t);
+          if (!d.isStatic[i]) lag = std::max(lag, double(off));
+          if (!d.isStatic[i])
+            for (const physics::Capsule& c : dynamics.colliders()) {
+              const glm::vec3 ab = c.b - c.a;
+              const float k = glm::dot(ab, ab) > 0 ? std::clamp(glm::dot(system.positions()[i] - c.a, ab) / glm::dot(ab, ab), 0.0f, 1.0f) : 0.0f;
+              if (glm::distance(system.positions()[i], c.a + k * ab) < c.radius - 1e-4f && failure.isEmpty())
+                failure = QString("a particle inside a capsule at %1 s").arg(t);
+            }
+        }
+        // The frame's hair mesh follows the particles: a tip's two vertices straddle its particle.
+        const std::size_t tipVertex = frame.meshes[hair].positions.size() - 1;
+        const glm::vec3 middle = 0.5f * (frame.meshes[hair].positions[tipVertex] + frame.meshes[hair].positions[tipVertex - 1]);
+        if (glm::distance(middle, system.positions().back()) > 1e-4f && failure.isEmpty()) failure = QString("the mesh left its strand at %1 s").arg(t);
+        tips.push_back({system.positions().begin(), system.positions().end()});
+      }
+    };
+    std::vector<std::vector<glm::vec3>> first, second;
+    double lag = 0.0, again = 0.0;
+    run(first, lag);
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    run(second, again);
+    // The ends lag behind the head's turns (a shake's 1.5 × its usual 21°), by centimetres.
+    QVERIFY2(lag > 0.005 && lag < 0.08, qPrintable(QString("%1 mm").arg(lag * 1000.0)));
+    QVERIFY(first == second);  // deterministic
+    // Settled again a second after the nod: the last frame's particles barely move.
+    double still = 0.0;
+    for (std::size_t i = 0; i < first.back().size(); ++i) still = std::max(still, double(glm::distance(first.back()[i], first[first.size() - 2][i])));
+    QVERIFY2(still < 0.001, qPrintable(QString("%1 mm a frame").arg(still * 1000.0)));
   }
 
   void theEyesTurnInTheirSockets() {

@@ -161,7 +161,10 @@ class TestRender : public QObject {
     model::RegionShape box;
     box.a = corner - glm::vec3(0.004f), box.b = corner + glm::vec3(0.004f), box.falloff = 0.001f;
     addRegion("test_box", box);
-    QCOMPARE(int(render::fragmentPaint(avatar, *avatar.findMesh(skinMesh)).regions.size()), 6);
+    // The sample's own painted regions of the skin (lips, mouth, brows, scalp) and these two.
+    int painted = 0;
+    for (const model::Part& part : avatar_.parts) painted += int(part.render.paintedRegions.size());
+    QCOMPARE(int(render::fragmentPaint(avatar, *avatar.findMesh(skinMesh)).regions.size()), painted + 2);
 
     render::Camera camera;
     const render::Image before = renderView(render::CameraPreset::Face, model::restFrame(avatar_), &camera);
@@ -233,7 +236,8 @@ class TestRender : public QObject {
       }
     QVERIFY(either > kSize * kSize / 8);
     const double iou = double(both) / double(either);
-    QVERIFY2(iou > 0.97, qPrintable(QString("silhouette mirror IoU %1").arg(iou)));
+    // The hair's strands are grown at random, so its outline is a little uneven side to side.
+    QVERIFY2(iou > 0.96, qPrintable(QString("silhouette mirror IoU %1").arg(iou)));
   }
 
   void bodyViewFitsTheWholeFigure() {

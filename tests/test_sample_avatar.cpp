@@ -48,12 +48,19 @@ class TestSampleAvatar : public QObject {
     QVERIFY(shirt && trousers);
     QCOMPARE(shirt->material, std::string("shirt"));
     QVERIFY(shirt->mesh.vertexCount() > 1000 && trousers->mesh.vertexCount() > 1000);
-    QCOMPARE(avatar_.vertexCount(), std::size_t(13380 + 1064) + accessories + shirt->mesh.vertexCount() + trousers->mesh.vertexCount());
+    // The hair: ribbons grown from the scalp, two vertices a point of every strand.
+    const model::MeshInstance* hair = avatar_.findMesh("hair");
+    QVERIFY(hair);
+    QCOMPARE(hair->mesh.vertexCount(), std::size_t(1500 * 6 * 2));
+    QCOMPARE(avatar_.vertexCount(),
+             std::size_t(13380 + 1064) + accessories + shirt->mesh.vertexCount() + trousers->mesh.vertexCount() + hair->mesh.vertexCount());
   }
 
   void aStandingAdultInMetres() {
     const geometry::Aabb box = avatar_.bounds();
-    QVERIFY(std::abs(box.size().y - 1.66f) < 0.01f);  // 1.66 m tall, Y up
+    const geometry::Aabb body = avatar_.findMesh("skin")->mesh.bounds();
+    QVERIFY(std::abs(body.size().y - 1.66f) < 0.01f);  // 1.66 m tall, Y up
+    QVERIFY(box.max.y - body.max.y < 0.02f);            // the hair lies close on the crown
     QVERIFY(box.min.y > -0.01f && box.min.y < 0.01f);  // standing on the floor
     QVERIFY(std::abs(box.center().x) < 0.01f);         // centred left-right
   }
@@ -101,7 +108,7 @@ class TestSampleAvatar : public QObject {
 
   void restFrameIsTheRestMesh() {
     const model::AvatarFrame frame = model::restFrame(avatar_);
-    QCOMPARE(frame.meshes.size(), std::size_t(7));  // skin, trousers, shirt, eyes, upper and lower teeth, tongue
+    QCOMPARE(frame.meshes.size(), std::size_t(8));  // skin, trousers, shirt, hair, eyes, upper and lower teeth, tongue
     QCOMPARE(frame.meshes[0].positions, avatar_.findMesh("skin")->mesh.positions);
   }
 

@@ -16,6 +16,7 @@
 #include "runtime/geometry/mesh.h"
 #include "runtime/model/material.h"
 #include "runtime/model/region.h"
+#include "runtime/physics/mass_spring.h"
 #include "runtime/speech/reading_files.h"
 #include "runtime/fwd.h"
 
@@ -54,8 +55,22 @@ struct FaceFiles {
   bool empty() const { return muscles.empty(); }
 };
 
+// A mesh moved by the mass-spring model (runtime/physics): hair or cloth, its static section
+// carried by the skeleton (its <attach> joint), the rest simulated. Each vertex follows a
+// particle (a ribbon's two edges follow its strand's centre line), keeping its offset from it as
+// the skeleton carries both.
+struct DynamicMesh {
+  std::string mesh;
+  std::vector<std::uint32_t> particleOf;  // per vertex of the mesh
+  std::vector<glm::vec3> particles;       // rest positions
+  std::vector<bool> isStatic;             // per particle
+  std::vector<physics::Spring> springs;
+  physics::MassSpringParameters parameters;
+};
+
 struct MotionModel {
   FaceFiles face;
+  std::vector<DynamicMesh> dynamics;
   std::shared_ptr<const body::Rig> rig;   // the body's skeleton and skin weights
   std::map<std::string, std::filesystem::path> phonemeMaps;     // language → phoneme-to-viseme map
   std::map<std::string, std::filesystem::path> recognizerPhonemeMaps;  // language → the same for a recogniser's phones

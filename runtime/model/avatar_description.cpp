@@ -10,6 +10,7 @@
 #include "runtime/core/xml_file.h"
 #include "runtime/body/biped.h"
 #include "runtime/body/rig.h"
+#include "runtime/geometry/hair.h"
 #include "runtime/geometry/shell.h"
 #include "runtime/io/mesh_importer.h"
 #include "runtime/io/native_scene.h"
@@ -69,7 +70,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "garment", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules", "reading", "viseme-classifier"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "garment", "hair", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules", "reading", "viseme-classifier"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -130,6 +131,13 @@ class DescriptionReader {
       for (xml_node garmentNode : partNode.children("garment")) {
         AVATARA_TRY(garment, readGarment(garmentNode));
         avatar_.parts.back().geometry.meshes.push_back(std::move(garment));
+      }
+      // Hair grows from a region of a mesh read before it (the scalp of the skin).
+      for (xml_node hairNode : partNode.children("hair")) {
+        DynamicMesh dynamics;
+        AVATARA_TRY(hair, readHair(hairNode, dynamics));
+        avatar_.parts.back().geometry.meshes.push_back(std::move(hair));
+        avatar_.parts.back().motion.dynamics.push_back(std::move(dynamics));
       }
     }
     if (avatar_.parts.empty()) return xml_.error(root, "an avatar needs at least one <part>");
@@ -354,6 +362,74 @@ class DescriptionReader {
     instance.source = mesh->source;
     instance.mesh = std::move(shell.mesh);
     instance.mesh.name = id;
+    instance.material = material;
+    return instance;
+  }
+
+  // <hair id mesh material strands segments length width droop seed static damping bending>
+  // with region shapes: strands grown from the region of `mesh` (geometry/hair.h), the part of
+  // each strand nearer the root than `static` (a share of its length) carried rigidly, the rest
+  // simulated (runtime/physics).
+  Result<MeshInstance> readHair(xml_node node, DynamicMesh& dynamics) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material", "strands", "segments", "length", "width", "droop", "seed",
+                                              "static", "damping", "bending", "shape"}));
+    AVATARA_TRY(id, xml_.text(node, "id"));
+    if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
+    AVATARA_TRY(meshId, xml_.text(node, "mesh"));
+    const MeshInstance* mesh = avatar_.findMesh(meshId);
+    if (!mesh) return xml_.error(node, "no mesh with id '" + meshId + "' (hair grows from a mesh given before it)");
+    AVATARA_TRY(material, xml_.text(node, "material"));
+    if (!avatar_.findMaterial(material)) return xml_.error(node, "no material with id '" + material + "' in <materials>");
+    geometry::HairStyle style;
+    AVATARA_TRY(strands, xml_.number(node, "strands", 1.0, 20000.0, float(style.strands)));
+    AVATARA_TRY(segments, xml_.number(node, "segments", 1.0, 32.0, float(style.segments)));
+    AVATARA_TRY(length, xml_.number(node, "length", 0.005, 1.5, style.length));
+    AVATARA_TRY(width, xml_.number(node, "width", 0.0005, 0.05, style.width));
+    AVATARA_TRY(droop, xml_.number(node, "droop", 0.0, 1.0, style.droop));
+    AVATARA_TRY(seed, xml_.number(node, "seed", 0.0, 1e9, float(style.seed)));
+    AVATARA_TRY(staticShare, xml_.number(node, "static", 0.0, 1.0, 0.2f));
+    AVATARA_TRY(damping, xml_.number(node, "damping", 0.0, 0.5, dynamics.parameters.damping));
+    AVATARA_TRY(bending, xml_.number(node, "bending", 0.0, 1.0, dynamics.parameters.bendingCompliance));
+    AVATARA_TRY(shape, xml_.number(node, "shape", -1.0, 1.0, 1e-4f));
+    style.strands = int(strands), style.segments = int(segments), style.length = length, style.width = width;
+    style.droop = droop, style.seed = std::uint32_t(seed);
+    AVATARA_TRY(definition, readRegionDefinition(xml_, node, mesh->mesh.vertexCount()));
+    const Region scalp = selectRegion(definition, mesh->mesh.positions, mesh->mesh.normals);
+    std::vector<float> weights(mesh->mesh.vertexCount(), 0.0f);
+    for (std::size_t i = 0; i < scalp.vertices.size(); ++i) weights[scalp.vertices[i]] = scalp.weights[i];
+    geometry::Hair hair = geometry::growHair(mesh->mesh, weights, style);
+    if (hair.mesh.triangles.empty()) return xml_.error(node, "its region covers no triangle of mesh '" + meshId + "' to grow from");
+    hair.mesh.name = id;
+    // The strands' centre lines are simulated: a particle between each ribbon's two vertices,
+    // springs along the strand and over every other point; at least the root is static,
+    // whatever `static` says: a strand hangs from something.
+    dynamics.mesh = id;
+    const int points = style.segments + 1;
+    for (std::size_t v = 0; v + 1 < hair.along.size(); v += 2) {
+      const auto particle = std::uint32_t(dynamics.particles.size());
+      dynamics.particles.push_back(0.5f * (hair.mesh.positions[v] + hair.mesh.positions[v + 1]));
+      dynamics.particleOf.push_back(particle);
+      dynamics.particleOf.push_back(particle);
+      dynamics.isStatic.push_back(hair.along[v] <= staticShare + 1e-6f || hair.along[v] == 0.0f);
+      const int index = int(particle) % points;
+      const auto spring = [&](std::uint32_t back, physics::SpringKind kind) {
+        dynamics.springs.push_back({particle - back, particle, glm::distance(dynamics.particles[particle - back], dynamics.particles[particle]), kind});
+      };
+      if (index >= 1) spring(1, physics::SpringKind::Structural);
+      if (index >= 2) spring(2, physics::SpringKind::Bending);
+    }
+    dynamics.parameters.damping = damping;
+    dynamics.parameters.bendingCompliance = bending;
+    dynamics.parameters.shapeCompliance = shape;
+    // Short hair held to its shape needs neither a fine substep nor many passes.
+    dynamics.parameters.substep = 1.0f / 120.0f;
+    dynamics.parameters.iterations = 4;
+    // Gravity in the avatar's units.
+    dynamics.parameters.gravity = glm::vec3(0.0f, -9.81f, 0.0f) / std::max(avatar_.metresPerUnit, 1e-6f);
+    MeshInstance instance;
+    instance.id = id;
+    instance.source = mesh->source;
+    instance.mesh = std::move(hair.mesh);
     instance.material = material;
     return instance;
   }

@@ -1,5 +1,7 @@
 #include "runtime/model/avatar_report.h"
 
+#include <algorithm>
+
 #include <cstdio>
 
 #include <optional>
@@ -93,6 +95,11 @@ std::string avatarReportJson(const Avatar& avatar) {
     }
     if (d.skin)
       json.beginObject().key("kind").value("skin").key("mesh").value(d.skin->mesh).key("joints").value(d.skin->skeleton.size()).endObject();
+    for (const DynamicMesh& m : part.motion.dynamics) {
+      const auto fixed = std::count(m.isStatic.begin(), m.isStatic.end(), true);
+      json.beginObject().key("kind").value("mass-spring").key("mesh").value(m.mesh).key("particles").value(m.particles.size());
+      json.key("static").value(std::size_t(fixed)).key("springs").value(m.springs.size()).endObject();
+    }
     json.endArray().key("speech").beginObject();
     const auto files = [&](const char* name, const std::map<std::string, std::filesystem::path>& byLanguage) {
       json.key(name).beginObject();
@@ -168,6 +175,10 @@ std::string avatarReportText(const Avatar& avatar) {
     else if (!d.faceError.empty())
       out += "  muscles  cannot be read: " + d.faceError + "\n";
     if (d.skin) out += "  skin     " + d.skin->mesh + ", " + std::to_string(d.skin->skeleton.size()) + " joints\n";
+    for (const DynamicMesh& m : part.motion.dynamics)
+      out += "  physics  " + m.mesh + ": " + std::to_string(m.particles.size()) + " particles (" +
+             std::to_string(std::count(m.isStatic.begin(), m.isStatic.end(), true)) + " static), " + std::to_string(m.springs.size()) +
+             " springs\n";
     for (const auto& [language, file] : part.motion.phonemeMaps) out += "  speech   " + language + " phonemes " + file.string() + "\n";
     for (const auto& [language, file] : part.motion.behaviourRules) out += "  speech   " + language + " rules " + file.string() + "\n";
     for (const auto& [language, r] : part.motion.readings)

@@ -23,10 +23,11 @@ MassSpring::MassSpring(std::vector<glm::vec3> rest, std::vector<bool> isStatic, 
   lambda_.assign(springs_.size(), 0.0f);
 }
 
-void MassSpring::setStaticTargets(std::span<const glm::vec3> targets) {
+void MassSpring::setTargets(std::span<const glm::vec3> targets) {
   float moved = 0.0f;
-  for (std::uint32_t i : static_) {
-    if (i >= targets.size()) continue;
+  const bool goals = p_.shapeCompliance >= 0.0f;
+  for (std::uint32_t i = 0; i < position_.size() && i < targets.size(); ++i) {
+    if (inverseMass_[i] != 0.0f && !goals) continue;
     moved = std::max(moved, glm::distance(targets[i], staticFrom_[i]));
     staticTo_[i] = targets[i];
   }
@@ -96,9 +97,18 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
       position_[spring.i] += wi * push;
       position_[spring.j] -= wj * push;
     }
-    for (std::uint32_t i : dynamic_)
-      for (const Capsule& c : colliders) pushOutOfCapsule(position_[i], c, p_.collisionMargin);
+    if (p_.shapeCompliance >= 0.0f) {
+      // Toward the shape the skeleton carries (a zero-length spring to the target).
+      const float share = 1.0f / (1.0f + p_.shapeCompliance / h2);
+      for (std::uint32_t i : dynamic_) {
+        const glm::vec3 goal = staticFrom_[i] + (staticTo_[i] - staticFrom_[i]) * blend;
+        position_[i] += (goal - position_[i]) * (share / float(p_.iterations));
+      }
+    }
   }
+  // Collisions once a substep, after the springs (the last word: nothing ends a substep inside).
+  for (std::uint32_t i : dynamic_)
+    for (const Capsule& c : colliders) pushOutOfCapsule(position_[i], c, p_.collisionMargin);
   // Rest: every dynamic particle slower than sleepSpeed for sleepAfter seconds.
   float fastest = 0.0f;
   for (std::uint32_t i : dynamic_) fastest = std::max(fastest, glm::distance(position_[i], previous_[i]) / h);
@@ -128,6 +138,10 @@ double MassSpring::worstStretch() const {
 }
 
 bool pushOutOfCapsule(glm::vec3& p, const Capsule& c, float margin) {
+  // Far from the capsule's bounding box: not inside (most particles, most capsules).
+  const float limit0 = c.radius + margin;
+  const glm::vec3 lo = glm::min(c.a, c.b) - limit0, hi = glm::max(c.a, c.b) + limit0;
+  if (p.x < lo.x || p.y < lo.y || p.z < lo.z || p.x > hi.x || p.y > hi.y || p.z > hi.z) return false;
   const glm::vec3 ab = c.b - c.a;
   const float length2 = glm::dot(ab, ab);
   const float t = length2 > 0.0f ? std::clamp(glm::dot(p - c.a, ab) / length2, 0.0f, 1.0f) : 0.0f;

@@ -38,6 +38,10 @@ struct MassSpringParameters {
   float damping = 0.02f;          // share of the velocity lost per substep
   glm::vec3 gravity{0.0f, -9.81f, 0.0f};  // m/s², in the avatar's units per second² (scale by metresPerUnit⁻¹)
   float collisionMargin = 0.002f; // kept between a particle and a capsule's surface
+  // A dynamic particle's pull toward where the skeleton would carry it (its target), as the
+  // compliance of a spring of zero length: what keeps a hairstyle's shape while its ends swing.
+  // Negative: no pull (cloth that only hangs).
+  float shapeCompliance = -1.0f;
   float sleepSpeed = 1e-4f;       // below this (units/s) for sleepAfter seconds, the system sleeps
   float sleepAfter = 0.5f;
 };
@@ -48,9 +52,10 @@ class MassSpring {
   // `isStatic[i]`: particle i is placed, not simulated.
   MassSpring(std::vector<glm::vec3> rest, std::vector<bool> isStatic, std::vector<Spring> springs, MassSpringParameters parameters = {});
 
-  // Where the static particles are at the end of the next step (index by particle; dynamic ones
-  // are ignored). Until the first call they stay where they were.
-  void setStaticTargets(std::span<const glm::vec3> targets);
+  // Where the skeleton carries every particle at the end of the next step: the static ones are
+  // put there, the dynamic ones are pulled toward it if shapeCompliance says so. Until the first
+  // call they stay where they were.
+  void setTargets(std::span<const glm::vec3> targets);
   // Advances by `seconds` (whole substeps; the remainder is carried to the next call).
   void step(double seconds, std::span<const Capsule> colliders);
   // Back to `positions` at rest (velocities zero): a player that jumps in time starts afresh.

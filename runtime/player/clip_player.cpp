@@ -9,7 +9,7 @@
 namespace avatara::player {
 
 ClipPlayer::ClipPlayer(const model::Avatar& avatar, body::Clip clip)
-    : avatar_(&avatar), clip_(std::move(clip)), evaluator_(avatar, nullptr), pose_(clip_.jointCount), joints_(clip_.jointCount) {}
+    : avatar_(&avatar), clip_(std::move(clip)), evaluator_(avatar, nullptr), dynamics_(avatar), pose_(clip_.jointCount), joints_(clip_.jointCount) {}
 
 Result<ClipPlayer> ClipPlayer::create(const model::Avatar& avatar, const io::ImportedClip& source, const std::string& clipName,
                                       const body::MappingOverrides& overrides) {
@@ -45,6 +45,7 @@ void ClipPlayer::evaluate(double t, model::AvatarFrame& frame) {
   clip_.sample(float(t), pose_);
   body::poseBody(avatar_->rig()->skeleton, avatar_->rig()->shoulders, pose_, joints_);
   evaluator_.evaluate(nullptr, joints_, frame);
+  dynamics_.update(t, joints_, frame);
 }
 
 }  // namespace avatara::player

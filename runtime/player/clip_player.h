@@ -13,6 +13,7 @@
 #include "runtime/body/skeleton_mapping.h"
 #include "runtime/geometry/aabb.h"
 #include "runtime/io/clip_importer.h"
+#include "runtime/player/accessory_dynamics.h"
 #include "runtime/player/avatar_evaluator.h"
 #include "runtime/fwd.h"
 
@@ -47,6 +48,7 @@ class ClipPlayer {
   float scale_ = 1.0f;
   body::SkeletonReading reading_;
   AvatarEvaluator evaluator_;
+  AccessoryDynamics dynamics_;  // hair and cloth, simulated frame after frame
   std::vector<body::JointPose> pose_;
   std::vector<glm::mat4> joints_;
 };

@@ -15,6 +15,7 @@ PerformancePlayer::PerformancePlayer(const model::Avatar& avatar, const face::Fa
     : face_(face),
       channels_(std::move(schedule), face, avatar.rig()),
       evaluator_(avatar, face ? &face->rig : nullptr),
+      dynamics_(avatar),
       length_(std::max(channels_.schedule().duration, options.audioDuration) + options.tail) {
   if (face_) pose_ = face_->rig.neutral();
   // With the life layer the eyes converge on a listener about a metre ahead (1.6° each on the
@@ -52,6 +53,7 @@ void PerformancePlayer::evaluate(double t, model::AvatarFrame& frame) {
   gaze_ = channels_.gazeAt(t);
   evaluator_.setGaze(gaze_.yaw, gaze_.pitch);
   evaluator_.evaluate(face_ ? &pose_ : nullptr, joints_, frame);
+  dynamics_.update(t, joints_, frame);
 }
 
 }  // namespace avatara::player

@@ -11,6 +11,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "runtime/face/face_rig.h"
+#include "runtime/player/accessory_dynamics.h"
 #include "runtime/player/avatar_evaluator.h"
 #include "runtime/player/body_language.h"
 #include "runtime/player/schedule_player.h"
@@ -61,11 +62,14 @@ class PerformancePlayer {
   const pipeline::Schedule& schedule() const { return channels_.schedule(); }
   const std::vector<Blink>& blinks() const { return channels_.blinks(); }
   const Life& life() const { return channels_.life(); }
+  // The hair and cloth as the last evaluate() left them.
+  const AccessoryDynamics& dynamics() const { return dynamics_; }
 
  private:
   const face::FaceModel* face_;
   SchedulePlayer channels_;
   AvatarEvaluator evaluator_;
+  AccessoryDynamics dynamics_;  // hair and cloth, simulated frame after frame
   std::optional<BodyLanguage> body_;
   double length_ = 0.0;
   face::FacePose pose_;

@@ -18,6 +18,8 @@
     <material id="shirt" diffuse="0.34 0.45 0.58" specular="0.06 0.06 0.07" shininess="6" wrap="0.5"/>
     <material id="trousers" diffuse="0.17 0.18 0.21" specular="0.05 0.05 0.05" shininess="6" wrap="0.45"/>
     <material id="mouth-interior" diffuse="0.10 0.03 0.03" specular="0.0 0.0 0.0" shininess="4" wrap="0"/>
+    <!-- Hair: dark brown, a faint sheen along the strands, light wrapping through it. -->
+    <material id="hair" diffuse="0.09 0.055 0.035" specular="0.12 0.10 0.08" shininess="28" wrap="0.5"/>
   </materials>
 
   <part name="body" kind="body">
@@ -44,6 +46,7 @@
       <attach mesh="teeth_upper" joint="head"/>
       <attach mesh="teeth_lower" joint="head"/>
       <attach mesh="tongue" joint="head"/>
+      <attach mesh="hair" joint="head"/>
       <marker name="ankle_left" position="0.1879 0.0474 0.0341"/>
       <marker name="ankle_right" position="-0.1879 0.0474 0.0341"/>
       <marker name="chest" position="0.0000 1.2001 0.1061"/>
@@ -149,6 +152,22 @@
     <landmark name="lower_lid_right" mesh="skin" near="-0.0294 1.5486 0.1334"/>
     <landmark name="eye_center_left" position="0.0288 1.554 0.117"/>
     <landmark name="eye_center_right" position="-0.0288 1.554 0.117"/>
+  </part>
+
+  <!-- Short hair grown from the scalp (docs/avatar-description.md, <hair>): ribbons rooted
+       above a hairline running from the forehead down to the nape, falling under their weight;
+       the first fifth of each strand rides on the head, the rest swings (runtime/physics). -->
+  <part name="hair" kind="accessory">
+    <hair id="hair" mesh="skin" material="hair" strands="1500" segments="5" length="0.07" width="0.0065" droop="0.35"
+          seed="7" static="0.2" damping="0.04">
+      <box min="-0.12 1.45 -0.14" max="0.12 1.76 0.16"/>
+      <halfspace point="0 1.622 0.095" normal="0 -0.839 0.544" falloff="0.006"/>
+    </hair>
+    <!-- The scalp under it painted the hair's colour, so that the skin does not show between strands. -->
+    <region id="scalp" mesh="skin" material="hair">
+      <box min="-0.12 1.45 -0.14" max="0.12 1.76 0.16"/>
+      <halfspace point="0 1.618 0.092" normal="0 -0.839 0.544" falloff="0.004"/>
+    </region>
   </part>
 
   <!-- The mesh has no teeth or tongue; these simple ones (accessories/make_mouth_parts.py)
