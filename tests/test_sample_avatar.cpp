@@ -51,7 +51,7 @@ class TestSampleAvatar : public QObject {
     // The hair: ribbons grown from the scalp, two vertices a point of every strand.
     const model::MeshInstance* hair = avatar_.findMesh("hair");
     QVERIFY(hair);
-    QCOMPARE(hair->mesh.vertexCount(), std::size_t(1500 * 6 * 2));
+    QCOMPARE(hair->mesh.vertexCount(), std::size_t(1200 * 6 * 2));
     QCOMPARE(avatar_.vertexCount(),
              std::size_t(13380 + 1064) + accessories + shirt->mesh.vertexCount() + trousers->mesh.vertexCount() + hair->mesh.vertexCount());
   }

@@ -423,7 +423,7 @@ class DescriptionReader {
     dynamics.parameters.shapeCompliance = shape;
     // Short hair held to its shape needs neither a fine substep nor many passes.
     dynamics.parameters.substep = 1.0f / 120.0f;
-    dynamics.parameters.iterations = 4;
+    dynamics.parameters.iterations = 2;
     // Gravity in the avatar's units.
     dynamics.parameters.gravity = glm::vec3(0.0f, -9.81f, 0.0f) / std::max(avatar_.metresPerUnit, 1e-6f);
     MeshInstance instance;

@@ -77,6 +77,7 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
   }
   std::fill(lambda_.begin(), lambda_.end(), 0.0f);
   const float h2 = h * h;
+  const float alphas[3] = {p_.structuralCompliance / h2, p_.shearCompliance / h2, p_.bendingCompliance / h2};
   for (int iteration = 0; iteration < p_.iterations; ++iteration) {
     for (std::size_t s = 0; s < springs_.size(); ++s) {
       const Spring& spring = springs_[s];
@@ -86,10 +87,7 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
       const glm::vec3 d = position_[spring.i] - position_[spring.j];
       const float length = glm::length(d);
       if (length < 1e-9f) continue;
-      const float compliance = spring.kind == SpringKind::Structural ? p_.structuralCompliance
-                               : spring.kind == SpringKind::Shear    ? p_.shearCompliance
-                                                                     : p_.bendingCompliance;
-      const float alpha = compliance / h2;
+      const float alpha = alphas[int(spring.kind)];
       const float c = length - spring.rest;
       const float dl = (-c - alpha * lambda_[s]) / (w + alpha);
       lambda_[s] += dl;
@@ -110,9 +108,13 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
   for (std::uint32_t i : dynamic_)
     for (const Capsule& c : colliders) pushOutOfCapsule(position_[i], c, p_.collisionMargin);
   // Rest: every dynamic particle slower than sleepSpeed for sleepAfter seconds.
-  float fastest = 0.0f;
-  for (std::uint32_t i : dynamic_) fastest = std::max(fastest, glm::distance(position_[i], previous_[i]) / h);
-  still_ = fastest < p_.sleepSpeed ? still_ + h : 0.0f;
+  float fastest = 0.0f;  // squared, per substep
+  for (std::uint32_t i : dynamic_) {
+    const glm::vec3 moved = position_[i] - previous_[i];
+    fastest = std::max(fastest, glm::dot(moved, moved));
+  }
+  const float limit = p_.sleepSpeed * h;
+  still_ = fastest < limit * limit ? still_ + h : 0.0f;
   if (still_ >= p_.sleepAfter) {
     asleep_ = true;
     previous_ = position_;

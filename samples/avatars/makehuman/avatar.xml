@@ -158,8 +158,8 @@
        above a hairline running from the forehead down to the nape, falling under their weight;
        the first fifth of each strand rides on the head, the rest swings (runtime/physics). -->
   <part name="hair" kind="accessory">
-    <hair id="hair" mesh="skin" material="hair" strands="1500" segments="5" length="0.07" width="0.0065" droop="0.35"
-          seed="7" static="0.2" damping="0.04">
+    <hair id="hair" mesh="skin" material="hair" strands="1200" segments="5" length="0.07" width="0.0075" droop="0.35"
+          seed="7" static="0.4" damping="0.04">
       <box min="-0.12 1.45 -0.14" max="0.12 1.76 0.16"/>
       <halfspace point="0 1.622 0.095" normal="0 -0.839 0.544" falloff="0.006"/>
     </hair>
