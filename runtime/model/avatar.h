@@ -62,7 +62,8 @@ struct FaceFiles {
 struct DynamicMesh {
   std::string mesh;
   std::vector<std::uint32_t> particleOf;  // per vertex of the mesh
-  std::vector<glm::vec3> particles;       // rest positions
+  std::vector<glm::vec3> particles;       // rest positions (as the mesh holds them: settled)
+  std::vector<glm::vec3> shapeOffsets;    // per particle: the shape its pull aims at, less its rest (empty: none)
   std::vector<bool> isStatic;             // per particle
   std::vector<physics::Spring> springs;
   physics::MassSpringParameters parameters;

@@ -426,6 +426,23 @@ class DescriptionReader {
     dynamics.parameters.iterations = 2;
     // Gravity in the avatar's units.
     dynamics.parameters.gravity = glm::vec3(0.0f, -9.81f, 0.0f) / std::max(avatar_.metresPerUnit, 1e-6f);
+    // The rest pose is the hair as it hangs, not as it was grown: settled for a moment under
+    // gravity against its springs and its pull toward the grown shape, and baked into the mesh,
+    // so that the rest pose — and an export that carries the hair rigidly — looks as the player
+    // shows it. The pull keeps aiming at the grown shape (an offset from the settled one), so the
+    // player's hair hangs where it was settled rather than sagging once more.
+    if (shape >= 0.0f) {
+      physics::MassSpring settling(dynamics.particles, dynamics.isStatic, dynamics.springs, dynamics.parameters);
+      settling.step(1.5, {});
+      dynamics.shapeOffsets.resize(dynamics.particles.size());
+      for (std::size_t p = 0; p < dynamics.particles.size(); ++p) {
+        dynamics.shapeOffsets[p] = dynamics.particles[p] - settling.positions()[p];
+        dynamics.particles[p] = settling.positions()[p];
+      }
+      for (std::size_t v = 0; v < hair.mesh.positions.size(); ++v)
+        hair.mesh.positions[v] -= dynamics.shapeOffsets[dynamics.particleOf[v]];
+      geometry::computeVertexNormals(hair.mesh.positions, hair.mesh.triangles, hair.mesh.normals);
+    }
     MeshInstance instance;
     instance.id = id;
     instance.source = mesh->source;

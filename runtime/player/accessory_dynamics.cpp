@@ -33,6 +33,9 @@ AccessoryDynamics::AccessoryDynamics(const model::Avatar& avatar) : rig_(avatar.
       s.mesh = *mesh;
       s.definition = &d;
       s.system = physics::MassSpring(d.particles, d.isStatic, d.springs, d.parameters);
+      if (rig_)
+        for (const body::RigidAttachment& a : rig_->attachments)
+          if (a.mesh == d.mesh) s.joint = a.joint;
       for (const glm::vec3& p : d.particles) lo = glm::min(lo, p), hi = glm::max(hi, p);
       for (const physics::Spring& spring : d.springs) reach = std::max(reach, spring.rest);
       simulated_.push_back(std::move(s));
@@ -85,7 +88,7 @@ void AccessoryDynamics::posedColliders(std::span<const glm::mat4> joints) {
   }
 }
 
-void AccessoryDynamics::carry(Simulated& s, const model::AvatarFrame& frame) {
+void AccessoryDynamics::carry(Simulated& s, const model::AvatarFrame& frame, std::span<const glm::mat4> joints) {
   // A particle sits between the vertices that follow it: their mean, as carried.
   const auto& positions = frame.meshes[s.mesh].positions;
   s.carried.assign(s.definition->particles.size(), glm::vec3(0.0f));
@@ -96,6 +99,14 @@ void AccessoryDynamics::carry(Simulated& s, const model::AvatarFrame& frame) {
   }
   for (std::size_t i = 0; i < s.carried.size(); ++i)
     if (s.followers[i] > 0.0f) s.carried[i] /= s.followers[i];
+  // The shape pulled toward: the grown shape, carried as the mesh is (static particles have no
+  // offset worth speaking of: they are not pulled, they are placed).
+  s.targets = s.carried;
+  const auto& offsets = s.definition->shapeOffsets;
+  if (offsets.empty()) return;
+  const glm::mat3 turn = s.joint && !joints.empty() ? glm::mat3(joints[*s.joint] * rig_->inverseBind[*s.joint]) : glm::mat3(1.0f);
+  for (std::size_t i = 0; i < s.targets.size() && i < offsets.size(); ++i)
+    if (!s.definition->isStatic[i]) s.targets[i] += turn * offsets[i];
 }
 
 void AccessoryDynamics::update(double t, std::span<const glm::mat4> joints, model::AvatarFrame& frame) {
@@ -104,8 +115,8 @@ void AccessoryDynamics::update(double t, std::span<const glm::mat4> joints, mode
   const double dt = t - last_;
   const bool fresh = !started_ || dt < 0.0 || dt > kLongestStep;
   for (Simulated& s : simulated_) {
-    carry(s, frame);
-    s.system.setTargets(s.carried);
+    carry(s, frame, joints);
+    s.system.setTargets(s.targets);
     if (fresh) {
       // From the pose as carried, settled under gravity for a moment with the skeleton still.
       s.system.reset(s.carried);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -43,13 +44,15 @@ class AccessoryDynamics {
     physics::MassSpring system;
     std::vector<glm::vec3> carried;  // particles where the skeleton carries them this frame
     std::vector<float> followers;    // vertices per particle (kept: a frame allocates nothing)
+    std::vector<glm::vec3> targets;  // the carried shape the dynamic particles are pulled toward
+    std::optional<std::size_t> joint;  // the rig joint that carries the mesh (its <attach>)
   };
   struct Bone {
     std::size_t joint = 0;
     glm::vec3 a{0.0f}, b{0.0f};  // rest ends
     float radius = 0.0f;
   };
-  void carry(Simulated& s, const model::AvatarFrame& frame);
+  void carry(Simulated& s, const model::AvatarFrame& frame, std::span<const glm::mat4> joints);
   void posedColliders(std::span<const glm::mat4> joints);
 
   const body::Rig* rig_ = nullptr;
