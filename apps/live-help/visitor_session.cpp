@@ -1,5 +1,6 @@
 #include "apps/live-help/visitor_session.h"
 
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -168,7 +169,7 @@ void VisitorSession::onBinary(const QByteArray& message) {
     auto heard = voice->recognise(*recording);
     if (!link->open) return;
     QMetaObject::invokeMethod(
-        self, [self, heard] {
+        QCoreApplication::instance(), [self, heard] {
           if (!self) return;
           if (!heard) return self->sendError("recognition", QString::fromStdString(heard.error().message));
           const QString text = QString::fromStdString(*heard);
@@ -190,6 +191,9 @@ void VisitorSession::interrupt() {
   link_->current = 0;
 }
 
+// Workers hand their results to the main thread through the application object, which outlives
+// every session: the session itself may be gone by then, and is looked for there, on its own
+// thread, through its QPointer.
 void VisitorSession::perform(const dialogue::Turn& turn) {
   const std::uint32_t answer = ++answers_;
   link_->current = answer;
@@ -204,7 +208,7 @@ void VisitorSession::perform(const dialogue::Turn& turn) {
     auto performed = desk->perform(turn, answer, [&](std::string packet, const std::string&) {
       if (!stillWanted()) return false;
       QMetaObject::invokeMethod(
-          self,
+          QCoreApplication::instance(),
           [self, link, answer, backlog, bytes = QByteArray::fromStdString(packet)] {
             if (!self || !link->open || link->current != answer) return;
             // A visitor who does not read what is sent is not kept in memory for ever.
@@ -215,7 +219,7 @@ void VisitorSession::perform(const dialogue::Turn& turn) {
       return true;
     });
     QMetaObject::invokeMethod(
-        self,
+        QCoreApplication::instance(),
         [self, link, answer, ok = bool(performed), message = performed ? std::string() : performed.error().message,
          sentences = performed ? performed->sentences : 0, stopped = performed ? performed->stopped : false,
          first = performed ? performed->firstPacketSeconds : 0.0] {
