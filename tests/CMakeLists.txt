@@ -122,4 +122,6 @@ avatara_add_test(test_dialogue QUICK SOURCES test_dialogue.cpp LIBS avatara_dial
 find_package(Qt6 REQUIRED COMPONENTS WebSockets Network Gui)
 avatara_add_test(test_live_help SOURCES test_live_help.cpp LIBS avatara_live_help_core avatara_plugin_espeak Qt6::WebSockets Qt6::Network Qt6::Gui)
 add_dependencies(test_live_help avatara avatara-live-help)
+# Its Firefox visit starts an Xvfb (xvfb-run -a): one at a time with the OpenGL suites'.
+set_tests_properties(test_live_help PROPERTIES RESOURCE_LOCK xvfb)
 avatara_add_test(test_physics QUICK SOURCES test_physics.cpp LIBS avatara_runtime)
