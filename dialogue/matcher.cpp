@@ -192,7 +192,7 @@ Understanding understand(const RecipeSet& recipes, std::string_view utterance) {
           const double share = double(r.requiredMatched) / double(r.requiredTerms);
           if (share > nearMissShare) {
             nearMissShare = share;
-            u.nearMiss = {&intent, share, r.patternTokens, &pattern, r.lastToken};
+            u.nearMiss = {&intent, share, r.patternTokens, r.lastToken};
           }
         }
         continue;
@@ -204,7 +204,7 @@ Understanding understand(const RecipeSet& recipes, std::string_view utterance) {
       for (std::size_t i = 0; i < tokens.size(); ++i) covered += r.used[i] && meaningful[i];
       const double coverage = u.meaningful ? double(covered) / double(u.meaningful) : (r.patternTokens ? 1.0 : 0.0);
       if (!best.intent || coverage > best.coverage || (coverage == best.coverage && r.patternTokens > best.patternTokens))
-        best = {&intent, coverage, r.patternTokens, &pattern, r.lastToken};
+        best = {&intent, coverage, r.patternTokens, r.lastToken};
     }
     if (best.intent) u.matches.push_back(best);
   }

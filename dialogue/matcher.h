@@ -26,7 +26,6 @@ struct Match {
   const Intent* intent = nullptr;
   double coverage = 0.0;  // share of the meaningful tokens the pattern and its slots account for
   std::size_t patternTokens = 0;
-  const Pattern* pattern = nullptr;
   std::size_t lastToken = 0;  // where its last term matched: of two equal matches, the later is meant
 
 };

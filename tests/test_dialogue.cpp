@@ -47,6 +47,17 @@ std::string brokenLoad(const std::string& name, const std::string& text) {
   return loaded ? std::string() : loaded.error().message;
 }
 
+// Empty when the turn filled `slot` ("day=sunday"; empty: nothing to check) as expected, else
+// what it filled instead.
+QString slotMismatch(const Turn& turn, const QString& slot) {
+  if (slot.isEmpty()) return {};
+  const auto parts = slot.split('=');
+  const auto filled = turn.filled.find(parts[0].toStdString());
+  if (filled == turn.filled.end()) return "no " + parts[0] + " filled, expected " + slot;
+  if (QString::fromStdString(filled->second) != parts[1]) return parts[0] + "=" + QString::fromStdString(filled->second) + ", expected " + slot;
+  return {};
+}
+
 const char* kMinimal = R"(<recipes version="1" lang="en">
   <moment id="fallback"><answer>Sorry?</answer></moment>
 )";
@@ -106,11 +117,8 @@ class DialogueTest : public QObject {
     QFETCH(QString, slot);
     const Turn turn = firstTurn("en", utterance.toStdString());
     QCOMPARE(QString::fromStdString(turn.intent), intent);
-    if (!slot.isEmpty()) {
-      const auto parts = slot.split('=');
-      QVERIFY2(turn.filled.count(parts[0].toStdString()), qPrintable(slot));
-      QCOMPARE(QString::fromStdString(turn.filled.at(parts[0].toStdString())), parts[1]);
-    }
+    const QString wrongSlot = slotMismatch(turn, slot);
+    QVERIFY2(wrongSlot.isEmpty(), qPrintable(wrongSlot));
     QVERIFY(turn.script.starts_with("<script version=\"1\" lang=\"en\">"));
     QVERIFY(!turn.text.empty());
   }
@@ -140,11 +148,8 @@ class DialogueTest : public QObject {
     QFETCH(QString, slot);
     const Turn turn = firstTurn("zh", utterance.toStdString());
     QCOMPARE(QString::fromStdString(turn.intent), intent);
-    if (!slot.isEmpty()) {
-      const auto parts = slot.split('=');
-      QVERIFY2(turn.filled.count(parts[0].toStdString()), qPrintable(slot));
-      QCOMPARE(QString::fromStdString(turn.filled.at(parts[0].toStdString())), parts[1]);
-    }
+    const QString wrongSlot = slotMismatch(turn, slot);
+    QVERIFY2(wrongSlot.isEmpty(), qPrintable(wrongSlot));
     // Chinese in, Chinese out.
     QVERIFY(turn.script.starts_with("<script version=\"1\" lang=\"zh\">"));
     QVERIFY(QString::fromStdString(turn.text).contains(QRegularExpression("[\\x{4e00}-\\x{9fff}]")));

@@ -125,6 +125,31 @@ class LiveHelpTest : public QObject {
   quint16 port_ = 0;
   QTemporaryDir scratch_;
 
+  // A visitor at the page: tests/web/live-help.mjs run on `job` (written to `name` in the
+  // scratch folder), under Xvfb for a browser that needs a display; what it saw, or `failure`.
+  QJsonObject visit(const QJsonObject& job, const QString& name, bool xvfb, QString& failure) {
+    const QString jobFile = scratch_.filePath(name);
+    QFile f(jobFile);
+    if (!f.open(QIODevice::WriteOnly)) {
+      failure = "cannot write " + jobFile;
+      return {};
+    }
+    f.write(QJsonDocument(job).toJson());
+    f.close();
+    QProcess node;
+    node.setWorkingDirectory(QString::fromStdString(test::sourcePath("tests/web")));
+    if (xvfb) node.start("xvfb-run", {"-a", "-s", "-screen 0 1280x800x24", "node", "live-help.mjs", jobFile});
+    else node.start("node", {"live-help.mjs", jobFile});
+    if (!node.waitForFinished(240000)) {
+      node.kill();
+      failure = "the visit did not end within 4 minutes";
+      return {};
+    }
+    const QByteArray out = node.readAllStandardOutput();
+    if (node.exitCode() != 0) failure = QString::fromUtf8(out + node.readAllStandardError());
+    return QJsonDocument::fromJson(out).object();
+  }
+
  private slots:
   void initTestCase() {
     QVERIFY(scratch_.isValid());
@@ -423,18 +448,9 @@ class LiveHelpTest : public QObject {
                           {"screenshot", screenshot},
                           {"questions", QJsonArray{QJsonObject{{"type", "Where are the toilets?"}},
                                                    QJsonObject{{"speak", seconds}}}}};
-    const QString jobFile = scratch_.filePath("job.json");
-    QFile f(jobFile);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(QJsonDocument(job).toJson());
-    f.close();
-    QProcess node;
-    node.setWorkingDirectory(QString::fromStdString(test::sourcePath("tests/web")));
-    node.start("node", {"live-help.mjs", jobFile});
-    QVERIFY(node.waitForFinished(240000));
-    const QByteArray out = node.readAllStandardOutput();
-    QVERIFY2(node.exitCode() == 0, (out + node.readAllStandardError()).constData());
-    const QJsonObject seen = QJsonDocument::fromJson(out).object();
+    QString failure;
+    const QJsonObject seen = visit(job, "job.json", false, failure);
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
     QVERIFY2(seen["pageErrors"].toArray().isEmpty(), QJsonDocument(seen["pageErrors"].toArray()).toJson().constData());
     QVERIFY(seen["greeting"].toObject()["text"].toString().startsWith("Hello, and welcome"));
 
@@ -478,18 +494,9 @@ class LiveHelpTest : public QObject {
     const QJsonObject job{{"url", QString("http://127.0.0.1:%1/").arg(port_)},
                           {"browser", "firefox"},
                           {"questions", QJsonArray{QJsonObject{{"type", "How many books can I borrow?"}}}}};
-    const QString jobFile = scratch_.filePath("firefox.json");
-    QFile f(jobFile);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(QJsonDocument(job).toJson());
-    f.close();
-    QProcess node;
-    node.setWorkingDirectory(QString::fromStdString(test::sourcePath("tests/web")));
-    node.start("xvfb-run", {"-a", "-s", "-screen 0 1280x800x24", "node", "live-help.mjs", jobFile});
-    QVERIFY(node.waitForFinished(240000));
-    const QByteArray out = node.readAllStandardOutput();
-    QVERIFY2(node.exitCode() == 0, (out + node.readAllStandardError()).constData());
-    const QJsonObject seen = QJsonDocument::fromJson(out).object();
+    QString failure;
+    const QJsonObject seen = visit(job, "firefox.json", true, failure);
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
     QVERIFY2(seen["pageErrors"].toArray().isEmpty(), QJsonDocument(seen["pageErrors"].toArray()).toJson().constData());
     const QJsonObject turn = seen["turns"].toArray()[0].toObject();
     QCOMPARE(turn["intent"].toString(), QString("borrow"));

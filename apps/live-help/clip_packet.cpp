@@ -10,18 +10,8 @@ namespace avatara::livehelp {
 
 RestPose restPose(const gltf::HumanoidSkeleton& skeleton, float metresPerUnit) {
   RestPose rest;
-  for (const gltf::HumanoidJoint& j : skeleton.joints) {
-    rest.names.push_back(j.name);
-    if (j.parent < 0) {
-      rest.rotations.push_back(j.orientation);
-      rest.translations.push_back(j.position * metresPerUnit);
-      continue;
-    }
-    const gltf::HumanoidJoint& p = skeleton.joints[std::size_t(j.parent)];
-    const glm::quat back = glm::inverse(p.orientation);
-    rest.rotations.push_back(glm::normalize(back * j.orientation));
-    rest.translations.push_back(back * ((j.position - p.position) * metresPerUnit));
-  }
+  for (const gltf::HumanoidJoint& j : skeleton.joints) rest.names.push_back(j.name);
+  rest.locals = gltf::restLocals(skeleton, metresPerUnit);
   return rest;
 }
 
@@ -42,9 +32,9 @@ std::string clipPacket(const PacketInfo& info, const gltf::SampledPerformance& s
   std::vector<std::size_t> turning, moving, targets;
   for (std::size_t j = 0; j < tracks.rotations.size(); ++j) {
     const bool turns = std::any_of(tracks.rotations[j].begin(), tracks.rotations[j].end(),
-                                   [&](const glm::quat& q) { return 1.0f - std::fabs(glm::dot(q, rest.rotations[j])) > 1e-7f; });
+                                   [&](const glm::quat& q) { return 1.0f - std::fabs(glm::dot(q, rest.locals[j].rotation)) > 1e-7f; });
     const bool moves = std::any_of(tracks.translations[j].begin(), tracks.translations[j].end(),
-                                   [&](const glm::vec3& t) { return glm::distance(t, rest.translations[j]) > 1e-5f; });
+                                   [&](const glm::vec3& t) { return glm::distance(t, rest.locals[j].translation) > 1e-5f; });
     if (turns) turning.push_back(j);
     if (moves) moving.push_back(j);
   }

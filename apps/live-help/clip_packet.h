@@ -34,8 +34,7 @@ struct PacketInfo {
 
 struct RestPose {
   std::vector<std::string> names;        // the exported joints' node names
-  std::vector<glm::quat> rotations;      // their rest local rotations
-  std::vector<glm::vec3> translations;   // and translations (metres)
+  std::vector<gltf::LocalTransform> locals;  // their rest transforms, as the .glb's nodes hold them
 };
 
 RestPose restPose(const gltf::HumanoidSkeleton& skeleton, float metresPerUnit);

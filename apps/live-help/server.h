@@ -32,7 +32,6 @@ class LiveHelpServer final : public QAbstractHttpServer {
  public:
   LiveHelpServer(const Desk& desk, const VoiceInput* voice, ServerOptions options, QObject* parent = nullptr);
   ~LiveHelpServer() override;
-  std::size_t visitors() const { return sessions_.size(); }
 
  protected:
   bool handleRequest(const QHttpServerRequest& request, QTcpSocket* socket) override;

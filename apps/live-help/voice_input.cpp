@@ -13,18 +13,16 @@ namespace avatara::livehelp {
 
 struct VoiceInput::State {
   std::unique_ptr<plugins::PhraseRecogniser> recogniser;
-  std::vector<std::string> phrases;
   mutable std::mutex mutex;  // one decoder
 };
 
 VoiceInput::VoiceInput() : state_(std::make_unique<State>()) {}
 VoiceInput::~VoiceInput() = default;
-const std::vector<std::string>& VoiceInput::phrases() const { return state_->phrases; }
 
 Result<std::unique_ptr<VoiceInput>> VoiceInput::create(const dialogue::RecipeSet& recipes) {
   if (recipes.language != "en") return Error{"voice input is English only (Debian ships no Mandarin acoustic model)"};
   std::unique_ptr<VoiceInput> voice(new VoiceInput());
-  std::vector<std::string>& phrases = voice->state_->phrases;
+  std::vector<std::string> phrases;  // what the language model is estimated from
   const std::vector<std::string> domain = dialogue::domainSentences(recipes);
   // How questions are framed around the domain's words: each of the domain's sentences alone
   // and after a few of these, so that "where are the toilets" is a sequence the model knows.

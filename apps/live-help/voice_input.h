@@ -25,9 +25,6 @@ class VoiceInput {
   // The words heard in a mono recording (any sample rate; resampled to 16 kHz).
   Result<std::string> recognise(const speech::Speech& recording) const;
 
-  // The phrases the language model was trained on (for the tests and --json).
-  const std::vector<std::string>& phrases() const;
-
  private:
   VoiceInput();
   struct State;

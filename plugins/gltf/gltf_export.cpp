@@ -326,20 +326,13 @@ class GlbWriter {
   void addSkeleton(int armature) {
     const std::size_t first = model_.nodes.size();
     firstJointNode_ = first;
-    for (const HumanoidJoint& j : skeleton_.joints) {
+    const std::vector<LocalTransform> locals = restLocals(skeleton_, scale_);
+    for (std::size_t j = 0; j < skeleton_.joints.size(); ++j) {
       tinygltf::Node node;
-      node.name = j.name;
-      glm::vec3 translation = j.position * scale_;
-      glm::quat rotation = j.orientation;
-      if (j.parent >= 0) {
-        const HumanoidJoint& p = skeleton_.joints[std::size_t(j.parent)];
-        const glm::quat back = glm::inverse(p.orientation);
-        translation = back * ((j.position - p.position) * scale_);
-        rotation = back * j.orientation;
-      }
-      rotation = glm::normalize(rotation);
-      node.translation = {translation.x, translation.y, translation.z};
-      node.rotation = {rotation.x, rotation.y, rotation.z, rotation.w};
+      node.name = skeleton_.joints[j].name;
+      const LocalTransform& l = locals[j];
+      node.translation = {l.translation.x, l.translation.y, l.translation.z};
+      node.rotation = {l.rotation.x, l.rotation.y, l.rotation.z, l.rotation.w};
       model_.nodes.push_back(std::move(node));
     }
     tinygltf::Skin skin;

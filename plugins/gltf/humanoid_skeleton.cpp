@@ -190,4 +190,21 @@ HumanoidSkeleton humanoidSkeleton(const body::Rig& rig, const std::optional<std:
   return out;
 }
 
+std::vector<LocalTransform> restLocals(const HumanoidSkeleton& skeleton, float metresPerUnit) {
+  std::vector<LocalTransform> locals;
+  locals.reserve(skeleton.joints.size());
+  for (const HumanoidJoint& j : skeleton.joints) {
+    LocalTransform local{j.position * metresPerUnit, j.orientation};
+    if (j.parent >= 0) {
+      const HumanoidJoint& p = skeleton.joints[std::size_t(j.parent)];
+      const glm::quat back = glm::inverse(p.orientation);
+      local.translation = back * ((j.position - p.position) * metresPerUnit);
+      local.rotation = back * j.orientation;
+    }
+    local.rotation = glm::normalize(local.rotation);
+    locals.push_back(local);
+  }
+  return locals;
+}
+
 }  // namespace avatara::gltf

@@ -44,6 +44,14 @@ std::string humanoidName(const std::string& bipedName);
 HumanoidSkeleton humanoidSkeleton(const body::Rig& rig, const std::optional<std::array<glm::vec3, 2>>& eyeCentres,
                                   std::size_t eyeParentJoint, std::span<const glm::mat4> pose = {});
 
+// Each joint's rest transform relative to its parent, as a glTF node holds it (translations in
+// metres: `metresPerUnit` scales the rig's units); a root's is its model-space transform.
+struct LocalTransform {
+  glm::vec3 translation{0.0f};
+  glm::quat rotation{1, 0, 0, 0};
+};
+std::vector<LocalTransform> restLocals(const HumanoidSkeleton& skeleton, float metresPerUnit);
+
 // The rig's joints in a T-pose, model space: each arm's upper arm, forearm and hand turned to run
 // straight out sideways (+x for the left), each leg's thigh and shin straight down, everything
 // else carried along unchanged (the clavicles, the fingers' curl, the head).

@@ -36,8 +36,6 @@ struct PhraseRecogniser::Impl {
   ps_decoder_t* decoder = nullptr;
   cmd_ln_t* config = nullptr;
   fs::path dictionary, model;
-  std::size_t vocabulary = 0;
-  std::vector<std::string> unknown;
   ~Impl() {
     if (decoder) ps_free(decoder);
     if (config) cmd_ln_free_r(config);
@@ -49,8 +47,6 @@ struct PhraseRecogniser::Impl {
 
 PhraseRecogniser::PhraseRecogniser() : impl_(std::make_unique<Impl>()) {}
 PhraseRecogniser::~PhraseRecogniser() = default;
-std::size_t PhraseRecogniser::vocabularySize() const { return impl_->vocabulary; }
-const std::vector<std::string>& PhraseRecogniser::unknownWords() const { return impl_->unknown; }
 
 Result<std::unique_ptr<PhraseRecogniser>> PhraseRecogniser::create(const std::vector<std::string>& sentences) {
   std::unique_ptr<PhraseRecogniser> recogniser(new PhraseRecogniser());
@@ -70,8 +66,6 @@ Result<std::unique_ptr<PhraseRecogniser>> PhraseRecogniser::create(const std::ve
     const std::string base = paren == std::string::npos ? word : word.substr(0, paren);
     if (wanted.count(base)) pronunciations[base].push_back(line);
   }
-  for (const std::string& w : wanted)
-    if (!pronunciations.count(w)) impl.unknown.push_back(w);
   if (pronunciations.empty()) return Error{"none of the domain's words is in CMUdict"};
 
   // Counts over sentences of known words only, bounded by <s> and </s>.
@@ -93,7 +87,6 @@ Result<std::unique_ptr<PhraseRecogniser>> PhraseRecogniser::create(const std::ve
   // Every word of the dictionary part at least once, so a word only a slot lists is heard.
   for (const auto& [w, _] : pronunciations)
     if (!unigrams.count(w)) unigrams[w] = 1, total += 1;
-  impl.vocabulary = pronunciations.size();
   const double types = double(unigrams.size());
   std::map<std::string, double> unigram;  // add-one estimates
   for (const auto& [w, c] : unigrams) unigram[w] = (c + 1.0) / (total + types);

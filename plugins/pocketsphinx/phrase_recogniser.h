@@ -16,16 +16,12 @@ namespace avatara::plugins {
 
 class PhraseRecogniser {
  public:
-  // `sentences`: lower-case words separated by spaces. Words CMUdict lacks are left out (listed
-  // by unknownWords()).
+  // `sentences`: lower-case words separated by spaces. Words CMUdict lacks are left out.
   static Result<std::unique_ptr<PhraseRecogniser>> create(const std::vector<std::string>& sentences);
   ~PhraseRecogniser();
 
   // The words heard in 16 kHz mono samples, lower case, separated by spaces ("" for silence).
   Result<std::string> recognise(const std::vector<std::int16_t>& samples16k);
-
-  std::size_t vocabularySize() const;
-  const std::vector<std::string>& unknownWords() const;
 
  private:
   PhraseRecogniser();

@@ -81,10 +81,7 @@ Hair growHair(const Mesh& skin, const std::vector<float>& weights, const HairSty
       const float taper = 1.0f - 0.6f * float(i) / float(style.segments);
       hair.mesh.positions.push_back(p - across * taper);
       hair.mesh.positions.push_back(p + across * taper);
-      for (int side = 0; side < 2; ++side) {
-        hair.along.push_back(float(i) / float(style.segments));
-        hair.strandOf.push_back(std::uint32_t(s));
-      }
+      hair.along.insert(hair.along.end(), 2, float(i) / float(style.segments));
       // The next segment turns toward gravity, and stays off the head.
       direction = glm::normalize(glm::mix(direction, down, style.droop * float(i + 1) / float(points)));
       p += direction * step;

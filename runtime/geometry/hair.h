@@ -28,7 +28,6 @@ struct HairStyle {
 struct Hair {
   Mesh mesh;
   std::vector<float> along;                    // per vertex: 0 at the root .. 1 at the tip
-  std::vector<std::uint32_t> strandOf;         // per vertex: its strand
 };
 
 // `weights[v]` is the scalp region's weight of skin vertex v (0 outside); strands root on

@@ -338,31 +338,48 @@ class DescriptionReader {
 
   // <garment id mesh material offset> with region shapes: a shell over the region of `mesh`,
   // pushed out by `offset` metres, skinned with that mesh's weights if a skeleton skins it.
-  Result<MeshInstance> readGarment(xml_node node) {
-    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material", "offset"}));
+  // What a mesh made from a region of another names (a garment, hair): its id, new among
+  // meshes; the mesh it is made from, given before it; its material; and the region's weight at
+  // every vertex of that mesh, from the region shapes it holds.
+  struct DerivedMesh {
+    std::string id, material;
+    const MeshInstance* from = nullptr;
+    std::vector<float> weights;
+  };
+  Result<DerivedMesh> readDerivedMesh(xml_node node, const char* madeHow) {
+    DerivedMesh d;
     AVATARA_TRY(id, xml_.text(node, "id"));
     if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
     AVATARA_TRY(meshId, xml_.text(node, "mesh"));
-    const MeshInstance* mesh = avatar_.findMesh(meshId);
-    if (!mesh) return xml_.error(node, "no mesh with id '" + meshId + "' (a garment is made from a mesh given before it)");
+    d.from = avatar_.findMesh(meshId);
+    if (!d.from) return xml_.error(node, "no mesh with id '" + meshId + "' (" + madeHow + " a mesh given before it)");
     AVATARA_TRY(material, xml_.text(node, "material"));
     if (!avatar_.findMaterial(material)) return xml_.error(node, "no material with id '" + material + "' in <materials>");
+    AVATARA_TRY(definition, readRegionDefinition(xml_, node, d.from->mesh.vertexCount()));
+    const Region region = selectRegion(definition, d.from->mesh.positions, d.from->mesh.normals);
+    d.weights.assign(d.from->mesh.vertexCount(), 0.0f);
+    for (std::size_t i = 0; i < region.vertices.size(); ++i) d.weights[region.vertices[i]] = region.weights[i];
+    d.id = std::move(id);
+    d.material = std::move(material);
+    return d;
+  }
+
+  Result<MeshInstance> readGarment(xml_node node) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material", "offset"}));
+    AVATARA_TRY(derived, readDerivedMesh(node, "a garment is made from"));
     AVATARA_TRY(offset, xml_.number(node, "offset", 0.004f));
     if (!(offset > 0.0f && offset <= 0.05f)) return xml_.error(node, "attribute 'offset' must be more than 0 and at most 0.05 (metres)");
-    AVATARA_TRY(definition, readRegionDefinition(xml_, node, mesh->mesh.vertexCount()));
-    const Region region = selectRegion(definition, mesh->mesh.positions, mesh->mesh.normals);
+    const MeshInstance& from = *derived.from;
     // The garment covers the region out to its half-weight line.
-    std::vector<float> coverage(mesh->mesh.vertexCount(), 0.0f);
-    for (std::size_t i = 0; i < region.vertices.size(); ++i) coverage[region.vertices[i]] = region.weights[i];
-    geometry::Shell shell = geometry::offsetShell(mesh->mesh, coverage, offset);
-    if (shell.mesh.triangles.empty()) return xml_.error(node, "covers no triangle of mesh '" + meshId + "'");
-    shells_[id] = {meshId, std::move(shell.source)};
+    geometry::Shell shell = geometry::offsetShell(from.mesh, derived.weights, offset);
+    if (shell.mesh.triangles.empty()) return xml_.error(node, "covers no triangle of mesh '" + from.id + "'");
+    shells_[derived.id] = {from.id, std::move(shell.source)};
     MeshInstance instance;
-    instance.id = id;
-    instance.source = mesh->source;
+    instance.id = derived.id;
+    instance.source = from.source;
     instance.mesh = std::move(shell.mesh);
-    instance.mesh.name = id;
-    instance.material = material;
+    instance.mesh.name = derived.id;
+    instance.material = derived.material;
     return instance;
   }
 
@@ -373,13 +390,9 @@ class DescriptionReader {
   Result<MeshInstance> readHair(xml_node node, DynamicMesh& dynamics) {
     AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material", "strands", "segments", "length", "width", "droop", "seed",
                                               "static", "damping", "bending", "shape"}));
-    AVATARA_TRY(id, xml_.text(node, "id"));
-    if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
-    AVATARA_TRY(meshId, xml_.text(node, "mesh"));
-    const MeshInstance* mesh = avatar_.findMesh(meshId);
-    if (!mesh) return xml_.error(node, "no mesh with id '" + meshId + "' (hair grows from a mesh given before it)");
-    AVATARA_TRY(material, xml_.text(node, "material"));
-    if (!avatar_.findMaterial(material)) return xml_.error(node, "no material with id '" + material + "' in <materials>");
+    AVATARA_TRY(derived, readDerivedMesh(node, "hair grows from"));
+    const MeshInstance* mesh = derived.from;
+    const std::string& id = derived.id;
     geometry::HairStyle style;
     AVATARA_TRY(strands, xml_.number(node, "strands", 1.0, 20000.0, float(style.strands)));
     AVATARA_TRY(segments, xml_.number(node, "segments", 1.0, 32.0, float(style.segments)));
@@ -393,12 +406,8 @@ class DescriptionReader {
     AVATARA_TRY(shape, xml_.number(node, "shape", -1.0, 1.0, 1e-4f));
     style.strands = int(strands), style.segments = int(segments), style.length = length, style.width = width;
     style.droop = droop, style.seed = std::uint32_t(seed);
-    AVATARA_TRY(definition, readRegionDefinition(xml_, node, mesh->mesh.vertexCount()));
-    const Region scalp = selectRegion(definition, mesh->mesh.positions, mesh->mesh.normals);
-    std::vector<float> weights(mesh->mesh.vertexCount(), 0.0f);
-    for (std::size_t i = 0; i < scalp.vertices.size(); ++i) weights[scalp.vertices[i]] = scalp.weights[i];
-    geometry::Hair hair = geometry::growHair(mesh->mesh, weights, style);
-    if (hair.mesh.triangles.empty()) return xml_.error(node, "its region covers no triangle of mesh '" + meshId + "' to grow from");
+    geometry::Hair hair = geometry::growHair(mesh->mesh, derived.weights, style);
+    if (hair.mesh.triangles.empty()) return xml_.error(node, "its region covers no triangle of mesh '" + mesh->id + "' to grow from");
     hair.mesh.name = id;
     // The strands' centre lines are simulated: a particle between each ribbon's two vertices,
     // springs along the strand and over every other point; at least the root is static,
@@ -447,7 +456,7 @@ class DescriptionReader {
     instance.id = id;
     instance.source = mesh->source;
     instance.mesh = std::move(hair.mesh);
-    instance.material = material;
+    instance.material = derived.material;
     return instance;
   }
 

@@ -63,7 +63,6 @@ class MassSpring {
 
   const std::vector<glm::vec3>& positions() const { return position_; }
   std::size_t size() const { return position_.size(); }
-  std::size_t dynamicCount() const { return dynamic_.size(); }
   const std::vector<Spring>& springs() const { return springs_; }
   bool asleep() const { return asleep_; }
   std::uint64_t substepsRun() const { return substepsRun_; }

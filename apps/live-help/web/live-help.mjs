@@ -176,7 +176,7 @@ function heardTime() {
 }
 
 const live = { connected: false, language: 'en', state: 'connecting', answer: 0, speaking: [], behaviours: {}, transcript: [],
-               weightSum: 0, mouth: 0, packets: 0, silent: false, sentencesPlayed: 0, errors: [], voice: false, lastAnswerEnd: null, welcome: null };
+               weightSum: 0, mouth: 0, packets: 0, silent: false, errors: [], voice: false, lastAnswerEnd: null, welcome: null };
 let jawTargets = [];
 let scheduledUntil = 0;
 let chain = Promise.resolve();
