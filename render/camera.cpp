@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -55,6 +56,21 @@ geometry::Aabb headBox(const model::Avatar& avatar) {
 }
 
 }  // namespace
+
+float projectedHeight(const Camera& camera, const geometry::Aabb& box, float aspect, int imageHeight) {
+  if (box.empty()) return 0.0f;
+  const glm::mat4 clip = camera.projection(aspect) * camera.view();
+  float low = std::numeric_limits<float>::max(), high = std::numeric_limits<float>::lowest();
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p{corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z};
+    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    // A corner behind the eye has no place on the screen; the near plane is close enough.
+    const float w = std::max(c.w, camera.nearPlane);
+    low = std::min(low, c.y / w);
+    high = std::max(high, c.y / w);
+  }
+  return (high - low) * 0.5f * float(imageHeight);
+}
 
 Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspect) {
   const geometry::Aabb all = avatar.bounds();

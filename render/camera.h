@@ -29,6 +29,12 @@ struct Camera {
   glm::mat4 projection(float aspect) const;
 };
 
+// How many pixels tall `box` appears in an image `imageHeight` pixels high seen through the
+// camera: the vertical extent of its projected corners, whether or not all of it is in the
+// frame (a face close-up sees the avatar many times the image's height). What picks a level of
+// detail (model::LevelSelector).
+float projectedHeight(const Camera& camera, const geometry::Aabb& box, float aspect, int imageHeight);
+
 // Frames `preset` for an image of the given aspect ratio (width / height).
 Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspect);
 

@@ -58,6 +58,7 @@ avatara_add_library(avatara_runtime
   model/colour_grade.cpp
   model/avatar_report.cpp
   model/landmark_writer.cpp
+  model/level_of_detail.cpp
   model/description_copy.cpp
   model/marker_writer.cpp
   model/region.cpp

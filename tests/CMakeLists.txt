@@ -46,6 +46,7 @@ avatara_add_test(test_render GL QUICK SOURCES test_render.cpp LIBS Qt6::Gui avat
 avatara_add_test(test_cli GL SOURCES test_cli.cpp LIBS Qt6::Gui avatara_plugin_assimp)
 add_dependencies(test_cli avatara)
 avatara_add_test(test_face QUICK SOURCES test_face.cpp LIBS avatara_plugin_assimp avatara_plugin_openmesh)
+avatara_add_test(test_levels_of_detail QUICK SOURCES test_levels_of_detail.cpp LIBS avatara_plugin_assimp avatara_plugin_openmesh)
 # assimp's own BVH importer is the independent reference the parser is checked against.
 avatara_add_test(test_skeleton_mapping QUICK SOURCES test_skeleton_mapping.cpp LIBS avatara_plugin_assimp)
 avatara_add_test(test_bvh QUICK SOURCES test_bvh.cpp LIBS avatara_plugin_assimp assimp::assimp)

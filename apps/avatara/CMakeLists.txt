@@ -18,6 +18,7 @@ add_executable(avatara
   unpack_command.cpp
   face_command.cpp
   info_command.cpp
+  level_flag.cpp
   lipsync_command.cpp
   live_help_command.cpp
   performance.cpp
@@ -30,5 +31,5 @@ add_executable(avatara
   schedule_command.cpp
 )
 target_link_libraries(avatara PRIVATE avatara_cli_support avatara_runtime avatara_motiondb avatara_package avatara_render avatara_plugin_assimp avatara_plugin_gltf avatara_plugin_espeak avatara_plugin_opencc
-                                      avatara_plugin_ffmpeg avatara_plugin_pocketsphinx Qt6::Core)
+                                      avatara_plugin_ffmpeg avatara_plugin_pocketsphinx avatara_plugin_openmesh Qt6::Core)
 avatara_configure_target(avatara)

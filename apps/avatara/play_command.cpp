@@ -5,6 +5,7 @@
 
 #include "apps/avatara/antialias_flag.h"
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/level_flag.h"
 #include "apps/avatara/mapping_flags.h"
 #include "plugins/assimp/assimp_clip_importer.h"
 #include "plugins/ffmpeg/ffmpeg_video.h"
@@ -29,6 +30,7 @@ const std::vector<FlagSpec> kPlayFlags = {
     {"fps", "N", "frames per second of the output (default 30)"},
     {"size", "WxH", "frame size (default 540x720)"},
     antialiasFlag("post-process"),
+    levelFlag(),
     {"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front)"},
     {"out", "FILE.mp4|DIR", "an H.264 video, or a folder for PNG frames"},
     {"metrics", "FILE.json", "also write per-frame measures: lip and lid gaps, eyeball offsets (docs/performance-metrics.md)"},
@@ -39,7 +41,7 @@ const std::vector<FlagSpec> kPlayFlags = {
 
 const CommandHelp kHelp = {
     "avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR\n"
-    "                    [--metrics FILE.json]",
+    "                    [--metrics FILE.json] [--lod N|auto]",
     "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names, or\n"
     "its limbs read from the hierarchy; up axis and unit read from its pose; docs/skeleton.md),\n"
     "skins the body and renders every frame offscreen (xvfb-run -a without a display); an .mp4\n"
@@ -66,6 +68,11 @@ int runPlay(const std::vector<std::string>& args) {
 
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("play", avatar.error().message);
+  // The level is chosen before the clip is read: as the avatar stands, framed whole (the
+  // performance's camera frames at least that much, so it draws the avatar no larger).
+  const float aspect = float(size->first) / float(size->second);
+  const render::Camera standing = render::frameBox(avatar->bounds(), aspect);
+  if (auto exit = useLevelOfDetail("play", flags, *avatar, standing, aspect, size->second)) return *exit;
   auto clipPath = resolveDataArgument(*clipFile);
   if (!clipPath) return fail("play", clipPath.error().message);
   auto source = plugins::clipImporters().read(*clipPath);
@@ -85,7 +92,6 @@ int runPlay(const std::vector<std::string>& args) {
   if (!renderer) return fail("play", renderer.error().message);
   if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("play", loaded.error().message);
   // The camera frames the whole performance, seen from the side when asked.
-  const float aspect = float(size->first) / float(size->second);
   const render::Camera camera = render::orbit(render::frameBox(player->extent(from, timeline.frames, fps), aspect), float(angle));
   // A name with an extension is a video (refused if no container has that extension); a folder
   // has none.

@@ -4,6 +4,7 @@
 
 #include "apps/avatara/antialias_flag.h"
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/level_flag.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/model/avatar_frame.h"
 
@@ -17,13 +18,14 @@ const std::vector<FlagSpec> kFlags = {
     {"size", "WxH", "image size in pixels (default 1280x720)"},
     {"samples", "N", "multisampling samples, 0 for none (default 4)"},
     antialiasFlag("multisample"),
+    levelFlag(),
     {"out", "FILE.png", "where to write the picture"},
 };
 
 
 const CommandHelp kHelp = {
     "avatara render --avatar FILE [--view face|bust|body] [--size WxH] [--antialias multisample|post-process|none]\n"
-    "                      --out FILE.png",
+    "                      [--lod N|auto] --out FILE.png",
     "Renders the avatar in its rest pose offscreen (OpenGL 3.3 core; under Xvfb when there\n"
     "is no display: xvfb-run -a avatara render ...) and writes a PNG."};
 
@@ -54,6 +56,10 @@ int runRender(const std::vector<std::string>& args) {
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("render", avatar.error().message);
 
+  const float aspect = float(options.width) / float(options.height);
+  const render::Camera camera = render::frameAvatar(*avatar, *preset, aspect);
+  if (auto exit = useLevelOfDetail("render", flags, *avatar, camera, aspect, options.height)) return *exit;
+
   auto gui = render::GuiSession::open();
 
   if (!gui) return fail("render", gui.error().message);
@@ -61,7 +67,6 @@ int runRender(const std::vector<std::string>& args) {
   if (!renderer) return fail("render", renderer.error().message);
   if (auto loaded = (*renderer)->load(*avatar); !loaded) return fail("render", loaded.error().message);
   const model::AvatarFrame frame = model::restFrame(*avatar);
-  const render::Camera camera = render::frameAvatar(*avatar, *preset, float(options.width) / float(options.height));
   auto image = (*renderer)->render(frame, camera, *draw);
   if (!image) return fail("render", image.error().message);
   if (auto written = render::writePng(*image, *out); !written) return fail("render", written.error().message);

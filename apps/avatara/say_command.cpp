@@ -6,6 +6,7 @@
 #include "apps/avatara/antialias_flag.h"
 #include "apps/avatara/camera_file.h"
 #include "apps/avatara/command_line.h"
+#include "apps/avatara/level_flag.h"
 #include "apps/avatara/performance.h"
 #include "apps/avatara/recorded_speech.h"
 #include "runtime/core/xml_text.h"
@@ -36,6 +37,7 @@ std::vector<FlagSpec> sayFlags() {
   flags.push_back({"view", "face|bust|body", "camera preset (default face; body shows the gestures)"});
   flags.push_back({"size", "WxH", "frame size (default 640x640)"});
   flags.push_back(antialiasFlag("post-process; the stills of --strokes and --snapshot are multisampled"));
+  flags.push_back(levelFlag());
   flags.push_back({"angle", "DEG", "camera turned this far about the vertical, toward the avatar's left (default 0: front; 90: its left side)"});
   flags.push_back({"strokes", "FILE.png", "also draw each gesture at its stroke, labelled, on one sheet (with --motion-db)"});
   flags.push_back({"snapshot", "FILE.png", "also draw one frame of the performance, at --at (the video's middle otherwise)"});
@@ -50,7 +52,7 @@ const CommandHelp kHelp = {
     "avatara say --avatar FILE (--text \"...\" [--lang en|zh] | --script FILE.xml | --audio FILE --transcript TEXT)\n"
     "                   --out FILE.mp4\n"
     "                   [--wav FILE.wav] [--schedule FILE.xml] [--fps 30] [--view face|bust|body]\n"
-    "                   [--motion-db FILE.db] [--metrics FILE.json]",
+    "                   [--motion-db FILE.db] [--metrics FILE.json] [--lod N|auto]",
     "Makes the avatar perform: the script goes through the pipeline of XML transducers (parse,\n"
     "recommend, tts with espeak-ng, lipsync, compile), then every frame of the schedule is\n"
     "rendered offscreen (xvfb-run -a without a display) and streamed into ffmpeg with the sound.\n"
@@ -98,6 +100,9 @@ int runSay(const std::vector<std::string>& args) {
 
   auto avatar = loadAvatarFile(*file);
   if (!avatar) return fail("say", avatar.error().message);
+  const float aspect = float(size->first) / float(size->second);
+  const render::Camera camera = render::orbit(render::frameAvatar(*avatar, *preset, aspect), float(angle));
+  if (auto exit = useLevelOfDetail("say", flags, *avatar, camera, aspect, size->second)) return *exit;
   auto face = face::loadFaceModel(*avatar);
   if (!face) return fail("say", face.error().message);
   std::unique_ptr<plugins::EspeakEngine> engine;
@@ -152,8 +157,6 @@ int runSay(const std::vector<std::string>& args) {
   const auto metricsFile = flags.get("metrics");
   std::optional<player::PerformanceMetrics> metrics;
   if (metricsFile) metrics.emplace(*avatar);
-  const render::Camera camera =
-      render::orbit(render::frameAvatar(*avatar, *preset, float(size->first) / float(size->second)), float(angle));
   if (out) {
     const render::Timeline timeline{performance.begin(), fps, performance.frameCount(fps)};
     // The video starts `lead` seconds before the speech when the body must prepare a gesture.

@@ -20,6 +20,44 @@ bool hitsBox(const Aabb& box, const glm::vec3& origin, const glm::vec3& inverse,
   return enter <= leave;
 }
 
+float distanceToBox(const Aabb& box, const glm::vec3& p) {
+  const glm::vec3 outside = glm::max(glm::max(box.min - p, p - box.max), glm::vec3(0.0f));
+  return glm::length(outside);
+}
+
+// The barycentric coordinates of the point of triangle abc nearest p, by the Voronoi regions
+// of its corners, edges and face (Ericson, Real-Time Collision Detection, 5.1.5).
+glm::vec3 nearestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0f && d2 <= 0.0f) return {1.0f, 0.0f, 0.0f};
+  const glm::vec3 bp = p - b;
+  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0f && d4 <= d3) return {0.0f, 1.0f, 0.0f};
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0f && d1 >= 0.0f && d3 <= 0.0f) {
+    const float v = d1 / (d1 - d3);
+    return {1.0f - v, v, 0.0f};
+  }
+  const glm::vec3 cp = p - c;
+  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0f && d5 <= d6) return {0.0f, 0.0f, 1.0f};
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f) {
+    const float w = d2 / (d2 - d6);
+    return {1.0f - w, 0.0f, w};
+  }
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f) {
+    const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0.0f, 1.0f - w, w};
+  }
+  const float sum = va + vb + vc;
+  if (!(sum > 0.0f)) return {1.0f, 0.0f, 0.0f};  // a degenerate triangle: its first corner
+  const float v = vb / sum, w = vc / sum;
+  return {1.0f - v - w, v, w};
+}
+
 }  // namespace
 
 void TriangleBvh::build(std::span<const glm::vec3> positions, std::span<const Triangle> triangles) {
@@ -128,6 +166,50 @@ std::optional<SurfaceHit> TriangleBvh::intersect(const Ray& ray, std::span<const
       for (int c = 1; c < 3; ++c)
         if (glm::distance(positions[tri[c]], hit.point) < glm::distance(positions[tri[corner]], hit.point)) corner = c;
       hit.vertex = tri[corner];
+      best = hit;
+    }
+  }
+  return best;
+}
+
+std::optional<SurfaceHit> TriangleBvh::nearest(const glm::vec3& point, std::span<const glm::vec3> positions,
+                                                float maxDistance) const {
+  if (nodes_.empty()) return std::nullopt;
+  std::optional<SurfaceHit> best;
+  float bound = maxDistance;
+  std::uint32_t stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const std::uint32_t i = stack[--top];
+    const Node& node = nodes_[i];
+    if (distanceToBox(node.box, point) > bound) continue;
+    if (node.count == 0) {
+      // The nearer child last, so that it is searched first and tightens the bound.
+      const std::uint32_t a = i + 1, b = node.first;
+      const bool aNearer = distanceToBox(nodes_[a].box, point) <= distanceToBox(nodes_[b].box, point);
+      stack[top++] = aNearer ? b : a;
+      stack[top++] = aNearer ? a : b;
+      continue;
+    }
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+      const std::uint32_t t = order_[k];
+      const Triangle& tri = triangles_[t];
+      const glm::vec3 &a = positions[tri[0]], &b = positions[tri[1]], &c = positions[tri[2]];
+      const glm::vec3 w = nearestOnTriangle(point, a, b, c);
+      const glm::vec3 q = w.x * a + w.y * b + w.z * c;
+      const float distance = glm::distance(point, q);
+      if (distance > bound || (best && distance >= best->distance)) continue;
+      bound = distance;
+      SurfaceHit hit;
+      hit.triangle = t;
+      hit.distance = distance;
+      hit.point = q;
+      hit.barycentric = w;
+      glm::vec3 n = glm::cross(b - a, c - a);
+      const float length = glm::length(n);
+      hit.normal = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+      hit.vertex = tri[w.x >= w.y && w.x >= w.z ? 0 : (w.y >= w.z ? 1 : 2)];
       best = hit;
     }
   }

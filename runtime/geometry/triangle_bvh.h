@@ -42,6 +42,12 @@ class TriangleBvh {
   std::optional<SurfaceHit> intersect(const Ray& ray, std::span<const glm::vec3> positions,
                                       float maxDistance = std::numeric_limits<float>::max()) const;
 
+  // The point of the surface nearest `point` and within `maxDistance` of it (distance is then
+  // Euclidean), if any: how data on one mesh's vertices is carried to another over the same
+  // surface (a coarser level of detail).
+  std::optional<SurfaceHit> nearest(const glm::vec3& point, std::span<const glm::vec3> positions,
+                                    float maxDistance = std::numeric_limits<float>::max()) const;
+
   bool empty() const { return nodes_.empty(); }
   std::size_t nodeCount() const { return nodes_.size(); }
 

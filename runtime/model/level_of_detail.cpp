@@ -1,0 +1,214 @@
+#include "runtime/model/level_of_detail.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+
+#include <glm/geometric.hpp>
+
+#include "runtime/body/rig.h"
+#include "runtime/geometry/triangle_bvh.h"
+
+namespace avatara::model {
+
+namespace {
+
+// Where each vertex of the new mesh lies on the old surface.
+class SurfaceMap {
+ public:
+  SurfaceMap(const geometry::Mesh& from, const geometry::Mesh& to) : from_(from) {
+    geometry::TriangleBvh bvh;
+    bvh.build(from.positions, from.triangles);
+    hits_.reserve(to.vertexCount());
+    for (const glm::vec3& p : to.positions) {
+      auto hit = bvh.nearest(p, from.positions);
+      hits_.push_back(hit.value_or(geometry::SurfaceHit{}));  // an empty old mesh: corner 0 of triangle 0
+    }
+  }
+
+  // A per-vertex value of the old mesh at the new vertex, blended barycentrically.
+  template <typename Value>
+  float blend(std::size_t to, Value&& valueAt) const {
+    const geometry::SurfaceHit& hit = hits_[to];
+    const geometry::Triangle& t = from_.triangles[hit.triangle];
+    return hit.barycentric.x * valueAt(t[0]) + hit.barycentric.y * valueAt(t[1]) + hit.barycentric.z * valueAt(t[2]);
+  }
+
+  body::VertexInfluences blendInfluences(std::size_t to, const body::SkinWeights& weights) const {
+    const geometry::SurfaceHit& hit = hits_[to];
+    const geometry::Triangle& t = from_.triangles[hit.triangle];
+    std::map<std::uint16_t, float> byJoint;
+    for (int c = 0; c < 3; ++c)
+      for (const body::Influence& influence : weights.of(t[c])) byJoint[influence.joint] += hit.barycentric[c] * influence.weight;
+    std::vector<body::Influence> sorted;
+    for (const auto& [joint, weight] : byJoint) sorted.push_back({joint, weight});
+    std::sort(sorted.begin(), sorted.end(), [](const body::Influence& a, const body::Influence& b) { return a.weight > b.weight; });
+    body::VertexInfluences out{};
+    for (std::size_t k = 0; k < out.size() && k < sorted.size(); ++k) out[k] = sorted[k];
+    return out;  // fromInfluences normalises what the strongest four leave
+  }
+
+  bool empty() const { return from_.triangles.empty(); }
+
+ private:
+  const geometry::Mesh& from_;
+  std::vector<geometry::SurfaceHit> hits_;
+};
+
+body::SkinWeights carryWeights(const SurfaceMap& map, const body::SkinWeights& weights, std::size_t vertexCount) {
+  std::vector<body::VertexInfluences> influences(vertexCount);
+  for (std::size_t v = 0; v < vertexCount; ++v) influences[v] = map.blendInfluences(v, weights);
+  return body::SkinWeights::fromInfluences(influences);
+}
+
+// A shape that names old vertices, made to name new ones: a vertex list keeps the vertices
+// that lie at least half inside it, painted weights are interpolated.
+RegionShape carryShape(const RegionShape& shape, const SurfaceMap& map, const geometry::Mesh& from,
+                       const geometry::Mesh& to, const std::string& signature) {
+  RegionShape carried = shape;
+  carried.vertices.clear();
+  carried.weights.clear();
+  for (std::size_t v = 0; v < to.vertexCount(); ++v) {
+    const float w = map.blend(v, [&](std::uint32_t old) {
+      const glm::vec3 normal = old < from.normals.size() ? from.normals[old] : glm::vec3(0.0f);
+      return shape.weight(from.positions[old], normal, old);
+    });
+    if (shape.kind == RegionShape::Kind::Vertices ? w < 0.5f : w <= 1e-4f) continue;
+    carried.vertices.push_back(static_cast<std::uint32_t>(v));
+    if (shape.kind == RegionShape::Kind::Painted) carried.weights.push_back(std::min(w, 1.0f));
+  }
+  if (shape.kind == RegionShape::Kind::Painted) carried.signature = signature;
+  return carried;
+}
+
+void carryDefinition(RegionDefinition& definition, const SurfaceMap& map, const geometry::Mesh& from,
+                     const geometry::Mesh& to) {
+  if (!definition.perVertex()) return;
+  const std::string signature = geometry::meshSignature(to);
+  for (auto* groups : {&definition.include, &definition.exclude})
+    for (RegionGroup& group : *groups)
+      for (RegionShape& shape : group.shapes)
+        if (shape.kind == RegionShape::Kind::Vertices || shape.kind == RegionShape::Kind::Painted)
+          shape = carryShape(shape, map, from, to, signature);
+}
+
+std::uint32_t nearestVertex(const geometry::Mesh& mesh, const glm::vec3& p) {
+  std::uint32_t best = 0;
+  float bestDistance = std::numeric_limits<float>::max();
+  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+    const float d = glm::distance(mesh.positions[i], p);
+    if (d < bestDistance) bestDistance = d, best = static_cast<std::uint32_t>(i);
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<bool> pinnedVertices(const Avatar& avatar, const std::string& mesh) {
+  const MeshInstance* instance = avatar.findMesh(mesh);
+  std::vector<bool> pinned(instance ? instance->mesh.vertexCount() : 0, false);
+  for (const Part& part : avatar.parts)
+    for (const Landmark& landmark : part.geometry.landmarks)
+      if (landmark.mesh == mesh && landmark.vertex && *landmark.vertex < pinned.size()) pinned[*landmark.vertex] = true;
+  return pinned;
+}
+
+Status replaceMeshGeometry(Avatar& avatar, const std::string& id, geometry::Mesh coarser) {
+  MeshInstance* instance = nullptr;
+  for (Part& part : avatar.parts)
+    for (MeshInstance& mesh : part.geometry.meshes)
+      if (mesh.id == id) instance = &mesh;
+  if (!instance) return Error{"the avatar has no mesh '" + id + "'"};
+  if (auto problem = geometry::validate(coarser); !problem.empty()) return Error{"mesh '" + id + "': " + problem};
+  for (const Part& part : avatar.parts)
+    for (const DynamicMesh& dynamic : part.motion.dynamics)
+      if (dynamic.mesh == id) return Error{"mesh '" + id + "' is moved by the mass-spring model; its vertices cannot be replaced"};
+  if (coarser.normals.size() != coarser.vertexCount())
+    geometry::computeVertexNormals(coarser.positions, coarser.triangles, coarser.normals);
+
+  const geometry::Mesh old = std::move(instance->mesh);
+  const SurfaceMap map(old, coarser);
+  if (map.empty()) return Error{"mesh '" + id + "' has no triangles to carry its data from"};
+
+  for (Part& part : avatar.parts) {
+    for (Region& region : part.geometry.regions) {
+      if (region.mesh != id) continue;
+      carryDefinition(region.definition, map, old, coarser);
+      Region selected = selectRegion(region.definition, coarser.positions, coarser.normals);
+      region.vertices = std::move(selected.vertices);
+      region.weights = std::move(selected.weights);
+    }
+    for (Landmark& landmark : part.geometry.landmarks)
+      if (landmark.mesh == id && landmark.vertex) landmark.vertex = nearestVertex(coarser, landmark.position);
+
+    if (!part.motion.rig) continue;
+    const body::Rig& rig = *part.motion.rig;
+    const bool skinned = rig.mesh == id;
+    const bool shelled = std::any_of(rig.shells.begin(), rig.shells.end(), [&](const body::SkinnedShell& s) { return s.mesh == id; });
+    if (!skinned && !shelled) continue;
+    auto changed = std::make_shared<body::Rig>(rig);
+    if (skinned) {
+      changed->weights = carryWeights(map, rig.weights, coarser.vertexCount());
+      // A shell's vertices remember the skin vertex they were made from: the nearest one now.
+      for (body::SkinnedShell& shell : changed->shells)
+        for (std::uint32_t& source : shell.source)
+          if (source < old.vertexCount()) source = nearestVertex(coarser, old.positions[source]);
+    }
+    for (body::SkinnedShell& shell : changed->shells) {
+      if (shell.mesh != id) continue;
+      shell.weights = carryWeights(map, shell.weights, coarser.vertexCount());
+      std::vector<std::uint32_t> source(coarser.vertexCount());
+      for (std::size_t v = 0; v < source.size(); ++v) {
+        const std::uint32_t old_vertex = nearestVertex(old, coarser.positions[v]);
+        source[v] = old_vertex < shell.source.size() ? shell.source[old_vertex] : 0;
+      }
+      shell.source = std::move(source);
+    }
+    part.motion.rig = std::move(changed);
+  }
+  instance->mesh = std::move(coarser);
+  return success();
+}
+
+SurfaceDeviation surfaceDeviation(const geometry::Mesh& full, std::span<const glm::vec3> fullMoved,
+                                  const geometry::Mesh& level, std::span<const glm::vec3> levelMoved,
+                                  std::span<const std::uint32_t> vertices) {
+  SurfaceDeviation deviation;
+  const SurfaceMap map(level, full);
+  if (map.empty()) return deviation;
+  for (std::size_t k = 0, n = vertices.empty() ? full.vertexCount() : vertices.size(); k < n; ++k) {
+    const std::size_t v = vertices.empty() ? k : vertices[k];
+    if (v >= full.vertexCount()) continue;
+    glm::vec3 at(0.0f), moved(0.0f);
+    for (int axis = 0; axis < 3; ++axis) {
+      at[axis] = map.blend(v, [&](std::uint32_t c) { return level.positions[c][axis]; });
+      moved[axis] = map.blend(v, [&](std::uint32_t c) { return levelMoved[c][axis] - level.positions[c][axis]; });
+    }
+    deviation.rest = std::max(deviation.rest, glm::distance(at, full.positions[v]));
+    deviation.motion = std::max(deviation.motion, glm::distance(moved, fullMoved[v] - full.positions[v]));
+  }
+  return deviation;
+}
+
+LevelSelector::LevelSelector(std::vector<float> thresholds, float hysteresis)
+    : thresholds_(std::move(thresholds)), hysteresis_(hysteresis) {}
+
+std::size_t LevelSelector::select(float projectedHeight) {
+  // The level the height calls for with no memory.
+  auto plain = [&](float height) {
+    std::size_t level = 0;
+    while (level < thresholds_.size() && height < thresholds_[level]) ++level;
+    return level;
+  };
+  if (!started_) {
+    started_ = true;
+    return current_ = plain(projectedHeight);
+  }
+  // Coarser only once clearly below the current level's threshold, finer only once clearly
+  // above the threshold of the level before.
+  while (current_ < thresholds_.size() && projectedHeight < thresholds_[current_] * (1.0f - hysteresis_)) ++current_;
+  while (current_ > 0 && projectedHeight > thresholds_[current_ - 1] * (1.0f + hysteresis_)) --current_;
+  return current_;
+}
+
+}  // namespace avatara::model
