@@ -1,8 +1,8 @@
 # Google Benchmark programs, one per published figure; `make bench` runs them under Xvfb.
 find_package(benchmark CONFIG REQUIRED)
 
-add_executable(avatara_bench bench_bvh.cpp bench_physics.cpp bench_export.cpp bench_face.cpp bench_frame.cpp bench_load.cpp bench_motiondb.cpp bench_performance.cpp bench_render.cpp bench_recorded_speech.cpp bench_skinning.cpp bench_speech.cpp)
-target_link_libraries(avatara_bench PRIVATE avatara_motiondb avatara_package avatara_render avatara_plugin_assimp avatara_plugin_gltf avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_ffmpeg avatara_plugin_pocketsphinx assimp::assimp benchmark::benchmark_main)
+add_executable(avatara_bench bench_bvh.cpp bench_physics.cpp bench_export.cpp bench_face.cpp bench_frame.cpp bench_levels.cpp bench_load.cpp bench_motiondb.cpp bench_performance.cpp bench_render.cpp bench_recorded_speech.cpp bench_skinning.cpp bench_speech.cpp)
+target_link_libraries(avatara_bench PRIVATE avatara_motiondb avatara_package avatara_render avatara_plugin_assimp avatara_plugin_gltf avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_ffmpeg avatara_plugin_pocketsphinx avatara_plugin_openmesh assimp::assimp benchmark::benchmark_main)
 target_compile_definitions(avatara_bench PRIVATE AVATARA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 avatara_configure_target(avatara_bench)
 

@@ -17,6 +17,8 @@ run=()
 "${run[@]}" "$avatara" render --avatar "$avatar" --view bust --size 1280x720 --out out/bust.png >/dev/null
 "${run[@]}" "$avatara" render --avatar "$avatar" --view body --size 720x1280 --out out/body.png >/dev/null
 "${run[@]}" "$avatara" face --avatar "$avatar" --expression joy --out out/joy.png >/dev/null
+# Its levels of detail (OpenMesh decimation to 50, 25 and 10 % of the triangles), face and body.
+"${run[@]}" "$avatara" render --avatar "$avatar" --levels --size 400x500 --out out/lod.png >/dev/null
 "${run[@]}" "$avatara" face --avatar "$avatar" --sheet visemes --out out/visemes.png >/dev/null
 "${run[@]}" "$avatara" face --avatar "$avatar" --sheet expressions --size 160x160 --out out/expressions.png >/dev/null
 # The body performing motion capture from assimp-testmodels (found through the data search

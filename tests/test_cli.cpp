@@ -120,6 +120,26 @@ class TestCli : public QObject {
              qPrintable(QString("middle %1, corner %2").arg(middle.name(), corner.name())));
   }
 
+  // A far avatar is drawn coarser: --lod auto picks by its height on screen and says which;
+  // a bad level is refused before anything is loaded; --levels draws them all on one sheet.
+  void levelsOfDetail() {
+    QTemporaryDir dir;
+    expectOneLineError(runAvatara({"render", "--avatar", sample(), "--lod", "7", "--out", dir.filePath("x.png")}), 2, "--lod must be auto or a level 0..3");
+    expectOneLineError(runAvatara({"render", "--avatar", sample(), "--lod", "1", "--levels", "--out", dir.filePath("x.png")}), 2, "--levels");
+    const QString far = dir.filePath("far.png");
+    Run run = runAvatara({"render", "--avatar", sample(), "--view", "body", "--size", "240x320", "--lod", "auto", "--out", far});
+    QVERIFY2(run.code == 0, run.err.constData());
+    QVERIFY2(run.err.contains(": level 3") && run.err.contains("level of detail 3:"), run.err.constData());
+    QCOMPARE(QImage(far).size(), QSize(240, 320));
+    run = runAvatara({"render", "--avatar", sample(), "--view", "face", "--size", "240x320", "--lod", "auto", "--out", far});
+    QVERIFY2(run.code == 0 && run.err.contains(": level 0"), run.err.constData());
+    const QString sheet = dir.filePath("lod.png");
+    run = runAvatara({"render", "--avatar", sample(), "--levels", "--size", "100x120", "--out", sheet});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QImage levels(sheet);
+    QVERIFY(levels.width() >= 4 * 100 && levels.height() >= 2 * 120);
+  }
+
   // Without a display a command that draws starts its own Xvfb; without Xvfb either it says so
   // in one line and exits 1 (before, Qt aborted it with exit 134).
   void drawingNeedsNoDisplay() {

@@ -1,0 +1,149 @@
+// The levels of detail of the sample avatar (plugins/openmesh/levels_of_detail.h), per level:
+// its triangles, the CPU cost of a whole avatar frame (face pose, the CMU walk's pose, skinning),
+// frames per second drawn in software (llvmpipe under Xvfb, the body view at 640x640 with the
+// post-process smoothing, as the videos are made) and how far the face departs from the full
+// mesh's — at rest, and in how a smile and the viseme of "a" move it (largest over the head's
+// vertices, mm). Making all the levels is timed too.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "bench_support.h"
+#include "plugins/openmesh/levels_of_detail.h"
+#include "render/offscreen_renderer.h"
+#include "runtime/body/bvh.h"
+#include "runtime/body/retarget.h"
+#include "runtime/body/rig.h"
+#include "runtime/face/face_model.h"
+#include "runtime/model/avatar_frame.h"
+#include "runtime/model/level_of_detail.h"
+#include "runtime/player/avatar_evaluator.h"
+
+namespace {
+
+using namespace avatara;
+
+const std::vector<model::Avatar>& levels() {
+  static const std::vector<model::Avatar> made = [] {
+    auto built = plugins::makeLevels(bench::sampleAvatar());
+    if (!built) {
+      std::fprintf(stderr, "%s\n", built.error().message.c_str());
+      std::exit(1);
+    }
+    return std::move(built).value();
+  }();
+  return made;
+}
+
+// A face pose's displacement on the full skin against the level's, over the head region.
+model::SurfaceDeviation faceDeviation(const model::Avatar& level, const face::FaceModel& face,
+                                      const face::FaceModel& fullFace, const face::FaceBlend& onLevel,
+                                      const face::FaceBlend& onFull) {
+  const model::Avatar& full = bench::sampleAvatar();
+  const std::size_t skin = fullFace.rig.faceMesh();
+  model::AvatarFrame a = model::restFrame(full), b = model::restFrame(level);
+  face::evaluate(full, fullFace.rig, onFull.pose(), a);
+  face::evaluate(level, face.rig, onLevel.pose(), b);
+  const model::Region* head = full.findRegion("head");
+  return model::surfaceDeviation(full.meshAt(skin)->mesh, a.meshes[skin].positions, level.meshAt(skin)->mesh,
+                                 b.meshes[skin].positions, head ? std::span(head->vertices) : std::span<const std::uint32_t>{});
+}
+
+void BM_LevelFrame(benchmark::State& state) {
+  const model::Avatar& avatar = levels()[std::size_t(state.range(0))];
+  auto face = face::loadFaceModel(avatar);
+  auto fullFace = face::loadFaceModel(bench::sampleAvatar());
+  auto clipFile = DataSearchPath::fromEnvironment().resolve("BVH/01_01.bvh", "/");
+  auto maps = body::loadJointMaps(avatar.jointMaps());
+  if (!face || !fullFace || !clipFile || !maps || !avatar.rig()) {
+    state.SkipWithError("the sample avatar, its face, its joint maps or 01_01.bvh are missing");
+    return;
+  }
+  auto motion = body::readBvh(*clipFile);
+  const body::Rig& rig = *avatar.rig();
+  auto clip = body::retarget(motion->skeleton, motion->toClip(), rig.skeleton, *body::chooseJointMap(*maps, motion->skeleton));
+  if (!clip) {
+    state.SkipWithError(clip.error().message.c_str());
+    return;
+  }
+  face::FaceBlend smile(face->rig, face->bound), smileFull(fullFace->rig, fullFace->bound);
+  smile.addActionUnits({{6, 1.0f}, {12, 1.0f}});
+  smileFull.addActionUnits({{6, 1.0f}, {12, 1.0f}});
+  face::FaceBlend vowel(face->rig, face->bound), vowelFull(fullFace->rig, fullFace->bound);
+  vowel.addViseme(*face->bound.viseme(9));
+  vowelFull.addViseme(*fullFace->bound.viseme(9));
+  const auto smiled = faceDeviation(avatar, *face, *fullFace, smile, smileFull);
+  const auto said = faceDeviation(avatar, *face, *fullFace, vowel, vowelFull);
+
+  face::FacePose pose = face->rig.neutral();
+  for (std::size_t i = 0; i < pose.values.size(); ++i)
+    pose.values[i] = face->rig.rotator(i) ? 0.5f * face->rig.rotator(i)->maxAngle : 0.5f;
+  player::AvatarEvaluator evaluator(avatar, &face->rig);
+  model::AvatarFrame frame = model::restFrame(avatar);
+  std::vector<body::JointPose> local(rig.skeleton.size());
+  std::vector<glm::mat4> joints(rig.skeleton.size());
+  float t = 0.0f;
+  for (auto _ : state) {
+    clip->clip.sample(t, local);
+    body::localToModel(rig.skeleton, local, joints);
+    evaluator.evaluate(&pose, joints, frame);
+    benchmark::DoNotOptimize(frame.meshes[0].positions.data());
+    t = t > clip->clip.duration() ? 0.0f : t + 1.0f / 30.0f;
+  }
+  state.counters["triangles"] = double(avatar.triangleCount());
+  state.counters["share"] = model::kLevelShares[std::size_t(state.range(0))];
+  state.counters["face_rest_mm"] = double(smiled.rest) * 1e3;
+  state.counters["smile_mm"] = double(smiled.motion) * 1e3;
+  state.counters["viseme_a_mm"] = double(said.motion) * 1e3;
+}
+BENCHMARK(BM_LevelFrame)->ArgName("level")->DenseRange(0, int(model::kLevelShares.size()) - 1)->Unit(benchmark::kMicrosecond);
+
+void BM_LevelRender(benchmark::State& state) {
+  static render::GuiSession gui;
+  const model::Avatar& avatar = levels()[std::size_t(state.range(0))];
+  auto renderer = render::OffscreenRenderer::create({640, 640, 4});
+  if (!renderer) {
+    state.SkipWithError(renderer.error().message.c_str());
+    return;
+  }
+  if (auto loaded = (*renderer)->load(avatar); !loaded) {
+    state.SkipWithError(loaded.error().message.c_str());
+    return;
+  }
+  const model::AvatarFrame frame = model::restFrame(avatar);
+  const render::Camera camera = render::frameAvatar(avatar, render::CameraPreset::Body, 1.0f);
+  render::DrawOptions options;
+  options.antialias = render::DrawOptions::Antialias::PostProcess;
+  if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
+    state.SkipWithError(drawn.error().message.c_str());
+    return;
+  }
+  (*renderer)->finish();
+  for (auto _ : state) {
+    if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
+      state.SkipWithError(drawn.error().message.c_str());
+      break;
+    }
+    (*renderer)->finish();
+  }
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["triangles"] = double(avatar.triangleCount());
+  state.counters["px_tall"] = render::projectedHeight(camera, avatar.bounds(), 1.0f, 640);
+  state.SetLabel((*renderer)->glRenderer() + ", body 640x640, post-process AA");
+}
+BENCHMARK(BM_LevelRender)->ArgName("level")->DenseRange(0, int(model::kLevelShares.size()) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime();
+
+void BM_MakeLevels(benchmark::State& state) {
+  for (auto _ : state) {
+    auto built = plugins::makeLevels(bench::sampleAvatar());
+    if (!built) {
+      state.SkipWithError(built.error().message.c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(built->data());
+  }
+}
+BENCHMARK(BM_MakeLevels)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+}  // namespace
