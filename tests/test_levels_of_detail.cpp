@@ -180,9 +180,12 @@ class TestLevelsOfDetail : public QObject {
                                                      meshOf(levels_[l], "skin"), smiled.frame.meshes[skin].positions,
                                                      full_.findRegion("head")->vertices);
       const Smiled opened = pose(levels_[l], *face, open), openedFull = pose(full_, *fullFace, open);
+      const auto openDeviation = model::surfaceDeviation(meshOf(full_, "skin"), openedFull.frame.meshes[skin].positions,
+                                                         meshOf(levels_[l], "skin"), opened.frame.meshes[skin].positions,
+                                                         full_.findRegion("head")->vertices);
       qInfo("level %zu: mouth corners %.3f / %.3f mm from the full mesh's; surface %.2f mm off at rest, smile %.2f mm, "
-            "lip gap %.2f mm (full %.2f)",
-            l, left * 1e3, right * 1e3, deviation.rest * 1e3, deviation.motion * 1e3, *opened.measured.lipGap * 1e3,
+            "jaw open %.2f mm, lip gap %.2f mm (full %.2f)",
+            l, left * 1e3, right * 1e3, deviation.rest * 1e3, deviation.motion * 1e3, openDeviation.motion * 1e3, *opened.measured.lipGap * 1e3,
             *openedFull.measured.lipGap * 1e3);
       QVERIFY(smiled.measured.mouthCornerLeft->y > 0.002f);
       QVERIFY(left < 0.001f && right < 0.001f);

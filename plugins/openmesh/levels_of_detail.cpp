@@ -26,7 +26,7 @@ namespace {
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 
 // A collapse where the motion strains the surface costs this much more per unit of strain.
-constexpr float kStrainImportance = 8.0f;
+constexpr float kStrainImportance = 40.0f;
 
 // The distinct texture coordinates each vertex has on its corners: one inside a chart, more
 // on a seam.
