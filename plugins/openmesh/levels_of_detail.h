@@ -22,16 +22,18 @@ struct SimplificationGuide {
 
 // Collapses edges until about `triangles` remain. Kept vertices stay where they are (each
 // collapse moves a vertex onto a neighbour), so the level's vertices are the original's. It never
-// moves a vertex of the mesh's boundary (the lips' edges where they part, the eyelids' edges), of a
-// UV seam (the texture would tear), one pinned, or one where the face's motion tears the surface
-// (strain ≥ 1: the lips where they part, the lids' edges), and it collapses strained places
-// last; no collapse flips a triangle or turns its normal by more than 60°. Corner texture
-// coordinates are carried.
+// moves a vertex of the mesh's boundary (a hem, an open rim) unless that edge was only opened by
+// taking hidden triangles away, of a UV seam (the texture would tear) or one pinned. Each
+// collapse's quadric error is scaled by 1 + 40 × strain, so the places the face's motion tears
+// (the lips where they part, the lids' edges) go last. No collapse turns a triangle against the
+// original surface at its corners, turns its normal by more than 45° or leaves a sliver. Corner
+// texture coordinates are carried.
 Result<geometry::Mesh> simplify(const geometry::Mesh& mesh, std::size_t triangles, const SimplificationGuide& guide = {});
 
 // The avatar at one level: every mesh of at least kLeastSimplified triangles that the
-// mass-spring model does not move simplified to `share` of its triangles. Share 1 is the
-// avatar itself.
+// mass-spring model does not move simplified to `share` of its triangles, spent where it shows:
+// the triangles a garment hides (the skin under a shirt, trousers under its tail) are dropped
+// first. Share 1 is the avatar itself.
 inline constexpr std::size_t kLeastSimplified = 1000;
 Result<model::Avatar> makeLevel(const model::Avatar& avatar, float share);
 
