@@ -1,5 +1,5 @@
 // Levels of detail made with OpenMesh's quadric decimation: each mesh an avatar draws at more
-// than a few hundred triangles is simplified to a share of its triangles, keeping what the eye
+// than a thousand triangles is simplified to a share of its triangles, keeping what the eye
 // and the face's motion depend on, and everything tied to its vertices is carried over
 // (runtime/model/level_of_detail.h).
 #pragma once
