@@ -5,12 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.h"
-#include "runtime/body/bvh.h"
-#include "runtime/body/retarget.h"
-#include "runtime/body/rig.h"
-#include "runtime/face/face_model.h"
-#include "runtime/model/avatar_frame.h"
-#include "runtime/player/avatar_evaluator.h"
+#include "whole_frame.h"
 
 namespace {
 
@@ -19,34 +14,11 @@ using namespace avatara;
 void BM_WholeAvatarFrame(benchmark::State& state) {
   const model::Avatar& avatar = bench::sampleAvatar();
   auto face = face::loadFaceModel(avatar);
-  auto clipFile = DataSearchPath::fromEnvironment().resolve("BVH/01_01.bvh", "/");
-  auto maps = body::loadJointMaps(avatar.jointMaps());
-  if (!face || !clipFile || !maps || !avatar.rig()) {
-    state.SkipWithError("the sample avatar, its face, its joint maps or 01_01.bvh are missing");
+  if (!face) {
+    state.SkipWithError(face.error().message.c_str());
     return;
   }
-  auto motion = body::readBvh(*clipFile);
-  const body::Rig& rig = *avatar.rig();
-  auto clip = body::retarget(motion->skeleton, motion->toClip(), rig.skeleton, *body::chooseJointMap(*maps, motion->skeleton));
-  if (!clip) {
-    state.SkipWithError(clip.error().message.c_str());
-    return;
-  }
-  face::FacePose pose = face->rig.neutral();
-  for (std::size_t i = 0; i < pose.values.size(); ++i)
-    pose.values[i] = face->rig.rotator(i) ? 0.5f * face->rig.rotator(i)->maxAngle : 0.5f;
-  player::AvatarEvaluator evaluator(avatar, &face->rig);
-  model::AvatarFrame frame = model::restFrame(avatar);
-  std::vector<body::JointPose> local(rig.skeleton.size());
-  std::vector<glm::mat4> joints(rig.skeleton.size());
-  float t = 0.0f;
-  for (auto _ : state) {
-    clip->clip.sample(t, local);
-    body::localToModel(rig.skeleton, local, joints);
-    evaluator.evaluate(&pose, joints, frame);
-    benchmark::DoNotOptimize(frame.meshes[0].positions.data());
-    t = t > clip->clip.duration() ? 0.0f : t + 1.0f / 30.0f;
-  }
+  bench::timeWholeFrames(state, avatar, *face);
   state.counters["vertices"] = double(avatar.vertexCount());
 }
 BENCHMARK(BM_WholeAvatarFrame)->Unit(benchmark::kMicrosecond);

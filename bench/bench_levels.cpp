@@ -12,13 +12,8 @@
 #include "bench_support.h"
 #include "plugins/openmesh/levels_of_detail.h"
 #include "render/offscreen_renderer.h"
-#include "runtime/body/bvh.h"
-#include "runtime/body/retarget.h"
-#include "runtime/body/rig.h"
-#include "runtime/face/face_model.h"
-#include "runtime/model/avatar_frame.h"
 #include "runtime/model/level_of_detail.h"
-#include "runtime/player/avatar_evaluator.h"
+#include "whole_frame.h"
 
 namespace {
 
@@ -54,17 +49,8 @@ void BM_LevelFrame(benchmark::State& state) {
   const model::Avatar& avatar = levels()[std::size_t(state.range(0))];
   auto face = face::loadFaceModel(avatar);
   auto fullFace = face::loadFaceModel(bench::sampleAvatar());
-  auto clipFile = DataSearchPath::fromEnvironment().resolve("BVH/01_01.bvh", "/");
-  auto maps = body::loadJointMaps(avatar.jointMaps());
-  if (!face || !fullFace || !clipFile || !maps || !avatar.rig()) {
-    state.SkipWithError("the sample avatar, its face, its joint maps or 01_01.bvh are missing");
-    return;
-  }
-  auto motion = body::readBvh(*clipFile);
-  const body::Rig& rig = *avatar.rig();
-  auto clip = body::retarget(motion->skeleton, motion->toClip(), rig.skeleton, *body::chooseJointMap(*maps, motion->skeleton));
-  if (!clip) {
-    state.SkipWithError(clip.error().message.c_str());
+  if (!face || !fullFace) {
+    state.SkipWithError("the sample avatar's face does not load");
     return;
   }
   face::FaceBlend smile(face->rig, face->bound), smileFull(fullFace->rig, fullFace->bound);
@@ -76,21 +62,7 @@ void BM_LevelFrame(benchmark::State& state) {
   const auto smiled = faceDeviation(avatar, *face, *fullFace, smile, smileFull);
   const auto said = faceDeviation(avatar, *face, *fullFace, vowel, vowelFull);
 
-  face::FacePose pose = face->rig.neutral();
-  for (std::size_t i = 0; i < pose.values.size(); ++i)
-    pose.values[i] = face->rig.rotator(i) ? 0.5f * face->rig.rotator(i)->maxAngle : 0.5f;
-  player::AvatarEvaluator evaluator(avatar, &face->rig);
-  model::AvatarFrame frame = model::restFrame(avatar);
-  std::vector<body::JointPose> local(rig.skeleton.size());
-  std::vector<glm::mat4> joints(rig.skeleton.size());
-  float t = 0.0f;
-  for (auto _ : state) {
-    clip->clip.sample(t, local);
-    body::localToModel(rig.skeleton, local, joints);
-    evaluator.evaluate(&pose, joints, frame);
-    benchmark::DoNotOptimize(frame.meshes[0].positions.data());
-    t = t > clip->clip.duration() ? 0.0f : t + 1.0f / 30.0f;
-  }
+  bench::timeWholeFrames(state, avatar, *face);
   state.counters["triangles"] = double(avatar.triangleCount());
   state.counters["share"] = model::kLevelShares[std::size_t(state.range(0))];
   state.counters["face_rest_mm"] = double(smiled.rest) * 1e3;

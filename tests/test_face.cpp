@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "plugins/openmesh/mesh_topology.h"
+#include "face_support.h"
 #include "runtime/face/face_metrics.h"
 #include "runtime/face/face_model.h"
 #include "runtime/model/avatar_frame.h"
@@ -25,19 +26,8 @@ namespace fs = std::filesystem;
 namespace {
 
 
-struct Posed {
-  model::AvatarFrame rest, frame;
-  face::FaceMeasurements measured;
-};
-
-Posed pose(const model::Avatar& avatar, const face::FaceModel& face, const face::ActionUnitWeights& units) {
-  face::FaceBlend blend(face.rig, face.bound);
-  blend.addActionUnits(units);
-  Posed p{model::restFrame(avatar), model::restFrame(avatar), {}};
-  face::evaluate(avatar, face.rig, blend.pose(), p.frame);
-  p.measured = face::measure(avatar, face, p.rest, p.frame);
-  return p;
-}
+using test::pose;
+using test::Posed;
 
 std::size_t nearestVertex(const geometry::Mesh& mesh, const glm::vec3& target) {
   std::size_t best = 0;

@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "face_support.h"
 #include "plugins/openmesh/levels_of_detail.h"
 #include "runtime/body/rig.h"
 #include "runtime/face/face_metrics.h"
@@ -43,20 +44,6 @@ float length(const std::vector<std::pair<glm::vec3, glm::vec3>>& edges) {
   float sum = 0.0f;
   for (const auto& [a, b] : edges) sum += glm::distance(a, b);
   return sum;
-}
-
-struct Smiled {
-  model::AvatarFrame rest, frame;
-  face::FaceMeasurements measured;
-};
-
-Smiled pose(const model::Avatar& avatar, const face::FaceModel& face, const face::ActionUnitWeights& units) {
-  face::FaceBlend blend(face.rig, face.bound);
-  blend.addActionUnits(units);
-  Smiled s{model::restFrame(avatar), model::restFrame(avatar), {}};
-  face::evaluate(avatar, face.rig, blend.pose(), s.frame);
-  s.measured = face::measure(avatar, face, s.rest, s.frame);
-  return s;
 }
 
 }  // namespace
@@ -167,19 +154,19 @@ class TestLevelsOfDetail : public QObject {
     QVERIFY2(fullFace.ok(), fullFace.ok() ? "" : fullFace.error().message.c_str());
     const face::ActionUnitWeights smile = {{6, 1.0f}, {12, 1.0f}};
     const face::ActionUnitWeights open = {{26, 1.0f}, {25, 1.0f}};
-    const Smiled reference = pose(full_, *fullFace, smile);
+    const test::Posed reference = test::pose(full_, *fullFace, smile);
     QVERIFY(reference.measured.mouthCornerLeft->y > 0.002f);
     const std::size_t skin = *full_.meshIndex("skin");
     for (std::size_t l = 0; l < levels_.size(); ++l) {
       auto face = face::loadFaceModel(levels_[l]);
       QVERIFY2(face.ok(), face.ok() ? "" : face.error().message.c_str());
-      const Smiled smiled = pose(levels_[l], *face, smile);
+      const test::Posed smiled = test::pose(levels_[l], *face, smile);
       const float left = glm::distance(*smiled.measured.mouthCornerLeft, *reference.measured.mouthCornerLeft);
       const float right = glm::distance(*smiled.measured.mouthCornerRight, *reference.measured.mouthCornerRight);
       const auto deviation = model::surfaceDeviation(meshOf(full_, "skin"), reference.frame.meshes[skin].positions,
                                                      meshOf(levels_[l], "skin"), smiled.frame.meshes[skin].positions,
                                                      full_.findRegion("head")->vertices);
-      const Smiled opened = pose(levels_[l], *face, open), openedFull = pose(full_, *fullFace, open);
+      const test::Posed opened = test::pose(levels_[l], *face, open), openedFull = test::pose(full_, *fullFace, open);
       const auto openDeviation = model::surfaceDeviation(meshOf(full_, "skin"), openedFull.frame.meshes[skin].positions,
                                                          meshOf(levels_[l], "skin"), opened.frame.meshes[skin].positions,
                                                          full_.findRegion("head")->vertices);
@@ -191,7 +178,7 @@ class TestLevelsOfDetail : public QObject {
       QVERIFY(left < 0.001f && right < 0.001f);
       QVERIFY(std::abs(*opened.measured.lipGap - *openedFull.measured.lipGap) < 0.001f);
       // The lids' edges are kept: a blink closes them on every level as on the full mesh.
-      const Smiled blink = pose(levels_[l], *face, {{45, 1.0f}}), blinkFull = pose(full_, *fullFace, {{45, 1.0f}});
+      const test::Posed blink = test::pose(levels_[l], *face, {{45, 1.0f}}), blinkFull = test::pose(full_, *fullFace, {{45, 1.0f}});
       QVERIFY(std::abs(*blink.measured.eyelidGapLeft - *blinkFull.measured.eyelidGapLeft) < 0.0005f);
       QVERIFY(std::abs(*blink.measured.eyelidGapRight - *blinkFull.measured.eyelidGapRight) < 0.0005f);
     }

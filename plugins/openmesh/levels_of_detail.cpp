@@ -215,14 +215,13 @@ std::vector<ShellCover> shellCovers(const model::Avatar& avatar, const body::Rig
   return covers;
 }
 
-// The vertices of `mesh` a garment covers whole. On the skin: those a shell was made from at
+// Per mesh, the vertices a garment covers whole. On the skin: those a shell was made from at
 // its inner vertices. On a garment: those another garment, standing farther off the skin, covers
-// the same way (a shirt's tail over the trousers' waist).
-std::vector<bool> coveredVertices(const model::Avatar& avatar, const std::string& mesh) {
+// the same way (a shirt's tail over the trousers' waist). Meshes with none are left out.
+std::map<std::string, std::vector<bool>> coveredVertices(const model::Avatar& avatar) {
   const body::Rig* rig = avatar.rig();
-  const model::MeshInstance* instance = avatar.findMesh(mesh);
   const model::MeshInstance* skin = rig ? avatar.findMesh(rig->mesh) : nullptr;
-  if (!instance || !skin) return {};
+  if (!skin) return {};
   const auto covers = shellCovers(avatar, *rig, skin->mesh);
   // Per skin vertex, the farthest offset of a shell covering it.
   std::vector<float> outermost(skin->mesh.vertexCount(), -1.0f);
@@ -230,20 +229,21 @@ std::vector<bool> coveredVertices(const model::Avatar& avatar, const std::string
     for (std::size_t v = 0; v < cover.hem.size(); ++v)
       if (!cover.hem[v] && cover.shell->source[v] < outermost.size())
         outermost[cover.shell->source[v]] = std::max(outermost[cover.shell->source[v]], cover.offset[v]);
-  std::vector<bool> covered(instance->mesh.vertexCount(), false);
-  if (mesh == rig->mesh) {
-    for (std::size_t v = 0; v < covered.size(); ++v) covered[v] = outermost[v] >= 0.0f;
-    return covered;
-  }
+  std::map<std::string, std::vector<bool>> covered;
+  auto& onSkin = covered[rig->mesh];
+  onSkin.resize(skin->mesh.vertexCount());
+  for (std::size_t v = 0; v < onSkin.size(); ++v) onSkin[v] = outermost[v] >= 0.0f;
   // Another garment must stand clearly farther out to hide this one.
   constexpr float kClearance = 0.001f;
   for (const ShellCover& cover : covers) {
-    if (cover.shell->mesh != mesh) continue;
-    for (std::size_t v = 0; v < covered.size(); ++v) {
+    auto& onShell = covered[cover.shell->mesh];
+    onShell.resize(cover.offset.size());
+    for (std::size_t v = 0; v < onShell.size(); ++v) {
       const std::uint32_t s = cover.shell->source[v];
-      covered[v] = s < outermost.size() && outermost[s] > cover.offset[v] + kClearance;
+      onShell[v] = s < outermost.size() && outermost[s] > cover.offset[v] + kClearance;
     }
   }
+  std::erase_if(covered, [](const auto& entry) { return std::find(entry.second.begin(), entry.second.end(), true) == entry.second.end(); });
   return covered;
 }
 
@@ -386,42 +386,68 @@ Result<geometry::Mesh> simplify(const geometry::Mesh& mesh, std::size_t triangle
   return out;
 }
 
-Result<model::Avatar> makeLevel(const model::Avatar& avatar, float share) {
-  if (!(share > 0.0f && share <= 1.0f)) return Error{"a level keeps a share of the triangles in (0, 1]"};
-  model::Avatar level = avatar;
-  if (share == 1.0f) return level;
+namespace {
+
+// A mesh a level simplifies, as it shows (the triangles its garments hide dropped), with its
+// guide: what every level's share starts from.
+struct Simplifiable {
+  std::string id;
+  std::size_t triangles = 0;  // the mesh's own, which the share counts against
+  geometry::Mesh shown;
+  SimplificationGuide guide;
+};
+
+std::vector<Simplifiable> simplifiable(const model::Avatar& avatar) {
   const FaceStrain face = faceStrain(avatar);
+  const auto covered = coveredVertices(avatar);
   std::vector<std::string> moved;
   for (const model::Part& part : avatar.parts)
     for (const model::DynamicMesh& dynamic : part.motion.dynamics) moved.push_back(dynamic.mesh);
+  std::vector<Simplifiable> meshes;
   for (const model::Part& part : avatar.parts)
     for (const model::MeshInstance& instance : part.geometry.meshes) {
       if (instance.mesh.triangleCount() < kLeastSimplified) continue;
       if (std::find(moved.begin(), moved.end(), instance.id) != moved.end()) continue;
-      const auto target = static_cast<std::size_t>(std::lround(share * float(instance.mesh.triangleCount())));
-      SimplificationGuide guide{model::pinnedVertices(avatar, instance.id), instance.id == face.mesh ? face.strain : std::vector<float>{}, {}};
-      const std::vector<bool> covered = coveredVertices(avatar, instance.id);
-      if (std::find(covered.begin(), covered.end(), true) == covered.end()) {
-        AVATARA_TRY(coarser, simplify(instance.mesh, target, guide));
-        AVATARA_CHECK(model::replaceMeshGeometry(level, instance.id, std::move(coarser)));
-        continue;
+      Simplifiable mesh{instance.id, instance.mesh.triangleCount(), instance.mesh,
+                        {model::pinnedVertices(avatar, instance.id), instance.id == face.mesh ? face.strain : std::vector<float>{}, {}}};
+      if (auto it = covered.find(instance.id); it != covered.end()) {
+        std::vector<std::uint32_t> kept;
+        mesh.shown = withoutCovered(instance.mesh, it->second, kept);
+        mesh.guide = {pick(mesh.guide.pinned, kept), pick(mesh.guide.strain, kept), {}};
+        // The edge left where the hidden triangles were is under the clothes: free to simplify.
+        mesh.guide.opened.assign(mesh.shown.vertexCount(), false);
+        for (std::size_t v = 0; v < kept.size(); ++v) mesh.guide.opened[v] = it->second[kept[v]];
       }
-      std::vector<std::uint32_t> kept;
-      const geometry::Mesh shown = withoutCovered(instance.mesh, covered, kept);
-      guide = {pick(guide.pinned, kept), pick(guide.strain, kept), {}};
-      // The edge left where the hidden triangles were is under the clothes: free to simplify.
-      guide.opened.assign(shown.vertexCount(), false);
-      for (std::size_t v = 0; v < kept.size(); ++v) guide.opened[v] = covered[kept[v]];
-      AVATARA_TRY(coarser, simplify(shown, std::min(target, shown.triangleCount()), guide));
-      AVATARA_CHECK(model::replaceMeshGeometry(level, instance.id, std::move(coarser)));
+      meshes.push_back(std::move(mesh));
     }
+  return meshes;
+}
+
+Result<model::Avatar> levelOf(const model::Avatar& avatar, const std::vector<Simplifiable>& meshes, float share) {
+  model::Avatar level = avatar;
+  if (share == 1.0f) return level;
+  for (const Simplifiable& mesh : meshes) {
+    const auto target = static_cast<std::size_t>(std::lround(share * float(mesh.triangles)));
+    AVATARA_TRY(coarser, simplify(mesh.shown, std::min(target, mesh.shown.triangleCount()), mesh.guide));
+    AVATARA_CHECK(model::replaceMeshGeometry(level, mesh.id, std::move(coarser)));
+  }
   return level;
 }
 
+}  // namespace
+
+Result<model::Avatar> makeLevel(const model::Avatar& avatar, float share) {
+  if (!(share > 0.0f && share <= 1.0f)) return Error{"a level keeps a share of the triangles in (0, 1]"};
+  if (share == 1.0f) return avatar;
+  return levelOf(avatar, simplifiable(avatar), share);
+}
+
+// The face's strain and what the clothes hide are worked out once for all the levels.
 Result<std::vector<model::Avatar>> makeLevels(const model::Avatar& avatar) {
+  const std::vector<Simplifiable> meshes = simplifiable(avatar);
   std::vector<model::Avatar> levels;
   for (float share : model::kLevelShares) {
-    AVATARA_TRY(level, makeLevel(avatar, share));
+    AVATARA_TRY(level, levelOf(avatar, meshes, share));
     levels.push_back(std::move(level));
   }
   return levels;

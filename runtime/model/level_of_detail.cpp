@@ -27,8 +27,8 @@ class SurfaceMap {
   }
 
   // A per-vertex value of the old mesh at the new vertex, blended barycentrically.
-  template <typename Value>
-  float blend(std::size_t to, Value&& valueAt) const {
+  template <typename ValueAt>
+  auto blend(std::size_t to, ValueAt&& valueAt) const {
     const geometry::SurfaceHit& hit = hits_[to];
     const geometry::Triangle& t = from_.triangles[hit.triangle];
     return hit.barycentric.x * valueAt(t[0]) + hit.barycentric.y * valueAt(t[1]) + hit.barycentric.z * valueAt(t[2]);
@@ -47,6 +47,9 @@ class SurfaceMap {
     for (std::size_t k = 0; k < out.size() && k < sorted.size(); ++k) out[k] = sorted[k];
     return out;  // fromInfluences normalises what the strongest four leave
   }
+
+  // The old vertex nearest the new one's place on the old surface.
+  std::uint32_t nearestCorner(std::size_t to) const { return hits_[to].vertex; }
 
   bool empty() const { return from_.triangles.empty(); }
 
@@ -159,8 +162,8 @@ Status replaceMeshGeometry(Avatar& avatar, const std::string& id, geometry::Mesh
       shell.weights = carryWeights(map, shell.weights, coarser.vertexCount());
       std::vector<std::uint32_t> source(coarser.vertexCount());
       for (std::size_t v = 0; v < source.size(); ++v) {
-        const std::uint32_t old_vertex = nearestVertex(old, coarser.positions[v]);
-        source[v] = old_vertex < shell.source.size() ? shell.source[old_vertex] : 0;
+        const std::uint32_t was = map.nearestCorner(v);
+        source[v] = was < shell.source.size() ? shell.source[was] : 0;
       }
       shell.source = std::move(source);
     }
@@ -179,11 +182,8 @@ SurfaceDeviation surfaceDeviation(const geometry::Mesh& full, std::span<const gl
   for (std::size_t k = 0, n = vertices.empty() ? full.vertexCount() : vertices.size(); k < n; ++k) {
     const std::size_t v = vertices.empty() ? k : vertices[k];
     if (v >= full.vertexCount()) continue;
-    glm::vec3 at(0.0f), moved(0.0f);
-    for (int axis = 0; axis < 3; ++axis) {
-      at[axis] = map.blend(v, [&](std::uint32_t c) { return level.positions[c][axis]; });
-      moved[axis] = map.blend(v, [&](std::uint32_t c) { return levelMoved[c][axis] - level.positions[c][axis]; });
-    }
+    const glm::vec3 at = map.blend(v, [&](std::uint32_t c) { return level.positions[c]; });
+    const glm::vec3 moved = map.blend(v, [&](std::uint32_t c) { return levelMoved[c] - level.positions[c]; });
     deviation.rest = std::max(deviation.rest, glm::distance(at, full.positions[v]));
     deviation.motion = std::max(deviation.motion, glm::distance(moved, fullMoved[v] - full.positions[v]));
   }
