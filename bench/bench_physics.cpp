@@ -1,9 +1,13 @@
-// The sample's hair in the mass-spring model (issue 16): one frame at 30 fps (four substeps) of
-// its 1,200 strands while the head shakes, with the static partition the description gives
-// (each strand's first two fifths carried by the head) and with only the roots static (everything
-// else dynamic), and the same at rest, where the system sleeps. Budget: 1 ms a frame with the
-// partition.
+// The sample's hair and scarf in the mass-spring model (issue 16): one frame at 30 fps (four
+// substeps) while the head shakes — the 1,200 strands with the static partition the description
+// gives (each strand's first two fifths carried by the head) and with only the roots static
+// (everything else dynamic); the scarf with its band and its ends' tops carried, and with only
+// the band's upper edge carried — and the same at rest, where the systems sleep. Budget: 1 ms a
+// frame for both with the partition.
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -15,19 +19,27 @@ using namespace avatara;
 
 namespace {
 
-void BM_HairFrame(benchmark::State& state) {
+void accessoryFrame(benchmark::State& state, const char* part) {
   const bool partition = state.range(0) != 0;
   const bool moving = state.range(1) != 0;
   const model::Avatar& avatar = bench::sampleAvatar();
-  const model::DynamicMesh& hair = avatar.findPart("hair")->motion.dynamics.front();
+  const model::DynamicMesh& hair = avatar.findPart(part)->motion.dynamics.front();
   std::vector<bool> isStatic = hair.isStatic;
-  if (!partition) {
+  if (!partition && std::string(part) == "hair") {
     // Only each strand's root: the first particle of every run the description made static.
     for (std::size_t i = 0; i < isStatic.size(); ++i) isStatic[i] = hair.isStatic[i] && (i == 0 || !hair.isStatic[i - 1]);
+  } else if (!partition) {
+    // Only the scarf's highest static particles: the band's upper edge.
+    float top = -INFINITY;
+    for (std::size_t i = 0; i < isStatic.size(); ++i)
+      if (hair.isStatic[i]) top = std::max(top, hair.particles[i].y);
+    for (std::size_t i = 0; i < isStatic.size(); ++i) isStatic[i] = hair.isStatic[i] && hair.particles[i].y > top - 0.005f;
   }
   physics::MassSpring system(hair.particles, isStatic, hair.springs, hair.parameters);
-  // The head as a ball and the neck as a capsule where the sample's are.
-  const std::vector<physics::Capsule> colliders{{{0, 1.56f, 0.01f}, {0, 1.62f, 0.0f}, 0.085f}, {{0, 1.40f, -0.01f}, {0, 1.50f, 0.0f}, 0.055f}};
+  // The head as a ball and the neck as a capsule where the sample's are, and for the scarf the
+  // chest.
+  std::vector<physics::Capsule> colliders{{{0, 1.56f, 0.01f}, {0, 1.62f, 0.0f}, 0.085f}, {{0, 1.40f, -0.01f}, {0, 1.50f, 0.0f}, 0.055f}};
+  if (std::string(part) == "scarf") colliders.push_back({{0, 1.05f, 0.0f}, {0, 1.30f, 0.0f}, 0.11f});
   std::vector<glm::vec3> targets(hair.particles.size());
   int frame = 0;
   std::size_t dynamic = 0;
@@ -49,6 +61,9 @@ void BM_HairFrame(benchmark::State& state) {
   state.counters["asleep"] = system.asleep() ? 1 : 0;
   state.counters["budget_us"] = 1000;
 }
+void BM_HairFrame(benchmark::State& state) { accessoryFrame(state, "hair"); }
+void BM_ScarfFrame(benchmark::State& state) { accessoryFrame(state, "scarf"); }
 BENCHMARK(BM_HairFrame)->ArgNames({"partition", "moving"})->Args({1, 1})->Args({0, 1})->Args({1, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScarfFrame)->ArgNames({"partition", "moving"})->Args({1, 1})->Args({0, 1})->Args({1, 0})->Unit(benchmark::kMicrosecond);
 
 }  // namespace

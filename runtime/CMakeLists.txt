@@ -15,6 +15,7 @@ avatara_add_library(avatara_runtime
   geometry/mesh.cpp
   geometry/shell.cpp
   geometry/hair.cpp
+  geometry/scarf.cpp
   geometry/triangle_bvh.cpp
   geometry/weld.cpp
   body/biped.cpp

@@ -88,6 +88,40 @@ class TestAvatarDescription : public QObject {
     QVERIFY2(median > 0.008f && median < 0.0105f, qPrintable(QString("median %1 m from the skin").arg(median)));
   }
 
+  // A scarf wound round the neck: its band encircles the neck close outside the skin, its two
+  // ends hang down the front of the chest, side by side; its band is static, its ends swing.
+  void aScarfIsWoundRoundTheNeck() {
+    auto w = write(replaced("material=\"skin\"/>\n  </part>",
+                            "material=\"skin\"/>\n    <scarf id=\"scarf\" mesh=\"skin\" material=\"skin\" neck=\"0 1.425 0.025\" length=\"0.3\"/>\n  </part>"));
+    auto avatar = test::loadAvatarFile(w->file.string());
+    QVERIFY2(avatar.ok(), avatar.ok() ? "" : avatar.error().message.c_str());
+    const model::MeshInstance* scarf = avatar->findMesh("scarf");
+    QVERIFY(scarf);
+    const model::DynamicMesh& d = avatar->parts.front().motion.dynamics.front();
+    QCOMPARE(d.mesh, std::string("scarf"));
+    QCOMPARE(d.particles.size(), scarf->mesh.vertexCount());
+    const auto& skin = avatar->findMesh("skin")->mesh.positions;
+    int band = 0, ends = 0;
+    for (std::size_t v = 0; v < scarf->mesh.vertexCount(); ++v) {
+      const glm::vec3 p = scarf->mesh.positions[v];
+      float nearest = 1.0f;
+      for (const glm::vec3& q : skin) nearest = std::min(nearest, glm::distance(q, p));
+      if (p.y > 1.42f) {
+        // On the band's upper half: round the neck, off the skin (its lower edge rests on the shoulders'
+        // slope) by up to a few offsets (12 mm each).
+        ++band;
+        QVERIFY(d.isStatic[v]);
+        QVERIFY2(nearest > 0.001f && nearest < 0.05f, qPrintable(QString("%1 m off the skin").arg(nearest)));
+      } else if (p.y < 1.40f) {
+        // On an end: in front of the chest, down to 0.3 m under the band.
+        ++ends;
+        QVERIFY(p.z > 0.08f && p.y > 1.40f - 0.33f && std::abs(p.x) < 0.1f);
+      }
+    }
+    QVERIFY(band >= 28 * 2 && ends >= 2 * 4 * 10);
+    QVERIFY(std::count(d.isStatic.begin(), d.isStatic.end(), false) >= 2 * 4 * 10);
+  }
+
   void errorsNameFileLineAndProblem_data() {
     QTest::addColumn<QString>("text");
     QTest::addColumn<int>("line");
@@ -123,6 +157,10 @@ class TestAvatarDescription : public QObject {
     QTest::newRow("region selecting nothing")
         << QString::fromStdString(replaced("min=\"-0.12 1.44 -0.14\" max=\"0.12 1.70 0.22\"", "min=\"5 5 5\" max=\"6 6 6\""))
         << 10 << "selects no vertex";
+    QTest::newRow("scarf with no neck")
+        << QString::fromStdString(replaced("material=\"skin\"/>\n  </part>",
+                                           "material=\"skin\"/>\n    <scarf id=\"scarf\" mesh=\"skin\" material=\"skin\" neck=\"0 3 0\"/>\n  </part>"))
+        << 8 << "no neck round the point (0.000000, 3.000000, 0.000000)";
     QTest::newRow("bad part kind")
         << QString::fromStdString(replaced("kind=\"head\"", "kind=\"hat\"")) << 9 << "must be head, body or accessory";
     QTest::newRow("malformed XML")

@@ -266,7 +266,7 @@ class TestBody : public QObject {
     QVERIFY(maps.ok());
     auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
     QVERIFY(retargeted.ok());
-    QCOMPARE(rig_->shells.size(), std::size_t(2));
+    QCOMPARE(rig_->shells.size(), std::size_t(3));  // the shirt, the trousers and the scarf
     player::AvatarEvaluator evaluator(avatar_, nullptr);
     model::AvatarFrame frame = model::restFrame(avatar_);
     const std::size_t skin = *avatar_.meshIndex(rig_->mesh);
@@ -276,6 +276,7 @@ class TestBody : public QObject {
       body::localToModel(rig_->skeleton, retargeted->clip.frame(f), joints);
       evaluator.evaluate(nullptr, joints, frame);
       for (const body::SkinnedShell& shell : rig_->shells) {
+        if (shell.mesh == "scarf") continue;  // carried from its band and tops, not offset from the skin under it
         const auto& garment = frame.meshes[*avatar_.meshIndex(shell.mesh)];
         const auto& restGarment = avatar_.findMesh(shell.mesh)->mesh.positions;
         const auto& restSkin = avatar_.meshAt(skin)->mesh.positions;

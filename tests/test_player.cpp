@@ -17,6 +17,8 @@
 #include "runtime/player/avatar_evaluator.h"
 #include "runtime/player/performance_metrics.h"
 #include "runtime/physics/mass_spring.h"
+#include "plugins/assimp/assimp_clip_importer.h"
+#include "runtime/player/clip_player.h"
 #include "runtime/player/performance_player.h"
 #include "test_support.h"
 
@@ -411,6 +413,84 @@ class TestPlayer : public QObject {
     double still = 0.0;
     for (std::size_t i = 0; i < first.back().size(); ++i) still = std::max(still, double(glm::distance(first.back()[i], first[first.size() - 2][i])));
     QVERIFY2(still < 0.001, qPrintable(QString("%1 mm a frame").arg(still * 1000.0)));
+  }
+
+  // Through the captured clips the sample plays — CMU's walk and the boxing guard's fast turns
+  // and punches — hair and scarf stay out of the body's capsules on every frame and hang from
+  // the body (the scarf's ends below its band, within their length of the neck); the scarf's
+  // ends swing and stay in one piece (no thread of it, a spring along an edge, stretched past a bound: a quarter in the walk).
+  void hairAndScarfHoldThroughTheCapturedClips_data() {
+    QTest::addColumn<QString>("clip");
+    QTest::addColumn<double>("from");
+    QTest::addColumn<double>("to");
+    QTest::addColumn<double>("stretch");  // the most a thread of the scarf may stretch
+    QTest::newRow("walk") << "BVH/01_01.bvh" << 0.0 << 6.0 << 0.25;
+    // The guard's fists press the ends against the chest right under their carried tops.
+    QTest::newRow("boxing") << "BVH/Boxing_Toes.bvh" << 2.0 << 8.0 << 0.75;
+  }
+
+  void hairAndScarfHoldThroughTheCapturedClips() {
+    QFETCH(QString, clip);
+    QFETCH(double, from);
+    QFETCH(double, to);
+    QFETCH(double, stretch);
+    auto source = plugins::clipImporters().read(test::dataFile(clip.toStdString()));
+    QVERIFY2(source.ok(), source.ok() ? "" : source.error().message.c_str());
+    auto player = player::ClipPlayer::create(*avatar_, *source, clip.toStdString());
+    QVERIFY2(player.ok(), player.ok() ? "" : player.error().message.c_str());
+    QCOMPARE(player->dynamics().size(), std::size_t(2));  // the hair, then the scarf
+    const model::DynamicMesh& scarf = avatar_->findPart("scarf")->motion.dynamics.front();
+    const model::DynamicMesh* definitions[2] = {&avatar_->findPart("hair")->motion.dynamics.front(), &scarf};
+    const std::size_t neck = *avatar_->rig()->skeleton.find("neck");
+    model::AvatarFrame frame = model::restFrame(*avatar_);
+    QString failure;
+    double swing = 0.0;
+    double worst[2] = {0.0, 0.0};
+    std::vector<glm::vec3> before;
+    for (double t = from; t <= to; t += 1.0 / 30.0) {
+      player->evaluate(t, frame);
+      const player::AccessoryDynamics& dynamics = player->dynamics();
+      for (std::size_t m = 0; m < dynamics.size(); ++m) {
+        const physics::MassSpring& system = dynamics.system(m);
+        for (const physics::Spring& spring : system.springs()) {
+          if (definitions[m]->isStatic[spring.i] && definitions[m]->isStatic[spring.j]) continue;
+          const double stretched = std::abs(glm::distance(system.positions()[spring.i], system.positions()[spring.j]) - spring.rest) / spring.rest;
+          // Along the cloth, not across a fold; once the first frame's start afresh (settled with
+          // the arms wherever the clip has them) has passed.
+          if (t > from + 0.2 && spring.kind == physics::SpringKind::Structural) worst[m] = std::max(worst[m], stretched);
+        }
+        for (std::size_t i = 0; i < system.size(); ++i)
+          for (const physics::Capsule& c : dynamics.colliders()) {
+            // Static particles are where the body carries them (hair roots lie in the head's).
+            if (definitions[m]->isStatic[i]) break;
+            const glm::vec3& p = system.positions()[i];
+            const glm::vec3 ab = c.b - c.a;
+            const float k = glm::dot(ab, ab) > 0 ? std::clamp(glm::dot(p - c.a, ab) / glm::dot(ab, ab), 0.0f, 1.0f) : 0.0f;
+            if (glm::distance(p, c.a + k * ab) < c.radius - 1e-4f && failure.isEmpty())
+              failure = QString("a particle of system %1 inside a capsule at %2 s").arg(m).arg(t);
+          }
+      }
+      const auto& ends = dynamics.system(1).positions();
+      const glm::vec3 neckAt(player->joints()[neck][3]);
+      float bandBottom = INFINITY;
+      for (std::size_t i = 0; i < ends.size(); ++i)
+        if (scarf.isStatic[i]) bandBottom = std::min(bandBottom, ends[i].y);
+      for (std::size_t i = 0; i < ends.size(); ++i) {
+        if (glm::distance(ends[i], neckAt) > 0.45f && failure.isEmpty()) failure = QString("the scarf left the neck at %1 s").arg(t);
+        if (!scarf.isStatic[i] && ends[i].y > bandBottom + 0.02f && failure.isEmpty()) failure = QString("a scarf end rose over its band at %1 s").arg(t);
+      }
+      // How far the ends move relative to the neck from frame to frame.
+      std::vector<glm::vec3> relative;
+      for (const glm::vec3& p : ends) relative.push_back(p - neckAt);
+      if (!before.empty())
+        for (std::size_t i = 0; i < relative.size(); ++i) swing = std::max(swing, double(glm::distance(relative[i], before[i])));
+      before = relative;
+    }
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    qInfo("the scarf's ends move up to %.1f mm a frame against the neck; springs stretched at worst %.0f %% (hair), %.0f %% (scarf)",
+          swing * 1e3, worst[0] * 100.0, worst[1] * 100.0);
+    QVERIFY(swing > 0.002);
+    QVERIFY2(worst[1] < stretch, qPrintable(QString("the scarf stretched %1 %").arg(worst[1] * 100.0)));
   }
 
   void theEyesTurnInTheirSockets() {

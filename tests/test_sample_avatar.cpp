@@ -52,8 +52,12 @@ class TestSampleAvatar : public QObject {
     const model::MeshInstance* hair = avatar_.findMesh("hair");
     QVERIFY(hair);
     QCOMPARE(hair->mesh.vertexCount(), std::size_t(1200 * 6 * 2));
-    QCOMPARE(avatar_.vertexCount(),
-             std::size_t(13380 + 1064) + accessories + shirt->mesh.vertexCount() + trousers->mesh.vertexCount() + hair->mesh.vertexCount());
+    // The scarf: a band of 5 rows of 28 points round the neck, two ends of 12 rows of 4.
+    const model::MeshInstance* scarf = avatar_.findMesh("scarf");
+    QVERIFY(scarf);
+    QCOMPARE(scarf->mesh.vertexCount(), std::size_t(5 * 28 + 2 * 12 * 4));
+    QCOMPARE(avatar_.vertexCount(), std::size_t(13380 + 1064) + accessories + shirt->mesh.vertexCount() + trousers->mesh.vertexCount() +
+                                        hair->mesh.vertexCount() + scarf->mesh.vertexCount());
   }
 
   void aStandingAdultInMetres() {
@@ -108,7 +112,7 @@ class TestSampleAvatar : public QObject {
 
   void restFrameIsTheRestMesh() {
     const model::AvatarFrame frame = model::restFrame(avatar_);
-    QCOMPARE(frame.meshes.size(), std::size_t(8));  // skin, trousers, shirt, hair, eyes, upper and lower teeth, tongue
+    QCOMPARE(frame.meshes.size(), std::size_t(9));  // skin, trousers, shirt, eyes, hair, scarf, upper and lower teeth, tongue
     QCOMPARE(frame.meshes[0].positions, avatar_.findMesh("skin")->mesh.positions);
   }
 

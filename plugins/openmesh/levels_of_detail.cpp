@@ -199,6 +199,12 @@ struct ShellCover {
 std::vector<ShellCover> shellCovers(const model::Avatar& avatar, const body::Rig& rig, const geometry::Mesh& skin) {
   std::vector<ShellCover> covers;
   for (const body::SkinnedShell& shell : rig.shells) {
+    // A scarf swings away from what it lies on: it hides nothing for good.
+    const bool moves = std::any_of(avatar.parts.begin(), avatar.parts.end(), [&](const model::Part& part) {
+      return std::any_of(part.motion.dynamics.begin(), part.motion.dynamics.end(),
+                         [&](const model::DynamicMesh& d) { return d.mesh == shell.mesh; });
+    });
+    if (moves) continue;
     const model::MeshInstance* garment = avatar.findMesh(shell.mesh);
     if (!garment || shell.source.size() != garment->mesh.vertexCount()) continue;
     ShellCover cover{&shell, &garment->mesh, std::vector<bool>(shell.source.size(), false), std::vector<float>(shell.source.size(), 0.0f)};

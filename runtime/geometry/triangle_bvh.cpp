@@ -13,10 +13,18 @@ namespace {
 constexpr std::uint32_t kLeafSize = 4;
 
 bool hitsBox(const Aabb& box, const glm::vec3& origin, const glm::vec3& inverse, float farthest) {
-  const glm::vec3 t0 = (box.min - origin) * inverse, t1 = (box.max - origin) * inverse;
-  const glm::vec3 lo = glm::min(t0, t1), hi = glm::max(t0, t1);
-  const float enter = std::max({lo.x, lo.y, lo.z, 0.0f});
-  const float leave = std::min({hi.x, hi.y, hi.z, farthest});
+  float enter = 0.0f, leave = farthest;
+  for (int axis = 0; axis < 3; ++axis) {
+    // A ray parallel to the axis (inverse ±inf) is inside the slab or never: (min − origin) × inf
+    // would be NaN for an origin on the slab's face, and NaN fails every test.
+    if (std::isinf(inverse[axis])) {
+      if (origin[axis] < box.min[axis] || origin[axis] > box.max[axis]) return false;
+      continue;
+    }
+    const float t0 = (box.min[axis] - origin[axis]) * inverse[axis], t1 = (box.max[axis] - origin[axis]) * inverse[axis];
+    enter = std::max(enter, std::min(t0, t1));
+    leave = std::min(leave, std::max(t0, t1));
+  }
   return enter <= leave;
 }
 

@@ -11,6 +11,7 @@
 #include "runtime/body/biped.h"
 #include "runtime/body/rig.h"
 #include "runtime/geometry/hair.h"
+#include "runtime/geometry/scarf.h"
 #include "runtime/geometry/shell.h"
 #include "runtime/io/mesh_importer.h"
 #include "runtime/io/native_scene.h"
@@ -70,7 +71,7 @@ class DescriptionReader {
     std::set<std::string> partNames;
     for (xml_node partNode : root.children("part")) {
       AVATARA_CHECK(xml_.allowAttributes(partNode, {"name", "kind"}));
-      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "garment", "hair", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules", "reading", "viseme-classifier"}));
+      AVATARA_CHECK(xml_.allowChildren(partNode, {"mesh", "garment", "hair", "scarf", "region", "landmark", "face", "skeleton", "phonemes", "behaviour-rules", "reading", "viseme-classifier"}));
       Part part;
       AVATARA_TRY(name, xml_.text(partNode, "name"));
       if (!partNames.insert(name).second) return xml_.error(partNode, "a part named '" + name + "' already exists");
@@ -137,6 +138,13 @@ class DescriptionReader {
         DynamicMesh dynamics;
         AVATARA_TRY(hair, readHair(hairNode, dynamics));
         avatar_.parts.back().geometry.meshes.push_back(std::move(hair));
+        avatar_.parts.back().motion.dynamics.push_back(std::move(dynamics));
+      }
+      // A scarf is wound on a mesh read before it (the skin) and skinned with it.
+      for (xml_node scarfNode : partNode.children("scarf")) {
+        DynamicMesh dynamics;
+        AVATARA_TRY(scarf, readScarf(scarfNode, dynamics));
+        avatar_.parts.back().geometry.meshes.push_back(std::move(scarf));
         avatar_.parts.back().motion.dynamics.push_back(std::move(dynamics));
       }
     }
@@ -433,30 +441,94 @@ class DescriptionReader {
     // Short hair held to its shape needs neither a fine substep nor many passes.
     dynamics.parameters.substep = 1.0f / 120.0f;
     dynamics.parameters.iterations = 2;
-    // Gravity in the avatar's units.
-    dynamics.parameters.gravity = glm::vec3(0.0f, -9.81f, 0.0f) / std::max(avatar_.metresPerUnit, 1e-6f);
-    // The rest pose is the hair as it hangs, not as it was grown: settled for a moment under
-    // gravity against its springs and its pull toward the grown shape, and baked into the mesh,
-    // so that the rest pose — and an export that carries the hair rigidly — looks as the player
-    // shows it. The pull keeps aiming at the grown shape (an offset from the settled one), so the
-    // player's hair hangs where it was settled rather than sagging once more.
-    if (shape >= 0.0f) {
-      physics::MassSpring settling(dynamics.particles, dynamics.isStatic, dynamics.springs, dynamics.parameters);
-      settling.step(1.5, {});
-      dynamics.shapeOffsets.resize(dynamics.particles.size());
-      for (std::size_t p = 0; p < dynamics.particles.size(); ++p) {
-        dynamics.shapeOffsets[p] = dynamics.particles[p] - settling.positions()[p];
-        dynamics.particles[p] = settling.positions()[p];
-      }
-      for (std::size_t v = 0; v < hair.mesh.positions.size(); ++v)
-        hair.mesh.positions[v] -= dynamics.shapeOffsets[dynamics.particleOf[v]];
-      geometry::computeVertexNormals(hair.mesh.positions, hair.mesh.triangles, hair.mesh.normals);
-    }
+    settle(dynamics, hair.mesh);
     MeshInstance instance;
     instance.id = id;
     instance.source = mesh->source;
     instance.mesh = std::move(hair.mesh);
     instance.material = derived.material;
+    return instance;
+  }
+
+  // Gravity in the avatar's units; then the rest pose made the mesh as it hangs, not as it was
+  // made: settled for a moment under gravity against its springs and its pull toward the made
+  // shape, and baked into the mesh, so that the rest pose — and an export that carries it
+  // rigidly — looks as the player shows it. The pull keeps aiming at the made shape (an offset
+  // from the settled one), so the player's mesh hangs where it was settled rather than sagging
+  // once more.
+  void settle(DynamicMesh& dynamics, geometry::Mesh& mesh) const {
+    dynamics.parameters.gravity = glm::vec3(0.0f, -9.81f, 0.0f) / std::max(avatar_.metresPerUnit, 1e-6f);
+    if (dynamics.parameters.shapeCompliance < 0.0f) return;
+    physics::MassSpring settling(dynamics.particles, dynamics.isStatic, dynamics.springs, dynamics.parameters);
+    settling.step(1.5, {});
+    dynamics.shapeOffsets.resize(dynamics.particles.size());
+    for (std::size_t p = 0; p < dynamics.particles.size(); ++p) {
+      dynamics.shapeOffsets[p] = dynamics.particles[p] - settling.positions()[p];
+      dynamics.particles[p] = settling.positions()[p];
+    }
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) mesh.positions[v] -= dynamics.shapeOffsets[dynamics.particleOf[v]];
+    geometry::computeVertexNormals(mesh.positions, mesh.triangles, mesh.normals);
+  }
+
+  // <scarf id mesh material neck height offset around length width spread rows columns static
+  // damping bending shape>: a scarf wound round the neck of `mesh` (geometry/scarf.h), skinned with
+  // that mesh's weights like a garment; its band and the top `static` share of its ends carried,
+  // the rest of the ends simulated (runtime/physics).
+  Result<MeshInstance> readScarf(xml_node node, DynamicMesh& dynamics) {
+    AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material", "neck", "height", "offset", "around", "length", "width",
+                                              "spread", "rows", "columns", "static", "damping", "bending", "shape"}));
+    AVATARA_TRY(id, xml_.text(node, "id"));
+    if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
+    AVATARA_TRY(meshId, xml_.text(node, "mesh"));
+    const MeshInstance* from = avatar_.findMesh(meshId);
+    if (!from) return xml_.error(node, "no mesh with id '" + meshId + "' (a scarf is wound on a mesh given before it)");
+    AVATARA_TRY(material, xml_.text(node, "material"));
+    if (!avatar_.findMaterial(material)) return xml_.error(node, "no material with id '" + material + "' in <materials>");
+    geometry::ScarfStyle style;
+    AVATARA_TRY(neck, xml_.vec3(node, "neck"));
+    AVATARA_TRY(height, xml_.number(node, "height", 0.005, 0.5, style.height));
+    AVATARA_TRY(offset, xml_.number(node, "offset", 0.0, 0.1, style.offset));
+    AVATARA_TRY(around, xml_.number(node, "around", 6.0, 256.0, float(style.around)));
+    AVATARA_TRY(length, xml_.number(node, "length", 0.01, 2.0, style.length));
+    AVATARA_TRY(width, xml_.number(node, "width", 0.005, 0.5, style.width));
+    AVATARA_TRY(spread, xml_.number(node, "spread", -0.5, 0.5, style.spread));
+    AVATARA_TRY(rows, xml_.number(node, "rows", 2.0, 128.0, float(style.rows)));
+    AVATARA_TRY(columns, xml_.number(node, "columns", 2.0, 32.0, float(style.columns)));
+    AVATARA_TRY(staticShare, xml_.number(node, "static", 0.0, 1.0, 0.1f));
+    AVATARA_TRY(damping, xml_.number(node, "damping", 0.0, 0.5, 0.05f));
+    AVATARA_TRY(bending, xml_.number(node, "bending", 0.0, 1.0, dynamics.parameters.bendingCompliance));
+    AVATARA_TRY(shape, xml_.number(node, "shape", -1.0, 1.0, 1e-4f));
+    style.neck = neck, style.height = height, style.offset = offset, style.around = int(around), style.length = length;
+    style.width = width, style.spread = spread, style.rows = int(rows), style.columns = int(columns);
+    auto wound = geometry::wrapScarf(from->mesh, style);
+    if (!wound) return xml_.error(node, wound.error().message);
+    geometry::Scarf& scarf = *wound;
+    scarf.mesh.name = id;
+    // Every vertex a particle; the band and the ends' tops static (the band always: a scarf
+    // hangs from something), springs from the triangles.
+    dynamics.mesh = id;
+    dynamics.particles = scarf.mesh.positions;
+    for (std::size_t v = 0; v < scarf.along.size(); ++v) {
+      dynamics.particleOf.push_back(std::uint32_t(v));
+      dynamics.isStatic.push_back(scarf.along[v] <= staticShare + 1e-6f);
+    }
+    std::vector<std::uint32_t> corners;
+    for (const auto& t : scarf.mesh.triangles) corners.insert(corners.end(), t.begin(), t.end());
+    dynamics.springs = physics::springsForMesh(dynamics.particles, corners);
+    dynamics.parameters.damping = damping;
+    dynamics.parameters.bendingCompliance = bending;
+    dynamics.parameters.shapeCompliance = shape;
+    dynamics.parameters.substep = 1.0f / 120.0f;
+    dynamics.parameters.iterations = 4;
+    dynamics.parameters.collideEveryPass = true;
+    settle(dynamics, scarf.mesh);
+    // Skinned like a garment: each vertex with the weights of the body vertex nearest it.
+    shells_[id] = {from->id, std::move(scarf.source)};
+    MeshInstance instance;
+    instance.id = id;
+    instance.source = from->source;
+    instance.mesh = std::move(scarf.mesh);
+    instance.material = material;
     return instance;
   }
 

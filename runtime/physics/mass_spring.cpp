@@ -21,6 +21,10 @@ MassSpring::MassSpring(std::vector<glm::vec3> rest, std::vector<bool> isStatic, 
     (fixed ? static_ : dynamic_).push_back(i);
   }
   lambda_.assign(springs_.size(), 0.0f);
+  // A spring between two carried particles can do nothing: the passes skip it (a scarf's band,
+  // the carried share of every strand).
+  for (std::uint32_t s = 0; s < springs_.size(); ++s)
+    if (inverseMass_[springs_[s].i] + inverseMass_[springs_[s].j] > 0.0f) active_.push_back(s);
 }
 
 void MassSpring::setTargets(std::span<const glm::vec3> targets) {
@@ -79,11 +83,10 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
   const float h2 = h * h;
   const float alphas[3] = {p_.structuralCompliance / h2, p_.shearCompliance / h2, p_.bendingCompliance / h2};
   for (int iteration = 0; iteration < p_.iterations; ++iteration) {
-    for (std::size_t s = 0; s < springs_.size(); ++s) {
+    for (std::uint32_t s : active_) {
       const Spring& spring = springs_[s];
       const float wi = inverseMass_[spring.i], wj = inverseMass_[spring.j];
       const float w = wi + wj;
-      if (w == 0.0f) continue;
       const glm::vec3 d = position_[spring.i] - position_[spring.j];
       const float length = glm::length(d);
       if (length < 1e-9f) continue;
@@ -103,10 +106,10 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
         position_[i] += (goal - position_[i]) * (share / float(p_.iterations));
       }
     }
+    if (p_.collideEveryPass && iteration + 1 < p_.iterations) collide(colliders);
   }
-  // Collisions once a substep, after the springs (the last word: nothing ends a substep inside).
-  for (std::uint32_t i : dynamic_)
-    for (const Capsule& c : colliders) pushOutOfCapsule(position_[i], c, p_.collisionMargin);
+  // Collisions after the springs, the last word: nothing ends a substep inside.
+  collide(colliders);
   // Rest: every dynamic particle slower than sleepSpeed for sleepAfter seconds.
   float fastest = 0.0f;  // squared, per substep
   for (std::uint32_t i : dynamic_) {
@@ -119,6 +122,11 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
     asleep_ = true;
     previous_ = position_;
   }
+}
+
+void MassSpring::collide(std::span<const Capsule> colliders) {
+  for (std::uint32_t i : dynamic_)
+    for (const Capsule& c : colliders) pushOutOfCapsule(position_[i], c, p_.collisionMargin);
 }
 
 double MassSpring::kineticEnergy() const {

@@ -38,6 +38,9 @@ struct MassSpringParameters {
   float damping = 0.02f;          // share of the velocity lost per substep
   glm::vec3 gravity{0.0f, -9.81f, 0.0f};  // m/s², in the avatar's units per second² (scale by metresPerUnit⁻¹)
   float collisionMargin = 0.002f; // kept between a particle and a capsule's surface
+  // Collide after every constraint pass, not once a substep: cloth a moving arm sweeps through
+  // then settles between its springs and the arm instead of being split by it (at the passes' cost).
+  bool collideEveryPass = false;
   // A dynamic particle's pull toward where the skeleton would carry it (its target), as the
   // compliance of a spring of zero length: what keeps a hairstyle's shape while its ends swing.
   // Negative: no pull (cloth that only hangs).
@@ -74,12 +77,14 @@ class MassSpring {
 
  private:
   void substep(float h, float blend, std::span<const Capsule> colliders);
+  void collide(std::span<const Capsule> colliders);
 
   MassSpringParameters p_;
   std::vector<glm::vec3> position_, previous_, staticFrom_, staticTo_;
   std::vector<float> inverseMass_;
   std::vector<std::uint32_t> dynamic_, static_;
   std::vector<Spring> springs_;
+  std::vector<std::uint32_t> active_;  // springs with a simulated end
   std::vector<float> lambda_;
   double carried_ = 0.0;
   float still_ = 0.0f;

@@ -38,6 +38,8 @@ class ClipPlayer {
   void evaluate(double t, model::AvatarFrame& frame);
   // The rig's model-space joint transforms the last evaluate() posed.
   const std::vector<glm::mat4>& joints() const { return joints_; }
+  // The hair and cloth as the last evaluate() left them.
+  const AccessoryDynamics& dynamics() const { return dynamics_; }
 
  private:
   ClipPlayer(const model::Avatar& avatar, body::Clip clip);

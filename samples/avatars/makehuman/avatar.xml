@@ -18,6 +18,8 @@
     <material id="shirt" diffuse="0.34 0.45 0.58" specular="0.06 0.06 0.07" shininess="6" wrap="0.5"/>
     <material id="trousers" diffuse="0.17 0.18 0.21" specular="0.05 0.05 0.05" shininess="6" wrap="0.45"/>
     <material id="mouth-interior" diffuse="0.10 0.03 0.03" specular="0.0 0.0 0.0" shininess="4" wrap="0"/>
+    <!-- A wool scarf: warm red, matte, its light wrapping deep into the weave. -->
+    <material id="scarf" diffuse="0.58 0.16 0.13" specular="0.05 0.04 0.04" shininess="6" wrap="0.55"/>
     <!-- Hair: dark brown, a faint sheen along the strands, light wrapping through it. -->
     <material id="hair" diffuse="0.09 0.055 0.035" specular="0.12 0.10 0.08" shininess="28" wrap="0.5"/>
   </materials>
@@ -168,6 +170,13 @@
       <box min="-0.12 1.45 -0.14" max="0.12 1.76 0.16"/>
       <halfspace point="0 1.618 0.092" normal="0 -0.839 0.544" falloff="0.004"/>
     </region>
+  </part>
+
+  <!-- A scarf wound once round the neck, its ends down the chest (docs/avatar-description.md,
+       <scarf>): the band and the ends' tops carried with the body, the rest of the ends swinging. -->
+  <part name="scarf" kind="accessory">
+    <scarf id="scarf" mesh="skin" material="scarf" neck="0 1.425 0.025" height="0.045" offset="0.013"
+           length="0.30" width="0.065" spread="0.038" rows="12" columns="4" static="0.1" shape="1e-5" damping="0.1"/>
   </part>
 
   <!-- The mesh has no teeth or tongue; these simple ones (accessories/make_mouth_parts.py)
