@@ -83,7 +83,7 @@ avatara_add_library(avatara_editor
 set_target_properties(avatara_editor PROPERTIES AUTOMOC ON)
 target_link_libraries(avatara_editor
   PUBLIC avatara_runtime avatara_motiondb Qt6::Widgets
-  PRIVATE avatara_package avatara_plugin_gltf avatara_render Qt6::Multimedia avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_ffmpeg avatara_plugin_pocketsphinx Qt6::OpenGL)
+  PRIVATE avatara_package avatara_plugin_gltf avatara_plugin_openmesh avatara_render Qt6::Multimedia avatara_plugin_assimp avatara_plugin_espeak avatara_plugin_opencc avatara_plugin_ffmpeg avatara_plugin_pocketsphinx Qt6::OpenGL)
 
 add_executable(avatara-editor app/main.cpp)
 target_link_libraries(avatara-editor PRIVATE avatara_editor)

@@ -1,6 +1,7 @@
 #include "editor/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDialog>
@@ -55,6 +56,7 @@
 #include "runtime/model/avatar.h"
 #include "runtime/body/rig.h"
 #include "runtime/face/symmetry_report.h"
+#include "runtime/model/level_of_detail.h"
 
 namespace avatara::editor {
 
@@ -64,7 +66,8 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
       tools_(new ToolManager(this)),
       undoGroup_(new QUndoGroup(this)),
       autosaveTimer_(new QTimer(this)),
-      hover_(new QLabel) {
+      hover_(new QLabel),
+      level_(new QLabel) {
   setObjectName(QStringLiteral("MainWindow"));
   tools_->add(std::make_unique<SelectTool>());
   tools_->add(std::make_unique<MuscleTool>());
@@ -80,6 +83,15 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
   createDocks();
   createActions();
   statusBar()->addPermanentWidget(hover_);
+  level_->setObjectName(QStringLiteral("levelOfDetail"));
+  statusBar()->addPermanentWidget(level_);
+  connect(viewport_, &Viewport::levelShown, this, [this](int level, qulonglong triangles) {
+    level_->setText(level == 0 ? tr("Whole mesh, %L1 triangles").arg(triangles)
+                               : tr("Level of detail %1 (%2 %), %L3 triangles")
+                                     .arg(level)
+                                     .arg(int(model::kLevelShares[std::size_t(level)] * 100.0f + 0.5f))
+                                     .arg(triangles));
+  });
   connect(viewport_, &Viewport::hovered, hover_, &QLabel::setText);
   connect(tools_, &ToolManager::currentChanged, this, [this](Tool*, Tool* current) {
     if (current) statusBar()->showMessage(current->statusText());
@@ -281,6 +293,23 @@ void MainWindow::createActions() {
   influence->setChecked(state_.influenceOverlay());
   influence->setShortcut(Qt::Key_I);
   connect(influence, &QAction::toggled, &state_, &EditorState::setInfluenceOverlay);
+
+  // What the avatar looks like far away: the levels the runtime draws there (the editing stays
+  // on the whole mesh).
+  QMenu* levels = view->addMenu(tr("Level of &Detail"));
+  auto* levelGroup = new QActionGroup(levels);
+  const std::pair<QString, int> levelChoices[] = {{tr("&Whole Mesh"), 0},
+                                                  {tr("Level &1 (50 %)"), 1},
+                                                  {tr("Level &2 (25 %)"), 2},
+                                                  {tr("Level &3 (10 %)"), 3},
+                                                  {tr("&Automatic (by Size in the View)"), Viewport::kAutomaticLevel}};
+  for (const auto& [name, level] : levelChoices) {
+    QAction* a = levels->addAction(name, this, [this, l = level] { viewport_->setLevelOfDetail(l); });
+    a->setCheckable(true);
+    a->setChecked(level == 0);
+    a->setObjectName(QStringLiteral("levelOfDetail%1").arg(level < 0 ? QStringLiteral("Auto") : QString::number(level)));
+    levelGroup->addAction(a);
+  }
 
   view->addSeparator();
   QAction* symmetry = view->addAction(tr("S&ymmetry Report"), this, &MainWindow::showSymmetryReport);

@@ -114,6 +114,7 @@ class MainWindow final : public QMainWindow {
   QTimer* autosaveTimer_;
   QMenu* recentMenu_ = nullptr;
   QLabel* hover_;
+  QLabel* level_;  // the level of detail drawn, and its triangles
 };
 
 }  // namespace avatara::editor

@@ -67,6 +67,7 @@ Status takeScreenshot(const ScreenshotRequest& request) {
       }
     if (!known) return Error{"--view must be face, bust, body, left or right, got '" + request.view.toStdString() + "'"};
   }
+  window.viewport()->setLevelOfDetail(request.level);
   if (!request.motionDb.isEmpty() && !window.openMotionDatabase(request.motionDb))
     return errorAt(request.motionDb.toStdString(), "cannot be opened as a unit database");
   if (!request.annotateClip.isEmpty()) {

@@ -22,6 +22,7 @@ struct ScreenshotRequest {
   double at = -1.0;         // seconds into it; negative: the middle
   QString motionDb;         // the unit database opened beside the avatar (the preview's gestures)
   QString annotateClip;     // a clip of it (id or name) on the annotation timeline, at `at` (default: its first stroke)
+  int level = 0;            // the level of detail drawn (Viewport::kAutomaticLevel: by size)
   int width = 1400, height = 900;
 };
 

@@ -15,6 +15,7 @@
 #include <QComboBox>
 #include <QInputDialog>
 #include <QDoubleSpinBox>
+#include <QAction>
 #include <QLabel>
 #include <QListView>
 #include <QListWidget>
@@ -195,6 +196,42 @@ class TestEditor : public QObject {
       }
     QVERIFY2(changed > 0, "the still picture is not antialiased");
     QVERIFY2(changed < pixels / 20, qPrintable(QStringLiteral("%1 of %2 pixels changed").arg(changed).arg(pixels)));
+  }
+
+  // View ▸ Level of Detail draws the avatar as the runtime does far away: the status bar names
+  // the level and its triangles, the face still fills the view where it did, and the smile
+  // slider still moves it (the full mesh's pose gathered onto the level). Automatic picks the
+  // whole mesh for a face close-up and a coarser level for the whole body in a small view.
+  void theViewShowsALevelOfDetail() {
+    auto* status = window_->findChild<QLabel*>(QStringLiteral("levelOfDetail"));
+    QVERIFY(status);
+    const auto choose = [&](const char* name) {
+      auto* action = window_->findChild<QAction*>(QString::fromLatin1(name));
+      QVERIFY(action);
+      const double before = viewport()->framesDrawn();
+      action->trigger();
+      QVERIFY(QTest::qWaitFor([&] { return viewport()->framesDrawn() > before; }, 60000));
+    };
+    choose("levelOfDetail2");
+    QCOMPARE(viewport()->shownLevel(), std::size_t(2));
+    QVERIFY2(status->text().startsWith(QStringLiteral("Level of detail 2 (25 %)")), qPrintable(status->text()));
+    const QImage image = viewport()->grab().toImage();
+    const auto nose = viewport()->project(landmark("nose_tip"));
+    QVERIFY(nose);
+    const double scale = double(image.width()) / viewport()->width();
+    const QColor c = image.pixelColor(int(nose->x() * scale), int(nose->y() * scale));
+    QVERIFY2(c.red() > c.blue() + 30, qPrintable(c.name()));  // skin, not the background
+    choose("levelOfDetailAuto");
+    QCOMPARE(viewport()->shownLevel(), std::size_t(0));  // the face fills the view
+    QVERIFY2(status->text().startsWith(QStringLiteral("Whole mesh")), qPrintable(status->text()));
+    const double before = viewport()->framesDrawn();
+    viewport()->setPreset(editor::ViewPreset::Body);
+    QVERIFY(QTest::qWaitFor([&] { return viewport()->framesDrawn() > before; }, 60000));
+    QVERIFY2(viewport()->shownLevel() > 0, qPrintable(status->text()));
+    choose("levelOfDetail0");
+    QCOMPARE(viewport()->shownLevel(), std::size_t(0));
+    viewport()->setPreset(editor::ViewPreset::Face);
+    QVERIFY(waitForFrames(viewport(), viewport()->framesDrawn() + 1));
   }
 
   void theMuscleListPassesTheModelTester() {

@@ -10,6 +10,7 @@
 #include "editor/application.h"
 #include "editor/main_window.h"
 #include "editor/screenshot.h"
+#include "editor/viewport/viewport.h"
 
 int main(int argc, char** argv) {
   avatara::editor::prepareApplication();
@@ -49,7 +50,9 @@ int main(int argc, char** argv) {
                                     QStringLiteral("With --screenshot and --motion-db: the clip shown on the annotation timeline, at --at "
                                                    "seconds (default: its first stroke)."),
                                     QStringLiteral("clip id or name"));
-  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at, motionDb, annotate});
+  const QCommandLineOption lod(QStringLiteral("lod"), QStringLiteral("With --screenshot: the level of detail drawn, 0 to 3 or auto."),
+                               QStringLiteral("level"), QStringLiteral("0"));
+  parser.addOptions({autosave, screenshot, select, contraction, tool, region, joint, view, say, at, motionDb, annotate, lod});
   parser.process(app);
 
   bool ok = false;
@@ -84,6 +87,15 @@ int main(int argc, char** argv) {
     request.region = parser.value(region);
     request.joint = parser.value(joint);
     request.view = parser.value(view);
+    if (parser.value(lod) == QLatin1String("auto")) {
+      request.level = avatara::editor::Viewport::kAutomaticLevel;
+    } else {
+      request.level = parser.value(lod).toInt(&ok);
+      if (!ok || request.level < 0 || request.level > 3) {
+        std::fprintf(stderr, "avatara-editor: --lod must be 0, 1, 2, 3 or auto, got '%s'\n", qPrintable(parser.value(lod)));
+        return 2;
+      }
+    }
     request.say = parser.value(say);
     request.motionDb = parser.value(motionDb);
     if (parser.isSet(annotate)) {

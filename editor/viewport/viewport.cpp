@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QTimer>
@@ -14,6 +15,7 @@
 #include "editor/editor_state.h"
 #include "editor/tools/tool_manager.h"
 #include "editor/viewport/muscle_gizmo.h"
+#include "plugins/openmesh/levels_of_detail.h"
 #include "render/camera.h"
 #include "render/offscreen_renderer.h"
 #include "runtime/body/rig.h"
@@ -90,6 +92,8 @@ void Viewport::setDocument(AvatarDocument* document) {
   if (context_.document) disconnect(context_.document, nullptr, this, nullptr);
   context_.document = document;
   needsUpload_ = true;
+  levels_.clear();
+  shownLevel_ = 0;
   if (document) {
     frame_ = model::restFrame(document->avatar());
     const geometry::Mesh& face = document->avatar().meshAt(document->faceMesh())->mesh;
@@ -102,6 +106,9 @@ void Viewport::setDocument(AvatarDocument* document) {
     connect(document, &AvatarDocument::landmarksChanged, this, qOverload<>(&Viewport::update));
     connect(document, &AvatarDocument::rigChanged, this, [this] {
       overlayDirty_ = true;
+      // The levels carry the old skin weights: made again when next drawn.
+      levels_.clear();
+      if (shownLevel_ != 0) needsUpload_ = true, shownLevel_ = 0;
       sceneChanged();
     });
     setPreset(ViewPreset::Face);
@@ -188,12 +195,12 @@ void Viewport::updateOverlay() {
     const auto skinned = document->avatar().meshIndex(body->mesh);
     const auto index = body->skeleton.find(joint);
     if (skinned && index) {
-      if (*skinned != mesh) renderer_->setOverlay(mesh, {});
+      if (*skinned != mesh) setOverlay(mesh, {});
       std::vector<glm::vec4> colours(body->weights.vertexCount, glm::vec4(0.0f));
       for (std::uint32_t v = 0; v < body->weights.vertexCount; ++v)
         for (const body::Influence& influence : body->weights.of(v))
           if (influence.joint == *index && influence.weight > 0.01f) colours[v] = heat(influence.weight);
-      renderer_->setOverlay(*skinned, colours);
+      setOverlay(*skinned, colours);
       return;
     }
   }
@@ -209,12 +216,12 @@ void Viewport::updateOverlay() {
       for (std::size_t i = 0; i < selected.vertices.size(); ++i)
         colours[selected.vertices[i]] = glm::vec4(0.75f, 0.2f, 0.9f, 0.25f + 0.65f * selected.weights[i]);
     }
-    renderer_->setOverlay(mesh, colours);
+    setOverlay(mesh, colours);
     return;
   }
   const std::string& selected = context_.state->selectedMuscle();
   if (!context_.state->influenceOverlay() || selected.empty()) {
-    renderer_->setOverlay(mesh, {});
+    setOverlay(mesh, {});
     return;
   }
   // How far each vertex moves at full contraction of the muscle and its mirrored partner.
@@ -237,7 +244,46 @@ void Viewport::updateOverlay() {
   if (most > 0.0f)
     for (std::size_t v = 0; v < reach.size(); ++v)
       if (reach[v] > most * 0.01f) colours[v] = heat(reach[v] / most);
-  renderer_->setOverlay(mesh, colours);
+  setOverlay(mesh, colours);
+}
+
+void Viewport::setOverlay(std::size_t mesh, const std::vector<glm::vec4>& colours) {
+  if (shownLevel_ == 0 || colours.empty() || mesh >= levelMaps_[shownLevel_].vertexOf.size() ||
+      levelMaps_[shownLevel_].vertexOf[mesh].empty()) {
+    renderer_->setOverlay(mesh, colours);
+    return;
+  }
+  const auto& vertexOf = levelMaps_[shownLevel_].vertexOf[mesh];
+  std::vector<glm::vec4> gathered(vertexOf.size());
+  for (std::size_t v = 0; v < vertexOf.size(); ++v) gathered[v] = vertexOf[v] < colours.size() ? colours[vertexOf[v]] : glm::vec4(0.0f);
+  renderer_->setOverlay(mesh, gathered);
+}
+
+void Viewport::setLevelOfDetail(int level) {
+  requestedLevel_ = std::clamp(level, kAutomaticLevel, int(model::kLevelShares.size()) - 1);
+  sceneChanged();
+}
+
+std::size_t Viewport::levelToDraw() {
+  const model::Avatar& avatar = context_.document->avatar();
+  const std::size_t wanted =
+      requestedLevel_ >= 0 ? std::size_t(requestedLevel_)
+                           : levelSelector_.select(render::projectedHeight(camera_.camera(), avatar.bounds(), aspect(),
+                                                                           int(std::lround(height() * devicePixelRatioF()))));
+  if (wanted != 0 && levels_.empty()) {
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    auto made = plugins::makeLevels(avatar);
+    QApplication::restoreOverrideCursor();
+    if (!made) {
+      qWarning("avatara-editor: %s", made.error().message.c_str());
+      requestedLevel_ = 0;
+      return 0;
+    }
+    levels_ = std::move(made).value();
+    levelMaps_.clear();
+    for (const model::Avatar& level : levels_) levelMaps_.push_back(model::mapLevel(avatar, level));
+  }
+  return wanted;
 }
 
 std::optional<geometry::SurfaceHit> Viewport::pick(const QPointF& point) const {
@@ -300,10 +346,20 @@ bool Viewport::prepareRenderer() {
     renderer_.reset();
     return false;
   }
+  if (context_.document) {
+    const std::size_t level = levelToDraw();
+    if (level != shownLevel_) {
+      shownLevel_ = level;
+      needsUpload_ = true;
+      if (level != 0) levelFrame_ = model::restFrame(levels_[level]);
+    }
+  }
   if (needsUpload_) {
     needsUpload_ = false;
     if (context_.document) {
-      if (Status status = renderer_->load(context_.document->avatar()); !status) {
+      const model::Avatar& drawn = shownLevel_ == 0 ? context_.document->avatar() : levels_[shownLevel_];
+      emit levelShown(int(shownLevel_), qulonglong(drawn.triangleCount()));
+      if (Status status = renderer_->load(drawn); !status) {
         renderError_ = status.error().message;
         renderer_.reset();
         return false;
@@ -317,7 +373,12 @@ bool Viewport::prepareRenderer() {
 bool Viewport::renderScene(bool antialias) {
   if (!context_.document || !prepareRenderer()) return false;
   if (frameDirty_) {
-    renderer_->upload(frame_);
+    if (shownLevel_ == 0) {
+      renderer_->upload(frame_);
+    } else {
+      model::gatherFrame(levelMaps_[shownLevel_], frame_, levelFrame_);
+      renderer_->upload(levelFrame_);
+    }
     frameDirty_ = false;
   }
   if (overlayDirty_) updateOverlay();

@@ -26,6 +26,7 @@
 #include "editor/viewport/orbit_camera.h"
 #include "runtime/geometry/triangle_bvh.h"
 #include "runtime/model/avatar_frame.h"
+#include "runtime/model/level_of_detail.h"
 
 class QTimer;
 
@@ -82,8 +83,18 @@ class Viewport : public QWidget {
   // The OpenGL renderer's name, or why there is none.
   std::string rendererName() const;
 
+  // Draws the avatar at a level of detail (0 whole .. 3; kAutomaticLevel: by its height in the
+  // view, as `--lod auto` picks). Editing, picking and the overlays stay on the whole mesh; the
+  // level only changes what is drawn, each frame gathered onto its vertices. The levels are
+  // made the first time one is asked for, and again after the rig changes.
+  static constexpr int kAutomaticLevel = -1;
+  void setLevelOfDetail(int level);
+  std::size_t shownLevel() const { return shownLevel_; }
+
  signals:
   void hovered(const QString& description);
+  // The level drawn changed (or the avatar it is drawn from): its number and triangles.
+  void levelShown(int level, qulonglong triangles);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -100,6 +111,10 @@ class Viewport : public QWidget {
   bool prepareRenderer();
   bool renderScene(bool antialias);
   void updateOverlay();
+  // The overlay for a mesh of the document's avatar, gathered onto the level drawn.
+  void setOverlay(std::size_t mesh, const std::vector<glm::vec4>& colours);
+  // Which level this render draws; makes the levels when first needed.
+  std::size_t levelToDraw();
   void paintGizmos(QPainter& painter);
   float aspect() const;
 
@@ -116,6 +131,12 @@ class Viewport : public QWidget {
   bool wireframe_ = false;
   model::AvatarFrame frame_;
   geometry::TriangleBvh bvh_;
+  int requestedLevel_ = 0;
+  std::size_t shownLevel_ = 0;
+  std::vector<model::Avatar> levels_;     // [0] unused: level 0 is the document's avatar
+  std::vector<model::LevelMap> levelMaps_;
+  model::AvatarFrame levelFrame_;
+  model::LevelSelector levelSelector_;
   enum class Drag { None, Orbit, Pan, Tool } drag_ = Drag::None;
   QPointF last_;
   double framesDrawn_ = 0;

@@ -190,6 +190,36 @@ SurfaceDeviation surfaceDeviation(const geometry::Mesh& full, std::span<const gl
   return deviation;
 }
 
+LevelMap mapLevel(const Avatar& full, const Avatar& level) {
+  LevelMap map;
+  for (std::size_t i = 0; const MeshInstance* coarse = level.meshAt(i); ++i) {
+    auto& vertexOf = map.vertexOf.emplace_back();
+    const MeshInstance* whole = full.meshAt(i);
+    if (!whole || whole->mesh.positions == coarse->mesh.positions) continue;
+    const SurfaceMap surface(whole->mesh, coarse->mesh);
+    vertexOf.resize(coarse->mesh.vertexCount());
+    for (std::size_t v = 0; v < vertexOf.size(); ++v) vertexOf[v] = surface.nearestCorner(v);
+  }
+  return map;
+}
+
+void gatherFrame(const LevelMap& map, const AvatarFrame& full, AvatarFrame& level) {
+  for (std::size_t i = 0; i < level.meshes.size() && i < full.meshes.size() && i < map.vertexOf.size(); ++i) {
+    const auto& vertexOf = map.vertexOf[i];
+    MeshFrame& to = level.meshes[i];
+    const MeshFrame& from = full.meshes[i];
+    if (vertexOf.empty()) {
+      to.positions = from.positions;
+      to.normals = from.normals;
+      continue;
+    }
+    for (std::size_t v = 0; v < vertexOf.size() && v < to.positions.size(); ++v) {
+      to.positions[v] = from.positions[vertexOf[v]];
+      to.normals[v] = from.normals[vertexOf[v]];
+    }
+  }
+}
+
 LevelSelector::LevelSelector(std::vector<float> thresholds, float hysteresis)
     : thresholds_(std::move(thresholds)), hysteresis_(hysteresis) {}
 

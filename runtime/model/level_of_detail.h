@@ -14,6 +14,7 @@
 #include "runtime/core/result.h"
 #include "runtime/geometry/mesh.h"
 #include "runtime/model/avatar.h"
+#include "runtime/model/avatar_frame.h"
 
 namespace avatara::model {
 
@@ -46,6 +47,17 @@ struct SurfaceDeviation {
 SurfaceDeviation surfaceDeviation(const geometry::Mesh& full, std::span<const glm::vec3> fullMoved,
                                   const geometry::Mesh& level, std::span<const glm::vec3> levelMoved,
                                   std::span<const std::uint32_t> vertices = {});
+
+// For each mesh of a level (in frame order), the vertex of the full avatar's mesh that each of
+// its vertices is (a level's vertices are the full mesh's own; for any other mesh over the same
+// surface, the nearest); empty where the mesh was kept whole. A frame evaluated on the full
+// avatar is then drawn on the level by gathering (the editor keeps editing the full mesh).
+struct LevelMap {
+  std::vector<std::vector<std::uint32_t>> vertexOf;
+};
+LevelMap mapLevel(const Avatar& full, const Avatar& level);
+// `level` from model::restFrame of the level; `full` of the full avatar.
+void gatherFrame(const LevelMap& map, const AvatarFrame& full, AvatarFrame& level);
 
 // Picks a level from the avatar's height on screen, in pixels: the finest level while the
 // avatar is at least `minimumHeight[level]` tall, with a margin either way around each
