@@ -107,11 +107,11 @@ class TestAvatarDescription : public QObject {
       float nearest = 1.0f;
       for (const glm::vec3& q : skin) nearest = std::min(nearest, glm::distance(q, p));
       if (p.y > 1.42f) {
-        // On the band's upper half: round the neck, off the skin (its lower edge rests on the shoulders'
-        // slope) by up to a few offsets (12 mm each).
+        // On the band's upper half: round the neck, off the skin by up to a few offsets (12 mm
+        // each), its upper edge tucked against the neck.
         ++band;
         QVERIFY(d.isStatic[v]);
-        QVERIFY2(nearest > 0.001f && nearest < 0.05f, qPrintable(QString("%1 m off the skin").arg(nearest)));
+        QVERIFY2(nearest > 0.0005f && nearest < 0.05f, qPrintable(QString("%1 m off the skin").arg(nearest)));
       } else if (p.y < 1.40f) {
         // On an end: in front of the chest, down to 0.3 m under the band.
         ++ends;

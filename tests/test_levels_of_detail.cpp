@@ -68,7 +68,7 @@ class TestLevelsOfDetail : public QObject {
   void eachLevelHasTheTrianglesItPromises() {
     for (std::size_t l = 0; l < levels_.size(); ++l) {
       const float share = model::kLevelShares[l];
-      for (const char* id : {"skin", "shirt", "trousers", "eyes", "teeth_upper", "teeth_lower"}) {
+      for (const char* id : {"skin", "shirt", "trousers", "eyes", "teeth_upper", "teeth_lower", "hair"}) {
         const double expected = share * double(meshOf(full_, id).triangleCount());
         const double got = double(meshOf(levels_[l], id).triangleCount());
         qInfo("level %zu (%.0f%%) %s: %.0f triangles of %zu", l, share * 100.0, id, got, meshOf(full_, id).triangleCount());
@@ -80,9 +80,22 @@ class TestLevelsOfDetail : public QObject {
       }
       // The skin under the clothes is not drawn on a coarser level; what shows gets the share.
       if (l > 0) QVERIFY(meshOf(levels_[l], "skin").triangleCount() >= std::size_t(0.9 * share * double(meshOf(full_, "skin").triangleCount())));
-      // Small meshes and the hair the mass-spring model moves are kept as they are.
-      for (const char* id : {"tongue", "hair"})
+      // Small meshes and the scarf (in one piece) are kept as they are.
+      for (const char* id : {"tongue", "scarf"})
         QCOMPARE(meshOf(levels_[l], id).triangleCount(), meshOf(full_, id).triangleCount());
+      // The hair keeps its share of the strands, every one whole, its particles, springs and
+      // partition with them, and a player's simulation still hangs each vertex on a particle.
+      const model::DynamicMesh& hair = levels_[l].findPart("hair")->motion.dynamics.front();
+      const geometry::Mesh& strands = meshOf(levels_[l], "hair");
+      QCOMPARE(strands.triangleCount(), std::size_t(std::lround(share * 1200.0f)) * 10);  // 5 segments, 2 triangles each
+      QCOMPARE(hair.particles.size(), std::size_t(std::lround(share * 1200.0f)) * 6);
+      QCOMPARE(hair.particleOf.size(), strands.vertexCount());
+      QCOMPARE(hair.isStatic.size(), hair.particles.size());
+      QCOMPARE(hair.shapeOffsets.size(), hair.particles.size());
+      for (const auto& spring : hair.springs) QVERIFY(spring.i < hair.particles.size() && spring.j < hair.particles.size());
+      QCOMPARE(std::count(hair.isStatic.begin(), hair.isStatic.end(), true) * 1200,
+               std::count(full_.findPart("hair")->motion.dynamics.front().isStatic.begin(),
+                          full_.findPart("hair")->motion.dynamics.front().isStatic.end(), true) * std::lround(share * 1200.0f));
       QCOMPARE(geometry::validate(meshOf(levels_[l], "skin")), std::string());
     }
   }

@@ -437,6 +437,11 @@ Result<model::Avatar> levelOf(const model::Avatar& avatar, const std::vector<Sim
     AVATARA_TRY(coarser, simplify(mesh.shown, std::min(target, mesh.shown.triangleCount()), mesh.guide));
     AVATARA_CHECK(model::replaceMeshGeometry(level, mesh.id, std::move(coarser)));
   }
+  // Hair keeps the share of its strands, wider (a scarf, in one piece, is kept whole).
+  for (const model::Part& part : avatar.parts)
+    for (const model::DynamicMesh& dynamic : part.motion.dynamics)
+      if (const model::MeshInstance* m = avatar.findMesh(dynamic.mesh); m && m->mesh.triangleCount() >= kLeastSimplified)
+        AVATARA_CHECK(model::thinStrands(level, dynamic.mesh, share));
   return level;
 }
 

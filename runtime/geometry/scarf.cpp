@@ -51,12 +51,14 @@ Result<Scarf> wrapScarf(const Mesh& body, const ScarfStyle& style) {
   const std::uint32_t bandFirst = 0;
   constexpr int kBandRows = 5;
   const auto heightOf = [&](int row) { return style.height * (float(row) / float(kBandRows - 1) - 0.5f); };
-  // Off the widest of the neck by the offset at the roll's edges, by twice it at its middle.
-  const auto standOff = [&](int row) { return style.offset * (0.5f + 1.5f * std::sin(kPi * float(row) / float(kBandRows - 1))); };
+  // Off the widest of the neck, in offsets, from the lower edge up: a roll bulging at its middle,
+  // its upper edge tucked against the neck so that its inside does not show.
+  constexpr float kStandOff[kBandRows] = {0.6f, 1.6f, 2.0f, 1.4f, 0.15f};
+  const auto standOff = [&](int row) { return style.offset * kStandOff[row]; };
   std::vector<float> radius(std::size_t(style.around), 0.0f);
   std::vector<std::uint32_t> nearest(std::size_t(style.around));
   for (int k = 0; k < style.around; ++k) {
-    const float angle = 2.0f * kPi * float(k) / float(style.around);
+    const float angle = -2.0f * kPi * float(k) / float(style.around);  // clockwise seen from above: the faces look out
     const glm::vec3 out(std::sin(angle), 0.0f, std::cos(angle));
     for (int row = kBandRows / 2; row < kBandRows; ++row) {
       const glm::vec3 axis = style.neck + glm::vec3(0.0f, heightOf(row), 0.0f);
@@ -71,7 +73,7 @@ Result<Scarf> wrapScarf(const Mesh& body, const ScarfStyle& style) {
   }
   for (int row = 0; row < kBandRows; ++row)
     for (int k = 0; k < style.around; ++k) {
-      const float angle = 2.0f * kPi * float(k) / float(style.around);
+      const float angle = -2.0f * kPi * float(k) / float(style.around);  // clockwise seen from above: the faces look out
       const glm::vec3 out(std::sin(angle), 0.0f, std::cos(angle));
       add(style.neck + glm::vec3(0.0f, heightOf(row), 0.0f) + (radius[std::size_t(k)] + standOff(row)) * out, 0.0f,
           nearest[std::size_t(k)]);

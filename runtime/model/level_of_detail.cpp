@@ -1,6 +1,7 @@
 #include "runtime/model/level_of_detail.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -171,6 +172,82 @@ Status replaceMeshGeometry(Avatar& avatar, const std::string& id, geometry::Mesh
   }
   instance->mesh = std::move(coarser);
   return success();
+}
+
+Result<std::size_t> thinStrands(Avatar& avatar, const std::string& id, float share) {
+  DynamicMesh* dynamic = nullptr;
+  MeshInstance* instance = nullptr;
+  for (Part& part : avatar.parts) {
+    for (DynamicMesh& d : part.motion.dynamics)
+      if (d.mesh == id) dynamic = &d;
+    for (MeshInstance& m : part.geometry.meshes)
+      if (m.id == id) instance = &m;
+  }
+  if (!dynamic || !instance) return Error{"the avatar has no mesh '" + id + "' that the mass-spring model moves"};
+  if (!(share > 0.0f && share <= 1.0f)) return Error{"a share of strands must be in (0, 1]"};
+  // Strands: the particles the springs join (union-find).
+  const std::size_t n = dynamic->particles.size();
+  std::vector<std::uint32_t> root(n);
+  for (std::uint32_t i = 0; i < n; ++i) root[i] = i;
+  const auto find = [&](std::uint32_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (const physics::Spring& s : dynamic->springs) root[find(s.i)] = find(s.j);
+  std::vector<std::int64_t> strandOf(n, -1);
+  std::vector<std::int64_t> strandOfRoot(n, -1);
+  std::size_t strands = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    auto& s = strandOfRoot[find(i)];
+    if (s < 0) s = std::int64_t(strands++);
+    strandOf[i] = s;
+  }
+  if (strands < 8 || share == 1.0f) return strands;
+  // Evenly: strand k is kept where the running share passes a whole number.
+  const auto kept = [&](std::int64_t k) { return std::floor(float(k + 1) * share) > std::floor(float(k) * share); };
+  std::vector<std::int64_t> particle(n, -1);
+  DynamicMesh thinned;
+  thinned.mesh = dynamic->mesh;
+  thinned.parameters = dynamic->parameters;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (!kept(strandOf[i])) continue;
+    particle[i] = std::int64_t(thinned.particles.size());
+    thinned.particles.push_back(dynamic->particles[i]);
+    thinned.isStatic.push_back(dynamic->isStatic[i]);
+    if (!dynamic->shapeOffsets.empty()) thinned.shapeOffsets.push_back(dynamic->shapeOffsets[i]);
+  }
+  for (physics::Spring s : dynamic->springs) {
+    if (particle[s.i] < 0 || particle[s.j] < 0) continue;
+    s.i = std::uint32_t(particle[s.i]), s.j = std::uint32_t(particle[s.j]);
+    thinned.springs.push_back(s);
+  }
+  const geometry::Mesh& mesh = instance->mesh;
+  const float widen = std::min(2.5f, 1.0f / std::sqrt(share));
+  geometry::Mesh out;
+  out.name = mesh.name;
+  std::vector<std::int64_t> vertex(mesh.vertexCount(), -1);
+  for (std::size_t v = 0; v < mesh.vertexCount() && v < dynamic->particleOf.size(); ++v) {
+    const std::int64_t p = particle[dynamic->particleOf[v]];
+    if (p < 0) continue;
+    vertex[v] = std::int64_t(out.positions.size());
+    const glm::vec3 centre = dynamic->particles[dynamic->particleOf[v]];
+    out.positions.push_back(centre + (mesh.positions[v] - centre) * widen);
+    thinned.particleOf.push_back(std::uint32_t(p));
+  }
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const geometry::Triangle& tri = mesh.triangles[t];
+    if (vertex[tri[0]] < 0 || vertex[tri[1]] < 0 || vertex[tri[2]] < 0) continue;
+    out.triangles.push_back({std::uint32_t(vertex[tri[0]]), std::uint32_t(vertex[tri[1]]), std::uint32_t(vertex[tri[2]])});
+    if (mesh.hasUvs())
+      for (int c = 0; c < 3; ++c) out.cornerUvs.push_back(mesh.cornerUvs[3 * t + c]);
+  }
+  out.sourceFaceCount = out.triangles.size();
+  geometry::computeVertexNormals(out.positions, out.triangles, out.normals);
+  instance->mesh = std::move(out);
+  *dynamic = std::move(thinned);
+  std::size_t left = 0;
+  for (std::int64_t k = 0; k < std::int64_t(strands); ++k) left += kept(k);
+  return left;
 }
 
 SurfaceDeviation surfaceDeviation(const geometry::Mesh& full, std::span<const glm::vec3> fullMoved,

@@ -34,6 +34,13 @@ std::vector<bool> pinnedVertices(const Avatar& avatar, const std::string& mesh);
 // refused: its particles are tied to its vertices.
 Status replaceMeshGeometry(Avatar& avatar, const std::string& id, geometry::Mesh coarser);
 
+// Keeps `share` of the strands of a dynamic mesh (hair), spread evenly over them, and widens each
+// kept ribbon by 1/√share, capped at 2.5, so that the fewer strands cover about as much of the
+// head. A strand is what the springs join. Everything tied to the particles follows: springs,
+// the static partition, the pull's shape, and the vertices. Returns the strands kept. A mesh of
+// fewer than 8 pieces (a scarf) is left whole.
+Result<std::size_t> thinStrands(Avatar& avatar, const std::string& id, float share);
+
 // How a level departs from the full mesh, in the mesh's units: `rest`, the farthest a vertex of the
 // full mesh lies from the level's surface; `motion`, the largest difference between a full
 // vertex's displacement and that of the nearest point of the level's surface (its corners'
