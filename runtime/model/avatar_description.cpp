@@ -354,7 +354,8 @@ class DescriptionReader {
     const MeshInstance* from = nullptr;
     std::vector<float> weights;
   };
-  Result<DerivedMesh> readDerivedMesh(xml_node node, const char* madeHow) {
+  // Its id, material and the mesh it is made from, without the region (a scarf has none).
+  Result<DerivedMesh> readMadeFrom(xml_node node, const char* madeHow) {
     DerivedMesh d;
     AVATARA_TRY(id, xml_.text(node, "id"));
     if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
@@ -363,12 +364,17 @@ class DescriptionReader {
     if (!d.from) return xml_.error(node, "no mesh with id '" + meshId + "' (" + madeHow + " a mesh given before it)");
     AVATARA_TRY(material, xml_.text(node, "material"));
     if (!avatar_.findMaterial(material)) return xml_.error(node, "no material with id '" + material + "' in <materials>");
+    d.id = std::move(id);
+    d.material = std::move(material);
+    return d;
+  }
+
+  Result<DerivedMesh> readDerivedMesh(xml_node node, const char* madeHow) {
+    AVATARA_TRY(d, readMadeFrom(node, madeHow));
     AVATARA_TRY(definition, readRegionDefinition(xml_, node, d.from->mesh.vertexCount()));
     const Region region = selectRegion(definition, d.from->mesh.positions, d.from->mesh.normals);
     d.weights.assign(d.from->mesh.vertexCount(), 0.0f);
     for (std::size_t i = 0; i < region.vertices.size(); ++i) d.weights[region.vertices[i]] = region.weights[i];
-    d.id = std::move(id);
-    d.material = std::move(material);
     return d;
   }
 
@@ -477,13 +483,9 @@ class DescriptionReader {
   Result<MeshInstance> readScarf(xml_node node, DynamicMesh& dynamics) {
     AVATARA_CHECK(xml_.allowAttributes(node, {"id", "mesh", "material", "neck", "height", "offset", "around", "length", "width",
                                               "spread", "rows", "columns", "static", "damping", "bending", "shape"}));
-    AVATARA_TRY(id, xml_.text(node, "id"));
-    if (!meshIds_.insert(id).second) return xml_.error(node, "a mesh with id '" + id + "' already exists");
-    AVATARA_TRY(meshId, xml_.text(node, "mesh"));
-    const MeshInstance* from = avatar_.findMesh(meshId);
-    if (!from) return xml_.error(node, "no mesh with id '" + meshId + "' (a scarf is wound on a mesh given before it)");
-    AVATARA_TRY(material, xml_.text(node, "material"));
-    if (!avatar_.findMaterial(material)) return xml_.error(node, "no material with id '" + material + "' in <materials>");
+    AVATARA_TRY(made, readMadeFrom(node, "a scarf is wound on"));
+    const MeshInstance* from = made.from;
+    const std::string& id = made.id;
     geometry::ScarfStyle style;
     AVATARA_TRY(neck, xml_.vec3(node, "neck"));
     AVATARA_TRY(height, xml_.number(node, "height", 0.005, 0.5, style.height));
@@ -528,7 +530,7 @@ class DescriptionReader {
     instance.id = id;
     instance.source = from->source;
     instance.mesh = std::move(scarf.mesh);
-    instance.material = material;
+    instance.material = made.material;
     return instance;
   }
 
