@@ -53,7 +53,7 @@ class TestCli : public QObject {
     const QJsonObject root = doc.object();
     QCOMPARE(root["units"].toString(), QString("metre"));
     QVERIFY(root["vertices"].toInt() > 13380 + 1064);  // skin, eyes and the mouth's accessories
-    QCOMPARE(root["parts"].toArray().size(), 4);  // body, head, hair, mouth
+    QCOMPARE(root["parts"].toArray().size(), 5);  // body, head, hair, scarf, mouth
     QJsonObject skin;
     for (const auto part : root["parts"].toArray())
       for (const auto mesh : part.toObject()["meshes"].toArray())
@@ -67,8 +67,10 @@ class TestCli : public QObject {
     std::map<QString, QJsonObject> deformers;
     for (const auto part : root["parts"].toArray())
       for (const auto d : part.toObject()["deformers"].toArray()) deformers[part.toObject()["name"].toString() + "/" + d.toObject()["kind"].toString()] = d.toObject();
-    QVERIFY(deformers.count("head/muscles") && deformers.count("body/skin") && deformers.count("hair/mass-spring"));
+    QVERIFY(deformers.count("head/muscles") && deformers.count("body/skin") && deformers.count("hair/mass-spring") &&
+            deformers.count("scarf/mass-spring"));
     QVERIFY(deformers["hair/mass-spring"]["static"].toInt() > 0);
+    QVERIFY(deformers["scarf/mass-spring"]["static"].toInt() > 0);
     QVERIFY(deformers["head/muscles"]["channels"].toInt() >= 30);
     QCOMPARE(deformers["body/skin"]["joints"].toInt(), 65);
     // Floats as the floats they are: 0.5258, not 0.5257999897.
