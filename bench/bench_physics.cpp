@@ -1,4 +1,4 @@
-// The sample's hair and scarf in the mass-spring model (issue 16): one frame at 30 fps (four
+// The sample's hair and scarf in the mass-spring model (issue 16): one frame at 30 fps (three
 // substeps) while the head shakes — the 1,200 strands with the static partition the description
 // gives (each strand's first two fifths carried by the head) and with only the roots static
 // (everything else dynamic); the scarf with its band and its ends' tops carried, and with only

@@ -445,7 +445,7 @@ class DescriptionReader {
     dynamics.parameters.bendingCompliance = bending;
     dynamics.parameters.shapeCompliance = shape;
     // Short hair held to its shape needs neither a fine substep nor many passes.
-    dynamics.parameters.substep = 1.0f / 120.0f;
+    dynamics.parameters.substep = 1.0f / 90.0f;
     dynamics.parameters.iterations = 2;
     settle(dynamics, hair.mesh);
     MeshInstance instance;
@@ -520,7 +520,7 @@ class DescriptionReader {
     dynamics.parameters.damping = damping;
     dynamics.parameters.bendingCompliance = bending;
     dynamics.parameters.shapeCompliance = shape;
-    dynamics.parameters.substep = 1.0f / 120.0f;
+    dynamics.parameters.substep = 1.0f / 90.0f;
     dynamics.parameters.iterations = 4;
     dynamics.parameters.collideEveryPass = true;
     settle(dynamics, scarf.mesh);
