@@ -1,9 +1,11 @@
 // Skinning throughput: 100,000 vertices, 4 influences each, positions and normals, one thread,
-// per SIMD path. Budget: ≥ 150 M vertices/s on the SSE2 path (ozz-animation ≈ 125 M/s here).
+// per SIMD path. Against ozz-animation (built beside the tree, scripts/ozz_side_by_side.sh):
+// SSE2 ≥ 1.2x ozz at the same flags, the best path ≥ 1.3x ozz built -march=native.
 // Also forward kinematics of the CMU skeleton, per frame.
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -49,8 +51,8 @@ struct SkinFixture {
 // among the cores as a player's large mesh is (timed in real time then).
 void skin(benchmark::State& state, SimdPath path, SkinningMethod method, std::size_t threads = 1) {
   static SkinFixture fixture(100'000, 4);
-  if (path == SimdPath::Avx2 && bestSimdPath() != SimdPath::Avx2) {
-    state.SkipWithError("this CPU has no AVX2+FMA");
+  if (path > bestSimdPath()) {
+    state.SkipWithError((std::string("this CPU has no ") + toString(path)).c_str());
     return;
   }
   const SkinningJob job = fixture.job();
@@ -67,11 +69,13 @@ void skin(benchmark::State& state, SimdPath path, SkinningMethod method, std::si
 void BM_SkinLbs4_Scalar(benchmark::State& s) { skin(s, SimdPath::Scalar, SkinningMethod::LinearBlend); }
 void BM_SkinLbs4_Sse2(benchmark::State& s) { skin(s, SimdPath::Sse2, SkinningMethod::LinearBlend); }
 void BM_SkinLbs4_Avx2(benchmark::State& s) { skin(s, SimdPath::Avx2, SkinningMethod::LinearBlend); }
+void BM_SkinLbs4_Avx512(benchmark::State& s) { skin(s, SimdPath::Avx512, SkinningMethod::LinearBlend); }
 void BM_SkinDqs4_Scalar(benchmark::State& s) { skin(s, SimdPath::Scalar, SkinningMethod::DualQuaternion); }
 void BM_SkinDqs4_Avx2(benchmark::State& s) { skin(s, SimdPath::Avx2, SkinningMethod::DualQuaternion); }
 BENCHMARK(BM_SkinLbs4_Scalar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinLbs4_Sse2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinLbs4_Avx2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinLbs4_Avx512)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinDqs4_Scalar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinDqs4_Avx2)->Unit(benchmark::kMicrosecond);
 void BM_SkinLbs4_Avx2_AllCores(benchmark::State& s) { skin(s, SimdPath::Avx2, SkinningMethod::LinearBlend, 0); }

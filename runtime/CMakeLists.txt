@@ -34,6 +34,7 @@ avatara_add_library(avatara_runtime
   body/skin_weights.cpp
   body/skinning.cpp
   body/skinning_avx2.cpp
+  body/skinning_avx512.cpp
   body/skinning_sse2.cpp
   body/weight_smoothing.cpp
   face/bound_knowledge.cpp
@@ -111,3 +112,4 @@ find_package(Threads REQUIRED)
 target_link_libraries(avatara_runtime PUBLIC glm::glm pugixml::pugixml Threads::Threads PRIVATE Eigen3::Eigen)
 # Only this file is built for AVX2+FMA; SkinningJob calls it after checking the CPU.
 set_source_files_properties(body/skinning_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(body/skinning_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mfma")

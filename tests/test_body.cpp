@@ -66,15 +66,16 @@ struct Cylinder {
 };
 
 // A skin of random rigid joints (turned by up to 3 radians, so that their rotations often lie in
-// opposite hemispheres) and random vertices with one to four influences: vertex v's k-th on
-// joint (vertexStep·v + influenceStep·k) mod joints, weighted firstWeight + k.
+// opposite hemispheres) and random vertices with one to four influences, in runs of `run`
+// vertices with the same count: vertex v's k-th on joint (vertexStep·v + influenceStep·k) mod
+// joints, weighted firstWeight + k.
 struct RandomSkin {
   std::vector<glm::mat4> matrices;
   std::vector<glm::vec3> positions, normals;
   body::SkinWeights weights;
 
   RandomSkin(unsigned seed, std::size_t joints, std::size_t vertices, std::size_t vertexStep, std::size_t influenceStep,
-             float firstWeight) {
+             float firstWeight, std::size_t run = 1) {
     std::mt19937 random(seed);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     for (std::size_t j = 0; j < joints; ++j) {
@@ -87,7 +88,7 @@ struct RandomSkin {
       positions.emplace_back(unit(random), unit(random), unit(random));
       normals.emplace_back(unit(random), unit(random), unit(random));
       body::VertexInfluences i{};
-      for (std::size_t k = 0; k <= v % 4; ++k)
+      for (std::size_t k = 0; k <= v / run % 4; ++k)
         i[k] = {std::uint16_t((vertexStep * v + influenceStep * k) % joints), firstWeight + float(k)};
       influences.push_back(i);
     }
@@ -225,15 +226,28 @@ class TestBody : public QObject {
   // Every path agrees with the scalar one, with either method; the dual quaternions' joints
   // often lie in opposite hemispheres, and the batches' last entries (past a multiple of eight,
   // which the AVX2 path skins alone) are included.
+  void simdPathsAgree_data() {
+    QTest::addColumn<std::size_t>("joints");
+    QTest::addColumn<std::size_t>("run");
+    // 12 joints: the dual quaternions' hemispheres come from the frame's table of joint pairs;
+    // 150: too many for the table, tested per vertex. Runs of 21 vertices with one count give
+    // batches of consecutive vertices (loaded eight at a time) broken where the runs end.
+    QTest::newRow("table, scattered") << std::size_t(12) << std::size_t(1);
+    QTest::newRow("table, runs") << std::size_t(12) << std::size_t(21);
+    QTest::newRow("per vertex, runs") << std::size_t(150) << std::size_t(21);
+  }
   void simdPathsAgree() {
-    const RandomSkin skin(3, 12, 1000, 1, 5, 0.2f);
+    QFETCH(std::size_t, joints);
+    QFETCH(std::size_t, run);
+    const RandomSkin skin(3, joints, 1000, 1, 5, 0.2f, run);
     for (std::size_t k = 0; k < 4; ++k) QVERIFY(!skin.weights.batches[k].vertices.empty());
-    const body::SimdPath paths[3] = {body::SimdPath::Scalar, body::SimdPath::Sse2, body::bestSimdPath()};
+    // A path this CPU lacks falls back to its best, so asking for every one is safe anywhere.
+    const body::SimdPath paths[4] = {body::SimdPath::Scalar, body::SimdPath::Sse2, body::SimdPath::Avx2, body::SimdPath::Avx512};
     for (const auto method : {body::SkinningMethod::LinearBlend, body::SkinningMethod::DualQuaternion}) {
-      std::vector<glm::vec3> p[3], n[3];
-      for (int i = 0; i < 3; ++i) QVERIFY(skin.skin(method, paths[i], 1, p[i], n[i]));
+      std::vector<glm::vec3> p[4], n[4];
+      for (int i = 0; i < 4; ++i) QVERIFY(skin.skin(method, paths[i], 1, p[i], n[i]));
       for (std::size_t v = 0; v < skin.positions.size(); ++v)
-        for (int i = 1; i < 3; ++i) {
+        for (int i = 1; i < 4; ++i) {
           QVERIFY2(glm::length(p[i][v] - p[0][v]) < 1e-5f, qPrintable(QString("vertex %1 on path %2").arg(v).arg(i)));
           QVERIFY(glm::length(n[i][v] - n[0][v]) < 1e-5f);
         }
@@ -246,7 +260,7 @@ class TestBody : public QObject {
     const RandomSkin skin(5, 30, body::kParallelSkinningVertices + 1001, 7, 11, 0.3f);
     const std::size_t bytes = skin.positions.size() * sizeof(glm::vec3);
     for (const auto method : {body::SkinningMethod::LinearBlend, body::SkinningMethod::DualQuaternion})
-      for (const auto path : {body::SimdPath::Scalar, body::SimdPath::Sse2, body::bestSimdPath()}) {
+      for (const auto path : {body::SimdPath::Scalar, body::SimdPath::Sse2, body::SimdPath::Avx2, body::SimdPath::Avx512}) {
         std::vector<glm::vec3> p1, n1, p3, n3, pAuto, nAuto;
         QVERIFY(skin.skin(method, path, 1, p1, n1));
         QVERIFY(skin.skin(method, path, 3, p3, n3));

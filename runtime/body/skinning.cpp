@@ -1,6 +1,7 @@
 #include "runtime/body/skinning.h"
 
 #include <algorithm>
+#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -64,10 +65,10 @@ void toDualQuaternion(const glm::mat4& m, float* out) {
 }
 
 // One share of every batch, [share/shares, (share+1)/shares) of its entries.
-void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, const float* dualQuaternions,
-               std::size_t share, std::size_t shares) {
-  kernels::Streams streams{job.matrices.data(), job.positions.data(), job.normals.empty() ? nullptr : job.normals.data(),
-                           job.outPositions.data(), job.outNormals.empty() ? nullptr : job.outNormals.data()};
+void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, const float* palette, const float* dualQuaternions,
+               const kernels::Opposites& opposites, std::size_t share, std::size_t shares) {
+  kernels::Streams streams{job.matrices.data(), palette, job.positions.data(), job.normals.empty() ? nullptr : job.normals.data(),
+                           job.outPositions.data(), job.outNormals.empty() ? nullptr : job.outNormals.data(), job.positions.size()};
   for (int k = 1; k <= kMaxInfluences; ++k) {
     const SkinWeights::Batch& batch = job.weights->batches[std::size_t(k - 1)];
     if (batch.vertices.empty()) continue;
@@ -77,7 +78,7 @@ void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, con
     streams.first = boundary(share);
     streams.last = boundary(share + 1);
     if (method == SkinningMethod::DualQuaternion) {
-      if (path == SimdPath::Avx2) kernels::skinDualQuaternionAvx2(batch, k, dualQuaternions, streams);
+      if (path == SimdPath::Avx2 || path == SimdPath::Avx512) kernels::skinDualQuaternionAvx2(batch, k, dualQuaternions, opposites, streams);
       else kernels::skinDualQuaternionScalar(batch, k, dualQuaternions, streams);
       continue;
     }
@@ -85,8 +86,29 @@ void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, con
       case SimdPath::Scalar: kernels::skinScalar(batch, k, streams); break;
       case SimdPath::Sse2: kernels::skinSse2(batch, k, streams); break;
       case SimdPath::Avx2: kernels::skinAvx2(batch, k, streams); break;
+      case SimdPath::Avx512: kernels::skinAvx512(batch, k, streams); break;
     }
   }
+}
+
+// The joint pairs whose rotations lie in opposite hemispheres, by the scalar path's own test,
+// when the table is small and the job tests more influences than the table has pairs: a
+// pose's J² signs replace a dot product per vertex and influence.
+kernels::Opposites oppositeHemispheres(const SkinningJob& job, const std::vector<float>& dualQuaternions,
+                                       std::vector<std::uint8_t>& table) {
+  constexpr std::size_t kMaxTableJoints = 128;  // 16 KB of signs, within the first-level cache
+  const std::size_t joints = std::size_t(job.weights->maxJoint) + 1;
+  std::size_t tests = 0;
+  for (int k = 2; k <= kMaxInfluences; ++k) tests += job.weights->batches[std::size_t(k - 1)].vertices.size() * std::size_t(k - 1);
+  if (joints > kMaxTableJoints || joints * joints > tests) return {};
+  table.resize(joints * joints);
+  const auto real = [&](std::size_t j) {
+    const float* q = &dualQuaternions[8 * j];
+    return glm::quat(q[3], q[0], q[1], q[2]);
+  };
+  for (std::size_t a = 0; a < joints; ++a)
+    for (std::size_t b = 0; b < joints; ++b) table[a * joints + b] = glm::dot(real(a), real(b)) < 0.0f ? 1 : 0;
+  return {table.data(), joints};
 }
 
 }  // namespace
@@ -94,7 +116,10 @@ void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, con
 SimdPath bestSimdPath() {
   static const SimdPath best = [] {
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return SimdPath::Avx2;
+    const bool fma = __builtin_cpu_supports("fma");
+    if (fma && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq"))
+      return SimdPath::Avx512;
+    if (fma && __builtin_cpu_supports("avx2")) return SimdPath::Avx2;
     return SimdPath::Sse2;
   }();
   return best;
@@ -105,6 +130,7 @@ const char* toString(SimdPath path) {
     case SimdPath::Scalar: return "scalar";
     case SimdPath::Sse2: return "SSE2";
     case SimdPath::Avx2: return "AVX2+FMA";
+    case SimdPath::Avx512: return "AVX-512";
   }
   return "scalar";
 }
@@ -118,23 +144,37 @@ bool SkinningJob::validate() const {
 
 bool SkinningJob::run(SkinningMethod method, SimdPath path, std::size_t threads) const {
   if (!validate()) return false;
-  if (path == SimdPath::Avx2 && bestSimdPath() != SimdPath::Avx2) path = SimdPath::Sse2;
+  // Paths are ordered by what they need; one this CPU lacks falls back to its best.
+  if (path > bestSimdPath()) path = bestSimdPath();
   // Dual quaternions of the joints, once for every share. Kept per thread between calls: a
   // player skinning every frame allocates nothing.
   thread_local std::vector<float> dualQuaternions;
+  thread_local std::vector<std::uint8_t> oppositeTable;
+  kernels::Opposites opposites;
   if (method == SkinningMethod::DualQuaternion) {
     dualQuaternions.resize(8 * matrices.size());
     for (std::size_t j = 0; j < matrices.size(); ++j) toDualQuaternion(matrices[j], &dualQuaternions[8 * j]);
+    if (path >= SimdPath::Avx2) opposites = oppositeHemispheres(*this, dualQuaternions, oppositeTable);
   }
   if (threads == 0)
     threads = positions.size() >= kParallelSkinningVertices ? std::max(1u, std::thread::hardware_concurrency()) : 1;
   // The shares write disjoint vertices (each is in one batch entry): no locks. (The table is
   // passed by pointer: inside a helper, the thread_local's name would mean the helper's own.)
+  // The palette, aligned (glm::mat4 itself promises only four bytes).
+  struct alignas(64) Matrix {
+    float m[16];
+  };
+  thread_local std::vector<Matrix> aligned;
+  aligned.resize(matrices.size());
+  std::memcpy(aligned.data(), matrices.data(), matrices.size_bytes());
+  const float* palette = aligned.front().m;
   const float* table = dualQuaternions.data();
   std::vector<std::jthread> helpers;
   for (std::size_t share = 1; share < threads; ++share)
-    helpers.emplace_back([this, method, path, table, share, threads] { skinShare(*this, method, path, table, share, threads); });
-  skinShare(*this, method, path, table, 0, threads);
+    helpers.emplace_back([this, method, path, palette, table, opposites, share, threads] {
+      skinShare(*this, method, path, palette, table, opposites, share, threads);
+    });
+  skinShare(*this, method, path, palette, table, opposites, 0, threads);
   return true;
 }
 

@@ -1,7 +1,7 @@
 // Skinning (paper eq. 6): V' = Σ_j w_j · M_j · L_j⁻¹ · V, for positions and normals. The caller
 // passes the skinning matrices M_j · L_j⁻¹ (animated joint transform times inverse bind).
 // Linear blend skinning blends the matrices and transforms once, in SIMD: an SSE2 path that any
-// x86-64 runs and an AVX2+FMA path chosen at run time. Dual-quaternion skinning is the option
+// x86-64 runs, and AVX2+FMA and AVX-512 paths chosen at run time. Dual-quaternion skinning is the option
 // for joints that twist, where LBS collapses the volume ("candy wrapper").
 #pragma once
 
@@ -15,9 +15,9 @@
 namespace avatara::body {
 
 enum class SkinningMethod { LinearBlend, DualQuaternion };
-enum class SimdPath { Scalar, Sse2, Avx2 };
+enum class SimdPath { Scalar, Sse2, Avx2, Avx512 };
 
-// The best path this CPU runs.
+// The best path this CPU runs. A path asked of a CPU without it falls back to the best it has.
 SimdPath bestSimdPath();
 const char* toString(SimdPath path);
 

@@ -11,39 +11,46 @@ namespace avatara::body::kernels {
 
 namespace {
 
-inline void store3(glm::vec3& out, __m128 v) {
-  _mm_storel_pi(reinterpret_cast<__m64*>(&out.x), v);
-  _mm_store_ss(&out.z, _mm_movehl_ps(v, v));
+inline void store3(float* out, __m128 v) {
+  _mm_storel_pi(reinterpret_cast<__m64*>(out), v);
+  _mm_store_ss(out + 2, _mm_movehl_ps(v, v));
 }
 
+// As the SSE2 path: every stream a restrict-qualified local (no pointer reloaded after a store),
+// each influence's matrix addressed once, its two halves' loads folded into the fused
+// multiply-adds, the point's components broadcast straight from memory.
 template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
-  const std::size_t n = s.end(batch);
-  const std::uint16_t* joints = batch.joints.data() + s.first * K;
-  const float* weights = batch.weights.data() + s.first * K;
-  for (std::size_t i = s.first; i < n; ++i, joints += K, weights += K) {
-    const std::uint32_t v = batch.vertices[i];
-    const float* m = &s.matrices[joints[0]][0][0];
-    __m256 w = _mm256_set1_ps(weights[0]);
-    __m256 c01 = _mm256_mul_ps(w, _mm256_loadu_ps(m));
-    __m256 c23 = _mm256_mul_ps(w, _mm256_loadu_ps(m + 8));
+  const std::size_t first = s.first, n = s.end(batch);
+  const float* __restrict palette = s.palette;
+  const float* __restrict positions = &s.positions->x;
+  const float* __restrict normals = Normals ? &s.normals->x : nullptr;
+  float* __restrict outPositions = &s.outPositions->x;
+  float* __restrict outNormals = Normals ? &s.outNormals->x : nullptr;
+  const std::uint32_t* __restrict vertices = batch.vertices.data();
+  const std::uint16_t* __restrict joints = batch.joints.data() + first * K;
+  const float* __restrict weights = batch.weights.data() + first * K;
+  for (std::size_t i = first; i < n; ++i, joints += K, weights += K) {
+    const std::size_t v = 3 * std::size_t(vertices[i]);
+    const float* m = palette + 16 * std::size_t(joints[0]);
+    __m256 w = _mm256_broadcast_ss(weights);
+    __m256 c01 = _mm256_mul_ps(w, _mm256_load_ps(m));
+    __m256 c23 = _mm256_mul_ps(w, _mm256_load_ps(m + 8));
     for (int k = 1; k < K; ++k) {
-      m = &s.matrices[joints[k]][0][0];
-      w = _mm256_set1_ps(weights[k]);
-      c01 = _mm256_fmadd_ps(w, _mm256_loadu_ps(m), c01);
-      c23 = _mm256_fmadd_ps(w, _mm256_loadu_ps(m + 8), c23);
+      m = palette + 16 * std::size_t(joints[k]);
+      w = _mm256_broadcast_ss(weights + k);
+      c01 = _mm256_fmadd_ps(w, _mm256_load_ps(m), c01);
+      c23 = _mm256_fmadd_ps(w, _mm256_load_ps(m + 8), c23);
     }
     const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
     const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
-    const glm::vec3& p = s.positions[v];
-    const __m128 out =
-        _mm_fmadd_ps(c0, _mm_set1_ps(p.x), _mm_fmadd_ps(c1, _mm_set1_ps(p.y), _mm_fmadd_ps(c2, _mm_set1_ps(p.z), c3)));
-    store3(s.outPositions[v], out);
+    const float* p = positions + v;
+    const __m128 out = _mm_fmadd_ps(c0, _mm_broadcast_ss(p), _mm_fmadd_ps(c1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(c2, _mm_broadcast_ss(p + 2), c3)));
+    store3(outPositions + v, out);
     if constexpr (Normals) {
-      const glm::vec3& q = s.normals[v];
-      const __m128 normal =
-          _mm_fmadd_ps(c0, _mm_set1_ps(q.x), _mm_fmadd_ps(c1, _mm_set1_ps(q.y), _mm_mul_ps(c2, _mm_set1_ps(q.z))));
-      store3(s.outNormals[v], normal);
+      const float* q = normals + v;
+      const __m128 normal = _mm_fmadd_ps(c0, _mm_broadcast_ss(q), _mm_fmadd_ps(c1, _mm_broadcast_ss(q + 1), _mm_mul_ps(c2, _mm_broadcast_ss(q + 2))));
+      store3(outNormals + v, normal);
     }
   }
 }
@@ -67,9 +74,10 @@ void skinAvx2(const SkinWeights::Batch& batch, int influences, const Streams& s)
 
 }  // namespace avatara::body::kernels
 
-// Dual-quaternion skinning, eight vertices across the lanes: each component of the joints'
-// dual quaternions and of the vertices is gathered into a register of eight, and the blend, the
-// normalisation and the rigid transform are the scalar path's arithmetic lane by lane.
+// Dual-quaternion skinning, eight vertices at a time: each vertex's blend is one register (a
+// dual quaternion is eight floats), the eight blends are transposed into lanes, and the
+// normalisation and the rigid transform are the scalar path's arithmetic lane by lane. Where
+// the eight vertices are consecutive they are loaded and stored as three registers each.
 namespace avatara::body::kernels {
 
 namespace {
@@ -104,6 +112,36 @@ inline void scatter3(glm::vec3* points, const std::uint32_t* vertices, const Lan
   for (int l = 0; l < 8; ++l) points[vertices[l]] = glm::vec3(x[l], y[l], z[l]);
 }
 
+// Eight consecutive points (24 floats) into lanes and back: three loads or stores and a few
+// shuffles instead of 24 single floats (the shuffle pattern of Intel's "3D vector
+// normalization using 256-bit Intel AVX").
+inline Lanes3 load3(const glm::vec3* points) {
+  const float* p = &points->x;
+  __m256 m03 = _mm256_castps128_ps256(_mm_loadu_ps(p));  // x0 y0 z0 x1
+  __m256 m14 = _mm256_castps128_ps256(_mm_loadu_ps(p + 4));
+  __m256 m25 = _mm256_castps128_ps256(_mm_loadu_ps(p + 8));
+  m03 = _mm256_insertf128_ps(m03, _mm_loadu_ps(p + 12), 1);
+  m14 = _mm256_insertf128_ps(m14, _mm_loadu_ps(p + 16), 1);
+  m25 = _mm256_insertf128_ps(m25, _mm_loadu_ps(p + 20), 1);
+  const __m256 xy = _mm256_shuffle_ps(m14, m25, _MM_SHUFFLE(2, 1, 3, 2));
+  const __m256 yz = _mm256_shuffle_ps(m03, m14, _MM_SHUFFLE(1, 0, 2, 1));
+  return {_mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0)), _mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)),
+          _mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1))};
+}
+
+inline void store3(glm::vec3* points, const Lanes3& v) {
+  float* p = &points->x;
+  const __m256 xy = _mm256_shuffle_ps(v.x, v.y, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m256 yz = _mm256_shuffle_ps(v.y, v.z, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256 zx = _mm256_shuffle_ps(v.z, v.x, _MM_SHUFFLE(3, 1, 2, 0));
+  const __m256 r03 = _mm256_shuffle_ps(xy, zx, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m256 r14 = _mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0));
+  const __m256 r25 = _mm256_shuffle_ps(zx, yz, _MM_SHUFFLE(3, 1, 3, 1));
+  _mm256_storeu_ps(p, _mm256_permute2f128_ps(r03, r14, 0x20));
+  _mm256_storeu_ps(p + 8, _mm256_permute2f128_ps(r25, r03, 0x30));
+  _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(r14, r25, 0x31));
+}
+
 // Eight registers of eight floats turned so that register c holds float c of each.
 inline void transpose8(__m256 m[8]) {
   const __m256 t0 = _mm256_unpacklo_ps(m[0], m[1]), t1 = _mm256_unpackhi_ps(m[0], m[1]);
@@ -120,8 +158,10 @@ inline void transpose8(__m256 m[8]) {
   m[6] = _mm256_permute2f128_ps(u2, u6, 0x31), m[7] = _mm256_permute2f128_ps(u3, u7, 0x31);
 }
 
-template <int K, bool Normals>
-void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const Streams& s) {
+template <int K, bool Normals, bool Table>
+void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const Opposites& table, const Streams& s) {
+  [[maybe_unused]] const std::uint8_t* opposite = table.pairs;
+  [[maybe_unused]] const std::size_t jointCount = table.joints;
   const std::size_t end = s.end(batch);
   const std::size_t whole = end > s.first ? s.first + (end - s.first) / 8 * 8 : s.first;
   const std::uint16_t* influence = batch.joints.data() + s.first * K;
@@ -135,13 +175,20 @@ void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const S
       __m256 sum = _mm256_mul_ps(_mm256_set1_ps(weight[0]), first);
       for (int n = 1; n < K; ++n) {
         const __m256 q = _mm256_loadu_ps(joints + 8 * influence[n]);
-        // Hemisphere alignment: a rotation opposite the first's blends negated (without a
-        // branch: the signs of a pose's joints are as good as random to a predictor).
-        const __m128 products = _mm_mul_ps(_mm256_castps256_ps128(first), _mm256_castps256_ps128(q));
-        const __m128 pairs = _mm_add_ps(products, _mm_shuffle_ps(products, products, _MM_SHUFFLE(2, 3, 0, 1)));
-        const __m128 dot = _mm_add_ps(pairs, _mm_shuffle_ps(pairs, pairs, _MM_SHUFFLE(1, 0, 3, 2)));  // in every lane
-        const __m128 flip = _mm_and_ps(_mm_cmplt_ps(dot, _mm_setzero_ps()), _mm_set1_ps(-0.0f));
-        const __m256 w = _mm256_xor_ps(_mm256_set1_ps(weight[n]), _mm256_set_m128(flip, flip));
+        // Hemisphere alignment: a rotation opposite the first's blends negated, without a
+        // branch (the signs of a pose's joints are as good as random to a predictor): from the
+        // frame's table of joint pairs where there is one, else from the dot product here.
+        __m256 w;
+        if constexpr (Table) {
+          const std::uint32_t sign = std::uint32_t(opposite[std::size_t(influence[0]) * jointCount + influence[n]]) << 31;
+          w = _mm256_castsi256_ps(_mm256_xor_si256(_mm256_castps_si256(_mm256_set1_ps(weight[n])), _mm256_set1_epi32(int(sign))));
+        } else {
+          const __m128 products = _mm_mul_ps(_mm256_castps256_ps128(first), _mm256_castps256_ps128(q));
+          const __m128 pairs = _mm_add_ps(products, _mm_shuffle_ps(products, products, _MM_SHUFFLE(2, 3, 0, 1)));
+          const __m128 dot = _mm_add_ps(pairs, _mm_shuffle_ps(pairs, pairs, _MM_SHUFFLE(1, 0, 3, 2)));  // in every lane
+          const __m128 flip = _mm_and_ps(_mm_cmplt_ps(dot, _mm_setzero_ps()), _mm_set1_ps(-0.0f));
+          w = _mm256_xor_ps(_mm256_set1_ps(weight[n]), _mm256_set_m128(flip, flip));
+        }
         sum = _mm256_fmadd_ps(w, q, sum);
       }
       blend[l] = sum;
@@ -160,30 +207,45 @@ void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const S
                    _mm256_mul_ps(two, _mm256_add_ps(_mm256_fnmadd_ps(d[3], rv.y, _mm256_mul_ps(r[3], dv.y)), rd.y)),
                    _mm256_mul_ps(two, _mm256_add_ps(_mm256_fnmadd_ps(d[3], rv.z, _mm256_mul_ps(r[3], dv.z)), rd.z))};
     const std::uint32_t* vertices = batch.vertices.data() + i;
-    const Lanes3 p = rotate(rv, r[3], gather3(s.positions, vertices));
-    scatter3(s.outPositions, vertices, {_mm256_add_ps(p.x, t.x), _mm256_add_ps(p.y, t.y), _mm256_add_ps(p.z, t.z)});
-    if constexpr (Normals) scatter3(s.outNormals, vertices, rotate(rv, r[3], gather3(s.normals, vertices)));
+    // A batch lists its vertices in ascending order, so eight that span eight indices are
+    // consecutive: most of a batch where a mesh's neighbours share their influence count.
+    if (vertices[7] - vertices[0] == 7) {
+      const std::uint32_t v = vertices[0];
+      const Lanes3 p = rotate(rv, r[3], load3(s.positions + v));
+      store3(s.outPositions + v, {_mm256_add_ps(p.x, t.x), _mm256_add_ps(p.y, t.y), _mm256_add_ps(p.z, t.z)});
+      if constexpr (Normals) store3(s.outNormals + v, rotate(rv, r[3], load3(s.normals + v)));
+    } else {
+      const Lanes3 p = rotate(rv, r[3], gather3(s.positions, vertices));
+      scatter3(s.outPositions, vertices, {_mm256_add_ps(p.x, t.x), _mm256_add_ps(p.y, t.y), _mm256_add_ps(p.z, t.z)});
+      if constexpr (Normals) scatter3(s.outNormals, vertices, rotate(rv, r[3], gather3(s.normals, vertices)));
+    }
   }
   Streams rest = s;  // the last entries, fewer than eight
   rest.first = whole;
   skinDualQuaternionScalar(batch, K, joints, rest);
 }
 
-template <bool Normals>
-void dispatchDual(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s) {
+template <bool Normals, bool Table>
+void dispatchDual(const SkinWeights::Batch& batch, int influences, const float* joints, const Opposites& table, const Streams& s) {
   switch (influences) {
-    case 1: skinDualBatch<1, Normals>(batch, joints, s); break;
-    case 2: skinDualBatch<2, Normals>(batch, joints, s); break;
-    case 3: skinDualBatch<3, Normals>(batch, joints, s); break;
-    default: skinDualBatch<4, Normals>(batch, joints, s); break;
+    case 1: skinDualBatch<1, Normals, Table>(batch, joints, table, s); break;
+    case 2: skinDualBatch<2, Normals, Table>(batch, joints, table, s); break;
+    case 3: skinDualBatch<3, Normals, Table>(batch, joints, table, s); break;
+    default: skinDualBatch<4, Normals, Table>(batch, joints, table, s); break;
   }
 }
 
 }  // namespace
 
-void skinDualQuaternionAvx2(const SkinWeights::Batch& batch, int influences, const float* joints, const Streams& s) {
-  if (s.normals) dispatchDual<true>(batch, influences, joints, s);
-  else dispatchDual<false>(batch, influences, joints, s);
+void skinDualQuaternionAvx2(const SkinWeights::Batch& batch, int influences, const float* joints, const Opposites& table,
+                            const Streams& s) {
+  if (table.pairs) {
+    if (s.normals) dispatchDual<true, true>(batch, influences, joints, table, s);
+    else dispatchDual<false, true>(batch, influences, joints, table, s);
+  } else {
+    if (s.normals) dispatchDual<true, false>(batch, influences, joints, table, s);
+    else dispatchDual<false, false>(batch, influences, joints, table, s);
+  }
 }
 
 }  // namespace avatara::body::kernels

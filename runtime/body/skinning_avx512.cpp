@@ -1,0 +1,68 @@
+// Linear blend skinning with AVX-512 (this file alone is compiled with -mavx512f -mavx512vl
+// -mfma; it runs only where bestSimdPath() found them). A whole 4×4 matrix fits one 512-bit
+// register, so each influence is one load and one fused multiply-add; the point is spread
+// across the four columns' lanes by one permute and the columns summed by two folds.
+// GCC 12's AVX-512 headers fill the lanes an intrinsic leaves alone with `_mm*_undefined_*()`,
+// which -Wmaybe-uninitialized then reports at every use (GCC bug 105593).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
+#include <cstdint>
+
+#include "runtime/body/skinning_kernels.h"
+
+namespace avatara::body::kernels {
+
+namespace {
+
+// c0·x + c1·y + c2·z + c3·w for the blended matrix's columns c0..c3 (lanes 0-3, 4-7, 8-11,
+// 12-15) and the point (x, y, z, w) in the low lanes of `point`.
+inline __m128 transform(__m512 matrix, __m128 point) {
+  const __m512i spread = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+  const __m512 products = _mm512_mul_ps(matrix, _mm512_permutexvar_ps(spread, _mm512_zextps128_ps512(point)));
+  const __m256 halves = _mm256_add_ps(_mm512_castps512_ps256(products), _mm512_extractf32x8_ps(products, 1));
+  return _mm_add_ps(_mm256_castps256_ps128(halves), _mm256_extractf128_ps(halves, 1));
+}
+
+template <int K, bool Normals>
+void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
+  const std::size_t first = s.first, n = s.end(batch);
+  const float* __restrict palette = s.palette;
+  const float* __restrict positions = &s.positions->x;
+  const float* __restrict normals = Normals ? &s.normals->x : nullptr;
+  float* __restrict outPositions = &s.outPositions->x;
+  float* __restrict outNormals = Normals ? &s.outNormals->x : nullptr;
+  const std::uint32_t* __restrict vertices = batch.vertices.data();
+  const std::uint16_t* __restrict joints = batch.joints.data() + first * K;
+  const float* __restrict weights = batch.weights.data() + first * K;
+  const __m128 one = _mm_set1_ps(1.0f);
+  for (std::size_t i = first; i < n; ++i, joints += K, weights += K) {
+    const std::size_t v = 3 * std::size_t(vertices[i]);
+    __m512 blended = _mm512_mul_ps(_mm512_set1_ps(weights[0]), _mm512_load_ps(palette + 16 * std::size_t(joints[0])));
+    for (int k = 1; k < K; ++k)
+      blended = _mm512_fmadd_ps(_mm512_set1_ps(weights[k]), _mm512_load_ps(palette + 16 * std::size_t(joints[k])), blended);
+    // Masked loads and stores touch the three floats alone, never the next point's.
+    const __m128 point = _mm_mask_loadu_ps(one, 0x7, positions + v);  // (x, y, z, 1)
+    _mm_mask_storeu_ps(outPositions + v, 0x7, transform(blended, point));
+    if constexpr (Normals) _mm_mask_storeu_ps(outNormals + v, 0x7, transform(blended, _mm_maskz_loadu_ps(0x7, normals + v)));
+  }
+}
+
+template <bool Normals>
+void dispatch(const SkinWeights::Batch& batch, int influences, const Streams& s) {
+  switch (influences) {
+    case 1: skinBatch<1, Normals>(batch, s); break;
+    case 2: skinBatch<2, Normals>(batch, s); break;
+    case 3: skinBatch<3, Normals>(batch, s); break;
+    default: skinBatch<4, Normals>(batch, s); break;
+  }
+}
+
+}  // namespace
+
+void skinAvx512(const SkinWeights::Batch& batch, int influences, const Streams& s) {
+  if (s.normals) dispatch<true>(batch, influences, s);
+  else dispatch<false>(batch, influences, s);
+}
+
+}  // namespace avatara::body::kernels
