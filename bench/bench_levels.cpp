@@ -8,6 +8,7 @@
 
 #include <map>
 #include <memory>
+#include <string>
 
 #include "bench_support.h"
 #include "plugins/openmesh/levels_of_detail.h"
@@ -71,10 +72,11 @@ void BM_LevelFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_LevelFrame)->ArgName("level")->DenseRange(0, int(model::kLevelShares.size()) - 1)->Unit(benchmark::kMicrosecond);
 
-void BM_LevelRender(benchmark::State& state) {
+// Draws `avatar` in a loop (once untimed first: shaders are compiled on first use).
+void drawFrames(benchmark::State& state, const model::Avatar& avatar, int width, int height, render::CameraPreset preset,
+                render::DrawOptions::Antialias antialias) {
   static render::GuiSession gui;
-  const model::Avatar& avatar = levels()[std::size_t(state.range(0))];
-  auto renderer = render::OffscreenRenderer::create({640, 640, 4});
+  auto renderer = render::OffscreenRenderer::create({width, height, 4});
   if (!renderer) {
     state.SkipWithError(renderer.error().message.c_str());
     return;
@@ -84,27 +86,62 @@ void BM_LevelRender(benchmark::State& state) {
     return;
   }
   const model::AvatarFrame frame = model::restFrame(avatar);
-  const render::Camera camera = render::frameAvatar(avatar, render::CameraPreset::Body, 1.0f);
+  const render::Camera camera = render::frameAvatar(bench::sampleAvatar(), preset, float(width) / float(height));
   render::DrawOptions options;
-  options.antialias = render::DrawOptions::Antialias::PostProcess;
-  if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
-    state.SkipWithError(drawn.error().message.c_str());
-    return;
-  }
-  (*renderer)->finish();
-  for (auto _ : state) {
-    if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
-      state.SkipWithError(drawn.error().message.c_str());
-      break;
+  options.antialias = antialias;
+  for (bool timed : {false, true}) {
+    if (!timed) {
+      if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
+        state.SkipWithError(drawn.error().message.c_str());
+        return;
+      }
+      (*renderer)->finish();
+      continue;
     }
-    (*renderer)->finish();
+    for (auto _ : state) {
+      if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
+        state.SkipWithError(drawn.error().message.c_str());
+        break;
+      }
+      (*renderer)->finish();
+    }
   }
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["triangles"] = double(avatar.triangleCount());
-  state.counters["px_tall"] = render::projectedHeight(camera, avatar.bounds(), 1.0f, 640);
-  state.SetLabel((*renderer)->glRenderer() + ", body 640x640, post-process AA");
+  state.counters["px_tall"] = render::projectedHeight(camera, bench::sampleAvatar().bounds(), float(width) / float(height), height);
+}
+
+void BM_LevelRender(benchmark::State& state) {
+  drawFrames(state, levels()[std::size_t(state.range(0))], 640, 640, render::CameraPreset::Body,
+             render::DrawOptions::Antialias::PostProcess);
+  state.SetLabel("body 640x640, post-process AA");
 }
 BENCHMARK(BM_LevelRender)->ArgName("level")->DenseRange(0, int(model::kLevelShares.size()) - 1)->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime();
+
+// As `--lod auto` draws: the level the selector picks for the avatar's height in the picture.
+// Arguments: view (1 bust, 2 body), size (0: 640x640, 1: 1280x720), smoothing (0 none, 1 4x
+// MSAA, 2 post-process), as BM_RenderAvatar's, which draws the whole mesh.
+void BM_RenderAutomaticLevel(benchmark::State& state) {
+  const int width = state.range(1) == 0 ? 640 : 1280, height = state.range(1) == 0 ? 640 : 720;
+  const render::CameraPreset preset = state.range(0) == 1 ? render::CameraPreset::Bust : render::CameraPreset::Body;
+  const render::Camera camera = render::frameAvatar(bench::sampleAvatar(), preset, float(width) / float(height));
+  model::LevelSelector selector;
+  const std::size_t level =
+      selector.select(render::projectedHeight(camera, bench::sampleAvatar().bounds(), float(width) / float(height), height));
+  const render::DrawOptions::Antialias modes[] = {render::DrawOptions::Antialias::None, render::DrawOptions::Antialias::Multisample,
+                                                  render::DrawOptions::Antialias::PostProcess};
+  drawFrames(state, levels()[level], width, height, preset, modes[state.range(2)]);
+  state.counters["level"] = double(level);
+  const char* names[] = {"no antialiasing", "4x MSAA", "post-process AA"};
+  state.SetLabel(std::string(state.range(0) == 1 ? "bust " : "body ") + std::to_string(width) + "x" + std::to_string(height) +
+                 ", " + names[state.range(2)]);
+}
+BENCHMARK(BM_RenderAutomaticLevel)
+    ->ArgNames({"view", "size", "aa"})
+    ->ArgsProduct({{1, 2}, {0, 1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5)
+    ->UseRealTime();
 
 void BM_MakeLevels(benchmark::State& state) {
   for (auto _ : state) {

@@ -233,11 +233,13 @@ const AvatarDrawable::Texture* AvatarDrawable::textureFor(const model::Material&
 void AvatarDrawable::update(const model::AvatarFrame& frame) {
   if (!gl_) return;
   auto& gl = *gl_;
+  bounds_ = {};
   for (std::size_t i = 0; i < meshes_.size() && i < frame.meshes.size(); ++i) {
     GpuMesh& gpu = meshes_[i];
     const auto bytes = static_cast<GLsizeiptr>(gpu.staging.size() * sizeof(glm::vec3));
     const model::MeshFrame& m = frame.meshes[i];
     for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) gpu.staging[w] = m.positions[gpu.wedgeVertex[w]];
+    for (const glm::vec3& p : gpu.staging) bounds_.extend(p);
     gl.glBindBuffer(GL_ARRAY_BUFFER, gpu.positionBuffer);
     gl.glBufferData(GL_ARRAY_BUFFER, bytes, gpu.staging.data(), GL_STREAM_DRAW);
     for (std::size_t w = 0; w < gpu.wedgeVertex.size(); ++w) gpu.staging[w] = m.normals[gpu.wedgeVertex[w]];
@@ -353,6 +355,7 @@ Status AvatarDrawable::drawWith(const Camera& camera, float aspect, const glm::v
 }
 
 void AvatarDrawable::release() {
+  bounds_ = {};
   if (gl_) {
     for (GpuMesh& gpu : meshes_) {
       gl_->glDeleteVertexArrays(1, &gpu.vao);

@@ -14,6 +14,7 @@
 #include <glm/vec4.hpp>
 
 #include "render/region_paint.h"
+#include "runtime/geometry/aabb.h"
 #include "render/shaders.h"
 #include "runtime/core/result.h"
 
@@ -44,6 +45,8 @@ class AvatarDrawable {
   bool created() const { return gl_ != nullptr; }
   // Nothing happens before create().
   void update(const model::AvatarFrame& frame);
+  // The box around the positions last given to update(); empty before the first.
+  const geometry::Aabb& bounds() const { return bounds_; }
   Status draw(const Camera& camera, float aspect);
   // The mesh's edges in one flat colour, over what draw() left (the editor's wireframe).
   Status drawWireframe(const Camera& camera, float aspect, const glm::vec4& colour);
@@ -92,6 +95,7 @@ class AvatarDrawable {
   // By variant and paint code: meshes alike (no painted regions, no texture) share one.
   std::map<std::pair<shaders::FragmentVariant, std::string>, std::unique_ptr<QOpenGLShaderProgram>> programs_;
   std::vector<GpuMesh> meshes_;
+  geometry::Aabb bounds_;
   std::vector<Texture> textures_;
 };
 

@@ -72,6 +72,30 @@ float projectedHeight(const Camera& camera, const geometry::Aabb& box, float asp
   return (high - low) * 0.5f * float(imageHeight);
 }
 
+std::optional<PixelRect> screenRect(const Camera& camera, const geometry::Aabb& box, int width, int height, int margin) {
+  if (box.empty()) return PixelRect{};
+  const glm::mat4 clip = camera.projection(float(width) / float(height)) * camera.view();
+  glm::vec2 low(std::numeric_limits<float>::max()), high(std::numeric_limits<float>::lowest());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p{corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z};
+    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    if (c.w < camera.nearPlane) return std::nullopt;
+    const glm::vec2 ndc = glm::vec2(c) / c.w;
+    low = glm::min(low, ndc);
+    high = glm::max(high, ndc);
+  }
+  const auto pixel = [](float ndc, int size) { return (ndc * 0.5f + 0.5f) * float(size); };
+  // Far outside the image the floats would overflow an int: clamp before converting.
+  const auto clamped = [](float x, int size) { return int(std::clamp(x, -1.0f, float(size) + 1.0f)); };
+  PixelRect rect{clamped(std::floor(pixel(low.x, width)) - float(margin), width),
+                 clamped(std::floor(pixel(low.y, height)) - float(margin), height),
+                 clamped(std::ceil(pixel(high.x, width)) + float(margin), width),
+                 clamped(std::ceil(pixel(high.y, height)) + float(margin), height)};
+  rect.x0 = std::max(rect.x0, 0), rect.y0 = std::max(rect.y0, 0);
+  rect.x1 = std::min(rect.x1, width), rect.y1 = std::min(rect.y1, height);
+  return rect;
+}
+
 Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspect) {
   const geometry::Aabb all = avatar.bounds();
   const geometry::Aabb head = headBox(avatar);

@@ -35,6 +35,16 @@ struct Camera {
 // detail (model::LevelSelector).
 float projectedHeight(const Camera& camera, const geometry::Aabb& box, float aspect, int imageHeight);
 
+// The pixels `box` may cover in a width × height image seen through the camera, as a rectangle
+// [x0, x1) × [y0, y1) in OpenGL's window coordinates (rows from the bottom), grown by `margin`
+// pixels and clipped to the image; nullopt when the box reaches behind the eye (it may then
+// cover any pixel). An empty rectangle when it is wholly outside the image.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+std::optional<PixelRect> screenRect(const Camera& camera, const geometry::Aabb& box, int width, int height, int margin);
+
 // Frames `preset` for an image of the given aspect ratio (width / height).
 Camera frameAvatar(const model::Avatar& avatar, CameraPreset preset, float aspect);
 

@@ -17,6 +17,7 @@
 #include <QSurfaceFormat>
 
 #include "render/avatar_drawable.h"
+#include "render/camera.h"
 #include "render/shaders.h"
 #include "render/virtual_display.h"
 #include "runtime/model/avatar_frame.h"
@@ -83,11 +84,21 @@ struct OffscreenRenderer::Impl {
     return success();
   }
 
-  // From `unsmoothed` into `resolved`.
-  void smooth() {
+  // From `unsmoothed` into `resolved`, over `rect` only: beyond it the picture is the
+  // background, which the filter leaves as it is, so a clear stands in for the filter there.
+  // (llvmpipe pays the filter's taps for every pixel it covers; a body seen whole covers a
+  // fifth of a wide frame.)
+  void smooth(const glm::vec3& background, const PixelRect& rect) {
     resolved->bind();
     gl->glViewport(0, 0, options.width, options.height);
     gl->glDisable(GL_DEPTH_TEST);
+    const bool whole = rect.x0 == 0 && rect.y0 == 0 && rect.x1 == options.width && rect.y1 == options.height;
+    if (!whole) {
+      gl->glClearColor(background.r, background.g, background.b, 1.0f);
+      gl->glClear(GL_COLOR_BUFFER_BIT);
+      gl->glEnable(GL_SCISSOR_TEST);
+      gl->glScissor(rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0);
+    }
     postAntialias->bind();
     postAntialias->setUniformValue("uPicture", 0);
     postAntialias->setUniformValue("uTexel", 1.0f / float(options.width), 1.0f / float(options.height));
@@ -97,6 +108,7 @@ struct OffscreenRenderer::Impl {
     gl->glDrawArrays(GL_TRIANGLES, 0, 3);
     gl->glBindVertexArray(0);
     gl->glBindTexture(GL_TEXTURE_2D, 0);
+    gl->glDisable(GL_SCISSOR_TEST);
     postAntialias->release();
     resolved->release();
   }
@@ -203,7 +215,16 @@ Status OffscreenRenderer::drawUploaded(const Camera& camera, const DrawOptions& 
   if (drawn && draw.wireframe) drawn = impl.drawable.drawWireframe(camera, aspect, *draw.wireframe);
   target->release();
   AVATARA_CHECK(drawn);
-  if (smoothing) impl.smooth();
+  if (smoothing) {
+    // The filter reads at most 4 pixels away (shaders::kPostAntialiasFragment): 6 keeps every
+    // pixel whose neighbourhood holds any of the avatar.
+    constexpr int kFilterReach = 6;
+    const geometry::Aabb& box = impl.drawable.bounds();
+    const PixelRect whole{0, 0, impl.options.width, impl.options.height};
+    const auto rect = box.empty() ? std::optional<PixelRect>(whole)
+                                    : screenRect(camera, box, impl.options.width, impl.options.height, kFilterReach);
+    impl.smooth(draw.background, rect.value_or(whole));
+  }
   else if (target != impl.resolved.get()) QOpenGLFramebufferObject::blitFramebuffer(impl.resolved.get(), target);
   return success();
 }

@@ -183,10 +183,18 @@ class TestRender : public QObject {
   }
 
   // The post-process smooths the stairs of the single-sampled picture as multisampling does,
-  // about as well, and leaves everything away from an edge as it was.
+  // about as well, and leaves everything away from an edge as it was. The body view covers a
+  // part of the picture, and the filter runs on the avatar's rectangle alone: the background
+  // beyond it must come out as it was too.
+  void thePostProcessSmoothsEdgesLikeMultisampling_data() {
+    QTest::addColumn<int>("view");
+    QTest::newRow("face, the whole picture") << int(render::CameraPreset::Face);
+    QTest::newRow("body, its rectangle") << int(render::CameraPreset::Body);
+  }
   void thePostProcessSmoothsEdgesLikeMultisampling() {
+    QFETCH(int, view);
     using Antialias = render::DrawOptions::Antialias;
-    const render::Camera camera = render::frameAvatar(avatar_, render::CameraPreset::Face, 1.0f);
+    const render::Camera camera = render::frameAvatar(avatar_, render::CameraPreset(view), 1.0f);
     const model::AvatarFrame frame = model::restFrame(avatar_);
     auto draw = [&](Antialias antialias) {
       render::DrawOptions options;
@@ -303,6 +311,23 @@ class TestRender : public QObject {
     QVERIFY(side.eye.x - side.target.x > 0.99f * glm::length(front.eye - front.target));
     const render::Camera back = render::orbit(front, 180.0f);
     QVERIFY(back.eye.z < back.target.z);
+
+    // The box's rectangle on screen holds every corner's pixel, grown by the margin; nothing
+    // when the box is out of the picture; no rectangle when it reaches behind the eye.
+    const auto rect = render::screenRect(front, box, 300, 400, 2);
+    QVERIFY(rect && !rect->empty());
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z);
+      const glm::ivec2 at = project(front, p, 300, 400);  // rows from the top
+      QVERIFY(at.x >= rect->x0 && at.x < rect->x1 && 399 - at.y >= rect->y0 && 399 - at.y < rect->y1);
+    }
+    QVERIFY(rect->x0 > 0 && rect->x1 < 300);  // the margin frameBox leaves
+    geometry::Aabb aside = box;
+    aside.min.x += 10.0f, aside.max.x += 10.0f;
+    QVERIFY(render::screenRect(front, aside, 300, 400, 2)->empty());
+    geometry::Aabb around = box;
+    around.extend(front.eye + glm::vec3(0.0f, 0.0f, 0.5f));
+    QVERIFY(!render::screenRect(front, around, 300, 400, 2));
   }
 
   void contactSheetsLayOutTheirCells() {
