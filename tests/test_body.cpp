@@ -223,7 +223,7 @@ class TestBody : public QObject {
     QVERIFY(rd > 0.97f * r0);  // kept
   }
 
-  // Every path agrees with the scalar one, with either method; the dual quaternions' joints
+  // Every path agrees with the scalar one, with either method, in place or not; the dual quaternions' joints
   // often lie in opposite hemispheres, and the batches' last entries (past a multiple of eight,
   // which the AVX2 path skins alone) are included.
   void simdPathsAgree_data() {
@@ -245,7 +245,24 @@ class TestBody : public QObject {
     const body::SimdPath paths[4] = {body::SimdPath::Scalar, body::SimdPath::Sse2, body::SimdPath::Avx2, body::SimdPath::Avx512};
     for (const auto method : {body::SkinningMethod::LinearBlend, body::SkinningMethod::DualQuaternion}) {
       std::vector<glm::vec3> p[4], n[4];
-      for (int i = 0; i < 4; ++i) QVERIFY(skin.skin(method, paths[i], 1, p[i], n[i]));
+      for (int i = 0; i < 4; ++i) {
+        QVERIFY(skin.skin(method, paths[i], 1, p[i], n[i]));
+        // In place (as the player skins), the same to the bit: each vertex is read before it
+        // is written.
+        std::vector<glm::vec3> q = skin.positions, m = skin.normals;
+        QVERIFY((body::SkinningJob{skin.matrices, &skin.weights, q, m, q, m}.run(method, paths[i], 1)));
+        QVERIFY(std::memcmp(q.data(), p[i].data(), q.size() * sizeof(glm::vec3)) == 0);
+        QVERIFY(std::memcmp(m.data(), n[i].data(), m.size() * sizeof(glm::vec3)) == 0);
+        // With a palette prepared once for several jobs (as the player prepares one per frame
+        // for the skin and its garments), with or without its table of joint pairs: the same.
+        for (const bool table : {false, true}) {
+          body::SkinningPalette palette;
+          palette.prepare(skin.matrices, method == body::SkinningMethod::DualQuaternion, table);
+          std::vector<glm::vec3> pp(q.size()), pn(q.size());
+          QVERIFY((body::SkinningJob{skin.matrices, &skin.weights, skin.positions, skin.normals, pp, pn, &palette}.run(method, paths[i], 1)));
+          for (std::size_t v = 0; v < pp.size(); ++v) QVERIFY(glm::length(pp[v] - p[i][v]) < 1e-5f && glm::length(pn[v] - n[i][v]) < 1e-5f);
+        }
+      }
       for (std::size_t v = 0; v < skin.positions.size(); ++v)
         for (int i = 1; i < 4; ++i) {
           QVERIFY2(glm::length(p[i][v] - p[0][v]) < 1e-5f, qPrintable(QString("vertex %1 on path %2").arg(v).arg(i)));

@@ -91,27 +91,37 @@ void skinShare(const SkinningJob& job, SkinningMethod method, SimdPath path, con
   }
 }
 
-// The joint pairs whose rotations lie in opposite hemispheres, by the scalar path's own test,
-// when the table is small and the job tests more influences than the table has pairs: a
-// pose's J² signs replace a dot product per vertex and influence.
-kernels::Opposites oppositeHemispheres(const SkinningJob& job, const std::vector<float>& dualQuaternions,
-                                       std::vector<std::uint8_t>& table) {
-  constexpr std::size_t kMaxTableJoints = 128;  // 16 KB of signs, within the first-level cache
-  const std::size_t joints = std::size_t(job.weights->maxJoint) + 1;
-  std::size_t tests = 0;
-  for (int k = 2; k <= kMaxInfluences; ++k) tests += job.weights->batches[std::size_t(k - 1)].vertices.size() * std::size_t(k - 1);
-  if (joints > kMaxTableJoints || joints * joints > tests) return {};
-  table.resize(joints * joints);
-  const auto real = [&](std::size_t j) {
-    const float* q = &dualQuaternions[8 * j];
-    return glm::quat(q[3], q[0], q[1], q[2]);
-  };
-  for (std::size_t a = 0; a < joints; ++a)
-    for (std::size_t b = 0; b < joints; ++b) table[a * joints + b] = glm::dot(real(a), real(b)) < 0.0f ? 1 : 0;
-  return {table.data(), joints};
-}
+// Whether a table of the joint pairs pays for itself in one job: J² dot products against one
+// per influence after a vertex's first.
+bool tablePays(const SkinningJob& job) { return job.matrices.size() * job.matrices.size() <= hemisphereTests(*job.weights); }
 
 }  // namespace
+
+std::size_t hemisphereTests(const SkinWeights& weights) {
+  std::size_t tests = 0;
+  for (int k = 2; k <= kMaxInfluences; ++k) tests += weights.batches[std::size_t(k - 1)].vertices.size() * std::size_t(k - 1);
+  return tests;
+}
+
+void SkinningPalette::prepare(std::span<const glm::mat4> matrices, bool dualQuaternions, bool opposites) {
+  joints_ = matrices.size();
+  aligned_.resize(joints_);
+  std::memcpy(static_cast<void*>(aligned_.data()), matrices.data(), matrices.size_bytes());
+  dual_.clear();
+  opposite_.clear();
+  if (!dualQuaternions) return;
+  dual_.resize(8 * joints_);
+  for (std::size_t j = 0; j < joints_; ++j) toDualQuaternion(matrices[j], &dual_[8 * j]);
+  if (!opposites || joints_ > kMaxTableJoints) return;
+  // By the scalar path's own test, so that both paths choose the same sides.
+  const auto real = [&](std::size_t j) {
+    const float* q = &dual_[8 * j];
+    return glm::quat(q[3], q[0], q[1], q[2]);
+  };
+  opposite_.resize(joints_ * joints_);
+  for (std::size_t a = 0; a < joints_; ++a)
+    for (std::size_t b = 0; b < joints_; ++b) opposite_[a * joints_ + b] = glm::dot(real(a), real(b)) < 0.0f ? 1 : 0;
+}
 
 SimdPath bestSimdPath() {
   static const SimdPath best = [] {
@@ -146,35 +156,29 @@ bool SkinningJob::run(SkinningMethod method, SimdPath path, std::size_t threads)
   if (!validate()) return false;
   // Paths are ordered by what they need; one this CPU lacks falls back to its best.
   if (path > bestSimdPath()) path = bestSimdPath();
-  // Dual quaternions of the joints, once for every share. Kept per thread between calls: a
-  // player skinning every frame allocates nothing.
-  thread_local std::vector<float> dualQuaternions;
-  thread_local std::vector<std::uint8_t> oppositeTable;
-  kernels::Opposites opposites;
-  if (method == SkinningMethod::DualQuaternion) {
-    dualQuaternions.resize(8 * matrices.size());
-    for (std::size_t j = 0; j < matrices.size(); ++j) toDualQuaternion(matrices[j], &dualQuaternions[8 * j]);
-    if (path >= SimdPath::Avx2) opposites = oppositeHemispheres(*this, dualQuaternions, oppositeTable);
+  // The palette, prepared once for every share. A job's own is kept per thread between calls:
+  // a player skinning every frame allocates nothing.
+  const bool dual = method == SkinningMethod::DualQuaternion;
+  const SkinningPalette* prepared = palette;
+  if (!prepared || prepared->size() != matrices.size() || (dual && !prepared->hasDualQuaternions())) {
+    thread_local SkinningPalette own;
+    own.prepare(matrices, dual, dual && path >= SimdPath::Avx2 && tablePays(*this));
+    prepared = &own;
   }
+  const float* aligned = prepared->aligned();
+  const float* table = prepared->dualQuaternions();
+  kernels::Opposites opposites;
+  if (path >= SimdPath::Avx2 && prepared->opposites()) opposites = {prepared->opposites(), prepared->size()};
   if (threads == 0)
     threads = positions.size() >= kParallelSkinningVertices ? std::max(1u, std::thread::hardware_concurrency()) : 1;
-  // The shares write disjoint vertices (each is in one batch entry): no locks. (The table is
-  // passed by pointer: inside a helper, the thread_local's name would mean the helper's own.)
-  // The palette, aligned (glm::mat4 itself promises only four bytes).
-  struct alignas(64) Matrix {
-    float m[16];
-  };
-  thread_local std::vector<Matrix> aligned;
-  aligned.resize(matrices.size());
-  std::memcpy(aligned.data(), matrices.data(), matrices.size_bytes());
-  const float* palette = aligned.front().m;
-  const float* table = dualQuaternions.data();
+  // The shares write disjoint vertices (each is in one batch entry): no locks. (The palette is
+  // passed by pointers: inside a helper, the thread_local's name would mean the helper's own.)
   std::vector<std::jthread> helpers;
   for (std::size_t share = 1; share < threads; ++share)
-    helpers.emplace_back([this, method, path, palette, table, opposites, share, threads] {
-      skinShare(*this, method, path, palette, table, opposites, share, threads);
+    helpers.emplace_back([this, method, path, aligned, table, opposites, share, threads] {
+      skinShare(*this, method, path, aligned, table, opposites, share, threads);
     });
-  skinShare(*this, method, path, palette, table, opposites, 0, threads);
+  skinShare(*this, method, path, aligned, table, opposites, 0, threads);
   return true;
 }
 

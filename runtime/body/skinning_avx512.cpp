@@ -28,10 +28,10 @@ template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
   const std::size_t first = s.first, n = s.end(batch);
   const float* __restrict palette = s.palette;
-  const float* __restrict positions = &s.positions->x;
-  const float* __restrict normals = Normals ? &s.normals->x : nullptr;
-  float* __restrict outPositions = &s.outPositions->x;
-  float* __restrict outNormals = Normals ? &s.outNormals->x : nullptr;
+  const float* positions = &s.positions->x;
+  const float* normals = Normals ? &s.normals->x : nullptr;
+  float* outPositions = &s.outPositions->x;
+  float* outNormals = Normals ? &s.outNormals->x : nullptr;
   const std::uint32_t* __restrict vertices = batch.vertices.data();
   const std::uint16_t* __restrict joints = batch.joints.data() + first * K;
   const float* __restrict weights = batch.weights.data() + first * K;

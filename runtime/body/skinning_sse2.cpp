@@ -3,8 +3,9 @@
 //
 // Written for the instruction count, since the loop is bound by it rather than by memory: the
 // palette is the job's 64-byte-aligned copy, so each column's load folds into its multiply; a
-// vertex's four weights are one load and four shuffles; every stream is a restrict-qualified
-// local, so no store makes the compiler reload a pointer.
+// vertex's four weights are one load and four shuffles; every stream is a local, so no store
+// makes the compiler reload a pointer from the job. (The points may be skinned in place: each
+// is read before it is written, so the point streams are not restrict-qualified.)
 #include <emmintrin.h>
 
 #include "runtime/body/skinning_kernels.h"
@@ -43,10 +44,10 @@ template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
   const std::size_t first = s.first, n = s.end(batch);
   const float* __restrict palette = s.palette;
-  const float* __restrict positions = &s.positions->x;
-  const float* __restrict normals = Normals ? &s.normals->x : nullptr;
-  float* __restrict outPositions = &s.outPositions->x;
-  float* __restrict outNormals = Normals ? &s.outNormals->x : nullptr;
+  const float* positions = &s.positions->x;
+  const float* normals = Normals ? &s.normals->x : nullptr;
+  float* outPositions = &s.outPositions->x;
+  float* outNormals = Normals ? &s.outNormals->x : nullptr;
   const std::uint32_t* __restrict vertices = batch.vertices.data();
   const std::uint16_t* __restrict joints = batch.joints.data() + first * K;
   const float* __restrict weights = batch.weights.data() + first * K;

@@ -42,12 +42,18 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
   };
   split(rig_->weights);
   for (const body::SkinnedShell& shell : rig_->shells) split(shell.weights);
+  std::size_t tests = 0;
+  for (const SplitWeights& w : split_) tests += body::hemisphereTests(w.dual);
+  oppositesPay_ = skinMatrices_.size() * skinMatrices_.size() <= tests;
 }
 
 void AvatarEvaluator::skin(const SplitWeights& weights, model::MeshFrame& mesh) {
+  // From a copy: skinning in place gives the same bits but measured slower here
+  // (BM_WholeAvatarFrame 325 against 181 µs), each vertex's loads waiting on the stores beside
+  // them.
   scratchPositions_.assign(mesh.positions.begin(), mesh.positions.end());
   scratchNormals_.assign(mesh.normals.begin(), mesh.normals.end());
-  body::SkinningJob job{skinMatrices_, &weights.linear, scratchPositions_, scratchNormals_, mesh.positions, mesh.normals};
+  body::SkinningJob job{skinMatrices_, &weights.linear, scratchPositions_, scratchNormals_, mesh.positions, mesh.normals, &palette_};
   job.run(body::SkinningMethod::LinearBlend);
   job.weights = &weights.dual;
   job.run(linearOnly_ ? body::SkinningMethod::LinearBlend : body::SkinningMethod::DualQuaternion);
@@ -86,6 +92,8 @@ void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const g
     }
   }
   for (std::size_t j = 0; j < joints.size(); ++j) skinMatrices_[j] = joints[j] * rig_->inverseBind[j];
+  // Once for the skin and every garment.
+  palette_.prepare(skinMatrices_, !linearOnly_, oppositesPay_);
   skin(split_[0], frame.meshes[skinMesh_]);
   // Garments: their own rest positions, the skin's weights vertex by vertex.
   for (std::size_t i = 0; i < shellMeshes_.size(); ++i) skin(split_[i + 1], frame.meshes[shellMeshes_[i]]);

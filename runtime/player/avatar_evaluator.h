@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "runtime/body/skin_weights.h"
+#include "runtime/body/skinning.h"
 #include "runtime/fwd.h"
 
 namespace avatara::player {
@@ -64,7 +65,9 @@ class AvatarEvaluator {
   };
   std::vector<SplitWeights> split_;
   void skin(const SplitWeights& weights, model::MeshFrame& mesh);
+  body::SkinningPalette palette_;
   std::vector<glm::vec3> scratchPositions_, scratchNormals_;
+  bool oppositesPay_ = false;  // the dual-quaternion vertices test more influences than J² pairs
 };
 
 }  // namespace avatara::player
