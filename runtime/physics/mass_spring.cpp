@@ -125,8 +125,19 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
 }
 
 void MassSpring::collide(std::span<const Capsule> colliders) {
-  for (std::uint32_t i : dynamic_)
-    for (const Capsule& c : colliders) pushOutOfCapsule(position_[i], c, p_.collisionMargin);
+  // Capsule by capsule: its box is found once and each particle tested against it in a tight
+  // loop; most particles lie outside most capsules' boxes. Each particle still meets the
+  // capsules in their order, so the result is the particle-by-particle loop's to the bit.
+  const float margin = p_.collisionMargin;
+  for (const Capsule& c : colliders) {
+    const float limit = c.radius + margin;
+    const glm::vec3 lo = glm::min(c.a, c.b) - limit, hi = glm::max(c.a, c.b) + limit;
+    for (std::uint32_t i : dynamic_) {
+      glm::vec3& p = position_[i];
+      if (p.x < lo.x || p.y < lo.y || p.z < lo.z || p.x > hi.x || p.y > hi.y || p.z > hi.z) continue;
+      pushOutOfCapsule(p, c, margin);
+    }
+  }
 }
 
 double MassSpring::kineticEnergy() const {
