@@ -63,19 +63,21 @@ class TestFace : public QObject {
   }
 
   void theSampleLayoutHasThePapersMuscles() {
-    int linear = 0, sphincters = 0, jaws = 0, lids = 0, lips = 0;
+    int linear = 0, sphincters = 0, jaws = 0, lids = 0, lips = 0, tongues = 0;
     for (std::size_t i = 0; i < face_.rig.channelCount(); ++i) switch (face_.rig.channelKind(i)) {
         case face::ChannelKind::LinearMuscle: ++linear; break;
         case face::ChannelKind::Sphincter: ++sphincters; break;
         case face::ChannelKind::Jaw: ++jaws; break;
         case face::ChannelKind::Eyelid: ++lids; break;
         case face::ChannelKind::Lip: ++lips; break;
+        case face::ChannelKind::Tongue: ++tongues; break;
       }
     QCOMPARE(linear, 26);  // 13 symmetric pairs
     QCOMPARE(sphincters, 1);
     QCOMPARE(jaws, 1);
     QCOMPARE(lids, 2);
     QCOMPARE(lips, 2);  // the upper lip's lift and the lower lip's tuck
+    QCOMPARE(tongues, 1);
     QVERIFY(face_.knowledge.expressions.size() >= 60);
     QCOMPARE(face_.knowledge.visemes.size(), std::size_t(20));
     for (int au : {1, 2, 4, 5, 6, 7, 9, 10, 12, 14, 15, 16, 17, 18, 20, 22, 23, 24, 25, 26, 27, 43, 45})
@@ -236,6 +238,40 @@ class TestFace : public QObject {
     QVERIFY2(protrusion >= protrusionMin, qPrintable(got));
     if (viseme == 2) QVERIFY2(*m.incisorToLowerLip <= 0.002f, qPrintable(got));
     else QVERIFY2(*m.incisorToLowerLip > 0.002f || viseme == 1, qPrintable(got));  // only f and v bite the lip
+  }
+
+  // For l, d, t and n the tongue's tip rises to the ridge behind the upper teeth (against the
+  // same viseme with the tongue left at rest), staying behind the upper incisors and inside the
+  // lips; for an open vowel it lies low, as it does in speech.
+  void theTongueTipRisesForAlveolars_data() {
+    QTest::addColumn<int>("viseme");
+    QTest::addColumn<double>("riseMin");  // mm
+    QTest::addColumn<double>("riseMax");
+    QTest::newRow("3 d t n") << 3 << 4.0 << 12.0;
+    QTest::newRow("4 l") << 4 << 5.0 << 12.0;
+    QTest::newRow("9 a") << 9 << 0.0 << 0.0;
+  }
+  void theTongueTipRisesForAlveolars() {
+    QFETCH(int, viseme);
+    QFETCH(double, riseMin);
+    QFETCH(double, riseMax);
+    const std::size_t tongue = *avatar_.meshIndex("tongue"), teeth = *avatar_.meshIndex("teeth_upper");
+    const std::size_t tip = *face_.rig.channel("tongue_tip");
+    face::FaceBlend blend(face_.rig, face_.bound);
+    blend.addViseme(*face_.bound.viseme(viseme));
+    face::FacePose spoken = blend.pose(), lying = spoken;
+    lying.values[tip] = 0.0f;
+    const auto top = [&](const face::FacePose& pose, std::size_t mesh, int axis) {
+      model::AvatarFrame frame = model::restFrame(avatar_);
+      face::evaluate(avatar_, face_.rig, pose, frame);
+      float most = -1e9f;
+      for (const glm::vec3& p : frame.meshes[mesh].positions) most = std::max(most, p[axis]);
+      return most;
+    };
+    const double rise = 1e3 * (top(spoken, tongue, 1) - top(lying, tongue, 1));
+    qInfo("viseme %d: the tongue rose %.1f mm", viseme, rise);
+    QVERIFY2(rise >= riseMin - 1e-3 && rise <= riseMax + 1e-3, qPrintable(QString("the tongue rose %1 mm").arg(rise)));
+    QVERIFY2(top(spoken, tongue, 2) <= top(spoken, teeth, 2), "the tongue came out in front of the upper teeth");
   }
 
   // The jaw turns the lower teeth whole: their normals are turned with them, not recomputed,

@@ -109,7 +109,8 @@ Result<FaceRig> FaceRig::bind(const MuscleLayout& layout, const model::Avatar& a
     rig.slides_.push_back(std::move(slides));
     const ChannelKind kind = spec.rotator.kind == RotatorKind::Jaw      ? ChannelKind::Jaw
                              : spec.rotator.kind == RotatorKind::Eyelid ? ChannelKind::Eyelid
-                                                                        : ChannelKind::Lip;
+                             : spec.rotator.kind == RotatorKind::Lip    ? ChannelKind::Lip
+                                                                        : ChannelKind::Tongue;
     rig.channels_.push_back({spec.rotator.name, kind, rig.rotators_.size()});
     rig.rotators_.push_back(spec.rotator);
     rig.rotations_.push_back(std::move(bound));

@@ -15,8 +15,10 @@
 
 namespace avatara::face {
 
-enum class ChannelKind { LinearMuscle, Sphincter, Jaw, Eyelid, Lip };
-inline bool isRotator(ChannelKind kind) { return kind == ChannelKind::Jaw || kind == ChannelKind::Eyelid || kind == ChannelKind::Lip; }
+enum class ChannelKind { LinearMuscle, Sphincter, Jaw, Eyelid, Lip, Tongue };
+inline bool isRotator(ChannelKind kind) {
+  return kind == ChannelKind::Jaw || kind == ChannelKind::Eyelid || kind == ChannelKind::Lip || kind == ChannelKind::Tongue;
+}
 
 // One value per channel of the rig: a contraction in [0, 1] for muscles, an angle in radians
 // for rotators.

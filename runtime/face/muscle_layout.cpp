@@ -33,7 +33,7 @@ class LayoutReader {
     if (std::string_view(root.name()) != "muscle-layout")
       return xml_.error(root, "the root element must be <muscle-layout>");
     AVATARA_CHECK(xml_.allowAttributes(root, {"version", "mesh", "symmetry-x"}));
-    AVATARA_CHECK(xml_.allowChildren(root, {"region", "linear", "sphincter", "jaw", "eyelid", "lip"}));
+    AVATARA_CHECK(xml_.allowChildren(root, {"region", "linear", "sphincter", "jaw", "eyelid", "lip", "tongue"}));
     AVATARA_TRY(version, xml_.number(root, "version", 1.0f));
     if (version != 1.0f) return xml_.error(root, "version " + std::to_string(int(version)) + " is not supported (expected 1)");
     layout_.file = xml_.path();

@@ -9,12 +9,13 @@ const char* rotatorTag(RotatorKind kind) {
     case RotatorKind::Jaw: return "jaw";
     case RotatorKind::Eyelid: return "eyelid";
     case RotatorKind::Lip: return "lip";
+    case RotatorKind::Tongue: return "tongue";
   }
   return "jaw";
 }
 
 std::optional<RotatorKind> rotatorKind(std::string_view tag) {
-  for (RotatorKind kind : {RotatorKind::Jaw, RotatorKind::Eyelid, RotatorKind::Lip})
+  for (RotatorKind kind : {RotatorKind::Jaw, RotatorKind::Eyelid, RotatorKind::Lip, RotatorKind::Tongue})
     if (tag == rotatorTag(kind)) return kind;
   return std::nullopt;
 }

@@ -5,7 +5,8 @@
 // lid slides over the eyeball about the eye's centre. θ > 0 turns the front of the face
 // downward: the jaw opens, an upper lid closes. A lip rotator turns one lip about a pivot below
 // or above it (θ < 0 on a pivot below the lower lip tucks it up and back under the upper teeth,
-// as for f and v), which no linear muscle of Waters' model can do.
+// as for f and v), which no linear muscle of Waters' model can do. A tongue rotator turns the
+// tongue about its root (θ < 0 raises its tip to the ridge behind the upper teeth: l, d, t, n).
 #pragma once
 
 #include <cstdint>
@@ -19,9 +20,10 @@
 
 namespace avatara::face {
 
-enum class RotatorKind { Jaw, Eyelid, Lip };
+enum class RotatorKind { Jaw, Eyelid, Lip, Tongue };
 
-// The element a rotator of a kind is written as in a muscle layout (jaw, eyelid, lip), and back.
+// The element a rotator of a kind is written as in a muscle layout (jaw, eyelid, lip, tongue),
+// and back.
 const char* rotatorTag(RotatorKind kind);
 std::optional<RotatorKind> rotatorKind(std::string_view tag);
 

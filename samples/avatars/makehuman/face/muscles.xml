@@ -151,6 +151,13 @@
     <turn mesh="skin" region="lower_lip"/>
   </lip>
 
+  <!-- The tongue turns about its root at the back of the mouth: at a negative angle its tip
+       rises to the ridge behind the upper teeth (l, d, t, n). Before the jaw, so it rides on
+       the opening jaw as the lower lip does. -->
+  <tongue name="tongue_tip" pivot="0 1.4785 0.125" min-angle="-45" max-angle="5">
+    <turn mesh="tongue"/>
+  </tongue>
+
   <!-- The jaw turns about the line through both temporomandibular joints. -->
   <jaw name="jaw" pivot="0 1.530 0.030" min-angle="-2" max-angle="26">
     <turn mesh="skin" region="jaw"/>

@@ -10,10 +10,10 @@
     <au id="10" intensity="0.3"/><channel name="upper_lip" value="-5"/><channel name="lower_lip" value="-20"/><channel name="jaw" value="1"/>
   </viseme>
   <viseme id="3" name="d t n" mandarin="d t n" english="d t n" oculus="DD">
-    <au id="25" intensity="0.5"/><channel name="upper_lip" value="-2"/>
+    <au id="25" intensity="0.5"/><channel name="upper_lip" value="-2"/><channel name="tongue_tip" value="-30"/>
   </viseme>
   <viseme id="4" name="l" mandarin="l" english="l" oculus="nn">
-    <au id="25" intensity="0.7"/><channel name="upper_lip" value="-2"/>
+    <au id="25" intensity="0.7"/><channel name="upper_lip" value="-2"/><channel name="tongue_tip" value="-40"/>
   </viseme>
   <viseme id="5" name="g k h" mandarin="g k h" english="h k g ng" oculus="kk">
     <au id="25" intensity="0.8"/><channel name="upper_lip" value="-1"/>
