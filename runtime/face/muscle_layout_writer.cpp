@@ -41,7 +41,10 @@ std::string formatShape(const RegionShape& s, const std::string& indent) {
              falloff(s.falloff) + "/>\n";
     case Kind::Vertices: {
       std::string out = indent + "<vertices>";
-      for (std::size_t i = 0; i < s.vertices.size(); ++i) out += (i ? " " : "") + std::to_string(s.vertices[i]);
+      for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+        if (i) out += ' ';
+        out += std::to_string(s.vertices[i]);
+      }
       return out + "</vertices>\n";
     }
     case Kind::Painted: {

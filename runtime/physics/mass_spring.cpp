@@ -20,11 +20,17 @@ MassSpring::MassSpring(std::vector<glm::vec3> rest, std::vector<bool> isStatic, 
     inverseMass_[i] = fixed ? 0.0f : 1.0f;
     (fixed ? static_ : dynamic_).push_back(i);
   }
-  lambda_.assign(springs_.size(), 0.0f);
   // A spring between two carried particles can do nothing: the passes skip it (a scarf's band,
   // the carried share of every strand).
-  for (std::uint32_t s = 0; s < springs_.size(); ++s)
-    if (inverseMass_[springs_[s].i] + inverseMass_[springs_[s].j] > 0.0f) active_.push_back(s);
+  const float h2 = p_.substep * p_.substep;
+  const float alphas[3] = {p_.structuralCompliance / h2, p_.shearCompliance / h2, p_.bendingCompliance / h2};
+  for (const Spring& spring : springs_) {
+    const float wi = inverseMass_[spring.i], wj = inverseMass_[spring.j];
+    if (wi + wj <= 0.0f) continue;
+    const float alpha = alphas[int(spring.kind)];
+    active_.push_back({spring.i, spring.j, spring.rest, wi, wj, alpha, 1.0f / (wi + wj + alpha)});
+  }
+  lambda_.assign(active_.size(), 0.0f);
 }
 
 void MassSpring::setTargets(std::span<const glm::vec3> targets) {
@@ -81,22 +87,20 @@ void MassSpring::substep(float h, float blend, std::span<const Capsule> collider
   }
   std::fill(lambda_.begin(), lambda_.end(), 0.0f);
   const float h2 = h * h;
-  const float alphas[3] = {p_.structuralCompliance / h2, p_.shearCompliance / h2, p_.bendingCompliance / h2};
+  glm::vec3* position = position_.data();
+  float* lambda = lambda_.data();
   for (int iteration = 0; iteration < p_.iterations; ++iteration) {
-    for (std::uint32_t s : active_) {
-      const Spring& spring = springs_[s];
-      const float wi = inverseMass_[spring.i], wj = inverseMass_[spring.j];
-      const float w = wi + wj;
-      const glm::vec3 d = position_[spring.i] - position_[spring.j];
+    for (std::size_t s = 0; s < active_.size(); ++s) {
+      const Active& spring = active_[s];
+      const glm::vec3 d = position[spring.i] - position[spring.j];
       const float length = glm::length(d);
       if (length < 1e-9f) continue;
-      const float alpha = alphas[int(spring.kind)];
       const float c = length - spring.rest;
-      const float dl = (-c - alpha * lambda_[s]) / (w + alpha);
-      lambda_[s] += dl;
+      const float dl = (-c - spring.alpha * lambda[s]) * spring.inverse;
+      lambda[s] += dl;
       const glm::vec3 push = d * (dl / length);
-      position_[spring.i] += wi * push;
-      position_[spring.j] -= wj * push;
+      position[spring.i] += spring.wi * push;
+      position[spring.j] -= spring.wj * push;
     }
     if (p_.shapeCompliance >= 0.0f) {
       // Toward the shape the skeleton carries (a zero-length spring to the target).

@@ -84,8 +84,15 @@ class MassSpring {
   std::vector<float> inverseMass_;
   std::vector<std::uint32_t> dynamic_, static_;
   std::vector<Spring> springs_;
-  std::vector<std::uint32_t> active_;  // springs with a simulated end
-  std::vector<float> lambda_;
+  // The springs with a simulated end, with what a pass needs of each at hand: its ends'
+  // inverse masses, its compliance over the substep squared, and 1 / (w_i + w_j + α), so a
+  // pass reads one record per spring and divides once instead of twice.
+  struct Active {
+    std::uint32_t i, j;
+    float rest, wi, wj, alpha, inverse;
+  };
+  std::vector<Active> active_;
+  std::vector<float> lambda_;  // per active spring
   double carried_ = 0.0;
   float still_ = 0.0f;
   bool asleep_ = false;
