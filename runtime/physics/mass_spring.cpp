@@ -132,15 +132,28 @@ void MassSpring::collide(std::span<const Capsule> colliders) {
   // Capsule by capsule: its box is found once and each particle tested against it in a tight
   // loop; most particles lie outside most capsules' boxes. Each particle still meets the
   // capsules in their order, so the result is the particle-by-particle loop's to the bit.
+  // A capsule whose box misses the particles' box is passed over whole (a hair's particles
+  // are nowhere near the legs). Pushes move particles, by at most the pushing capsule's reach,
+  // so the particles' box is widened by the sum of those reaches as the pass goes: skipping
+  // stays exact.
+  if (dynamic_.empty()) return;
+  glm::vec3 low = position_[dynamic_.front()], high = low;
+  for (std::uint32_t i : dynamic_) low = glm::min(low, position_[i]), high = glm::max(high, position_[i]);
+  float moved = 0.0f;
   const float margin = p_.collisionMargin;
   for (const Capsule& c : colliders) {
     const float limit = c.radius + margin;
     const glm::vec3 lo = glm::min(c.a, c.b) - limit, hi = glm::max(c.a, c.b) + limit;
+    const glm::vec3 reachLow = low - moved, reachHigh = high + moved;
+    if (hi.x < reachLow.x || hi.y < reachLow.y || hi.z < reachLow.z || lo.x > reachHigh.x || lo.y > reachHigh.y || lo.z > reachHigh.z)
+      continue;
+    bool pushed = false;
     for (std::uint32_t i : dynamic_) {
       glm::vec3& p = position_[i];
       if (p.x < lo.x || p.y < lo.y || p.z < lo.z || p.x > hi.x || p.y > hi.y || p.z > hi.z) continue;
-      pushOutOfCapsule(p, c, margin);
+      pushed |= pushOutOfCapsule(p, c, margin);
     }
+    if (pushed) moved += limit;
   }
 }
 
