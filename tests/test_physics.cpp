@@ -101,6 +101,31 @@ class PhysicsTest : public QObject {
     QVERIFY(cloth.worstStretch() < 0.02);
   }
 
+  // A pass over the capsules skips those whose box misses every particle's, but a push can
+  // carry a particle into a capsule it was nowhere near: the skip must still see it, so the
+  // pass ends where pushing each particle by every capsule in turn ends.
+  void collisionsPassOverFarCapsulesExactly() {
+    MassSpringParameters p;
+    p.gravity = glm::vec3(0.0f);
+    p.damping = 0.0f;
+    p.substep = 1.0f / 32.0f;  // exact in binary: one step of it is one substep
+    // One particle on the axis of a small capsule, one far away; a second capsule lies just
+    // above the first, clear of both particles until the first push lifts the near one into it.
+    std::vector<glm::vec3> rest{{0.0f, 0.0f, 0.0f}, {1.0f, -1.0f, 0.0f}};
+    MassSpring s(rest, {false, false}, {}, p);
+    const std::vector<Capsule> colliders{{{-0.01f, 0.0f, 0.0f}, {0.01f, 0.0f, 0.0f}, 0.05f},
+                                         {{0.0f, 0.09f, 0.0f}, {0.0f, 0.09f, 0.0f}, 0.04f}};
+    std::vector<glm::vec3> expected = rest;
+    for (glm::vec3& q : expected)
+      for (const Capsule& c : colliders) pushOutOfCapsule(q, c, p.collisionMargin);
+    // The first lifted it to 0.052, into the second, which pushed it back down to its surface.
+    QVERIFY(expected[0].y > 0.04f && expected[0].y < 0.05f);
+    s.step(1.0 / 32.0, colliders);
+    QCOMPARE(s.substepsRun(), std::uint64_t(1));
+    QCOMPARE(s.positions()[0], expected[0]);
+    QCOMPARE(s.positions()[1], expected[1]);
+  }
+
   void nothingStaysInsideACollider() {
     // A cloth dropped onto a ball, a capsule below it.
     auto [rest, corners] = clothGrid(12, 0.25f);
