@@ -30,6 +30,24 @@ MassSpring::MassSpring(std::vector<glm::vec3> rest, std::vector<bool> isStatic, 
     const float alpha = alphas[int(spring.kind)];
     active_.push_back({spring.i, spring.j, spring.rest, wi, wj, alpha, 1.0f / (wi + wj + alpha)});
   }
+  // Gauss-Seidel passes in waves: each spring's wave is one past the last wave that touched
+  // either of its particles, and the passes go wave by wave. Springs of one wave share no
+  // particle, so the processor overlaps them (a strand's springs form a chain, one at a time,
+  // but the next spring in the order is now another strand's). Every spring still meets its
+  // particles after the springs before it in the given order and before those after it, so
+  // the motion is the same to the bit.
+  std::vector<std::uint32_t> particleWave(position_.size(), 0), wave(active_.size());
+  for (std::size_t s = 0; s < active_.size(); ++s) {
+    wave[s] = 1 + std::max(particleWave[active_[s].i], particleWave[active_[s].j]);
+    particleWave[active_[s].i] = particleWave[active_[s].j] = wave[s];
+  }
+  std::vector<std::uint32_t> order(active_.size());
+  for (std::uint32_t s = 0; s < order.size(); ++s) order[s] = s;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return wave[a] < wave[b]; });
+  std::vector<Active> waved;
+  waved.reserve(active_.size());
+  for (std::uint32_t s : order) waved.push_back(active_[s]);
+  active_ = std::move(waved);
   lambda_.assign(active_.size(), 0.0f);
 }
 
