@@ -89,22 +89,17 @@ void drawFrames(benchmark::State& state, const model::Avatar& avatar, int width,
   const render::Camera camera = render::frameAvatar(bench::sampleAvatar(), preset, float(width) / float(height));
   render::DrawOptions options;
   options.antialias = antialias;
-  for (bool timed : {false, true}) {
-    if (!timed) {
-      if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
-        state.SkipWithError(drawn.error().message.c_str());
-        return;
-      }
-      (*renderer)->finish();
-      continue;
+  if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
+    state.SkipWithError(drawn.error().message.c_str());
+    return;
+  }
+  (*renderer)->finish();
+  for (auto _ : state) {
+    if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
+      state.SkipWithError(drawn.error().message.c_str());
+      break;
     }
-    for (auto _ : state) {
-      if (auto drawn = (*renderer)->draw(frame, camera, options); !drawn) {
-        state.SkipWithError(drawn.error().message.c_str());
-        break;
-      }
-      (*renderer)->finish();
-    }
+    (*renderer)->finish();
   }
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["triangles"] = double(avatar.triangleCount());

@@ -62,8 +62,7 @@ float projectedHeight(const Camera& camera, const geometry::Aabb& box, float asp
   const glm::mat4 clip = camera.projection(aspect) * camera.view();
   float low = std::numeric_limits<float>::max(), high = std::numeric_limits<float>::lowest();
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 p{corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z};
-    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    const glm::vec4 c = clip * glm::vec4(box.corner(corner), 1.0f);
     // A corner behind the eye has no place on the screen; the near plane is close enough.
     const float w = std::max(c.w, camera.nearPlane);
     low = std::min(low, c.y / w);
@@ -77,8 +76,7 @@ std::optional<PixelRect> screenRect(const Camera& camera, const geometry::Aabb& 
   const glm::mat4 clip = camera.projection(float(width) / float(height)) * camera.view();
   glm::vec2 low(std::numeric_limits<float>::max()), high(std::numeric_limits<float>::lowest());
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 p{corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z};
-    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    const glm::vec4 c = clip * glm::vec4(box.corner(corner), 1.0f);
     if (c.w < camera.nearPlane) return std::nullopt;
     const glm::vec2 ndc = glm::vec2(c) / c.w;
     low = glm::min(low, ndc);

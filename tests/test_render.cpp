@@ -300,7 +300,7 @@ class TestRender : public QObject {
     box.extend(glm::vec3(0.5f, 1.8f, 0.3f));
     const render::Camera front = render::frameBox(box, 0.75f);
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z);
+      const glm::vec3 p = box.corner(corner);
       const glm::ivec2 at = project(front, p, 300, 400);
       QVERIFY2(at.x >= 0 && at.x < 300 && at.y >= 0 && at.y < 400, qPrintable(QString("corner %1 at %2,%3").arg(corner).arg(at.x).arg(at.y)));
     }
@@ -317,7 +317,7 @@ class TestRender : public QObject {
     const auto rect = render::screenRect(front, box, 300, 400, 2);
     QVERIFY(rect && !rect->empty());
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y, corner & 4 ? box.max.z : box.min.z);
+      const glm::vec3 p = box.corner(corner);
       const glm::ivec2 at = project(front, p, 300, 400);  // rows from the top
       QVERIFY(at.x >= rect->x0 && at.x < rect->x1 && 399 - at.y >= rect->y0 && 399 - at.y < rect->y1);
     }

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "runtime/body/skinning_kernels.h"
+#include "runtime/body/skinning_simd.h"
 
 namespace avatara::body::kernels {
 
@@ -16,60 +16,39 @@ inline void store3(float* out, __m128 v) {
   _mm_store_ss(out + 2, _mm_movehl_ps(v, v));
 }
 
-// As the SSE2 path: every stream a local (no pointer reloaded from the job after a store),
-// each influence's matrix addressed once, its two halves' loads folded into the fused
+// As the SSE2 path: the streams as plain pointers, each influence's matrix addressed once, its two halves' loads folded into the fused
 // multiply-adds, the point's components broadcast straight from memory.
 template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
-  const std::size_t first = s.first, n = s.end(batch);
-  const float* __restrict palette = s.palette;
-  const float* positions = &s.positions->x;
-  const float* normals = Normals ? &s.normals->x : nullptr;
-  float* outPositions = &s.outPositions->x;
-  float* outNormals = Normals ? &s.outNormals->x : nullptr;
-  const std::uint32_t* __restrict vertices = batch.vertices.data();
-  const std::uint16_t* __restrict joints = batch.joints.data() + first * K;
-  const float* __restrict weights = batch.weights.data() + first * K;
-  for (std::size_t i = first; i < n; ++i, joints += K, weights += K) {
-    const std::size_t v = 3 * std::size_t(vertices[i]);
-    const float* m = palette + 16 * std::size_t(joints[0]);
+  const BatchStreams<K, Normals> b(batch, s);
+  b.forEach([&](std::size_t v, const std::uint16_t* joints, const float* weights) {
+    const float* m = b.palette + 16 * std::size_t(joints[0]);
     __m256 w = _mm256_broadcast_ss(weights);
     __m256 c01 = _mm256_mul_ps(w, _mm256_load_ps(m));
     __m256 c23 = _mm256_mul_ps(w, _mm256_load_ps(m + 8));
     for (int k = 1; k < K; ++k) {
-      m = palette + 16 * std::size_t(joints[k]);
+      m = b.palette + 16 * std::size_t(joints[k]);
       w = _mm256_broadcast_ss(weights + k);
       c01 = _mm256_fmadd_ps(w, _mm256_load_ps(m), c01);
       c23 = _mm256_fmadd_ps(w, _mm256_load_ps(m + 8), c23);
     }
     const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
     const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
-    const float* p = positions + v;
+    const float* p = b.positions + v;
     const __m128 out = _mm_fmadd_ps(c0, _mm_broadcast_ss(p), _mm_fmadd_ps(c1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(c2, _mm_broadcast_ss(p + 2), c3)));
-    store3(outPositions + v, out);
+    store3(b.outPositions + v, out);
     if constexpr (Normals) {
-      const float* q = normals + v;
+      const float* q = b.normals + v;
       const __m128 normal = _mm_fmadd_ps(c0, _mm_broadcast_ss(q), _mm_fmadd_ps(c1, _mm_broadcast_ss(q + 1), _mm_mul_ps(c2, _mm_broadcast_ss(q + 2))));
-      store3(outNormals + v, normal);
+      store3(b.outNormals + v, normal);
     }
-  }
-}
-
-template <bool Normals>
-void dispatch(const SkinWeights::Batch& batch, int influences, const Streams& s) {
-  switch (influences) {
-    case 1: skinBatch<1, Normals>(batch, s); break;
-    case 2: skinBatch<2, Normals>(batch, s); break;
-    case 3: skinBatch<3, Normals>(batch, s); break;
-    default: skinBatch<4, Normals>(batch, s); break;
-  }
+  });
 }
 
 }  // namespace
 
 void skinAvx2(const SkinWeights::Batch& batch, int influences, const Streams& s) {
-  if (s.normals) dispatch<true>(batch, influences, s);
-  else dispatch<false>(batch, influences, s);
+  specialised(influences, s.normals != nullptr, [&]<int K, bool Normals>() { skinBatch<K, Normals>(batch, s); });
 }
 
 }  // namespace avatara::body::kernels
@@ -225,27 +204,15 @@ void skinDualBatch(const SkinWeights::Batch& batch, const float* joints, const O
   skinDualQuaternionScalar(batch, K, joints, rest);
 }
 
-template <bool Normals, bool Table>
-void dispatchDual(const SkinWeights::Batch& batch, int influences, const float* joints, const Opposites& table, const Streams& s) {
-  switch (influences) {
-    case 1: skinDualBatch<1, Normals, Table>(batch, joints, table, s); break;
-    case 2: skinDualBatch<2, Normals, Table>(batch, joints, table, s); break;
-    case 3: skinDualBatch<3, Normals, Table>(batch, joints, table, s); break;
-    default: skinDualBatch<4, Normals, Table>(batch, joints, table, s); break;
-  }
-}
-
 }  // namespace
 
 void skinDualQuaternionAvx2(const SkinWeights::Batch& batch, int influences, const float* joints, const Opposites& table,
                             const Streams& s) {
-  if (table.pairs) {
-    if (s.normals) dispatchDual<true, true>(batch, influences, joints, table, s);
-    else dispatchDual<false, true>(batch, influences, joints, table, s);
-  } else {
-    if (s.normals) dispatchDual<true, false>(batch, influences, joints, table, s);
-    else dispatchDual<false, false>(batch, influences, joints, table, s);
-  }
+  const bool normals = s.normals != nullptr;
+  if (table.pairs)
+    specialised(influences, normals, [&]<int K, bool Normals>() { skinDualBatch<K, Normals, true>(batch, joints, table, s); });
+  else
+    specialised(influences, normals, [&]<int K, bool Normals>() { skinDualBatch<K, Normals, false>(batch, joints, table, s); });
 }
 
 }  // namespace avatara::body::kernels

@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "runtime/body/skinning_kernels.h"
+#include "runtime/body/skinning_simd.h"
 
 namespace avatara::body::kernels {
 
@@ -26,43 +26,23 @@ inline __m128 transform(__m512 matrix, __m128 point) {
 
 template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
-  const std::size_t first = s.first, n = s.end(batch);
-  const float* __restrict palette = s.palette;
-  const float* positions = &s.positions->x;
-  const float* normals = Normals ? &s.normals->x : nullptr;
-  float* outPositions = &s.outPositions->x;
-  float* outNormals = Normals ? &s.outNormals->x : nullptr;
-  const std::uint32_t* __restrict vertices = batch.vertices.data();
-  const std::uint16_t* __restrict joints = batch.joints.data() + first * K;
-  const float* __restrict weights = batch.weights.data() + first * K;
+  const BatchStreams<K, Normals> b(batch, s);
   const __m128 one = _mm_set1_ps(1.0f);
-  for (std::size_t i = first; i < n; ++i, joints += K, weights += K) {
-    const std::size_t v = 3 * std::size_t(vertices[i]);
-    __m512 blended = _mm512_mul_ps(_mm512_set1_ps(weights[0]), _mm512_load_ps(palette + 16 * std::size_t(joints[0])));
+  b.forEach([&](std::size_t v, const std::uint16_t* joints, const float* weights) {
+    __m512 blended = _mm512_mul_ps(_mm512_set1_ps(weights[0]), _mm512_load_ps(b.palette + 16 * std::size_t(joints[0])));
     for (int k = 1; k < K; ++k)
-      blended = _mm512_fmadd_ps(_mm512_set1_ps(weights[k]), _mm512_load_ps(palette + 16 * std::size_t(joints[k])), blended);
+      blended = _mm512_fmadd_ps(_mm512_set1_ps(weights[k]), _mm512_load_ps(b.palette + 16 * std::size_t(joints[k])), blended);
     // Masked loads and stores touch the three floats alone, never the next point's.
-    const __m128 point = _mm_mask_loadu_ps(one, 0x7, positions + v);  // (x, y, z, 1)
-    _mm_mask_storeu_ps(outPositions + v, 0x7, transform(blended, point));
-    if constexpr (Normals) _mm_mask_storeu_ps(outNormals + v, 0x7, transform(blended, _mm_maskz_loadu_ps(0x7, normals + v)));
-  }
-}
-
-template <bool Normals>
-void dispatch(const SkinWeights::Batch& batch, int influences, const Streams& s) {
-  switch (influences) {
-    case 1: skinBatch<1, Normals>(batch, s); break;
-    case 2: skinBatch<2, Normals>(batch, s); break;
-    case 3: skinBatch<3, Normals>(batch, s); break;
-    default: skinBatch<4, Normals>(batch, s); break;
-  }
+    const __m128 point = _mm_mask_loadu_ps(one, 0x7, b.positions + v);  // (x, y, z, 1)
+    _mm_mask_storeu_ps(b.outPositions + v, 0x7, transform(blended, point));
+    if constexpr (Normals) _mm_mask_storeu_ps(b.outNormals + v, 0x7, transform(blended, _mm_maskz_loadu_ps(0x7, b.normals + v)));
+  });
 }
 
 }  // namespace
 
 void skinAvx512(const SkinWeights::Batch& batch, int influences, const Streams& s) {
-  if (s.normals) dispatch<true>(batch, influences, s);
-  else dispatch<false>(batch, influences, s);
+  specialised(influences, s.normals != nullptr, [&]<int K, bool Normals>() { skinBatch<K, Normals>(batch, s); });
 }
 
 }  // namespace avatara::body::kernels

@@ -3,12 +3,11 @@
 //
 // Written for the instruction count, since the loop is bound by it rather than by memory: the
 // palette is the job's 64-byte-aligned copy, so each column's load folds into its multiply; a
-// vertex's four weights are one load and four shuffles; every stream is a local, so no store
-// makes the compiler reload a pointer from the job. (The points may be skinned in place: each
-// is read before it is written, so the point streams are not restrict-qualified.)
+// vertex's four weights are one load and four shuffles; the streams are plain pointers
+// (BatchStreams), so no store makes the compiler reload one from the job.
 #include <emmintrin.h>
 
-#include "runtime/body/skinning_kernels.h"
+#include "runtime/body/skinning_simd.h"
 
 namespace avatara::body::kernels {
 
@@ -42,18 +41,9 @@ inline __m128 blendColumn(const float* const* matrix, const __m128* w, int colum
 
 template <int K, bool Normals>
 void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
-  const std::size_t first = s.first, n = s.end(batch);
-  const float* __restrict palette = s.palette;
-  const float* positions = &s.positions->x;
-  const float* normals = Normals ? &s.normals->x : nullptr;
-  float* outPositions = &s.outPositions->x;
-  float* outNormals = Normals ? &s.outNormals->x : nullptr;
-  const std::uint32_t* __restrict vertices = batch.vertices.data();
-  const std::uint16_t* __restrict joints = batch.joints.data() + first * K;
-  const float* __restrict weights = batch.weights.data() + first * K;
+  const BatchStreams<K, Normals> b(batch, s);
   const std::size_t end = 3 * s.vertexCount;  // floats in each stream
-  for (std::size_t i = first; i < n; ++i, joints += K, weights += K) {
-    const std::size_t v = 3 * std::size_t(vertices[i]);
+  b.forEach([&](std::size_t v, const std::uint16_t* joints, const float* weights) {
     __m128 w[K];
     if constexpr (K == 4) {
       const __m128 all = _mm_loadu_ps(weights);
@@ -62,37 +52,26 @@ void skinBatch(const SkinWeights::Batch& batch, const Streams& s) {
       for (int k = 0; k < K; ++k) w[k] = _mm_set1_ps(weights[k]);
     }
     const float* matrix[K];
-    for (int k = 0; k < K; ++k) matrix[k] = palette + 16 * std::size_t(joints[k]);
+    for (int k = 0; k < K; ++k) matrix[k] = b.palette + 16 * std::size_t(joints[k]);
     const __m128 c0 = blendColumn<K>(matrix, w, 0), c1 = blendColumn<K>(matrix, w, 1);
     const __m128 c2 = blendColumn<K>(matrix, w, 2), c3 = blendColumn<K>(matrix, w, 3);
     const bool last = v + 3 == end;
-    const __m128 p = load3(positions + v, last);
+    const __m128 p = load3(b.positions + v, last);
     const __m128 out =
         _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, splat<0>(p)), _mm_mul_ps(c1, splat<1>(p))), _mm_add_ps(_mm_mul_ps(c2, splat<2>(p)), c3));
-    store3(outPositions + v, out);
+    store3(b.outPositions + v, out);
     if constexpr (Normals) {
-      const __m128 q = load3(normals + v, last);
+      const __m128 q = load3(b.normals + v, last);
       const __m128 normal = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, splat<0>(q)), _mm_mul_ps(c1, splat<1>(q))), _mm_mul_ps(c2, splat<2>(q)));
-      store3(outNormals + v, normal);
+      store3(b.outNormals + v, normal);
     }
-  }
-}
-
-template <bool Normals>
-void dispatch(const SkinWeights::Batch& batch, int influences, const Streams& s) {
-  switch (influences) {
-    case 1: skinBatch<1, Normals>(batch, s); break;
-    case 2: skinBatch<2, Normals>(batch, s); break;
-    case 3: skinBatch<3, Normals>(batch, s); break;
-    default: skinBatch<4, Normals>(batch, s); break;
-  }
+  });
 }
 
 }  // namespace
 
 void skinSse2(const SkinWeights::Batch& batch, int influences, const Streams& s) {
-  if (s.normals) dispatch<true>(batch, influences, s);
-  else dispatch<false>(batch, influences, s);
+  specialised(influences, s.normals != nullptr, [&]<int K, bool Normals>() { skinBatch<K, Normals>(batch, s); });
 }
 
 }  // namespace avatara::body::kernels

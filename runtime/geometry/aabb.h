@@ -16,6 +16,8 @@ struct Aabb {
   bool empty() const { return min.x > max.x; }
   glm::vec3 center() const { return (min + max) * 0.5f; }
   glm::vec3 size() const { return empty() ? glm::vec3(0.0f) : max - min; }
+  // Corner k of 8: bits 0, 1, 2 of k pick the maximum on x, y, z.
+  glm::vec3 corner(int k) const { return {k & 1 ? max.x : min.x, k & 2 ? max.y : min.y, k & 4 ? max.z : min.z}; }
 
   void extend(const glm::vec3& p) {
     min = glm::min(min, p);

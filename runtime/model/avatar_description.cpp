@@ -353,6 +353,16 @@ class DescriptionReader {
     std::string id, material;
     const MeshInstance* from = nullptr;
     std::vector<float> weights;
+
+    // What was made of `from`, as a mesh of its own under this id and material.
+    MeshInstance instance(geometry::Mesh mesh) const {
+      MeshInstance made;
+      made.id = id;
+      made.source = from->source;
+      made.mesh = std::move(mesh);
+      made.material = material;
+      return made;
+    }
   };
   // Its id, material and the mesh it is made from, without the region (a scarf has none).
   Result<DerivedMesh> readMadeFrom(xml_node node, const char* madeHow) {
@@ -388,12 +398,8 @@ class DescriptionReader {
     geometry::Shell shell = geometry::offsetShell(from.mesh, derived.weights, offset);
     if (shell.mesh.triangles.empty()) return xml_.error(node, "covers no triangle of mesh '" + from.id + "'");
     shells_[derived.id] = {from.id, std::move(shell.source)};
-    MeshInstance instance;
-    instance.id = derived.id;
-    instance.source = from.source;
-    instance.mesh = std::move(shell.mesh);
+    MeshInstance instance = derived.instance(std::move(shell.mesh));
     instance.mesh.name = derived.id;
-    instance.material = derived.material;
     return instance;
   }
 
@@ -448,12 +454,7 @@ class DescriptionReader {
     dynamics.parameters.substep = 1.0f / 90.0f;
     dynamics.parameters.iterations = 2;
     settle(dynamics, hair.mesh);
-    MeshInstance instance;
-    instance.id = id;
-    instance.source = mesh->source;
-    instance.mesh = std::move(hair.mesh);
-    instance.material = derived.material;
-    return instance;
+    return derived.instance(std::move(hair.mesh));
   }
 
   // Gravity in the avatar's units; then the rest pose made the mesh as it hangs, not as it was
@@ -526,12 +527,7 @@ class DescriptionReader {
     settle(dynamics, scarf.mesh);
     // Skinned like a garment: each vertex with the weights of the body vertex nearest it.
     shells_[id] = {from->id, std::move(scarf.source)};
-    MeshInstance instance;
-    instance.id = id;
-    instance.source = from->source;
-    instance.mesh = std::move(scarf.mesh);
-    instance.material = made.material;
-    return instance;
+    return made.instance(std::move(scarf.mesh));
   }
 
   // A mesh bound to no material of ours keeps the one its file gives it (the eyes' texture),
