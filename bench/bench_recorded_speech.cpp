@@ -86,4 +86,33 @@ void BM_ClassifyFrames(benchmark::State& state) {
 }
 BENCHMARK(BM_ClassifyFrames)->Unit(benchmark::kMillisecond);
 
+// Live: the same sentence fed in 20 ms chunks as a microphone would give it; the real-time
+// factor, and how far the decided visemes trail the sound at worst (issue 14: ≤ 200 ms).
+void BM_ClassifyLive(benchmark::State& state) {
+  auto classifier = speech::FrameClassifier::load(AVATARA_SOURCE_DIR "/samples/speech/visemes_en.model");
+  auto engine = plugins::EspeakEngine::create();
+  if (!classifier || !engine) return state.SkipWithError("the classifier's model or espeak-ng is missing");
+  auto said = (*engine)->synthesize({"Good morning, welcome to the help desk, I can show you where the forms are and how to fill them.", "en", false});
+  if (!said || !speech::writeWav(*said, "/tmp/avatara-bench-live.wav")) return state.SkipWithError("espeak-ng cannot speak");
+  auto heard = plugins::decodeAudio("/tmp/avatara-bench-live.wav", 16000);
+  if (!heard) return state.SkipWithError(heard.error().message.c_str());
+  constexpr std::size_t kChunk = 320;  // 20 ms
+  double spent = 0.0, worstLag = 0.0;
+  for (auto _ : state) {
+    const auto begun = std::chrono::steady_clock::now();
+    speech::LiveVisemes live(*classifier);
+    const std::span<const std::int16_t> all(heard->samples);
+    for (std::size_t at = 0; at < all.size(); at += kChunk) {
+      live.push(all.subspan(at, std::min(kChunk, all.size() - at)));
+      worstLag = std::max(worstLag, live.heardSeconds() - live.decidedSeconds());
+    }
+    live.finish();
+    spent += std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+    benchmark::DoNotOptimize(live.segments().data());
+  }
+  state.counters["real_time_factor"] = spent / (double(state.iterations()) * heard->duration());
+  state.counters["worst_lag_ms"] = 1e3 * worstLag;
+}
+BENCHMARK(BM_ClassifyLive)->Unit(benchmark::kMillisecond);
+
 }  // namespace

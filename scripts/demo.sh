@@ -31,9 +31,11 @@ run=()
   --text "Hello, I am Avatara. Bob met Pam by the pub, and we talked about maps." >/dev/null
 "${run[@]}" "$avatara" say --avatar "$avatar" --lang zh --out out/hello-zh.mp4 \
   --text "你好，我是阿瓦塔拉。爸爸和妈妈都很好。" >/dev/null
-# A real recording (a voice alsa-utils ships) lip-synced from its transcript.
-"${run[@]}" "$avatara" say --avatar "$avatar" --audio /usr/share/sounds/alsa/Front_Left.wav --transcript "Front left" \
-  --out out/recorded.mp4 >/dev/null
+# A real recording (Allison Smith's voice prompt from Debian's asterisk-core-sounds-en-wav)
+# lip-synced from its transcript: the lips close for the b, p and m of "but", "mail box",
+# "accept", "more messages".
+"${run[@]}" "$avatara" say --avatar "$avatar" --audio /usr/share/asterisk/sounds/en_US_f_Allison/vm-mailboxfull.wav \
+  --transcript "Sorry, but the user's mail box can't accept more messages." --out out/recorded.mp4 >/dev/null
 # A tagged script through the whole pipeline: gestures, expressions and nods on their words.
 "${run[@]}" "$avatara" say --avatar "$avatar" --script samples/scripts/welcome.xml --view bust --out out/welcome.mp4 \
   --schedule out/welcome-schedule.xml --metrics out/welcome-metrics.json >/dev/null

@@ -16,7 +16,7 @@ packages=(
   qt6-multimedia-dev gstreamer1.0-plugins-base
   # geometry, math, storage, formats
   libglm-dev libtinygltf-dev libopenmesh-dev libeigen3-dev libsqlite3-dev libxxhash-dev
-  libassimp-dev libpugixml-dev libzip-dev
+  libassimp-dev libpugixml-dev libzip-dev zlib1g-dev
   # images the glTF export decodes and writes (its baked paint texture, graded eye textures)
   libstb-dev
   # speech
@@ -24,6 +24,11 @@ packages=(
   # recorded speech aligned with its transcript: pocketsphinx with its English acoustic model;
   # alsa-utils ships real recorded voices ("Front left") the tests and the demo lip-sync
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us alsa-utils
+  # real recorded speech with transcripts: Allison Smith's voice prompts (English, 8 kHz, the
+  # transcripts in core-sounds-en.txt.gz) and gcin's recorded Mandarin syllables
+  asterisk-core-sounds-en-wav asterisk-core-sounds-en gcin-voice
+  # music (asterisk's music on hold), which must leave the mouth at rest
+  asterisk-moh-opsound-wav
   # Mandarin from Chinese characters: tone-numbered readings (Rime Terra Pinyin, traditional
   # characters), a simplified word list with frequencies (Rime Pinyin Simp), and OpenCC to go
   # between the two scripts

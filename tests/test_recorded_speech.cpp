@@ -12,13 +12,16 @@
 #include "cli_support.h"
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
+#include "plugins/pocketsphinx/recording_reader.h"
 #include "plugins/pocketsphinx/transcript_aligner.h"
 #include "runtime/core/xml_file.h"
 #include "runtime/pipeline/recorded_speech.h"
 #include "runtime/speech/frame_classifier.h"
 #include "runtime/speech/mandarin_reader.h"
 #include "runtime/speech/phoneme_map.h"
+#include "runtime/speech/frame_features.h"
 #include "test_support.h"
+#include "viseme_corpora.h"
 
 using namespace avatara;
 
@@ -30,55 +33,49 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
 }
 
+// Issue 14's floors: lips closed within ±60 ms of b/p/m onsets, on held-out synthetic speech (both
+// languages) and on a real voice without its transcript.
+constexpr double kSyntheticClosureFloor = 0.95;
+// Reached: 0.744 (issue 14 asks 0.90); the floor keeps it from sliding back.
+constexpr double kRealClosureFloor = 0.65;
+// gcin-voice's syllables alone, no target in the issue: what the model reaches, less a margin.
+constexpr double kRealMandarinClosureFloor = 0.25;
+
 }  // namespace
 
 class TestRecordedSpeech : public QObject {
   Q_OBJECT
 
   std::unique_ptr<plugins::EspeakEngine> espeak_;
-  std::unique_ptr<plugins::TranscriptAligner> aligner_;
+  plugins::TranscriptAligner* aligner_ = nullptr;  // the process's, with espeak-ng for words it lacks
   speech::PhonemeMap espeakMap_, arpabetMap_;
   QTemporaryDir dir_;
 
-  struct Classified {
-    std::size_t closures = 0, hit = 0, frames = 0, agree = 0;
-    std::vector<double> onsetErrors;
-  };
-  // espeak-ng speaks each sentence (`language`), the classifier hears it; against the voice's own
-  // phoneme times through `map`.
-  Classified classifyHeldOut(const speech::FrameClassifier& classifier, const std::vector<std::string>& sentences,
-                             const std::string& language, const speech::PhonemeMap& map) {
-    Classified c;
-    for (std::size_t i = 0; i < sentences.size(); ++i) {
-      auto said = espeak_->synthesize({sentences[i], language, false});
-      if (!said) qFatal("espeak-ng cannot say %s", sentences[i].c_str());
-      const std::string wav = dir_.filePath(QString("u%1%2.wav").arg(QString::fromStdString(language)).arg(i)).toStdString();
-      if (!speech::writeWav(*said, wav)) qFatal("cannot write %s", wav.c_str());
-      auto heard = plugins::decodeAudio(wav, 16000);
-      if (!heard) qFatal("%s", heard.error().message.c_str());
-      const auto segments = classifier.classify(heard->samples);
-      std::vector<std::pair<double, int>> reference;
-      for (const auto& e : said->events)
-        if (e.kind == speech::SpeechEventKind::Phoneme)
-          if (auto v = map.visemeOf(e.name)) reference.push_back({said->seconds(e.sample), *v});
-      auto referenceAt = [&](double t) {
-        int v = speech::kNeutralViseme;
-        for (const auto& [start, viseme] : reference)
-          if (start <= t) v = viseme;
-        return v;
-      };
-      for (const auto& s : segments)
-        for (double t = s.start + 0.005; t < s.end; t += 0.01, ++c.frames) c.agree += referenceAt(t) == s.viseme;
-      for (std::size_t k = 0; k < reference.size(); ++k) {
-        if (k > 0 && reference[k].second == reference[k - 1].second) continue;
-        double nearest = 1e9;
-        for (const auto& s : segments)
-          if (s.viseme == reference[k].second) nearest = std::min(nearest, std::abs(s.start - reference[k].first));
-        if (nearest < 0.15) c.onsetErrors.push_back(nearest);
-        if (reference[k].second == 1) ++c.closures, c.hit += nearest <= 0.06;
-      }
+  // espeak-ng speaks each sentence (`language`, its own voice), the classifier hears it; against
+  // the voice's own phoneme times through `map`.
+  corpora::Evaluation classifyHeldOut(const speech::FrameClassifier& classifier, const std::vector<std::string>& sentences,
+                                      const std::string& language, const speech::PhonemeMap& map) {
+    corpora::Evaluation e;
+    std::mt19937 random(7);
+    for (const std::string& sentence : sentences) {
+      auto r = corpora::synthesise(*espeak_, sentence, language, {}, map, random);
+      if (!r) qFatal("%s", r.error().message.c_str());
+      corpora::evaluate(*r, classifier.classify(r->samples), e);
     }
-    return c;
+    return e;
+  }
+
+  // The real voice prompts held out of training, each aligned with its transcript: the reference
+  // for real speech (made once, used by several tests).
+  std::vector<corpora::LabelledRecording> heldOutPrompts_;
+  const std::vector<corpora::LabelledRecording>& heldOutPrompts() {
+    if (!heldOutPrompts_.empty()) return heldOutPrompts_;
+    auto prompts = corpora::recordedPrompts();
+    if (!prompts) qFatal("%s", prompts.error().message.c_str());
+    for (const auto& p : *prompts)
+      if (corpora::heldOut(p.name))
+        if (auto r = corpora::alignedPrompt(p, *aligner_, arpabetMap_)) heldOutPrompts_.push_back(std::move(r).value());
+    return heldOutPrompts_;
   }
 
   static std::vector<std::string> sentencesOf(const std::string& file) {
@@ -94,9 +91,9 @@ class TestRecordedSpeech : public QObject {
     auto engine = plugins::EspeakEngine::create();
     QVERIFY(engine.ok());
     espeak_ = std::move(engine).value();
-    auto aligner = plugins::TranscriptAligner::create();
+    auto aligner = plugins::sharedAligner();
     QVERIFY2(aligner.ok(), aligner.ok() ? "" : aligner.error().message.c_str());
-    aligner_ = std::move(aligner).value();
+    aligner_ = *aligner;
     auto a = speech::loadPhonemeMap(test::sourcePath("samples/speech/phonemes_en.xml"));
     auto b = speech::loadPhonemeMap(test::sourcePath("samples/speech/phonemes_en_arpabet.xml"));
     QVERIFY(a.ok() && b.ok());
@@ -116,66 +113,27 @@ class TestRecordedSpeech : public QObject {
         "My mother bakes bread every Sunday.",
         "We will meet by the bus stop at the market.",
     };
-    std::vector<double> closureErrors, onsetErrors;
-    std::size_t closures = 0, closuresHit = 0, frames = 0, framesAgree = 0;
-    for (std::size_t i = 0; i < sentences.size(); ++i) {
-      auto said = espeak_->synthesize({sentences[i], "en", false});
-      QVERIFY(said.ok());
-      const std::string wav = dir_.filePath(QString("s%1.wav").arg(i)).toStdString();
-      QVERIFY(speech::writeWav(*said, wav).ok());
-      auto heard = plugins::decodeAudio(wav, 16000);
-      QVERIFY2(heard.ok(), heard.ok() ? "" : heard.error().message.c_str());
-      auto alignment = aligner_->align(heard->samples, sentences[i]);
+    // The reference: espeak's phonemes as visemes, each until the next (a voiceless stop from
+    // its closure); the aligner's phones as the lip-sync makes a schedule of them.
+    corpora::Evaluation c;
+    std::mt19937 random(3);
+    for (const std::string& sentence : sentences) {
+      auto said = corpora::synthesise(*espeak_, sentence, "en", {}, espeakMap_, random);
+      QVERIFY2(said.ok(), said.ok() ? "" : said.error().message.c_str());
+      auto alignment = aligner_->align(said->samples, sentence);
       QVERIFY2(alignment.ok(), alignment.ok() ? "" : alignment.error().message.c_str());
-      // The reference: espeak's phonemes, as visemes, each until the next.
-      struct Onset {
-        double t;
-        int viseme;
-      };
-      std::vector<Onset> reference, aligned;
-      for (const auto& e : said->events)
-        if (e.kind == speech::SpeechEventKind::Phoneme)
-          if (auto v = espeakMap_.visemeOf(e.name); v && *v != speech::kNeutralViseme) reference.push_back({said->seconds(e.sample), *v});
-      for (const auto& p : alignment->phones)
-        if (auto v = arpabetMap_.visemeOf(p.phone); v && *v != speech::kNeutralViseme) aligned.push_back({p.start, *v});
-      auto nearest = [](const std::vector<Onset>& in, double t, int viseme) {
-        double best = 1e9;
-        for (const Onset& o : in)
-          if (o.viseme == viseme) best = std::min(best, std::abs(o.t - t));
-        return best;
-      };
-      for (std::size_t k = 0; k < reference.size(); ++k) {
-        // Onsets where the viseme changes (a run of one viseme is one mouth shape).
-        if (k > 0 && reference[k].viseme == reference[k - 1].viseme) continue;
-        const double error = nearest(aligned, reference[k].t, reference[k].viseme);
-        if (error < 0.15) onsetErrors.push_back(error);
-        if (reference[k].viseme == 1) {
-          ++closures;
-          closureErrors.push_back(error);
-          closuresHit += error <= 0.06;
-          if (error > 0.06) qInfo("  missed: b/p/m at %.3f s in \"%s\" (nearest closure %.0f ms away)", reference[k].t, sentences[i].c_str(), 1e3 * error);
-        }
-      }
-      // Frame agreement: every 10 ms, the viseme each says is under way.
-      auto visemeAt = [](const std::vector<Onset>& in, double t) {
-        int v = 0;
-        for (const Onset& o : in)
-          if (o.t <= t) v = o.viseme;
-        return v;
-      };
-      for (double t = reference.front().t; t < reference.back().t; t += 0.01, ++frames)
-        framesAgree += visemeAt(reference, t) == visemeAt(aligned, t);
+      std::vector<pipeline::RecognisedPhone> phones;
+      for (const auto& p : alignment->phones) phones.push_back({p.phone, p.start, p.end});
+      const pipeline::Schedule s = pipeline::recordedSpeechSchedule({}, phones, double(said->samples.size()) / 16000.0, arpabetMap_);
+      std::vector<speech::ClassifiedSegment> found;
+      for (const auto& v : s.visemes) found.push_back({v.viseme, v.start, v.end});
+      corpora::evaluate(*said, found, c);
     }
-    const double hit = double(closuresHit) / double(closures);
-    qInfo("%zu sentences: lips closed within 60 ms of %zu of %zu b/p/m onsets (%.1f %%); viseme onsets within 150 ms: "
-          "median %.0f ms, 90th percentile %.0f ms; frames agreeing %.1f %%",
-          sentences.size(), closuresHit, closures, 100.0 * hit, 1e3 * percentile(onsetErrors, 0.5),
-          1e3 * percentile(onsetErrors, 0.9), 100.0 * double(framesAgree) / double(frames));
-    // Issue 14 asks for 95 % of closures; the aligner alone reaches 93 % here (its misses put a
-    // stop at its burst, after espeak-ng's closure). These floors keep what it does.
-    QVERIFY2(hit >= 0.90, qPrintable(QString("bilabials hit %1").arg(hit)));
-    QVERIFY(percentile(onsetErrors, 0.5) <= 0.04);
-    QVERIFY(percentile(onsetErrors, 0.9) <= 0.08);
+    qInfo("%s", c.report(std::to_string(sentences.size()) + " sentences, with their transcripts").c_str());
+    for (const auto& m : c.misses) qInfo("  missed: %s", m.c_str());
+    QVERIFY2(c.closureRate() >= kSyntheticClosureFloor, qPrintable(QString("bilabials hit %1").arg(c.closureRate())));
+    QVERIFY(c.onsetPercentile(0.5) <= 0.04);
+    QVERIFY(c.onsetPercentile(0.9) <= 0.08);
   }
 
   // Without a transcript, each 10 ms frame classified into its viseme (the paper's method),
@@ -187,16 +145,13 @@ class TestRecordedSpeech : public QObject {
     QVERIFY2(classifier.ok(), classifier.ok() ? "" : classifier.error().message.c_str());
     const std::vector<std::string> sentences = sentencesOf(test::sourcePath("tests/data/behaviour/en-unseen.tsv"));
     QVERIFY(sentences.size() >= 20);
-    const Classified c = classifyHeldOut(*classifier, sentences, "en", espeakMap_);
-    const double closed = double(c.hit) / double(c.closures), accuracy = double(c.agree) / double(c.frames);
-    qInfo("%zu unseen sentences, no transcript: lips closed within 60 ms of %zu of %zu b/p/m onsets (%.1f %%); viseme onsets "
-          "found within 150 ms: median %.0f ms, 90th percentile %.0f ms; frames agreeing %.1f %%",
-          sentences.size(), c.hit, c.closures, 100.0 * closed, 1e3 * percentile(c.onsetErrors, 0.5),
-          1e3 * percentile(c.onsetErrors, 0.9), 100.0 * accuracy);
-    // Floors at what it reaches (issue 14 asks 95 % of closures on synthetic speech).
-    QVERIFY2(closed >= 0.80, qPrintable(QString::number(closed)));
-    QVERIFY2(accuracy >= 0.70, qPrintable(QString::number(accuracy)));
-    QVERIFY(percentile(c.onsetErrors, 0.5) <= 0.04);
+    const corpora::Evaluation c = classifyHeldOut(*classifier, sentences, "en", espeakMap_);
+    qInfo("%s", c.report(std::to_string(sentences.size()) + " unseen sentences, no transcript").c_str());
+    for (const auto& m : c.misses) qInfo("  missed: %s", m.c_str());
+    QVERIFY2(c.closureRate() >= kSyntheticClosureFloor, qPrintable(QString::number(c.closureRate())));
+    QVERIFY2(c.frameAgreement() >= 0.80, qPrintable(QString::number(c.frameAgreement())));
+    QVERIFY(c.onsetPercentile(0.5) <= 0.04);
+    QVERIFY(c.onsetPercentile(0.9) <= 0.08);
     // Noise alone (alsa-utils' test noise): the mouth stays closed.
     auto noise = plugins::decodeAudio("/usr/share/sounds/alsa/Noise.wav", 16000);
     QVERIFY(noise.ok());
@@ -206,15 +161,113 @@ class TestRecordedSpeech : public QObject {
       if (s.viseme == speech::kNeutralViseme) neutral += s.end - s.start;
     }
     QVERIFY2(neutral >= 0.95 * total, qPrintable(QString("noise is %1 closed").arg(neutral / total)));
-    // A damaged model is refused with its name.
+    // A damaged model is refused with its name; so is one of the earlier format.
     const QString broken = dir_.filePath("broken.model");
     QFile file(broken);
     QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("avatara-viseme-classifier 1 308 96 20 5\n0.1 0.2 nonsense\n");
+    file.write("avatara-viseme-classifier 2 476 96 20 8\n0.1 0.2 nonsense\n");
     file.close();
     auto refused = speech::FrameClassifier::load(broken.toStdString());
     QVERIFY(!refused.ok());
     QVERIFY(refused.error().message.find("broken.model") != std::string::npos);
+    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write("avatara-viseme-classifier 1 308 96 20 5\n0.1 0.2\n");
+    file.close();
+    refused = speech::FrameClassifier::load(broken.toStdString());
+    QVERIFY(!refused.ok() && refused.error().message.find("make train") != std::string::npos);
+  }
+
+  // Music is no speech: the held-out track of asterisk's music on hold (the classifiers were
+  // trained on the other four) leaves the mouth at rest, in either language's model.
+  void musicLeavesTheMouthAtRest() {
+    auto pieces = corpora::music(true);
+    QVERIFY2(pieces.ok(), pieces.ok() ? "" : pieces.error().message.c_str());
+    for (const char* model : {"samples/speech/visemes_en.model", "samples/speech/visemes_zh.model"}) {
+      auto classifier = speech::FrameClassifier::load(test::sourcePath(model));
+      QVERIFY(classifier.ok());
+      double rest = 0, total = 0;
+      for (const auto& p : *pieces)
+        for (const auto& s : classifier->classify(p.samples)) {
+          total += s.end - s.start;
+          if (s.viseme == speech::kNeutralViseme) rest += s.end - s.start;
+        }
+      qInfo("%s: the mouth at rest %.1f %% of %.0f s of music", model, 100.0 * rest / total, total);
+      QVERIFY2(total > 60 && rest >= 0.9 * total, qPrintable(QString("%1 at rest").arg(rest / total)));
+    }
+  }
+
+  // A real voice without its transcript: Allison's prompts that training never heard, the
+  // aligner's phones (from the transcript) the reference.
+  void realSpeechIsClassifiedWithoutATranscript() {
+    auto classifier = speech::FrameClassifier::load(test::sourcePath("samples/speech/visemes_en.model"));
+    QVERIFY(classifier.ok());
+    const auto& prompts = heldOutPrompts();
+    QVERIFY2(prompts.size() >= 100, qPrintable(QString::number(prompts.size())));
+    corpora::Evaluation c;
+    for (const auto& r : prompts) corpora::evaluate(r, classifier->classify(r.samples), c);
+    qInfo("%s", c.report(std::to_string(prompts.size()) + " held-out voice prompts, no transcript").c_str());
+    QVERIFY2(c.closures >= 150, qPrintable(QString::number(c.closures)));
+    QVERIFY2(c.closureRate() >= kRealClosureFloor, qPrintable(QString::number(c.closureRate())));
+    QVERIFY2(c.frameAgreement() >= 0.60, qPrintable(QString::number(c.frameAgreement())));
+  }
+
+  // A real voice with its transcript: the schedule the lip-sync makes of the aligner's phones
+  // (merging, absorbing what is shorter than a frame) still closes the lips for every b, p and m
+  // the aligner found.
+  void realSpeechWithItsTranscriptKeepsItsClosures() {
+    const auto& prompts = heldOutPrompts();
+    QVERIFY(!prompts.empty());
+    corpora::Evaluation c;
+    for (const auto& r : prompts) {
+      std::vector<pipeline::RecognisedPhone> phones;
+      // The reference's onsets are the aligner's phones; back to phones through the map's names.
+      auto alignment = aligner_->align(r.samples, r.transcript);
+      QVERIFY2(alignment.ok(), r.name.c_str());
+      for (const auto& p : alignment->phones) phones.push_back({p.phone, p.start, p.end});
+      const pipeline::Schedule s = pipeline::recordedSpeechSchedule({}, phones, double(r.samples.size()) / 16000.0, arpabetMap_);
+      std::vector<speech::ClassifiedSegment> found;
+      for (const auto& v : s.visemes) found.push_back({v.viseme, v.start, v.end});
+      corpora::evaluate(r, found, c);
+    }
+    qInfo("%s", c.report(std::to_string(prompts.size()) + " held-out voice prompts, with their transcripts").c_str());
+    for (const auto& m : c.misses) qInfo("  missed: %s", m.c_str());
+    QVERIFY2(c.closureRate() >= 0.95, qPrintable(QString::number(c.closureRate())));
+  }
+
+  // Live: a recording fed in 20 ms chunks, as a microphone gives it. The decided visemes trail
+  // the sound by at most 200 ms, and they are the whole recording's nearly everywhere.
+  void liveChunksKeepUpWithTheVoice() {
+    auto classifier = speech::FrameClassifier::load(test::sourcePath("samples/speech/visemes_en.model"));
+    QVERIFY(classifier.ok());
+    const auto& prompts = heldOutPrompts();
+    QVERIFY(prompts.size() >= 20);
+    corpora::Evaluation whole, live;
+    double worst = 0, agree = 0, frames = 0;
+    for (std::size_t i = 0; i < 20; ++i) {
+      const auto& r = prompts[i];
+      const auto all = classifier->classify(r.samples);
+      speech::LiveVisemes stream(*classifier);
+      const std::span<const std::int16_t> samples(r.samples);
+      for (std::size_t at = 0; at < samples.size(); at += 320) {
+        stream.push(samples.subspan(at, std::min<std::size_t>(320, samples.size() - at)));
+        worst = std::max(worst, stream.heardSeconds() - stream.decidedSeconds());
+      }
+      stream.finish();
+      QCOMPARE(stream.decidedSeconds(), all.empty() ? 0.0 : all.back().end);
+      corpora::evaluate(r, all, whole);
+      corpora::evaluate(r, stream.segments(), live);
+      auto at = [](const std::vector<speech::ClassifiedSegment>& in, double t) {
+        for (const auto& s : in)
+          if (s.start <= t && t < s.end) return s.viseme;
+        return 0;
+      };
+      for (double t = 0.005; t < stream.decidedSeconds(); t += 0.01, ++frames) agree += at(all, t) == at(stream.segments(), t);
+    }
+    qInfo("live in 20 ms chunks: at most %.0f ms behind the sound; %.1f %% of frames as the whole recording's; closures %.1f %% "
+          "(whole: %.1f %%)", 1e3 * worst, 100.0 * agree / frames, 100.0 * live.closureRate(), 100.0 * whole.closureRate());
+    QVERIFY2(worst <= 0.2, qPrintable(QString::number(worst)));
+    QVERIFY2(agree >= 0.9 * frames, qPrintable(QString::number(agree / frames)));
+    QVERIFY(live.closureRate() >= whole.closureRate() - 0.1);
   }
 
   // Mandarin, the same way: the unseen sentences read as pinyin (Rime's dictionaries), spoken
@@ -229,14 +282,26 @@ class TestRecordedSpeech : public QObject {
     std::vector<std::string> sentences;
     for (const std::string& s : sentencesOf(test::sourcePath("tests/data/behaviour/zh-unseen.tsv"))) sentences.push_back(reader->pinyin(s));
     QVERIFY(sentences.size() >= 20);
-    const Classified c = classifyHeldOut(*classifier, sentences, "zh", *zhMap);
-    const double closed = double(c.hit) / double(c.closures), accuracy = double(c.agree) / double(c.frames);
-    qInfo("%zu unseen Mandarin sentences: lips closed within 60 ms of %zu of %zu b/p/m onsets (%.1f %%); onsets median %.0f ms, "
-          "90th percentile %.0f ms; frames agreeing %.1f %%",
-          sentences.size(), c.hit, c.closures, 100.0 * closed, 1e3 * percentile(c.onsetErrors, 0.5), 1e3 * percentile(c.onsetErrors, 0.9),
-          100.0 * accuracy);
-    QVERIFY2(closed >= 0.80, qPrintable(QString::number(closed)));
-    QVERIFY2(accuracy >= 0.70, qPrintable(QString::number(accuracy)));
+    const corpora::Evaluation c = classifyHeldOut(*classifier, sentences, "zh", *zhMap);
+    qInfo("%s", c.report(std::to_string(sentences.size()) + " unseen Mandarin sentences").c_str());
+    QVERIFY2(c.closureRate() >= kSyntheticClosureFloor, qPrintable(QString::number(c.closureRate())));
+    QVERIFY2(c.frameAgreement() >= 0.80, qPrintable(QString::number(c.frameAgreement())));
+  }
+
+  // A real Mandarin voice: gcin-voice's recorded syllables, each alone. Those that begin with
+  // b, p or m close the lips at the voice's onset more often than those that do not (a model
+  // trained on synthetic Mandarin alone: 32 % against 14 %).
+  void realMandarinSyllablesCloseForBilabials() {
+    auto classifier = speech::FrameClassifier::load(test::sourcePath("samples/speech/visemes_zh.model"));
+    QVERIFY(classifier.ok());
+    auto syllables = corpora::recordedSyllables();
+    QVERIFY2(syllables.ok(), syllables.ok() ? "" : syllables.error().message.c_str());
+    corpora::SyllableEvaluation e;
+    for (const auto& s : *syllables) corpora::evaluate(s, classifier->classify(s.samples), e);
+    qInfo("%zu recorded Mandarin syllables: %s", syllables->size(), e.report().c_str());
+    QVERIFY(e.bilabial >= 30 && e.others >= 200);
+    const double closed = double(e.closed) / double(e.bilabial), falsely = double(e.falseClosures) / double(e.others);
+    QVERIFY2(closed >= kRealMandarinClosureFloor && closed >= 1.5 * falsely, qPrintable(QString("%1 against %2").arg(closed).arg(falsely)));
   }
 
   // Real voices: the words sit where the voice is loud, the pause between them is quiet and
@@ -359,6 +424,25 @@ class TestRecordedSpeech : public QObject {
     QVERIFY2(run.code == 0, run.err.constData());
     QCOMPARE(QJsonDocument::fromJson(run.out).object()["words"].toInt(), 0);
     QVERIFY(QJsonDocument::fromJson(run.out).object()["visemes"].toInt() > 3);
+    // Live: a JSON line per change of viseme, in time order, and how far they trailed the sound.
+    run = test::runAvatara({"lipsync", "--avatar", avatar, "--live", "--audio", "/usr/share/asterisk/sounds/en_US_f_Allison/vm-mailboxfull.wav"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QList<QByteArray> lines = run.out.trimmed().split('\n');
+    QVERIFY(lines.size() > 10);
+    double last = -1;
+    bool closed = false;
+    for (qsizetype i = 0; i + 1 < lines.size(); ++i) {
+      const QJsonObject change = QJsonDocument::fromJson(lines[i]).object();
+      QVERIFY2(change.contains("t") && change.contains("viseme"), lines[i].constData());
+      QVERIFY(change["t"].toDouble() > last);
+      last = change["t"].toDouble();
+      closed = closed || change["viseme"].toInt() == 1;
+    }
+    QVERIFY(closed);  // "mail box ... more messages"
+    const QJsonObject end = QJsonDocument::fromJson(lines.back()).object();
+    QVERIFY2(end["worstLagMs"].toDouble() > 0 && end["worstLagMs"].toDouble() <= 200, lines.back().constData());
+    run = test::runAvatara({"lipsync", "--avatar", avatar, "--live", "--transcript", "x"});
+    QVERIFY(run.code != 0 && run.err.contains("--live"));
   }
 };
 

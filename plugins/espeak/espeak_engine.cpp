@@ -53,8 +53,11 @@ int onSynth(short* wav, int count, espeak_EVENT* events) {
 int EspeakEngine::sampleRate() const { return engineRate; }
 
 std::string EspeakEngine::voiceFor(const std::string& language) {
-  if (language == "zh" || language == "cmn" || language == "zh-pinyin" || language == "mandarin") return "cmn-latn-pinyin";
-  return language.empty() ? "en" : language;
+  // A variant after '+' ("en+f3", "zh+m2": espeak-ng's voice variants) stays with the voice.
+  const std::size_t plus = language.find('+');
+  const std::string base = language.substr(0, plus), variant = plus == std::string::npos ? "" : language.substr(plus);
+  if (base == "zh" || base == "cmn" || base == "zh-pinyin" || base == "mandarin") return "cmn-latn-pinyin" + variant;
+  return (base.empty() ? "en" : base) + variant;
 }
 
 Result<std::unique_ptr<EspeakEngine>> EspeakEngine::create() {

@@ -12,8 +12,6 @@
 
 namespace avatara::plugins {
 
-namespace {
-
 // The aligner, made once per process: the acoustic model takes a while to load. Words it lacks
 // are pronounced by espeak-ng, as it would say them.
 Result<TranscriptAligner*> sharedAligner() {
@@ -35,6 +33,8 @@ Result<TranscriptAligner*> sharedAligner() {
   aligner = std::move(made);
   return aligner.get();
 }
+
+namespace {
 
 // Without a transcript: every frame classified into its viseme.
 Result<AlignedRecording> classified(const std::filesystem::path& file, const std::string& language, int rate,

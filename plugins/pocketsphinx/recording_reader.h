@@ -38,4 +38,9 @@ Result<AlignedRecording> alignRecording(const std::filesystem::path& audio, cons
 // A pipeline::RecordingReader doing the same, for StageContext::recordings.
 std::shared_ptr<pipeline::RecordingReader> makeRecordingReader(RecordingKnowledge knowledge);
 
+class TranscriptAligner;
+// The English aligner, made once per process (loading the acoustic model takes a while) and
+// shared; words its dictionary lacks are pronounced by espeak-ng. One caller at a time.
+Result<TranscriptAligner*> sharedAligner();
+
 }  // namespace avatara::plugins
