@@ -62,12 +62,13 @@ fuzz: build
 
 # The frame classifier of recorded speech (docs/recorded-speech.md): trained on what espeak-ng
 # says with its own phoneme times (ten deliveries of each sentence: voice variants, rates,
-# pitches, noise, rooms, a phone line) and, for English, on the real voice prompts of
-# asterisk-core-sounds-en-wav that the tests do not hold out; seeded, about five minutes a
-# language; writes the models the sample avatar names.
+# pitches, noise, rooms, a phone line) and, for English, on four more deliveries of each by
+# flite's voices (other speakers, with flite's segment times) and the real voice prompts of
+# asterisk-core-sounds-en-wav that the tests do not hold out; seeded, about ten minutes for
+# English and five for Mandarin; writes the models the sample avatar names.
 train: build
 	$(BUILD)/apps/train-visemes/avatara-train-visemes --sentences tests/data/behaviour/en.tsv \
-	  --map samples/speech/phonemes_en.xml --out samples/speech/visemes_en.model --seed 1 --epochs 14 --hidden 256,256 --context 8
+	  --map samples/speech/phonemes_en.xml --out samples/speech/visemes_en.model --seed 1 --epochs 14 --hidden 384,256 --context 8 --flite 4
 	$(BUILD)/apps/train-visemes/avatara-train-visemes --lang zh --sentences tests/data/behaviour/zh.tsv \
 	  --map samples/speech/phonemes_zh.xml --out samples/speech/visemes_zh.model --seed 1 --epochs 14 --hidden 256,256 --context 8
 

@@ -29,6 +29,9 @@ packages=(
   asterisk-core-sounds-en-wav asterisk-core-sounds-en gcin-voice
   # music (asterisk's music on hold), which must leave the mouth at rest
   asterisk-moh-opsound-wav
+  # other speakers for training the frame classifier (make train): CMU's flite voices, made
+  # from recordings of real people, with their own segment times
+  flite
   # Mandarin from Chinese characters: tone-numbered readings (Rime Terra Pinyin, traditional
   # characters), a simplified word list with frequencies (Rime Pinyin Simp), and OpenCC to go
   # between the two scripts

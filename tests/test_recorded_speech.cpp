@@ -27,17 +27,14 @@ using namespace avatara;
 
 namespace {
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
-}
-
 // Issue 14's floors: lips closed within ±60 ms of b/p/m onsets, on held-out synthetic speech (both
 // languages) and on a real voice without its transcript.
 constexpr double kSyntheticClosureFloor = 0.95;
 // Reached: 0.744 (issue 14 asks 0.90); the floor keeps it from sliding back.
 constexpr double kRealClosureFloor = 0.65;
+// flite's voices on unseen sentences, no target in the issue: reached 0.64 over awb and slt
+// (0.34 before they were in training), less a margin.
+constexpr double kOtherVoicesClosureFloor = 0.55;
 // gcin-voice's syllables alone, no target in the issue: what the model reaches, less a margin.
 constexpr double kRealMandarinClosureFloor = 0.25;
 
@@ -209,6 +206,28 @@ class TestRecordedSpeech : public QObject {
     QVERIFY2(c.closures >= 150, qPrintable(QString::number(c.closures)));
     QVERIFY2(c.closureRate() >= kRealClosureFloor, qPrintable(QString::number(c.closureRate())));
     QVERIFY2(c.frameAgreement() >= 0.60, qPrintable(QString::number(c.frameAgreement())));
+  }
+
+  // Other speakers than espeak-ng's formant voice and Allison: unseen sentences said by two of
+  // flite's voices (CMU's awb, a Scottish man, and slt, an American woman, made from recordings
+  // of them), flite's own segment times the reference. Before flite's voices were in training
+  // the model closed the lips at 20 of their 58 b/p/m onsets (slt's: 5 of 29).
+  void otherVoicesAreClassifiedWithoutATranscript() {
+    auto classifier = speech::FrameClassifier::load(test::sourcePath("samples/speech/visemes_en.model"));
+    QVERIFY(classifier.ok());
+    const std::vector<std::string> sentences = sentencesOf(test::sourcePath("tests/data/behaviour/en-unseen.tsv"));
+    std::mt19937 random(7);
+    corpora::Evaluation c;
+    for (const char* voice : {"awb", "slt"})
+      for (const std::string& sentence : sentences) {
+        auto r = corpora::fliteSays(sentence, {voice}, {}, arpabetMap_, random);
+        QVERIFY2(r.ok(), r.ok() ? "" : r.error().message.c_str());
+        corpora::evaluate(*r, classifier->classify(r->samples), c);
+      }
+    qInfo("%s", c.report(std::to_string(sentences.size()) + " unseen sentences, flite's awb and slt, no transcript").c_str());
+    QVERIFY2(c.closures >= 50, qPrintable(QString::number(c.closures)));
+    QVERIFY2(c.closureRate() >= kOtherVoicesClosureFloor, qPrintable(QString::number(c.closureRate())));
+    QVERIFY2(c.frameAgreement() >= 0.70, qPrintable(QString::number(c.frameAgreement())));
   }
 
   // A real voice with its transcript: the schedule the lip-sync makes of the aligner's phones

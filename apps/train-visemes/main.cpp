@@ -2,12 +2,15 @@
 // and measures it (docs/recorded-speech.md). Training speech: every sentence of a list said by
 // espeak-ng in many deliveries — its voice variants, rates and pitches, with noise, a room's
 // reverberation or a phone line's band — labelled by espeak-ng's own phoneme times, with
-// stretches of noise alone; for English also the real voice prompts of Debian's
-// asterisk-core-sounds-en-wav that are not held out, labelled by the transcript aligner.
+// stretches of noise alone; for English also each sentence said by flite's voices (Debian's
+// flite: other speakers, labelled by flite's own segment times; --flite N) and the real voice
+// prompts of Debian's asterisk-core-sounds-en-wav that are not held out, labelled by the
+// transcript aligner.
 // Seeded: the same inputs give the same model. `make train` runs it.
 //
 // --evaluate MODEL measures a model on what it never heard: sentences (--sentences, e.g.
-// tests/data/behaviour/en-unseen.tsv) said by espeak-ng, and for English the held-out prompts.
+// tests/data/behaviour/en-unseen.tsv) said by espeak-ng, and for English by each of flite's
+// voices, and the held-out prompts.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -33,13 +36,14 @@ namespace {
 
 int usage() {
   std::cerr << "usage: avatara-train-visemes --sentences FILE.tsv --map phonemes_LANG.xml --out FILE.model [--lang en|zh]\n"
-               "                             [--seed N] [--epochs N] [--hidden N[,N...]] [--context N] [--deliveries N] [--perturbed N] [--no-real] [--no-balance] [--no-music]\n"
+               "                             [--seed N] [--epochs N] [--hidden N[,N...]] [--context N] [--deliveries N] [--perturbed N] [--flite N] [--flite-voices V,V...] [--no-real] [--no-balance] [--no-music]\n"
                "                             [--arpabet phonemes_en_arpabet.xml]\n"
                "       avatara-train-visemes --show-alignment RECORDING \"TRANSCRIPT\"   (the aligner's phones)\n"
                "       avatara-train-visemes --evaluate FILE.model --sentences UNSEEN.tsv --map phonemes_LANG.xml [--lang en|zh]\n"
                "  Trains the frame classifier of recorded speech on speech espeak-ng says (each sentence in N deliveries:\n"
                "  voice variants, rates, pitches, noise, reverberation, a phone line) and, for English, on the real voice\n"
-               "  prompts of asterisk-core-sounds-en-wav that are not held out; or measures a model on unseen sentences and\n"
+               "  prompts of asterisk-core-sounds-en-wav that are not held out, and (--flite N) each sentence said N times by\n"
+               "  flite's voices; or measures a model on unseen sentences and\n"
                "  the held-out prompts. zh: sentences in Chinese characters, read as pinyin with the Rime dictionaries.\n";
   return 2;
 }
@@ -79,6 +83,20 @@ corpora::Delivery randomDelivery(std::mt19937& random) {
   d.telephone = unit(random) < 0.25;
   d.lead = std::uniform_real_distribution<double>(0.1, 0.5)(random);
   return d;
+}
+
+// flite's voices to train on (--flite-voices; all five by default, one left out to measure an
+// unseen speaker).
+std::vector<std::string> fliteVoices = {"kal", "kal16", "awb", "rms", "slt"};
+
+// A delivery of flite's: one of those voices, slower or faster, higher or lower, through a
+// channel drawn as for espeak-ng.
+corpora::FliteVoice randomFliteVoice(std::mt19937& random) {
+  corpora::FliteVoice v;
+  v.name = fliteVoices[std::uniform_int_distribution<std::size_t>(0, fliteVoices.size() - 1)(random)];
+  v.stretch = std::uniform_real_distribution<double>(0.75, 1.35)(random);
+  v.pitch = std::uniform_real_distribution<double>(0.8, 1.25)(random);
+  return v;
 }
 
 // Noise alone — white, and lowpassed toward pink and brown, quiet to loud — is the closed mouth:
@@ -150,6 +168,23 @@ int evaluateModel(const std::string& modelFile, const std::vector<std::string>& 
     std::cout << syllables->size() << " recorded Mandarin syllables (gcin-voice): " << e.report();
     return 0;
   }
+  // The unseen sentences in flite's voices, as they are.
+  auto arpabet = speech::loadPhonemeMap(arpabetFile);
+  if (!arpabet) return std::cerr << arpabet.error().message << "\n", 1;
+  corpora::Evaluation other;
+  for (const char* voice : {"kal16", "awb", "rms", "slt"}) {
+    corpora::Evaluation one;
+    for (const std::string& s : sentences) {
+      auto r = corpora::fliteSays(s, {voice}, {}, *arpabet, random);
+      if (!r) return std::cerr << r.error().message << "\n", 1;
+      const auto found = classifier->classify(r->samples);
+      corpora::evaluate(*r, found, other);
+      corpora::evaluate(*r, found, one);
+    }
+    std::printf("flite's %s: lips closed at %zu of %zu b/p/m onsets (%.1f %%), frames agreeing %.1f %%\n", voice, one.closuresHit,
+                one.closures, 100.0 * one.closureRate(), 100.0 * one.frameAgreement());
+  }
+  std::cout << other.report(std::to_string(sentences.size()) + " unseen sentences, flite's voices kal16, awb, rms, slt");
   auto real = realPrompts(true);
   if (!real) return std::cerr << real.error().message << "\n", 1;
 
@@ -179,7 +214,7 @@ int main(int argc, char** argv) {
   if (argc == 4 && std::string(argv[1]) == "--show-alignment") return showAlignment(argv[2], argv[3]);
   std::string sentencesFile, mapFile, out, language = "en", evaluate;
   std::uint32_t seed = 1;
-  int epochs = 12, deliveries = 10, perturbed = 3;
+  int epochs = 12, deliveries = 10, perturbed = 3, flite = 0;
   std::vector<std::size_t> hidden = {256};
   std::size_t context = speech::kContextFrames;
   bool real = true, balance = true, withMusic = true;
@@ -206,6 +241,13 @@ int main(int argc, char** argv) {
     else if (flag == "--context") context = std::min(speech::kMaxContextFrames, std::size_t(std::stoul(value)));
     else if (flag == "--deliveries") deliveries = std::stoi(value);
     else if (flag == "--perturbed") perturbed = std::stoi(value);
+    else if (flag == "--flite") flite = std::stoi(value);
+    else if (flag == "--flite-voices") {
+      fliteVoices.clear();
+      std::istringstream names(value);
+      for (std::string v; std::getline(names, v, ',');) fliteVoices.push_back(v);
+      if (fliteVoices.empty()) return usage();
+    }
     else if (flag == "--lang") language = value;
     else if (flag == "--arpabet") arpabetFile = value;
     else return usage();
@@ -233,6 +275,19 @@ int main(int argc, char** argv) {
       recordings.push_back(std::move(r).value());
       if (recordings.size() % 100 == 0) std::cerr << "synthesised " << recordings.size() << "\n";
     }
+  // flite's voices, for English: other speakers than espeak-ng's one formant model.
+  if (language == "en" && flite > 0) {
+    auto arpabet = speech::loadPhonemeMap(arpabetFile);
+    if (!arpabet) return std::cerr << arpabet.error().message << "\n", 1;
+    for (const std::string& sentence : sentences)
+      for (int d = 0; d < flite; ++d) {
+        const corpora::FliteVoice voice = randomFliteVoice(random);
+        auto r = corpora::fliteSays(sentence, voice, randomDelivery(random), *arpabet, random);
+        if (!r) return std::cerr << r.error().message << "\n", 1;
+        recordings.push_back(std::move(r).value());
+      }
+    std::cerr << "flite said " << sentences.size() * std::size_t(flite) << "\n";
+  }
   const std::size_t synthetic = recordings.size();
   if (real && language == "en") {
     auto prompts = realPrompts(false);

@@ -42,6 +42,25 @@ Result<std::vector<std::int16_t>> throughFfmpeg(const speech::Speech& speech, in
   return std::move(heard->samples);
 }
 
+// The delivery's channel: a phone line's band, the lead of silence either side, a room and noise
+// (a little always: digital silence is in no recording).
+Status throughChannel(std::vector<std::int16_t>& heard, const Delivery& delivery, std::mt19937& random, std::vector<std::int16_t>& out) {
+  if (delivery.telephone) {
+    // Down to 8 kHz and back: nothing above 4 kHz survives, as on a phone line.
+    speech::Speech wide{speech::kFeatureRate, std::move(heard), {}};
+    AVATARA_TRY(narrow, throughFfmpeg(wide, 8000));
+    speech::Speech line{8000, std::move(narrow), {}};
+    AVATARA_TRY(back, throughFfmpeg(line, speech::kFeatureRate));
+    heard = std::move(back);
+  }
+  const std::size_t pad = std::size_t(delivery.lead * speech::kFeatureRate);
+  out.assign(pad, 0);
+  out.insert(out.end(), heard.begin(), heard.end());
+  out.insert(out.end(), pad, 0);
+  degrade(out, delivery.noiseSnr > 0 ? delivery.noiseSnr : 60.0, delivery.reverb, random);
+  return success();
+}
+
 // A room: the dry sound plus a tail of decaying noise falling 60 dB in `t60` seconds (an
 // exponential model of diffuse reverberation), convolved through the FFT.
 void reverberate(std::vector<float>& x, double t60, std::mt19937& random) {
@@ -105,22 +124,9 @@ Result<LabelledRecording> synthesise(speech::TtsEngine& engine, const std::strin
   AVATARA_TRY(said, engine.synthesize({ssml, voice, true}));
   if (said.samples.empty()) return Error{"espeak-ng said nothing for '" + sentence + "'"};
   AVATARA_TRY(heard, throughFfmpeg(said, speech::kFeatureRate));
-  if (delivery.telephone) {
-    // Down to 8 kHz and back: nothing above 4 kHz survives, as on a phone line.
-    speech::Speech wide{speech::kFeatureRate, std::move(heard), {}};
-    AVATARA_TRY(narrow, throughFfmpeg(wide, 8000));
-    speech::Speech line{8000, std::move(narrow), {}};
-    AVATARA_TRY(back, throughFfmpeg(line, speech::kFeatureRate));
-    heard = std::move(back);
-  }
-  const std::size_t pad = std::size_t(delivery.lead * speech::kFeatureRate);
   LabelledRecording out;
   out.name = out.transcript = sentence;
-  out.samples.assign(pad, 0);
-  out.samples.insert(out.samples.end(), heard.begin(), heard.end());
-  out.samples.insert(out.samples.end(), pad, 0);
-  // A little noise always: digital silence is in no recording.
-  degrade(out.samples, delivery.noiseSnr > 0 ? delivery.noiseSnr : 60.0, delivery.reverb, random);
+  AVATARA_CHECK(throughChannel(heard, delivery, random, out.samples));
   // The closed stretch before a stop is its closure: espeak-ng's event for a voiceless stop
   // marks its burst, after the silence in which the lips (for p) are already shut. Its onset goes
   // back over that silence (in `heard`, the sound without the lead and the added noise).
@@ -148,6 +154,52 @@ Result<LabelledRecording> synthesise(speech::TtsEngine& engine, const std::strin
     out.onsets.push_back({delivery.lead + t, map.visemeOf(e.name).value_or(speech::kNeutralViseme)});
   }
   out.speechEnd = delivery.lead + double(heard.size()) / speech::kFeatureRate;
+  return out;
+}
+
+Result<LabelledRecording> fliteSays(const std::string& sentence, const FliteVoice& voice, const Delivery& delivery,
+                                    const speech::PhonemeMap& arpabet, std::mt19937& random) {
+  const fs::path text = scratch("flite-text"), sound = scratch("flite");
+  {
+    std::FILE* f = std::fopen(text.c_str(), "w");
+    if (!f) return Error{text.string() + ": cannot write"};
+    std::fputs(sentence.c_str(), f);
+    std::fclose(f);
+  }
+  // -psdur prints each segment with the time it ends: "pau:0.224 m:0.252 ey:0.410 ...".
+  char command[1024];
+  std::snprintf(command, sizeof command, "flite -voice %s --setf duration_stretch=%.3f --setf f0_shift=%.3f -psdur -f '%s' -o '%s' 2>&1",
+                voice.name.c_str(), voice.stretch, voice.pitch, text.c_str(), sound.c_str());
+  std::FILE* pipe = ::popen(command, "r");
+  if (!pipe) return Error{"cannot run flite (Debian's flite)"};
+  std::string segments;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) segments.append(buffer, n);
+  const int status = ::pclose(pipe);
+  std::error_code ec;
+  fs::remove(text, ec);
+  auto heard = plugins::decodeAudio(sound, speech::kFeatureRate);
+  fs::remove(sound, ec);
+  if (status != 0 || !heard) return Error{"flite -voice " + voice.name + " did not say '" + sentence + "': " + segments};
+  LabelledRecording out;
+  out.name = out.transcript = sentence;
+  // Its segments are CMU's phones in lower case, with schwas its own: ax is AH, axr ER.
+  std::istringstream in(segments);
+  double start = 0;
+  for (std::string item; in >> item;) {
+    const std::size_t colon = item.rfind(':');
+    if (colon == std::string::npos) return Error{"flite printed '" + item + "', not a segment and its end"};
+    std::string phone = item.substr(0, colon);
+    for (char& c : phone) c = char(std::toupper(static_cast<unsigned char>(c)));
+    if (phone == "AX") phone = "AH";
+    else if (phone == "AXR") phone = "ER";
+    else if (phone == "PAU") phone = "SIL";
+    const int viseme = arpabet.visemeOf(phone).value_or(speech::kNeutralViseme);
+    if (out.onsets.empty() || out.onsets.back().viseme != viseme) out.onsets.push_back({delivery.lead + start, viseme});
+    start = std::stod(item.substr(colon + 1));
+  }
+  AVATARA_CHECK(throughChannel(heard->samples, delivery, random, out.samples));
+  out.speechEnd = delivery.lead + double(heard->samples.size()) / speech::kFeatureRate;
   return out;
 }
 

@@ -60,6 +60,18 @@ struct Delivery {
 Result<LabelledRecording> synthesise(speech::TtsEngine& engine, const std::string& sentence, const std::string& language,
                                      const Delivery& delivery, const speech::PhonemeMap& map, std::mt19937& random);
 
+// Another synthesiser's voices, made from recordings of real speakers: Debian's flite with CMU's
+// voices (kal16, awb, rms, slt). `stretch` lengthens every segment (> 1 slower), `pitch` scales
+// the voice's pitch. Labelled by flite's own segment times (a stop's segment begins at its
+// closure) through the ARPAbet map; the recording goes through `delivery`'s channel (its
+// rate, pitch and variant are espeak-ng's and do not apply).
+struct FliteVoice {
+  std::string name = "slt";
+  double stretch = 1.0, pitch = 1.0;
+};
+Result<LabelledRecording> fliteSays(const std::string& sentence, const FliteVoice& voice, const Delivery& delivery,
+                                    const speech::PhonemeMap& arpabet, std::mt19937& random);
+
 // A room's reverberation (`reverb`: seconds to fall 60 dB; 0 for none), then white noise
 // `noiseSnr` dB under the voice (0 for none).
 void degrade(std::vector<std::int16_t>& samples, double noiseSnr, double reverb, std::mt19937& random);
