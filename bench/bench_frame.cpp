@@ -4,7 +4,11 @@
 // Budget: ≤ 1 ms (DESIGN.md).
 #include <benchmark/benchmark.h>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "bench_support.h"
+#include "runtime/body/shoulder_volume.h"
+#include "runtime/core/angles.h"
 #include "whole_frame.h"
 
 namespace {
@@ -22,5 +26,37 @@ void BM_WholeAvatarFrame(benchmark::State& state) {
   state.counters["vertices"] = double(avatar.vertexCount());
 }
 BENCHMARK(BM_WholeAvatarFrame)->Unit(benchmark::kMicrosecond);
+
+// The shoulders' volume corrective alone (body::ShoulderVolume, part of every frame above), on
+// the skin with the right arm brought forward and across as in a boxing guard.
+void BM_ShoulderVolume(benchmark::State& state) {
+  const model::Avatar& avatar = bench::sampleAvatar();
+  const body::Rig* rig = avatar.rig();
+  if (!rig) return state.SkipWithError("the sample avatar has no rig");
+  std::vector<glm::mat4> bind(rig->inverseBind.size());
+  for (std::size_t j = 0; j < bind.size(); ++j) bind[j] = glm::inverse(rig->inverseBind[j]);
+  const geometry::Mesh& skin = avatar.meshAt(*avatar.meshIndex(rig->mesh))->mesh;
+  const body::ShoulderVolume volume(rig->shoulders, bind, skin.positions, skin.triangles, rig->weights);
+  std::vector<body::JointPose> pose = body::restPose(rig->skeleton);
+  pose[*rig->skeleton.find("upperarm_right")].rotation =
+      glm::angleAxis(-80.0f * kDegree, glm::vec3(1, 0, 0)) * glm::angleAxis(-40.0f * kDegree, glm::vec3(0, 1, 0));
+  std::vector<glm::mat4> joints(rig->skeleton.size());
+  body::poseBody(rig->skeleton, rig->shoulders, pose, joints);
+  player::AvatarEvaluator evaluator(avatar, nullptr);
+  evaluator.setLinearSkinningOnly(true);  // skinned, not yet corrected
+  model::AvatarFrame frame = model::restFrame(avatar);
+  evaluator.evaluate(nullptr, joints, frame);
+  const std::vector<glm::vec3> skinned = frame.meshes[*avatar.meshIndex(rig->mesh)].positions;
+  std::vector<glm::vec3> positions = skinned;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::copy(skinned.begin(), skinned.end(), positions.begin());
+    state.ResumeTiming();
+    volume.apply(joints, positions);
+    benchmark::DoNotOptimize(positions.data());
+  }
+  state.counters["vertices"] = double(volume.vertices());
+}
+BENCHMARK(BM_ShoulderVolume)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

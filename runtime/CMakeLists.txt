@@ -28,6 +28,7 @@ avatara_add_library(avatara_runtime
   body/retarget.cpp
   body/rig.cpp
   body/shoulder_rhythm.cpp
+  body/shoulder_volume.cpp
   body/skeleton.cpp
   body/skeleton_mapping.cpp
   body/rigid_regions.cpp

@@ -14,6 +14,7 @@
 #include "runtime/body/retarget.h"
 #include "runtime/body/rig.h"
 #include "runtime/body/shoulder_rhythm.h"
+#include "runtime/body/shoulder_volume.h"
 #include "runtime/core/angles.h"
 #include "runtime/body/skinning.h"
 #include "runtime/model/avatar_frame.h"
@@ -328,12 +329,13 @@ class TestBody : public QObject {
 
   // The shoulders hold through every sample gesture and the CMU captures: the skin round each
   // shoulder joint keeps its volume, the deltoid over the joint and the armpit under it
-  // (PerformanceMetrics::shoulderVolume). Issue 18 asks for 85 %; the sample keeps 84 % at the
-  // wave's stroke and through the walk, 68 % in the boxing guard (the arms forward and across,
-  // where the chest and arm press together), so this holds it there: 0.80 and 0.60.
-  // Before the shoulder was rebuilt (joint at the skin, no girdle, linear blending) the wave
-  // read 0.77 and the guard 0.59. Inverted skin triangles are printed (curled fingers and the
-  // chin on the neck still fold; docs/skeleton.md).
+  // (PerformanceMetrics::shoulderVolume). Issue 18 asks for 85 % at the wave's stroke and the CMU
+  // clips' extremes; the sample keeps 89 % at the wave's stroke and 90 % through the walk, 80 % in
+  // the boxing guard (the arms forward and across, the chest and the arm pressed together), so
+  // this holds 85 % and 75 % there. Before the shoulder was rebuilt (joint at the skin, no girdle,
+  // linear blending) the wave read 0.77 and the guard 0.59; before the corrective of
+  // body::ShoulderVolume, 0.84 and 0.68. Inverted skin triangles are printed (curled fingers and
+  // the chin on the neck still fold; docs/skeleton.md).
   void theShouldersHoldTheirVolume() {
     auto maps = body::loadJointMaps(avatar_.jointMaps());
     QVERIFY(maps.ok());
@@ -372,10 +374,67 @@ class TestBody : public QObject {
         inverted = std::max(inverted, metrics.frames().back().invertedTriangles.value_or(0));
       }
       qInfo("%-22s smallest shoulder volume %.2f of rest, at most %zu skin triangles inverted", name.c_str(), double(smallest), inverted);
-      const float least = name == "BVH/Boxing_Toes.bvh" ? 0.60f : 0.80f;
+      const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));
+  }
+
+  // The skin over the shoulder is kept off the joint: with the arm brought forward and across
+  // (the guard), no vertex it carries within ShoulderVolume::kFull of the joint lies nearer it
+  // than at rest; it only ever moves a vertex outward, along the ray from the joint; and the
+  // chest, neck and back, which the arm does not carry, are left as skinned.
+  void theShoulderSkinStaysOffTheJoint() {
+    const body::Skeleton& skeleton = rig_->skeleton;
+    std::vector<glm::mat4> bind(rig_->inverseBind.size());
+    for (std::size_t j = 0; j < bind.size(); ++j) bind[j] = glm::inverse(rig_->inverseBind[j]);
+    const geometry::Mesh& skin = avatar_.meshAt(*avatar_.meshIndex(rig_->mesh))->mesh;
+    const auto& rest = skin.positions;
+    const body::ShoulderVolume volume(rig_->shoulders, bind, rest, skin.triangles, rig_->weights);
+    QVERIFY(volume.vertices() > 200);
+    const std::size_t upper = *skeleton.find("upperarm_right"), clavicle = *skeleton.find("clavicle_right");
+    const std::size_t otherUpper = *skeleton.find("upperarm_left"), otherClavicle = *skeleton.find("clavicle_left");
+    std::vector<body::JointPose> guard = body::restPose(skeleton);
+    guard[upper].rotation = glm::angleAxis(-80.0f * kDegree, glm::vec3(1, 0, 0)) * glm::angleAxis(-40.0f * kDegree, glm::vec3(0, 1, 0));
+    std::vector<glm::mat4> joints(skeleton.size());
+    body::poseBody(skeleton, rig_->shoulders, guard, joints);
+    std::vector<glm::mat4> skinning(joints.size());
+    for (std::size_t j = 0; j < joints.size(); ++j) skinning[j] = joints[j] * rig_->inverseBind[j];
+    std::vector<glm::vec3> normals(rest.size(), glm::vec3(0, 1, 0)), skinned(rest.size()), skinnedNormals(rest.size());
+    const body::SkinningJob job{skinning, &rig_->weights, rest, normals, skinned, skinnedNormals};
+    QVERIFY(job.run(body::SkinningMethod::LinearBlend));
+    std::vector<glm::vec3> corrected = skinned;
+    volume.apply(joints, corrected);
+    const glm::vec3 centre(joints[upper][3]), restCentre(bind[upper][3]);
+    std::size_t moved = 0, sunk = 0;
+    float most = 0.0f;
+    for (std::uint32_t v = 0; v < rest.size(); ++v) {
+      float carried = 0.0f, carriedByTheOther = 0.0f;
+      for (const body::Influence& in : rig_->weights.of(v)) {
+        if (in.joint == upper || in.joint == clavicle) carried += in.weight;
+        if (in.joint == otherUpper || in.joint == otherClavicle) carriedByTheOther += in.weight;
+      }
+      if (corrected[v] != skinned[v]) {
+        ++moved;
+        QVERIFY2(carried > 0.0f, "a vertex the turned shoulder does not carry moved");
+        QVERIFY2(carriedByTheOther == 0.0f, "the shoulder at rest moved");
+        // Outward along the ray from the joint.
+        const glm::vec3 before = skinned[v] - centre, after = corrected[v] - centre;
+        QVERIFY(glm::length(after) > glm::length(before));
+        QVERIFY(glm::dot(glm::normalize(before), glm::normalize(after)) > 0.9999f);
+        most = std::max(most, glm::distance(corrected[v], skinned[v]));
+      }
+      const float restDistance = glm::distance(rest[v], restCentre);
+      if (carried >= 0.5f && restDistance < body::ShoulderVolume::kFull && glm::distance(corrected[v], centre) < restDistance - 1e-4f) ++sunk;
+    }
+    qInfo("the guard: %zu vertices moved back out, at most %.1f mm", moved, double(most) * 1e3);
+    QVERIFY(moved > 0);
+    QCOMPARE(sunk, std::size_t(0));
+    QVERIFY(most < 0.03f);
+    // At rest nothing moves.
+    std::vector<glm::vec3> still(rest.begin(), rest.end());
+    volume.apply(bind, still);
+    QVERIFY(std::equal(still.begin(), still.end(), rest.begin()));
   }
 
   // The shoulder girdle rises with an arm raised past 40° — a fifth of the rest of the

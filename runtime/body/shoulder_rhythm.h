@@ -30,6 +30,9 @@ class ShoulderRhythm {
 
   // Whether `joint` is one of the girdles' clavicles or upper arms this rhythm moves.
   bool moves(std::size_t joint) const;
+  // The joints of side 0 (right) or 1 (left), or -1 where the skeleton lacks that side.
+  int clavicle(int side) const { return sides_[std::size_t(side)].clavicle; }
+  int upperArm(int side) const { return sides_[std::size_t(side)].upperArm; }
 
   // Raises each clavicle by its share of the arm's elevation less what the pose already gives
   // it, and turns the upper arm back by the same, in place.

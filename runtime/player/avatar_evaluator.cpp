@@ -42,6 +42,14 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
   };
   split(rig_->weights);
   for (const body::SkinnedShell& shell : rig_->shells) split(shell.weights);
+  std::vector<glm::mat4> bind(rig_->inverseBind.size());
+  for (std::size_t j = 0; j < bind.size(); ++j) bind[j] = glm::inverse(rig_->inverseBind[j]);
+  const auto volumeOf = [&](std::size_t mesh, const body::SkinWeights& weights) {
+    const geometry::Mesh& m = avatar.meshAt(mesh)->mesh;
+    shoulderVolumes_.emplace_back(rig_->shoulders, bind, m.positions, m.triangles, weights);
+  };
+  volumeOf(skinMesh_, rig_->weights);
+  for (std::size_t i = 0; i < rig_->shells.size(); ++i) volumeOf(shellMeshes_[i], rig_->shells[i].weights);
   std::size_t tests = 0;
   for (const SplitWeights& w : split_) tests += body::hemisphereTests(w.dual);
   oppositesPay_ = skinMatrices_.size() * skinMatrices_.size() <= tests;
@@ -97,6 +105,10 @@ void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const g
   skin(split_[0], frame.meshes[skinMesh_]);
   // Garments: their own rest positions, the skin's weights vertex by vertex.
   for (std::size_t i = 0; i < shellMeshes_.size(); ++i) skin(split_[i + 1], frame.meshes[shellMeshes_[i]]);
+  if (!linearOnly_) {
+    shoulderVolumes_[0].apply(joints, frame.meshes[skinMesh_].positions);
+    for (std::size_t i = 0; i < shellMeshes_.size(); ++i) shoulderVolumes_[i + 1].apply(joints, frame.meshes[shellMeshes_[i]].positions);
+  }
   for (const auto& [mesh, joint] : attached_) {
     const glm::mat4& m = skinMatrices_[joint];
     const glm::mat3 r(m);

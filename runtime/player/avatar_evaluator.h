@@ -1,6 +1,7 @@
 // One frame of the whole avatar, in the paper's order: rest pose → face (muscles, jaw, lids, in
-// the head's rest space) → normals → skeleton pose → skinning of the body mesh and the rigid
-// meshes that ride on a joint (eyes, teeth). Expressions therefore ride on a moving head.
+// the head's rest space) → normals → skeleton pose → skinning of the body mesh (and its
+// garments), the shoulders' skin kept off their joints → the rigid meshes that ride on a joint
+// (eyes, teeth). Expressions therefore ride on a moving head.
 // Scratch buffers are kept between frames: evaluating allocates nothing.
 #pragma once
 
@@ -11,6 +12,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "runtime/body/shoulder_volume.h"
 #include "runtime/body/skin_weights.h"
 #include "runtime/body/skinning.h"
 #include "runtime/fwd.h"
@@ -64,6 +66,9 @@ class AvatarEvaluator {
     body::SkinWeights dual, linear;
   };
   std::vector<SplitWeights> split_;
+  // Per skinned mesh, likewise: the skin over each shoulder kept off the joint (not in
+  // linear-only mode, which shows what a glTF player does).
+  std::vector<body::ShoulderVolume> shoulderVolumes_;
   void skin(const SplitWeights& weights, model::MeshFrame& mesh);
   body::SkinningPalette palette_;
   std::vector<glm::vec3> scratchPositions_, scratchNormals_;
