@@ -437,6 +437,10 @@ class TestRecordedSpeech : public QObject {
     QVERIFY(run.code != 0);
     QVERIFY2(run.err.contains("not-sound.wav") && run.err.contains("cannot read it as sound"), run.err.constData());
     QVERIFY(!QFile::exists(nothing));
+    run = test::runAvatara({"lipsync", "--avatar", avatar, "--audio", dir_.path(), "--out", nothing});
+    QVERIFY(run.code != 0);
+    QVERIFY2(run.err.contains("a folder, not a sound file"), run.err.constData());
+    QVERIFY(!QFile::exists(nothing));
     // Without a transcript: the frame classifier's visemes, no words.
     const QString classified = dir_.filePath("classified.xml");
     run = test::runAvatara({"lipsync", "--avatar", avatar, "--audio", "/usr/share/sounds/alsa/Front_Left.wav", "--out", classified, "--json"});

@@ -19,6 +19,7 @@ namespace avatara::plugins {
 
 Result<speech::Speech> decodeAudio(const std::filesystem::path& file, int sampleRate) {
   std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return errorAt(file.string(), "a folder, not a sound file");
   if (!std::filesystem::is_regular_file(file, ec)) return errorAt(file.string(), "no such file");
   int out[2], err[2];
   if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0)
