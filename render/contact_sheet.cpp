@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <QFont>
+#include <QFontMetrics>
 #include <QImage>
 #include <QPainter>
 
@@ -35,7 +36,17 @@ Image composeContactSheet(const std::vector<SheetCell>& cells, int columns, cons
     const Image& img = cells[i].image;
     const QImage view(img.rgba.data(), img.width, img.height, img.width * 4, QImage::Format_RGBA8888);
     painter.drawImage(QPoint(x, y), view);
-    painter.drawText(QRect(x, y + cellH, cellW, labelH), Qt::AlignCenter, QString::fromStdString(cells[i].label));
+    // A label wider than its cell is drawn smaller, down to half size, rather than cut at the
+    // cell's edges.
+    const QString label = QString::fromStdString(cells[i].label);
+    QFont fitted = font;
+    const int room = cellW - std::max(4, cellW / 40);
+    for (int size = font.pixelSize(); size > font.pixelSize() / 2; --size) {
+      fitted.setPixelSize(size);
+      if (QFontMetrics(fitted).horizontalAdvance(label) <= room) break;
+    }
+    painter.setFont(fitted);
+    painter.drawText(QRect(x, y + cellH, cellW, labelH), Qt::AlignCenter, label);
   }
   painter.end();
   sheet.width = canvas.width();
