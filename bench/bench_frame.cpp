@@ -33,10 +33,8 @@ void BM_ShoulderVolume(benchmark::State& state) {
   const model::Avatar& avatar = bench::sampleAvatar();
   const body::Rig* rig = avatar.rig();
   if (!rig) return state.SkipWithError("the sample avatar has no rig");
-  std::vector<glm::mat4> bind(rig->inverseBind.size());
-  for (std::size_t j = 0; j < bind.size(); ++j) bind[j] = glm::inverse(rig->inverseBind[j]);
   const geometry::Mesh& skin = avatar.meshAt(*avatar.meshIndex(rig->mesh))->mesh;
-  const body::ShoulderVolume volume(rig->shoulders, bind, skin.positions, skin.triangles, rig->weights);
+  const body::ShoulderVolume volume(rig->shoulders, rig->inverseBind, skin.positions, skin.triangles, rig->weights);
   std::vector<body::JointPose> pose = body::restPose(rig->skeleton);
   pose[*rig->skeleton.find("upperarm_right")].rotation =
       glm::angleAxis(-80.0f * kDegree, glm::vec3(1, 0, 0)) * glm::angleAxis(-40.0f * kDegree, glm::vec3(0, 1, 0));

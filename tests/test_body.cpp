@@ -386,11 +386,9 @@ class TestBody : public QObject {
   // chest, neck and back, which the arm does not carry, are left as skinned.
   void theShoulderSkinStaysOffTheJoint() {
     const body::Skeleton& skeleton = rig_->skeleton;
-    std::vector<glm::mat4> bind(rig_->inverseBind.size());
-    for (std::size_t j = 0; j < bind.size(); ++j) bind[j] = glm::inverse(rig_->inverseBind[j]);
     const geometry::Mesh& skin = avatar_.meshAt(*avatar_.meshIndex(rig_->mesh))->mesh;
     const auto& rest = skin.positions;
-    const body::ShoulderVolume volume(rig_->shoulders, bind, rest, skin.triangles, rig_->weights);
+    const body::ShoulderVolume volume(rig_->shoulders, rig_->inverseBind, rest, skin.triangles, rig_->weights);
     QVERIFY(volume.vertices() > 200);
     const std::size_t upper = *skeleton.find("upperarm_right"), clavicle = *skeleton.find("clavicle_right");
     const std::size_t otherUpper = *skeleton.find("upperarm_left"), otherClavicle = *skeleton.find("clavicle_left");
@@ -405,7 +403,7 @@ class TestBody : public QObject {
     QVERIFY(job.run(body::SkinningMethod::LinearBlend));
     std::vector<glm::vec3> corrected = skinned;
     volume.apply(joints, corrected);
-    const glm::vec3 centre(joints[upper][3]), restCentre(bind[upper][3]);
+    const glm::vec3 centre(joints[upper][3]), restCentre(glm::inverse(rig_->inverseBind[upper])[3]);
     std::size_t moved = 0, sunk = 0;
     float most = 0.0f;
     for (std::uint32_t v = 0; v < rest.size(); ++v) {
@@ -433,7 +431,7 @@ class TestBody : public QObject {
     QVERIFY(most < 0.03f);
     // At rest nothing moves.
     std::vector<glm::vec3> still(rest.begin(), rest.end());
-    volume.apply(bind, still);
+    volume.apply(modelOf(skeleton, body::restPose(skeleton)), still);
     QVERIFY(std::equal(still.begin(), still.end(), rest.begin()));
   }
 

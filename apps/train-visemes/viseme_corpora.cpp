@@ -1,6 +1,8 @@
 #include "viseme_corpora.h"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -196,7 +198,9 @@ Result<LabelledRecording> fliteSays(const std::string& sentence, const FliteVoic
     else if (phone == "PAU") phone = "SIL";
     const int viseme = arpabet.visemeOf(phone).value_or(speech::kNeutralViseme);
     if (out.onsets.empty() || out.onsets.back().viseme != viseme) out.onsets.push_back({delivery.lead + start, viseme});
-    start = std::stod(item.substr(colon + 1));
+    const char* end = item.data() + item.size();
+    if (std::from_chars(item.data() + colon + 1, end, start).ptr != end)
+      return Error{"flite printed '" + item + "', not a segment and its end"};
   }
   AVATARA_CHECK(throughChannel(heard->samples, delivery, random, out.samples));
   out.speechEnd = delivery.lead + double(heard->samples.size()) / speech::kFeatureRate;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "runtime/body/shoulder_rhythm.h"
 #include "runtime/body/skin_weights.h"
@@ -24,17 +25,17 @@ constexpr float kHalfBlend = 0.02f;
 
 }  // namespace
 
-ShoulderVolume::ShoulderVolume(const ShoulderRhythm& shoulders, std::span<const glm::mat4> bind,
+ShoulderVolume::ShoulderVolume(const ShoulderRhythm& shoulders, std::span<const glm::mat4> inverseBind,
                                std::span<const glm::vec3> rest, std::span<const geometry::Triangle> triangles,
                                const SkinWeights& weights)
     : triangles_(triangles) {
   std::vector<char> near(rest.size());
   for (int s = 0; s < 2; ++s) {
     const int clavicle = shoulders.clavicle(s), upperArm = shoulders.upperArm(s);
-    if (clavicle < 0 || upperArm < 0 || std::size_t(upperArm) >= bind.size()) continue;
+    if (clavicle < 0 || upperArm < 0 || std::size_t(upperArm) >= inverseBind.size()) continue;
     Side& side = sides_[std::size_t(s)];
     side.joint = upperArm;
-    const glm::vec3 centre(bind[std::size_t(upperArm)][3]);
+    const glm::vec3 centre(glm::inverse(inverseBind[std::size_t(upperArm)])[3]);
     for (std::size_t k = 0; k < weights.batches.size(); ++k) {
       const SkinWeights::Batch& batch = weights.batches[k];
       const std::size_t n = k + 1;

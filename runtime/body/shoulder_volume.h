@@ -34,11 +34,11 @@ struct SkinWeights;
 class ShoulderVolume {
  public:
   ShoulderVolume() = default;
-  // For a mesh with rest positions `rest` and `triangles`, skinned by `weights` (`bind`: the
-  // joints' model-space transforms at rest, the mesh's pose; `shoulders` names each side's
-  // clavicle and upper arm): the vertices near each upper arm's joint that its clavicle or
-  // upper arm carry, with their rest distances, and the volumes at rest.
-  ShoulderVolume(const ShoulderRhythm& shoulders, std::span<const glm::mat4> bind, std::span<const glm::vec3> rest,
+  // For a mesh with rest positions `rest` and `triangles`, skinned by `weights` (`inverseBind`:
+  // the rig's inverse bind matrices, whose inverses place the joints in the mesh's pose;
+  // `shoulders` names each side's clavicle and upper arm): the vertices near each upper arm's
+  // joint that its clavicle or upper arm carry, with their rest distances, and the volumes at rest.
+  ShoulderVolume(const ShoulderRhythm& shoulders, std::span<const glm::mat4> inverseBind, std::span<const glm::vec3> rest,
                  std::span<const geometry::Triangle> triangles, const SkinWeights& weights);
 
   // `joints`: the pose's model-space joint transforms; `positions` the skinned mesh, in place.

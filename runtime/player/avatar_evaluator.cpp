@@ -42,11 +42,9 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
   };
   split(rig_->weights);
   for (const body::SkinnedShell& shell : rig_->shells) split(shell.weights);
-  std::vector<glm::mat4> bind(rig_->inverseBind.size());
-  for (std::size_t j = 0; j < bind.size(); ++j) bind[j] = glm::inverse(rig_->inverseBind[j]);
   const auto volumeOf = [&](std::size_t mesh, const body::SkinWeights& weights) {
     const geometry::Mesh& m = avatar.meshAt(mesh)->mesh;
-    shoulderVolumes_.emplace_back(rig_->shoulders, bind, m.positions, m.triangles, weights);
+    shoulderVolumes_.emplace_back(rig_->shoulders, rig_->inverseBind, m.positions, m.triangles, weights);
   };
   volumeOf(skinMesh_, rig_->weights);
   for (std::size_t i = 0; i < rig_->shells.size(); ++i) volumeOf(shellMeshes_[i], rig_->shells[i].weights);
