@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "bench_support.h"
+#include "runtime/body/fold_relaxation.h"
 #include "runtime/body/shoulder_volume.h"
 #include "runtime/core/angles.h"
 #include "whole_frame.h"
@@ -56,5 +57,47 @@ void BM_ShoulderVolume(benchmark::State& state) {
   state.counters["vertices"] = double(volume.vertices());
 }
 BENCHMARK(BM_ShoulderVolume)->Unit(benchmark::kMicrosecond);
+
+// The crease corrective alone (body::FoldRelaxation, part of every frame above), on the skin
+// as linear blending leaves it: standing (range 0: nothing folds, so only the test of each
+// watched triangle), and with the head bowed 30° and the right hand's fingers curled 80° at
+// each knuckle (range 1: the chin and the fist fold).
+void BM_FoldRelaxation(benchmark::State& state) {
+  const model::Avatar& avatar = bench::sampleAvatar();
+  const body::Rig* rig = avatar.rig();
+  if (!rig) return state.SkipWithError("the sample avatar has no rig");
+  const geometry::Mesh& skin = avatar.meshAt(*avatar.meshIndex(rig->mesh))->mesh;
+  body::FoldRelaxation folds(skin.positions, skin.triangles, rig->weights);
+  std::vector<body::JointPose> pose = body::restPose(rig->skeleton);
+  if (state.range(0) == 1) {
+    pose[*rig->skeleton.find("head")].rotation = glm::angleAxis(30.0f * kDegree, glm::vec3(1, 0, 0));
+    for (const char* finger : {"index", "middle", "ring", "pinky"})
+      for (const char* knuckle : {"_01_right", "_02_right", "_03_right"})
+        if (auto j = rig->skeleton.find(std::string(finger) + knuckle)) pose[*j].rotation = glm::angleAxis(80.0f * kDegree, glm::vec3(0, 0, 1));
+  }
+  std::vector<glm::mat4> joints(rig->skeleton.size()), skinning(rig->skeleton.size());
+  body::poseBody(rig->skeleton, rig->shoulders, pose, joints);
+  for (std::size_t j = 0; j < joints.size(); ++j) skinning[j] = joints[j] * rig->inverseBind[j];
+  player::AvatarEvaluator evaluator(avatar, nullptr);
+  evaluator.setLinearSkinningOnly(true);  // skinned, not yet corrected
+  model::AvatarFrame frame = model::restFrame(avatar);
+  evaluator.evaluate(nullptr, joints, frame);
+  const std::vector<glm::vec3> skinned = frame.meshes[*avatar.meshIndex(rig->mesh)].positions;
+  std::vector<glm::vec3> positions = skinned;
+  const std::size_t before = folds.inverted(skinning, skinned);
+  std::size_t after = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::copy(skinned.begin(), skinned.end(), positions.begin());
+    state.ResumeTiming();
+    after = folds.apply(skinning, positions);
+    benchmark::DoNotOptimize(positions.data());
+  }
+  state.counters["watched"] = double(folds.watched());
+  state.counters["inverted"] = double(before);
+  state.counters["left"] = double(after);
+  state.counters["moved"] = double(folds.moved().size());
+}
+BENCHMARK(BM_FoldRelaxation)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "runtime/body/bvh.h"
+#include "runtime/body/fold_relaxation.h"
 #include "runtime/body/retarget.h"
 #include "runtime/body/rig.h"
 #include "runtime/body/shoulder_rhythm.h"
@@ -334,8 +335,9 @@ class TestBody : public QObject {
   // the boxing guard (the arms forward and across, the chest and the arm pressed together), so
   // this holds 85 % and 75 % there. Before the shoulder was rebuilt (joint at the skin, no girdle,
   // linear blending) the wave read 0.77 and the guard 0.59; before the corrective of
-  // body::ShoulderVolume, 0.84 and 0.68. Inverted skin triangles are printed (curled fingers and
-  // the chin on the neck still fold; docs/skeleton.md).
+  // body::ShoulderVolume, 0.84 and 0.68. And the skin does not turn inside out
+  // (PerformanceMetrics::invertedTriangles): before the skin weights were fitted by area and
+  // body::FoldRelaxation opened the creases, the walk folded 251 triangles under the chin.
   void theShouldersHoldTheirVolume() {
     auto maps = body::loadJointMaps(avatar_.jointMaps());
     QVERIFY(maps.ok());
@@ -376,8 +378,59 @@ class TestBody : public QObject {
       qInfo("%-22s smallest shoulder volume %.2f of rest, at most %zu skin triangles inverted", name.c_str(), double(smallest), inverted);
       const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
+      // No skin turned inside out: none in a gesture, a few in the walk (the armpit), and what
+      // is left where flesh presses flesh (the guard's arms on the chest) or the rig's finger
+      // bones lie off the fingers (the curled fingers of point and finger-wag).
+      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 100 : name == "BVH/01_01.bvh" ? 4 : 0;
+      if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));
+  }
+
+  // A crease that linear blending turns inside out is opened, and nothing else moves: with the
+  // head bowed 35° the chin's underside folds into the throat; after body::FoldRelaxation no
+  // watched triangle is inside out, only vertices round the fold have moved, none by more than a
+  // centimetre, and a standing pose is left exactly as skinned.
+  void theFoldUnderTheChinIsOpened() {
+    const geometry::Mesh& skin = avatar_.meshAt(*avatar_.meshIndex(rig_->mesh))->mesh;
+    body::FoldRelaxation folds(skin.positions, skin.triangles, rig_->weights);
+    QVERIFY(folds.watched() > 1000 && folds.watched() < skin.triangles.size());
+    player::AvatarEvaluator evaluator(avatar_, nullptr);
+    evaluator.setLinearSkinningOnly(true);  // skinning alone, no corrective
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    const std::size_t skinMesh = *avatar_.meshIndex(rig_->mesh);
+    for (const float bow : {0.0f, 35.0f}) {
+      std::vector<body::JointPose> pose = body::restPose(rig_->skeleton);
+      pose[*rig_->skeleton.find("head")].rotation = glm::angleAxis(bow * kDegree, glm::vec3(1, 0, 0));
+      std::vector<glm::mat4> joints(rig_->skeleton.size()), skinning(rig_->skeleton.size());
+      body::poseBody(rig_->skeleton, rig_->shoulders, pose, joints);
+      for (std::size_t j = 0; j < joints.size(); ++j) skinning[j] = joints[j] * rig_->inverseBind[j];
+      evaluator.evaluate(nullptr, joints, frame);
+      const std::vector<glm::vec3> skinned = frame.meshes[skinMesh].positions;
+      std::vector<glm::vec3> opened = skinned;
+      const std::size_t before = folds.inverted(skinning, skinned);
+      QCOMPARE(folds.apply(skinning, opened), std::size_t(0));
+      QCOMPARE(folds.inverted(skinning, opened), std::size_t(0));
+      std::vector<char> moved(skinned.size(), 0);
+      for (std::uint32_t v : folds.moved()) moved[v] = 1;
+      float most = 0.0f;
+      std::size_t changed = 0;
+      for (std::size_t v = 0; v < skinned.size(); ++v) {
+        if (opened[v] == skinned[v]) continue;
+        QVERIFY2(moved[v], "a vertex away from the fold moved");
+        ++changed, most = std::max(most, glm::distance(opened[v], skinned[v]));
+      }
+      qInfo("head bowed %.0f°: %zu of %zu watched triangles inside out, opened by moving %zu vertices at most %.1f mm", double(bow), before,
+            folds.watched(), changed, double(most) * 1e3);
+      if (bow == 0.0f) {
+        QCOMPARE(before, std::size_t(0));
+        QCOMPARE(changed, std::size_t(0));
+      } else {
+        QVERIFY(before > 0);
+        QVERIFY(changed > 0 && changed < 2000);
+        QVERIFY(most < 0.01f);
+      }
+    }
   }
 
   // The skin over the shoulder is kept off the joint: with the arm brought forward and across
@@ -415,11 +468,16 @@ class TestBody : public QObject {
       if (corrected[v] != skinned[v]) {
         ++moved;
         QVERIFY2(carried > 0.0f, "a vertex the turned shoulder does not carry moved");
-        QVERIFY2(carriedByTheOther == 0.0f, "the shoulder at rest moved");
-        // Outward along the ray from the joint.
+        // The resting shoulder's skin (a trace of the other's weight diffuses across the back)
+        // stays where it was skinned.
+        if (carriedByTheOther >= carried) QVERIFY2(glm::distance(corrected[v], skinned[v]) < 1e-4f, "the shoulder at rest moved");
+        // Outward along the ray from the joint (a move of a hundredth of a millimetre is
+        // rounding).
         const glm::vec3 before = skinned[v] - centre, after = corrected[v] - centre;
-        QVERIFY(glm::length(after) > glm::length(before));
-        QVERIFY(glm::dot(glm::normalize(before), glm::normalize(after)) > 0.9999f);
+        if (glm::distance(after, before) > 1e-5f) {
+          QVERIFY(glm::length(after) > glm::length(before));
+          QVERIFY(glm::dot(glm::normalize(before), glm::normalize(after)) > 0.9999f);
+        }
         most = std::max(most, glm::distance(corrected[v], skinned[v]));
       }
       const float restDistance = glm::distance(rest[v], restCentre);

@@ -30,9 +30,9 @@ Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, cons
   rig.skeleton = std::move(skeleton);
   rig.shoulders = ShoulderRhythm(rig.skeleton);
   rig.inverseBind = inverseBindMatrices(rig.skeleton);
-  rig.envelopes = fitEnvelopes(rig.skeleton, mesh.positions);
+  rig.envelopes = fitEnvelopes(rig.skeleton, mesh.positions, mesh.triangles);
   // Envelopes, then a short diffusion over the skin to soften the seams between them.
-  rig.weights = diffuseWeights(envelopeWeights(rig.envelopes, mesh.positions), mesh.triangles, mesh.vertexCount(), 4.0f);
+  rig.weights = diffuseWeights(envelopeWeights(rig.skeleton, rig.envelopes, mesh.positions, mesh.triangles), mesh.triangles, mesh.vertexCount(), 4.0f);
   return rig;
 }
 

@@ -1,11 +1,32 @@
 #include "runtime/geometry/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <glm/geometric.hpp>
 
 namespace avatara::geometry {
+
+std::vector<float> vertexAreas(std::span<const glm::vec3> positions, std::span<const Triangle> triangles) {
+  std::vector<float> area(positions.size(), 0.0f);
+  for (const Triangle& t : triangles) {
+    if (t[0] >= positions.size() || t[1] >= positions.size() || t[2] >= positions.size()) continue;
+    const float a = 0.5f * glm::length(glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]));
+    for (std::uint32_t v : t) area[v] += a / 3.0f;
+  }
+  return area;
+}
+
+float weightedMedian(std::vector<std::pair<float, float>>& valuesAndWeights) {
+  std::sort(valuesAndWeights.begin(), valuesAndWeights.end());
+  float total = 0.0f;
+  for (const auto& [value, weight] : valuesAndWeights) total += weight;
+  float below = 0.0f;
+  for (const auto& [value, weight] : valuesAndWeights)
+    if ((below += weight) >= 0.5f * total) return value;
+  return valuesAndWeights.empty() ? 0.0f : valuesAndWeights.back().first;
+}
 
 void computeVertexNormals(const std::vector<glm::vec3>& positions,
                           const std::vector<Triangle>& triangles, std::vector<glm::vec3>& normals) {

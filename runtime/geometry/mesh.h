@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,15 @@ struct Mesh {
 // area, so summing unnormalised face normals weights by area). Vertices on no triangle get +z.
 void computeVertexNormals(const std::vector<glm::vec3>& positions,
                           const std::vector<Triangle>& triangles, std::vector<glm::vec3>& normals);
+
+// Each vertex's share of the surface: a third of the area of every triangle round it (0 for a
+// vertex on none). Statistics over a skin taken by area rather than by vertex are not pulled
+// toward where it is modelled densely (a face beside a neck).
+std::vector<float> vertexAreas(std::span<const glm::vec3> positions, std::span<const Triangle> triangles);
+
+// The value below which half the total weight lies (`values` paired with their weights,
+// reordered); 0 for none.
+float weightedMedian(std::vector<std::pair<float, float>>& valuesAndWeights);
 
 // Names a mesh's topology: "<vertices>v<triangles>t-<FNV-1a of the triangles' indices>". Data
 // tied to vertex ids (painted weights) carries it, so that it is refused on another mesh

@@ -28,14 +28,11 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
   }
   for (const body::SkinnedShell& shell : rig_->shells) shellMeshes_.push_back(avatar.meshIndex(shell.mesh).value());
   skinMatrices_.resize(rig_->skeleton.size());
-  // The shoulders: vertices with a clavicle or an upper arm (the joints the rig's shoulder
-  // rhythm moves) among two or more joints.
-  const auto pick = [&](std::span<const std::uint16_t> joints, std::span<const float> weights) {
-    if (joints.size() < 2) return false;
-    for (std::size_t n = 0; n < joints.size(); ++n)
-      if (weights[n] > 0.02f && rig_->shoulders.moves(joints[n])) return true;
-    return false;
-  };
+  // Dual quaternions for every vertex blended between joints: linear blending folds a blend
+  // into its joint — the shoulder as the arm rises, the back of a knee in a crouch (54 of the
+  // skin's triangles inside out in the boxing clip, 3 with dual quaternions). A vertex on one
+  // joint turns rigidly either way, by the cheaper linear path.
+  const auto pick = [](std::span<const std::uint16_t> joints, std::span<const float>) { return joints.size() >= 2; };
   auto split = [&](const body::SkinWeights& weights) {
     auto [dual, linear] = weights.split(pick);
     split_.push_back({std::move(dual), std::move(linear)});
@@ -47,6 +44,19 @@ AvatarEvaluator::AvatarEvaluator(const model::Avatar& avatar, const face::FaceRi
     shoulderVolumes_.emplace_back(rig_->shoulders, rig_->inverseBind, m.positions, m.triangles, weights);
   };
   volumeOf(skinMesh_, rig_->weights);
+  const geometry::Mesh& skinMesh = avatar.meshAt(skinMesh_)->mesh;
+  folds_ = body::FoldRelaxation(skinMesh.positions, skinMesh.triangles, rig_->weights);
+  for (const body::SkinnedShell& shell : rig_->shells) {
+    ShellOfSkin& of = shellOfSkin_.emplace_back();
+    of.start.assign(skinMesh.vertexCount() + 1, 0);
+    for (std::uint32_t s : shell.source)
+      if (s < skinMesh.vertexCount()) ++of.start[s + 1];
+    for (std::size_t v = 0; v < skinMesh.vertexCount(); ++v) of.start[v + 1] += of.start[v];
+    of.vertices.resize(of.start.back());
+    std::vector<std::uint32_t> fill(of.start.begin(), of.start.end() - 1);
+    for (std::uint32_t v = 0; v < shell.source.size(); ++v)
+      if (shell.source[v] < skinMesh.vertexCount()) of.vertices[fill[shell.source[v]]++] = v;
+  }
   for (std::size_t i = 0; i < rig_->shells.size(); ++i) volumeOf(shellMeshes_[i], rig_->shells[i].weights);
   std::size_t tests = 0;
   for (const SplitWeights& w : split_) tests += body::hemisphereTests(w.dual);
@@ -106,6 +116,20 @@ void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const g
   if (!linearOnly_) {
     shoulderVolumes_[0].apply(joints, frame.meshes[skinMesh_].positions);
     for (std::size_t i = 0; i < shellMeshes_.size(); ++i) shoulderVolumes_[i + 1].apply(joints, frame.meshes[shellMeshes_[i]].positions);
+    // Then the creases skinning still turns inside out (the chin on a bowed head), and the
+    // garments with the skin they were made from.
+    const auto& skin = frame.meshes[skinMesh_].positions;
+    folds_.apply(skinMatrices_, frame.meshes[skinMesh_].positions);
+    const auto moved = folds_.moved();
+    const auto skinnedAt = folds_.skinnedAt();
+    for (std::size_t i = 0; i < shellMeshes_.size(); ++i) {
+      auto& shell = frame.meshes[shellMeshes_[i]].positions;
+      const ShellOfSkin& of = shellOfSkin_[i];
+      for (std::size_t k = 0; k < moved.size(); ++k) {
+        const glm::vec3 move = skin[moved[k]] - skinnedAt[k];
+        for (std::uint32_t n = of.start[moved[k]]; n < of.start[moved[k] + 1]; ++n) shell[of.vertices[n]] += move;
+      }
+    }
   }
   for (const auto& [mesh, joint] : attached_) {
     const glm::mat4& m = skinMatrices_[joint];

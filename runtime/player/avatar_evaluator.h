@@ -12,6 +12,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "runtime/body/fold_relaxation.h"
 #include "runtime/body/shoulder_volume.h"
 #include "runtime/body/skin_weights.h"
 #include "runtime/body/skinning.h"
@@ -59,9 +60,9 @@ class AvatarEvaluator {
   float gazeYaw_ = 0.0f, gazePitch_ = 0.0f, vergence_ = 0.0f;
   bool linearOnly_ = false;
   std::vector<glm::mat4> skinMatrices_;
-  // Per skinned mesh (the skin, then each shell): the vertices the shoulder girdle and the
-  // upper arm share, skinned with dual quaternions (linear blending folds them into the joint
-  // when the arm rises), and the rest, skinned by linear blending.
+  // Per skinned mesh (the skin, then each shell): the vertices blended between joints, skinned
+  // with dual quaternions (linear blending folds them into the joint as it bends), and those on
+  // one joint, skinned by linear blending.
   struct SplitWeights {
     body::SkinWeights dual, linear;
   };
@@ -69,6 +70,14 @@ class AvatarEvaluator {
   // Per skinned mesh, likewise: the skin over each shoulder kept off the joint (not in
   // linear-only mode, which shows what a glTF player does).
   std::vector<body::ShoulderVolume> shoulderVolumes_;
+  // The skin opened where skinning folds a crease inside out (not in linear-only mode); each
+  // garment vertex moves as the skin vertex it was made from (compressed rows per garment:
+  // skin vertex s's garment vertices run from start[s] to start[s + 1]).
+  body::FoldRelaxation folds_;
+  struct ShellOfSkin {
+    std::vector<std::uint32_t> start, vertices;
+  };
+  std::vector<ShellOfSkin> shellOfSkin_;
   void skin(const SplitWeights& weights, model::MeshFrame& mesh);
   body::SkinningPalette palette_;
   std::vector<glm::vec3> scratchPositions_, scratchNormals_;

@@ -1,0 +1,74 @@
+// Where linear blending bends the skin hard — the underside of the chin on a head bowed 25°,
+// the back of a knee in a crouch, the inside of a curled finger — the blended vertices of a
+// crease pass one another and a band of triangles turns inside out: shading flips and the
+// surface shows a dark fold (issue 18's "no triangle of the skin inverts"). This corrective
+// runs after skinning. It watches the triangles whose corners are blended between joints (the
+// only ones skinning can turn over: a triangle carried by one joint turns rigidly), compares
+// each one's normal with its rest normal carried by the same bones, and where they oppose it
+// smooths the skin round the crease — each vertex of an inverted triangle and its neighbours
+// moved halfway toward the mean of its neighbours, a few times, until no watched triangle is
+// inside out. The rest of the skin is not touched, and a pose with no crease costs one test
+// per watched triangle. It is the local smoothing step of delta mush (Mancewicz et al. 2014),
+// run only where skinning folded the surface.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "runtime/geometry/mesh.h"
+
+namespace avatara::body {
+
+struct SkinWeights;
+
+class FoldRelaxation {
+ public:
+  FoldRelaxation() = default;
+  // For a mesh with rest positions `rest` and `triangles`, skinned by `weights`.
+  FoldRelaxation(std::span<const glm::vec3> rest, std::span<const geometry::Triangle> triangles, const SkinWeights& weights);
+
+  // `skinning`: the skinning matrices (joint · inverse bind); `positions`: the skinned mesh, in
+  // place. Returns how many watched triangles are still inside out (0 unless a crease is
+  // deeper than kPasses can open). Allocates nothing once it has run on a pose as creased.
+  std::size_t apply(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
+
+  // After apply: the vertices it moved, and where each was skinned (the same order), so that
+  // what is made from the skin (a garment's shell) can follow it.
+  std::span<const std::uint32_t> moved() const { return region_; }
+  std::span<const glm::vec3> skinnedAt() const { return original_; }
+
+  // Triangles inside out in `positions` (the same test apply makes), without changing them.
+  std::size_t inverted(std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) const;
+
+  // How many triangles it watches (for tests and benchmarks).
+  std::size_t watched() const { return watched_.size(); }
+
+  static constexpr int kPasses = 8;
+  static constexpr float kStep = 0.5f;
+
+ private:
+  struct Watched {
+    std::array<std::uint32_t, 3> corners{};
+    glm::vec3 restNormal{0.0f};  // unit
+    std::array<std::uint16_t, 4> joints{};
+    std::array<float, 4> weights{};  // summing to 1
+  };
+  bool insideOut(const Watched& t, std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) const;
+  void mark(std::uint32_t vertex, std::span<const glm::vec3> positions);
+
+  std::vector<Watched> watched_;
+  // Each vertex's neighbours over the triangles' edges, and the watched triangles round it
+  // (compressed rows: the entries of vertex v run from start[v] to start[v + 1]).
+  std::vector<std::uint32_t> ringStart_, ring_, aroundStart_, around_;
+  // Scratch for apply: the vertices being smoothed, and their new positions.
+  std::vector<std::uint8_t> marked_;
+  std::vector<std::uint32_t> region_;
+  std::vector<glm::vec3> original_, smoothed_;
+};
+
+}  // namespace avatara::body
