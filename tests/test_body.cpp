@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include <cstring>
+#include <fstream>
 
 #include <random>
 
@@ -379,12 +380,98 @@ class TestBody : public QObject {
       const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
       // No skin turned inside out: none in a gesture, a few in the walk (the armpit), and what
-      // is left where flesh presses flesh (the guard's arms on the chest) or the rig's finger
-      // bones lie off the fingers (the curled fingers of point and finger-wag).
-      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 100 : name == "BVH/01_01.bvh" ? 4 : 0;
+      // is left where flesh presses flesh (the guard's arms on the chest, a curled finger on
+      // the palm, where the rig's finger bones lie off the mesh's fingers).
+      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 25 : name == "BVH/01_01.bvh" ? 4 : 0;
       if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));
+  }
+
+  // A gesture's curled fingers (flex="…", about the axis across the palm) close into the palm
+  // side by side: at point's stroke the index is the one finger out, the others' tips have come
+  // back toward the wrist, and no finger has swung across its neighbour — read across the palm,
+  // the tips keep the order of the knuckles. (Keyed as Euler angles about x, as these clips once
+  // were, the middle finger crossed over the index and 77 skin triangles turned inside out.)
+  void theCurledFingersCloseIntoThePalm() {
+    auto point = body::loadKeyframedClip(test::sourcePath("samples/motions/point.xml"), rig_->skeleton);
+    QVERIFY2(point.ok(), point.ok() ? "" : point.error().message.c_str());
+    const auto& sk = rig_->skeleton;
+    const std::size_t stroke = std::size_t(std::lround(point->phases.at("stroke") / point->clip.frameTime));
+    const auto sample = point->clip.frame(stroke);
+    std::vector<body::JointPose> pose(sample.begin(), sample.end());
+    std::vector<glm::mat4> world(sk.size());
+    body::poseBody(sk, rig_->shoulders, pose, world);
+    const auto at = [&](const std::string& name) { return glm::vec3(world[*sk.find(name)][3]); };
+    const glm::vec3 wrist = at("hand_right");
+    const float index = glm::distance(at("index_end_right"), wrist);
+    const glm::vec3 across = glm::normalize(at("index_01_right") - at("pinky_01_right"));
+    float previous = glm::dot(at("index_end_right") - wrist, across);
+    for (const char* finger : {"middle", "ring", "pinky"}) {
+      const std::string f = finger;
+      const float reach = glm::distance(at(f + "_end_right"), wrist), rest = glm::distance(at(f + "_01_right"), wrist);
+      qInfo("%-6s tip %.1f cm from the wrist (the index %.1f, its own knuckle %.1f)", finger, double(reach * 100), double(index * 100), double(rest * 100));
+      QVERIFY2(reach < index - 0.03f, finger);  // curled back, well short of the pointing index
+      QVERIFY2(reach < rest + 0.01f, finger);   // the tip folded back over its knuckle
+      const float side = glm::dot(at(f + "_end_right") - wrist, across);
+      QVERIFY2(side < previous + 0.004f, finger);  // not across the finger before it
+      previous = side;
+    }
+  }
+
+  // flex closes a hand toward its palm, on either side: with the arms hanging in the standing
+  // pose the palms face the thighs and a little back, so a hand half closed (30° at each
+  // finger joint) brings every fingertip in toward the body's midline and back, by the same on
+  // both sides; a negative flex (the claw of a hand bent back) carries them out and forward.
+  void aHandClosesTowardItsPalm() {
+    QTemporaryDir dir;
+    const fs::path file = fs::path(dir.path().toStdString()) / "fist.xml";
+    {
+      std::ofstream out(file);
+      out << "<gesture-clip version=\"1\" name=\"fist\" function=\"fist\" base=\""
+          << test::sourcePath("samples/motions/poses/standing.xml") << "\">\n  <key time=\"0\"/>\n  <key time=\"1\">";
+      for (const char* side : {"_left", "_right"})
+        for (const char* finger : {"index", "middle", "ring", "pinky"})
+          for (const char* bone : {"_01", "_02", "_03"}) out << "<joint name=\"" << finger << bone << side << "\" flex=\"30\"/>";
+      out << "</key>\n</gesture-clip>\n";
+    }
+    auto fist = body::loadKeyframedClip(file, rig_->skeleton);
+    QVERIFY2(fist.ok(), fist.ok() ? "" : fist.error().message.c_str());
+    const auto& sk = rig_->skeleton;
+    const auto worldAt = [&](std::size_t frame) {
+      const auto sample = fist->clip.frame(frame);
+      std::vector<body::JointPose> pose(sample.begin(), sample.end());
+      std::vector<glm::mat4> world(sk.size());
+      body::poseBody(sk, rig_->shoulders, pose, world);
+      return world;
+    };
+    const auto open = worldAt(0), closed = worldAt(fist->clip.frameCount() - 1);
+    for (const char* side : {"_left", "_right"}) {
+      const float inward = std::string(side) == "_left" ? -1.0f : 1.0f;  // the avatar's left is +x
+      for (const char* finger : {"index", "middle", "ring", "pinky"}) {
+        const std::size_t tip = *sk.find(std::string(finger) + "_end" + side);
+        const float moved = (closed[tip][3].x - open[tip][3].x) * inward;
+        const float back = open[tip][3].z - closed[tip][3].z;  // the avatar faces +z
+        qInfo("%s%s: the tip moves %.1f cm in, %.1f cm back", finger, side, double(moved * 100), double(back * 100));
+        QVERIFY2(moved > 0.015f && back > 0.02f, (std::string(finger) + side).c_str());
+      }
+    }
+  }
+
+  // flex is for the fingers and the thumb; on an arm it is refused, by the element's line.
+  void flexOffTheHandIsRefused() {
+    QTemporaryDir dir;
+    const fs::path file = fs::path(dir.path().toStdString()) / "bad.xml";
+    std::ofstream(file) << "<gesture-clip version=\"1\" name=\"bad\" function=\"point\">\n"
+                           "  <key time=\"0\"/>\n"
+                           "  <key time=\"1\"><joint name=\"forearm_right\" flex=\"40\"/></key>\n"
+                           "</gesture-clip>\n";
+    auto clip = body::loadKeyframedClip(file, rig_->skeleton);
+    QVERIFY(!clip.ok());
+    const std::string message = clip.error().message;
+    QVERIFY2(message.find("bad.xml:3") != std::string::npos && message.find("forearm_right") != std::string::npos &&
+                 message.find("finger") != std::string::npos,
+             message.c_str());
   }
 
   // A crease that linear blending turns inside out is opened, and nothing else moves: with the

@@ -15,23 +15,25 @@ namespace avatara::body {
 namespace {
 
 // Per key: Euler angles (degrees; applied y, then z, then x about the parent's axes, which at
-// rest are the world's: y twists a hanging limb, z swings it sideways, x forward) and a root
-// shift, per joint.
+// rest are the world's: y twists a hanging limb, z swings it sideways, x forward), a finger's
+// flexion toward the palm (degrees, about the axis across the palm) and a root shift, per joint.
 struct Key {
   float time = 0;
   std::vector<glm::vec3> angles;
+  std::vector<float> flex;
   std::vector<glm::vec3> shift;
 };
 
 // Catmull–Rom tangent at key i for non-uniform key times; zero at the ends.
 template <typename Get>
-glm::vec3 tangent(const std::vector<Key>& keys, std::size_t i, Get get) {
-  if (i == 0 || i + 1 >= keys.size()) return glm::vec3(0.0f);
+auto tangent(const std::vector<Key>& keys, std::size_t i, Get get) -> decltype(get(keys[i])) {
+  using Value = decltype(get(keys[i]));
+  if (i == 0 || i + 1 >= keys.size()) return Value(0.0f);
   return (get(keys[i + 1]) - get(keys[i - 1])) / (keys[i + 1].time - keys[i - 1].time);
 }
 
 template <typename Get>
-glm::vec3 hermite(const std::vector<Key>& keys, std::size_t i, float t, Get get) {
+auto hermite(const std::vector<Key>& keys, std::size_t i, float t, Get get) -> decltype(get(keys[i])) {
   const Key &a = keys[i], &b = keys[i + 1];
   const float h = b.time - a.time;
   const float u = (t - a.time) / h, u2 = u * u, u3 = u2 * u;
@@ -45,18 +47,54 @@ glm::quat fromEuler(const glm::vec3& degrees) {
          glm::angleAxis(r.y, glm::vec3(0, 1, 0));
 }
 
-// Joint angles and shifts from <joint> children of `node`, added onto `angles` and `shift`.
-Status readJoints(const XmlFile& xml, const pugi::xml_node& node, const Skeleton& skeleton, std::vector<glm::vec3>& angles,
+// Each joint's flexion axis in its own frame, where it is below a hand (a joint four or more
+// fingers leave): across the palm, perpendicular to the bone and to the vertical in the rest
+// pose. The biped template lays its fingers out that way (biped.xml's `lateral`, toward the
+// thumb), for hands whose palms face in and down; a positive angle about this axis carries the
+// fingertip down off the back of the hand, into the palm, on either side. Elsewhere, zero.
+std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
+  std::vector<glm::mat4> rest(skeleton.size());
+  const std::vector<JointPose> pose = restPose(skeleton);
+  localToModel(skeleton, pose, rest);
+  std::vector<int> children(skeleton.size(), 0), firstChild(skeleton.size(), -1);
+  for (std::size_t j = 0; j < skeleton.size(); ++j) {
+    const int p = skeleton.joints[j].parent;
+    if (p < 0) continue;
+    ++children[std::size_t(p)];
+    if (firstChild[std::size_t(p)] < 0) firstChild[std::size_t(p)] = int(j);
+  }
+  std::vector<glm::vec3> axes(skeleton.size(), glm::vec3(0.0f));
+  for (std::size_t j = 0; j < skeleton.size(); ++j) {
+    bool belowHand = false;
+    for (int a = skeleton.joints[j].parent; a >= 0 && !belowHand; a = skeleton.joints[std::size_t(a)].parent)
+      belowHand = children[std::size_t(a)] >= 4;
+    if (!belowHand || firstChild[j] < 0) continue;
+    const glm::vec3 bone = glm::vec3(rest[std::size_t(firstChild[j])][3]) - glm::vec3(rest[j][3]);
+    const glm::vec3 across = glm::cross(glm::vec3(0, 1, 0), bone);
+    if (glm::length(across) < 1e-3f * glm::length(bone)) continue;  // a vertical finger has no "down"
+    axes[j] = glm::normalize(glm::inverse(glm::mat3(rest[j])) * glm::normalize(across));
+  }
+  return axes;
+}
+
+// Joint angles, flexions and shifts from <joint> children of `node`, added onto theirs.
+Status readJoints(const XmlFile& xml, const pugi::xml_node& node, const Skeleton& skeleton,
+                  const std::vector<glm::vec3>& flexionAxis, std::vector<glm::vec3>& angles, std::vector<float>& flex,
                   std::vector<glm::vec3>& shift) {
   for (pugi::xml_node j : node.children("joint")) {
-    AVATARA_CHECK(xml.allowAttributes(j, {"name", "rotate", "translate"}));
+    AVATARA_CHECK(xml.allowAttributes(j, {"name", "rotate", "flex", "translate"}));
     AVATARA_TRY(jointName, xml.text(j, "name"));
     const auto index = skeleton.find(jointName);
     if (!index) return xml.error(j, "no joint '" + jointName + "' in the skeleton (see samples/skeletons/biped.xml)");
     AVATARA_TRY(rotate, xml.vec3(j, "rotate", glm::vec3(0)));
     AVATARA_TRY(translate, xml.vec3(j, "translate", glm::vec3(0)));
     if (skeleton.joints[*index].parent >= 0 && translate != glm::vec3(0)) return xml.error(j, "only a root joint may be translated");
+    AVATARA_TRY(bend, xml.number(j, "flex", -180.0, 180.0, 0.0f));
+    if (bend != 0.0f && flexionAxis[*index] == glm::vec3(0.0f))
+      return xml.error(j, "flex bends a finger or the thumb toward the palm; '" + jointName +
+                              "' is not a finger joint with a bone below a hand (use rotate)");
     angles[*index] += rotate;
+    flex[*index] += bend;
     shift[*index] += translate;
   }
   return success();
@@ -82,14 +120,16 @@ Result<KeyframedClip> loadKeyframedClip(const std::filesystem::path& file, const
   out.intensity = intensity;
 
   // Keys are written relative to a base pose (the standing pose gestures start and end in).
+  const std::vector<glm::vec3> flexionAxis = flexionAxes(skeleton);
   std::vector<glm::vec3> baseAngles(skeleton.size(), glm::vec3(0)), baseShift(skeleton.size(), glm::vec3(0));
+  std::vector<float> baseFlex(skeleton.size(), 0.0f);
   if (root.attribute("base")) {
     const std::filesystem::path basePath = file.parent_path() / root.attribute("base").value();
     AVATARA_TRY(base, XmlFile::load(basePath));
     if (std::string_view(base.root().name()) != "pose") return base.error(base.root(), "the root element must be <pose>");
     AVATARA_CHECK(base.allowAttributes(base.root(), {"version", "name"}));
     AVATARA_CHECK(base.allowChildren(base.root(), {"joint"}));
-    AVATARA_CHECK(readJoints(base, base.root(), skeleton, baseAngles, baseShift));
+    AVATARA_CHECK(readJoints(base, base.root(), skeleton, flexionAxis, baseAngles, baseFlex, baseShift));
   }
 
   std::vector<Key> keys;
@@ -99,8 +139,8 @@ Result<KeyframedClip> loadKeyframedClip(const std::filesystem::path& file, const
     // Within an hour: the clip is sampled to its last key, frame by frame.
     AVATARA_TRY(time, xml.number(k, "time", 0.0, limits::kMaxPerformanceSeconds));
     if (!keys.empty() && time <= keys.back().time) return xml.error(k, "key times must increase");
-    Key key{time, baseAngles, baseShift};
-    AVATARA_CHECK(readJoints(xml, k, skeleton, key.angles, key.shift));
+    Key key{time, baseAngles, baseFlex, baseShift};
+    AVATARA_CHECK(readJoints(xml, k, skeleton, flexionAxis, key.angles, key.flex, key.shift));
     keys.push_back(std::move(key));
   }
   if (keys.size() < 2) return xml.error(root, "a gesture clip needs at least two <key> poses");
@@ -137,6 +177,10 @@ Result<KeyframedClip> loadKeyframedClip(const std::filesystem::path& file, const
       JointPose& pose = clip.poses[f * skeleton.size() + j];
       pose.translation = skeleton.joints[j].offset + shift;
       pose.rotation = skeleton.joints[j].restRotation * fromEuler(angles);
+      if (flexionAxis[j] != glm::vec3(0.0f)) {
+        const float bend = hermite(keys, segment, t, [j](const Key& k) { return k.flex[j]; });
+        pose.rotation = pose.rotation * glm::angleAxis(glm::radians(bend), flexionAxis[j]);
+      }
     }
   }
   return out;
