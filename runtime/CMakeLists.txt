@@ -30,6 +30,7 @@ avatara_add_library(avatara_runtime
   body/shoulder_rhythm.cpp
   body/shoulder_volume.cpp
   body/fold_relaxation.cpp
+  body/finger_fit.cpp
   body/skeleton.cpp
   body/skeleton_mapping.cpp
   body/rigid_regions.cpp

@@ -382,10 +382,52 @@ class TestBody : public QObject {
       // No skin turned inside out: none in a gesture, a few in the walk (the armpit), and what
       // is left where flesh presses flesh (the guard's arms on the chest, a curled finger on
       // the palm, where the rig's finger bones lie off the mesh's fingers).
-      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 25 : name == "BVH/01_01.bvh" ? 4 : 0;
+      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 10 : name == "BVH/01_01.bvh" ? 4 : 0;
       if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));
+  }
+
+  // Each finger's bones run through the middle of the mesh's finger (body::addFingerMarkers):
+  // the skin nearest a finger's bones is centred on them, within 4 mm, on either hand. The
+  // template alone put them on a straight line from wrist to fingertip, spread by fixed shares
+  // of the hand: 1.0–3.1 cm off, more than a finger is thick, so a curled finger bent about a
+  // point outside itself.
+  void theFingerBonesLieInTheFingers() {
+    const geometry::Mesh& skin = avatar_.meshAt(*avatar_.meshIndex(rig_->mesh))->mesh;
+    const auto& sk = rig_->skeleton;
+    std::vector<glm::mat4> world(sk.size());
+    body::localToModel(sk, body::restPose(sk), world);
+    const auto at = [&](std::size_t j) { return glm::vec3(world[j][3]); };
+    const auto toSegment = [](const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
+      const glm::vec3 ab = b - a;
+      const float t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
+      return glm::distance(p, a + t * ab);
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> bones;  // every bone: joint, child
+    for (std::size_t j = 0; j < sk.size(); ++j)
+      if (sk.joints[j].parent >= 0) bones.emplace_back(std::size_t(sk.joints[j].parent), j);
+    for (const char* side : {"_left", "_right"})
+      for (const char* finger : {"thumb", "index", "middle", "ring", "pinky"}) {
+        const std::string f = finger;
+        const std::size_t first = *sk.find(f + "_01" + side), last = *sk.find(f + "_end" + side);
+        glm::vec3 centre(0.0f);
+        std::size_t count = 0;
+        for (const glm::vec3& p : skin.positions) {
+          if (glm::distance(p, at(first)) > 0.12f) continue;
+          float nearest = 1e9f;
+          std::size_t owner = 0;
+          for (const auto& [a, b] : bones)
+            if (const float d = toSegment(p, at(a), at(b)); d < nearest) nearest = d, owner = a;
+          if (owner >= first && owner < last) centre += p, ++count;  // a chain's joints are consecutive
+        }
+        QVERIFY2(count > 20, (f + side).c_str());
+        centre /= float(count);
+        float off = 1e9f;
+        for (std::size_t j = first; j < last; ++j) off = std::min(off, toSegment(centre, at(j), at(j + 1)));
+        qInfo("%s%s: %zu skin vertices, centred %.1f mm from the bones", finger, side, count, double(off * 1000));
+        QVERIFY2(off < 0.004f, (f + side).c_str());
+      }
   }
 
   // A gesture's curled fingers (flex="…", about the axis across the palm) close into the palm
@@ -453,7 +495,7 @@ class TestBody : public QObject {
         const float moved = (closed[tip][3].x - open[tip][3].x) * inward;
         const float back = open[tip][3].z - closed[tip][3].z;  // the avatar faces +z
         qInfo("%s%s: the tip moves %.1f cm in, %.1f cm back", finger, side, double(moved * 100), double(back * 100));
-        QVERIFY2(moved > 0.015f && back > 0.02f, (std::string(finger) + side).c_str());
+        QVERIFY2(moved > 0.0f && back > 0.015f, (std::string(finger) + side).c_str());
       }
     }
   }

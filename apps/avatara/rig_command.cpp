@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "apps/avatara/command_line.h"
+#include "runtime/body/biped.h"
 #include "runtime/body/marker_fit.h"
 #include "runtime/body/rig.h"
 #include "runtime/core/json_writer.h"
@@ -24,7 +25,8 @@ const CommandHelp kHelp = {
     "avatara rig --avatar FILE [--refit] [--out FILE.xml] [--json]",
     "Fits the biped template to the avatar's body: estimates the markers (ankles, knees, hips,\n"
     "pelvis, chest, neck, head, shoulders, elbows, wrists, toes) from the mesh where the\n"
-    "description has none, computes Physique envelope weights, and writes the markers into the\n"
+    "description has none, places each finger joint on the mesh's finger (a marker named after\n"
+    "the joint), computes Physique envelope weights, and writes the markers into the\n"
     "description's <skeleton> so an animator can move them."};
 
 }  // namespace
@@ -40,9 +42,17 @@ int runRig(const std::vector<std::string>& args) {
   if (!rig) return fail("rig", file + ": no part has a <skeleton>");
   body::Markers markers = rig->markers;
   if (flags.has("refit")) {
-    auto fitted = body::fitMarkers(avatar->findMesh(rig->mesh)->mesh);
+    const geometry::Mesh& mesh = avatar->findMesh(rig->mesh)->mesh;
+    auto fitted = body::fitMarkers(mesh);
     if (!fitted) return fail("rig", fitted.error().message);
     markers = *fitted;
+    // The finger joints onto the mesh's fingers again, from the new wrists and fingertips.
+    for (const model::Part& part : avatar->parts) {
+      if (!part.motion.rig) continue;
+      auto biped = body::loadBipedTemplate(part.motion.bipedTemplate);
+      if (!biped) return fail("rig", biped.error().message);
+      if (auto added = body::addFingerMarkers(*biped, mesh, markers); !added) return fail("rig", added.error().message);
+    }
   }
   // With --out the description is copied first (its own files with it, references to shared
   // ones kept), so a tracked sample stays as it is.

@@ -58,7 +58,9 @@ Result<Skeleton> fitSkeleton(const BipedTemplate& biped, const Markers& markers)
   std::vector<glm::vec3> world;
   for (const BipedJoint& j : biped.joints) {
     glm::vec3 p(0.0f);
-    if (!j.at.empty()) {
+    if (auto own = markers.find(j.name); own != markers.end()) {
+      p = own->second;  // a marker named after the joint places it (a finger fitted to the mesh)
+    } else if (!j.at.empty()) {
       AVATARA_TRY(at, marker(j.at, j.line));
       p = at;
     } else {

@@ -32,8 +32,9 @@ struct BipedTemplate {
 
 Result<BipedTemplate> loadBipedTemplate(const std::filesystem::path& file);
 
-// The template's joints at the avatar's markers. A marker the template needs and the avatar
-// lacks is an error naming the template's line.
+// The template's joints at the avatar's markers; a marker named after a joint places that
+// joint there instead (the finger joints addFingerMarkers fits to the mesh). A marker the
+// template needs and the avatar lacks is an error naming the template's line.
 Result<Skeleton> fitSkeleton(const BipedTemplate& biped, const Markers& markers);
 
 }  // namespace avatara::body

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "runtime/body/biped.h"
+#include "runtime/body/finger_fit.h"
 #include "runtime/body/rigid_regions.h"
 #include "runtime/body/weight_smoothing.h"
 
@@ -16,6 +17,34 @@ std::vector<glm::mat4> inverseBindMatrices(const Skeleton& skeleton) {
   return bind;
 }
 
+Result<std::size_t> addFingerMarkers(const BipedTemplate& biped, const geometry::Mesh& mesh, Markers& markers) {
+  AVATARA_TRY(skeleton, fitSkeleton(biped, markers));
+  const std::size_t n = skeleton.size();
+  std::vector<int> children(n, 0);
+  for (const Joint& j : skeleton.joints)
+    if (j.parent >= 0) ++children[std::size_t(j.parent)];
+  std::size_t added = 0;
+  for (std::size_t hand = 0; hand < n; ++hand) {
+    if (children[hand] < 4) continue;
+    // The hand's fingers: every joint below it (parents come first, so one pass finds them).
+    std::vector<char> below(n, 0);
+    std::vector<std::size_t> fingers;
+    for (std::size_t j = hand + 1; j < n; ++j) {
+      const int p = skeleton.joints[j].parent;
+      if (p >= 0 && (std::size_t(p) == hand || below[std::size_t(p)])) below[j] = 1, fingers.push_back(j);
+    }
+    const bool placed = std::all_of(fingers.begin(), fingers.end(), [&](std::size_t j) { return markers.count(skeleton.joints[j].name) > 0; });
+    if (fingers.empty() || placed || fitFingersToMesh(skeleton, hand, mesh.positions) == 0) continue;
+    std::vector<glm::mat4> world(n);
+    localToModel(skeleton, restPose(skeleton), world);
+    for (std::size_t j : fingers) {
+      markers[skeleton.joints[j].name] = glm::vec3(world[j][3]);
+      ++added;
+    }
+  }
+  return added;
+}
+
 Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, const geometry::Mesh& mesh,
                      const Markers* markers) {
   Rig rig;
@@ -26,6 +55,7 @@ Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, cons
     AVATARA_TRY(fitted, fitMarkers(mesh));
     rig.markers = std::move(fitted);
   }
+  AVATARA_CHECK(addFingerMarkers(biped, mesh, rig.markers));
   AVATARA_TRY(skeleton, fitSkeleton(biped, rig.markers));
   rig.skeleton = std::move(skeleton);
   rig.shoulders = ShoulderRhythm(rig.skeleton);

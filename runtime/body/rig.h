@@ -55,8 +55,16 @@ std::vector<glm::mat4> inverseBindMatrices(const Skeleton& skeleton);
 
 struct BipedTemplate;
 
+// For every hand (a joint four or more fingers leave) whose finger joints have no markers of
+// their own: the template fitted to `markers`, its fingers moved onto the mesh's
+// (body/finger_fit.h), and each finger joint's place added as a marker named after the joint,
+// so `avatara rig` writes it with the others and an animator can move it. Returns how many
+// markers it added.
+Result<std::size_t> addFingerMarkers(const BipedTemplate& biped, const geometry::Mesh& mesh, Markers& markers);
+
 // Fits the template to the markers (or, without markers, to markers estimated from the mesh's
-// geometry), then computes envelopes, weights and inverse bind matrices for `mesh`.
+// geometry; either way with addFingerMarkers), then computes envelopes, weights and inverse bind
+// matrices for `mesh`.
 Result<Rig> buildRig(const BipedTemplate& biped, const std::string& meshId, const geometry::Mesh& mesh,
                      const Markers* markers = nullptr);
 

@@ -9,10 +9,13 @@
     <joint name="forearm_right" rotate="-110 0 -6"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
@@ -22,10 +25,13 @@
     <joint name="hand_right" rotate="0 0 -18"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
@@ -35,10 +41,13 @@
     <joint name="hand_right" rotate="0 0 18"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
@@ -48,10 +57,13 @@
     <joint name="hand_right" rotate="0 0 -18"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
@@ -60,10 +72,13 @@
     <joint name="forearm_right" rotate="-106 0 -6"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>

@@ -9,10 +9,13 @@
     <joint name="forearm_right" rotate="-30 -20 0"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
@@ -21,10 +24,13 @@
     <joint name="forearm_right" rotate="-12 -20 0"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
@@ -33,10 +39,13 @@
     <joint name="forearm_right" rotate="-14 -20 0"/>
     <joint name="middle_01_right" flex="70"/>
     <joint name="middle_02_right" flex="80"/>
+    <joint name="middle_03_right" flex="50"/>
     <joint name="ring_01_right" flex="75"/>
     <joint name="ring_02_right" flex="80"/>
+    <joint name="ring_03_right" flex="50"/>
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
+    <joint name="pinky_03_right" flex="50"/>
     <joint name="thumb_02_right" flex="45"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>

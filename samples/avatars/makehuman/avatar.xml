@@ -61,12 +61,52 @@
       <marker name="head_top" position="0.0000 1.6599 0.0341"/>
       <marker name="hip_left" position="0.0842 0.8468 0.0369"/>
       <marker name="hip_right" position="-0.0842 0.8468 0.0369"/>
+      <marker name="index_01_left" position="0.4806 0.9666 0.2778"/>
+      <marker name="index_01_right" position="-0.4806 0.9666 0.2778"/>
+      <marker name="index_02_left" position="0.4957 0.9327 0.2921"/>
+      <marker name="index_02_right" position="-0.4957 0.9327 0.2921"/>
+      <marker name="index_03_left" position="0.5048 0.9123 0.3006"/>
+      <marker name="index_03_right" position="-0.5048 0.9123 0.3006"/>
+      <marker name="index_end_left" position="0.5108 0.8987 0.3063"/>
+      <marker name="index_end_right" position="-0.5108 0.8987 0.3063"/>
       <marker name="knee_left" position="0.1473 0.4747 0.0283"/>
       <marker name="knee_right" position="-0.1473 0.4747 0.0283"/>
+      <marker name="middle_01_left" position="0.4942 0.9593 0.2545"/>
+      <marker name="middle_01_right" position="-0.4942 0.9593 0.2545"/>
+      <marker name="middle_02_left" position="0.5089 0.9244 0.2662"/>
+      <marker name="middle_02_right" position="-0.5089 0.9244 0.2662"/>
+      <marker name="middle_03_left" position="0.5177 0.9035 0.2733"/>
+      <marker name="middle_03_right" position="-0.5177 0.9035 0.2733"/>
+      <marker name="middle_end_left" position="0.5235 0.8895 0.2780"/>
+      <marker name="middle_end_right" position="-0.5235 0.8895 0.2780"/>
       <marker name="neck" position="0.0000 1.4064 0.0208"/>
       <marker name="pelvis" position="0.0000 0.8634 0.0169"/>
+      <marker name="pinky_01_left" position="0.4998 0.9529 0.2157"/>
+      <marker name="pinky_01_right" position="-0.4998 0.9529 0.2157"/>
+      <marker name="pinky_02_left" position="0.5086 0.9253 0.2286"/>
+      <marker name="pinky_02_right" position="-0.5086 0.9253 0.2286"/>
+      <marker name="pinky_03_left" position="0.5139 0.9087 0.2362"/>
+      <marker name="pinky_03_right" position="-0.5139 0.9087 0.2362"/>
+      <marker name="pinky_end_left" position="0.5174 0.8977 0.2414"/>
+      <marker name="pinky_end_right" position="-0.5174 0.8977 0.2414"/>
+      <marker name="ring_01_left" position="0.5006 0.9561 0.2362"/>
+      <marker name="ring_01_right" position="-0.5006 0.9561 0.2362"/>
+      <marker name="ring_02_left" position="0.5084 0.9295 0.2430"/>
+      <marker name="ring_02_right" position="-0.5084 0.9295 0.2430"/>
+      <marker name="ring_03_left" position="0.5130 0.9135 0.2471"/>
+      <marker name="ring_03_right" position="-0.5130 0.9135 0.2471"/>
+      <marker name="ring_end_left" position="0.5161 0.9029 0.2498"/>
+      <marker name="ring_end_right" position="-0.5161 0.9029 0.2498"/>
       <marker name="shoulder_left" position="0.1908 1.3258 0.0208"/>
       <marker name="shoulder_right" position="-0.1908 1.3258 0.0208"/>
+      <marker name="thumb_01_left" position="0.4114 0.9846 0.2801"/>
+      <marker name="thumb_01_right" position="-0.4114 0.9846 0.2801"/>
+      <marker name="thumb_02_left" position="0.4506 0.9589 0.3013"/>
+      <marker name="thumb_02_right" position="-0.4506 0.9589 0.3013"/>
+      <marker name="thumb_03_left" position="0.4741 0.9435 0.3139"/>
+      <marker name="thumb_03_right" position="-0.4741 0.9435 0.3139"/>
+      <marker name="thumb_end_left" position="0.4898 0.9333 0.3224"/>
+      <marker name="thumb_end_right" position="-0.4898 0.9333 0.3224"/>
       <marker name="toe_left" position="0.1665 0.0178 0.1574"/>
       <marker name="toe_right" position="-0.1665 0.0178 0.1574"/>
       <marker name="toe_tip_left" position="0.1581 0.0148 0.2054"/>
