@@ -83,6 +83,7 @@ void BM_FoldRelaxation(benchmark::State& state) {
   model::AvatarFrame frame = model::restFrame(avatar);
   evaluator.evaluate(nullptr, joints, frame);
   const std::vector<glm::vec3> skinned = frame.meshes[*avatar.meshIndex(rig->mesh)].positions;
+  const std::vector<glm::vec3> normals = frame.meshes[*avatar.meshIndex(rig->mesh)].normals;  // screening, as the evaluator does
   std::vector<glm::vec3> positions = skinned;
   const std::size_t before = folds.inverted(skinning, skinned);
   std::size_t after = 0;
@@ -90,7 +91,7 @@ void BM_FoldRelaxation(benchmark::State& state) {
     state.PauseTiming();
     std::copy(skinned.begin(), skinned.end(), positions.begin());
     state.ResumeTiming();
-    after = folds.apply(skinning, positions);
+    after = folds.apply(skinning, positions, normals);
     benchmark::DoNotOptimize(positions.data());
   }
   state.counters["watched"] = double(folds.watched());

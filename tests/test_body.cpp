@@ -538,7 +538,11 @@ class TestBody : public QObject {
       const std::vector<glm::vec3> skinned = frame.meshes[skinMesh].positions;
       std::vector<glm::vec3> opened = skinned;
       const std::size_t before = folds.inverted(skinning, skinned);
+      // Screened by the skinned normals, as the evaluator runs it, the same vertices open the same way.
+      std::vector<glm::vec3> screened = skinned;
+      QCOMPARE(folds.apply(skinning, screened, frame.meshes[skinMesh].normals), std::size_t(0));
       QCOMPARE(folds.apply(skinning, opened), std::size_t(0));
+      QVERIFY(screened == opened);
       QCOMPARE(folds.inverted(skinning, opened), std::size_t(0));
       std::vector<char> moved(skinned.size(), 0);
       for (std::uint32_t v : folds.moved()) moved[v] = 1;

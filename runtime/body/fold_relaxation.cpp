@@ -63,6 +63,39 @@ FoldRelaxation::FoldRelaxation(std::span<const glm::vec3> rest, std::span<const 
     for (std::uint32_t corner : t) around.emplace_back(corner, std::uint32_t(watched_.size()));
     watched_.push_back(w);
   }
+  // Triangles carried by the same bones side by side, so a frame can pass over every triangle
+  // of bones that have not turned against one another. (Sorted before `around` is compressed,
+  // which names them by index.)
+  std::vector<std::uint32_t> order(watched_.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto bones = [](const Watched& w) {
+    std::array<std::uint16_t, 4> key{};
+    key.fill(std::uint16_t(0xffff));
+    for (std::size_t k = 0; k < 4; ++k)
+      if (w.weights[k] > 0.0f) key[k] = w.joints[k];
+    std::sort(key.begin(), key.end());
+    return key;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return bones(watched_[a]) < bones(watched_[b]); });
+  std::vector<std::uint32_t> position(order.size());
+  std::vector<Watched> sorted;
+  sorted.reserve(order.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) position[order[i]] = i, sorted.push_back(watched_[order[i]]);
+  watched_ = std::move(sorted);
+  for (auto& [vertex, triangle] : around) triangle = position[triangle];
+  corners_.clear();
+  for (std::size_t i = 0; i < watched_.size(); ++i) {
+    corners_.push_back(watched_[i].corners);
+    const auto key = bones(watched_[i]);
+    if (groups_.empty() || bones(watched_[groups_.back().begin]) != key) {
+      Group g;
+      g.begin = std::uint32_t(i);
+      for (std::uint16_t j : key)
+        if (j != 0xffff) g.joints[g.count++] = j;
+      groups_.push_back(g);
+    }
+    groups_.back().end = std::uint32_t(i + 1);
+  }
   compress(n, edges, ringStart_, ring_);
   compress(n, around, aroundStart_, around_);
   marked_.assign(n, 0);
@@ -78,6 +111,18 @@ bool FoldRelaxation::insideOut(const Watched& t, std::span<const glm::mat4> skin
   return glm::dot(glm::cross(positions[t.corners[1]] - a, positions[t.corners[2]] - a), expected) < 0.0f;
 }
 
+bool FoldRelaxation::still(const Group& g, std::span<const glm::mat4> skinning) {
+  // cos θ of the turn between two bones' rotations: (tr(Rₐᵀ R_b) − 1) / 2.
+  for (int a = 0; a < g.count; ++a)
+    for (int b = a + 1; b < g.count; ++b) {
+      const glm::mat4 &ra = skinning[g.joints[std::size_t(a)]], &rb = skinning[g.joints[std::size_t(b)]];
+      const float trace = glm::dot(glm::vec3(ra[0]), glm::vec3(rb[0])) + glm::dot(glm::vec3(ra[1]), glm::vec3(rb[1])) +
+                          glm::dot(glm::vec3(ra[2]), glm::vec3(rb[2]));
+      if (0.5f * (trace - 1.0f) < kStillCos) return false;
+    }
+  return true;
+}
+
 std::size_t FoldRelaxation::inverted(std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) const {
   std::size_t count = 0;
   for (const Watched& t : watched_) count += insideOut(t, skinning, positions);
@@ -91,12 +136,30 @@ void FoldRelaxation::mark(std::uint32_t vertex, std::span<const glm::vec3> posit
   original_.push_back(positions[vertex]);
 }
 
-std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions) {
+std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions,
+                                  std::span<const glm::vec3> normals) {
   if (positions.size() + 1 != ringStart_.size()) return 0;
   region_.clear(), original_.clear();
-  for (const Watched& t : watched_)
+  const bool screen = normals.size() == positions.size();
+  for (const Group& g : groups_) {
+    if (screen && still(g, skinning)) continue;
+    for (std::size_t i = g.begin; i < g.end; ++i) {
+    if (screen) {
+      // Surely the right way out: within 60° of its corners' skinned normals (cos² 60° = ¼).
+      // From the corners alone (12 bytes a triangle, not the 48 of its bones), since this
+      // sweep is over every watched triangle every frame.
+      const auto& [i0, i1, i2] = corners_[i];
+      const glm::vec3& a = positions[i0];
+      const glm::vec3 face = glm::cross(positions[i1] - a, positions[i2] - a);
+      const glm::vec3 corners = normals[i0] + normals[i1] + normals[i2];
+      const float d = glm::dot(face, corners);
+      if (d > 0.0f && d * d > 0.25f * glm::dot(face, face) * glm::dot(corners, corners)) continue;
+    }
+    const Watched& t = watched_[i];
     if (insideOut(t, skinning, positions))
       for (std::uint32_t corner : t.corners) mark(corner, positions);
+    }
+  }
   if (region_.empty()) return 0;
 
   // The crease and the ring round it, so the smoothing blends into the skin beside it.

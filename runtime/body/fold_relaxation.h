@@ -35,7 +35,14 @@ class FoldRelaxation {
   // `skinning`: the skinning matrices (joint · inverse bind); `positions`: the skinned mesh, in
   // place. Returns how many watched triangles are still inside out (0 unless a crease is
   // deeper than kPasses can open). Allocates nothing once it has run on a pose as creased.
-  std::size_t apply(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
+  // With the skinned vertex normals (`normals`, as the skinning left them) it screens first:
+  // the triangles of bones turned less than 15° against one another are passed (a blend that
+  // folds a triangle over needs the bones it blends to turn far apart: about as far, in
+  // radians, as the blend is wide against the bone's distance, a radian on this skin), and so
+  // is a triangle facing within 60° of its corners' normals, before the full test, which blends
+  // its bones' rotations.
+  std::size_t apply(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions,
+                    std::span<const glm::vec3> normals = {});
 
   // After apply: the vertices it moved, and where each was skinned (the same order), so that
   // what is made from the skin (a garment's shell) can follow it.
@@ -58,10 +65,21 @@ class FoldRelaxation {
     std::array<std::uint16_t, 4> joints{};
     std::array<float, 4> weights{};  // summing to 1
   };
+  // The watched triangles of one set of bones, watched_[begin, end).
+  struct Group {
+    std::uint32_t begin = 0, end = 0;
+    std::array<std::uint16_t, 4> joints{};
+    int count = 0;
+  };
+  static constexpr float kStillCos = 0.96592583f;  // cos 15°
+  // Whether no two of the group's bones have turned more than 15° against each other.
+  static bool still(const Group& g, std::span<const glm::mat4> skinning);
   bool insideOut(const Watched& t, std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) const;
   void mark(std::uint32_t vertex, std::span<const glm::vec3> positions);
 
   std::vector<Watched> watched_;
+  std::vector<geometry::Triangle> corners_;  // watched_[i].corners, packed for the screening sweep
+  std::vector<Group> groups_;
   // Each vertex's neighbours over the triangles' edges, and the watched triangles round it
   // (compressed rows: the entries of vertex v run from start[v] to start[v + 1]).
   std::vector<std::uint32_t> ringStart_, ring_, aroundStart_, around_;

@@ -119,7 +119,7 @@ void AvatarEvaluator::evaluate(const face::FacePose* facePose, std::span<const g
     // Then the creases skinning still turns inside out (the chin on a bowed head), and the
     // garments with the skin they were made from.
     const auto& skin = frame.meshes[skinMesh_].positions;
-    folds_.apply(skinMatrices_, frame.meshes[skinMesh_].positions);
+    folds_.apply(skinMatrices_, frame.meshes[skinMesh_].positions, frame.meshes[skinMesh_].normals);
     const auto moved = folds_.moved();
     const auto skinnedAt = folds_.skinnedAt();
     for (std::size_t i = 0; i < shellMeshes_.size(); ++i) {
