@@ -29,6 +29,7 @@ avatara_add_library(avatara_runtime
   body/rig.cpp
   body/shoulder_rhythm.cpp
   body/shoulder_volume.cpp
+  body/carried_triangle.cpp
   body/fold_relaxation.cpp
   body/finger_fit.cpp
   body/skeleton.cpp

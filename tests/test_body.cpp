@@ -18,6 +18,7 @@
 #include "runtime/body/shoulder_rhythm.h"
 #include "runtime/body/shoulder_volume.h"
 #include "runtime/core/angles.h"
+#include "runtime/geometry/segment.h"
 #include "runtime/body/skinning.h"
 #include "runtime/model/avatar_frame.h"
 #include "runtime/body/keyframe_clip.h"
@@ -399,11 +400,7 @@ class TestBody : public QObject {
     std::vector<glm::mat4> world(sk.size());
     body::localToModel(sk, body::restPose(sk), world);
     const auto at = [&](std::size_t j) { return glm::vec3(world[j][3]); };
-    const auto toSegment = [](const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
-      const glm::vec3 ab = b - a;
-      const float t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
-      return glm::distance(p, a + t * ab);
-    };
+    const auto toSegment = geometry::distanceToSegment;
     std::vector<std::pair<std::size_t, std::size_t>> bones;  // every bone: joint, child
     for (std::size_t j = 0; j < sk.size(); ++j)
       if (sk.joints[j].parent >= 0) bones.emplace_back(std::size_t(sk.joints[j].parent), j);

@@ -9,6 +9,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/geometry/segment.h"
+
 namespace avatara::body {
 
 namespace {
@@ -46,12 +48,7 @@ std::vector<std::vector<int>> skeletalHops(const Skeleton& skeleton) {
 
 }  // namespace
 
-float Envelope::distance(const glm::vec3& p) const {
-  const glm::vec3 axis = end - start;
-  const float length2 = glm::dot(axis, axis);
-  const float t = length2 > 0.0f ? std::clamp(glm::dot(p - start, axis) / length2, 0.0f, 1.0f) : 0.0f;
-  return glm::length(p - (start + t * axis));
-}
+float Envelope::distance(const glm::vec3& p) const { return geometry::distanceToSegment(p, start, end); }
 
 float Envelope::weight(const glm::vec3& p) const {
   const float d = distance(p);

@@ -7,19 +7,14 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/geometry/segment.h"
+
 namespace avatara::body {
 
 namespace {
 
 constexpr int kRounds = 3;
 constexpr std::size_t kLeastSkin = 20;  // vertices a finger needs to be fitted
-
-float distanceToSegment(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
-  const glm::vec3 ab = b - a;
-  const float length2 = glm::dot(ab, ab);
-  const float t = length2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
-  return glm::distance(p, a + t * ab);
-}
 
 // The direction along which points spread most (power iteration on their covariance),
 // oriented along `hint`.
@@ -90,7 +85,7 @@ int fitFingersToMesh(Skeleton& skeleton, std::size_t hand, std::span<const glm::
       const Bone* best = nullptr;
       float nearest = std::numeric_limits<float>::max();
       for (const Bone& b : bones) {
-        const float d = distanceToSegment(p, world[b.from], world[b.to]);
+        const float d = geometry::distanceToSegment(p, world[b.from], world[b.to]);
         if (d < nearest) nearest = d, best = &b;
       }
       if (best && best->finger >= 0) skin[std::size_t(best->finger)].push_back(p);

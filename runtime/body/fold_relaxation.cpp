@@ -3,16 +3,13 @@
 #include <algorithm>
 
 #include <glm/geometric.hpp>
-#include <glm/mat3x3.hpp>
 
-#include "runtime/body/skin_weights.h"
+#include "runtime/body/carried_triangle.h"
 
 namespace avatara::body {
 
 namespace {
 
-// A triangle under a tenth of a square millimetre has no normal worth comparing.
-constexpr float kLeastDoubleArea = 2e-7f;
 // Corners carried this much by joints other than the triangle's first are blended.
 constexpr float kBlended = 0.01f;
 
@@ -40,34 +37,11 @@ FoldRelaxation::FoldRelaxation(std::span<const glm::vec3> rest, std::span<const 
       const std::uint32_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
       edges.emplace_back(a, b), edges.emplace_back(b, a);
     }
-    const glm::vec3 normal = glm::cross(rest[t[1]] - rest[t[0]], rest[t[2]] - rest[t[0]]);
-    if (glm::length(normal) < kLeastDoubleArea) continue;
-    // The bones that carry the triangle: its corners' weights summed, the four largest.
-    std::vector<Influence> sum;
-    for (std::uint32_t corner : t)
-      for (const Influence& in : weights.of(corner)) {
-        auto it = std::find_if(sum.begin(), sum.end(), [&](const Influence& s) { return s.joint == in.joint; });
-        if (it == sum.end()) sum.push_back(in);
-        else it->weight += in.weight;
-      }
-    std::sort(sum.begin(), sum.end(), [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
-    float total = 0.0f;
-    for (const Influence& in : sum) total += in.weight;
-    if (sum.empty() || total <= 0.0f || sum.front().weight >= (1.0f - kBlended) * total) continue;  // one bone: turns rigidly
-    Watched w;
-    w.corners = t;
-    w.restNormal = glm::normalize(normal);
-    float kept = 0.0f;
-    for (std::size_t k = 0; k < sum.size() && k < 4; ++k) w.joints[k] = sum[k].joint, w.weights[k] = sum[k].weight, kept += sum[k].weight;
-    for (float& x : w.weights) x /= kept;
-    for (std::uint32_t corner : t) around.emplace_back(corner, std::uint32_t(watched_.size()));
-    watched_.push_back(w);
+    const auto carried = carryTriangle(weights, rest, t);
+    if (carried && carried->strongest < 1.0f - kBlended) watched_.push_back(*carried);  // else one bone: turns rigidly
   }
   // Triangles carried by the same bones side by side, so a frame can pass over every triangle
-  // of bones that have not turned against one another. (Sorted before `around` is compressed,
-  // which names them by index.)
-  std::vector<std::uint32_t> order(watched_.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  // of bones that have not turned against one another.
   const auto bones = [](const Watched& w) {
     std::array<std::uint16_t, 4> key{};
     key.fill(std::uint16_t(0xffff));
@@ -76,23 +50,19 @@ FoldRelaxation::FoldRelaxation(std::span<const glm::vec3> rest, std::span<const 
     std::sort(key.begin(), key.end());
     return key;
   };
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return bones(watched_[a]) < bones(watched_[b]); });
-  std::vector<std::uint32_t> position(order.size());
-  std::vector<Watched> sorted;
-  sorted.reserve(order.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) position[order[i]] = i, sorted.push_back(watched_[order[i]]);
-  watched_ = std::move(sorted);
-  for (auto& [vertex, triangle] : around) triangle = position[triangle];
-  corners_.clear();
+  std::stable_sort(watched_.begin(), watched_.end(), [&](const Watched& a, const Watched& b) { return bones(a) < bones(b); });
+  std::array<std::uint16_t, 4> previous{};
   for (std::size_t i = 0; i < watched_.size(); ++i) {
     corners_.push_back(watched_[i].corners);
+    for (std::uint32_t corner : watched_[i].corners) around.emplace_back(corner, std::uint32_t(i));
     const auto key = bones(watched_[i]);
-    if (groups_.empty() || bones(watched_[groups_.back().begin]) != key) {
+    if (groups_.empty() || key != previous) {
       Group g;
       g.begin = std::uint32_t(i);
       for (std::uint16_t j : key)
-        if (j != 0xffff) g.joints[g.count++] = j;
+        if (j != 0xffff) g.joints[std::size_t(g.count++)] = j;
       groups_.push_back(g);
+      previous = key;
     }
     groups_.back().end = std::uint32_t(i + 1);
   }
@@ -101,14 +71,6 @@ FoldRelaxation::FoldRelaxation(std::span<const glm::vec3> rest, std::span<const 
   marked_.assign(n, 0);
   // The scratch at its largest, so that no frame allocates.
   region_.reserve(n), original_.reserve(n), smoothed_.reserve(n);
-}
-
-bool FoldRelaxation::insideOut(const Watched& t, std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) const {
-  glm::vec3 expected(0.0f);
-  for (std::size_t k = 0; k < 4; ++k)
-    if (t.weights[k] > 0.0f) expected += t.weights[k] * (glm::mat3(skinning[t.joints[k]]) * t.restNormal);
-  const glm::vec3& a = positions[t.corners[0]];
-  return glm::dot(glm::cross(positions[t.corners[1]] - a, positions[t.corners[2]] - a), expected) < 0.0f;
 }
 
 bool FoldRelaxation::still(const Group& g, std::span<const glm::mat4> skinning) {
@@ -144,20 +106,19 @@ std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span
   for (const Group& g : groups_) {
     if (screen && still(g, skinning)) continue;
     for (std::size_t i = g.begin; i < g.end; ++i) {
-    if (screen) {
-      // Surely the right way out: within 60° of its corners' skinned normals (cos² 60° = ¼).
-      // From the corners alone (12 bytes a triangle, not the 48 of its bones), since this
-      // sweep is over every watched triangle every frame.
-      const auto& [i0, i1, i2] = corners_[i];
-      const glm::vec3& a = positions[i0];
-      const glm::vec3 face = glm::cross(positions[i1] - a, positions[i2] - a);
-      const glm::vec3 corners = normals[i0] + normals[i1] + normals[i2];
-      const float d = glm::dot(face, corners);
-      if (d > 0.0f && d * d > 0.25f * glm::dot(face, face) * glm::dot(corners, corners)) continue;
-    }
-    const Watched& t = watched_[i];
-    if (insideOut(t, skinning, positions))
-      for (std::uint32_t corner : t.corners) mark(corner, positions);
+      if (screen) {
+        // Surely the right way out: within 60° of its corners' skinned normals (cos² 60° = ¼).
+        // From the corners alone (12 bytes a triangle, not the 48 of its bones), since this
+        // sweep is over every watched triangle every frame.
+        const auto& [i0, i1, i2] = corners_[i];
+        const glm::vec3& a = positions[i0];
+        const glm::vec3 face = glm::cross(positions[i1] - a, positions[i2] - a);
+        const glm::vec3 corners = normals[i0] + normals[i1] + normals[i2];
+        const float d = glm::dot(face, corners);
+        if (d > 0.0f && d * d > 0.25f * glm::dot(face, face) * glm::dot(corners, corners)) continue;
+      }
+      if (insideOut(watched_[i], skinning, positions))
+        for (std::uint32_t corner : watched_[i].corners) mark(corner, positions);
     }
   }
   if (region_.empty()) return 0;
@@ -167,7 +128,7 @@ std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span
   for (std::size_t i = 0; i < core; ++i)
     for (std::uint32_t r = ringStart_[region_[i]]; r < ringStart_[region_[i] + 1]; ++r) mark(ring_[r], positions);
 
-  std::size_t still = 0;
+  std::size_t left = 0;
   for (int pass = 0; pass < kPasses; ++pass) {
     smoothed_.resize(region_.size());
     for (std::size_t i = 0; i < region_.size(); ++i) {
@@ -180,7 +141,7 @@ std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span
     for (std::size_t i = 0; i < region_.size(); ++i) positions[region_[i]] = smoothed_[i];
     // Still inside out? Each watched triangle round the region is tested once, at its first
     // corner in the region; the corners of one still inverted join it for the next pass.
-    still = 0;
+    left = 0;
     const std::size_t tested = region_.size();
     for (std::size_t i = 0; i < tested; ++i) {
       const std::uint32_t v = region_[i];
@@ -188,14 +149,14 @@ std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span
         const Watched& t = watched_[around_[a]];
         const bool first = std::none_of(t.corners.begin(), t.corners.end(), [&](std::uint32_t c) { return c < v && marked_[c]; });
         if (!first || !insideOut(t, skinning, positions)) continue;
-        ++still;
+        ++left;
         for (std::uint32_t corner : t.corners) mark(corner, positions);
       }
     }
-    if (still == 0) break;
+    if (left == 0) break;
   }
   for (std::uint32_t v : region_) marked_[v] = 0;
-  return still;
+  return left;
 }
 
 }  // namespace avatara::body

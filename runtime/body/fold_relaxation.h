@@ -20,6 +20,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "runtime/body/carried_triangle.h"
 #include "runtime/geometry/mesh.h"
 
 namespace avatara::body {
@@ -59,12 +60,7 @@ class FoldRelaxation {
   static constexpr float kStep = 0.5f;
 
  private:
-  struct Watched {
-    std::array<std::uint32_t, 3> corners{};
-    glm::vec3 restNormal{0.0f};  // unit
-    std::array<std::uint16_t, 4> joints{};
-    std::array<float, 4> weights{};  // summing to 1
-  };
+  using Watched = CarriedTriangle;
   // The watched triangles of one set of bones, watched_[begin, end).
   struct Group {
     std::uint32_t begin = 0, end = 0;
@@ -74,7 +70,6 @@ class FoldRelaxation {
   static constexpr float kStillCos = 0.96592583f;  // cos 15°
   // Whether no two of the group's bones have turned more than 15° against each other.
   static bool still(const Group& g, std::span<const glm::mat4> skinning);
-  bool insideOut(const Watched& t, std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) const;
   void mark(std::uint32_t vertex, std::span<const glm::vec3> positions);
 
   std::vector<Watched> watched_;

@@ -56,18 +56,16 @@ std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
   std::vector<glm::mat4> rest(skeleton.size());
   const std::vector<JointPose> pose = restPose(skeleton);
   localToModel(skeleton, pose, rest);
-  std::vector<int> children(skeleton.size(), 0), firstChild(skeleton.size(), -1);
+  std::vector<int> firstChild(skeleton.size(), -1);
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     const int p = skeleton.joints[j].parent;
-    if (p < 0) continue;
-    ++children[std::size_t(p)];
-    if (firstChild[std::size_t(p)] < 0) firstChild[std::size_t(p)] = int(j);
+    if (p >= 0 && firstChild[std::size_t(p)] < 0) firstChild[std::size_t(p)] = int(j);
   }
   std::vector<glm::vec3> axes(skeleton.size(), glm::vec3(0.0f));
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     bool belowHand = false;
     for (int a = skeleton.joints[j].parent; a >= 0 && !belowHand; a = skeleton.joints[std::size_t(a)].parent)
-      belowHand = children[std::size_t(a)] >= 4;
+      belowHand = isHand(skeleton, std::size_t(a));
     if (!belowHand || firstChild[j] < 0) continue;
     const glm::vec3 bone = glm::vec3(rest[std::size_t(firstChild[j])][3]) - glm::vec3(rest[j][3]);
     const glm::vec3 across = glm::cross(glm::vec3(0, 1, 0), bone);

@@ -20,12 +20,9 @@ std::vector<glm::mat4> inverseBindMatrices(const Skeleton& skeleton) {
 Result<std::size_t> addFingerMarkers(const BipedTemplate& biped, const geometry::Mesh& mesh, Markers& markers) {
   AVATARA_TRY(skeleton, fitSkeleton(biped, markers));
   const std::size_t n = skeleton.size();
-  std::vector<int> children(n, 0);
-  for (const Joint& j : skeleton.joints)
-    if (j.parent >= 0) ++children[std::size_t(j.parent)];
   std::size_t added = 0;
   for (std::size_t hand = 0; hand < n; ++hand) {
-    if (children[hand] < 4) continue;
+    if (!isHand(skeleton, hand)) continue;
     // The hand's fingers: every joint below it (parents come first, so one pass finds them).
     std::vector<char> below(n, 0);
     std::vector<std::size_t> fingers;

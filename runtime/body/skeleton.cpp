@@ -16,6 +16,12 @@ std::vector<JointPose> restPose(const Skeleton& skeleton) {
   return pose;
 }
 
+bool isHand(const Skeleton& skeleton, std::size_t j) {
+  int fingers = 0;
+  for (const Joint& c : skeleton.joints) fingers += c.parent == int(j);
+  return fingers >= 4;
+}
+
 void localToModel(const Skeleton& skeleton, std::span<const JointPose> local, std::span<glm::mat4> model) {
   for (std::size_t i = 0; i < skeleton.size(); ++i) {
     glm::mat4 m = glm::mat4_cast(local[i].rotation);

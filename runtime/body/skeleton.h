@@ -38,6 +38,10 @@ struct JointPose {
 // The rest pose: every joint at its offset with its rest rotation.
 std::vector<JointPose> restPose(const Skeleton& skeleton);
 
+// Whether joint j is a hand: four or more fingers leave it (the biped's hands; no other joint
+// of a humanoid has so many children).
+bool isHand(const Skeleton& skeleton, std::size_t j);
+
 // Forward kinematics: model[i] = model[parent] · T(local[i].translation) · R(local[i].rotation).
 void localToModel(const Skeleton& skeleton, std::span<const JointPose> local, std::span<glm::mat4> model);
 

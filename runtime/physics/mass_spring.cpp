@@ -7,6 +7,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "runtime/geometry/segment.h"
+
 namespace avatara::physics {
 
 MassSpring::MassSpring(std::vector<glm::vec3> rest, std::vector<bool> isStatic, std::vector<Spring> springs, MassSpringParameters parameters)
@@ -200,8 +202,7 @@ bool pushOutOfCapsule(glm::vec3& p, const Capsule& c, float margin) {
   if (p.x < lo.x || p.y < lo.y || p.z < lo.z || p.x > hi.x || p.y > hi.y || p.z > hi.z) return false;
   const glm::vec3 ab = c.b - c.a;
   const float length2 = glm::dot(ab, ab);
-  const float t = length2 > 0.0f ? std::clamp(glm::dot(p - c.a, ab) / length2, 0.0f, 1.0f) : 0.0f;
-  const glm::vec3 nearest = c.a + ab * t;
+  const glm::vec3 nearest = geometry::nearestOnSegment(p, c.a, c.b);
   const glm::vec3 d = p - nearest;
   const float distance = glm::length(d);
   const float limit = c.radius + margin;

@@ -6,21 +6,11 @@
 #include <glm/geometric.hpp>
 
 #include "runtime/body/rig.h"
+#include "runtime/geometry/segment.h"
 #include "runtime/model/avatar.h"
 #include "runtime/model/avatar_frame.h"
 
 namespace avatara::player {
-
-namespace {
-
-float distanceToSegment(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
-  const glm::vec3 ab = b - a;
-  const float l2 = glm::dot(ab, ab);
-  const float t = l2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / l2, 0.0f, 1.0f) : 0.0f;
-  return glm::distance(p, a + t * ab);
-}
-
-}  // namespace
 
 AccessoryDynamics::AccessoryDynamics(const model::Avatar& avatar) : rig_(avatar.rig()) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
@@ -64,7 +54,7 @@ AccessoryDynamics::AccessoryDynamics(const model::Avatar& avatar) : rig_(avatar.
     if (strongest == influences.end() || strongest->weight < 0.5f) continue;
     const std::size_t j = strongest->joint;
     const glm::vec3 b = child[j] >= 0 ? rest[std::size_t(child[j])] : rest[j];
-    distances[j].push_back(distanceToSegment(p, rest[j], b));
+    distances[j].push_back(geometry::distanceToSegment(p, rest[j], b));
   }
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     auto& d = distances[j];

@@ -9,6 +9,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "runtime/body/carried_triangle.h"
 #include "runtime/body/rig.h"
 #include "runtime/core/json_writer.h"
 #include "runtime/geometry/cone_volume.h"
@@ -102,27 +103,10 @@ PerformanceMetrics::PerformanceMetrics(const model::Avatar& avatar) : avatar_(av
     }
   }
   if (skin_) {
-    // Which bones carry each triangle: its three vertices' weights, averaged, the four largest.
+    // Which bones carry each triangle (the test the crease corrective makes, body/carried_triangle.h).
     const geometry::Mesh& mesh = avatar.meshAt(*skin_)->mesh;
-    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-      const auto& tri = mesh.triangles[t];
-      const glm::vec3 n = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]], mesh.positions[tri[2]] - mesh.positions[tri[0]]);
-      if (glm::length(n) < 2e-7f) continue;  // under 0.1 mm²: no normal to speak of
-      std::vector<body::Influence> sum;
-      for (int i = 0; i < 3; ++i)
-        for (const body::Influence& in : rig->weights.of(tri[i])) {
-          auto it = std::find_if(sum.begin(), sum.end(), [&](const body::Influence& s) { return s.joint == in.joint; });
-          if (it == sum.end()) sum.push_back(in);
-          else it->weight += in.weight;
-        }
-      std::sort(sum.begin(), sum.end(), [](const body::Influence& a, const body::Influence& b) { return a.weight > b.weight; });
-      CarriedTriangle c;
-      c.triangle = t, c.restNormal = glm::normalize(n);
-      float total = 0.0f;
-      for (std::size_t k = 0; k < sum.size() && k < 4; ++k) c.joints[k] = sum[k].joint, c.weights[k] = sum[k].weight, total += sum[k].weight;
-      for (float& w : c.weights) w /= total > 0.0f ? total : 1.0f;
-      carried_.push_back(c);
-    }
+    for (const geometry::Triangle& t : mesh.triangles)
+      if (auto carried = body::carryTriangle(rig->weights, mesh.positions, t)) carried_.push_back(*carried);
   }
   for (const body::RigidAttachment& a : rig->attachments) {
     if (!a.eyes) continue;
@@ -206,17 +190,10 @@ std::optional<std::size_t> PerformanceMetrics::invertedTriangles(const model::Av
   const body::Rig* rig = avatar_.rig();
   if (!skin_ || !rig || joints.size() != rig->inverseBind.size()) return std::nullopt;
   const auto& positions = frame.meshes[*skin_].positions;
-  const auto& triangles = avatar_.meshAt(*skin_)->mesh.triangles;
+  std::vector<glm::mat4> skinning(joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) skinning[j] = joints[j] * rig->inverseBind[j];
   std::size_t inverted = 0;
-  for (const CarriedTriangle& c : carried_) {
-    glm::vec3 expected(0.0f);
-    for (int k = 0; k < 4; ++k)
-      if (c.weights[k] > 0.0f)
-        expected += c.weights[k] * glm::mat3(joints[c.joints[k]] * rig->inverseBind[c.joints[k]]) * c.restNormal;
-    const auto& t = triangles[c.triangle];
-    const glm::vec3 posed = glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
-    if (glm::dot(posed, expected) < 0.0f) ++inverted;
-  }
+  for (const body::CarriedTriangle& c : carried_) inverted += body::insideOut(c, skinning, positions);
   return inverted;
 }
 

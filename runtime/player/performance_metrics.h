@@ -15,6 +15,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "runtime/body/carried_triangle.h"
 #include "runtime/player/blinks.h"
 #include "runtime/player/schedule_player.h"
 #include "runtime/fwd.h"
@@ -86,15 +87,8 @@ class PerformanceMetrics {
   std::array<std::array<std::vector<std::uint32_t>, 2>, 2> shoulderPatch_;  // [side][above, below]
   std::array<std::array<double, 2>, 2> restShoulderVolume_{};
   std::array<std::optional<float>, 2> shoulderVolumes(const model::AvatarFrame& frame, std::span<const glm::mat4> joints) const;
-  // Per skin triangle: its rest normal and the bones that carry it (at most four, weights
-  // summing to one); triangles too small to have a normal are left out.
-  struct CarriedTriangle {
-    std::uint32_t triangle = 0;
-    glm::vec3 restNormal{0.0f};
-    std::array<std::uint16_t, 4> joints{};
-    std::array<float, 4> weights{};
-  };
-  std::vector<CarriedTriangle> carried_;
+  // Per skin triangle with a normal: its rest normal and the bones that carry it.
+  std::vector<body::CarriedTriangle> carried_;
   std::optional<std::size_t> invertedTriangles(const model::AvatarFrame& frame, std::span<const glm::mat4> joints) const;
   std::vector<FrameMetrics> frames_;
 };
