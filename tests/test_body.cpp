@@ -333,7 +333,7 @@ class TestBody : public QObject {
   // The shoulders hold through every sample gesture and the CMU captures: the skin round each
   // shoulder joint keeps its volume, the deltoid over the joint and the armpit under it
   // (PerformanceMetrics::shoulderVolume). Issue 18 asks for 85 % at the wave's stroke and the CMU
-  // clips' extremes; the sample keeps 89 % at the wave's stroke and 90 % through the walk, 80 % in
+  // clips' extremes; the sample keeps 90 % at the wave's stroke and 86 % through the walk, 82 % in
   // the boxing guard (the arms forward and across, the chest and the arm pressed together), so
   // this holds 85 % and 75 % there. Before the shoulder was rebuilt (joint at the skin, no girdle,
   // linear blending) the wave read 0.77 and the guard 0.59; before the corrective of
@@ -380,10 +380,9 @@ class TestBody : public QObject {
       qInfo("%-22s smallest shoulder volume %.2f of rest, at most %zu skin triangles inverted", name.c_str(), double(smallest), inverted);
       const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
-      // No skin turned inside out: none in a gesture, a few in the walk (the armpit), and what
-      // is left where flesh presses flesh (the guard's arms on the chest, a curled finger on
-      // the palm, where the rig's finger bones lie off the mesh's fingers).
-      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 10 : name == "BVH/01_01.bvh" ? 4 : 0;
+      // No skin turned inside out: none in a gesture or the walk, and what is left where flesh
+      // presses flesh (the guard's arms on the chest, a curled finger on the palm).
+      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 10 : 0;
       if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));

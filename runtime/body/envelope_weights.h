@@ -34,8 +34,9 @@ struct EnvelopeOptions {
   float outerScale = 1.6f;    // outer radius: this share of it
   float competition = 0.35f;  // links farther than the nearest by more than this share of its
                               // distance do not compete (the other leg, the other arm)
-  int skeletalReach = 2;      // links more joints than this away from the nearest (along the
-                              // skeleton) do not compete
+  int skeletalReach = 3;      // links more joints than this away from the nearest (along the
+                              // skeleton) do not compete; three lets the armpit blend from the
+                              // chest through the clavicle into the arm
 };
 
 // One envelope per joint that moves skin (end sites and joints with no bone are skipped). With
