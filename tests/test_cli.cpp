@@ -337,6 +337,31 @@ class TestCli : public QObject {
     QVERIFY(first != last);  // the avatar moved
   }
 
+  // A gesture clip plays as it is, keyed on the avatar's biped: the wave raises the right hand
+  // between its first frame and its stroke. A broken one names its file and line.
+  void playShowsAGestureClip() {
+    QTemporaryDir dir;
+    const QString wave = QString::fromStdString(avatara::test::sourcePath("samples/motions/wave.xml"));
+    const QString frames = dir.filePath("frames");
+    Run run = runAvatara({"play", "--avatar", sample(), "--clip", wave, "--to", "0.6", "--fps", "5", "--size", "96x128",
+                          "--out", frames, "--json"});
+    QVERIFY2(run.code == 0, run.err.constData());
+    const QJsonObject root = QJsonDocument::fromJson(run.out).object();
+    QCOMPARE(root["convention"].toString(), QString("avatara gesture clip"));
+    QCOMPARE(root["frames"].toInt(), 4);
+    QVERIFY(QImage(frames + "/frame_00000.png") != QImage(frames + "/frame_00003.png"));  // the arm rose
+
+    QFile bad(dir.filePath("bad.xml"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("<gesture-clip version=\"1\" name=\"bad\" function=\"bad\">\n  <key time=\"0\"/>\n"
+              "  <key time=\"1\"><joint name=\"head\" flex=\"20\"/></key>\n</gesture-clip>\n");
+    bad.close();
+    run = runAvatara({"play", "--avatar", sample(), "--clip", bad.fileName(), "--out", dir.filePath("none")});
+    QCOMPARE(run.code, 1);
+    QVERIFY2(run.err.contains((bad.fileName() + ":3").toUtf8()), run.err.constData());
+    QVERIFY(!QDir(dir.filePath("none")).exists());
+  }
+
   void scheduleAndSay() {
     QTemporaryDir dir;
     const QString protocol = dir.filePath("hello.xml");

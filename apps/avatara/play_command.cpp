@@ -12,6 +12,9 @@
 #include "render/frame_recorder.h"
 #include "render/frame_sink.h"
 #include "render/offscreen_renderer.h"
+#include "runtime/body/keyframe_clip.h"
+#include "runtime/body/rig.h"
+#include "runtime/model/avatar.h"
 #include "runtime/core/json_writer.h"
 #include "runtime/model/avatar_frame.h"
 #include "runtime/core/atomic_file.h"
@@ -24,7 +27,7 @@ namespace {
 
 const std::vector<FlagSpec> kPlayFlags = {
     {"avatar", "FILE", "avatar description with a <skeleton>"},
-    {"clip", "FILE", "the motion to play: BVH, or anything assimp reads (FBX, glTF, ...)"},
+    {"clip", "FILE", "the motion to play: BVH, anything assimp reads (FBX, glTF, ...), or a gesture clip (.xml, docs/motion-database.md)"},
     {"from", "S", "start time in the clip, seconds (default 0)"},
     {"to", "S", "end time in the clip, seconds (default: its end)"},
     {"fps", "N", "frames per second of the output (default 30)"},
@@ -40,12 +43,25 @@ const std::vector<FlagSpec> kPlayFlags = {
 };
 
 const CommandHelp kHelp = {
-    "avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR\n"
+    "avatara play --avatar FILE --clip FILE.bvh|.fbx|.gltf|.xml|... [--from S] [--to S] [--fps 30] --out FILE.mp4|DIR\n"
     "                    [--metrics FILE.json] [--lod N|auto]",
     "Retargets the clip onto the avatar's biped (joint maps chosen by the clip's joint names, or\n"
     "its limbs read from the hierarchy; up axis and unit read from its pose; docs/skeleton.md),\n"
     "skins the body and renders every frame offscreen (xvfb-run -a without a display); an .mp4\n"
-    "is streamed into ffmpeg, anything else is a folder of PNG frames."};
+    "is streamed into ffmpeg, anything else is a folder of PNG frames. A gesture clip (<gesture-clip>\n"
+    "keyed on the biped) plays as it is, over its base pose."};
+
+// A gesture clip is keyed on the avatar's own skeleton; anything else is a capture to retarget.
+Result<player::ClipPlayer> openPlayer(const model::Avatar& avatar, const std::filesystem::path& path, const std::string& name,
+                                      const body::MappingOverrides& overrides) {
+  if (path.extension() == ".xml") {
+    if (!avatar.rig()) return errorAt(avatar.description.string(), "no part has a <skeleton> to play motion on");
+    AVATARA_TRY(gesture, body::loadKeyframedClip(path, avatar.rig()->skeleton));
+    return player::ClipPlayer::onRig(avatar, std::move(gesture.clip));
+  }
+  AVATARA_TRY(source, plugins::clipImporters().read(path));
+  return player::ClipPlayer::create(avatar, source, name, overrides);
+}
 
 }  // namespace
 
@@ -75,11 +91,9 @@ int runPlay(const std::vector<std::string>& args) {
   if (auto exit = useLevelOfDetail("play", flags, *avatar, standing, aspect, size->second)) return *exit;
   auto clipPath = resolveDataArgument(*clipFile);
   if (!clipPath) return fail("play", clipPath.error().message);
-  auto source = plugins::clipImporters().read(*clipPath);
-  if (!source) return fail("play", source.error().message);
   auto overrides = mappingOverrides(flags);
   if (!overrides) return usageError("play", overrides.error().message);
-  auto player = player::ClipPlayer::create(*avatar, *source, *clipFile, *overrides);
+  auto player = openPlayer(*avatar, *clipPath, *clipFile, *overrides);
   if (!player) return fail("play", player.error().message);
   if (to < 0.0 || to > player->duration()) to = player->duration();
   if (from > to) return usageError("play", "--from must lie between 0 and --to");

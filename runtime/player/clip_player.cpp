@@ -27,6 +27,20 @@ Result<ClipPlayer> ClipPlayer::create(const model::Avatar& avatar, const io::Imp
   return player;
 }
 
+Result<ClipPlayer> ClipPlayer::onRig(const model::Avatar& avatar, body::Clip clip) {
+  const body::Rig* rig = avatar.rig();
+  if (!rig) return errorAt(avatar.description.string(), "no part has a <skeleton> to play motion on");
+  if (clip.jointCount != rig->skeleton.size())
+    return errorAt(avatar.description.string(), "the clip has " + std::to_string(clip.jointCount) + " joints, the avatar's skeleton " +
+                                                    std::to_string(rig->skeleton.size()));
+  ClipPlayer player(avatar, std::move(clip));
+  player.jointMap_ = "none (keyed on the avatar's skeleton)";
+  player.mappedJoints_ = rig->skeleton.size();
+  player.reading_.convention = "avatara gesture clip";
+  player.reading_.unit = "m";
+  return player;
+}
+
 geometry::Aabb ClipPlayer::extent(double from, std::size_t frames, double fps) const {
   geometry::Aabb box;
   const geometry::Aabb rest = avatar_->bounds();

@@ -24,6 +24,9 @@ class ClipPlayer {
   // Errors name the avatar (no skeleton, no joint maps) or the clip (no map names its joints).
   static Result<ClipPlayer> create(const model::Avatar& avatar, const io::ImportedClip& source, const std::string& clipName,
                                    const body::MappingOverrides& overrides = {});
+  // A clip already on the avatar's skeleton (a gesture clip keyed on its biped): nothing to
+  // retarget. The error names the avatar when it has no skeleton or the clip another one.
+  static Result<ClipPlayer> onRig(const model::Avatar& avatar, body::Clip clip);
 
   const body::Clip& clip() const { return clip_; }  // on the avatar's skeleton
   double duration() const { return double(clip_.duration()); }
