@@ -497,6 +497,46 @@ class TestBody : public QObject {
   }
 
   // flex is for the fingers and the thumb; on an arm it is refused, by the element's line.
+  // The thumb flexes across the palm, not along the fingers' axis: it leaves the hand apart
+  // from the fingers, turned about 90° from them, and bent about their axis it swung off beside
+  // the index (the "finger gun" of point.xml). Flexed at its base, on either hand, its tip
+  // comes toward the fingers' knuckles and over the palm: nearer the middle finger's knuckle
+  // and the ring finger's; bent back (negative), away from both.
+  void theThumbFoldsAcrossThePalm() {
+    const auto& sk = rig_->skeleton;
+    const auto posed = [&](float degrees) {
+      QTemporaryDir dir;
+      const fs::path file = fs::path(dir.path().toStdString()) / "thumb.xml";
+      {
+        std::ofstream out(file);
+        out << "<gesture-clip version=\"1\" name=\"thumb\" function=\"thumb\" base=\""
+            << test::sourcePath("samples/motions/poses/standing.xml") << "\">\n  <key time=\"0\"/>\n  <key time=\"1\">"
+            << "<joint name=\"thumb_01_left\" flex=\"" << degrees << "\"/><joint name=\"thumb_01_right\" flex=\"" << degrees << "\"/>"
+            << "</key>\n</gesture-clip>\n";
+      }
+      auto clip = body::loadKeyframedClip(file, sk);
+      if (!clip.ok()) qFatal("%s", clip.error().message.c_str());
+      const auto sample = clip->clip.frame(clip->clip.frameCount() - 1);
+      std::vector<body::JointPose> pose(sample.begin(), sample.end());
+      std::vector<glm::mat4> world(sk.size());
+      body::poseBody(sk, rig_->shoulders, pose, world);
+      return world;
+    };
+    const auto rest = posed(0.0f), folded = posed(40.0f), back = posed(-40.0f);
+    for (const char* side : {"_left", "_right"}) {
+      const std::string s = side;
+      const std::size_t tip = *sk.find("thumb_end" + s);
+      for (const char* knuckle : {"middle_01", "ring_01"}) {
+        const std::size_t k = *sk.find(knuckle + s);
+        const auto gap = [&](const std::vector<glm::mat4>& w) { return glm::distance(glm::vec3(w[tip][3]), glm::vec3(w[k][3])); };
+        qInfo("thumb%s to %s: %.1f cm at rest, %.1f folded 40, %.1f bent back 40", side, knuckle, double(100 * gap(rest)),
+              double(100 * gap(folded)), double(100 * gap(back)));
+        QVERIFY2(gap(folded) < gap(rest) - 0.015f, (s + " " + knuckle).c_str());
+        QVERIFY2(gap(back) > gap(rest) + 0.01f, (s + " " + knuckle).c_str());
+      }
+    }
+  }
+
   void flexOffTheHandIsRefused() {
     QTemporaryDir dir;
     const fs::path file = fs::path(dir.path().toStdString()) / "bad.xml";

@@ -48,29 +48,79 @@ glm::quat fromEuler(const glm::vec3& degrees) {
 }
 
 // Each joint's flexion axis in its own frame, where it is below a hand (a joint four or more
-// fingers leave): across the palm, perpendicular to the bone and to the vertical in the rest
-// pose. The biped template lays its fingers out that way (biped.xml's `lateral`, toward the
-// thumb), for hands whose palms face in and down; a positive angle about this axis carries the
-// fingertip down off the back of the hand, into the palm, on either side. Elsewhere, zero.
+// fingers leave); elsewhere zero. A finger flexes about the axis across the palm, perpendicular
+// to the bone and to the vertical in the rest pose: the biped template lays its fingers out that
+// way (biped.xml's `lateral`, toward the thumb), for hands whose palms face in and down, and a
+// positive angle carries the fingertip down off the back of the hand, into the palm, on either
+// side. The thumb (the chain that leaves the hand farthest from the others) is turned about 90°
+// from the fingers, its pad toward them: it flexes across the palm, its tip carried toward a
+// point over the palm's centre, so that it folds over curled fingers rather than swinging off
+// beside the index.
 std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
   std::vector<glm::mat4> rest(skeleton.size());
   const std::vector<JointPose> pose = restPose(skeleton);
   localToModel(skeleton, pose, rest);
+  const auto at = [&](std::size_t j) { return glm::vec3(rest[j][3]); };
   std::vector<int> firstChild(skeleton.size(), -1);
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     const int p = skeleton.joints[j].parent;
     if (p >= 0 && firstChild[std::size_t(p)] < 0) firstChild[std::size_t(p)] = int(j);
   }
-  std::vector<glm::vec3> axes(skeleton.size(), glm::vec3(0.0f));
-  for (std::size_t j = 0; j < skeleton.size(); ++j) {
-    bool belowHand = false;
-    for (int a = skeleton.joints[j].parent; a >= 0 && !belowHand; a = skeleton.joints[std::size_t(a)].parent)
-      belowHand = isHand(skeleton, std::size_t(a));
-    if (!belowHand || firstChild[j] < 0) continue;
-    const glm::vec3 bone = glm::vec3(rest[std::size_t(firstChild[j])][3]) - glm::vec3(rest[j][3]);
+  const auto inLocal = [&](std::size_t j, const glm::vec3& world) {
+    return glm::normalize(glm::inverse(glm::mat3(rest[j])) * glm::normalize(world));
+  };
+  const auto fingerAxis = [&](const glm::vec3& bone) {  // zero for a vertical bone: it has no "down"
     const glm::vec3 across = glm::cross(glm::vec3(0, 1, 0), bone);
-    if (glm::length(across) < 1e-3f * glm::length(bone)) continue;  // a vertical finger has no "down"
-    axes[j] = glm::normalize(glm::inverse(glm::mat3(rest[j])) * glm::normalize(across));
+    return glm::length(across) < 1e-3f * glm::length(bone) ? glm::vec3(0.0f) : glm::normalize(across);
+  };
+  std::vector<glm::vec3> axes(skeleton.size(), glm::vec3(0.0f));
+  for (std::size_t hand = 0; hand < skeleton.size(); ++hand) {
+    if (!isHand(skeleton, hand)) continue;
+    std::vector<std::size_t> bases;  // each finger's first joint
+    for (std::size_t j = 0; j < skeleton.size(); ++j)
+      if (skeleton.joints[j].parent == int(hand) && firstChild[j] >= 0) bases.push_back(j);
+    if (bases.size() < 2) continue;
+    // The thumb leaves the hand apart from the fingers, whose knuckles lie in a row.
+    const auto apart = [&](std::size_t a) {
+      float sum = 0.0f;
+      for (std::size_t b : bases) sum += glm::distance(at(a), at(b));
+      return sum;
+    };
+    const std::size_t thumb = *std::max_element(bases.begin(), bases.end(), [&](std::size_t a, std::size_t b) { return apart(a) < apart(b); });
+    // The palm: its centre, and its normal on the side the fingers flex to. Its width runs
+    // from the finger beside the thumb to the one farthest from it.
+    std::vector<std::size_t> fingers;
+    for (std::size_t b : bases)
+      if (b != thumb) fingers.push_back(b);
+    const auto fromThumb = [&](std::size_t a, std::size_t b) { return glm::distance(at(a), at(thumb)) < glm::distance(at(b), at(thumb)); };
+    const std::size_t first = *std::min_element(fingers.begin(), fingers.end(), fromThumb);
+    const std::size_t last = *std::max_element(fingers.begin(), fingers.end(), fromThumb);
+    glm::vec3 flexing(0.0f), knuckles(0.0f);
+    for (std::size_t b : fingers) {
+      const glm::vec3 bone = glm::normalize(at(std::size_t(firstChild[b])) - at(b));
+      flexing += glm::cross(fingerAxis(bone), bone);
+      knuckles += at(b) / float(fingers.size());
+    }
+    const glm::vec3 length = knuckles - at(hand);
+    glm::vec3 normal = glm::cross(length, at(first) - at(last));
+    const bool palm = fingers.size() >= 2 && glm::length(normal) > 1e-9f;
+    if (palm) normal = glm::normalize(normal) * (glm::dot(normal, flexing) < 0.0f ? -1.0f : 1.0f);
+    // Where the thumb folds to: over the palm's centre, a quarter of its length off it.
+    const glm::vec3 palmCentre = 0.5f * (at(hand) + knuckles) + 0.25f * glm::length(length) * normal;
+    std::size_t thumbTip = thumb;
+    while (firstChild[thumbTip] >= 0) thumbTip = std::size_t(firstChild[thumbTip]);
+    for (std::size_t base : bases)
+      for (std::size_t j = base; firstChild[j] >= 0; j = std::size_t(firstChild[j])) {
+        const glm::vec3 bone = at(std::size_t(firstChild[j])) - at(j);
+        if (glm::length(bone) < 1e-6f) continue;
+        if (base != thumb || !palm) {
+          if (const glm::vec3 a = fingerAxis(bone); a != glm::vec3(0.0f)) axes[j] = inLocal(j, a);
+          continue;
+        }
+        // The thumb: a positive turn carries its tip toward the palm's centre.
+        const glm::vec3 turn = glm::cross(at(thumbTip) - at(j), palmCentre - at(j));
+        if (glm::length(turn) > 1e-9f) axes[j] = inLocal(j, turn);
+      }
   }
   return axes;
 }

@@ -16,7 +16,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="0.62">
@@ -32,7 +33,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="0.82">
@@ -48,7 +50,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="1.02">
@@ -64,7 +67,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="1.25">
@@ -79,7 +83,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="1.8"/>

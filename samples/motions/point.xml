@@ -16,7 +16,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="0.52">
@@ -31,7 +32,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="0.9">
@@ -46,7 +48,8 @@
     <joint name="pinky_01_right" flex="80"/>
     <joint name="pinky_02_right" flex="80"/>
     <joint name="pinky_03_right" flex="50"/>
-    <joint name="thumb_02_right" flex="45"/>
+    <joint name="thumb_01_right" flex="10"/>
+    <joint name="thumb_02_right" flex="25"/>
     <joint name="thumb_03_right" flex="30"/>
   </key>
   <key time="1.5"/>
