@@ -380,9 +380,9 @@ class TestBody : public QObject {
       qInfo("%-22s smallest shoulder volume %.2f of rest, at most %zu skin triangles inverted", name.c_str(), double(smallest), inverted);
       const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
-      // No skin turned inside out: none in a gesture or the walk, and what is left where flesh
-      // presses flesh (the guard's arms on the chest, a curled finger on the palm).
-      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : name == "point" || name == "finger-wag" ? 10 : 0;
+      // No skin turned inside out: none in a gesture (curled fingers too) or the walk, and what
+      // is left where flesh presses flesh (the guard's upper arm across the chest).
+      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : 0;
       if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));

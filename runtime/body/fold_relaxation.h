@@ -56,7 +56,7 @@ class FoldRelaxation {
   // How many triangles it watches (for tests and benchmarks).
   std::size_t watched() const { return watched_.size(); }
 
-  static constexpr int kPasses = 8;
+  static constexpr int kPasses = 16;
   static constexpr float kStep = 0.5f;
 
  private:
