@@ -78,8 +78,8 @@ Hair growHair(const Mesh& skin, const std::vector<float>& weights, const HairSty
     const std::uint32_t first = std::uint32_t(hair.mesh.positions.size());
     for (int i = 0; i < points; ++i) {
       // Narrow where it leaves the scalp (a broad root reads as a flat card at the hairline),
-      // widest a segment out, thinner to the tip.
-      const float taper = i == 0 ? 0.3f : 1.0f - 0.6f * float(i - 1) / float(std::max(1, style.segments - 1));
+      // widest a segment out, to a point at the tip (a blunt end reads as a cut card).
+      const float taper = i == 0 ? 0.3f : 1.0f - 0.92f * float(i - 1) / float(std::max(1, style.segments - 1));
       hair.mesh.positions.push_back(p - across * taper);
       hair.mesh.positions.push_back(p + across * taper);
       hair.along.insert(hair.along.end(), 2, float(i) / float(style.segments));
