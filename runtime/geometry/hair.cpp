@@ -77,9 +77,9 @@ Hair growHair(const Mesh& skin, const std::vector<float>& weights, const HairSty
     glm::vec3 p = root + normal * style.lift;
     const std::uint32_t first = std::uint32_t(hair.mesh.positions.size());
     for (int i = 0; i < points; ++i) {
-      // Narrow where it leaves the scalp (a broad root reads as a flat card at the hairline),
+      // To a point where it leaves the scalp (a broad root reads as a flat card at the hairline),
       // widest a segment out, to a point at the tip (a blunt end reads as a cut card).
-      const float taper = i == 0 ? 0.3f : 1.0f - 0.92f * float(i - 1) / float(std::max(1, style.segments - 1));
+      const float taper = i == 0 ? 0.05f : 1.0f - 0.92f * float(i - 1) / float(std::max(1, style.segments - 1));
       hair.mesh.positions.push_back(p - across * taper);
       hair.mesh.positions.push_back(p + across * taper);
       hair.along.insert(hair.along.end(), 2, float(i) / float(style.segments));
