@@ -3,6 +3,7 @@
 // every SIMD path agrees, and a retargeted capture keeps the shape of its motion.
 #include <QtTest>
 
+#include <array>
 #include <cstring>
 #include <fstream>
 
@@ -114,6 +115,26 @@ class TestBody : public QObject {
 
   model::Avatar avatar_;
   const body::Rig* rig_ = nullptr;
+
+  // The rig's joints in the standing pose and at the end of a second's gesture clip over it
+  // whose one key holds `joints` (<joint> elements).
+  std::array<std::vector<glm::mat4>, 2> standingAndKeyed(const std::string& joints) const {
+    QTemporaryDir dir;
+    const fs::path file = fs::path(dir.path().toStdString()) / "keyed.xml";
+    std::ofstream(file) << "<gesture-clip version=\"1\" name=\"keyed\" function=\"keyed\" base=\""
+                        << test::sourcePath("samples/motions/poses/standing.xml") << "\">\n  <key time=\"0\"/>\n  <key time=\"1\">"
+                        << joints << "</key>\n</gesture-clip>\n";
+    auto keyed = body::loadKeyframedClip(file, rig_->skeleton);
+    if (!keyed.ok()) qFatal("%s", keyed.error().message.c_str());
+    const auto worldAt = [&](std::size_t frame) {
+      const auto sample = keyed->clip.frame(frame);
+      std::vector<body::JointPose> pose(sample.begin(), sample.end());
+      std::vector<glm::mat4> world(rig_->skeleton.size());
+      body::poseBody(rig_->skeleton, rig_->shoulders, pose, world);
+      return world;
+    };
+    return {worldAt(0), worldAt(keyed->clip.frameCount() - 1)};
+  }
 
  private slots:
   void initTestCase() {
@@ -462,28 +483,12 @@ class TestBody : public QObject {
   // finger joint) brings every fingertip in toward the body's midline and back, by the same on
   // both sides; a negative flex (the claw of a hand bent back) carries them out and forward.
   void aHandClosesTowardItsPalm() {
-    QTemporaryDir dir;
-    const fs::path file = fs::path(dir.path().toStdString()) / "fist.xml";
-    {
-      std::ofstream out(file);
-      out << "<gesture-clip version=\"1\" name=\"fist\" function=\"fist\" base=\""
-          << test::sourcePath("samples/motions/poses/standing.xml") << "\">\n  <key time=\"0\"/>\n  <key time=\"1\">";
-      for (const char* side : {"_left", "_right"})
-        for (const char* finger : {"index", "middle", "ring", "pinky"})
-          for (const char* bone : {"_01", "_02", "_03"}) out << "<joint name=\"" << finger << bone << side << "\" flex=\"30\"/>";
-      out << "</key>\n</gesture-clip>\n";
-    }
-    auto fist = body::loadKeyframedClip(file, rig_->skeleton);
-    QVERIFY2(fist.ok(), fist.ok() ? "" : fist.error().message.c_str());
+    std::string halfClosed;
+    for (const char* side : {"_left", "_right"})
+      for (const char* finger : {"index", "middle", "ring", "pinky"})
+        for (const char* bone : {"_01", "_02", "_03"}) halfClosed += std::string("<joint name=\"") + finger + bone + side + "\" flex=\"30\"/>";
+    const auto [open, closed] = standingAndKeyed(halfClosed);
     const auto& sk = rig_->skeleton;
-    const auto worldAt = [&](std::size_t frame) {
-      const auto sample = fist->clip.frame(frame);
-      std::vector<body::JointPose> pose(sample.begin(), sample.end());
-      std::vector<glm::mat4> world(sk.size());
-      body::poseBody(sk, rig_->shoulders, pose, world);
-      return world;
-    };
-    const auto open = worldAt(0), closed = worldAt(fist->clip.frameCount() - 1);
     for (const char* side : {"_left", "_right"}) {
       const float inward = std::string(side) == "_left" ? -1.0f : 1.0f;  // the avatar's left is +x
       for (const char* finger : {"index", "middle", "ring", "pinky"}) {
@@ -496,7 +501,6 @@ class TestBody : public QObject {
     }
   }
 
-  // flex is for the fingers and the thumb; on an arm it is refused, by the element's line.
   // The thumb flexes across the palm, not along the fingers' axis: it leaves the hand apart
   // from the fingers, turned about 90° from them, and bent about their axis it swung off beside
   // the index (the "finger gun" of point.xml). Flexed at its base, on either hand, its tip
@@ -504,25 +508,12 @@ class TestBody : public QObject {
   // and the ring finger's; bent back (negative), away from both.
   void theThumbFoldsAcrossThePalm() {
     const auto& sk = rig_->skeleton;
-    const auto posed = [&](float degrees) {
-      QTemporaryDir dir;
-      const fs::path file = fs::path(dir.path().toStdString()) / "thumb.xml";
-      {
-        std::ofstream out(file);
-        out << "<gesture-clip version=\"1\" name=\"thumb\" function=\"thumb\" base=\""
-            << test::sourcePath("samples/motions/poses/standing.xml") << "\">\n  <key time=\"0\"/>\n  <key time=\"1\">"
-            << "<joint name=\"thumb_01_left\" flex=\"" << degrees << "\"/><joint name=\"thumb_01_right\" flex=\"" << degrees << "\"/>"
-            << "</key>\n</gesture-clip>\n";
-      }
-      auto clip = body::loadKeyframedClip(file, sk);
-      if (!clip.ok()) qFatal("%s", clip.error().message.c_str());
-      const auto sample = clip->clip.frame(clip->clip.frameCount() - 1);
-      std::vector<body::JointPose> pose(sample.begin(), sample.end());
-      std::vector<glm::mat4> world(sk.size());
-      body::poseBody(sk, rig_->shoulders, pose, world);
-      return world;
+    const auto thumbs = [](int degrees) {
+      const std::string flex = std::to_string(degrees);
+      return "<joint name=\"thumb_01_left\" flex=\"" + flex + "\"/><joint name=\"thumb_01_right\" flex=\"" + flex + "\"/>";
     };
-    const auto rest = posed(0.0f), folded = posed(40.0f), back = posed(-40.0f);
+    const auto [rest, folded] = standingAndKeyed(thumbs(40));
+    const auto back = standingAndKeyed(thumbs(-40))[1];
     for (const char* side : {"_left", "_right"}) {
       const std::string s = side;
       const std::size_t tip = *sk.find("thumb_end" + s);
@@ -537,6 +528,7 @@ class TestBody : public QObject {
     }
   }
 
+  // flex is for the fingers and the thumb; on an arm it is refused, by the element's line.
   void flexOffTheHandIsRefused() {
     QTemporaryDir dir;
     const fs::path file = fs::path(dir.path().toStdString()) / "bad.xml";

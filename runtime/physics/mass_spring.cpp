@@ -197,15 +197,14 @@ double MassSpring::worstStretch() const {
 
 bool pushOutOfCapsule(glm::vec3& p, const Capsule& c, float margin) {
   // Far from the capsule's bounding box: not inside (most particles, most capsules).
-  const float limit0 = c.radius + margin;
-  const glm::vec3 lo = glm::min(c.a, c.b) - limit0, hi = glm::max(c.a, c.b) + limit0;
+  const float limit = c.radius + margin;
+  const glm::vec3 lo = glm::min(c.a, c.b) - limit, hi = glm::max(c.a, c.b) + limit;
   if (p.x < lo.x || p.y < lo.y || p.z < lo.z || p.x > hi.x || p.y > hi.y || p.z > hi.z) return false;
   const glm::vec3 ab = c.b - c.a;
   const float length2 = glm::dot(ab, ab);
   const glm::vec3 nearest = geometry::nearestOnSegment(p, c.a, c.b);
   const glm::vec3 d = p - nearest;
   const float distance = glm::length(d);
-  const float limit = c.radius + margin;
   if (distance >= limit) return false;
   // On the axis itself: out along any direction perpendicular to it (up, unless it is vertical).
   glm::vec3 out = distance > 1e-9f ? d / distance : glm::vec3(0.0f, 1.0f, 0.0f);
