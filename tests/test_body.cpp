@@ -503,28 +503,44 @@ class TestBody : public QObject {
 
   // The thumb flexes across the palm, not along the fingers' axis: it leaves the hand apart
   // from the fingers, turned about 90° from them, and bent about their axis it swung off beside
-  // the index (the "finger gun" of point.xml). Flexed at its base, on either hand, its tip
-  // comes toward the fingers' knuckles and over the palm: nearer the middle finger's knuckle
-  // and the ring finger's; bent back (negative), away from both.
+  // the index (the "finger gun" of point.xml). Folded at its three joints, on either hand, its
+  // tip comes over the palm to the middle and ring fingers' knuckles; bent back at its base,
+  // away from both. And it turns about its carpometacarpal, inside the thenar
+  // (body::fitFingersToMesh): flexed 40° there, or folded, no skin of the palm turns inside out.
+  // With the base at the web beside the index knuckle, 40° turned 340 triangles.
   void theThumbFoldsAcrossThePalm() {
     const auto& sk = rig_->skeleton;
-    const auto thumbs = [](int degrees) {
-      const std::string flex = std::to_string(degrees);
-      return "<joint name=\"thumb_01_left\" flex=\"" + flex + "\"/><joint name=\"thumb_01_right\" flex=\"" + flex + "\"/>";
+    const auto thumbs = [](int base, int middle, int tip) {
+      std::string joints;
+      for (const std::string side : {"_left", "_right"})
+        for (const auto& [joint, degrees] : {std::pair{"thumb_01", base}, std::pair{"thumb_02", middle}, std::pair{"thumb_03", tip}})
+          joints += std::string("<joint name=\"") + joint + side + "\" flex=\"" + std::to_string(degrees) + "\"/>";
+      return joints;
     };
-    const auto [rest, folded] = standingAndKeyed(thumbs(40));
-    const auto back = standingAndKeyed(thumbs(-40))[1];
+    const auto [rest, folded] = standingAndKeyed(thumbs(30, 30, 30));
+    const auto based = standingAndKeyed(thumbs(40, 0, 0))[1];
+    const auto back = standingAndKeyed(thumbs(-40, 0, 0))[1];
     for (const char* side : {"_left", "_right"}) {
       const std::string s = side;
       const std::size_t tip = *sk.find("thumb_end" + s);
       for (const char* knuckle : {"middle_01", "ring_01"}) {
         const std::size_t k = *sk.find(knuckle + s);
         const auto gap = [&](const std::vector<glm::mat4>& w) { return glm::distance(glm::vec3(w[tip][3]), glm::vec3(w[k][3])); };
-        qInfo("thumb%s to %s: %.1f cm at rest, %.1f folded 40, %.1f bent back 40", side, knuckle, double(100 * gap(rest)),
+        qInfo("thumb%s to %s: %.1f cm at rest, %.1f folded 30/30/30, %.1f bent back 40", side, knuckle, double(100 * gap(rest)),
               double(100 * gap(folded)), double(100 * gap(back)));
-        QVERIFY2(gap(folded) < gap(rest) - 0.015f, (s + " " + knuckle).c_str());
+        QVERIFY2(gap(folded) < gap(rest) - 0.03f, (s + " " + knuckle).c_str());
         QVERIFY2(gap(back) > gap(rest) + 0.01f, (s + " " + knuckle).c_str());
       }
+    }
+    player::AvatarEvaluator evaluator(avatar_, nullptr);
+    player::PerformanceMetrics metrics(avatar_);
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    for (const auto* pose : {&based, &folded}) {
+      evaluator.evaluate(nullptr, *pose, frame);
+      metrics.record(0.0, frame, *pose);
+      const std::size_t inverted = metrics.frames().back().invertedTriangles.value_or(0);
+      qInfo("thumbs %s: %zu skin triangles inside out", pose == &based ? "flexed 40 at the base" : "folded 30/30/30", inverted);
+      QCOMPARE(inverted, std::size_t(0));
     }
   }
 

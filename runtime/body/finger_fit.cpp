@@ -15,6 +15,11 @@ namespace {
 
 constexpr int kRounds = 3;
 constexpr std::size_t kLeastSkin = 20;  // vertices a finger needs to be fitted
+// The thumb's carpometacarpal joint, as a share of the way from the wrist joint to the thumb's
+// knuckle. Halfway makes the first metacarpal 5.0 cm long on the sample (an adult's is about
+// 4.5–5); a third (6.4 cm, the joint nearer the wrist) still turned the web between thumb and
+// index inside out at 40° of flexion, where the thumb lies against the index.
+constexpr float kThumbBaseShare = 0.5f;
 
 // The direction along which points spread most (power iteration on their covariance),
 // oriented along `hint`.
@@ -37,6 +42,19 @@ glm::vec3 principalAxis(const std::vector<glm::vec3>& points, const glm::vec3& c
 }
 
 }  // namespace
+
+int findThumb(std::span<const std::vector<std::size_t>> chains, std::span<const glm::vec3> world) {
+  if (chains.size() < 3) return -1;
+  int thumb = -1;
+  float farthest = -1.0f;
+  for (std::size_t f = 0; f < chains.size(); ++f) {
+    if (chains[f].size() < 3) return -1;
+    float apart = 0.0f;
+    for (const auto& other : chains) apart += glm::distance(world[chains[f][1]], world[other[1]]);
+    if (apart > farthest) farthest = apart, thumb = int(f);
+  }
+  return thumb;
+}
 
 int fitFingersToMesh(Skeleton& skeleton, std::size_t hand, std::span<const glm::vec3> positions) {
   const std::size_t n = skeleton.size();
@@ -74,6 +92,7 @@ int fitFingersToMesh(Skeleton& skeleton, std::size_t hand, std::span<const glm::
     for (std::size_t c : children[j]) bones.push_back({j, c, fingerOf[j]});
 
   int moved = 0;
+  std::vector<char> fitted(fingers.size(), 0);
   std::vector<std::vector<glm::vec3>> skin(fingers.size());
   for (int round = 0; round < kRounds; ++round) {
     for (auto& s : skin) s.clear();
@@ -91,6 +110,7 @@ int fitFingersToMesh(Skeleton& skeleton, std::size_t hand, std::span<const glm::
       if (best && best->finger >= 0) skin[std::size_t(best->finger)].push_back(p);
     }
     moved = 0;
+    std::fill(fitted.begin(), fitted.end(), 0);
     for (std::size_t f = 0; f < fingers.size(); ++f) {
       const auto& chain = fingers[f];
       const auto& points = skin[f];
@@ -120,8 +140,18 @@ int fitFingersToMesh(Skeleton& skeleton, std::size_t hand, std::span<const glm::
         else if (chain.size() == 4 && k > 0) along = knuckle + (k == 1 ? 0.5f : 0.8f) * (end - knuckle);
         world[chain[k]] = centre + along * axis;
       }
+      fitted[f] = 1;
       ++moved;
     }
+  }
+  // The thumb's first joint, its carpometacarpal, where the thenar turns about. The line through
+  // the thumb's skin puts it beside the index knuckle, at the web (8 cm from the wrist on the
+  // sample), so flexing it swung the thenar about its far end and folded the palm's skin. The
+  // joint lies inside the thenar instead: on the line from the wrist to the thumb's second joint
+  // (its knuckle), kThumbBaseShare of the way.
+  if (const int thumb = findThumb(fingers, world); thumb >= 0 && fitted[std::size_t(thumb)]) {
+    const auto& chain = fingers[std::size_t(thumb)];
+    world[chain[0]] = world[hand] + kThumbBaseShare * (world[chain[1]] - world[hand]);
   }
   // Back to offsets, parents first (the skeleton's order).
   for (std::size_t j = 0; j < n; ++j) {

@@ -1,5 +1,7 @@
 #include "runtime/body/keyframe_clip.h"
 
+#include "runtime/body/finger_fit.h"
+
 #include "runtime/core/limits.h"
 
 #include <algorithm>
@@ -52,7 +54,7 @@ glm::quat fromEuler(const glm::vec3& degrees) {
 // to the bone and to the vertical in the rest pose: the biped template lays its fingers out that
 // way (biped.xml's `lateral`, toward the thumb), for hands whose palms face in and down, and a
 // positive angle carries the fingertip down off the back of the hand, into the palm, on either
-// side. The thumb (the chain that leaves the hand farthest from the others) is turned about 90°
+// side. The thumb (body::findThumb: the chain whose knuckle stands off from the others) is turned about 90°
 // from the fingers, its pad toward them: it flexes across the palm, its tip carried toward a
 // point over the palm's centre, so that it folds over curled fingers rather than swinging off
 // beside the index.
@@ -77,38 +79,46 @@ std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
   for (std::size_t hand = 0; hand < skeleton.size(); ++hand) {
     if (!isHand(skeleton, hand)) continue;
     std::vector<std::size_t> bases;  // each finger's first joint
+    std::vector<std::vector<std::size_t>> chains;  // and its joints out from there
     for (std::size_t j = 0; j < skeleton.size(); ++j)
-      if (skeleton.joints[j].parent == int(hand) && firstChild[j] >= 0) bases.push_back(j);
+      if (skeleton.joints[j].parent == int(hand) && firstChild[j] >= 0) {
+        bases.push_back(j);
+        chains.emplace_back();
+        for (int k = int(j); k >= 0; k = firstChild[std::size_t(k)]) chains.back().push_back(std::size_t(k));
+      }
     if (bases.size() < 2) continue;
-    // The thumb leaves the hand apart from the fingers, whose knuckles lie in a row.
-    const auto apart = [&](std::size_t a) {
-      float sum = 0.0f;
-      for (std::size_t b : bases) sum += glm::distance(at(a), at(b));
-      return sum;
-    };
-    const std::size_t thumb = *std::max_element(bases.begin(), bases.end(), [&](std::size_t a, std::size_t b) { return apart(a) < apart(b); });
-    // The palm: its centre, and its normal on the side the fingers flex to. Its width runs
-    // from the finger beside the thumb to the one farthest from it.
-    std::vector<std::size_t> fingers;
-    for (std::size_t b : bases)
-      if (b != thumb) fingers.push_back(b);
-    const auto fromThumb = [&](std::size_t a, std::size_t b) { return glm::distance(at(a), at(thumb)) < glm::distance(at(b), at(thumb)); };
-    const std::size_t first = *std::min_element(fingers.begin(), fingers.end(), fromThumb);
-    const std::size_t last = *std::max_element(fingers.begin(), fingers.end(), fromThumb);
-    glm::vec3 flexing(0.0f), knuckles(0.0f);
-    for (std::size_t b : fingers) {
-      const glm::vec3 bone = glm::normalize(at(std::size_t(firstChild[b])) - at(b));
-      flexing += glm::cross(fingerAxis(bone), bone);
-      knuckles += at(b) / float(fingers.size());
-    }
-    const glm::vec3 length = knuckles - at(hand);
-    glm::vec3 normal = glm::cross(length, at(first) - at(last));
-    const bool palm = fingers.size() >= 2 && glm::length(normal) > 1e-9f;
-    if (palm) normal = glm::normalize(normal) * (glm::dot(normal, flexing) < 0.0f ? -1.0f : 1.0f);
-    // Where the thumb folds to: over the palm's centre, a quarter of its length off it.
-    const glm::vec3 palmCentre = 0.5f * (at(hand) + knuckles) + 0.25f * glm::length(length) * normal;
+    std::vector<glm::vec3> world(skeleton.size());
+    for (std::size_t j = 0; j < skeleton.size(); ++j) world[j] = at(j);
+    // The thumb leaves the hand apart from the fingers, whose knuckles lie in a row. A hand
+    // without one (fewer than three chains) flexes every chain as a finger.
+    const int found = findThumb(chains, world);
+    const std::size_t thumb = found < 0 ? skeleton.size() : bases[std::size_t(found)];
+    bool palm = false;
+    glm::vec3 palmCentre(0.0f);
     std::size_t thumbTip = thumb;
-    while (firstChild[thumbTip] >= 0) thumbTip = std::size_t(firstChild[thumbTip]);
+    if (found >= 0) {
+      // The palm: its centre, and its normal on the side the fingers flex to. Its width runs
+      // from the finger beside the thumb to the one farthest from it.
+      std::vector<std::size_t> fingers;
+      for (std::size_t b : bases)
+        if (b != thumb) fingers.push_back(b);
+      const auto fromThumb = [&](std::size_t a, std::size_t b) { return glm::distance(at(a), at(thumb)) < glm::distance(at(b), at(thumb)); };
+      const std::size_t first = *std::min_element(fingers.begin(), fingers.end(), fromThumb);
+      const std::size_t last = *std::max_element(fingers.begin(), fingers.end(), fromThumb);
+      glm::vec3 flexing(0.0f), knuckles(0.0f);
+      for (std::size_t b : fingers) {
+        const glm::vec3 bone = glm::normalize(at(std::size_t(firstChild[b])) - at(b));
+        flexing += glm::cross(fingerAxis(bone), bone);
+        knuckles += at(b) / float(fingers.size());
+      }
+      const glm::vec3 length = knuckles - at(hand);
+      glm::vec3 normal = glm::cross(length, at(first) - at(last));
+      palm = glm::length(normal) > 1e-9f;
+      if (palm) normal = glm::normalize(normal) * (glm::dot(normal, flexing) < 0.0f ? -1.0f : 1.0f);
+      // Where the thumb folds to: over the palm's centre, a quarter of its length off it.
+      palmCentre = 0.5f * (at(hand) + knuckles) + 0.25f * glm::length(length) * normal;
+      thumbTip = chains[std::size_t(found)].back();
+    }
     for (std::size_t base : bases)
       for (std::size_t j = base; firstChild[j] >= 0; j = std::size_t(firstChild[j])) {
         const glm::vec3 bone = at(std::size_t(firstChild[j])) - at(j);

@@ -99,8 +99,8 @@
       <marker name="ring_end_right" position="-0.5161 0.9029 0.2498"/>
       <marker name="shoulder_left" position="0.1908 1.3258 0.0208"/>
       <marker name="shoulder_right" position="-0.1908 1.3258 0.0208"/>
-      <marker name="thumb_01_left" position="0.4114 0.9846 0.2801"/>
-      <marker name="thumb_01_right" position="-0.4114 0.9846 0.2801"/>
+      <marker name="thumb_01_left" position="0.4510 0.9816 0.2572"/>
+      <marker name="thumb_01_right" position="-0.4510 0.9816 0.2572"/>
       <marker name="thumb_02_left" position="0.4506 0.9589 0.3013"/>
       <marker name="thumb_02_right" position="-0.4506 0.9589 0.3013"/>
       <marker name="thumb_03_left" position="0.4741 0.9435 0.3139"/>
