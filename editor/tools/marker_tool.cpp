@@ -1,6 +1,8 @@
 #include "editor/tools/marker_tool.h"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -30,28 +32,35 @@ MarkerTool::MarkerTool()
 bool MarkerTool::mousePressed(ToolContext& context, QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || !context.document->rig()) return false;
   const QPointF at = event->position();
-  auto near = [&](const glm::vec3& p, double tolerance) {
+  // How far on screen a point lies from the press (infinite behind the camera).
+  auto offset = [&](const glm::vec3& p) {
     const auto q = context.viewport->project(p);
-    return q && std::hypot(q->x() - at.x(), q->y() - at.y()) <= tolerance;
+    return q ? std::hypot(q->x() - at.x(), q->y() - at.y()) : std::numeric_limits<double>::infinity();
   };
   press_ = at;
   moved_ = false;
-  for (const auto& [name, position] : context.document->markers())
-    if (near(position, 8.0)) {
-      dragging_ = name;
-      from_ = position;
-      static int drags = 0;
-      gesture_ = ++drags;
-      return true;
-    }
+  // The nearest marker within reach: a hand's finger markers crowd round its wrist's.
+  const body::Markers& markers = context.document->markers();
+  auto nearest = markers.end();
+  double best = 8.0;
+  for (auto it = markers.begin(); it != markers.end(); ++it)
+    if (const double d = offset(it->second); d <= best) best = d, nearest = it;
+  if (nearest != markers.end()) {
+    dragging_ = nearest->first;
+    from_ = nearest->second;
+    static int drags = 0;
+    gesture_ = ++drags;
+    return true;
+  }
   const body::Rig& rig = *context.document->rig();
   const std::vector<glm::vec3> joints = jointPositions(rig);
+  std::optional<std::size_t> joint;
+  best = 7.0;
   for (std::size_t j = 0; j < joints.size(); ++j)
-    if (near(joints[j], 7.0)) {
-      context.state->selectJoint(rig.skeleton.joints[j].name);
-      return true;
-    }
-  return false;
+    if (const double d = offset(joints[j]); d <= best) best = d, joint = j;
+  if (!joint) return false;
+  context.state->selectJoint(rig.skeleton.joints[*joint].name);
+  return true;
 }
 
 bool MarkerTool::mouseMoved(ToolContext& context, QMouseEvent* event) {
