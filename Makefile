@@ -65,10 +65,12 @@ fuzz: build
 # pitches, noise, rooms, a phone line) and, for English, on four more deliveries of each by
 # flite's voices (other speakers, with flite's segment times) and the real voice prompts of
 # asterisk-core-sounds-en-wav that the tests do not hold out; seeded, about ten minutes for
-# English and five for Mandarin; writes the models the sample avatar names.
+# English and five for Mandarin; writes the models the sample avatar names. The English model
+# carries a prior for closed lips (--closure-bias 2, docs/recorded-speech.md); the Mandarin one none.
 train: build
 	$(BUILD)/apps/train-visemes/avatara-train-visemes --sentences tests/data/behaviour/en.tsv \
-	  --map samples/speech/phonemes_en.xml --out samples/speech/visemes_en.model --seed 1 --epochs 14 --hidden 384,256 --context 8 --flite 4
+	  --map samples/speech/phonemes_en.xml --out samples/speech/visemes_en.model --seed 1 --epochs 14 --hidden 384,256 --context 8 --flite 4 \
+	  --closure-bias 2
 	$(BUILD)/apps/train-visemes/avatara-train-visemes --lang zh --sentences tests/data/behaviour/zh.tsv \
 	  --map samples/speech/phonemes_zh.xml --out samples/speech/visemes_zh.model --seed 1 --epochs 14 --hidden 256,256 --context 8
 

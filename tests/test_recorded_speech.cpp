@@ -30,11 +30,15 @@ namespace {
 // Issue 14's floors: lips closed within ±60 ms of b/p/m onsets, on held-out synthetic speech (both
 // languages) and on a real voice without its transcript.
 constexpr double kSyntheticClosureFloor = 0.95;
-// Reached: 0.744 (issue 14 asks 0.90); the floor keeps it from sliding back.
-constexpr double kRealClosureFloor = 0.65;
-// flite's voices on unseen sentences, no target in the issue: reached 0.64 over awb and slt
-// (0.34 before they were in training), less a margin.
-constexpr double kOtherVoicesClosureFloor = 0.55;
+// Reached: 0.903 with the English model's prior for closed lips (0.744 without; issue 14 asks
+// 0.90); the floor keeps it from sliding back.
+constexpr double kRealClosureFloor = 0.85;
+// The price of that prior: closed lips shown while speaking with no b, p or m within 60 ms of
+// them, 46 % of those shown on the real voice (18 % without it). It must not grow into chatter.
+constexpr double kMostClosuresElsewhere = 0.55;
+// flite's voices on unseen sentences, no target in the issue: reached 0.93 over awb and slt
+// (0.34 before they were in training, 0.66 before the prior), less a margin.
+constexpr double kOtherVoicesClosureFloor = 0.85;
 // gcin-voice's syllables alone, no target in the issue: what the model reaches, less a margin.
 constexpr double kRealMandarinClosureFloor = 0.25;
 
@@ -172,6 +176,23 @@ class TestRecordedSpeech : public QObject {
     file.close();
     refused = speech::FrameClassifier::load(broken.toStdString());
     QVERIFY(!refused.ok() && refused.error().message.find("make train") != std::string::npos);
+    // The decoder's prior for closed lips travels with a model; anything else after the
+    // weights is refused, by the file's name and what was expected.
+    auto small = speech::FrameClassifier::untrained({4}, 1);
+    small.setClosureBias(2.0f);
+    const std::string kept = dir_.filePath("biased.model").toStdString();
+    QVERIFY(small.save(kept).ok());
+    auto loaded = speech::FrameClassifier::load(kept);
+    QVERIFY(loaded.ok());
+    QCOMPARE(loaded->closureBias(), 2.0f);
+    small.setClosureBias(0.0f);
+    QVERIFY(small.save(kept).ok());
+    std::ofstream(kept, std::ios::app) << "closure-bias\n";
+    refused = speech::FrameClassifier::load(kept);
+    QVERIFY(!refused.ok());
+    QVERIFY2(refused.error().message.find("biased.model") != std::string::npos &&
+                 refused.error().message.find("closure-bias X") != std::string::npos,
+             refused.error().message.c_str());
   }
 
   // Music is no speech: the held-out track of asterisk's music on hold (the classifiers were
@@ -205,6 +226,7 @@ class TestRecordedSpeech : public QObject {
     qInfo("%s", c.report(std::to_string(prompts.size()) + " held-out voice prompts, no transcript").c_str());
     QVERIFY2(c.closures >= 150, qPrintable(QString::number(c.closures)));
     QVERIFY2(c.closureRate() >= kRealClosureFloor, qPrintable(QString::number(c.closureRate())));
+    QVERIFY2(c.elsewhereRate() <= kMostClosuresElsewhere, qPrintable(QString::number(c.elsewhereRate())));
     QVERIFY2(c.frameAgreement() >= 0.60, qPrintable(QString::number(c.frameAgreement())));
   }
 

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -24,6 +25,7 @@
 #include "plugins/pocketsphinx/recording_reader.h"
 #include "plugins/pocketsphinx/transcript_aligner.h"
 #include "runtime/core/data_path.h"
+#include "runtime/core/number.h"
 #include "runtime/core/result.h"
 #include "runtime/speech/frame_classifier.h"
 #include "runtime/speech/mandarin_reader.h"
@@ -37,14 +39,16 @@ namespace {
 int usage() {
   std::cerr << "usage: avatara-train-visemes --sentences FILE.tsv --map phonemes_LANG.xml --out FILE.model [--lang en|zh]\n"
                "                             [--seed N] [--epochs N] [--hidden N[,N...]] [--context N] [--deliveries N] [--perturbed N] [--flite N] [--flite-voices V,V...] [--no-real] [--no-balance] [--no-music]\n"
-               "                             [--arpabet phonemes_en_arpabet.xml]\n"
+               "                             [--arpabet phonemes_en_arpabet.xml] [--closure-bias X]\n"
                "       avatara-train-visemes --show-alignment RECORDING \"TRANSCRIPT\"   (the aligner's phones)\n"
-               "       avatara-train-visemes --evaluate FILE.model --sentences UNSEEN.tsv --map phonemes_LANG.xml [--lang en|zh]\n"
+               "       avatara-train-visemes --evaluate FILE.model --sentences UNSEEN.tsv --map phonemes_LANG.xml [--lang en|zh] [--closure-bias X]\n"
                "  Trains the frame classifier of recorded speech on speech espeak-ng says (each sentence in N deliveries:\n"
                "  voice variants, rates, pitches, noise, reverberation, a phone line) and, for English, on the real voice\n"
                "  prompts of asterisk-core-sounds-en-wav that are not held out, and (--flite N) each sentence said N times by\n"
                "  flite's voices; or measures a model on unseen sentences and\n"
-               "  the held-out prompts. zh: sentences in Chinese characters, read as pinyin with the Rime dictionaries.\n";
+               "  the held-out prompts. zh: sentences in Chinese characters, read as pinyin with the Rime dictionaries.\n"
+               "  --closure-bias X: the decoder's log-probability bonus for closed lips, kept in the model (or, with\n"
+               "  --evaluate, tried in place of the model's).\n";
   return 2;
 }
 
@@ -139,9 +143,11 @@ Result<std::vector<corpora::LabelledRecording>> realPrompts(bool wantHeldOut) {
 }
 
 int evaluateModel(const std::string& modelFile, const std::vector<std::string>& sentences, const std::string& language,
-                  const speech::PhonemeMap& map, speech::TtsEngine& engine) {
+                  const speech::PhonemeMap& map, speech::TtsEngine& engine, std::optional<float> closureBias) {
   auto classifier = speech::FrameClassifier::load(modelFile);
   if (!classifier) return std::cerr << classifier.error().message << "\n", 1;
+  if (closureBias) classifier->setClosureBias(*closureBias);
+  std::printf("closure bias %.2f\n", double(classifier->closureBias()));
   std::mt19937 random(7);
   corpora::Evaluation synthetic;
   for (const std::string& s : sentences) {
@@ -218,6 +224,7 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> hidden = {256};
   std::size_t context = speech::kContextFrames;
   bool real = true, balance = true, withMusic = true;
+  std::optional<float> closureBias;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--no-real" || flag == "--no-balance" || flag == "--no-music") {
@@ -250,6 +257,11 @@ int main(int argc, char** argv) {
     }
     else if (flag == "--lang") language = value;
     else if (flag == "--arpabet") arpabetFile = value;
+    else if (flag == "--closure-bias") {
+      float bias = 0.0f;
+      if (!parseNumber(value, bias, -10.0, 10.0)) return std::cerr << "--closure-bias: expected a number in -10..10, not '" << value << "'\n", 2;
+      closureBias = bias;
+    }
     else return usage();
   }
   if (sentencesFile.empty() || mapFile.empty() || (out.empty() && evaluate.empty())) return usage();
@@ -262,7 +274,7 @@ int main(int argc, char** argv) {
   if (!map) return std::cerr << map.error().message << "\n", 1;
   auto engine = plugins::EspeakEngine::create();
   if (!engine) return std::cerr << engine.error().message << "\n", 1;
-  if (!evaluate.empty()) return evaluateModel(evaluate, sentences, language, *map, **engine);
+  if (!evaluate.empty()) return evaluateModel(evaluate, sentences, language, *map, **engine, closureBias);
 
   std::mt19937 random(seed);
   std::vector<corpora::LabelledRecording> recordings;
@@ -358,6 +370,7 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "epoch %d: loss %.3f, frames right %.1f %%\n", e + 1, loss, 100.0 * double(right) / double(total));
   }
+  if (closureBias) classifier.setClosureBias(*closureBias);
   if (auto saved = classifier.save(out); !saved) return std::cerr << saved.error().message << "\n", 1;
   std::cout << out << "\n";
   return 0;

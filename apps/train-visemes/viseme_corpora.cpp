@@ -385,6 +385,16 @@ void evaluate(const LabelledRecording& reference, const std::vector<speech::Clas
       into.framesAgree += truth == s.viseme;
       if (truth >= 1 && truth <= 20 && s.viseme >= 1 && s.viseme <= 20) ++into.confusion[std::size_t(truth - 1)][std::size_t(s.viseme - 1)];
     }
+  for (const auto& s : found) {
+    if (s.viseme != 1) continue;
+    bool speaking = false, bilabial = false;
+    for (double t = s.start + 0.5 * speech::kFrameSeconds; t < s.end; t += speech::kFrameSeconds)
+      speaking |= reference.visemeAt(t) != speech::kNeutralViseme;
+    for (double t = s.start - 0.06; t <= s.end + 0.06 && !bilabial; t += 0.005) bilabial = reference.visemeAt(t) == 1;
+    if (!speaking) continue;  // closed lips in a pause: the rest mouth is closed too
+    ++into.closuresShown;
+    into.closuresElsewhere += !bilabial;
+  }
   for (std::size_t k = 0; k < reference.onsets.size(); ++k) {
     const Onset& o = reference.onsets[k];
     // A run of one viseme is one mouth shape; its onset is where it begins.
@@ -417,6 +427,9 @@ std::string Evaluation::report(const std::string& title) const {
                                    "90th percentile %.0f ms; frames agreeing %.1f %%\n",
                 title.c_str(), closuresHit, closures, 100.0 * closureRate(), 1e3 * onsetPercentile(0.5), 1e3 * onsetPercentile(0.9),
                 100.0 * frameAgreement());
+  out << line;
+  std::snprintf(line, sizeof line, "closed lips shown while speaking: %zu, of them %zu (%.1f %%) with no b/p/m within 60 ms\n", closuresShown,
+                closuresElsewhere, 100.0 * elsewhereRate());
   out << line << "confusion (rows: the reference's viseme; columns: found, % of the row's frames)\n     ";
   for (int c = 1; c <= 20; ++c) std::snprintf(line, sizeof line, "%4d", c), out << line;
   out << "  frames\n";

@@ -120,12 +120,16 @@ Result<std::vector<LabelledRecording>> music(bool heldOutTrack);
 // What a lip-sync did against a reference, summed over recordings.
 struct Evaluation {
   std::size_t closures = 0, closuresHit = 0, frames = 0, framesAgree = 0;
+  // The closed lips the lip-sync shows during speech, and those of them with no b, p or m of
+  // the reference within ±60 ms: a mouth shutting on a t or an s, which a viewer sees too.
+  std::size_t closuresShown = 0, closuresElsewhere = 0;
   std::vector<double> onsetErrors;                                 // seconds, of onsets found within 150 ms
   std::array<std::array<std::size_t, 20>, 20> confusion{};         // [reference - 1][found - 1], 10 ms frames
   std::vector<std::string> misses;                                 // closures not found, where
 
   double closureRate() const { return closures ? double(closuresHit) / double(closures) : 0.0; }
   double frameAgreement() const { return frames ? double(framesAgree) / double(frames) : 0.0; }
+  double elsewhereRate() const { return closuresShown ? double(closuresElsewhere) / double(closuresShown) : 0.0; }
   double onsetPercentile(double p) const;
   // A table for people: the rates, then the confusion as rows of percentages.
   std::string report(const std::string& title) const;

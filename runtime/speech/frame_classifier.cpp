@@ -91,6 +91,13 @@ Result<FrameClassifier> FrameClassifier::load(const std::filesystem::path& file)
     AVATARA_CHECK(read(l.w, l.in * l.out));
     AVATARA_CHECK(read(l.b, l.out));
   }
+  // After the weights, optionally the decoder's prior for closed lips.
+  if (std::string word; in >> word) {
+    std::string value;
+    if (word != "closure-bias" || !(in >> value) || !parseNumber(value, c.closureBias_) || !(std::abs(c.closureBias_) <= 10.0f))
+      return errorAt(file.string(), "after the weights, expected 'closure-bias X' (a log-probability bonus, -10..10), found '" + word + "'");
+    if (in >> word) return errorAt(file.string(), "'" + word + "' after closure-bias: the file should end there");
+  }
   return c;
 }
 
@@ -110,6 +117,7 @@ Status FrameClassifier::save(const std::filesystem::path& file) const {
     write(l.w, l.in);
     write(l.b, l.out);
   }
+  if (closureBias_ != 0.0f) out << "closure-bias " << closureBias_ << "\n";
   return writeFileAtomically(file, out.str());
 }
 
@@ -182,8 +190,9 @@ void FrameClassifier::logProbabilities(const std::deque<FrameFeatures>& in, std:
   logSoftmaxColumns(Math::forward(layers_, x), out);
 }
 
-VisemeDecoder::VisemeDecoder(std::size_t lag, float change, std::size_t minimum)
-    : lag_(lag), m_(std::max<std::size_t>(1, minimum)), change_(change), score_(kVisemeClasses * m_), next_(kVisemeClasses * m_) {}
+VisemeDecoder::VisemeDecoder(std::size_t lag, float change, std::size_t minimum, float closureBias)
+    : lag_(lag), m_(std::max<std::size_t>(1, minimum)), change_(change), closureBias_(closureBias), score_(kVisemeClasses * m_),
+      next_(kVisemeClasses * m_) {}
 
 // States: (viseme, frames into it, capped at the minimum); one may change viseme only from a
 // state that has lasted its minimum.
@@ -192,7 +201,7 @@ void VisemeDecoder::push(const VisemeLogProbabilities& logp, std::vector<int>& d
   const std::size_t m = m_, states = kVisemeClasses * m;
   if (frames_ == 0) {
     std::fill(score_.begin(), score_.end(), kNone);
-    for (std::size_t v = 0; v < kVisemeClasses; ++v) score_[v * m] = logp[v];
+    for (std::size_t v = 0; v < kVisemeClasses; ++v) score_[v * m] = logp[v] + (v == 0 ? closureBias_ : 0.0f);
   } else {
     std::vector<std::uint16_t> back(states);
     // The best and second-best finished states, to change from (not into the same viseme).
@@ -204,7 +213,7 @@ void VisemeDecoder::push(const VisemeLogProbabilities& logp, std::vector<int>& d
       else if (s > secondScore) secondScore = s, second = v;
     }
     for (std::size_t v = 0; v < kVisemeClasses; ++v) {
-      const float e = logp[v];
+      const float e = logp[v] + (v == 0 ? closureBias_ : 0.0f);
       // Into its first frame: from another viseme's finished state.
       const std::size_t from = best != v ? best : second;
       next_[v * m] = (best != v ? bestScore : secondScore) + change_ + e;
@@ -257,7 +266,8 @@ std::vector<int> decodeVisemes(const std::vector<VisemeLogProbabilities>& logp, 
 }
 
 LiveVisemes::LiveVisemes(const FrameClassifier& classifier, std::size_t lag)
-    : classifier_(classifier), features_(classifier.prior()), decoder_(lag) {}
+    : classifier_(classifier), features_(classifier.prior()),
+      decoder_(lag, kVisemeChangeCost, kMinimumVisemeFrames, classifier.closureBias()) {}
 
 void LiveVisemes::push(std::span<const std::int16_t> samples) {
   samples_ += samples.size();

@@ -2,8 +2,8 @@
 // frames. For each frame most probable viseme is determined." Each 10 ms frame's features
 // (frame_features.h), with the frames either side (eight by default), go through a small neural
 // network (ReLU hidden layers, plain C++ on Eigen) that gives the probability of each of the 20 visemes; a
-// Viterbi pass over those with a cost for changing viseme and a minimum of 30 ms in each then
-// chooses the sequence, so the mouth does not chatter. The network is trained on speech
+// Viterbi pass over those with a cost for changing viseme and a minimum of 30 ms in each (and
+// the model's prior for closed lips) then chooses the sequence, so the mouth does not chatter. The network is trained on speech
 // espeak-ng synthesises with its own phoneme times and on real recorded prompts aligned with
 // their transcripts (avatara-train-visemes, `make train`).
 //
@@ -59,6 +59,13 @@ class FrameClassifier {
   // The features this classifier hears: normalised from its prior.
   std::vector<FrameFeatures> features(std::span<const std::int16_t> samples) const { return frameFeatures(samples, prior_); }
   const FeaturePrior& prior() const { return prior_; }
+  // What the decoder adds to the closed lips' log probability in every frame (0 for none). A
+  // frame classifier trained frame by frame spreads a b, p or m's few closed frames over its
+  // neighbours (d t n, f v, rest) in a voice it never heard; a viewer sees a missed closure
+  // where a brief one on a t or an s goes by, so a model may carry this prior with it
+  // (`closure-bias` after its weights; avatara-train-visemes --closure-bias).
+  float closureBias() const { return closureBias_; }
+  void setClosureBias(float bias) { closureBias_ = bias; }
 
   // One pass of minibatch gradient descent over frames and their visemes (1..20); returns the
   // mean cross-entropy.
@@ -81,6 +88,7 @@ class FrameClassifier {
   void input(const std::vector<FrameFeatures>& frames, std::size_t at, float* out) const;
   std::size_t context_ = kContextFrames, inputs_ = (2 * kContextFrames + 1) * kFrameFeatures;
   FeaturePrior prior_ = FeaturePrior::neutral();
+  float closureBias_ = 0.0f;
   struct Layer {
     std::size_t in = 0, out = 0;
     std::vector<float> w, b;  // out × in (row-major), out
@@ -93,11 +101,13 @@ inline constexpr float kVisemeChangeCost = -4.0f;  // log 0.018
 inline constexpr std::size_t kMinimumVisemeFrames = 3;
 
 // Viterbi over the visemes as frames arrive: a change of viseme costs `change` (log), each lasts
-// at least `minimum` frames. A frame is decided once `lag` more have come (the best path's
-// frame then); with kWholeRecording, only at finish — the most probable sequence.
+// at least `minimum` frames, and the closed lips (viseme 1) gain `closureBias` (log) a frame. A
+// frame is decided once `lag` more have come (the best path's frame then); with
+// kWholeRecording, only at finish — the most probable sequence.
 class VisemeDecoder {
  public:
-  explicit VisemeDecoder(std::size_t lag = kWholeRecording, float change = kVisemeChangeCost, std::size_t minimum = kMinimumVisemeFrames);
+  explicit VisemeDecoder(std::size_t lag = kWholeRecording, float change = kVisemeChangeCost, std::size_t minimum = kMinimumVisemeFrames,
+                         float closureBias = 0.0f);
   // Appends the visemes (1..20) of the frames now decided, in order.
   void push(const VisemeLogProbabilities& logp, std::vector<int>& decided);
   void finish(std::vector<int>& decided);
@@ -105,7 +115,7 @@ class VisemeDecoder {
  private:
   void trace(std::size_t to, std::vector<int>& decided);
   std::size_t lag_, m_;
-  float change_;
+  float change_, closureBias_;
   std::vector<float> score_, next_;
   std::deque<std::vector<std::uint16_t>> back_;  // the last frames' best predecessors
   std::size_t frames_ = 0, decided_ = 0;
