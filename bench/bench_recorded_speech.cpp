@@ -7,6 +7,7 @@
 
 #include "plugins/espeak/espeak_engine.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
+#include "plugins/pocketsphinx/recording_reader.h"
 #include "plugins/pocketsphinx/transcript_aligner.h"
 #include "runtime/speech/frame_classifier.h"
 
@@ -114,5 +115,37 @@ void BM_ClassifyLive(benchmark::State& state) {
   state.counters["worst_lag_ms"] = 1e3 * worstLag;
 }
 BENCHMARK(BM_ClassifyLive)->Unit(benchmark::kMillisecond);
+
+// Live with the script: the same, decoded against the visemes the sentence says (its words'
+// pronunciations from the aligner's dictionary, through the avatar's map of its phones).
+void BM_ClassifyLiveScripted(benchmark::State& state) {
+  const std::string sentence = "Good morning, welcome to the help desk, I can show you where the forms are and how to fill them.";
+  auto classifier = speech::FrameClassifier::load(AVATARA_SOURCE_DIR "/samples/speech/visemes_en.model");
+  auto engine = plugins::EspeakEngine::create();
+  if (!classifier || !engine) return state.SkipWithError("the classifier's model or espeak-ng is missing");
+  auto script = plugins::visemeScript(sentence, {AVATARA_SOURCE_DIR "/samples/speech/phonemes_en_arpabet.xml", {}, "bench"});
+  if (!script) return state.SkipWithError(script.error().message.c_str());
+  auto said = (*engine)->synthesize({sentence, "en", false});
+  if (!said || !speech::writeWav(*said, "/tmp/avatara-bench-live-scripted.wav")) return state.SkipWithError("espeak-ng cannot speak");
+  auto heard = plugins::decodeAudio("/tmp/avatara-bench-live-scripted.wav", 16000);
+  if (!heard) return state.SkipWithError(heard.error().message.c_str());
+  constexpr std::size_t kChunk = 320;  // 20 ms
+  double spent = 0.0, worstLag = 0.0;
+  for (auto _ : state) {
+    const auto begun = std::chrono::steady_clock::now();
+    speech::LiveVisemes live(*classifier, *script);
+    const std::span<const std::int16_t> all(heard->samples);
+    for (std::size_t at = 0; at < all.size(); at += kChunk) {
+      live.push(all.subspan(at, std::min(kChunk, all.size() - at)));
+      worstLag = std::max(worstLag, live.heardSeconds() - live.decidedSeconds());
+    }
+    live.finish();
+    spent += std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+    benchmark::DoNotOptimize(live.segments().data());
+  }
+  state.counters["real_time_factor"] = spent / (double(state.iterations()) * heard->duration());
+  state.counters["worst_lag_ms"] = 1e3 * worstLag;
+}
+BENCHMARK(BM_ClassifyLiveScripted)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -102,6 +102,7 @@ avatara_add_library(avatara_runtime
   player/schedule_player.cpp
   speech/event_lip_sync.cpp
   speech/frame_classifier.cpp
+  speech/script_decoder.cpp
   speech/frame_features.cpp
   speech/phoneme_map.cpp
   speech/mandarin_numbers.cpp

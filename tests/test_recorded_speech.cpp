@@ -19,6 +19,7 @@
 #include "runtime/speech/frame_classifier.h"
 #include "runtime/speech/mandarin_reader.h"
 #include "runtime/speech/phoneme_map.h"
+#include "runtime/speech/script_decoder.h"
 #include "runtime/speech/frame_features.h"
 #include "test_support.h"
 #include "viseme_corpora.h"
@@ -275,6 +276,44 @@ class TestRecordedSpeech : public QObject {
     QVERIFY2(c.closureRate() >= 0.95, qPrintable(QString::number(c.closureRate())));
   }
 
+  // A real voice live with its script: the held-out prompts fed in 20 ms chunks, the frame
+  // classifier's probabilities decoded against the visemes of their transcripts
+  // (speech::ScriptDecoder). It trails the sound by at most 200 ms, and against the whole
+  // recording's forced alignment it closes the lips at the b, p and m as the aligner does.
+  void aRealVoiceIsLipSyncedLiveWithItsScript() {
+    auto classifier = speech::FrameClassifier::load(test::sourcePath("samples/speech/visemes_en.model"));
+    QVERIFY(classifier.ok());
+    const auto& prompts = heldOutPrompts();
+    QVERIFY(prompts.size() >= 100);
+    corpora::Evaluation c;
+    double worst = 0;
+    constexpr std::size_t kChunk = 320;  // 20 ms
+    for (const auto& r : prompts) {
+      auto words = aligner_->pronounce(r.transcript);
+      QVERIFY2(words.ok(), r.name.c_str());
+      std::vector<std::vector<int>> visemes;
+      for (const auto& word : *words) {
+        visemes.emplace_back();
+        for (const auto& phone : word)
+          if (auto v = arpabetMap_.visemeOf(phone)) visemes.back().push_back(*v);
+      }
+      speech::LiveVisemes live(*classifier, speech::scriptOf(visemes));
+      for (std::size_t at = 0; at < r.samples.size(); at += kChunk) {
+        live.push(std::span<const std::int16_t>(r.samples).subspan(at, std::min(kChunk, r.samples.size() - at)));
+        worst = std::max(worst, live.heardSeconds() - live.decidedSeconds());
+      }
+      live.finish();
+      corpora::evaluate(r, live.segments(), c);
+    }
+    qInfo("live with the script, 20 ms chunks: at most %.0f ms behind the sound; %s", 1e3 * worst,
+          c.report(std::to_string(prompts.size()) + " held-out prompts").c_str());
+    for (const auto& m : c.misses) qInfo("  missed: %s", m.c_str());
+    QVERIFY2(worst <= 0.2, qPrintable(QString::number(worst)));
+    QVERIFY2(c.closureRate() >= 0.95, qPrintable(QString::number(c.closureRate())));
+    QVERIFY(c.onsetPercentile(0.5) <= 0.04);
+    QVERIFY(c.onsetPercentile(0.9) <= 0.08);
+  }
+
   // Live: a recording fed in 20 ms chunks, as a microphone gives it. The decided visemes trail
   // the sound by at most 200 ms, and they are the whole recording's nearly everywhere.
   void liveChunksKeepUpWithTheVoice() {
@@ -486,7 +525,21 @@ class TestRecordedSpeech : public QObject {
     QVERIFY(closed);  // "mail box ... more messages"
     const QJsonObject end = QJsonDocument::fromJson(lines.back()).object();
     QVERIFY2(end["worstLagMs"].toDouble() > 0 && end["worstLagMs"].toDouble() <= 200, lines.back().constData());
-    run = test::runAvatara({"lipsync", "--avatar", avatar, "--live", "--transcript", "x"});
+    // Live with the transcript: the lips close at "but", "mail" and "box", where the aligner
+    // puts their b, m and b (0.765, 1.535 and 1.865 s), within 60 ms.
+    run = test::runAvatara({"lipsync", "--avatar", avatar, "--live", "--audio", "/usr/share/asterisk/sounds/en_US_f_Allison/vm-mailboxfull.wav",
+                            "--transcript", "Sorry, but the user's mail box can't accept more messages."});
+    QVERIFY2(run.code == 0, run.err.constData());
+    std::vector<double> closures;
+    const QList<QByteArray> scripted = run.out.trimmed().split('\n');
+    for (qsizetype i = 0; i + 1 < scripted.size(); ++i)
+      if (const QJsonObject change = QJsonDocument::fromJson(scripted[i]).object(); change["viseme"].toInt() == 1)
+        closures.push_back(change["t"].toDouble());
+    for (const double onset : {0.765, 1.535, 1.865})
+      QVERIFY2(std::any_of(closures.begin(), closures.end(), [&](double t) { return std::abs(t - onset) <= 0.06; }),
+               qPrintable(QString("no closure near %1 s").arg(onset)));
+    QVERIFY(QJsonDocument::fromJson(scripted.back()).object()["worstLagMs"].toDouble() <= 200);
+    run = test::runAvatara({"lipsync", "--avatar", avatar, "--live", "--out", "x.xml"});
     QVERIFY(run.code != 0 && run.err.contains("--live"));
   }
 };

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <span>
 
 #include "apps/avatara/command_line.h"
@@ -11,6 +12,10 @@
 #include "runtime/pipeline/control_protocol.h"
 #include "runtime/speech/frame_classifier.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
+#include "plugins/pocketsphinx/recording_reader.h"
+#include "runtime/core/file_reading.h"
+#include "runtime/core/limits.h"
+#include "runtime/speech/script_decoder.h"
 
 namespace avatara::cli {
 
@@ -19,7 +24,7 @@ namespace {
 const CommandHelp kHelp = {
     "avatara lipsync --avatar FILE --audio FILE [--transcript TEXT | --transcript-file FILE] [--lang en|zh]\n"
     "                       [--fps 30] [--out schedule.xml] [--json]\n"
-    "avatara lipsync --avatar FILE --live [--audio FILE|-] [--lang en|zh]",
+    "avatara lipsync --avatar FILE --live [--audio FILE|-] [--lang en|zh] [--transcript TEXT | --transcript-file FILE]",
     "Lip-syncs a recording and writes it as the XML control protocol (docs/control-protocol.md),\n"
     "as a TTS sentence's schedule is: aligned with its transcript (pocketsphinx, English), the\n"
     "words with their times and the 20 visemes; without a transcript, each 10 ms frame classified\n"
@@ -28,7 +33,8 @@ const CommandHelp kHelp = {
     "the default; e.g. arecord -t raw -f S16_LE -r 16000 -c 1 | avatara lipsync --live ...), or a\n"
     "file fed in 20 ms chunks. Each change of viseme is printed the moment it is decided, under\n"
     "200 ms behind the sound, as a JSON line {\"t\": seconds, \"viseme\": 1..20}; the last line says\n"
-    "how far the decisions trailed the sound at worst."};
+    "how far the decisions trailed the sound at worst. With a transcript (English) the frames are\n"
+    "decoded against the visemes it says, in order: every b, p and m of it closes the lips."};
 
 // Frame by frame as the sound comes (speech::LiveVisemes), each change of viseme printed as soon
 // as it is decided.
@@ -39,7 +45,23 @@ int runLive(const Flags& flags, const model::Avatar& avatar) {
     return fail("lipsync", avatar.description.string() + ": no <viseme-classifier language=\"" + language + "\"> to lip-sync live");
   auto classifier = speech::FrameClassifier::load(model);
   if (!classifier) return fail("lipsync", classifier.error().message);
-  speech::LiveVisemes live(*classifier);
+  std::string transcript;
+  if (auto text = flags.get("transcript")) transcript = *text;
+  else if (auto file = flags.get("transcript-file")) {
+    auto read = readFileBounded(*file, limits::kMaxTextBytes, "a transcript");
+    if (!read) return fail("lipsync", read.error().message);
+    transcript = std::move(read).value();
+  }
+  std::optional<speech::LiveVisemes> scripted, free;
+  if (!transcript.empty()) {
+    if (language != "en") return usageError("lipsync", "--live with a transcript is English (Mandarin has no pronunciations here)");
+    auto script = plugins::visemeScript(transcript, recordingKnowledge(avatar));
+    if (!script) return fail("lipsync", script.error().message);
+    scripted.emplace(*classifier, std::move(script).value());
+  } else {
+    free.emplace(*classifier);
+  }
+  speech::LiveVisemes& live = scripted ? *scripted : *free;
   std::size_t printed = 0;
   double worst = 0;
   auto report = [&] {
@@ -97,8 +119,7 @@ int runLipsync(const std::vector<std::string>& args) {
   std::optional<model::Avatar> avatar;
   if (auto exit = loadAvatarFlag("lipsync", flags, avatar)) return *exit;
   if (flags.has("live")) {
-    if (flags.has("transcript") || flags.has("transcript-file") || flags.has("out"))
-      return usageError("lipsync", "--live classifies frame by frame: no --transcript, and it prints to standard output (no --out)");
+    if (flags.has("out")) return usageError("lipsync", "--live prints to standard output (no --out)");
     return runLive(flags, *avatar);
   }
   auto recorded = recordedSpeech(flags, *avatar, flags.get("lang").value_or("en"), fps);

@@ -14,14 +14,10 @@ const std::vector<FlagSpec> kRecordedSpeechFlags = {
     {"transcript-file", "FILE", "the same from a text file"},
 };
 
-namespace {
-
 plugins::RecordingKnowledge recordingKnowledge(const model::Avatar& avatar) {
   return {avatar.recognizerPhonemeMap("en"), {{"en", avatar.visemeClassifier("en")}, {"zh", avatar.visemeClassifier("zh")}},
           avatar.description.string()};
 }
-
-}  // namespace
 
 std::shared_ptr<pipeline::RecordingReader> recordingReader(const model::Avatar& avatar) {
   return plugins::makeRecordingReader(recordingKnowledge(avatar));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apps/avatara/command_line.h"
+#include "plugins/pocketsphinx/recording_reader.h"
 #include "runtime/fwd.h"
 #include "runtime/pipeline/recorded_speech.h"
 #include "runtime/pipeline/schedule.h"
@@ -21,6 +22,9 @@ struct RecordedSpeech {
   std::size_t words = 0, phones = 0;
   double alignSeconds = 0;  // how long the alignment took, for --json
 };
+
+// The avatar's map of the aligner's phones and its frame classifiers.
+plugins::RecordingKnowledge recordingKnowledge(const model::Avatar& avatar);
 
 // What the pipeline reads a script's recordings with (BML's prerecorded speech), for the avatar.
 std::shared_ptr<pipeline::RecordingReader> recordingReader(const model::Avatar& avatar);

@@ -71,6 +71,21 @@ Result<AlignedRecording> classified(const std::filesystem::path& file, const std
 
 }  // namespace
 
+Result<std::vector<speech::ScriptedViseme>> visemeScript(const std::string& transcript, const RecordingKnowledge& knowledge) {
+  if (knowledge.arpabetMap.empty())
+    return errorAt(knowledge.description, "no <phonemes language=\"en\" alphabet=\"arpabet\"> map for the recogniser's phones (docs/recorded-speech.md)");
+  AVATARA_TRY(map, speech::loadPhonemeMap(knowledge.arpabetMap));
+  AVATARA_TRY(aligner, sharedAligner());
+  AVATARA_TRY(words, aligner->pronounce(transcript));
+  std::vector<std::vector<int>> visemes;
+  for (const auto& word : words) {
+    visemes.emplace_back();
+    for (const auto& phone : word)
+      if (auto v = map.visemeOf(phone)) visemes.back().push_back(*v);
+  }
+  return speech::scriptOf(visemes);
+}
+
 Result<AlignedRecording> alignRecording(const std::filesystem::path& file, const std::string& transcript, const std::string& language,
                                         int rate, double fps, const RecordingKnowledge& knowledge) {
   if (language != "en" && language != "zh") return Error{"recorded speech is lip-synced in English and Mandarin, not '" + language + "'"};

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "runtime/pipeline/recorded_speech.h"
+#include "runtime/speech/script_decoder.h"
 
 namespace avatara::plugins {
 
@@ -37,6 +38,11 @@ Result<AlignedRecording> alignRecording(const std::filesystem::path& audio, cons
 
 // A pipeline::RecordingReader doing the same, for StageContext::recordings.
 std::shared_ptr<pipeline::RecordingReader> makeRecordingReader(RecordingKnowledge knowledge);
+
+// An English transcript as the visemes it says, word by word, for lip-syncing the voice live
+// against it (speech::LiveVisemes with a script): the aligner's pronunciations through the
+// avatar's map of its phones. An error names the word without a pronunciation, or the map.
+Result<std::vector<speech::ScriptedViseme>> visemeScript(const std::string& transcript, const RecordingKnowledge& knowledge);
 
 class TranscriptAligner;
 // The English aligner, made once per process (loading the acoustic model takes a while) and

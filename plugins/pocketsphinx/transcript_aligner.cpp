@@ -110,6 +110,21 @@ std::vector<std::string> TranscriptAligner::phonesOfEspeak(const std::vector<std
   return out;
 }
 
+Result<std::vector<std::vector<std::string>>> TranscriptAligner::pronounce(const std::string& transcript) const {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream tokens(transcript);
+  for (std::string token; tokens >> token;) {
+    const std::string word = dictionaryForm(token);
+    if (word.empty()) continue;
+    if (auto it = impl_->pronunciations.find(word); it != impl_->pronunciations.end()) out.push_back(it->second.front());
+    else if (auto phones = impl_->pronounce ? phonesOfEspeak(impl_->pronounce(word)) : std::vector<std::string>{}; !phones.empty())
+      out.push_back(std::move(phones));
+    else return Error{"the transcript's word '" + token + "' is not in the dictionary and has no pronunciation"};
+  }
+  if (out.empty()) return Error{"the transcript has no words"};
+  return out;
+}
+
 Result<Alignment> TranscriptAligner::align(std::span<const std::int16_t> samples, const std::string& transcript) {
   // Every phone first; where that finds no path through the sound (phones said faster than
   // the model's three frames allow), with phones that may be skipped.

@@ -45,6 +45,11 @@ class TranscriptAligner {
   // aligned with the transcript (it says something else, or nothing).
   Result<Alignment> align(std::span<const std::int16_t> samples, const std::string& transcript);
 
+  // Each word's phones (the dictionary's first pronunciation, or the callback's), in order, as
+  // align() would look for them: for lip-syncing a voice live against its script
+  // (speech::ScriptDecoder). An error names a word without a pronunciation.
+  Result<std::vector<std::vector<std::string>>> pronounce(const std::string& transcript) const;
+
   // espeak-ng mnemonics → the model's phones ("tS" → CH; "aI@" → AY ER); unknown ones are dropped.
   static std::vector<std::string> phonesOfEspeak(const std::vector<std::string>& mnemonics);
 

@@ -12,6 +12,7 @@
 
 #include "runtime/core/atomic_file.h"
 #include "runtime/core/file_reading.h"
+#include "runtime/speech/script_decoder.h"
 #include "runtime/core/number.h"
 
 namespace avatara::speech {
@@ -269,6 +270,12 @@ LiveVisemes::LiveVisemes(const FrameClassifier& classifier, std::size_t lag)
     : classifier_(classifier), features_(classifier.prior()),
       decoder_(lag, kVisemeChangeCost, kMinimumVisemeFrames, classifier.closureBias()) {}
 
+LiveVisemes::LiveVisemes(const FrameClassifier& classifier, std::vector<ScriptedViseme> script, std::size_t lag)
+    : classifier_(classifier), features_(classifier.prior()), decoder_(lag),
+      script_(std::make_unique<ScriptDecoder>(std::move(script), lag)) {}
+
+LiveVisemes::~LiveVisemes() = default;
+
 void LiveVisemes::push(std::span<const std::int16_t> samples) {
   samples_ += samples.size();
   fresh_.clear();
@@ -280,7 +287,8 @@ void LiveVisemes::push(std::span<const std::int16_t> samples) {
 void LiveVisemes::finish() {
   score(true);
   decided_.clear();
-  decoder_.finish(decided_);
+  if (script_) script_->finish(decided_);
+  else decoder_.finish(decided_);
   append(decided_);
 }
 
@@ -294,7 +302,7 @@ void LiveVisemes::score(bool final) {
   logp_.clear();
   classifier_.logProbabilities(window_, windowBase_, scored_, ready - scored_, have - 1, logp_);
   decided_.clear();
-  for (const auto& p : logp_) decoder_.push(p, decided_);
+  for (const auto& p : logp_) script_ ? script_->push(p, decided_) : decoder_.push(p, decided_);
   scored_ = ready;
   append(decided_);
   // Keep only the context the next frames need.

@@ -16,6 +16,7 @@
 #include <deque>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -125,11 +126,17 @@ class VisemeDecoder {
 std::vector<int> decodeVisemes(const std::vector<VisemeLogProbabilities>& logProbabilities, float change = kVisemeChangeCost,
                                std::size_t minimum = kMinimumVisemeFrames);
 
+class ScriptDecoder;
+struct ScriptedViseme;
+
 // A recording or a live feed lip-synced as it is heard (16 kHz mono, chunks of any size): the
-// segments decided so far grow with each push; finish() decides the rest.
+// segments decided so far grow with each push; finish() decides the rest. With a script (the
+// transcript's visemes, script_decoder.h) it follows the script rather than choosing freely.
 class LiveVisemes {
  public:
   explicit LiveVisemes(const FrameClassifier& classifier, std::size_t lag = kLiveLagFrames);
+  LiveVisemes(const FrameClassifier& classifier, std::vector<ScriptedViseme> script, std::size_t lag = kLiveLagFrames);
+  ~LiveVisemes();
   void push(std::span<const std::int16_t> samples);
   void finish();
   const std::vector<ClassifiedSegment>& segments() const { return segments_; }
@@ -142,6 +149,7 @@ class LiveVisemes {
   const FrameClassifier& classifier_;
   FeatureStream features_;
   VisemeDecoder decoder_;
+  std::unique_ptr<ScriptDecoder> script_;  // in place of decoder_ when there is one
   std::deque<FrameFeatures> window_;  // frames from windowBase_ on
   std::size_t windowBase_ = 0, scored_ = 0, samples_ = 0, decidedFrames_ = 0;
   std::vector<FrameFeatures> fresh_;
