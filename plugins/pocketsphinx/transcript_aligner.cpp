@@ -110,16 +110,23 @@ std::vector<std::string> TranscriptAligner::phonesOfEspeak(const std::vector<std
   return out;
 }
 
+// A word's pronunciations: the dictionary's variants, or the callback's one; none when neither knows it.
+std::vector<std::vector<std::string>> TranscriptAligner::variantsOf(const std::string& word) const {
+  if (auto it = impl_->pronunciations.find(word); it != impl_->pronunciations.end()) return it->second;
+  if (impl_->pronounce)
+    if (auto phones = phonesOfEspeak(impl_->pronounce(word)); !phones.empty()) return {std::move(phones)};
+  return {};
+}
+
 Result<std::vector<std::vector<std::string>>> TranscriptAligner::pronounce(const std::string& transcript) const {
   std::vector<std::vector<std::string>> out;
   std::istringstream tokens(transcript);
   for (std::string token; tokens >> token;) {
     const std::string word = dictionaryForm(token);
     if (word.empty()) continue;
-    if (auto it = impl_->pronunciations.find(word); it != impl_->pronunciations.end()) out.push_back(it->second.front());
-    else if (auto phones = impl_->pronounce ? phonesOfEspeak(impl_->pronounce(word)) : std::vector<std::string>{}; !phones.empty())
-      out.push_back(std::move(phones));
-    else return Error{"the transcript's word '" + token + "' is not in the dictionary and has no pronunciation"};
+    auto variants = variantsOf(word);
+    if (variants.empty()) return Error{"the transcript's word '" + token + "' is not in the dictionary and has no pronunciation"};
+    out.push_back(std::move(variants.front()));
   }
   if (out.empty()) return Error{"the transcript has no words"};
   return out;
@@ -147,12 +154,7 @@ Result<Alignment> TranscriptAligner::alignWith(std::span<const std::int16_t> sam
   for (std::string token; tokens >> token;) {
     const std::string word = dictionaryForm(token);
     if (word.empty()) continue;
-    std::vector<std::vector<std::string>> variants;
-    if (auto it = impl.pronunciations.find(word); it != impl.pronunciations.end()) variants = it->second;
-    else if (impl.pronounce) {
-      auto phones = phonesOfEspeak(impl.pronounce(word));
-      if (!phones.empty()) variants.push_back(std::move(phones));
-    }
+    const std::vector<std::vector<std::string>> variants = variantsOf(word);
     if (variants.empty())
       return Error{"the transcript's word '" + token + "' is not in the dictionary and has no pronunciation"};
     const std::size_t w = out.words.size();

@@ -56,6 +56,7 @@ class TranscriptAligner {
  private:
   TranscriptAligner() = default;
   Result<Alignment> alignWith(std::span<const std::int16_t> samples, const std::string& transcript, bool relaxed);
+  std::vector<std::vector<std::string>> variantsOf(const std::string& word) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
