@@ -1,11 +1,11 @@
 // Recorded speech without a transcript, the paper's way (4.5): "speech is first segmented into
 // frames. For each frame most probable viseme is determined." Each 10 ms frame's features
 // (frame_features.h), with the frames either side (eight by default), go through a small neural
-// network (ReLU hidden layers, plain C++ on Eigen) that gives the probability of each of the 20 visemes; a
-// Viterbi pass over those with a cost for changing viseme and a minimum of 30 ms in each (and
-// the model's prior for closed lips) then chooses the sequence, so the mouth does not chatter. The network is trained on speech
-// espeak-ng synthesises with its own phoneme times and on real recorded prompts aligned with
-// their transcripts (avatara-train-visemes, `make train`).
+// network (ReLU hidden layers, plain C++ on Eigen) that gives the probability of each of the 20
+// visemes; a Viterbi pass over those with a cost for changing viseme, a minimum of 30 ms in each
+// and the model's prior for closed lips then chooses the sequence, so the mouth does not chatter.
+// The network is trained on speech espeak-ng synthesises with its own phoneme times and on real
+// recorded prompts aligned with their transcripts (avatara-train-visemes, `make train`).
 //
 // Live: LiveVisemes takes sound in chunks as it arrives and decides each frame's viseme a fixed
 // lag behind it (the features' 25 ms window, the network's 80 ms of context and kLiveLagFrames of
