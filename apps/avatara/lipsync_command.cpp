@@ -54,7 +54,7 @@ int runLive(const Flags& flags, const model::Avatar& avatar) {
   }
   std::optional<speech::LiveVisemes> scripted, free;
   if (!transcript.empty()) {
-    if (language != "en") return usageError("lipsync", "--live with a transcript is English (Mandarin has no pronunciations here)");
+    if (language != "en") return usageError("lipsync", "--live with a transcript is English only: a Mandarin transcript is not yet decoded against its script (docs/recorded-speech.md)");
     auto script = plugins::visemeScript(transcript, recordingKnowledge(avatar));
     if (!script) return fail("lipsync", script.error().message);
     scripted.emplace(*classifier, std::move(script).value());
