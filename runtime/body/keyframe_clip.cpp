@@ -1,7 +1,6 @@
 #include "runtime/body/keyframe_clip.h"
 
 #include "runtime/body/finger_fit.h"
-
 #include "runtime/core/limits.h"
 
 #include <algorithm>
@@ -54,10 +53,10 @@ glm::quat fromEuler(const glm::vec3& degrees) {
 // to the bone and to the vertical in the rest pose: the biped template lays its fingers out that
 // way (biped.xml's `lateral`, toward the thumb), for hands whose palms face in and down, and a
 // positive angle carries the fingertip down off the back of the hand, into the palm, on either
-// side. The thumb (body::findThumb: the chain whose knuckle stands off from the others) is turned about 90°
-// from the fingers, its pad toward them: it flexes across the palm, its tip carried toward a
-// point over the palm's centre, so that it folds over curled fingers rather than swinging off
-// beside the index.
+// side. The thumb (body::findThumb: the chain whose knuckle stands off from the others') is
+// turned about 90° from the fingers, its pad toward them: it flexes across the palm, its tip
+// carried toward a point over the palm's centre, so that it folds over curled fingers rather
+// than swinging off beside the index.
 std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
   std::vector<glm::mat4> rest(skeleton.size());
   const std::vector<JointPose> pose = restPose(skeleton);
@@ -76,6 +75,8 @@ std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
     return glm::length(across) < 1e-3f * glm::length(bone) ? glm::vec3(0.0f) : glm::normalize(across);
   };
   std::vector<glm::vec3> axes(skeleton.size(), glm::vec3(0.0f));
+  std::vector<glm::vec3> world(skeleton.size());  // the rest pose's joint positions
+  for (std::size_t j = 0; j < skeleton.size(); ++j) world[j] = at(j);
   for (std::size_t hand = 0; hand < skeleton.size(); ++hand) {
     if (!isHand(skeleton, hand)) continue;
     std::vector<std::size_t> bases;  // each finger's first joint
@@ -87,8 +88,6 @@ std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
         for (int k = int(j); k >= 0; k = firstChild[std::size_t(k)]) chains.back().push_back(std::size_t(k));
       }
     if (bases.size() < 2) continue;
-    std::vector<glm::vec3> world(skeleton.size());
-    for (std::size_t j = 0; j < skeleton.size(); ++j) world[j] = at(j);
     // The thumb leaves the hand apart from the fingers, whose knuckles lie in a row. A hand
     // without one (fewer than three chains) flexes every chain as a finger.
     const int found = findThumb(chains, world);
