@@ -87,21 +87,24 @@ void BM_ClassifyFrames(benchmark::State& state) {
 }
 BENCHMARK(BM_ClassifyFrames)->Unit(benchmark::kMillisecond);
 
-// Live: the same sentence fed in 20 ms chunks as a microphone would give it; the real-time
-// factor, and how far the decided visemes trail the sound at worst (issue 14: ≤ 200 ms).
-void BM_ClassifyLive(benchmark::State& state) {
-  auto classifier = speech::FrameClassifier::load(AVATARA_SOURCE_DIR "/samples/speech/visemes_en.model");
+constexpr const char* kLiveSentence = "Good morning, welcome to the help desk, I can show you where the forms are and how to fill them.";
+
+// The live sentence said by espeak-ng and fed in 20 ms chunks, as a microphone would give it, to
+// the speech::LiveVisemes `make` gives each iteration: the real-time factor, and how far the
+// decided visemes trail the sound at worst (issue 14: ≤ 200 ms).
+template <typename Make>
+void feedLive(benchmark::State& state, const char* wav, const Make& make) {
   auto engine = plugins::EspeakEngine::create();
-  if (!classifier || !engine) return state.SkipWithError("the classifier's model or espeak-ng is missing");
-  auto said = (*engine)->synthesize({"Good morning, welcome to the help desk, I can show you where the forms are and how to fill them.", "en", false});
-  if (!said || !speech::writeWav(*said, "/tmp/avatara-bench-live.wav")) return state.SkipWithError("espeak-ng cannot speak");
-  auto heard = plugins::decodeAudio("/tmp/avatara-bench-live.wav", 16000);
+  if (!engine) return state.SkipWithError("espeak-ng is missing");
+  auto said = (*engine)->synthesize({kLiveSentence, "en", false});
+  if (!said || !speech::writeWav(*said, wav)) return state.SkipWithError("espeak-ng cannot speak");
+  auto heard = plugins::decodeAudio(wav, 16000);
   if (!heard) return state.SkipWithError(heard.error().message.c_str());
   constexpr std::size_t kChunk = 320;  // 20 ms
   double spent = 0.0, worstLag = 0.0;
   for (auto _ : state) {
     const auto begun = std::chrono::steady_clock::now();
-    speech::LiveVisemes live(*classifier);
+    speech::LiveVisemes live = make();
     const std::span<const std::int16_t> all(heard->samples);
     for (std::size_t at = 0; at < all.size(); at += kChunk) {
       live.push(all.subspan(at, std::min(kChunk, all.size() - at)));
@@ -114,37 +117,23 @@ void BM_ClassifyLive(benchmark::State& state) {
   state.counters["real_time_factor"] = spent / (double(state.iterations()) * heard->duration());
   state.counters["worst_lag_ms"] = 1e3 * worstLag;
 }
+
+// Live: the classifier choosing among all 20 visemes.
+void BM_ClassifyLive(benchmark::State& state) {
+  auto classifier = speech::FrameClassifier::load(AVATARA_SOURCE_DIR "/samples/speech/visemes_en.model");
+  if (!classifier) return state.SkipWithError("the classifier's model is missing");
+  feedLive(state, "/tmp/avatara-bench-live.wav", [&] { return speech::LiveVisemes(*classifier); });
+}
 BENCHMARK(BM_ClassifyLive)->Unit(benchmark::kMillisecond);
 
-// Live with the script: the same, decoded against the visemes the sentence says (its words'
+// Live with the script: decoded against the visemes the sentence says (its words'
 // pronunciations from the aligner's dictionary, through the avatar's map of its phones).
 void BM_ClassifyLiveScripted(benchmark::State& state) {
-  const std::string sentence = "Good morning, welcome to the help desk, I can show you where the forms are and how to fill them.";
   auto classifier = speech::FrameClassifier::load(AVATARA_SOURCE_DIR "/samples/speech/visemes_en.model");
-  auto engine = plugins::EspeakEngine::create();
-  if (!classifier || !engine) return state.SkipWithError("the classifier's model or espeak-ng is missing");
-  auto script = plugins::visemeScript(sentence, {AVATARA_SOURCE_DIR "/samples/speech/phonemes_en_arpabet.xml", {}, "bench"});
+  if (!classifier) return state.SkipWithError("the classifier's model is missing");
+  auto script = plugins::visemeScript(kLiveSentence, {AVATARA_SOURCE_DIR "/samples/speech/phonemes_en_arpabet.xml", {}, "bench"});
   if (!script) return state.SkipWithError(script.error().message.c_str());
-  auto said = (*engine)->synthesize({sentence, "en", false});
-  if (!said || !speech::writeWav(*said, "/tmp/avatara-bench-live-scripted.wav")) return state.SkipWithError("espeak-ng cannot speak");
-  auto heard = plugins::decodeAudio("/tmp/avatara-bench-live-scripted.wav", 16000);
-  if (!heard) return state.SkipWithError(heard.error().message.c_str());
-  constexpr std::size_t kChunk = 320;  // 20 ms
-  double spent = 0.0, worstLag = 0.0;
-  for (auto _ : state) {
-    const auto begun = std::chrono::steady_clock::now();
-    speech::LiveVisemes live(*classifier, *script);
-    const std::span<const std::int16_t> all(heard->samples);
-    for (std::size_t at = 0; at < all.size(); at += kChunk) {
-      live.push(all.subspan(at, std::min(kChunk, all.size() - at)));
-      worstLag = std::max(worstLag, live.heardSeconds() - live.decidedSeconds());
-    }
-    live.finish();
-    spent += std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
-    benchmark::DoNotOptimize(live.segments().data());
-  }
-  state.counters["real_time_factor"] = spent / (double(state.iterations()) * heard->duration());
-  state.counters["worst_lag_ms"] = 1e3 * worstLag;
+  feedLive(state, "/tmp/avatara-bench-live-scripted.wav", [&] { return speech::LiveVisemes(*classifier, *script); });
 }
 BENCHMARK(BM_ClassifyLiveScripted)->Unit(benchmark::kMillisecond);
 

@@ -289,15 +289,9 @@ class TestRecordedSpeech : public QObject {
     double worst = 0;
     constexpr std::size_t kChunk = 320;  // 20 ms
     for (const auto& r : prompts) {
-      auto words = aligner_->pronounce(r.transcript);
-      QVERIFY2(words.ok(), r.name.c_str());
-      std::vector<std::vector<int>> visemes;
-      for (const auto& word : *words) {
-        visemes.emplace_back();
-        for (const auto& phone : word)
-          if (auto v = arpabetMap_.visemeOf(phone)) visemes.back().push_back(*v);
-      }
-      speech::LiveVisemes live(*classifier, speech::scriptOf(visemes));
+      auto script = plugins::visemeScript(r.transcript, arpabetMap_);
+      QVERIFY2(script.ok(), r.name.c_str());
+      speech::LiveVisemes live(*classifier, std::move(script).value());
       for (std::size_t at = 0; at < r.samples.size(); at += kChunk) {
         live.push(std::span<const std::int16_t>(r.samples).subspan(at, std::min(kChunk, r.samples.size() - at)));
         worst = std::max(worst, live.heardSeconds() - live.decidedSeconds());

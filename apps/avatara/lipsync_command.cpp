@@ -13,8 +13,6 @@
 #include "runtime/speech/frame_classifier.h"
 #include "plugins/ffmpeg/ffmpeg_audio.h"
 #include "plugins/pocketsphinx/recording_reader.h"
-#include "runtime/core/file_reading.h"
-#include "runtime/core/limits.h"
 #include "runtime/speech/script_decoder.h"
 
 namespace avatara::cli {
@@ -45,23 +43,18 @@ int runLive(const Flags& flags, const model::Avatar& avatar) {
     return fail("lipsync", avatar.description.string() + ": no <viseme-classifier language=\"" + language + "\"> to lip-sync live");
   auto classifier = speech::FrameClassifier::load(model);
   if (!classifier) return fail("lipsync", classifier.error().message);
-  std::string transcript;
-  if (auto text = flags.get("transcript")) transcript = *text;
-  else if (auto file = flags.get("transcript-file")) {
-    auto read = readFileBounded(*file, limits::kMaxTextBytes, "a transcript");
-    if (!read) return fail("lipsync", read.error().message);
-    transcript = std::move(read).value();
-  }
-  std::optional<speech::LiveVisemes> scripted, free;
-  if (!transcript.empty()) {
+  auto transcript = transcriptOf(flags);
+  if (!transcript) return fail("lipsync", transcript.error().message);
+  std::optional<speech::LiveVisemes> decoding;
+  if (!transcript->empty()) {
     if (language != "en") return usageError("lipsync", "--live with a transcript is English only: a Mandarin transcript is not yet decoded against its script (docs/recorded-speech.md)");
-    auto script = plugins::visemeScript(transcript, recordingKnowledge(avatar));
+    auto script = plugins::visemeScript(*transcript, recordingKnowledge(avatar));
     if (!script) return fail("lipsync", script.error().message);
-    scripted.emplace(*classifier, std::move(script).value());
+    decoding.emplace(*classifier, std::move(script).value());
   } else {
-    free.emplace(*classifier);
+    decoding.emplace(*classifier);
   }
-  speech::LiveVisemes& live = scripted ? *scripted : *free;
+  speech::LiveVisemes& live = *decoding;
   std::size_t printed = 0;
   double worst = 0;
   auto report = [&] {

@@ -23,15 +23,16 @@ std::shared_ptr<pipeline::RecordingReader> recordingReader(const model::Avatar& 
   return plugins::makeRecordingReader(recordingKnowledge(avatar));
 }
 
+Result<std::string> transcriptOf(const Flags& flags) {
+  if (auto text = flags.get("transcript")) return *text;
+  if (auto file = flags.get("transcript-file")) return readFileBounded(*file, limits::kMaxTextBytes, "a transcript");
+  return std::string();
+}
+
 Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& avatar, const std::string& language, double fps) {
   const auto audioFile = flags.get("audio");
   if (!audioFile) return Error{"--audio FILE is required"};
-  std::string transcript;
-  if (auto text = flags.get("transcript")) transcript = *text;
-  else if (auto file = flags.get("transcript-file")) {
-    AVATARA_TRY(read, readFileBounded(*file, limits::kMaxTextBytes, "a transcript"));
-    transcript = std::move(read);
-  }
+  AVATARA_TRY(transcript, transcriptOf(flags));
   AVATARA_TRY(aligned, plugins::alignRecording(*audioFile, transcript, language, 22050, fps, recordingKnowledge(avatar)));
   RecordedSpeech out;
   out.alignSeconds = aligned.alignSeconds;

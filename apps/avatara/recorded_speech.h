@@ -29,6 +29,9 @@ plugins::RecordingKnowledge recordingKnowledge(const model::Avatar& avatar);
 // What the pipeline reads a script's recordings with (BML's prerecorded speech), for the avatar.
 std::shared_ptr<pipeline::RecordingReader> recordingReader(const model::Avatar& avatar);
 
+// --transcript's text or --transcript-file's; empty without either. An error names the file.
+Result<std::string> transcriptOf(const Flags& flags);
+
 // An error names the file or the flag; `language` is --lang's.
 Result<RecordedSpeech> recordedSpeech(const Flags& flags, const model::Avatar& avatar, const std::string& language, double fps);
 

@@ -75,13 +75,17 @@ Result<std::vector<speech::ScriptedViseme>> visemeScript(const std::string& tran
   if (knowledge.arpabetMap.empty())
     return errorAt(knowledge.description, "no <phonemes language=\"en\" alphabet=\"arpabet\"> map for the recogniser's phones (docs/recorded-speech.md)");
   AVATARA_TRY(map, speech::loadPhonemeMap(knowledge.arpabetMap));
+  return visemeScript(transcript, map);
+}
+
+Result<std::vector<speech::ScriptedViseme>> visemeScript(const std::string& transcript, const speech::PhonemeMap& arpabet) {
   AVATARA_TRY(aligner, sharedAligner());
   AVATARA_TRY(words, aligner->pronounce(transcript));
   std::vector<std::vector<int>> visemes;
   for (const auto& word : words) {
     visemes.emplace_back();
     for (const auto& phone : word)
-      if (auto v = map.visemeOf(phone)) visemes.back().push_back(*v);
+      if (auto v = arpabet.visemeOf(phone)) visemes.back().push_back(*v);
   }
   return speech::scriptOf(visemes);
 }

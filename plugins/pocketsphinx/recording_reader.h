@@ -11,6 +11,7 @@
 #include <string>
 
 #include "runtime/pipeline/recorded_speech.h"
+#include "runtime/speech/phoneme_map.h"
 #include "runtime/speech/script_decoder.h"
 
 namespace avatara::plugins {
@@ -43,6 +44,8 @@ std::shared_ptr<pipeline::RecordingReader> makeRecordingReader(RecordingKnowledg
 // against it (speech::LiveVisemes with a script): the aligner's pronunciations through the
 // avatar's map of its phones. An error names the word without a pronunciation, or the map.
 Result<std::vector<speech::ScriptedViseme>> visemeScript(const std::string& transcript, const RecordingKnowledge& knowledge);
+// The same through a map already loaded.
+Result<std::vector<speech::ScriptedViseme>> visemeScript(const std::string& transcript, const speech::PhonemeMap& arpabet);
 
 class TranscriptAligner;
 // The English aligner, made once per process (loading the acoustic model takes a while) and

@@ -61,7 +61,8 @@ std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
   std::vector<glm::mat4> rest(skeleton.size());
   const std::vector<JointPose> pose = restPose(skeleton);
   localToModel(skeleton, pose, rest);
-  const auto at = [&](std::size_t j) { return glm::vec3(rest[j][3]); };
+  std::vector<glm::vec3> at(skeleton.size());  // the rest pose's joint positions
+  for (std::size_t j = 0; j < skeleton.size(); ++j) at[j] = glm::vec3(rest[j][3]);
   std::vector<int> firstChild(skeleton.size(), -1);
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     const int p = skeleton.joints[j].parent;
@@ -75,59 +76,55 @@ std::vector<glm::vec3> flexionAxes(const Skeleton& skeleton) {
     return glm::length(across) < 1e-3f * glm::length(bone) ? glm::vec3(0.0f) : glm::normalize(across);
   };
   std::vector<glm::vec3> axes(skeleton.size(), glm::vec3(0.0f));
-  std::vector<glm::vec3> world(skeleton.size());  // the rest pose's joint positions
-  for (std::size_t j = 0; j < skeleton.size(); ++j) world[j] = at(j);
   for (std::size_t hand = 0; hand < skeleton.size(); ++hand) {
     if (!isHand(skeleton, hand)) continue;
-    std::vector<std::size_t> bases;  // each finger's first joint
-    std::vector<std::vector<std::size_t>> chains;  // and its joints out from there
+    std::vector<std::vector<std::size_t>> chains;  // each finger's joints, from its first out
     for (std::size_t j = 0; j < skeleton.size(); ++j)
       if (skeleton.joints[j].parent == int(hand) && firstChild[j] >= 0) {
-        bases.push_back(j);
         chains.emplace_back();
         for (int k = int(j); k >= 0; k = firstChild[std::size_t(k)]) chains.back().push_back(std::size_t(k));
       }
-    if (bases.size() < 2) continue;
+    if (chains.size() < 2) continue;
     // The thumb leaves the hand apart from the fingers, whose knuckles lie in a row. A hand
     // without one (fewer than three chains) flexes every chain as a finger.
-    const int found = findThumb(chains, world);
-    const std::size_t thumb = found < 0 ? skeleton.size() : bases[std::size_t(found)];
+    const int thumb = findThumb(chains, at);
     bool palm = false;
-    glm::vec3 palmCentre(0.0f);
-    std::size_t thumbTip = thumb;
-    if (found >= 0) {
+    glm::vec3 palmCentre(0.0f), thumbTip(0.0f);
+    if (thumb >= 0) {
       // The palm: its centre, and its normal on the side the fingers flex to. Its width runs
       // from the finger beside the thumb to the one farthest from it.
-      std::vector<std::size_t> fingers;
-      for (std::size_t b : bases)
-        if (b != thumb) fingers.push_back(b);
-      const auto fromThumb = [&](std::size_t a, std::size_t b) { return glm::distance(at(a), at(thumb)) < glm::distance(at(b), at(thumb)); };
+      const glm::vec3 thumbBase = at[chains[std::size_t(thumb)][0]];
+      std::vector<std::size_t> fingers;  // their knuckles
+      for (std::size_t c = 0; c < chains.size(); ++c)
+        if (int(c) != thumb) fingers.push_back(chains[c][0]);
+      const auto fromThumb = [&](std::size_t a, std::size_t b) { return glm::distance(at[a], thumbBase) < glm::distance(at[b], thumbBase); };
       const std::size_t first = *std::min_element(fingers.begin(), fingers.end(), fromThumb);
       const std::size_t last = *std::max_element(fingers.begin(), fingers.end(), fromThumb);
       glm::vec3 flexing(0.0f), knuckles(0.0f);
       for (std::size_t b : fingers) {
-        const glm::vec3 bone = glm::normalize(at(std::size_t(firstChild[b])) - at(b));
+        const glm::vec3 bone = glm::normalize(at[std::size_t(firstChild[b])] - at[b]);
         flexing += glm::cross(fingerAxis(bone), bone);
-        knuckles += at(b) / float(fingers.size());
+        knuckles += at[b] / float(fingers.size());
       }
-      const glm::vec3 length = knuckles - at(hand);
-      glm::vec3 normal = glm::cross(length, at(first) - at(last));
+      const glm::vec3 length = knuckles - at[hand];
+      glm::vec3 normal = glm::cross(length, at[first] - at[last]);
       palm = glm::length(normal) > 1e-9f;
       if (palm) normal = glm::normalize(normal) * (glm::dot(normal, flexing) < 0.0f ? -1.0f : 1.0f);
       // Where the thumb folds to: over the palm's centre, a quarter of its length off it.
-      palmCentre = 0.5f * (at(hand) + knuckles) + 0.25f * glm::length(length) * normal;
-      thumbTip = chains[std::size_t(found)].back();
+      palmCentre = 0.5f * (at[hand] + knuckles) + 0.25f * glm::length(length) * normal;
+      thumbTip = at[chains[std::size_t(thumb)].back()];
     }
-    for (std::size_t base : bases)
-      for (std::size_t j = base; firstChild[j] >= 0; j = std::size_t(firstChild[j])) {
-        const glm::vec3 bone = at(std::size_t(firstChild[j])) - at(j);
+    for (std::size_t c = 0; c < chains.size(); ++c)
+      for (std::size_t k = 0; k + 1 < chains[c].size(); ++k) {
+        const std::size_t j = chains[c][k];
+        const glm::vec3 bone = at[chains[c][k + 1]] - at[j];
         if (glm::length(bone) < 1e-6f) continue;
-        if (base != thumb || !palm) {
+        if (int(c) != thumb || !palm) {
           if (const glm::vec3 a = fingerAxis(bone); a != glm::vec3(0.0f)) axes[j] = inLocal(j, a);
           continue;
         }
         // The thumb: a positive turn carries its tip toward the palm's centre.
-        const glm::vec3 turn = glm::cross(at(thumbTip) - at(j), palmCentre - at(j));
+        const glm::vec3 turn = glm::cross(thumbTip - at[j], palmCentre - at[j]);
         if (glm::length(turn) > 1e-9f) axes[j] = inLocal(j, turn);
       }
   }
