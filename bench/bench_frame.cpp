@@ -16,6 +16,21 @@ namespace {
 
 using namespace avatara;
 
+// Boxing_Toes retargeted onto the sample's biped, its pose at `seconds`.
+Result<std::vector<body::JointPose>> boxingPose(const model::Avatar& avatar, float seconds) {
+  auto file = DataSearchPath::fromEnvironment().resolve("BVH/Boxing_Toes.bvh", "/");
+  auto maps = body::loadJointMaps(avatar.jointMaps());
+  if (!file || !maps || !avatar.rig()) return Error{"the sample avatar's joint maps or rig, or Boxing_Toes.bvh, are missing"};
+  auto motion = body::readBvh(*file);
+  if (!motion) return motion.error();
+  const body::Rig& rig = *avatar.rig();
+  auto clip = body::retarget(motion->skeleton, motion->toClip(), rig.skeleton, *body::chooseJointMap(*maps, motion->skeleton));
+  if (!clip) return clip.error();
+  std::vector<body::JointPose> pose(rig.skeleton.size());
+  clip->clip.sample(seconds, pose);
+  return pose;
+}
+
 void BM_WholeAvatarFrame(benchmark::State& state) {
   const model::Avatar& avatar = bench::sampleAvatar();
   auto face = face::loadFaceModel(avatar);
@@ -62,6 +77,9 @@ BENCHMARK(BM_ShoulderVolume)->Unit(benchmark::kMicrosecond);
 // as linear blending leaves it: standing (range 0: nothing folds, so only the test of each
 // watched triangle), and with the head bowed 30° and the right hand's fingers curled 80° at
 // each knuckle (range 1: the chin and the fist fold).
+// Range 2: the boxing capture's left punch at 5.78 s, the arm reaching forward across the
+// chest, where smoothing leaves the web of skin between them folded and FoldRelaxation rebuilds
+// it from its rest edges (its costliest frame in the capture's first 24 s).
 void BM_FoldRelaxation(benchmark::State& state) {
   const model::Avatar& avatar = bench::sampleAvatar();
   const body::Rig* rig = avatar.rig();
@@ -69,6 +87,11 @@ void BM_FoldRelaxation(benchmark::State& state) {
   const geometry::Mesh& skin = avatar.meshAt(*avatar.meshIndex(rig->mesh))->mesh;
   body::FoldRelaxation folds(skin.positions, skin.triangles, rig->weights);
   std::vector<body::JointPose> pose = body::restPose(rig->skeleton);
+  if (state.range(0) == 2) {
+    auto punch = boxingPose(avatar, 5.78f);
+    if (!punch) return state.SkipWithError(punch.error().message.c_str());
+    pose = std::move(punch).value();
+  }
   if (state.range(0) == 1) {
     pose[*rig->skeleton.find("head")].rotation = glm::angleAxis(30.0f * kDegree, glm::vec3(1, 0, 0));
     for (const char* finger : {"index", "middle", "ring", "pinky"})
@@ -99,6 +122,26 @@ void BM_FoldRelaxation(benchmark::State& state) {
   state.counters["left"] = double(after);
   state.counters["moved"] = double(folds.moved().size());
 }
-BENCHMARK(BM_FoldRelaxation)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FoldRelaxation)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// The whole frame (the face, the shoulder rhythm and forward kinematics, skinning and every
+// corrective) at that punch: the frame cost where the creases cost most.
+void BM_WholeAvatarFramePunch(benchmark::State& state) {
+  const model::Avatar& avatar = bench::sampleAvatar();
+  auto face = face::loadFaceModel(avatar);
+  auto punch = boxingPose(avatar, 5.78f);
+  if (!face || !punch) return state.SkipWithError(!face ? face.error().message.c_str() : punch.error().message.c_str());
+  const body::Rig& rig = *avatar.rig();
+  face::FacePose facePose = face->rig.neutral();
+  player::AvatarEvaluator evaluator(avatar, &face->rig);
+  model::AvatarFrame frame = model::restFrame(avatar);
+  std::vector<glm::mat4> joints(rig.skeleton.size());
+  for (auto _ : state) {
+    body::poseBody(rig.skeleton, rig.shoulders, *punch, joints);
+    evaluator.evaluate(&facePose, joints, frame);
+    benchmark::DoNotOptimize(frame.meshes[0].positions.data());
+  }
+}
+BENCHMARK(BM_WholeAvatarFramePunch)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -351,10 +351,62 @@ class TestBody : public QObject {
     QVERIFY2(nearest > 0.3f, qPrintable(QString("a garment sinks to %1 of its offset").arg(nearest)));
   }
 
+  // An arm reaching forward across the chest drags the armpit's skin, blended half the arm's
+  // way, in front of the chest's: in the demo's boxing video (Boxing_Toes 2–8 s, make demo's
+  // out/boxing.mp4) the left punch at 5.78 s turned 59 skin triangles inside out, and the
+  // folded sheet pushed the skin out through the shirt. Smoothing cannot open such a fold;
+  // body::FoldRelaxation rebuilds it from its rest shape. Every frame of the video, at its
+  // 30 fps: no skin triangle inside out (as play --metrics counts them), and at the punch the
+  // shirt stays in front of the skin it was made from.
+  void theArmpitOpensAsTheArmReachesForward() {
+    auto maps = body::loadJointMaps(avatar_.jointMaps());
+    QVERIFY(maps.ok());
+    auto motion = body::readBvh(dataFile("BVH/Boxing_Toes.bvh"));
+    QVERIFY(motion.ok());
+    auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
+    QVERIFY(retargeted.ok());
+    player::AvatarEvaluator evaluator(avatar_, nullptr);
+    player::PerformanceMetrics metrics(avatar_);
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    std::vector<body::JointPose> pose(rig_->skeleton.size());
+    std::vector<glm::mat4> joints(rig_->skeleton.size());
+    const auto at = [&](float seconds) {
+      retargeted->clip.sample(seconds, pose);
+      body::poseBody(rig_->skeleton, rig_->shoulders, pose, joints);
+      evaluator.evaluate(nullptr, joints, frame);
+      metrics.record(double(seconds), frame, joints);
+      return metrics.frames().back().invertedTriangles.value_or(0);
+    };
+    QStringList folded;
+    for (int i = 0; i <= 180; ++i)
+      if (const std::size_t n = at(2.0f + float(i) / 30.0f)) folded << QString("%1 at %2 s").arg(n).arg(2.0 + i / 30.0, 0, 'f', 2);
+    QVERIFY2(folded.isEmpty(), qPrintable("skin triangles inside out: " + folded.join(", ")));
+
+    QCOMPARE(at(5.78f), std::size_t(0));
+    const std::size_t skin = *avatar_.meshIndex(rig_->mesh);
+    const body::SkinnedShell& shirt = *std::find_if(rig_->shells.begin(), rig_->shells.end(), [](const auto& s) { return s.mesh == "shirt"; });
+    const auto& garment = frame.meshes[*avatar_.meshIndex(shirt.mesh)].positions;
+    const auto& restShirt = avatar_.findMesh(shirt.mesh)->mesh.positions;
+    const geometry::Mesh& restSkin = avatar_.meshAt(skin)->mesh;
+    // The skin's normals as posed: from its faces, the skinned normals being those before the fold opened.
+    model::updateNormals(frame, skin);
+    const model::MeshFrame& skinNow = frame.meshes[skin];
+    float nearest = 1.0f;
+    for (std::size_t v = 0; v < garment.size(); ++v) {
+      const std::uint32_t under = shirt.source[v];
+      const float rest = glm::dot(restShirt[v] - restSkin.positions[under], restSkin.normals[under]);
+      if (rest < 1e-3f) continue;
+      nearest = std::min(nearest, glm::dot(garment[v] - skinNow.positions[under], skinNow.normals[under]) / rest);
+    }
+    qInfo("the punch at 5.78 s: the shirt at least %.2f of its offset in front of the skin", double(nearest));
+    // Folded, the skin stood 0.37 of the offset out through the shirt; rebuilt, the shirt keeps 0.30.
+    QVERIFY2(nearest > 0.2f, qPrintable(QString("the shirt sinks to %1 of its offset over the skin").arg(nearest)));
+  }
+
   // The shoulders hold through every sample gesture and the CMU captures: the skin round each
   // shoulder joint keeps its volume, the deltoid over the joint and the armpit under it
   // (PerformanceMetrics::shoulderVolume). Issue 18 asks for 85 % at the wave's stroke and the CMU
-  // clips' extremes; the sample keeps 90 % at the wave's stroke and 86 % through the walk, 82 % in
+  // clips' extremes; the sample keeps 90 % at the wave's stroke and 86 % through the walk, 80 % in
   // the boxing guard (the arms forward and across, the chest and the arm pressed together), so
   // this holds 85 % and 75 % there. Before the shoulder was rebuilt (joint at the skin, no girdle,
   // linear blending) the wave read 0.77 and the guard 0.59; before the corrective of
@@ -401,9 +453,11 @@ class TestBody : public QObject {
       qInfo("%-22s smallest shoulder volume %.2f of rest, at most %zu skin triangles inverted", name.c_str(), double(smallest), inverted);
       const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
-      // No skin turned inside out: none in a gesture (curled fingers too) or the walk, and what
-      // is left where flesh presses flesh (the guard's upper arm across the chest).
-      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 60 : 0;
+      // No skin turned inside out: none in a gesture (curled fingers too) or the walk; in the
+      // boxing capture, what is left where flesh presses flesh in its last seconds (the knees,
+      // the knuckles, the armpit's apex: at most 7 triangles in any frame of it, 6 in these;
+      // 46 before FoldRelaxation rebuilt the folds smoothing cannot open).
+      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 8 : 0;
       if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));

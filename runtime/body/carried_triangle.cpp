@@ -33,10 +33,15 @@ std::optional<CarriedTriangle> carryTriangle(const SkinWeights& weights, std::sp
   return t;
 }
 
-bool insideOut(const CarriedTriangle& t, std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) {
+glm::vec3 expectedNormal(const CarriedTriangle& t, std::span<const glm::mat4> skinning) {
   glm::vec3 expected(0.0f);
   for (std::size_t k = 0; k < 4; ++k)
     if (t.weights[k] > 0.0f) expected += t.weights[k] * (glm::mat3(skinning[t.joints[k]]) * t.restNormal);
+  return expected;
+}
+
+bool insideOut(const CarriedTriangle& t, std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions) {
+  const glm::vec3 expected = expectedNormal(t, skinning);
   const glm::vec3& a = positions[t.corners[0]];
   return glm::dot(glm::cross(positions[t.corners[1]] - a, positions[t.corners[2]] - a), expected) < 0.0f;
 }

@@ -31,6 +31,9 @@ struct CarriedTriangle {
 std::optional<CarriedTriangle> carryTriangle(const SkinWeights& weights, std::span<const glm::vec3> rest,
                                              const geometry::Triangle& corners);
 
+// The rest normal turned by the triangle's bones, blended by their weights (not unit).
+glm::vec3 expectedNormal(const CarriedTriangle& t, std::span<const glm::mat4> skinning);
+
 // `skinning`: the skinning matrices (joint · inverse bind); `positions`: the posed mesh.
 bool insideOut(const CarriedTriangle& t, std::span<const glm::mat4> skinning, std::span<const glm::vec3> positions);
 

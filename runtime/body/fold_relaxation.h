@@ -7,9 +7,14 @@
 // each one's normal with its rest normal carried by the same bones, and where they oppose it
 // smooths the skin round the crease — each vertex of an inverted triangle and its neighbours
 // moved halfway toward the mean of its neighbours, a few times, until no watched triangle is
-// inside out. The rest of the skin is not touched, and a pose with no crease costs one test
-// per watched triangle. It is the local smoothing step of delta mush (Mancewicz et al. 2014),
-// run only where skinning folded the surface.
+// inside out (the local smoothing step of delta mush, Mancewicz et al. 2014, run only where
+// skinning folded the surface). Where smoothing stalls — a sheet of skin dragged across the
+// skin it joins, the armpit's web in front of the chest as an arm reaches forward — the fold
+// and the rings round it are rebuilt from their rest shape: each vertex's rest offset from its
+// neighbours, turned by its bones' blended rotation, integrated with the ring held (the
+// gradient-domain skinning of Weber et al. 2007, solved only there); what that leaves is
+// smoothed again, alone. The rest of the skin is not touched, and a pose with no crease costs
+// one test per watched triangle.
 #pragma once
 
 #include <array>
@@ -17,10 +22,13 @@
 #include <span>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "runtime/body/carried_triangle.h"
+#include "runtime/body/skin_weights.h"
 #include "runtime/geometry/mesh.h"
 
 namespace avatara::body {
@@ -34,8 +42,9 @@ class FoldRelaxation {
   FoldRelaxation(std::span<const glm::vec3> rest, std::span<const geometry::Triangle> triangles, const SkinWeights& weights);
 
   // `skinning`: the skinning matrices (joint · inverse bind); `positions`: the skinned mesh, in
-  // place. Returns how many watched triangles are still inside out (0 unless a crease is
-  // deeper than kPasses can open). Allocates nothing once it has run on a pose as creased.
+  // place. Returns how many watched triangles are still inside out (0 unless flesh presses
+  // flesh: in the boxing capture's last seconds, at most 7). Allocates nothing once it has run
+  // on a pose as creased.
   // With the skinned vertex normals (`normals`, as the skinning left them) it screens first:
   // the triangles of bones turned less than 15° against one another are passed (a blend that
   // folds a triangle over needs the bones it blends to turn far apart: about as far, in
@@ -57,7 +66,13 @@ class FoldRelaxation {
   std::size_t watched() const { return watched_.size(); }
 
   static constexpr int kPasses = 16;
+  static constexpr int kStall = 4;  // passes: smoothing that has opened nothing in as many gives way to unfold
   static constexpr float kStep = 0.5f;
+  // Where smoothing leaves a crease folded: the rings round it rebuilt with it, the most sweeps
+  // that solve them, and their over-relaxation.
+  static constexpr int kUnfoldRings = 7, kUnfoldSweeps = 100;
+  static constexpr float kOverRelaxation = 1.85f;
+  static constexpr float kSettled = 2e-4f;  // metres: a sweep moving no vertex farther has converged
 
  private:
   using Watched = CarriedTriangle;
@@ -71,6 +86,25 @@ class FoldRelaxation {
   // Whether no two of the group's bones have turned more than 15° against each other.
   static bool still(const Group& g, std::span<const glm::mat4> skinning);
   void mark(std::uint32_t vertex, std::span<const glm::vec3> positions);
+  // Smoothing opens a crease where the skin is pinched (the chin on the throat) but not where
+  // blending drags a whole sheet of it past the skin it joins: the armpit's skin carried half
+  // the arm's way in front of the chest's stays folded however long it is smoothed. There the
+  // fold and kUnfoldRings rings round it are rebuilt. In each connected piece every inner vertex
+  // (all its neighbours in the piece) is solved, by over-relaxed Gauss–Seidel, so that its
+  // edges are its rest edges turned by the blend of its bones' rotations Rᵢ (and its
+  // neighbour's): Σⱼ (pᵢ − pⱼ) = Σⱼ ½(Rᵢ + Rⱼ)(rᵢ − rⱼ), the piece's edge held where skinning
+  // put it. A piece that comes out more folded is put back as it was.
+  // Returns the watched triangles still inside out.
+  std::size_t unfold(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
+  // What the rebuild leaves inside out (a triangle or two where the bones' turns part most)
+  // smoothed as a crease is, its corners and their ring alone. Returns what is still inside out.
+  std::size_t touchUp(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
+  // unfold() for the piece order_[begin, end); returns how many of its triangles are left inside out.
+  std::size_t rebuild(std::size_t begin, std::size_t end, std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
+  // How many watched triangles with an inner corner in the piece order_[begin, end) (the ones
+  // rebuild moves) are inside out in `positions`, each counted once.
+  std::size_t foldedAround(std::size_t begin, std::size_t end, std::span<const glm::mat4> skinning,
+                           std::span<const glm::vec3> positions) const;
 
   std::vector<Watched> watched_;
   std::vector<geometry::Triangle> corners_;  // watched_[i].corners, packed for the screening sweep
@@ -82,6 +116,22 @@ class FoldRelaxation {
   std::vector<std::uint8_t> marked_;
   std::vector<std::uint32_t> region_;
   std::vector<glm::vec3> original_, smoothed_;
+  // Scratch for unfold: the region's vertices piece by piece, each vertex's place in that order
+  // (−1 outside the region), whether it is inner (every neighbour in the region), its solved
+  // and its skinned position, its turned rest edges' mean and its turn.
+  std::vector<std::uint32_t> order_;
+  std::vector<std::int32_t> slot_;
+  std::vector<std::uint8_t> inner_;
+  std::vector<glm::vec3> local_, kept_, edge_;
+  std::vector<glm::mat3> turn_;
+  std::vector<glm::quat> jointTurn_;  // each joint's rotation this frame
+  std::vector<std::uint32_t> touch_;  // touchUp's vertices, and which they are
+  std::vector<std::uint8_t> touched_;
+  std::vector<std::uint32_t> solve_, neighbours_;  // the inner vertices' places, their neighbours'
+  // The rest mesh and each vertex's influences (kMaxInfluences a vertex, the strongest first,
+  // unused ones 0), for unfold.
+  std::vector<glm::vec3> rest_;
+  std::vector<Influence> influences_;
 };
 
 }  // namespace avatara::body
