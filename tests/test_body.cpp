@@ -455,7 +455,7 @@ class TestBody : public QObject {
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
       // No skin turned inside out: none in a gesture (curled fingers too) or the walk; in the
       // boxing capture, what is left where flesh presses flesh in its last seconds (the knees,
-      // the knuckles, the armpit's apex: at most 7 triangles in any frame of it, 6 in these;
+      // the knuckles, the armpit's apex: at most 6 triangles in any frame of it, 5 in these;
       // 46 before FoldRelaxation rebuilt the folds smoothing cannot open).
       const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 8 : 0;
       if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);

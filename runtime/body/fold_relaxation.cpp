@@ -34,6 +34,7 @@ FoldRelaxation::FoldRelaxation(std::span<const glm::vec3> rest, std::span<const 
                                const SkinWeights& weights) {
   const std::size_t n = rest.size();
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges, around;
+  loose_.assign(n, 1);
   for (const geometry::Triangle& t : triangles) {
     if (t[0] >= n || t[1] >= n || t[2] >= n) continue;
     for (int k = 0; k < 3; ++k) {
@@ -42,6 +43,8 @@ FoldRelaxation::FoldRelaxation(std::span<const glm::vec3> rest, std::span<const 
     }
     const auto carried = carryTriangle(weights, rest, t);
     if (carried && carried->strongest < 1.0f - kBlended) watched_.push_back(*carried);  // else one bone: turns rigidly
+    else if (carried)
+      for (std::uint32_t corner : t) loose_[corner] = 0;  // a triangle no test watches: the rebuild must not turn it over
   }
   // Triangles carried by the same bones side by side, so a frame can pass over every triangle
   // of bones that have not turned against one another.
@@ -84,7 +87,7 @@ FoldRelaxation::FoldRelaxation(std::span<const glm::vec3> rest, std::span<const 
   // The scratch at its largest, so that no frame allocates.
   region_.reserve(n), original_.reserve(n), smoothed_.reserve(n);
   order_.reserve(n), inner_.reserve(n), local_.reserve(n), kept_.reserve(n), edge_.reserve(n), turn_.reserve(n);
-  solve_.reserve(n), neighbours_.reserve(ring_.size()), touch_.reserve(n);
+  solve_.reserve(n), neighbours_.reserve(ring_.size()), touch_.reserve(n), smoothedAt_.reserve(n);
 }
 
 bool FoldRelaxation::still(const Group& g, std::span<const glm::mat4> skinning) {
@@ -175,8 +178,19 @@ std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span
     if (left >= then) break;
     then = left;
   }
-  if (left > 0) left = unfold(skinning, positions);
-  if (left > 0) left = touchUp(skinning, positions);
+  if (left > 0) {
+    // A sheet dragged across, which smoothing does not open: rebuilt, unless that leaves more
+    // inside out than smoothing did.
+    const std::size_t smoothedCount = region_.size(), smoothedLeft = left;
+    smoothedAt_.resize(smoothedCount);
+    for (std::size_t i = 0; i < smoothedCount; ++i) smoothedAt_[i] = positions[region_[i]];
+    left = unfold(skinning, positions);
+    if (left > 0) left = touchUp(skinning, positions);
+    if (left > smoothedLeft) {
+      for (std::size_t i = 0; i < region_.size(); ++i) positions[region_[i]] = i < smoothedCount ? smoothedAt_[i] : original_[i];
+      left = smoothedLeft;
+    }
+  }
   for (std::uint32_t v : region_) marked_[v] = 0;
   return left;
 }
@@ -250,7 +264,8 @@ std::size_t FoldRelaxation::touchUp(std::span<const glm::mat4> skinning, std::sp
       for (std::uint32_t r = from; r < to; ++r) mean += positions[ring_[r]];
       smoothed_[i] = from == to ? positions[v] : positions[v] + kStep * (mean / float(to - from) - positions[v]);
     }
-    for (std::size_t i = 0; i < touch_.size(); ++i) positions[touch_[i]] = smoothed_[i];
+    for (std::size_t i = 0; i < touch_.size(); ++i)
+      if (loose_[touch_[i]]) positions[touch_[i]] = smoothed_[i];
     left = insideOutAround(touch_.size(), true);
   }
   for (std::uint32_t v : touch_) touched_[v] = 0;
@@ -278,7 +293,7 @@ std::size_t FoldRelaxation::rebuild(std::size_t begin, std::size_t end, std::spa
   inner_.resize(end), local_.resize(end), kept_.resize(end), turn_.resize(end);
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t v = order_[k];
-    inner_[k] = 1;
+    inner_[k] = loose_[v];
     for (std::uint32_t r = ringStart_[v]; r < ringStart_[v + 1]; ++r) inner_[k] &= marked_[ring_[r]];
     // The vertex's turn: its bones' rotations blended by its weights (quaternions in one
     // hemisphere, as dual-quaternion skinning blends them).

@@ -43,7 +43,7 @@ class FoldRelaxation {
 
   // `skinning`: the skinning matrices (joint · inverse bind); `positions`: the skinned mesh, in
   // place. Returns how many watched triangles are still inside out (0 unless flesh presses
-  // flesh: in the boxing capture's last seconds, at most 7). Allocates nothing once it has run
+  // flesh: in the boxing capture's last seconds, at most 6). Allocates nothing once it has run
   // on a pose as creased.
   // With the skinned vertex normals (`normals`, as the skinning left them) it screens first:
   // the triangles of bones turned less than 15° against one another are passed (a blend that
@@ -93,11 +93,12 @@ class FoldRelaxation {
   // (all its neighbours in the piece) is solved, by over-relaxed Gauss–Seidel, so that its
   // edges are its rest edges turned by the blend of its bones' rotations Rᵢ (and its
   // neighbour's): Σⱼ (pᵢ − pⱼ) = Σⱼ ½(Rᵢ + Rⱼ)(rᵢ − rⱼ), the piece's edge held where skinning
-  // put it. A piece that comes out more folded is put back as it was.
-  // Returns the watched triangles still inside out.
+  // put it; only loose vertices (loose_) are inner. A piece that comes out more folded is put
+  // back as it was. Returns the watched triangles still inside out.
   std::size_t unfold(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
   // What the rebuild leaves inside out (a triangle or two where the bones' turns part most)
-  // smoothed as a crease is, its corners and their ring alone. Returns what is still inside out.
+  // smoothed as a crease is, its corners and their ring alone (the loose ones). Returns what is
+  // still inside out.
   std::size_t touchUp(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
   // unfold() for the piece order_[begin, end); returns how many of its triangles are left inside out.
   std::size_t rebuild(std::size_t begin, std::size_t end, std::span<const glm::mat4> skinning, std::span<glm::vec3> positions);
@@ -116,6 +117,11 @@ class FoldRelaxation {
   std::vector<std::uint8_t> marked_;
   std::vector<std::uint32_t> region_;
   std::vector<glm::vec3> original_, smoothed_;
+  std::vector<glm::vec3> smoothedAt_;  // the region as smoothing left it, should the rebuild do worse
+  // Whether every triangle round a vertex is watched (or too small to test), so that the
+  // rebuild and its touch-up may move it: one that a rigid triangle shares stays where
+  // skinning put it, which is exact there.
+  std::vector<std::uint8_t> loose_;
   // Scratch for unfold: the region's vertices piece by piece, each vertex's place in that order
   // (−1 outside the region), whether it is inner (every neighbour in the region), its solved
   // and its skinned position, its turned rest edges' mean and its turn.
