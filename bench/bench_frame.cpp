@@ -18,15 +18,9 @@ using namespace avatara;
 
 // Boxing_Toes retargeted onto the sample's biped, its pose at `seconds`.
 Result<std::vector<body::JointPose>> boxingPose(const model::Avatar& avatar, float seconds) {
-  auto file = DataSearchPath::fromEnvironment().resolve("BVH/Boxing_Toes.bvh", "/");
-  auto maps = body::loadJointMaps(avatar.jointMaps());
-  if (!file || !maps || !avatar.rig()) return Error{"the sample avatar's joint maps or rig, or Boxing_Toes.bvh, are missing"};
-  auto motion = body::readBvh(*file);
-  if (!motion) return motion.error();
-  const body::Rig& rig = *avatar.rig();
-  auto clip = body::retarget(motion->skeleton, motion->toClip(), rig.skeleton, *body::chooseJointMap(*maps, motion->skeleton));
+  auto clip = bench::retargetedCapture(avatar, "BVH/Boxing_Toes.bvh");
   if (!clip) return clip.error();
-  std::vector<body::JointPose> pose(rig.skeleton.size());
+  std::vector<body::JointPose> pose(avatar.rig()->skeleton.size());
   clip->clip.sample(seconds, pose);
   return pose;
 }

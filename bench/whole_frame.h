@@ -3,6 +3,8 @@
 // kinematics, skinning and the rigid attachments. Shared by the frame and level benchmarks.
 #pragma once
 
+#include <string>
+
 #include <benchmark/benchmark.h>
 
 #include "runtime/body/bvh.h"
@@ -15,26 +17,25 @@
 
 namespace avatara::bench {
 
+// A capture from the data path (`name`, e.g. "BVH/01_01.bvh") retargeted onto the avatar's rig.
+inline Result<body::Retargeted> retargetedCapture(const model::Avatar& avatar, const std::string& name) {
+  auto file = DataSearchPath::fromEnvironment().resolve(name, "/");
+  auto maps = body::loadJointMaps(avatar.jointMaps());
+  if (!file || !maps || !avatar.rig()) return Error{"the sample avatar's joint maps or rig, or " + name + ", are missing"};
+  auto motion = body::readBvh(*file);
+  if (!motion) return motion.error();
+  return body::retarget(motion->skeleton, motion->toClip(), avatar.rig()->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
+}
+
 // Times `state`'s iterations; skips with the reason when the walk, the joint maps or the rig
 // are missing.
 inline void timeWholeFrames(benchmark::State& state, const model::Avatar& avatar, const face::FaceModel& face) {
-  auto clipFile = DataSearchPath::fromEnvironment().resolve("BVH/01_01.bvh", "/");
-  auto maps = body::loadJointMaps(avatar.jointMaps());
-  if (!clipFile || !maps || !avatar.rig()) {
-    state.SkipWithError("the sample avatar's joint maps or rig, or 01_01.bvh, are missing");
-    return;
-  }
-  auto motion = body::readBvh(*clipFile);
-  if (!motion) {
-    state.SkipWithError(motion.error().message.c_str());
-    return;
-  }
-  const body::Rig& rig = *avatar.rig();
-  auto clip = body::retarget(motion->skeleton, motion->toClip(), rig.skeleton, *body::chooseJointMap(*maps, motion->skeleton));
+  auto clip = retargetedCapture(avatar, "BVH/01_01.bvh");
   if (!clip) {
     state.SkipWithError(clip.error().message.c_str());
     return;
   }
+  const body::Rig& rig = *avatar.rig();
   face::FacePose pose = face.rig.neutral();
   for (std::size_t i = 0; i < pose.values.size(); ++i)
     pose.values[i] = face.rig.rotator(i) ? 0.5f * face.rig.rotator(i)->maxAngle : 0.5f;

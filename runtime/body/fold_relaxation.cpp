@@ -149,15 +149,7 @@ std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span
   std::array<std::size_t, kStall> lately{};  // what the last kStall passes left, round robin
   lately.fill(SIZE_MAX);
   for (int pass = 0; pass < kPasses; ++pass) {
-    smoothed_.resize(region_.size());
-    for (std::size_t i = 0; i < region_.size(); ++i) {
-      const std::uint32_t v = region_[i];
-      const std::uint32_t from = ringStart_[v], to = ringStart_[v + 1];
-      glm::vec3 mean(0.0f);
-      for (std::uint32_t r = from; r < to; ++r) mean += positions[ring_[r]];
-      smoothed_[i] = from == to ? positions[v] : positions[v] + kStep * (mean / float(to - from) - positions[v]);
-    }
-    for (std::size_t i = 0; i < region_.size(); ++i) positions[region_[i]] = smoothed_[i];
+    smooth(region_, positions, false);
     // Still inside out? Each watched triangle round the region is tested once, at its first
     // corner in the region; the corners of one still inverted join it for the next pass.
     left = 0;
@@ -193,6 +185,18 @@ std::size_t FoldRelaxation::apply(std::span<const glm::mat4> skinning, std::span
   }
   for (std::uint32_t v : region_) marked_[v] = 0;
   return left;
+}
+
+void FoldRelaxation::smooth(std::span<const std::uint32_t> vertices, std::span<glm::vec3> positions, bool looseOnly) {
+  smoothed_.resize(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const std::uint32_t v = vertices[i], from = ringStart_[v], to = ringStart_[v + 1];
+    glm::vec3 mean(0.0f);
+    for (std::uint32_t r = from; r < to; ++r) mean += positions[ring_[r]];
+    smoothed_[i] = from == to ? positions[v] : positions[v] + kStep * (mean / float(to - from) - positions[v]);
+  }
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    if (!looseOnly || loose_[vertices[i]]) positions[vertices[i]] = smoothed_[i];
 }
 
 std::size_t FoldRelaxation::unfold(std::span<const glm::mat4> skinning, std::span<glm::vec3> positions) {
@@ -257,15 +261,7 @@ std::size_t FoldRelaxation::touchUp(std::span<const glm::mat4> skinning, std::sp
     for (std::uint32_t r = ringStart_[touch_[i]]; r < ringStart_[touch_[i] + 1]; ++r) add(ring_[r]);
   std::size_t left = insideOutAround(touch_.size(), false);
   for (int pass = 0; pass < kPasses && left > 0; ++pass) {
-    smoothed_.resize(touch_.size());
-    for (std::size_t i = 0; i < touch_.size(); ++i) {
-      const std::uint32_t v = touch_[i], from = ringStart_[v], to = ringStart_[v + 1];
-      glm::vec3 mean(0.0f);
-      for (std::uint32_t r = from; r < to; ++r) mean += positions[ring_[r]];
-      smoothed_[i] = from == to ? positions[v] : positions[v] + kStep * (mean / float(to - from) - positions[v]);
-    }
-    for (std::size_t i = 0; i < touch_.size(); ++i)
-      if (loose_[touch_[i]]) positions[touch_[i]] = smoothed_[i];
+    smooth(touch_, positions, true);
     left = insideOutAround(touch_.size(), true);
   }
   for (std::uint32_t v : touch_) touched_[v] = 0;

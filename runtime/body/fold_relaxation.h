@@ -86,6 +86,9 @@ class FoldRelaxation {
   // Whether no two of the group's bones have turned more than 15° against each other.
   static bool still(const Group& g, std::span<const glm::mat4> skinning);
   void mark(std::uint32_t vertex, std::span<const glm::vec3> positions);
+  // One smoothing pass: each of `vertices` moved kStep toward the mean of its neighbours (all
+  // from the positions before the pass; with `looseOnly`, only the loose ones move).
+  void smooth(std::span<const std::uint32_t> vertices, std::span<glm::vec3> positions, bool looseOnly);
   // Smoothing opens a crease where the skin is pinched (the chin on the throat) but not where
   // blending drags a whole sheet of it past the skin it joins: the armpit's skin carried half
   // the arm's way in front of the chest's stays folded however long it is smoothed. There the
