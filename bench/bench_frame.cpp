@@ -73,7 +73,9 @@ BENCHMARK(BM_ShoulderVolume)->Unit(benchmark::kMicrosecond);
 // each knuckle (range 1: the chin and the fist fold).
 // Range 2: the boxing capture's left punch at 5.78 s, the arm reaching forward across the
 // chest, where smoothing leaves the web of skin between them folded and FoldRelaxation rebuilds
-// it from its rest edges (its costliest frame in the capture's first 24 s).
+// it from its rest edges (its costliest frame in the capture's first 24 s). Range 3: its deep
+// crouch at 28.60 s, the thighs pressed on the calves, where what is left behind the knees is
+// untangled.
 void BM_FoldRelaxation(benchmark::State& state) {
   const model::Avatar& avatar = bench::sampleAvatar();
   const body::Rig* rig = avatar.rig();
@@ -81,10 +83,10 @@ void BM_FoldRelaxation(benchmark::State& state) {
   const geometry::Mesh& skin = avatar.meshAt(*avatar.meshIndex(rig->mesh))->mesh;
   body::FoldRelaxation folds(skin.positions, skin.triangles, rig->weights);
   std::vector<body::JointPose> pose = body::restPose(rig->skeleton);
-  if (state.range(0) == 2) {
-    auto punch = boxingPose(avatar, 5.78f);
-    if (!punch) return state.SkipWithError(punch.error().message.c_str());
-    pose = std::move(punch).value();
+  if (state.range(0) >= 2) {  // the punch, or the crouch where the knees press
+    auto boxing = boxingPose(avatar, state.range(0) == 2 ? 5.78f : 28.60f);
+    if (!boxing) return state.SkipWithError(boxing.error().message.c_str());
+    pose = std::move(boxing).value();
   }
   if (state.range(0) == 1) {
     pose[*rig->skeleton.find("head")].rotation = glm::angleAxis(30.0f * kDegree, glm::vec3(1, 0, 0));
@@ -116,14 +118,14 @@ void BM_FoldRelaxation(benchmark::State& state) {
   state.counters["left"] = double(after);
   state.counters["moved"] = double(folds.moved().size());
 }
-BENCHMARK(BM_FoldRelaxation)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FoldRelaxation)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 // The whole frame (the face, the shoulder rhythm and forward kinematics, skinning and every
-// corrective) at that punch: the frame cost where the creases cost most.
-void BM_WholeAvatarFramePunch(benchmark::State& state) {
+// corrective) at a moment of the boxing capture.
+void wholeAvatarFrameOfBoxing(benchmark::State& state, float seconds) {
   const model::Avatar& avatar = bench::sampleAvatar();
   auto face = face::loadFaceModel(avatar);
-  auto punch = boxingPose(avatar, 5.78f);
+  auto punch = boxingPose(avatar, seconds);
   if (!face || !punch) return state.SkipWithError(!face ? face.error().message.c_str() : punch.error().message.c_str());
   const body::Rig& rig = *avatar.rig();
   face::FacePose facePose = face->rig.neutral();
@@ -136,6 +138,11 @@ void BM_WholeAvatarFramePunch(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.meshes[0].positions.data());
   }
 }
+// At the punch, where the creases cost most (the armpit's fold rebuilt).
+void BM_WholeAvatarFramePunch(benchmark::State& state) { wholeAvatarFrameOfBoxing(state, 5.78f); }
 BENCHMARK(BM_WholeAvatarFramePunch)->Unit(benchmark::kMicrosecond);
+// In the deep crouch, where the back of a knee is untangled.
+void BM_WholeAvatarFrameCrouch(benchmark::State& state) { wholeAvatarFrameOfBoxing(state, 28.60f); }
+BENCHMARK(BM_WholeAvatarFrameCrouch)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -351,12 +351,51 @@ class TestBody : public QObject {
     QVERIFY2(nearest > 0.3f, qPrintable(QString("a garment sinks to %1 of its offset").arg(nearest)));
   }
 
+  // No skin triangle turns inside out (as play --metrics counts them) in any frame, at 30 fps,
+  // of the CMU walk (01_01), the CMU capture 01_03 or the whole boxing capture, whose last
+  // seconds crouch, sit and press the arms to the chest. Before body::FoldRelaxation untangled
+  // what smoothing and the rebuild leave where flesh presses flesh (the back of a knee in the
+  // deep crouch, the armpit's apex), and screened a triangle by every bone its corners have (a
+  // knuckle a tenth carried by the forearm had been passed as still while the wrist bent):
+  // 01_03 turned some over in 68 of its 1,128 frames (at most 9), the boxing capture in 104 of
+  // 921 (at most 6).
+  void noSkinTurnsInsideOutThroughTheCaptures() {
+    auto maps = body::loadJointMaps(avatar_.jointMaps());
+    QVERIFY(maps.ok());
+    player::AvatarEvaluator evaluator(avatar_, nullptr);
+    player::PerformanceMetrics metrics(avatar_);
+    model::AvatarFrame frame = model::restFrame(avatar_);
+    std::vector<body::JointPose> pose(rig_->skeleton.size());
+    std::vector<glm::mat4> joints(rig_->skeleton.size());
+    QStringList folded;
+    for (const char* capture : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
+      auto motion = body::readBvh(dataFile(capture));
+      QVERIFY(motion.ok());
+      auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
+      QVERIFY(retargeted.ok());
+      const body::Clip& clip = retargeted->clip;
+      std::size_t frames = 0, most = 0, foldedFrames = 0;
+      for (int i = 0; float(i) / 30.0f <= clip.duration(); ++i, ++frames) {
+        const float seconds = float(i) / 30.0f;
+        clip.sample(seconds, pose);
+        body::poseBody(rig_->skeleton, rig_->shoulders, pose, joints);
+        evaluator.evaluate(nullptr, joints, frame);
+        metrics.record(double(seconds), frame, joints);
+        const std::size_t n = metrics.frames().back().invertedTriangles.value_or(0);
+        most = std::max(most, n), foldedFrames += n > 0;
+        if (n && folded.size() < 20) folded << QString("%1: %2 at %3 s").arg(capture).arg(n).arg(double(seconds), 0, 'f', 2);
+      }
+      qInfo("%-20s %zu frames: skin inside out in %zu, at most %zu triangles", capture, frames, foldedFrames, most);
+    }
+    QVERIFY2(folded.isEmpty(), qPrintable("skin triangles inside out: " + folded.join(", ")));
+  }
+
   // An arm reaching forward across the chest drags the armpit's skin, blended half the arm's
   // way, in front of the chest's: in the demo's boxing video (Boxing_Toes 2–8 s, make demo's
   // out/boxing.mp4) the left punch at 5.78 s turned 59 skin triangles inside out, and the
   // folded sheet pushed the skin out through the shirt. Smoothing cannot open such a fold;
-  // body::FoldRelaxation rebuilds it from its rest shape. Every frame of the video, at its
-  // 30 fps: no skin triangle inside out (as play --metrics counts them), and at the punch the
+  // body::FoldRelaxation rebuilds it from its rest shape. At the punch no skin triangle is
+  // inside out (every frame of the video is in noSkinTurnsInsideOutThroughTheCaptures), and the
   // shirt stays in front of the skin it was made from.
   void theArmpitOpensAsTheArmReachesForward() {
     auto maps = body::loadJointMaps(avatar_.jointMaps());
@@ -370,19 +409,11 @@ class TestBody : public QObject {
     model::AvatarFrame frame = model::restFrame(avatar_);
     std::vector<body::JointPose> pose(rig_->skeleton.size());
     std::vector<glm::mat4> joints(rig_->skeleton.size());
-    const auto at = [&](float seconds) {
-      retargeted->clip.sample(seconds, pose);
-      body::poseBody(rig_->skeleton, rig_->shoulders, pose, joints);
-      evaluator.evaluate(nullptr, joints, frame);
-      metrics.record(double(seconds), frame, joints);
-      return metrics.frames().back().invertedTriangles.value_or(0);
-    };
-    QStringList folded;
-    for (int i = 0; i <= 180; ++i)
-      if (const std::size_t n = at(2.0f + float(i) / 30.0f)) folded << QString("%1 at %2 s").arg(n).arg(2.0 + i / 30.0, 0, 'f', 2);
-    QVERIFY2(folded.isEmpty(), qPrintable("skin triangles inside out: " + folded.join(", ")));
-
-    QCOMPARE(at(5.78f), std::size_t(0));
+    retargeted->clip.sample(5.78f, pose);
+    body::poseBody(rig_->skeleton, rig_->shoulders, pose, joints);
+    evaluator.evaluate(nullptr, joints, frame);
+    metrics.record(5.78, frame, joints);
+    QCOMPARE(metrics.frames().back().invertedTriangles.value_or(0), std::size_t(0));
     const std::size_t skin = *avatar_.meshIndex(rig_->mesh);
     const body::SkinnedShell& shirt = *std::find_if(rig_->shells.begin(), rig_->shells.end(), [](const auto& s) { return s.mesh == "shirt"; });
     const auto& garment = frame.meshes[*avatar_.meshIndex(shirt.mesh)].positions;
@@ -453,12 +484,10 @@ class TestBody : public QObject {
       qInfo("%-22s smallest shoulder volume %.2f of rest, at most %zu skin triangles inverted", name.c_str(), double(smallest), inverted);
       const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
-      // No skin turned inside out: none in a gesture (curled fingers too) or the walk; in the
-      // boxing capture, what is left where flesh presses flesh in its last seconds (the knees,
-      // the knuckles, the armpit's apex: at most 6 triangles in any frame of it, 5 in these;
-      // 46 before FoldRelaxation rebuilt the folds smoothing cannot open).
-      const std::size_t most = name == "BVH/Boxing_Toes.bvh" ? 8 : 0;
-      if (inverted > most) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
+      // No skin turned inside out: none in a gesture (curled fingers too), the walk or the
+      // boxing (46 in these frames of it before FoldRelaxation rebuilt the folds smoothing
+      // cannot open, 5 before it untangled where flesh presses flesh).
+      if (inverted > 0) failures << QString("%1: %2 triangles inside out").arg(name.c_str()).arg(inverted);
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join("; ")));
   }
