@@ -13,10 +13,11 @@
 // and the rings round it are rebuilt from their rest shape: each vertex's rest offset from its
 // neighbours, turned by its bones' blended rotation, integrated with the ring held (the
 // gradient-domain skinning of Weber et al. 2007, solved only there); what that leaves is
-// smoothed again, alone. Where flesh presses flesh (the back of a knee in a deep crouch) even
-// that leaves a triangle or two just past edge-on; each is turned back to face its way by the
-// least move of its corners. The rest of the skin is not touched, and a pose with no crease
-// costs one test per watched triangle.
+// smoothed again, alone. Where flesh presses flesh (the back of a knee in a deep crouch, the
+// armpit's apex) smoothing stalls with a few triangles just past edge-on; each is turned back
+// to face its way by the least move of its corners, with no rebuild (and after one, whatever it
+// leaves). The rest of the skin is not touched, and a pose with no crease costs one test per
+// watched triangle.
 #pragma once
 
 #include <array>
