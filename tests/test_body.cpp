@@ -434,14 +434,17 @@ class TestBody : public QObject {
     QVERIFY2(nearest > 0.2f, qPrintable(QString("the shirt sinks to %1 of its offset over the skin").arg(nearest)));
   }
 
-  // The shoulders hold through every sample gesture and the CMU captures: the skin round each
-  // shoulder joint keeps its volume, the deltoid over the joint and the armpit under it
-  // (PerformanceMetrics::shoulderVolume). Issue 18 asks for 85 % at the wave's stroke and the CMU
-  // clips' extremes; the sample keeps 90 % at the wave's stroke and 86 % through the walk, 80 % in
-  // the boxing guard (the arms forward and across, the chest and the arm pressed together), so
-  // this holds 85 % and 75 % there. Before the shoulder was rebuilt (joint at the skin, no girdle,
-  // linear blending) the wave read 0.77 and the guard 0.59; before the corrective of
-  // body::ShoulderVolume, 0.84 and 0.68. And the skin does not turn inside out
+  // The shoulders hold through every sample gesture and the captures: the skin round each
+  // shoulder joint keeps its volume, the deltoid over the upper arm's bone and the armpit under
+  // it (PerformanceMetrics::shoulderVolume). Issue 18 asks for 85 % at the wave's stroke and the
+  // CMU clips' extremes; the sample keeps 100 % at the wave's stroke, 94 % through the CMU walk
+  // (01_01) and 95 % through 01_03 (the arms raised forward overhead), 84 % in the boxing guard
+  // of assimp-testmodels' Boxing_Toes (the arms forward and across, the chest and the arm pressed
+  // together), so this holds 85 % and 80 % there. Before the shoulder was rebuilt (joint at the
+  // skin, no girdle, linear blending) the wave read 0.77 and the guard 0.59; before the
+  // corrective of body::ShoulderVolume, 0.84 and 0.68; before it split the shoulder over and
+  // under the bone rather than the joint's height and repeated its swell, 0.90, 0.86 (01_01),
+  // 0.84 (01_03) and 0.73. And the skin does not turn inside out
   // (PerformanceMetrics::invertedTriangles): before the skin weights were fitted by area and
   // body::FoldRelaxation opened the creases, the walk folded 251 triangles under the chin.
   void theShouldersHoldTheirVolume() {
@@ -454,7 +457,7 @@ class TestBody : public QObject {
       QVERIFY2(gesture.ok(), gesture.ok() ? "" : gesture.error().message.c_str());
       clips.emplace_back(entry.path().stem().string(), std::move(gesture->clip));
     }
-    for (const char* capture : {"BVH/01_01.bvh", "BVH/Boxing_Toes.bvh"}) {
+    for (const char* capture : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
       auto motion = body::readBvh(dataFile(capture));
       QVERIFY(motion.ok());
       auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
@@ -468,7 +471,10 @@ class TestBody : public QObject {
     QStringList failures;
     std::vector<body::JointPose> pose;
     for (const auto& [name, clip] : clips) {
-      const std::size_t step = std::max<std::size_t>(1, clip.frameCount() / 60);
+      // Sixty frames of a gesture; every frame a 30 fps video shows of a capture, so its extremes are in.
+      const bool capture = name.starts_with("BVH/");
+      const std::size_t step = capture ? std::max<std::size_t>(1, std::size_t(std::lround(1.0 / 30.0 / clip.frameTime)))
+                                       : std::max<std::size_t>(1, clip.frameCount() / 60);
       float smallest = 1e9f;
       std::size_t inverted = 0;
       for (std::size_t f = 0; f < clip.frameCount(); f += step) {
@@ -482,7 +488,7 @@ class TestBody : public QObject {
         inverted = std::max(inverted, metrics.frames().back().invertedTriangles.value_or(0));
       }
       qInfo("%-22s smallest shoulder volume %.2f of rest, at most %zu skin triangles inverted", name.c_str(), double(smallest), inverted);
-      const float least = name == "BVH/Boxing_Toes.bvh" ? 0.75f : 0.85f;
+      const float least = name == "BVH/Boxing_Toes.bvh" ? 0.80f : 0.85f;
       if (smallest < least) failures << QString("%1: %2 of rest").arg(name.c_str()).arg(double(smallest), 0, 'f', 2);
       // No skin turned inside out: none in a gesture (curled fingers too), the walk or the
       // boxing (46 in these frames of it before FoldRelaxation rebuilt the folds smoothing

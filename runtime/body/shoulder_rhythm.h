@@ -33,6 +33,9 @@ class ShoulderRhythm {
   // The joints of side 0 (right) or 1 (left), or -1 where the skeleton lacks that side.
   int clavicle(int side) const { return sides_[std::size_t(side)].clavicle; }
   int upperArm(int side) const { return sides_[std::size_t(side)].upperArm; }
+  // Which way side 0's or 1's upper arm runs at rest (from its joint to the forearm's), in model
+  // space; zero where the skeleton lacks that side.
+  glm::vec3 restArmDirection(int side) const { return sides_[std::size_t(side)].armDirection; }
 
   // Raises each clavicle by its share of the arm's elevation less what the pose already gives
   // it, and turns the upper arm back by the same, in place.

@@ -8,9 +8,10 @@
 //   1. the humeral head: no vertex the shoulder carries comes nearer the joint's centre than it
 //      lay at rest — one that has is moved back out along the ray from the joint;
 //   2. the muscle: the volume the skin encloses seen from the joint (geometry/cone_volume.h),
-//      over the deltoid (above the joint) and the armpit (below), is restored by moving the
-//      skin outward radially, by at most kMostSwell — the deltoid bulges as it shortens, as a
-//      contracting muscle does.
+//      over the deltoid (above the upper arm's bone) and the armpit (below), is restored by
+//      moving the skin outward radially, by at most kMostSwell — the deltoid bulges as it
+//      shortens, as a contracting muscle does. A vertex the shoulder carries only partly takes
+//      part of the swell, so the step is repeated until each half is within kRestored.
 // Each vertex moves by how much the shoulder carries it and how near the joint it lies, so the
 // corrective fades into the chest, the neck and the arm. A simple, two-sphere form of the
 // volume-keeping corrections of Rohmer et al. 2009 and of implicit skinning (Vaillant et al. 2013).
@@ -52,18 +53,21 @@ class ShoulderVolume {
   static constexpr float kFull = 0.06f, kReach = 0.11f;
   // The most the muscle step moves a vertex out, as a share of its distance from the joint.
   static constexpr float kMostSwell = 0.12f;
+  // The muscle step stops when each half is within this share of its rest volume, or after kSwellSteps.
+  static constexpr float kRestored = 0.01f;
+  static constexpr int kSwellSteps = 4;
 
  private:
   struct Vertex {
     std::uint32_t index = 0;
     float rest = 0.0f;    // distance from the joint at rest
     float weight = 0.0f;  // the share of the correction it takes, 0..1
-    float above = 0.0f;   // 1 over the joint (the deltoid's), 0 under it (the armpit's), blended between
+    float above = 0.0f;   // 1 over the bone (the deltoid's), 0 under it (the armpit's), blended between
   };
   struct Side {
     int joint = -1;  // the upper arm
     std::vector<Vertex> vertices;
-    std::array<std::vector<std::uint32_t>, 2> patch;  // triangles wholly within reach: [0] above the joint, [1] below
+    std::array<std::vector<std::uint32_t>, 2> patch;  // triangles wholly within reach: [0] above the bone, [1] below
     std::array<double, 2> restVolume{};
   };
   std::array<Side, 2> sides_;
