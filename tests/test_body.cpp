@@ -136,6 +136,20 @@ class TestBody : public QObject {
     return {worldAt(0), worldAt(keyed->clip.frameCount() - 1)};
   }
 
+  // A capture of assimp-testmodels (`name`, e.g. "BVH/01_01.bvh") retargeted onto the rig by
+  // the avatar's joint maps.
+  Result<body::Clip> capture(const std::string& name) const {
+    auto maps = body::loadJointMaps(avatar_.jointMaps());
+    if (!maps.ok()) return maps.error();
+    auto motion = body::readBvh(dataFile(name));
+    if (!motion.ok()) return motion.error();
+    const body::JointMap* map = body::chooseJointMap(*maps, motion->skeleton);
+    if (!map) return Error{name + ": no joint map fits its skeleton"};
+    auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *map);
+    if (!retargeted.ok()) return retargeted.error();
+    return std::move(retargeted->clip);
+  }
+
  private slots:
   void initTestCase() {
     auto avatar = test::loadAvatarFile(test::sampleAvatarPath());
@@ -316,20 +330,16 @@ class TestBody : public QObject {
   // garment vertex stays in front of the skin vertex it was made from, along that vertex's
   // normal, by close to its offset — no skin pokes through a shirt or trousers.
   void theClothesFollowTheBody() {
-    auto motion = body::readBvh(dataFile("BVH/01_01.bvh"));
-    QVERIFY(motion.ok());
-    auto maps = body::loadJointMaps(avatar_.jointMaps());
-    QVERIFY(maps.ok());
-    auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
-    QVERIFY(retargeted.ok());
+    auto walk = capture("BVH/01_01.bvh");
+    QVERIFY2(walk.ok(), walk.ok() ? "" : walk.error().message.c_str());
     QCOMPARE(rig_->shells.size(), std::size_t(3));  // the shirt, the trousers and the scarf
     player::AvatarEvaluator evaluator(avatar_, nullptr);
     model::AvatarFrame frame = model::restFrame(avatar_);
     const std::size_t skin = *avatar_.meshIndex(rig_->mesh);
     std::vector<glm::mat4> joints(rig_->skeleton.size());
     float nearest = 1.0f, farthest = 0.0f;
-    for (std::size_t f = 0; f < retargeted->clip.frameCount(); f += 15) {
-      body::localToModel(rig_->skeleton, retargeted->clip.frame(f), joints);
+    for (std::size_t f = 0; f < walk->frameCount(); f += 15) {
+      body::localToModel(rig_->skeleton, walk->frame(f), joints);
       evaluator.evaluate(nullptr, joints, frame);
       for (const body::SkinnedShell& shell : rig_->shells) {
         if (shell.mesh == "scarf") continue;  // carried from its band and tops, not offset from the skin under it
@@ -360,20 +370,16 @@ class TestBody : public QObject {
   // 01_03 turned some over in 68 of its 1,128 frames (at most 9), the boxing capture in 104 of
   // 921 (at most 6).
   void noSkinTurnsInsideOutThroughTheCaptures() {
-    auto maps = body::loadJointMaps(avatar_.jointMaps());
-    QVERIFY(maps.ok());
     player::AvatarEvaluator evaluator(avatar_, nullptr);
     player::PerformanceMetrics metrics(avatar_);
     model::AvatarFrame frame = model::restFrame(avatar_);
     std::vector<body::JointPose> pose(rig_->skeleton.size());
     std::vector<glm::mat4> joints(rig_->skeleton.size());
     QStringList folded;
-    for (const char* capture : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
-      auto motion = body::readBvh(dataFile(capture));
-      QVERIFY(motion.ok());
-      auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
-      QVERIFY(retargeted.ok());
-      const body::Clip& clip = retargeted->clip;
+    for (const char* name : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
+      auto retargeted = capture(name);
+      QVERIFY2(retargeted.ok(), retargeted.ok() ? "" : retargeted.error().message.c_str());
+      const body::Clip& clip = *retargeted;
       std::size_t frames = 0, most = 0, foldedFrames = 0;
       for (int i = 0; float(i) / 30.0f <= clip.duration(); ++i, ++frames) {
         const float seconds = float(i) / 30.0f;
@@ -383,9 +389,9 @@ class TestBody : public QObject {
         metrics.record(double(seconds), frame, joints);
         const std::size_t n = metrics.frames().back().invertedTriangles.value_or(0);
         most = std::max(most, n), foldedFrames += n > 0;
-        if (n && folded.size() < 20) folded << QString("%1: %2 at %3 s").arg(capture).arg(n).arg(double(seconds), 0, 'f', 2);
+        if (n && folded.size() < 20) folded << QString("%1: %2 at %3 s").arg(name).arg(n).arg(double(seconds), 0, 'f', 2);
       }
-      qInfo("%-20s %zu frames: skin inside out in %zu, at most %zu triangles", capture, frames, foldedFrames, most);
+      qInfo("%-20s %zu frames: skin inside out in %zu, at most %zu triangles", name, frames, foldedFrames, most);
     }
     QVERIFY2(folded.isEmpty(), qPrintable("skin triangles inside out: " + folded.join(", ")));
   }
@@ -398,18 +404,14 @@ class TestBody : public QObject {
   // inside out (every frame of the video is in noSkinTurnsInsideOutThroughTheCaptures), and the
   // shirt stays in front of the skin it was made from.
   void theArmpitOpensAsTheArmReachesForward() {
-    auto maps = body::loadJointMaps(avatar_.jointMaps());
-    QVERIFY(maps.ok());
-    auto motion = body::readBvh(dataFile("BVH/Boxing_Toes.bvh"));
-    QVERIFY(motion.ok());
-    auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
-    QVERIFY(retargeted.ok());
+    auto boxing = capture("BVH/Boxing_Toes.bvh");
+    QVERIFY2(boxing.ok(), boxing.ok() ? "" : boxing.error().message.c_str());
     player::AvatarEvaluator evaluator(avatar_, nullptr);
     player::PerformanceMetrics metrics(avatar_);
     model::AvatarFrame frame = model::restFrame(avatar_);
     std::vector<body::JointPose> pose(rig_->skeleton.size());
     std::vector<glm::mat4> joints(rig_->skeleton.size());
-    retargeted->clip.sample(5.78f, pose);
+    boxing->sample(5.78f, pose);
     body::poseBody(rig_->skeleton, rig_->shoulders, pose, joints);
     evaluator.evaluate(nullptr, joints, frame);
     metrics.record(5.78, frame, joints);
@@ -448,8 +450,6 @@ class TestBody : public QObject {
   // (PerformanceMetrics::invertedTriangles): before the skin weights were fitted by area and
   // body::FoldRelaxation opened the creases, the walk folded 251 triangles under the chin.
   void theShouldersHoldTheirVolume() {
-    auto maps = body::loadJointMaps(avatar_.jointMaps());
-    QVERIFY(maps.ok());
     std::vector<std::pair<std::string, body::Clip>> clips;
     for (const auto& entry : fs::directory_iterator(test::sourcePath("samples/motions"))) {
       if (entry.path().extension() != ".xml") continue;
@@ -457,12 +457,10 @@ class TestBody : public QObject {
       QVERIFY2(gesture.ok(), gesture.ok() ? "" : gesture.error().message.c_str());
       clips.emplace_back(entry.path().stem().string(), std::move(gesture->clip));
     }
-    for (const char* capture : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
-      auto motion = body::readBvh(dataFile(capture));
-      QVERIFY(motion.ok());
-      auto retargeted = body::retarget(motion->skeleton, motion->toClip(), rig_->skeleton, *body::chooseJointMap(*maps, motion->skeleton));
-      QVERIFY(retargeted.ok());
-      clips.emplace_back(capture, std::move(retargeted->clip));
+    for (const char* name : {"BVH/01_01.bvh", "BVH/01_03.bvh", "BVH/Boxing_Toes.bvh"}) {
+      auto retargeted = capture(name);
+      QVERIFY2(retargeted.ok(), retargeted.ok() ? "" : retargeted.error().message.c_str());
+      clips.emplace_back(name, std::move(retargeted).value());
     }
     player::AvatarEvaluator evaluator(avatar_, nullptr);
     player::PerformanceMetrics metrics(avatar_);
@@ -472,8 +470,8 @@ class TestBody : public QObject {
     std::vector<body::JointPose> pose;
     for (const auto& [name, clip] : clips) {
       // Sixty frames of a gesture; every frame a 30 fps video shows of a capture, so its extremes are in.
-      const bool capture = name.starts_with("BVH/");
-      const std::size_t step = capture ? std::max<std::size_t>(1, std::size_t(std::lround(1.0 / 30.0 / clip.frameTime)))
+      const bool isCapture = name.starts_with("BVH/");
+      const std::size_t step = isCapture ? std::max<std::size_t>(1, std::size_t(std::lround(1.0 / 30.0 / clip.frameTime)))
                                        : std::max<std::size_t>(1, clip.frameCount() / 60);
       float smallest = 1e9f;
       std::size_t inverted = 0;

@@ -99,10 +99,10 @@ void ShoulderVolume::apply(std::span<const glm::mat4> joints, std::span<glm::vec
         if (side.restVolume[half] <= 0.0) continue;
         const double now = geometry::coneVolume(positions, triangles_, side.patch[half], centre);
         if (now <= 0.0 || now >= side.restVolume[half] * (1.0 - kRestored)) continue;
-        swell[half] = std::min(kMostSwell - swollen[half], float(std::cbrt(side.restVolume[half] / now)) - 1.0f);
+        swell[half] = std::max(0.0f, std::min(kMostSwell - swollen[half], float(std::cbrt(side.restVolume[half] / now)) - 1.0f));
+        swollen[half] += swell[half];
       }
       if (swell[0] <= 0.0f && swell[1] <= 0.0f) break;
-      for (std::size_t half = 0; half < 2; ++half) swell[half] = std::max(swell[half], 0.0f), swollen[half] += swell[half];
       for (const Vertex& v : side.vertices) {
         const float s = v.weight * (v.above * swell[0] + (1.0f - v.above) * swell[1]);
         if (s > 0.0f) positions[v.index] = centre + (positions[v.index] - centre) * (1.0f + s);
